@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.20)
+project(hebbsim VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Plugins export one symbol each; everything else stays hidden.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(HEBBSIM_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/plugins)
+set(HEBBSIM_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/hebbsim/plugins)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(CLI11 CONFIG QUIET)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Simbody REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+find_package(Threads REQUIRED)
+
+include(cmake/hebbsimPlugin.cmake)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
+
+# ---- install: headers, libhebbsim, plugins, CMake package ----
+install(DIRECTORY core/include/hebbsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hebbsim_core hebbsim_cli EXPORT hebbsimTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT hebbsimTargets NAMESPACE hebbsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hebbsim)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/hebbsimConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/hebbsimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hebbsim)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hebbsimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hebbsimConfig.cmake ${PROJECT_BINARY_DIR}/hebbsimConfigVersion.cmake
+              cmake/hebbsimPlugin.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hebbsim)
+install(DIRECTORY scenes configs DESTINATION ${CMAKE_INSTALL_DATADIR}/hebbsim)

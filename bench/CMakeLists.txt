@@ -1,0 +1,8 @@
+# Google Benchmark programs: every bench/bench_*.cpp is one.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${Simbody_INCLUDE_DIR})
+  target_link_libraries(${name} PRIVATE hebbsim_core benchmark::benchmark_main)
+endforeach()

@@ -1,0 +1,21 @@
+# hebbsim_add_plugin(NAME SOURCES src... [LIBRARIES lib...])
+# Builds the plugin NAME as the shared library hebbsim_NAME, the file name the loader
+# looks for. In tree it lands in build/plugins; out of tree, in the caller's build dir.
+function(hebbsim_add_plugin name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  set(target hebbsim_${name})
+  add_library(${target} MODULE ${ARG_SOURCES})
+  set_target_properties(${target} PROPERTIES PREFIX "lib" OUTPUT_NAME hebbsim_${name}
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(TARGET hebbsim_core)
+    target_link_libraries(${target} PRIVATE hebbsim_core ${ARG_LIBRARIES})
+  else()
+    target_link_libraries(${target} PRIVATE hebbsim::hebbsim_core ${ARG_LIBRARIES})
+  endif()
+  if(DEFINED HEBBSIM_PLUGIN_OUTPUT_DIR)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HEBBSIM_PLUGIN_OUTPUT_DIR})
+  endif()
+  if(DEFINED HEBBSIM_INSTALL_PLUGIN_DIR)
+    install(TARGETS ${target} LIBRARY DESTINATION ${HEBBSIM_INSTALL_PLUGIN_DIR})
+  endif()
+endfunction()

@@ -1,0 +1,49 @@
+// Declared plugin parameters: each plugin lists its keys; the loader checks a config
+// node against the list (unknown keys, wrong types, missing required keys are errors)
+// before the plugin sees it.
+#pragma once
+
+#include <hebbsim/config.hpp>
+
+#include <string>
+#include <vector>
+
+namespace hebbsim {
+
+enum class ParamType { Bool, Int, Double, String, Doubles, Strings, Any };
+const char* to_string(ParamType type);
+
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::Double;
+  std::string default_yaml;  // YAML text of the default; empty means required
+  std::string doc;
+  bool required() const { return default_yaml.empty(); }
+};
+
+// A plugin's validated parameters: every declared key has a value (given or default).
+class Params {
+ public:
+  Params() = default;
+  // Checks `given` (a map or null) against `specs`; throws ConfigError at the offending key.
+  Params(const std::vector<ParamSpec>& specs, const Node& given, const std::string& owner);
+
+  bool get_bool(const std::string& name) const;
+  long long get_int(const std::string& name) const;
+  double get_double(const std::string& name) const;
+  const std::string& get_string(const std::string& name) const;
+  std::vector<double> get_doubles(const std::string& name) const;
+  std::vector<std::string> get_strings(const std::string& name) const;
+  // Any value (nested maps, lists of maps): the plugin reads it itself, with locations.
+  const Node& node(const std::string& name) const;
+  bool given(const std::string& name) const;  // set in the config, not defaulted
+
+  // Throw a ConfigError located at parameter `name` (for range checks in plugins).
+  [[noreturn]] void fail(const std::string& name, const std::string& message) const;
+
+ private:
+  Node values_;
+  std::vector<std::string> given_;
+};
+
+}  // namespace hebbsim

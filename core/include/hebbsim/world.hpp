@@ -1,0 +1,100 @@
+// The simulated world as plugins see it: the iCub upper body at a table, objects that
+// tasks add, cameras. Frame: the iCub root frame (origin at the waist, x backward,
+// y to the robot's right, z up), metres and radians throughout.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hebbsim {
+
+using Rgba = std::array<float, 4>;
+
+enum class Shape { Box, Sphere, Cylinder, Capsule };
+
+// A drawable primitive in world coordinates. Box: size = full extents; Sphere: size.x =
+// radius; Cylinder and Capsule: size.x = radius, size.z = length along the local z axis.
+struct Visual {
+  Shape shape = Shape::Box;
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();
+  Rgba rgba{1, 1, 1, 1};
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+// An object a task adds before the world is built.
+struct ObjectSpec {
+  std::string name;
+  Shape shape = Shape::Box;  // Box or Sphere
+  Eigen::Vector3d size{0.04, 0.04, 0.04};
+  Rgba rgba{1, 0, 0, 1};
+  double mass = 0.1;  // kg; ignored when fixed
+  bool fixed = false;  // static: does not move, still collides
+  bool collides = true;  // false: visual only (a target marker, a distractor)
+  double friction = 0.5;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // where a reset puts it
+};
+
+// A pinhole camera with no distortion; optical axis along the camera frame's z.
+struct CameraSpec {
+  std::string name;
+  int width = 320;
+  int height = 240;
+  double fx = 257.34, fy = 257.34, cx = 160, cy = 120;
+};
+
+// 8-bit RGB, rows top to bottom.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;
+  const std::uint8_t* pixel(int x, int y) const { return &rgb[3 * (y * width + x)]; }
+};
+
+struct Contact {
+  int object = -1;      // object id
+  std::string link;     // robot link touching it ("palm", "finger", "forearm", ...) or "table"
+  double force = 0.0;   // normal force, N
+};
+
+class World {
+ public:
+  virtual ~World() = default;
+
+  // ---- Building (only during plugin configure, before the first attempt) ----
+  virtual int add_object(const ObjectSpec& spec) = 0;  // returns the object id
+
+  // ---- Joints: arm (7), neck (3), eyes (2); see scenes/icub_table.yaml ----
+  virtual const std::vector<std::string>& joint_names() const = 0;
+  virtual int joint_index(const std::string& name) const = 0;  // throws when unknown
+  virtual double joint_angle(int joint) const = 0;               // rad
+  virtual double joint_velocity(int joint) const = 0;            // rad/s
+  virtual std::pair<double, double> joint_limits(int joint) const = 0;  // rad
+  // Velocity to hold from the next physics step on; clamped at the joint limits.
+  virtual void command_velocity(int joint, double rad_per_s) = 0;
+
+  // ---- Kinematics ----
+  virtual Eigen::Isometry3d hand_pose() const = 0;  // palm frame in world
+  // 6 x n geometric Jacobian of the palm (rows: linear, angular) for the given joints.
+  virtual Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints) const = 0;
+  virtual const std::vector<CameraSpec>& cameras() const = 0;
+  virtual Eigen::Isometry3d camera_pose(const std::string& camera) const = 0;
+
+  // ---- Objects ----
+  virtual Eigen::Isometry3d object_pose(int object) const = 0;
+  virtual void set_object_pose(int object, const Eigen::Isometry3d& pose) = 0;  // at rest
+  virtual std::vector<Contact> contacts() const = 0;
+
+  // ---- Rendering ----
+  virtual std::vector<Visual> visuals() const = 0;  // everything, in world coordinates
+  virtual const Image& render(const std::string& camera) = 0;
+
+  // ---- Time ----
+  virtual double time() const = 0;  // seconds since the attempt's reset
+};
+
+}  // namespace hebbsim

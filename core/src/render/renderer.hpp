@@ -1,0 +1,28 @@
+// Off-screen rendering (OSMesa, no display, no GPU) of a list of primitives through a
+// pinhole camera. Camera frame: optical axis +z, image x to the right, image y down.
+#pragma once
+
+#include <hebbsim/world.hpp>
+
+#include <memory>
+#include <vector>
+
+namespace hebbsim {
+
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Deterministic: the same inputs give the same pixels.
+  const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
+                      const Eigen::Isometry3d& camera_pose);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hebbsim

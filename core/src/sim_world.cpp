@@ -1,0 +1,23 @@
+#include "sim_world.hpp"
+
+#include "render/renderer.hpp"
+
+#include <stdexcept>
+
+namespace hebbsim {
+
+SimWorld::SimWorld() = default;
+SimWorld::~SimWorld() = default;
+
+const Image& SimWorld::render(const std::string& camera) {
+  for (const CameraSpec& spec : cameras()) {
+    if (spec.name != camera) continue;
+    if (!renderer_) renderer_ = std::make_unique<Renderer>();  // the GL context only when asked
+    return renderer_->render(visuals(), spec, camera_pose(camera));
+  }
+  std::string there;
+  for (const CameraSpec& spec : cameras()) there += " " + spec.name;
+  throw std::runtime_error("no camera '" + camera + "' in the scene (there are:" + there + ")");
+}
+
+}  // namespace hebbsim

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian packages hebbsim needs, only when some are missing.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libsimbody-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev
+  libboost-dev libboost-filesystem-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libplplot-dev
+  ffmpeg
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
