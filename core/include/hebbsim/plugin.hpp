@@ -37,6 +37,7 @@ struct AttemptInfo {
   bool hypothesis = false;   // hypothesis labels are given to the network
   double time_limit_s = 0;
   Actor actor = Actor::Teacher;  // who acts now
+  bool stopped = false;          // the robot was told to stop (network stop signal)
   double time_s = 0;             // seconds since the attempt began
 };
 

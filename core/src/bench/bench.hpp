@@ -1,0 +1,26 @@
+// The built-in benchmarks behind `hebbsim bench`: each returns named figures
+// (the keys of `hebbsim bench --json`).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hebbsim {
+
+using Figures = std::map<std::string, double>;
+
+struct Benchmark {
+  std::string name;  // `hebbsim bench NAME`
+  std::string doc;
+  std::function<Figures()> run;
+};
+
+// One line per benchmark, in bench.cpp; each lives in its own file beside it.
+std::vector<Benchmark> builtin_benchmarks();
+
+// Seconds of wall-clock time since an arbitrary start (steady clock).
+double seconds_now();
+
+}  // namespace hebbsim
