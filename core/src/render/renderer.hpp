@@ -16,7 +16,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Deterministic: the same inputs give the same pixels.
+  // Deterministic: the same inputs give the same pixels. The image stays valid until the
+  // next render of a camera of the same name (so an eye and an overview image can be held
+  // at the same time).
   const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
                       const Eigen::Isometry3d& camera_pose);
 

@@ -1,0 +1,225 @@
+#include "render/pixel_counts.hpp"
+
+#include "render/image_cv.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hebbsim {
+
+const char* to_string(Colour colour) {
+  switch (colour) {
+    case Colour::Red:
+      return "red";
+    case Colour::Green:
+      return "green";
+    case Colour::Blue:
+      return "blue";
+  }
+  return "?";
+}
+
+RegionGrid default_small_grid() { return {4, 2, 0.25, 0.25, 0.75, 0.75}; }
+RegionGrid default_large_grid() { return {5, 2, 0.0, 0.0, 1.0, 1.0}; }
+
+std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& large, int width,
+                                 int height) {
+  std::vector<Region> regions;
+  for (const RegionGrid* grid : {&small, &large}) {
+    const bool is_small = grid == &small;
+    if (grid->cols < 1 || grid->rows < 1)
+      throw std::invalid_argument("a region grid needs at least one column and one row");
+    if (!(0 <= grid->x0 && grid->x0 < grid->x1 && grid->x1 <= 1 && 0 <= grid->y0 &&
+          grid->y0 < grid->y1 && grid->y1 <= 1))
+      throw std::invalid_argument("a region grid's area must lie inside [0, 1] x [0, 1]");
+    auto edge = [](double from, double to, int i, int n, int pixels) {
+      return static_cast<int>(std::lround((from + (to - from) * i / n) * pixels));
+    };
+    for (int row = 0; row < grid->rows; ++row) {
+      for (int col = 0; col < grid->cols; ++col) {
+        Region region;
+        region.small = is_small;
+        region.name = std::string(is_small ? "small_" : "large_") +
+                      std::to_string(row * grid->cols + col);
+        region.x0 = edge(grid->x0, grid->x1, col, grid->cols, width);
+        region.x1 = edge(grid->x0, grid->x1, col + 1, grid->cols, width);
+        region.y0 = edge(grid->y0, grid->y1, row, grid->rows, height);
+        region.y1 = edge(grid->y0, grid->y1, row + 1, grid->rows, height);
+        if (region.area() <= 0)
+          throw std::invalid_argument("region " + region.name + " has no pixels at " +
+                                      std::to_string(width) + "x" + std::to_string(height));
+        regions.push_back(region);
+      }
+    }
+  }
+  return regions;
+}
+
+PixelCounter::PixelCounter(std::vector<Region> regions, int width, int height, ColourRule rule)
+    : regions_(std::move(regions)), width_(width), height_(height), rule_(rule) {
+  if (rule_.min_value < 1 || rule_.min_value > 255)
+    throw std::invalid_argument("colour min_value must be in [1, 255]");
+  if (!(rule_.dominance >= 1.0))
+    throw std::invalid_argument("colour dominance must be at least 1");
+  // v > dominance * o  <=>  o < v / dominance: the largest such integer o.
+  for (int v = 0; v < 256; ++v)
+    beaten_below_[v] = static_cast<int>(std::ceil(v / rule_.dominance)) - 1;
+
+  std::vector<int> xs{0, width_}, ys{0, height_};
+  for (const Region& r : regions_) {
+    if (r.x0 < 0 || r.y0 < 0 || r.x1 > width_ || r.y1 > height_ || r.area() <= 0)
+      throw std::invalid_argument("region " + r.name + " lies outside the " +
+                                  std::to_string(width_) + "x" + std::to_string(height_) +
+                                  " image");
+    xs.insert(xs.end(), {r.x0, r.x1});
+    ys.insert(ys.end(), {r.y0, r.y1});
+  }
+  for (std::vector<int>* edges : {&xs, &ys}) {
+    std::sort(edges->begin(), edges->end());
+    edges->erase(std::unique(edges->begin(), edges->end()), edges->end());
+  }
+  auto cells_along = [](const std::vector<int>& edges, int pixels) {
+    std::vector<int> cell(pixels);
+    for (size_t i = 0; i + 1 < edges.size(); ++i)
+      std::fill(cell.begin() + edges[i], cell.begin() + edges[i + 1], static_cast<int>(i));
+    return cell;
+  };
+  cell_of_column_ = cells_along(xs, width_);
+  cell_of_row_ = cells_along(ys, height_);
+  cell_cols_ = static_cast<int>(xs.size()) - 1;
+  const int cell_rows = static_cast<int>(ys.size()) - 1;
+  cell_counts_.assign(static_cast<size_t>(cell_cols_) * cell_rows, {0, 0, 0});
+  for (const Region& r : regions_) {
+    std::vector<int> cells;
+    for (int cy = cell_of_row_[r.y0]; cy <= cell_of_row_[r.y1 - 1]; ++cy)
+      for (int cx = cell_of_column_[r.x0]; cx <= cell_of_column_[r.x1 - 1]; ++cx)
+        cells.push_back(cy * cell_cols_ + cx);
+    cells_of_region_.push_back(std::move(cells));
+  }
+}
+
+std::vector<std::string> PixelCounter::names() const {
+  std::vector<std::string> names;
+  for (int c = 0; c < kColours; ++c)
+    for (const Region& r : regions_)
+      names.push_back(std::string(to_string(static_cast<Colour>(c))) + "_" + r.name);
+  return names;
+}
+
+int PixelCounter::classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
+  if (r >= rule_.min_value && g <= beaten_below_[r] && b <= beaten_below_[r]) return 0;
+  if (g >= rule_.min_value && r <= beaten_below_[g] && b <= beaten_below_[g]) return 1;
+  if (b >= rule_.min_value && r <= beaten_below_[b] && g <= beaten_below_[b]) return 2;
+  return -1;
+}
+
+void PixelCounter::count(const Image& image, std::vector<double>& counts) const {
+  if (image.width != width_ || image.height != height_)
+    throw std::invalid_argument("pixel counter set up for " + std::to_string(width_) + "x" +
+                                std::to_string(height_) + ", image is " +
+                                std::to_string(image.width) + "x" +
+                                std::to_string(image.height));
+  std::fill(cell_counts_.begin(), cell_counts_.end(), std::array<int, kColours>{0, 0, 0});
+  const std::uint8_t* p = image.rgb.data();
+  for (int y = 0; y < height_; ++y) {
+    std::array<int, kColours>* row_cells = &cell_counts_[cell_of_row_[y] * cell_cols_];
+    for (int x = 0; x < width_; ++x, p += 3) {
+      const int colour = classify(p[0], p[1], p[2]);
+      if (colour >= 0) ++row_cells[cell_of_column_[x]][colour];
+    }
+  }
+  counts.assign(size(), 0.0);
+  for (size_t r = 0; r < regions_.size(); ++r) {
+    for (int cell : cells_of_region_[r]) {
+      for (int c = 0; c < kColours; ++c)
+        counts[index(static_cast<Colour>(c), static_cast<int>(r))] += cell_counts_[cell][c];
+    }
+  }
+}
+
+std::vector<ParamSpec> pixel_counter_parameters() {
+  return {
+      {"small_grid", ParamType::Doubles, "[4, 2]", "columns and rows of small regions"},
+      {"small_area", ParamType::Doubles, "[0.25, 0.25, 0.75, 0.75]",
+       "part of the image the small grid covers: x0, y0, x1, y1 in fractions of its size"},
+      {"large_grid", ParamType::Doubles, "[5, 2]", "columns and rows of large regions"},
+      {"large_area", ParamType::Doubles, "[0, 0, 1, 1]", "part of the image the large grid covers"},
+      {"min_value", ParamType::Int, "50", "a coloured pixel's dominant channel is at least this (0-255)"},
+      {"dominance", ParamType::Double, "2.0",
+       "a coloured pixel's dominant channel exceeds each other channel this many times"},
+  };
+}
+
+namespace {
+
+RegionGrid grid_param(const Params& params, const std::string& grid_key,
+                      const std::string& area_key) {
+  const std::vector<double> grid = params.get_doubles(grid_key);
+  if (grid.size() != 2 || grid[0] < 1 || grid[1] < 1 || grid[0] != std::floor(grid[0]) ||
+      grid[1] != std::floor(grid[1]))
+    params.fail(grid_key, "expected [columns, rows], two positive whole numbers");
+  const std::vector<double> area = params.get_doubles(area_key);
+  if (area.size() != 4 || !(0 <= area[0] && area[0] < area[2] && area[2] <= 1 && 0 <= area[1] &&
+                            area[1] < area[3] && area[3] <= 1))
+    params.fail(area_key, "expected [x0, y0, x1, y1] with 0 <= x0 < x1 <= 1 and 0 <= y0 < y1 <= 1");
+  return {static_cast<int>(grid[0]), static_cast<int>(grid[1]), area[0], area[1], area[2], area[3]};
+}
+
+}  // namespace
+
+PixelCounter make_pixel_counter(const Params& params, int width, int height) {
+  const RegionGrid small = grid_param(params, "small_grid", "small_area");
+  const RegionGrid large = grid_param(params, "large_grid", "large_area");
+  ColourRule rule;
+  const long long min_value = params.get_int("min_value");
+  if (min_value < 1 || min_value > 255) params.fail("min_value", "must be in [1, 255]");
+  rule.min_value = static_cast<int>(min_value);
+  rule.dominance = params.get_double("dominance");
+  if (!(rule.dominance >= 1.0)) params.fail("dominance", "must be at least 1");
+  std::vector<Region> regions;
+  try {
+    regions = grid_regions(small, large, width, height);
+  } catch (const std::invalid_argument& e) {
+    params.fail("small_grid", e.what());
+  }
+  return PixelCounter(std::move(regions), width, height, rule);
+}
+
+Image draw_counters(const Image& image, const PixelCounter& counter,
+                    const std::vector<double>& counts, int scale) {
+  if (static_cast<int>(counts.size()) != counter.size())
+    throw std::invalid_argument("draw_counters: " + std::to_string(counts.size()) +
+                                " counts for " + std::to_string(counter.size()) + " counters");
+  cv::Mat view;
+  cv::resize(as_mat(image), view, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  const cv::Scalar text_colour[kColours] = {{255, 40, 40}, {40, 230, 40}, {70, 110, 255}};
+  const auto& regions = counter.regions();
+  // Large regions first so that the small ones stay visible on top.
+  for (bool small : {false, true}) {
+    for (size_t i = 0; i < regions.size(); ++i) {
+      const Region& r = regions[i];
+      if (r.small != small) continue;
+      const cv::Scalar outline = small ? cv::Scalar(255, 230, 0) : cv::Scalar(255, 255, 255);
+      cv::rectangle(view, cv::Point(r.x0 * scale, r.y0 * scale),
+                    cv::Point(r.x1 * scale - 1, r.y1 * scale - 1), outline, 1);
+      // Small regions label at their top left, large ones at their bottom left.
+      const std::string label = std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1);
+      int y = small ? r.y0 * scale + 12 : r.y1 * scale - 6 - 12 * kColours;
+      cv::putText(view, label, cv::Point(r.x0 * scale + 3, y), cv::FONT_HERSHEY_PLAIN, 0.8,
+                  outline, 1, cv::LINE_AA);
+      for (int c = 0; c < kColours; ++c) {
+        const double n = counts[counter.index(static_cast<Colour>(c), static_cast<int>(i))];
+        y += 12;
+        if (n <= 0) continue;
+        cv::putText(view, std::to_string(static_cast<long>(n)), cv::Point(r.x0 * scale + 3, y),
+                    cv::FONT_HERSHEY_PLAIN, 0.8, text_colour[c], 1, cv::LINE_AA);
+      }
+    }
+  }
+  return from_mat(view);
+}
+
+}  // namespace hebbsim

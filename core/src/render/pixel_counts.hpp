@@ -1,0 +1,101 @@
+// Coloured-pixel counting over rectangular image regions: the vision input of the paper
+// (Table I: per colour 8 small and 10 large counters). Layout, classification and channel
+// order are documented in docs/vision.md.
+#pragma once
+
+#include <hebbsim/params.hpp>
+#include <hebbsim/world.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hebbsim {
+
+enum class Colour { Red = 0, Green = 1, Blue = 2 };
+inline constexpr int kColours = 3;
+const char* to_string(Colour colour);  // "red", "green", "blue"
+
+// A rectangle of pixels [x0, x1) x [y0, y1).
+struct Region {
+  std::string name;  // "small_3", "large_0"
+  bool small = true;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int area() const { return (x1 - x0) * (y1 - y0); }
+};
+
+// cols x rows equal cells over the part [x0, x1] x [y0, y1] of the image, in fractions of
+// its width and height; cells numbered row by row from the top left.
+struct RegionGrid {
+  int cols = 1, rows = 1;
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
+};
+
+// The default layout: small regions a 4 x 2 grid over the central half of the image (where
+// the gaze keeps the hand and the objects it pushes), large regions a 5 x 2 grid over the
+// whole image (the periphery, and the top/bottom split the random-sphere distractor tests).
+RegionGrid default_small_grid();
+RegionGrid default_large_grid();
+
+// The small grid's regions, then the large grid's, in pixels of a width x height image.
+std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& large, int width,
+                                 int height);
+
+// A pixel is of colour c when its channel c is at least min_value and exceeds each other
+// channel more than `dominance` times. Shading scales all channels alike, so the ratio test
+// holds on dark and bright faces; greys, white, black and skin tones fail it.
+struct ColourRule {
+  int min_value = 50;
+  double dominance = 2.0;
+};
+
+class PixelCounter {
+ public:
+  PixelCounter(std::vector<Region> regions, int width, int height, ColourRule rule = {});
+
+  const std::vector<Region>& regions() const { return regions_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Number of counters: kColours x regions, colour-major (all red regions first).
+  int size() const { return kColours * static_cast<int>(regions_.size()); }
+  int index(Colour colour, int region) const {
+    return static_cast<int>(colour) * static_cast<int>(regions_.size()) + region;
+  }
+  // "red_small_3" and so on, in counter order.
+  std::vector<std::string> names() const;
+
+  // -1 for no colour, else the Colour's value.
+  int classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const;
+
+  // Counts per counter (size() values). The image must be width() x height().
+  void count(const Image& image, std::vector<double>& counts) const;
+
+ private:
+  std::vector<Region> regions_;
+  int width_, height_;
+  ColourRule rule_;
+  // The largest other-channel value that a dominant channel of value v still beats.
+  std::array<int, 256> beaten_below_{};
+  // The image is cut along every region edge into cells; a pixel adds to its cell, and a
+  // region sums the cells it covers (so overlapping regions cost one pass).
+  std::vector<int> cell_of_column_, cell_of_row_;
+  int cell_cols_ = 0;
+  std::vector<std::vector<int>> cells_of_region_;
+  mutable std::vector<std::array<int, kColours>> cell_counts_;
+};
+
+// The parameters that choose the layout and the colour rule (small_grid, small_area,
+// large_grid, large_area, min_value, dominance), with the defaults above; the
+// pixel_counters plugin declares them, and whoever draws its regions (the video) builds the
+// same counter from the same config.
+std::vector<ParamSpec> pixel_counter_parameters();
+// Throws a located ConfigError (Params::fail) for a grid or rule that makes no sense.
+PixelCounter make_pixel_counter(const Params& params, int width, int height);
+
+// The Fig. 16-style view: the image enlarged `scale` times, each region outlined (small in
+// yellow, large in white) with its non-zero counts written in their colour.
+Image draw_counters(const Image& image, const PixelCounter& counter,
+                    const std::vector<double>& counts, int scale = 2);
+
+}  // namespace hebbsim

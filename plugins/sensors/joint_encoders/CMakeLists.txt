@@ -1,0 +1,1 @@
+hebbsim_add_plugin(joint_encoders SOURCES joint_encoders.cpp)

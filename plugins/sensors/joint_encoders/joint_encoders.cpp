@@ -1,0 +1,64 @@
+// The arm and neck encoders of the paper (Table I): 6 arm joints and 2 neck joints, in
+// degrees, with the table's ranges and population sizes as channel metadata.
+#include <hebbsim/plugin.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Encoder {
+  const char* joint;
+  double min_deg, max_deg;
+};
+
+// Table I; 35 neurons each.
+constexpr Encoder kEncoders[] = {
+    {"shoulder_pitch", -100, 15}, {"shoulder_roll", -5, 166}, {"elbow", 10, 111},
+    {"wrist_prosup", -95, 95},    {"wrist_pitch", -95, 5},    {"wrist_yaw", -25, 45},
+    {"neck_pitch", -65, -20},     {"neck_yaw", -5, 40},
+};
+constexpr int kNeurons = 35;
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+class JointEncoders : public hebbsim::Plugin {
+ public:
+  static std::vector<hebbsim::ParamSpec> parameters() {
+    return {{"signal", hebbsim::ParamType::String, "encoders", "bus signal to publish on"}};
+  }
+
+  void configure(const hebbsim::Params& params, hebbsim::Context&) override {
+    signal_ = params.get_string("signal");
+  }
+
+  void start(hebbsim::Context& ctx) override {
+    hebbsim::World& world = ctx.world();
+    hebbsim::Signal signal;
+    joints_.clear();
+    for (const Encoder& e : kEncoders) {
+      joints_.push_back(world.joint_index(e.joint));
+      signal.channels.push_back({e.joint, e.min_deg, e.max_deg, kNeurons, "deg"});
+    }
+    signal.values = read(world);
+    ctx.bus().publish(signal_, std::move(signal));
+  }
+
+  void step(hebbsim::Context& ctx) override { ctx.bus().set(signal_, read(ctx.world())); }
+
+ private:
+  std::vector<double> read(const hebbsim::World& world) const {
+    std::vector<double> degrees;
+    degrees.reserve(joints_.size());
+    for (int joint : joints_) degrees.push_back(world.joint_angle(joint) * kDegPerRad);
+    return degrees;
+  }
+
+  std::string signal_ = "encoders";
+  std::vector<int> joints_;
+};
+
+}  // namespace
+
+HEBBSIM_PLUGIN(JointEncoders, Sensor, "joint_encoders",
+               "the 6 arm and 2 neck joint angles in degrees (Table I ranges and neurons)")

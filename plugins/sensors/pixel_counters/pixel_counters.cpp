@@ -1,0 +1,129 @@
+// Red, green and blue pixel counts of the left-eye image over small and large regions (the
+// paper's 54 vision sensors, Table I), published as the bus signal "pixels"; and, at chosen
+// attempts and times, a PNG of the eye image with the regions and their counts (Fig. 16).
+// Region layout and colour rule: render/pixel_counts.hpp, docs/vision.md.
+#include "render/pixel_counts.hpp"
+#include "render/video.hpp"
+
+#include <hebbsim/plugin.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+using hebbsim::ParamSpec;
+using hebbsim::ParamType;
+
+class PixelCounters : public hebbsim::Plugin {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    std::vector<ParamSpec> specs = {
+        {"camera", ParamType::String, "left_eye", "the scene camera whose image is counted"},
+        {"signal", ParamType::String, "pixels", "bus signal to publish on"},
+        {"small_range", ParamType::Doubles, "[120, 1600]", "min and max of a small counter (px)"},
+        {"small_neurons", ParamType::Int, "20", "population size of a small counter"},
+        {"large_range", ParamType::Doubles, "[400, 3200]", "min and max of a large counter (px)"},
+        {"large_neurons", ParamType::Int, "20", "population size of a large counter"},
+        {"snapshot_attempts", ParamType::Doubles, "[0]",
+         "attempt numbers (over the run, from 0) at which to write counter views; [] for none"},
+        {"snapshot_times", ParamType::Doubles, "[0, 2, 4]",
+         "seconds into those attempts at which a view is written"},
+        {"snapshot_scale", ParamType::Int, "2", "enlargement of the eye image in the views"},
+    };
+    for (ParamSpec& spec : hebbsim::pixel_counter_parameters()) specs.push_back(spec);
+    return specs;
+  }
+
+  void configure(const hebbsim::Params& params, hebbsim::Context&) override {
+    params_ = params;
+    camera_ = params.get_string("camera");
+    signal_ = params.get_string("signal");
+    for (const char* key : {"small_range", "large_range"}) {
+      const std::vector<double> range = params.get_doubles(key);
+      if (range.size() != 2 || !(range[0] < range[1])) params.fail(key, "expected [min, max], min < max");
+    }
+    for (const char* key : {"small_neurons", "large_neurons"})
+      if (params.get_int(key) < 1) params.fail(key, "must be at least 1");
+    for (double a : params.get_doubles("snapshot_attempts")) {
+      if (a < 0 || a != std::floor(a))
+        params.fail("snapshot_attempts", "attempt numbers are whole numbers from 0");
+      snapshot_attempts_.insert(static_cast<int>(a));
+    }
+    snapshot_times_ = params.get_doubles("snapshot_times");
+    for (size_t i = 0; i < snapshot_times_.size(); ++i)
+      if (snapshot_times_[i] < 0 || (i > 0 && snapshot_times_[i] <= snapshot_times_[i - 1]))
+        params.fail("snapshot_times", "expected increasing times from 0");
+    snapshot_scale_ = static_cast<int>(params.get_int("snapshot_scale"));
+    if (snapshot_scale_ < 1 || snapshot_scale_ > 8) params.fail("snapshot_scale", "must be in [1, 8]");
+  }
+
+  void start(hebbsim::Context& ctx) override {
+    hebbsim::World& world = ctx.world();
+    const hebbsim::CameraSpec* spec = nullptr;
+    std::string there;
+    for (const hebbsim::CameraSpec& c : world.cameras()) {
+      if (c.name == camera_) spec = &c;
+      there += " " + c.name;
+    }
+    if (!spec) params_.fail("camera", "no camera '" + camera_ + "' in the scene (there are:" + there + ")");
+    counter_ = std::make_unique<hebbsim::PixelCounter>(
+        hebbsim::make_pixel_counter(params_, spec->width, spec->height));
+
+    hebbsim::Signal signal;
+    const std::vector<std::string> names = counter_->names();
+    const auto& regions = counter_->regions();
+    for (int i = 0; i < counter_->size(); ++i) {
+      const bool small = regions[i % regions.size()].small;
+      const std::vector<double> range = params_.get_doubles(small ? "small_range" : "large_range");
+      const int neurons = static_cast<int>(params_.get_int(small ? "small_neurons" : "large_neurons"));
+      signal.channels.push_back({names[i], range[0], range[1], neurons, "px"});
+    }
+    counter_->count(world.render(camera_), counts_);
+    signal.values = counts_;
+    ctx.bus().publish(signal_, std::move(signal));
+  }
+
+  void begin_attempt(hebbsim::Context&) override { next_snapshot_ = 0; }
+
+  void step(hebbsim::Context& ctx) override {
+    const hebbsim::Image& image = ctx.world().render(camera_);
+    counter_->count(image, counts_);
+    ctx.bus().set(signal_, counts_);
+
+    const hebbsim::AttemptInfo& attempt = ctx.attempt();
+    if (!snapshot_attempts_.count(attempt.number)) return;
+    // One view per listed time, at the first step at or after it.
+    bool due = false;
+    while (next_snapshot_ < snapshot_times_.size() &&
+           snapshot_times_[next_snapshot_] <= attempt.time_s + 1e-9) {
+      ++next_snapshot_;
+      due = true;
+    }
+    if (!due) return;
+    char name[96];
+    std::snprintf(name, sizeof name, "/%s_attempt%03d_t%05.2fs.png", ctx.instance().c_str(),
+                  attempt.number, attempt.time_s);
+    hebbsim::write_image(ctx.output_dir() + name,
+                         hebbsim::draw_counters(image, *counter_, counts_, snapshot_scale_));
+  }
+
+ private:
+  hebbsim::Params params_;
+  std::string camera_, signal_;
+  std::set<int> snapshot_attempts_;
+  std::vector<double> snapshot_times_;
+  size_t next_snapshot_ = 0;
+  int snapshot_scale_ = 2;
+  std::unique_ptr<hebbsim::PixelCounter> counter_;
+  std::vector<double> counts_;
+};
+
+}  // namespace
+
+HEBBSIM_PLUGIN(PixelCounters, Sensor, "pixel_counters",
+               "red, green and blue pixel counts of the eye image in 8 small and 10 large regions")
