@@ -1,0 +1,273 @@
+// Pixel counters: the colour rule, which regions an object lights, counts that never fall
+// as an object approaches, and the pixel_counters plugin on the bus (driven by a FakeWorld).
+#include "csv_table.hpp"
+#include "fake_world.hpp"
+#include "plugin_loader.hpp"
+#include "render/pixel_counts.hpp"
+#include "render/video.hpp"
+#include "standalone_context.hpp"
+
+#include <hebbsim/config.hpp>
+
+#include <gtest/gtest.h>
+
+#include <boost/filesystem.hpp>
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+
+namespace hebbsim {
+namespace {
+
+using testing::box_at;
+using testing::CsvRow;
+using testing::FakeWorld;
+using testing::read_table;
+using testing::sphere_at;
+
+Rgba rgba_of(const std::string& colour) {
+  if (colour == "red") return {1, 0, 0, 1};
+  if (colour == "green") return {0, 1, 0, 1};
+  if (colour == "blue") return {0, 0, 1, 1};
+  throw std::invalid_argument("colour " + colour);
+}
+
+int colour_index(const std::string& colour) {
+  return colour == "red" ? 0 : colour == "green" ? 1 : colour == "blue" ? 2 : -1;
+}
+
+PixelCounter default_counter() {
+  return PixelCounter(grid_regions(default_small_grid(), default_large_grid(), 320, 240), 320, 240);
+}
+
+// The robot's and the table's colours, behind where the tests put objects (z > 2 m).
+std::vector<Visual> distractors() {
+  std::vector<Visual> scene;
+  scene.push_back(box_at({0, 1.0, 3.0}, {5.0, 0.1, 2.0}, {0.55f, 0.4f, 0.25f, 1}));  // table
+  scene.push_back(box_at({-0.6, -0.3, 2.4}, {0.3, 0.5, 0.2}, {0.92f, 0.92f, 0.92f, 1}));
+  scene.push_back(box_at({0.6, -0.3, 2.6}, {0.25, 0.25, 0.25}, {0.96f, 0.76f, 0.63f, 1}));
+  Visual arm;
+  arm.shape = Shape::Capsule;
+  arm.size = {0.08, 0, 0.8};
+  arm.rgba = {0.3f, 0.3f, 0.3f, 1};
+  arm.pose.linear() = Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  arm.pose.translation() = Eigen::Vector3d(0, 0.35, 2.5);
+  scene.push_back(arm);
+  Visual hand = arm;
+  hand.shape = Shape::Cylinder;
+  hand.size = {0.1, 0, 0.2};
+  hand.rgba = {0.08f, 0.08f, 0.08f, 1};
+  hand.pose.translation() = Eigen::Vector3d(-0.25, 0.1, 2.3);
+  scene.push_back(hand);
+  return scene;
+}
+
+// The object of a table row, its image centred at pixel (u, v) with its centre at depth z.
+Visual object_of(const CsvRow& row, double u, double v, double z) {
+  const CameraSpec eye = testing::left_eye_spec();
+  const Eigen::Vector3d centre((u - eye.cx) * z / eye.fx, (v - eye.cy) * z / eye.fy, z);
+  const double size = row.num("size");
+  const Rgba rgba = rgba_of(row.str("colour"));
+  return row.str("shape") == "cube" ? box_at(centre, {size, size, size}, rgba)
+                                    : sphere_at(centre, size, rgba);
+}
+
+TEST(PixelCounters, ColourRuleClassifiesTheTable) {
+  const PixelCounter counter = default_counter();
+  for (const auto& row : read_table(HEBBSIM_TEST_TABLES "/colour_classes.csv")) {
+    SCOPED_TRACE("colour_classes.csv line " + std::to_string(row.line()) + ": " + row.str("what"));
+    EXPECT_EQ(counter.classify(row.integer("r"), row.integer("g"), row.integer("b")),
+              colour_index(row.str("class")));
+  }
+}
+
+TEST(PixelCounters, DefaultLayoutHas8SmallAnd10LargeRegionsPerColour) {
+  const PixelCounter counter = default_counter();
+  ASSERT_EQ(counter.size(), 54);
+  const auto& regions = counter.regions();
+  EXPECT_EQ(std::count_if(regions.begin(), regions.end(), [](const Region& r) { return r.small; }), 8);
+  // Small: 40 x 60 px cells over x 80-240, y 60-180; large: 64 x 120 px over the image.
+  EXPECT_EQ(regions[0].x0, 80);
+  EXPECT_EQ(regions[0].y0, 60);
+  EXPECT_EQ(regions[7].x1, 240);
+  EXPECT_EQ(regions[7].y1, 180);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(regions[i].area(), 40 * 60);
+  for (int i = 8; i < 18; ++i) EXPECT_EQ(regions[i].area(), 64 * 120);
+  const std::vector<std::string> names = counter.names();
+  EXPECT_EQ(names[0], "red_small_0");
+  EXPECT_EQ(names[8], "red_large_0");
+  EXPECT_EQ(names[18], "green_small_0");
+  EXPECT_EQ(names[53], "blue_large_9");
+}
+
+TEST(PixelCounters, ObjectsLightTheirColourInTheExpectedRegionsOnly) {
+  FakeWorld world;
+  const PixelCounter counter = default_counter();
+  for (const auto& row : read_table(HEBBSIM_TEST_TABLES "/pixel_regions.csv")) {
+    SCOPED_TRACE("pixel_regions.csv line " + std::to_string(row.line()));
+    world.scene = distractors();
+    world.scene.push_back(object_of(row, row.num("u"), row.num("v"), row.num("Z")));
+    std::vector<double> counts;
+    counter.count(world.render("left_eye"), counts);
+
+    const int colour = colour_index(row.str("colour"));
+    std::set<int> lit;
+    for (int r : row.ints("small")) lit.insert(counter.index(static_cast<Colour>(colour), r));
+    for (int r : row.ints("large")) lit.insert(counter.index(static_cast<Colour>(colour), 8 + r));
+    const std::vector<std::string> names = counter.names();
+    for (int i = 0; i < counter.size(); ++i) {
+      if (lit.count(i))
+        EXPECT_GT(counts[i], 30) << names[i];  // a quarter of the object at least
+      else
+        EXPECT_EQ(counts[i], 0) << names[i];
+    }
+    // Every pixel of the object lies in exactly one large region: their sum is its area.
+    const auto first_large = counts.begin() + counter.index(static_cast<Colour>(colour), 8);
+    const double large_total = std::accumulate(first_large, first_large + 10, 0.0);
+    if (row.ints("small").size() == 1) {
+      EXPECT_EQ(counts[*lit.begin()], large_total);
+    }
+  }
+}
+
+TEST(PixelCounters, CountsGrowAsAnObjectComesCloser) {
+  FakeWorld world;
+  const PixelCounter counter = default_counter();
+  for (const auto& row : read_table(HEBBSIM_TEST_TABLES "/pixel_approach.csv")) {
+    SCOPED_TRACE("pixel_approach.csv line " + std::to_string(row.line()));
+    const int steps = row.integer("steps");
+    std::vector<double> previous(counter.size(), 0.0);
+    double first_total = 0, total = 0;
+    for (int s = 0; s <= steps; ++s) {
+      const double z = row.num("z_far") + (row.num("z_near") - row.num("z_far")) * s / steps;
+      world.scene = distractors();
+      world.scene.push_back(object_of(row, row.num("u"), row.num("v"), z));
+      std::vector<double> counts;
+      counter.count(world.render("left_eye"), counts);
+      for (int i = 0; i < counter.size(); ++i)
+        EXPECT_GE(counts[i], previous[i]) << counter.names()[i] << " at z " << z;
+      previous = counts;
+      total = std::accumulate(counts.begin(), counts.end(), 0.0);
+      if (s == 0) first_total = total;
+    }
+    // The image area grows with 1 / z^2: at least 10 times over these approaches.
+    EXPECT_GT(first_total, 0);
+    EXPECT_GT(total, 10 * first_total);
+  }
+}
+
+TEST(PixelCounters, RegionsCanBeChosenByParameters) {
+  const Node given = parse_yaml_string(
+      "small_grid: [2, 2]\nsmall_area: [0.4, 0.4, 0.6, 0.6]\nlarge_grid: [3, 1]\n"
+      "min_value: 80\ndominance: 3\n",
+      "test");
+  const PixelCounter counter =
+      make_pixel_counter(Params(pixel_counter_parameters(), given, "pixel_counters"), 320, 240);
+  ASSERT_EQ(counter.size(), 3 * 7);
+  EXPECT_EQ(counter.regions()[0].x0, 128);
+  EXPECT_EQ(counter.regions()[3].y1, 144);
+  EXPECT_EQ(counter.regions()[6].x1, 320);
+  EXPECT_EQ(counter.classify(70, 0, 0), -1);    // below min_value 80
+  EXPECT_EQ(counter.classify(200, 80, 0), -1);  // 200 < 3 x 80
+  EXPECT_EQ(counter.classify(200, 60, 0), 0);
+
+  for (const char* bad : {"small_grid: [4]", "small_area: [0.5, 0.2, 0.4, 0.8]", "min_value: 0",
+                          "dominance: 0.5", "large_grid: [2.5, 1]"}) {
+    SCOPED_TRACE(bad);
+    const Params params(pixel_counter_parameters(), parse_yaml_string(bad, "test"), "pixel_counters");
+    EXPECT_THROW(make_pixel_counter(params, 320, 240), ConfigError);
+  }
+}
+
+// ---- The plugin ----
+
+class PixelCountersPlugin : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    output_dir_ = (boost::filesystem::temp_directory_path() /
+                   boost::filesystem::unique_path("hebbsim-pixels-%%%%%%"))
+                      .string();
+    boost::filesystem::create_directories(output_dir_);
+    ctx_ = std::make_unique<StandaloneContext>(output_dir_, &world_);
+    ctx_->set_instance("pixels");
+  }
+  void TearDown() override { boost::filesystem::remove_all(output_dir_); }
+
+  std::shared_ptr<Plugin> configured(const std::string& yaml) {
+    const PluginLibrary library = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("pixel_counters");
+    EXPECT_EQ(library.kind, Kind::Sensor);
+    std::shared_ptr<Plugin> plugin = library.create();
+    plugin->configure(Params(library.parameters, parse_yaml_string(yaml, "test"), "pixel_counters"), *ctx_);
+    return plugin;
+  }
+
+  FakeWorld world_;
+  std::string output_dir_;
+  std::unique_ptr<StandaloneContext> ctx_;
+};
+
+TEST_F(PixelCountersPlugin, PublishesTheCountsWithTableIMetadata) {
+  world_.scene = distractors();
+  world_.scene.push_back(box_at({0, 0, 0.5}, {0.04, 0.04, 0.04}, {1, 0, 0, 1}));
+  std::shared_ptr<Plugin> plugin = configured("snapshot_attempts: []");
+  plugin->start(*ctx_);
+  ctx_->bus().commit();
+  const Signal& pixels = ctx_->bus().get("pixels");
+  ASSERT_EQ(pixels.channels.size(), 54u);
+  for (const Channel& c : pixels.channels) {
+    const bool small = c.name.find("_small_") != std::string::npos;
+    EXPECT_EQ(c.min, small ? 120 : 400) << c.name;
+    EXPECT_EQ(c.max, small ? 1600 : 3200) << c.name;
+    EXPECT_EQ(c.neurons, 20) << c.name;
+    EXPECT_EQ(c.unit, "px");
+  }
+  std::vector<double> expected;
+  default_counter().count(world_.render("left_eye"), expected);
+  EXPECT_EQ(pixels.values, expected);
+  EXPECT_GT(pixels.values[default_counter().index(Colour::Red, 1)], 0);
+
+  // step() follows the world: move the cube to the far right.
+  world_.scene.back().pose.translation() = Eigen::Vector3d(0.25, 0.1, 0.5);
+  plugin->step(*ctx_);
+  ctx_->bus().commit();
+  default_counter().count(world_.render("left_eye"), expected);
+  EXPECT_EQ(ctx_->bus().get("pixels").values, expected);
+  EXPECT_EQ(ctx_->bus().get("pixels").values[default_counter().index(Colour::Red, 1)], 0);
+  EXPECT_GT(ctx_->bus().get("pixels").values[default_counter().index(Colour::Red, 8 + 9)], 0);
+}
+
+TEST_F(PixelCountersPlugin, WritesCounterViewsAtTheChosenAttemptsAndTimes) {
+  world_.scene.push_back(sphere_at({0, 0, 0.5}, 0.03, {0, 1, 0, 1}));
+  std::shared_ptr<Plugin> plugin = configured("snapshot_attempts: [1]\nsnapshot_times: [0, 2]\nsnapshot_scale: 2");
+  plugin->start(*ctx_);
+  AttemptInfo& attempt = ctx_->mutable_attempt();
+  for (int number : {0, 1}) {
+    attempt.number = number;
+    plugin->begin_attempt(*ctx_);
+    for (int tick = 0; tick < 60; ++tick) {  // 3 s at 20 Hz
+      attempt.time_s = tick / 20.0;
+      plugin->step(*ctx_);
+    }
+  }
+  std::vector<std::string> files;
+  for (const auto& entry : boost::filesystem::directory_iterator(output_dir_))
+    files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0], "pixels_attempt001_t00.00s.png");
+  EXPECT_EQ(files[1], "pixels_attempt001_t02.00s.png");
+  const Image view = read_image(output_dir_ + "/" + files[0]);
+  EXPECT_EQ(view.width, 640);
+  EXPECT_EQ(view.height, 480);
+  const std::uint8_t* centre = view.pixel(335, 228);  // inside the sphere, off the outlines and labels
+  EXPECT_GT(centre[1], 2 * centre[0]);
+}
+
+TEST_F(PixelCountersPlugin, RejectsAnUnknownCamera) {
+  std::shared_ptr<Plugin> plugin = configured("camera: right_eye");
+  EXPECT_THROW(plugin->start(*ctx_), ConfigError);
+}
+
+}  // namespace
+}  // namespace hebbsim

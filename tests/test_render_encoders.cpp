@@ -1,0 +1,87 @@
+// The joint_encoders sensor: Table I channels on "encoders", values read from the world's
+// joint angles (radians) in degrees, published in start() and every step().
+#include "csv_table.hpp"
+#include "fake_world.hpp"
+#include "plugin_loader.hpp"
+#include "standalone_context.hpp"
+
+#include <hebbsim/config.hpp>
+
+#include <gtest/gtest.h>
+
+namespace hebbsim {
+namespace {
+
+using testing::read_table;
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::shared_ptr<Plugin> make_encoders(Context& ctx) {
+  const PluginLibrary library = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
+  EXPECT_EQ(library.kind, Kind::Sensor);
+  std::shared_ptr<Plugin> plugin = library.create();
+  plugin->configure(Params(library.parameters, Node(), "joint_encoders"), ctx);
+  return plugin;
+}
+
+TEST(JointEncoders, ChannelsAreTableI) {
+  testing::FakeWorld world;
+  StandaloneContext ctx(".", &world);
+  make_encoders(ctx)->start(ctx);
+  ctx.bus().commit();
+  const Signal& encoders = ctx.bus().get("encoders");
+  const auto rows = read_table(HEBBSIM_TEST_TABLES "/encoder_channels.csv");
+  ASSERT_EQ(encoders.channels.size(), rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE("encoder_channels.csv line " + std::to_string(rows[i].line()));
+    const Channel& c = encoders.channels[i];
+    EXPECT_EQ(c.name, rows[i].str("name"));
+    EXPECT_EQ(c.min, rows[i].num("min"));
+    EXPECT_EQ(c.max, rows[i].num("max"));
+    EXPECT_EQ(c.neurons, rows[i].integer("neurons"));
+    EXPECT_EQ(c.unit, rows[i].str("unit"));
+  }
+}
+
+TEST(JointEncoders, ValuesAreTheJointAnglesInDegrees) {
+  testing::FakeWorld world;
+  StandaloneContext ctx(".", &world);
+  std::shared_ptr<Plugin> plugin = make_encoders(ctx);
+  const auto rows = read_table(HEBBSIM_TEST_TABLES "/encoder_angles.csv");
+  const std::vector<std::string> joints = {"shoulder_pitch", "shoulder_roll", "elbow",
+                                           "wrist_prosup",   "wrist_pitch",   "wrist_yaw",
+                                           "neck_pitch",     "neck_yaw"};
+  bool started = false;
+  for (const auto& row : rows) {
+    SCOPED_TRACE("encoder_angles.csv line " + std::to_string(row.line()));
+    for (const std::string& joint : joints) world.set_joint_angle(joint, row.num(joint) * kPi / 180);
+    // Joints that are not encoded must not leak in.
+    for (const char* other : {"shoulder_yaw", "neck_roll", "eyes_tilt", "eyes_pan"})
+      world.set_joint_angle(other, 0.3 + row.line());
+    if (!started) {
+      plugin->start(ctx);  // publishes the current angles too
+      started = true;
+    } else {
+      plugin->step(ctx);
+    }
+    ctx.bus().commit();
+    const std::vector<double>& values = ctx.bus().get("encoders").values;
+    ASSERT_EQ(values.size(), joints.size());
+    for (size_t i = 0; i < joints.size(); ++i) EXPECT_NEAR(values[i], row.num(joints[i]), 1e-9) << joints[i];
+  }
+}
+
+TEST(JointEncoders, PublishesOnTheConfiguredSignal) {
+  testing::FakeWorld world;
+  StandaloneContext ctx(".", &world);
+  const PluginLibrary library = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
+  std::shared_ptr<Plugin> plugin = library.create();
+  plugin->configure(Params(library.parameters, parse_yaml_string("signal: arm.encoders", "test"), "joint_encoders"), ctx);
+  plugin->start(ctx);
+  ctx.bus().commit();
+  EXPECT_TRUE(ctx.bus().has("arm.encoders"));
+  EXPECT_FALSE(ctx.bus().has("encoders"));
+}
+
+}  // namespace
+}  // namespace hebbsim
