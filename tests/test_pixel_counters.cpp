@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <random>
 #include <set>
 
 namespace hebbsim {
@@ -79,6 +80,42 @@ TEST(PixelCounters, ColourRuleClassifiesTheTable) {
     SCOPED_TRACE("colour_classes.csv line " + std::to_string(row.line()) + ": " + row.str("what"));
     EXPECT_EQ(counter.classify(row.integer("r"), row.integer("g"), row.integer("b")),
               colour_index(row.str("class")));
+  }
+}
+
+TEST(PixelCounters, CountingAgreesWithClassifyingEachPixel) {
+  // Random pixels near the colour rule's edges, and regions that overlap and do not tile.
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> channel(0, 255);
+  Image image;
+  image.width = 97, image.height = 61;
+  for (int i = 0; i < image.width * image.height; ++i) {
+    const int dominant = channel(rng);
+    std::uint8_t p[3] = {static_cast<std::uint8_t>(channel(rng) / 3),
+                         static_cast<std::uint8_t>(channel(rng) / 3),
+                         static_cast<std::uint8_t>(channel(rng) / 3)};
+    p[i % 3] = static_cast<std::uint8_t>(dominant);
+    if (i % 7 == 0) p[(i + 1) % 3] = p[i % 3];  // ties
+    image.rgb.insert(image.rgb.end(), p, p + 3);
+  }
+  const std::vector<Region> regions = {{"small_0", true, 0, 0, 97, 61},
+                                       {"small_1", true, 10, 5, 40, 33},
+                                       {"large_0", false, 30, 20, 90, 60},
+                                       {"large_1", false, 96, 60, 97, 61}};
+  for (ColourRule rule : {ColourRule{}, ColourRule{30, 1.0}, ColourRule{120, 1.3}}) {
+    const PixelCounter counter(regions, image.width, image.height, rule);
+    std::vector<double> counts;
+    counter.count(image, counts);
+    std::vector<double> expected(counter.size(), 0.0);
+    for (size_t r = 0; r < regions.size(); ++r)
+      for (int y = regions[r].y0; y < regions[r].y1; ++y)
+        for (int x = regions[r].x0; x < regions[r].x1; ++x) {
+          const std::uint8_t* p = image.pixel(x, y);
+          const int c = counter.classify(p[0], p[1], p[2]);
+          if (c >= 0) ++expected[counter.index(static_cast<Colour>(c), static_cast<int>(r))];
+        }
+    EXPECT_EQ(counts, expected);
+    EXPECT_GT(expected[counter.index(Colour::Green, 0)], 100);
   }
 }
 

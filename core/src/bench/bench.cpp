@@ -6,10 +6,12 @@ namespace hebbsim {
 
 // Each benchmark lives in its own file in this folder.
 Figures bench_config();
+Figures bench_render();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
       {"config", "load and validate the default experiment (ms per load)", bench_config},
+      {"render", "render the left eye (320x240) and count its pixels (frames/s, one core)", bench_render},
   };
 }
 

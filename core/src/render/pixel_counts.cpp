@@ -58,15 +58,42 @@ std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& larg
   return regions;
 }
 
+namespace {
+
+// Branch-free form of PixelCounter::classify over pixels [x0, x1) of a row: a pixel is
+// coloured when its largest channel m is at least min_value and beats the middle one; m is
+// then the only maximum. Integer arithmetic, so every clone counts the same; the AVX2 clone
+// vectorises the interleaved RGB loads (baseline x86-64 cannot).
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void count_span(const std::uint8_t* row, int x0, int x1, int min_value, int dominance_64,
+                std::array<int, kColours>& counts) {
+  int red = 0, green = 0, blue = 0;
+  for (int x = x0; x < x1; ++x) {
+    const int r = row[3 * x], g = row[3 * x + 1], b = row[3 * x + 2];
+    const int m = std::max(r, std::max(g, b));
+    const int mid = std::max(std::min(r, g), std::min(std::max(r, g), b));
+    const int coloured = (m >= min_value) & (64 * m > dominance_64 * mid);
+    red += coloured & (r == m);
+    green += coloured & (g == m);
+    blue += coloured & (b == m);
+  }
+  counts[0] += red;
+  counts[1] += green;
+  counts[2] += blue;
+}
+
+}  // namespace
+
 PixelCounter::PixelCounter(std::vector<Region> regions, int width, int height, ColourRule rule)
     : regions_(std::move(regions)), width_(width), height_(height), rule_(rule) {
   if (rule_.min_value < 1 || rule_.min_value > 255)
     throw std::invalid_argument("colour min_value must be in [1, 255]");
   if (!(rule_.dominance >= 1.0))
     throw std::invalid_argument("colour dominance must be at least 1");
-  // v > dominance * o  <=>  o < v / dominance: the largest such integer o.
-  for (int v = 0; v < 256; ++v)
-    beaten_below_[v] = static_cast<int>(std::ceil(v / rule_.dominance)) - 1;
+  if (rule_.dominance > 255) throw std::invalid_argument("colour dominance must be at most 255");
+  dominance_64_ = static_cast<int>(std::lround(64 * rule_.dominance));
 
   std::vector<int> xs{0, width_}, ys{0, height_};
   for (const Region& r : regions_) {
@@ -88,6 +115,7 @@ PixelCounter::PixelCounter(std::vector<Region> regions, int width, int height, C
     return cell;
   };
   cell_of_column_ = cells_along(xs, width_);
+  column_edges_ = xs;
   cell_of_row_ = cells_along(ys, height_);
   cell_cols_ = static_cast<int>(xs.size()) - 1;
   const int cell_rows = static_cast<int>(ys.size()) - 1;
@@ -110,9 +138,10 @@ std::vector<std::string> PixelCounter::names() const {
 }
 
 int PixelCounter::classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
-  if (r >= rule_.min_value && g <= beaten_below_[r] && b <= beaten_below_[r]) return 0;
-  if (g >= rule_.min_value && r <= beaten_below_[g] && b <= beaten_below_[g]) return 1;
-  if (b >= rule_.min_value && r <= beaten_below_[b] && g <= beaten_below_[b]) return 2;
+  auto beats = [this](int c, int other) { return 64 * c > dominance_64_ * other; };
+  if (r >= rule_.min_value && beats(r, g) && beats(r, b)) return 0;
+  if (g >= rule_.min_value && beats(g, r) && beats(g, b)) return 1;
+  if (b >= rule_.min_value && beats(b, r) && beats(b, g)) return 2;
   return -1;
 }
 
@@ -123,12 +152,13 @@ void PixelCounter::count(const Image& image, std::vector<double>& counts) const 
                                 std::to_string(image.width) + "x" +
                                 std::to_string(image.height));
   std::fill(cell_counts_.begin(), cell_counts_.end(), std::array<int, kColours>{0, 0, 0});
-  const std::uint8_t* p = image.rgb.data();
+  const int min_value = rule_.min_value, dominance_64 = dominance_64_;
   for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* row = image.rgb.data() + 3 * static_cast<size_t>(y) * width_;
     std::array<int, kColours>* row_cells = &cell_counts_[cell_of_row_[y] * cell_cols_];
-    for (int x = 0; x < width_; ++x, p += 3) {
-      const int colour = classify(p[0], p[1], p[2]);
-      if (colour >= 0) ++row_cells[cell_of_column_[x]][colour];
+    for (int cell = 0; cell < cell_cols_; ++cell) {
+      count_span(row, column_edges_[cell], column_edges_[cell + 1], min_value, dominance_64,
+                 row_cells[cell]);
     }
   }
   counts.assign(size(), 0.0);
@@ -178,7 +208,7 @@ PixelCounter make_pixel_counter(const Params& params, int width, int height) {
   if (min_value < 1 || min_value > 255) params.fail("min_value", "must be in [1, 255]");
   rule.min_value = static_cast<int>(min_value);
   rule.dominance = params.get_double("dominance");
-  if (!(rule.dominance >= 1.0)) params.fail("dominance", "must be at least 1");
+  if (!(rule.dominance >= 1.0 && rule.dominance <= 255)) params.fail("dominance", "must be in [1, 255]");
   std::vector<Region> regions;
   try {
     regions = grid_regions(small, large, width, height);

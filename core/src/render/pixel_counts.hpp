@@ -43,8 +43,9 @@ std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& larg
                                  int height);
 
 // A pixel is of colour c when its channel c is at least min_value and exceeds each other
-// channel more than `dominance` times. Shading scales all channels alike, so the ratio test
-// holds on dark and bright faces; greys, white, black and skin tones fail it.
+// channel more than `dominance` times (dominance is applied in steps of 1/64, so that the
+// test is integer arithmetic). Shading scales all channels alike, so the ratio test holds on
+// dark and bright faces; greys, white, black and skin tones fail it.
 struct ColourRule {
   int min_value = 50;
   double dominance = 2.0;
@@ -75,11 +76,10 @@ class PixelCounter {
   std::vector<Region> regions_;
   int width_, height_;
   ColourRule rule_;
-  // The largest other-channel value that a dominant channel of value v still beats.
-  std::array<int, 256> beaten_below_{};
+  int dominance_64_;  // round(64 dominance): c beats o when 64 c > dominance_64_ o
   // The image is cut along every region edge into cells; a pixel adds to its cell, and a
   // region sums the cells it covers (so overlapping regions cost one pass).
-  std::vector<int> cell_of_column_, cell_of_row_;
+  std::vector<int> cell_of_column_, cell_of_row_, column_edges_;
   int cell_cols_ = 0;
   std::vector<std::vector<int>> cells_of_region_;
   mutable std::vector<std::array<int, kColours>> cell_counts_;

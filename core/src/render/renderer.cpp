@@ -3,7 +3,13 @@
 // pinhole intrinsics so that a camera point (X, Y, Z) lands on pixel
 // (fx X/Z + cx, fy Y/Z + cy), pixel centres at integer coordinates (the OpenCV convention),
 // and so that GL's first framebuffer row is the image's top row: glReadPixels then fills
-// hebbsim::Image directly, without a flip.
+// hebbsim::Image in order, without a flip.
+//
+// Speed: llvmpipe pays a fixed cost per draw call and about 0.1 us per triangle, so the
+// whole scene is one draw, visuals outside the view are skipped, and round shapes get only
+// the slices their image size needs. Unit meshes are transformed into world coordinates on
+// the CPU, into buffers reused from frame to frame; GL lights them with the view as its
+// modelview.
 #include "render/renderer.hpp"
 
 #define GL_GLEXT_PROTOTYPES
@@ -11,6 +17,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -24,8 +31,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNear = 0.01;  // m
 constexpr double kFar = 50.0;   // m
-constexpr int kSlices = 20;     // around a sphere or cylinder
-constexpr int kStacks = 10;     // pole to pole on a sphere
+// Round primitives come in levels of detail: slices around the axis (multiples of 4, so
+// that the outline reaches the extremes along both image axes), half as many stacks.
+constexpr int kLevels = 5;
+constexpr int kSlicesOfLevel[kLevels] = {8, 12, 16, 24, 32};
+// The largest image radius (px) each level draws with an outline error under 0.75 px:
+// r (1 - cos(pi / n)) < 0.75.
+constexpr double kMaxRadiusOfLevel[kLevels] = {9.8, 22, 39, 87};
 
 // Neutral grey: classified as no colour by any dominance rule.
 constexpr GLfloat kBackground[4] = {0.62f, 0.62f, 0.64f, 1.0f};
@@ -40,83 +52,120 @@ constexpr GLfloat kSunDirection[4] = {0.35f, -0.25f, 1.0f, 0.0f};
 // Camera frame: the camera looks along +z, so its light comes from -z.
 constexpr GLfloat kHeadDirection[4] = {0.0f, 0.0f, -1.0f, 0.0f};
 
-void vertex(double x, double y, double z) { glVertex3d(x, y, z); }
+// A unit primitive: shared vertices and triangles, counter-clockwise seen from outside.
+struct Mesh {
+  std::vector<Eigen::Vector3d> positions, normals;
+  std::vector<GLuint> triangles;  // vertex indices, three per triangle
+  GLuint add(const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+    positions.push_back(p);
+    normals.push_back(n);
+    return static_cast<GLuint>(positions.size() - 1);
+  }
+  void quad(GLuint a, GLuint b, GLuint c, GLuint d) {  // a-b-c-d counter-clockwise
+    triangles.insert(triangles.end(), {a, b, c, a, c, d});
+  }
+};
 
-// Unit primitives, counter-clockwise seen from outside.
-void emit_cube() {  // [-0.5, 0.5]^3
+Mesh unit_cube() {  // [-0.5, 0.5]^3
   // Corner index bits: 1 = +x, 2 = +y, 4 = +z.
   static const int faces[6][4] = {{1, 3, 7, 5}, {0, 4, 6, 2}, {2, 6, 7, 3},
                                   {0, 1, 5, 4}, {4, 5, 7, 6}, {0, 2, 3, 1}};
   static const double normals[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                        {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
-  glBegin(GL_QUADS);
+  Mesh mesh;
   for (int f = 0; f < 6; ++f) {
-    glNormal3dv(normals[f]);
-    for (int corner : faces[f]) {
-      vertex((corner & 1) ? 0.5 : -0.5, (corner & 2) ? 0.5 : -0.5, (corner & 4) ? 0.5 : -0.5);
+    GLuint v[4];
+    for (int i = 0; i < 4; ++i) {
+      const int c = faces[f][i];
+      v[i] = mesh.add({(c & 1) ? 0.5 : -0.5, (c & 2) ? 0.5 : -0.5, (c & 4) ? 0.5 : -0.5},
+                      {normals[f][0], normals[f][1], normals[f][2]});
+    }
+    mesh.quad(v[0], v[1], v[2], v[3]);
+  }
+  return mesh;
+}
+
+// The unit sphere between polar angles theta0 < theta1 (0 = +z), as a grid of
+// (stacks + 1) rings of slices + 1 vertices.
+Mesh unit_sphere_band(double theta0, double theta1, int slices, int stacks) {
+  Mesh mesh;
+  for (int i = 0; i <= stacks; ++i) {
+    const double theta = theta0 + (theta1 - theta0) * i / stacks;
+    for (int j = 0; j <= slices; ++j) {
+      const double phi = 2 * kPi * j / slices;
+      const Eigen::Vector3d p(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                              std::cos(theta));
+      mesh.add(p, p);
     }
   }
-  glEnd();
+  const GLuint ring = slices + 1;
+  for (GLuint i = 0; i < static_cast<GLuint>(stacks); ++i)
+    for (GLuint j = 0; j < static_cast<GLuint>(slices); ++j)
+      mesh.quad(i * ring + j, (i + 1) * ring + j, (i + 1) * ring + j + 1, i * ring + j + 1);
+  return mesh;
 }
 
-// Part of the unit sphere between polar angles [theta0, theta1] (0 = +z), shifted by dz.
-void emit_sphere_band(double theta0, double theta1, int stacks, double dz) {
-  for (int i = 0; i < stacks; ++i) {
-    const double ta = theta0 + (theta1 - theta0) * i / stacks;
-    const double tb = theta0 + (theta1 - theta0) * (i + 1) / stacks;
-    glBegin(GL_QUAD_STRIP);
-    for (int j = 0; j <= kSlices; ++j) {
-      const double phi = 2 * kPi * j / kSlices;
-      const double c = std::cos(phi), s = std::sin(phi);
-      glNormal3d(std::sin(ta) * c, std::sin(ta) * s, std::cos(ta));
-      vertex(std::sin(ta) * c, std::sin(ta) * s, std::cos(ta) + dz);
-      glNormal3d(std::sin(tb) * c, std::sin(tb) * s, std::cos(tb));
-      vertex(std::sin(tb) * c, std::sin(tb) * s, std::cos(tb) + dz);
-    }
-    glEnd();
+// Radius 1, z in [-0.5, 0.5]; with flat caps when `caps`.
+Mesh unit_cylinder(int slices, bool caps) {
+  Mesh mesh;
+  const Eigen::Vector3d up(0, 0, 0.5);
+  for (int j = 0; j <= slices; ++j) {  // side: pairs (top, bottom)
+    const double phi = 2 * kPi * j / slices;
+    const Eigen::Vector3d a(std::cos(phi), std::sin(phi), 0);
+    mesh.add(a + up, a);
+    mesh.add(a - up, a);
   }
-}
-
-// Radius 1, z in [-half, half].
-void emit_tube(double half) {
-  glBegin(GL_QUAD_STRIP);
-  for (int j = 0; j <= kSlices; ++j) {
-    const double phi = 2 * kPi * j / kSlices;
-    const double c = std::cos(phi), s = std::sin(phi);
-    glNormal3d(c, s, 0);
-    vertex(c, s, half);
-    vertex(c, s, -half);
-  }
-  glEnd();
-}
-
-void emit_cylinder() {  // radius 1, length 1 along z, with caps
-  emit_tube(0.5);
+  for (GLuint j = 0; j < static_cast<GLuint>(slices); ++j)
+    mesh.quad(2 * j, 2 * j + 1, 2 * j + 3, 2 * j + 2);
+  if (!caps) return mesh;
   for (int side : {1, -1}) {
-    glBegin(GL_TRIANGLE_FAN);
-    glNormal3d(0, 0, side);
-    vertex(0, 0, 0.5 * side);
-    for (int j = 0; j <= kSlices; ++j) {
-      const double phi = 2 * kPi * j / kSlices * side;
-      vertex(std::cos(phi), std::sin(phi), 0.5 * side);
+    const Eigen::Vector3d normal(0, 0, side);
+    const GLuint centre = mesh.add(up * side, normal);
+    for (int j = 0; j <= slices; ++j) {
+      const double phi = 2 * kPi * j / slices;
+      mesh.add(Eigen::Vector3d(std::cos(phi), std::sin(phi), 0) + up * side, normal);
     }
-    glEnd();
+    for (GLuint j = 0; j < static_cast<GLuint>(slices); ++j) {
+      if (side > 0)
+        mesh.triangles.insert(mesh.triangles.end(), {centre, centre + 1 + j, centre + 2 + j});
+      else
+        mesh.triangles.insert(mesh.triangles.end(), {centre, centre + 2 + j, centre + 1 + j});
+    }
   }
+  return mesh;
 }
 
-GLuint compile(void (*emit)()) {
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
-  emit();
-  glEndList();
-  return list;
-}
-
-// Column-major 4x4 of an isometry, for glMultMatrixd.
+// Column-major 4x4 of an isometry, for glLoadMatrixd.
 void load_isometry(const Eigen::Isometry3d& pose, GLdouble out[16]) {
   const Eigen::Matrix4d m = pose.matrix();
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) out[4 * c + r] = m(r, c);
+}
+
+struct RoundMeshes {
+  Mesh sphere, cylinder, tube, top_half, bottom_half;
+  explicit RoundMeshes(int slices)
+      : sphere(unit_sphere_band(0, kPi, slices, slices / 2)),
+        cylinder(unit_cylinder(slices, true)),
+        tube(unit_cylinder(slices, false)),
+        top_half(unit_sphere_band(0, kPi / 2, slices, slices / 4)),
+        bottom_half(unit_sphere_band(kPi / 2, kPi, slices, slices / 4)) {}
+};
+
+// Radius of a sphere around the visual's origin that holds it.
+double bounding_radius(const Visual& visual) {
+  const Eigen::Vector3d& s = visual.size;
+  switch (visual.shape) {
+    case Shape::Box:
+      return 0.5 * s.norm();
+    case Shape::Sphere:
+      return s.x();
+    case Shape::Cylinder:
+      return std::hypot(s.x(), 0.5 * s.z());
+    case Shape::Capsule:
+      return s.x() + 0.5 * s.z();
+  }
+  return s.norm();
 }
 
 struct Target {
@@ -130,15 +179,23 @@ struct Target {
 struct Renderer::Impl {
   OSMesaContext context = nullptr;
   unsigned char dummy[4 * 4 * 4] = {};  // the default framebuffer is never drawn into
-  GLuint cube = 0, sphere = 0, cylinder = 0, hemisphere_top = 0, hemisphere_bottom = 0;
-  GLuint tube_unit = 0;
+  const Mesh cube = unit_cube();
+  std::vector<RoundMeshes> levels;
+  // The frame's triangles in world coordinates (reused: no allocation once warm).
+  std::vector<GLfloat> positions, normals;
+  std::vector<GLubyte> colours;
+  std::vector<GLuint> triangles;
   std::map<std::pair<int, int>, Target> targets;
   std::map<std::string, Image> images;  // per camera name
+  std::vector<std::uint8_t> rgba;        // read back as RGBA: Mesa's RGB path is far slower
 
   Impl() {
-    // One rasteriser thread unless the user chose otherwise: the eye image is small, the
-    // simulation runs on one core, and llvmpipe gives the same pixels for a fixed count.
-    setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+    // llvmpipe rasterises in the calling thread unless the user chose otherwise: the eye
+    // image is small, so worker threads cost more in hand-offs than they gain, the
+    // simulation is meant to run on one core, and a fixed thread count keeps the pixels
+    // deterministic. Read once, when the first context is created in the process.
+    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+    for (int slices : kSlicesOfLevel) levels.emplace_back(slices);
     const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA,         OSMESA_DEPTH_BITS, 24,
                               OSMESA_STENCIL_BITS, 0,                   OSMESA_ACCUM_BITS, 0,
                               OSMESA_PROFILE,      OSMESA_COMPAT_PROFILE, 0};
@@ -149,7 +206,6 @@ struct Renderer::Impl {
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
     glFrontFace(GL_CW);  // the projection flips y, which flips the winding on screen
-    glEnable(GL_NORMALIZE);  // visuals scale unit primitives non-uniformly
     glShadeModel(GL_SMOOTH);
     glEnable(GL_LIGHTING);
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, kAmbient);
@@ -165,13 +221,9 @@ struct Renderer::Impl {
     glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
     glMaterialfv(GL_FRONT, GL_SPECULAR, black);
     glClearColor(kBackground[0], kBackground[1], kBackground[2], kBackground[3]);
-
-    cube = compile(emit_cube);
-    sphere = compile([] { emit_sphere_band(0, kPi, kStacks, 0); });
-    cylinder = compile(emit_cylinder);
-    tube_unit = compile([] { emit_tube(0.5); });
-    hemisphere_top = compile([] { emit_sphere_band(0, kPi / 2, kStacks / 2, 0); });
-    hemisphere_bottom = compile([] { emit_sphere_band(kPi / 2, kPi, kStacks / 2, 0); });
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
     if (glGetError() != GL_NO_ERROR) throw std::runtime_error("OpenGL: setting up the renderer failed");
   }
 
@@ -233,41 +285,71 @@ struct Renderer::Impl {
     glMatrixMode(GL_MODELVIEW);
   }
 
-  void draw(const Visual& visual) {
-    GLdouble m[16];
-    load_isometry(visual.pose, m);
-    glPushMatrix();
-    glMultMatrixd(m);
-    glColor4f(visual.rgba[0], visual.rgba[1], visual.rgba[2], visual.rgba[3]);
+  // Appends `mesh` under x -> pose * (scale .* x + offset); normals by the inverse
+  // transpose, renormalised (scales may differ per axis).
+  void append(const Mesh& mesh, const Eigen::Isometry3d& pose, const Eigen::Vector3d& scale,
+              const Eigen::Vector3d& offset, const GLubyte (&rgba)[4]) {
+    const Eigen::Matrix3d linear = pose.linear() * scale.asDiagonal();
+    const Eigen::Vector3d translation = pose * offset;
+    const Eigen::Matrix3d normal_map = pose.linear() * scale.cwiseInverse().asDiagonal();
+    const GLuint base = static_cast<GLuint>(positions.size() / 3);
+    for (GLuint index : mesh.triangles) triangles.push_back(base + index);
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+      const Eigen::Vector3d p = linear * mesh.positions[i] + translation;
+      const Eigen::Vector3d n = (normal_map * mesh.normals[i]).normalized();
+      positions.insert(positions.end(), {static_cast<GLfloat>(p.x()), static_cast<GLfloat>(p.y()),
+                                         static_cast<GLfloat>(p.z())});
+      normals.insert(normals.end(), {static_cast<GLfloat>(n.x()), static_cast<GLfloat>(n.y()),
+                                     static_cast<GLfloat>(n.z())});
+      colours.insert(colours.end(), rgba, rgba + 4);
+    }
+  }
+
+  // Adds the visual unless it lies outside the camera's view; round shapes with as many
+  // slices as their size in the image needs. `view` maps world to camera coordinates.
+  void add(const Visual& visual, const CameraSpec& camera, const Eigen::Isometry3d& view) {
+    const double radius = bounding_radius(visual);
+    const Eigen::Vector3d c = view * visual.pose.translation();
+    if (c.z() + radius < kNear) return;
+    // The four side planes through the outer pixel edges (u = -0.5, u = width - 0.5, ...).
+    const double left = (-0.5 - camera.cx) / camera.fx, right = (camera.width - 0.5 - camera.cx) / camera.fx;
+    const double top = (-0.5 - camera.cy) / camera.fy, bottom = (camera.height - 0.5 - camera.cy) / camera.fy;
+    if ((c.x() - left * c.z()) < -radius * std::hypot(1.0, left) ||
+        (right * c.z() - c.x()) < -radius * std::hypot(1.0, right) ||
+        (c.y() - top * c.z()) < -radius * std::hypot(1.0, top) ||
+        (bottom * c.z() - c.y()) < -radius * std::hypot(1.0, bottom))
+      return;
+    // The round cross-section's radius in the image, at the visual's nearest possible depth.
+    const double round_radius = visual.shape == Shape::Box ? 0 : visual.size.x();
+    const double image_radius =
+        std::max(camera.fx, camera.fy) * round_radius / std::max(c.z() - radius, kNear);
+    int level = 0;
+    while (level < kLevels - 1 && image_radius > kMaxRadiusOfLevel[level]) ++level;
+    const RoundMeshes& round = levels[level];
+
+    GLubyte rgba[4];
+    for (int i = 0; i < 4; ++i)
+      rgba[i] = static_cast<GLubyte>(std::lround(std::clamp(visual.rgba[i], 0.0f, 1.0f) * 255));
     const Eigen::Vector3d& s = visual.size;
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
     switch (visual.shape) {
       case Shape::Box:
-        glScaled(s.x(), s.y(), s.z());
-        glCallList(cube);
+        append(cube, visual.pose, s, zero, rgba);
         break;
       case Shape::Sphere:
-        glScaled(s.x(), s.x(), s.x());
-        glCallList(sphere);
+        append(round.sphere, visual.pose, Eigen::Vector3d::Constant(s.x()), zero, rgba);
         break;
       case Shape::Cylinder:
-        glScaled(s.x(), s.x(), s.z());
-        glCallList(cylinder);
+        append(round.cylinder, visual.pose, {s.x(), s.x(), s.z()}, zero, rgba);
         break;
       case Shape::Capsule:
-        glPushMatrix();
-        glScaled(s.x(), s.x(), s.z());
-        glCallList(tube_unit);
-        glPopMatrix();
-        for (int side : {1, -1}) {
-          glPushMatrix();
-          glTranslated(0, 0, side * s.z() / 2);
-          glScaled(s.x(), s.x(), s.x());
-          glCallList(side > 0 ? hemisphere_top : hemisphere_bottom);
-          glPopMatrix();
-        }
+        append(round.tube, visual.pose, {s.x(), s.x(), s.z()}, zero, rgba);
+        append(round.top_half, visual.pose, Eigen::Vector3d::Constant(s.x()), {0, 0, s.z() / 2},
+               rgba);
+        append(round.bottom_half, visual.pose, Eigen::Vector3d::Constant(s.x()),
+               {0, 0, -s.z() / 2}, rgba);
         break;
     }
-    glPopMatrix();
   }
 };
 
@@ -286,17 +368,39 @@ const Image& Renderer::render(const std::vector<Visual>& scene, const CameraSpec
 
   glLoadIdentity();
   glLightfv(GL_LIGHT1, GL_POSITION, kHeadDirection);  // fixed in the camera frame
-  GLdouble view[16];
-  load_isometry(camera_pose.inverse(), view);
-  glLoadMatrixd(view);
+  const Eigen::Isometry3d view = camera_pose.inverse();
+  GLdouble view_matrix[16];
+  load_isometry(view, view_matrix);
+  glLoadMatrixd(view_matrix);
   glLightfv(GL_LIGHT0, GL_POSITION, kSunDirection);  // fixed in the world frame
-  for (const Visual& visual : scene) r.draw(visual);
+
+  r.positions.clear();
+  r.normals.clear();
+  r.colours.clear();
+  r.triangles.clear();
+  for (const Visual& visual : scene) r.add(visual, camera, view);
+  if (!r.triangles.empty()) {
+    glVertexPointer(3, GL_FLOAT, 0, r.positions.data());
+    glNormalPointer(GL_FLOAT, 0, r.normals.data());
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, r.colours.data());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.triangles.size()), GL_UNSIGNED_INT,
+                   r.triangles.data());
+  }
 
   Image& image = r.images[camera.name];
   image.width = camera.width;
   image.height = camera.height;
-  image.rgb.resize(3 * static_cast<size_t>(camera.width) * camera.height);
-  glReadPixels(0, 0, camera.width, camera.height, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+  const size_t pixels = static_cast<size_t>(camera.width) * camera.height;
+  image.rgb.resize(3 * pixels);
+  r.rgba.resize(4 * pixels);
+  glReadPixels(0, 0, camera.width, camera.height, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba.data());
+  const std::uint8_t* from = r.rgba.data();
+  std::uint8_t* to = image.rgb.data();
+  for (size_t i = 0; i < pixels; ++i, from += 4, to += 3) {
+    to[0] = from[0];
+    to[1] = from[1];
+    to[2] = from[2];
+  }
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(error) + " rendering camera '" +
