@@ -38,6 +38,15 @@ struct AttemptInfo {
   double time_limit_s = 0;
   Actor actor = Actor::Teacher;  // who acts now
   bool stopped = false;          // the robot was told to stop (network stop signal)
+  // The task instances this phase runs. Only they are stepped and may end the attempt;
+  // every task still gets begin_attempt, where an inactive one parks its objects out of
+  // sight (the world's reset puts them back at their spawn poses).
+  std::vector<std::string> tasks;
+  bool task_active(const std::string& instance) const {
+    for (const auto& t : tasks)
+      if (t == instance) return true;
+    return false;
+  }
   double time_s = 0;             // seconds since the attempt began
 };
 

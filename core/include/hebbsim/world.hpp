@@ -85,6 +85,7 @@ class World {
   virtual Eigen::Isometry3d camera_pose(const std::string& camera) const = 0;
 
   // ---- Objects ----
+  virtual std::vector<std::string> object_names() const = 0;  // index = object id
   virtual Eigen::Isometry3d object_pose(int object) const = 0;
   virtual void set_object_pose(int object, const Eigen::Isometry3d& pose) = 0;  // at rest
   virtual std::vector<Contact> contacts() const = 0;
