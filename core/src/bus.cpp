@@ -1,5 +1,4 @@
 #include <hebbsim/bus.hpp>
-
 #include <stdexcept>
 
 namespace hebbsim {
@@ -7,7 +6,8 @@ namespace hebbsim {
 void Bus::publish(const std::string& name, Signal signal) {
   if (signal.values.size() != signal.channels.size())
     throw std::invalid_argument("signal '" + name + "': " + std::to_string(signal.values.size()) +
-                                " values for " + std::to_string(signal.channels.size()) + " channels");
+                                " values for " + std::to_string(signal.channels.size()) +
+                                " channels");
   pending_[name] = std::move(signal);
 }
 
@@ -15,12 +15,14 @@ void Bus::set(const std::string& name, const std::vector<double>& values) {
   auto it = pending_.find(name);
   if (it == pending_.end()) {
     auto cur = current_.find(name);
-    if (cur == current_.end()) throw std::invalid_argument("signal '" + name + "' was never published");
+    if (cur == current_.end())
+      throw std::invalid_argument("signal '" + name + "' was never published");
     it = pending_.emplace(name, cur->second).first;
   }
   if (values.size() != it->second.channels.size())
-    throw std::invalid_argument("signal '" + name + "': " + std::to_string(values.size()) + " values for " +
-                                std::to_string(it->second.channels.size()) + " channels");
+    throw std::invalid_argument("signal '" + name + "': " + std::to_string(values.size()) +
+                                " values for " + std::to_string(it->second.channels.size()) +
+                                " channels");
   it->second.values = values;
 }
 
@@ -35,8 +37,8 @@ const Signal& Bus::get(const std::string& name) const {
   if (const Signal* s = find(name)) return *s;
   std::string there;
   for (const auto& [n, s] : current_) there += (there.empty() ? "" : ", ") + n;
-  throw std::runtime_error("no signal '" + name + "' on the bus (there are: " + (there.empty() ? "none" : there) +
-                           ")");
+  throw std::runtime_error("no signal '" + name +
+                           "' on the bus (there are: " + (there.empty() ? "none" : there) + ")");
 }
 
 std::vector<std::string> Bus::names() const {

@@ -1,5 +1,3 @@
-#include <hebbsim/config.hpp>
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -7,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <hebbsim/config.hpp>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -35,17 +34,22 @@ Node Node::scalar(std::string text, Location where) {
 namespace {
 const char* type_name(Node::Type t) {
   switch (t) {
-    case Node::Type::Null: return "nothing";
-    case Node::Type::Scalar: return "a scalar";
-    case Node::Type::Sequence: return "a list";
-    case Node::Type::Map: return "a map";
+    case Node::Type::Null:
+      return "nothing";
+    case Node::Type::Scalar:
+      return "a scalar";
+    case Node::Type::Sequence:
+      return "a list";
+    case Node::Type::Map:
+      return "a map";
   }
   return "?";
 }
 }  // namespace
 
 const std::string& Node::text() const {
-  if (type_ != Type::Scalar) throw ConfigError(where_, std::string("expected a scalar, found ") + type_name(type_));
+  if (type_ != Type::Scalar)
+    throw ConfigError(where_, std::string("expected a scalar, found ") + type_name(type_));
   return text_;
 }
 
@@ -81,7 +85,8 @@ bool Node::as_bool() const {
 
 std::vector<double> Node::as_doubles() const {
   if (is_scalar()) return {as_double()};
-  if (!is_sequence()) throw ConfigError(where_, std::string("expected a list of numbers, found ") + type_name(type_));
+  if (!is_sequence())
+    throw ConfigError(where_, std::string("expected a list of numbers, found ") + type_name(type_));
   std::vector<double> out;
   for (const Node& item : items_) out.push_back(item.as_double());
   return out;
@@ -101,7 +106,8 @@ const Node* Node::find(const std::string& key) const {
 bool Node::has(const std::string& key) const { return find(key) != nullptr; }
 
 const Node& Node::at(const std::string& key) const {
-  if (!is_map()) throw ConfigError(where_, "expected a map with key '" + key + "', found " + type_name(type_));
+  if (!is_map())
+    throw ConfigError(where_, "expected a map with key '" + key + "', found " + type_name(type_));
   const Node* n = find(key);
   if (!n) throw ConfigError(where_, "missing required key '" + key + "'");
   return *n;
@@ -156,10 +162,15 @@ namespace {
 
 void emit(YAML::Emitter& out, const Node& n) {
   switch (n.type()) {
-    case Node::Type::Null: out << YAML::Null; break;
-    case Node::Type::Scalar: out << n.text(); break;
+    case Node::Type::Null:
+      out << YAML::Null;
+      break;
+    case Node::Type::Scalar:
+      out << n.text();
+      break;
     case Node::Type::Sequence: {
-      bool flat = std::all_of(n.items().begin(), n.items().end(), [](const Node& i) { return i.is_scalar(); });
+      bool flat = std::all_of(n.items().begin(), n.items().end(),
+                              [](const Node& i) { return i.is_scalar(); });
       if (flat) out << YAML::Flow;
       out << YAML::BeginSeq;
       for (const Node& i : n.items()) emit(out, i);
@@ -183,7 +194,8 @@ struct Converter {
 
   Node convert(const YAML::Node& y) const {
     switch (y.Type()) {
-      case YAML::NodeType::Scalar: return Node::scalar(y.Scalar(), at(y.Mark()));
+      case YAML::NodeType::Scalar:
+        return Node::scalar(y.Scalar(), at(y.Mark()));
       case YAML::NodeType::Sequence: {
         Node seq = Node::of_type(Node::Type::Sequence, at(y.Mark()));
         for (const auto& item : y) seq.push_back(convert(item));
@@ -256,7 +268,8 @@ void apply_override(Node& root, const std::string& assignment) {
   }
 }
 
-Node load_with_extends(const std::string& path, const Location& asked_at, std::vector<std::string>& stack) {
+Node load_with_extends(const std::string& path, const Location& asked_at,
+                       const std::string& asked_name, std::vector<std::string>& stack) {
   std::error_code ec;
   fs::path canonical = fs::weakly_canonical(fs::absolute(path), ec);
   std::string key = canonical.string();
@@ -266,7 +279,8 @@ Node load_with_extends(const std::string& path, const Location& asked_at, std::v
     throw ConfigError(asked_at, "extends cycle: " + chain + fs::path(key).filename().string());
   }
   if (!fs::is_regular_file(canonical))
-    throw ConfigError(asked_at, "cannot open file '" + path + "'");
+    throw ConfigError(asked_at, "cannot open file '" + path + "'" +
+                                    (asked_at.line > 0 ? " (extends: " + asked_name + ")" : ""));
   Node file = parse_yaml_file(path);
   if (file.is_null()) file = Node::of_type(Node::Type::Map, {path, 1, 1});
   if (!file.is_map()) throw ConfigError(file.where(), "an experiment file must be a map of keys");
@@ -282,7 +296,8 @@ Node load_with_extends(const std::string& path, const Location& asked_at, std::v
     bases.push_back(ext);
   }
   Node merged = Node::of_type(Node::Type::Map, file.where());
-  for (const Node* base : bases) merged.merge(load_with_extends(resolve_path(*base), base->where(), stack));
+  for (const Node* base : bases)
+    merged.merge(load_with_extends(resolve_path(*base), base->where(), base->text(), stack));
   stack.pop_back();
   Node own = file;
   own.erase("extends");
@@ -311,7 +326,9 @@ std::string Node::to_yaml() const {
   return std::string(out.c_str()) + "\n";
 }
 
-Node parse_yaml_string(const std::string& text, const std::string& name) { return parse(text, name); }
+Node parse_yaml_string(const std::string& text, const std::string& name) {
+  return parse(text, name);
+}
 
 Node parse_yaml_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -323,7 +340,7 @@ Node parse_yaml_file(const std::string& path) {
 
 Node load_experiment(const std::string& path, const std::vector<std::string>& overrides) {
   std::vector<std::string> stack;
-  Node root = load_with_extends(path, {path, 0, 0}, stack);
+  Node root = load_with_extends(path, {path, 0, 0}, path, stack);
   for (const std::string& o : overrides) apply_override(root, o);
   return root;
 }
@@ -332,7 +349,8 @@ std::string resolve_path(const Node& node) {
   fs::path p(node.text());
   if (p.is_absolute()) return p.string();
   const std::string& file = node.where().file;
-  fs::path base = (file.empty() || file[0] == '<') ? fs::current_path() : fs::path(file).parent_path();
+  fs::path base =
+      (file.empty() || file[0] == '<') ? fs::current_path() : fs::path(file).parent_path();
   return (base / p).lexically_normal().string();
 }
 

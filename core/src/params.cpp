@@ -1,23 +1,34 @@
-#include <hebbsim/params.hpp>
-
 #include <algorithm>
+#include <hebbsim/params.hpp>
 
 namespace hebbsim {
 
 const char* to_string(ParamType type) {
   switch (type) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Double: return "double";
-    case ParamType::String: return "string";
-    case ParamType::Doubles: return "list of doubles";
-    case ParamType::Strings: return "list of strings";
-    case ParamType::Any: return "any";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Double:
+      return "double";
+    case ParamType::String:
+      return "string";
+    case ParamType::Doubles:
+      return "list of doubles";
+    case ParamType::Strings:
+      return "list of strings";
+    case ParamType::Any:
+      return "any";
   }
   return "?";
 }
 
 namespace {
+
+std::string describe(const Node& n) {
+  if (n.is_scalar()) return "'" + n.text() + "'";
+  return n.is_null() ? "nothing" : n.is_map() ? "a map" : "a list";
+}
 
 void check_type(const ParamSpec& spec, const Node& value, const std::string& owner) {
   const std::string what = "parameter '" + spec.name + "' of " + owner;
@@ -26,16 +37,25 @@ void check_type(const ParamSpec& spec, const Node& value, const std::string& own
   };
   switch (spec.type) {
     case ParamType::Bool:
-      if (!value.is_scalar()) fail("true or false");
-      value.as_bool();
+      try {
+        value.as_bool();
+      } catch (const ConfigError&) {
+        fail("true or false, not " + describe(value));
+      }
       break;
     case ParamType::Int:
-      if (!value.is_scalar()) fail("an integer");
-      value.as_int();
+      try {
+        value.as_int();
+      } catch (const ConfigError&) {
+        fail("an integer, not " + describe(value));
+      }
       break;
     case ParamType::Double:
-      if (!value.is_scalar()) fail("a number");
-      value.as_double();
+      try {
+        value.as_double();
+      } catch (const ConfigError&) {
+        fail("a number, not " + describe(value));
+      }
       break;
     case ParamType::String:
       if (!value.is_scalar()) fail("a string");
@@ -49,7 +69,8 @@ void check_type(const ParamSpec& spec, const Node& value, const std::string& own
       for (const Node& i : value.items())
         if (!i.is_scalar()) throw ConfigError(i.where(), what + " must be a list of strings");
       break;
-    case ParamType::Any: break;
+    case ParamType::Any:
+      break;
   }
 }
 
@@ -61,11 +82,13 @@ Params::Params(const std::vector<ParamSpec>& specs, const Node& given, const std
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
   for (const auto& [key, value] : given.entries()) {
-    auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    auto spec =
+        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
     if (spec == specs.end()) {
       std::string msg = "unknown parameter '" + key + "' for " + owner;
       std::string near = closest_match(key, names);
-      if (!near.empty()) msg += "; did you mean '" + near + "'?";
+      if (!near.empty())
+        msg += "; did you mean '" + near + "'?";
       else if (!names.empty()) {
         msg += " (it takes:";
         for (const auto& n : names) msg += " " + n;
@@ -83,10 +106,11 @@ Params::Params(const std::vector<ParamSpec>& specs, const Node& given, const std
       values_[spec.name] = *v;
       given_.push_back(spec.name);
     } else if (spec.required()) {
-      throw ConfigError(given.where(), "missing required parameter '" + spec.name + "' for " + owner + " (" +
-                                           spec.doc + ")");
+      throw ConfigError(given.where(), "missing required parameter '" + spec.name + "' for " +
+                                           owner + " (" + spec.doc + ")");
     } else {
-      values_[spec.name] = parse_yaml_string(spec.default_yaml, "<default of " + owner + "." + spec.name + ">");
+      values_[spec.name] =
+          parse_yaml_string(spec.default_yaml, "<default of " + owner + "." + spec.name + ">");
     }
   }
 }
@@ -101,7 +125,9 @@ bool Params::get_bool(const std::string& name) const { return node(name).as_bool
 long long Params::get_int(const std::string& name) const { return node(name).as_int(); }
 double Params::get_double(const std::string& name) const { return node(name).as_double(); }
 const std::string& Params::get_string(const std::string& name) const { return node(name).text(); }
-std::vector<double> Params::get_doubles(const std::string& name) const { return node(name).as_doubles(); }
+std::vector<double> Params::get_doubles(const std::string& name) const {
+  return node(name).as_doubles();
+}
 
 std::vector<std::string> Params::get_strings(const std::string& name) const {
   std::vector<std::string> out;

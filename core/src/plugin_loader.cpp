@@ -1,11 +1,10 @@
 #include "plugin_loader.hpp"
 
-#include <boost/dll/import.hpp>
-#include <boost/dll/shared_library.hpp>
-
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <boost/dll/import.hpp>
+#include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -17,11 +16,16 @@ namespace hebbsim {
 
 const char* to_string(Kind kind) {
   switch (kind) {
-    case Kind::Actuator: return "actuator";
-    case Kind::Sensor: return "sensor";
-    case Kind::Task: return "task";
-    case Kind::Teacher: return "teacher";
-    case Kind::Network: return "network";
+    case Kind::Actuator:
+      return "actuator";
+    case Kind::Sensor:
+      return "sensor";
+    case Kind::Task:
+      return "task";
+    case Kind::Teacher:
+      return "teacher";
+    case Kind::Network:
+      return "network";
   }
   return "?";
 }
@@ -65,9 +69,11 @@ std::shared_ptr<Plugin> PluginLibrary::create() const {
   return std::shared_ptr<Plugin>(raw, [lib, destroy](Plugin* p) { destroy(p); });
 }
 
-PluginLoader::PluginLoader(const std::vector<std::string>& cli, const std::vector<std::string>& experiment) {
+PluginLoader::PluginLoader(const std::vector<std::string>& cli,
+                           const std::vector<std::string>& experiment) {
   auto add = [this](const std::string& dir) {
-    if (std::find(search_path_.begin(), search_path_.end(), dir) == search_path_.end()) search_path_.push_back(dir);
+    if (std::find(search_path_.begin(), search_path_.end(), dir) == search_path_.end())
+      search_path_.push_back(dir);
   };
   for (const auto& d : cli) add(d);
   for (const auto& d : split_path_list(std::getenv("HEBBSIM_PLUGIN_PATH"))) add(d);
@@ -102,12 +108,14 @@ PluginLibrary PluginLoader::open(const std::string& path) const {
   if (!info) throw PluginError(who + ": its entry symbol returned no plugin info");
   // The API version is the first field of every version of PluginInfo: check it first.
   if (info->api_version != kApiVersion)
-    throw PluginError(who + " was built for hebbsim plugin API " + std::to_string(info->api_version) +
-                      ", but this hebbsim speaks API " + std::to_string(kApiVersion) + ": rebuild the plugin");
+    throw PluginError(who + " was built for hebbsim plugin API " +
+                      std::to_string(info->api_version) + ", but this hebbsim speaks API " +
+                      std::to_string(kApiVersion) + ": rebuild the plugin");
   if (info->plugin_size != sizeof(Plugin) || info->context_size != sizeof(Context))
     throw PluginError(who + " disagrees on the size of hebbsim::Plugin/Context (" +
-                      std::to_string(info->plugin_size) + "/" + std::to_string(info->context_size) + " vs " +
-                      std::to_string(sizeof(Plugin)) + "/" + std::to_string(sizeof(Context)) +
+                      std::to_string(info->plugin_size) + "/" + std::to_string(info->context_size) +
+                      " vs " + std::to_string(sizeof(Plugin)) + "/" +
+                      std::to_string(sizeof(Context)) +
                       "): built against other headers; rebuild it");
   const std::string ours = HEBBSIM_COMPILER " / " HEBBSIM_STDLIB;
   if (stdlib_of(info->compiler) != stdlib_of(ours))

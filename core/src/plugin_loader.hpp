@@ -3,7 +3,6 @@
 #pragma once
 
 #include <hebbsim/plugin.hpp>
-
 #include <memory>
 #include <stdexcept>
 #include <string>

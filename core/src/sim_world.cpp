@@ -1,8 +1,8 @@
 #include "sim_world.hpp"
 
-#include "render/renderer.hpp"
-
 #include <stdexcept>
+
+#include "render/renderer.hpp"
 
 namespace hebbsim {
 

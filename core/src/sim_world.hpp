@@ -3,7 +3,6 @@
 
 #include <hebbsim/config.hpp>
 #include <hebbsim/world.hpp>
-
 #include <memory>
 #include <string>
 

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <hebbsim/plugin.hpp>
-
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -15,8 +14,8 @@ namespace hebbsim {
 
 class StandaloneContext : public Context {
  public:
-  explicit StandaloneContext(std::string output_dir = ".", World* world = nullptr, std::uint64_t seed = 1,
-                             double rate_hz = 20.0)
+  explicit StandaloneContext(std::string output_dir = ".", World* world = nullptr,
+                             std::uint64_t seed = 1, double rate_hz = 20.0)
       : world_(world), rng_(seed), output_dir_(std::move(output_dir)), rate_hz_(rate_hz) {}
 
   Bus& bus() override { return bus_; }

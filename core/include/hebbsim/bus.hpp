@@ -53,8 +53,8 @@ inline constexpr const char* kTeacherCommand = "teacher.command";  // deg/s, 6 j
 inline constexpr const char* kNetworkCommand = "network.command";  // deg/s, 6 joints
 inline constexpr const char* kNetworkStop = "network.stop";        // 1 when it wants to stop
 inline constexpr const char* kNetworkRmse = "network.rmse";        // RMSE vs teacher, deg/s
-inline constexpr const char* kArmCommand = "arm.command";  // what the actuators execute
-inline constexpr const char* kHypotheses = "task.hypotheses";  // 0/1 per target
+inline constexpr const char* kArmCommand = "arm.command";          // what the actuators execute
+inline constexpr const char* kHypotheses = "task.hypotheses";      // 0/1 per target
 }  // namespace signals
 
 }  // namespace hebbsim

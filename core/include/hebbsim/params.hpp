@@ -4,7 +4,6 @@
 #pragma once
 
 #include <hebbsim/config.hpp>
-
 #include <string>
 #include <vector>
 

@@ -3,13 +3,11 @@
 // kind, at its rate; it talks to the rest of the experiment through the Context.
 #pragma once
 
+#include <boost/dll/alias.hpp>
+#include <cstddef>
 #include <hebbsim/bus.hpp>
 #include <hebbsim/params.hpp>
 #include <hebbsim/world.hpp>
-
-#include <boost/dll/alias.hpp>
-
-#include <cstddef>
 #include <random>
 #include <string>
 #include <vector>
@@ -28,13 +26,13 @@ enum class Actor { Teacher, Robot };
 
 // What the current attempt is, as the protocol declares it.
 struct AttemptInfo {
-  std::string phase;         // the protocol phase, e.g. "train", "test_4s"
+  std::string phase;  // the protocol phase, e.g. "train", "test_4s"
   int phase_index = 0;
-  int index = 0;             // attempt number inside the phase, from 0
-  int number = 0;            // attempt number over the whole run, from 0
-  bool learn = false;        // the phase learns (only while the teacher acts)
-  double takeover_s = -1;    // robot acts from here on; < 0: the teacher acts throughout
-  bool hypothesis = false;   // hypothesis labels are given to the network
+  int index = 0;            // attempt number inside the phase, from 0
+  int number = 0;           // attempt number over the whole run, from 0
+  bool learn = false;       // the phase learns (only while the teacher acts)
+  double takeover_s = -1;   // robot acts from here on; < 0: the teacher acts throughout
+  bool hypothesis = false;  // hypothesis labels are given to the network
   double time_limit_s = 0;
   Actor actor = Actor::Teacher;  // who acts now
   bool stopped = false;          // the robot was told to stop (network stop signal)
@@ -47,7 +45,7 @@ struct AttemptInfo {
       if (t == instance) return true;
     return false;
   }
-  double time_s = 0;             // seconds since the attempt began
+  double time_s = 0;  // seconds since the attempt began
 };
 
 class Context {
@@ -60,8 +58,8 @@ class Context {
   // This plugin's own random stream, derived from the master seed and the instance name.
   virtual std::mt19937_64& rng() = 0;
   virtual const AttemptInfo& attempt() const = 0;
-  virtual const std::string& instance() const = 0;  // the plugin's name in the experiment
-  virtual double rate_hz() const = 0;               // how often step() runs
+  virtual const std::string& instance() const = 0;    // the plugin's name in the experiment
+  virtual double rate_hz() const = 0;                 // how often step() runs
   virtual const std::string& output_dir() const = 0;  // where the plugin may write files
 
   // Tasks: end the current attempt (after this tick), and add columns to attempts.csv.
@@ -90,10 +88,10 @@ class Plugin {
 // ---- The C-compatible edge, checked before any C++ object crosses it ----
 struct PluginInfo {
   int api_version;
-  const char* compiler;       // compiler and standard library the plugin was built with
-  std::size_t plugin_size;    // sizeof(Plugin) as the plugin saw it
-  std::size_t context_size;   // sizeof(Context)
-  int kind;                   // Kind
+  const char* compiler;      // compiler and standard library the plugin was built with
+  std::size_t plugin_size;   // sizeof(Plugin) as the plugin saw it
+  std::size_t context_size;  // sizeof(Context)
+  int kind;                  // Kind
   const char* name;
   const char* description;
   Plugin* (*create)();
@@ -120,21 +118,21 @@ struct PluginInfo {
 
 // Register `Class` (with a static `std::vector<hebbsim::ParamSpec> parameters()`) as the
 // plugin of this library. KIND is a hebbsim::Kind enumerator name, e.g. Sensor.
-#define HEBBSIM_PLUGIN(Class, KIND, NAME, DESCRIPTION)                                     \
-  namespace hebbsim_registration {                                                         \
-  const ::hebbsim::PluginInfo* info() {                                                    \
-    static const ::hebbsim::PluginInfo plugin_info{                                        \
-        ::hebbsim::kApiVersion,                                                            \
-        HEBBSIM_COMPILER " / " HEBBSIM_STDLIB,                                             \
-        sizeof(::hebbsim::Plugin),                                                         \
-        sizeof(::hebbsim::Context),                                                        \
-        static_cast<int>(::hebbsim::Kind::KIND),                                           \
-        NAME,                                                                              \
-        DESCRIPTION,                                                                       \
-        []() -> ::hebbsim::Plugin* { return new Class(); },                                \
-        [](::hebbsim::Plugin* p) { delete p; },                                            \
-        []() { return Class::parameters(); }};                                             \
-    return &plugin_info;                                                                   \
-  }                                                                                        \
-  }                                                                                        \
+#define HEBBSIM_PLUGIN(Class, KIND, NAME, DESCRIPTION)      \
+  namespace hebbsim_registration {                          \
+  const ::hebbsim::PluginInfo* info() {                     \
+    static const ::hebbsim::PluginInfo plugin_info{         \
+        ::hebbsim::kApiVersion,                             \
+        HEBBSIM_COMPILER " / " HEBBSIM_STDLIB,              \
+        sizeof(::hebbsim::Plugin),                          \
+        sizeof(::hebbsim::Context),                         \
+        static_cast<int>(::hebbsim::Kind::KIND),            \
+        NAME,                                               \
+        DESCRIPTION,                                        \
+        []() -> ::hebbsim::Plugin* { return new Class(); }, \
+        [](::hebbsim::Plugin* p) { delete p; },             \
+        []() { return Class::parameters(); }};              \
+    return &plugin_info;                                    \
+  }                                                         \
+  }                                                         \
   BOOST_DLL_ALIAS(hebbsim_registration::info, hebbsim_plugin_info)

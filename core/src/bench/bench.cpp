@@ -9,7 +9,7 @@ Figures bench_config();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
-      {"config", "load and validate the default experiment (ms per load)", bench_config},
+      {"config", "load and merge a two-file experiment with an override (loads/s)", bench_config},
   };
 }
 

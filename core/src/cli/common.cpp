@@ -1,0 +1,46 @@
+#include "cli/common.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+namespace hebbsim::cli {
+
+void ExperimentArgs::add_to(CLI::App& cmd, bool with_seed) {
+  cmd.add_option("experiment", file, "experiment YAML file")->required()->check(CLI::ExistingFile);
+  cmd.add_option("--set", sets, "override a key: path.to.key=value (YAML value), repeatable");
+  cmd.add_option("--plugin-path", plugin_paths, "directory searched first for plugins, repeatable");
+  if (with_seed) cmd.add_option("--seed", seed, "master seed (overrides the experiment's seed:)");
+  cmd.add_option("--load-weights", load_weights,
+                 "start every network plugin from these weights (.npy)");
+}
+
+std::optional<ExperimentSpec> ExperimentArgs::load() const {
+  LoadOptions options;
+  options.overrides = sets;
+  options.plugin_paths = plugin_paths;
+  if (seed) options.seed = static_cast<std::uint64_t>(*seed);
+  try {
+    ExperimentSpec spec = load_experiment_spec(file, options);
+    if (load_weights.empty()) return spec;
+    // --load-weights is a parameter of every network instance.
+    const std::string weights = std::filesystem::absolute(load_weights).string();
+    bool any = false;
+    for (const auto& p : spec.plugins) {
+      if (p.library.kind != Kind::Network) continue;
+      options.overrides.push_back("plugins." + p.name + ".params.load_weights=" + weights);
+      any = true;
+    }
+    if (!any) {
+      std::cerr << "error: --load-weights given, but the experiment has no network plugin\n";
+      return std::nullopt;
+    }
+    return load_experiment_spec(file, options);
+  } catch (const ConfigError& e) {
+    std::cerr << e.what() << "\n";
+  } catch (const PluginError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+  }
+  return std::nullopt;
+}
+
+}  // namespace hebbsim::cli

@@ -1,0 +1,30 @@
+// hebbsim: run, validate and inspect experiments. See `hebbsim --help`.
+#include <iostream>
+#include <vector>
+
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hebbsim: predictive Hebbian learning on a simulated iCub, declared in YAML"};
+  app.set_version_flag("--version", std::string("hebbsim ") + HEBBSIM_VERSION);
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, hebbsim::cli::Action>> commands;
+  auto add = [&](hebbsim::cli::Action (*adder)(CLI::App&)) {
+    size_t before = app.get_subcommands({}).size();
+    hebbsim::cli::Action action = adder(app);
+    commands.emplace_back(app.get_subcommands({})[before], std::move(action));
+  };
+  add(hebbsim::cli::add_run);
+  add(hebbsim::cli::add_validate);
+  add(hebbsim::cli::add_plugins);
+  add(hebbsim::cli::add_bench);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : hebbsim::cli::kExitBadInput;
+  }
+  for (auto& [sub, action] : commands)
+    if (sub->parsed()) return action();
+  return hebbsim::cli::kExitBadInput;
+}

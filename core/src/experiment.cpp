@@ -1,0 +1,165 @@
+#include "experiment.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hebbsim {
+
+namespace {
+
+// Reject keys outside `allowed`, with a suggestion.
+void check_keys(const Node& map, const std::vector<std::string>& allowed,
+                const std::string& where_in) {
+  if (!map.is_map()) throw ConfigError(map.where(), where_in + " must be a map");
+  for (const auto& [key, value] : map.entries()) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string msg = "unknown key '" + key + "' in " + where_in;
+    std::string near = closest_match(key, allowed);
+    if (!near.empty())
+      msg += "; did you mean '" + near + "'?";
+    else {
+      msg += " (allowed:";
+      for (const auto& a : allowed) msg += " " + a;
+      msg += ")";
+    }
+    throw ConfigError(map.key_where(key), msg);
+  }
+}
+
+double positive(const Node& n, const std::string& what) {
+  double v = n.as_double();
+  if (!(v > 0) || !std::isfinite(v))
+    throw ConfigError(n.where(), what + " must be a positive number");
+  return v;
+}
+
+// Ticks between two steps at `rate_hz`; the rate must divide the physics rate exactly.
+long long period_of(double rate_hz, double physics_hz, const Node& at, const std::string& what) {
+  double ratio = physics_hz / rate_hz;
+  long long ticks = std::llround(ratio);
+  if (ticks < 1 || std::abs(ratio - static_cast<double>(ticks)) > 1e-9 * ratio)
+    throw ConfigError(
+        at.where(),
+        fmt::format("{} {} Hz does not divide the physics rate {} Hz (physics_hz / rate "
+                    "must be a whole number)",
+                    what, at.text(), physics_hz));
+  return ticks;
+}
+
+}  // namespace
+
+ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& options) {
+  ExperimentSpec spec;
+  spec.config = load_experiment(path, options.overrides);
+  const Node& c = spec.config;
+  check_keys(c,
+             {"experiment", "description", "seed", "scene", "physics_hz", "control_hz", "record_hz",
+              "plugin_paths", "plugins", "phases"},
+             "the experiment");
+
+  spec.name = c.at("experiment").text();
+  if (const Node* s = c.find("seed")) spec.seed = static_cast<std::uint64_t>(s->as_int());
+  if (options.seed) {
+    spec.seed = *options.seed;
+    spec.config["seed"] =
+        Node::scalar(std::to_string(*options.seed), {"<command line: --seed>", 0, 0});
+  }
+  if (const Node* s = c.find("scene"); s && !s->is_null()) spec.scene = resolve_path(*s);
+  if (const Node* p = c.find("physics_hz")) spec.physics_hz = positive(*p, "physics_hz");
+  if (const Node* p = c.find("control_hz")) spec.control_hz = positive(*p, "control_hz");
+  if (const Node* p = c.find("record_hz")) spec.record_hz = positive(*p, "record_hz");
+  if (const Node* p = c.find("control_hz"))
+    period_of(spec.control_hz, spec.physics_hz, *p, "control_hz");
+  if (const Node* p = c.find("record_hz"))
+    period_of(spec.record_hz, spec.physics_hz, *p, "record_hz");
+  if (const Node* paths = c.find("plugin_paths")) {
+    if (!paths->is_sequence() && !paths->is_null())
+      throw ConfigError(paths->where(), "plugin_paths must be a list of directories");
+    for (const Node& p : paths->items()) spec.plugin_paths.push_back(resolve_path(p));
+  }
+
+  PluginLoader loader(options.plugin_paths, spec.plugin_paths);
+  const Node& plugins = c.at("plugins");
+  if (!plugins.is_map() || plugins.entries().empty())
+    throw ConfigError(plugins.where(),
+                      "plugins must be a map of instance name to {plugin: ..., params: ...}");
+  for (const auto& [name, entry] : plugins.entries()) {
+    const std::string owner = "plugin instance '" + name + "'";
+    check_keys(entry, {"plugin", "rate_hz", "params"}, owner);
+    const Node& type = entry.at("plugin");
+    PluginInstance inst;
+    inst.name = name;
+    inst.where = plugins.key_where(name);
+    try {
+      inst.library = loader.find(type.text());
+    } catch (const PluginError& e) {
+      throw ConfigError(type.where(), e.what());
+    }
+    const Node* params = entry.find("params");
+    inst.params = Params(inst.library.parameters,
+                         params ? *params : Node::of_type(Node::Type::Map, entry.where()),
+                         owner + " (" + inst.library.name + ")");
+    inst.rate_hz = spec.control_hz;
+    if (const Node* r = entry.find("rate_hz")) {
+      inst.rate_hz = positive(*r, "rate_hz");
+      inst.period_ticks = period_of(inst.rate_hz, spec.physics_hz, *r, "rate_hz");
+    } else {
+      inst.period_ticks = std::llround(spec.physics_hz / spec.control_hz);
+    }
+    spec.plugins.push_back(std::move(inst));
+  }
+  // Phase order, stable within a kind (the declared order).
+  std::stable_sort(spec.plugins.begin(), spec.plugins.end(),
+                   [](const PluginInstance& a, const PluginInstance& b) {
+                     return static_cast<int>(a.library.kind) < static_cast<int>(b.library.kind);
+                   });
+
+  std::vector<std::string> task_names;
+  for (const auto& p : spec.plugins)
+    if (p.library.kind == Kind::Task) task_names.push_back(p.name);
+
+  const Node& phases = c.at("phases");
+  if (!phases.is_map() || phases.entries().empty())
+    throw ConfigError(phases.where(), "phases must be a map of phase name to {attempts: N, ...}");
+  for (const auto& [name, p] : phases.entries()) {
+    const std::string owner = "phase '" + name + "'";
+    check_keys(p, {"attempts", "learn", "takeover_s", "hypothesis", "time_limit_s", "tasks"},
+               owner);
+    PhaseSpec ph;
+    ph.name = name;
+    const Node& attempts = p.at("attempts");
+    long long n = attempts.as_int();
+    if (n < 0) throw ConfigError(attempts.where(), "attempts must be 0 or more");
+    ph.attempts = static_cast<int>(n);
+    if (const Node* v = p.find("learn")) ph.learn = v->as_bool();
+    if (const Node* v = p.find("hypothesis")) ph.hypothesis = v->as_bool();
+    if (const Node* v = p.find("takeover_s"); v && !v->is_null()) {
+      ph.takeover_s = v->as_double();
+      if (ph.takeover_s < 0)
+        throw ConfigError(v->where(), "takeover_s must be 0 or more (or null: teacher only)");
+    }
+    if (const Node* v = p.find("time_limit_s")) ph.time_limit_s = positive(*v, "time_limit_s");
+    if (const Node* v = p.find("tasks")) {
+      if (!v->is_sequence())
+        throw ConfigError(v->where(), "tasks must be a list of task instance names");
+      for (const Node& t : v->items()) {
+        if (std::find(task_names.begin(), task_names.end(), t.text()) == task_names.end()) {
+          std::string msg =
+              "phase '" + name + "' names task '" + t.text() + "', which is no task instance";
+          std::string near = closest_match(t.text(), task_names);
+          if (!near.empty()) msg += "; did you mean '" + near + "'?";
+          throw ConfigError(t.where(), msg);
+        }
+        ph.tasks.push_back(t.text());
+      }
+    } else {
+      ph.tasks = task_names;
+    }
+    spec.phases.push_back(std::move(ph));
+  }
+  return spec;
+}
+
+}  // namespace hebbsim

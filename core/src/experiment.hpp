@@ -1,0 +1,55 @@
+// An experiment file, checked and turned into a plan: which plugins at which rates, which
+// phases. Everything a user can get wrong is reported here, before anything runs.
+#pragma once
+
+#include <hebbsim/config.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plugin_loader.hpp"
+
+namespace hebbsim {
+
+struct PluginInstance {
+  std::string name;  // the key under plugins:
+  PluginLibrary library;
+  Params params;
+  double rate_hz = 0;
+  long long period_ticks = 1;  // physics ticks between two steps
+  Location where;
+};
+
+struct PhaseSpec {
+  std::string name;
+  int attempts = 0;
+  bool learn = false;
+  double takeover_s = -1;  // < 0: the teacher acts throughout
+  bool hypothesis = false;
+  double time_limit_s = 30;
+  std::vector<std::string> tasks;  // empty in the file: every task instance
+};
+
+struct ExperimentSpec {
+  Node config;  // the merged experiment (config.resolved.yaml)
+  std::string name;
+  std::uint64_t seed = 1;
+  std::string scene;  // absolute path, or empty: no world
+  double physics_hz = 1000;
+  double control_hz = 20;
+  double record_hz = 10;
+  std::vector<std::string> plugin_paths;
+  std::vector<PluginInstance> plugins;  // in phase order: actuators, sensors, tasks, ...
+  std::vector<PhaseSpec> phases;
+};
+
+struct LoadOptions {
+  std::vector<std::string> overrides;     // --set k=v
+  std::vector<std::string> plugin_paths;  // --plugin-path
+  std::optional<std::uint64_t> seed;      // --seed
+};
+
+// Load, merge and check an experiment. Throws ConfigError (or PluginError).
+ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& options);
+
+}  // namespace hebbsim

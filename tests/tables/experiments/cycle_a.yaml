@@ -1,0 +1,2 @@
+extends: cycle_b.yaml
+experiment: a

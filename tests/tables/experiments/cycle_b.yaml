@@ -1,0 +1,2 @@
+extends: cycle_a.yaml
+experiment: b

@@ -1,0 +1,2 @@
+extends: no_such_base.yaml
+experiment: a

@@ -1,0 +1,4 @@
+experiment: broken
+plugins:
+  task: {plugin: test_task
+phases: {}

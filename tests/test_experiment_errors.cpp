@@ -1,0 +1,56 @@
+// Every bad experiment in tests/tables/bad_experiments.csv gives exit 2 and
+// FILE:LINE:COL: error: <fragment> from `hebbsim validate` and `hebbsim run`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "test_support.hpp"
+
+using namespace hebbsim::test;
+
+class BadExperiment : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(BadExperiment, ReportsWhereAndWhat) {
+  static const Table table = read_table(kTables + "/bad_experiments.csv");
+  const size_t row = GetParam();
+  const std::string dir = kTables + "/experiments/";
+  const std::string file = dir + table.get(row, "file");
+  const std::string where = dir + table.get(row, "error_file") + ":" + table.get(row, "line") +
+                            ":" + table.get(row, "column") + ": error: ";
+  for (const std::string& verb :
+       {std::string("validate"), "run --out " + ::testing::TempDir() + "/bad_run"}) {
+    Result r = run_hebbsim(verb + " " + file + " --plugin-path " + kTestPlugins);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(where), std::string::npos) << "expected '" << where << "' in:\n"
+                                                       << r.output;
+    EXPECT_NE(r.output.find(table.get(row, "fragment")), std::string::npos)
+        << "expected '" << table.get(row, "fragment") << "' in:\n"
+        << r.output;
+  }
+  // Bad input writes nothing.
+  EXPECT_FALSE(
+      std::filesystem::exists(std::string(::testing::TempDir()) + "/bad_run/config.resolved.yaml"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadExperiment,
+    ::testing::Range<size_t>(0, read_table(kTables + "/bad_experiments.csv").rows.size()));
+
+TEST(Validate, AcceptsAGoodExperiment) {
+  Result r =
+      run_hebbsim("validate " + kTables + "/experiments/good.yaml --plugin-path " + kTestPlugins);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("valid"), std::string::npos);
+}
+
+TEST(Validate, UnknownPluginListsEveryPathSearched) {
+  Result r = run_hebbsim("validate " + kTables + "/experiments/unknown_plugin.yaml --plugin-path " +
+                         kTestPlugins);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("searched:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(kTestPlugins + ": bad_abi, no_symbol, not_a_library, test_task"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(std::string(HEBBSIM_BINARY_DIR) + "/plugins"), std::string::npos)
+      << r.output;
+}

@@ -1,0 +1,83 @@
+// The loader refuses broken libraries by name (tests/tables/bad_plugins.csv), keeps a
+// library loaded while its objects live, and searches in the documented order.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "plugin_loader.hpp"
+#include "standalone_context.hpp"
+#include "test_support.hpp"
+
+using namespace hebbsim;
+using namespace hebbsim::test;
+
+TEST(PluginLoader, RefusesBrokenLibrariesNamingTheFile) {
+  const Table table = read_table(kTables + "/bad_plugins.csv");
+  ASSERT_FALSE(table.rows.empty());
+  PluginLoader loader({kTestPlugins}, {});
+  for (size_t i = 0; i < table.rows.size(); ++i) {
+    const std::string path = kTestPlugins + "/" + table.get(i, "library");
+    try {
+      loader.open(path);
+      ADD_FAILURE() << path << " was accepted";
+    } catch (const PluginError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find(table.get(i, "fragment")), std::string::npos) << what;
+    }
+  }
+}
+
+TEST(PluginLoader, ScanListsGoodPluginsAndRefusalsWithoutCrashing) {
+  PluginLoader loader({kTestPlugins}, {});
+  PluginLoader::Scan scan = loader.scan();
+  bool found = false;
+  for (const auto& p : scan.found) found |= (p.name == "test_task" && p.kind == Kind::Task);
+  EXPECT_TRUE(found);
+  EXPECT_GE(scan.refused.size(), 3u);
+}
+
+TEST(PluginLoader, ObjectKeepsItsLibraryLoaded) {
+  std::shared_ptr<Plugin> task;
+  std::vector<ParamSpec> specs;
+  {
+    PluginLoader loader({kTestPlugins}, {});
+    PluginLibrary lib = loader.find("test_task");
+    specs = lib.parameters;
+    task = lib.create();
+  }  // the loader and the library handle are gone; the object must still work
+  StandaloneContext ctx;
+  Node given = parse_yaml_string("{label: x, p_success: 1.0, max_s: 0.0}", "test");
+  task->configure(Params(specs, given, "test_task"), ctx);
+  task->begin_attempt(ctx);
+  ctx.mutable_attempt().time_s = 1.0;
+  task->step(ctx);
+  EXPECT_TRUE(ctx.ended);
+  EXPECT_TRUE(ctx.success_);
+}
+
+TEST(PluginLoader, SearchOrderIsFlagThenEnvironmentThenExperimentThenBuild) {
+  setenv("HEBBSIM_PLUGIN_PATH", "/env/a:/env/b", 1);
+  PluginLoader loader({"/flag"}, {"/experiment"});
+  unsetenv("HEBBSIM_PLUGIN_PATH");
+  const auto& p = loader.search_path();
+  ASSERT_GE(p.size(), 5u);
+  EXPECT_EQ(p[0], "/flag");
+  EXPECT_EQ(p[1], "/env/a");
+  EXPECT_EQ(p[2], "/env/b");
+  EXPECT_EQ(p[3], "/experiment");
+  EXPECT_EQ(p[4], std::string(HEBBSIM_BINARY_DIR) + "/plugins");
+}
+
+TEST(PluginLoader, MissingPluginNamesEveryDirectorySearched) {
+  PluginLoader loader({kTestPlugins, "/nonexistent/dir"}, {});
+  try {
+    loader.find("test_tak");
+    FAIL();
+  } catch (const PluginError& e) {
+    std::string what = e.what();
+    EXPECT_NE(what.find("did you mean 'test_task'?"), std::string::npos) << what;
+    EXPECT_NE(what.find("/nonexistent/dir: (no such directory)"), std::string::npos) << what;
+  }
+}
