@@ -20,3 +20,8 @@ endforeach()
 
 # Test-only plugins (bad ABI, missing symbol, ...) live in tests/plugins.
 add_subdirectory(plugins)
+
+# The SDK as a third party sees it: install, build a plugin out of tree, load it.
+add_test(NAME third_party_plugin
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/third_party_plugin.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(third_party_plugin PROPERTIES TIMEOUT 300)

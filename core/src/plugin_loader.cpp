@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <boost/dll/import.hpp>
+#include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -79,6 +80,10 @@ PluginLoader::PluginLoader(const std::vector<std::string>& cli,
   for (const auto& d : split_path_list(std::getenv("HEBBSIM_PLUGIN_PATH"))) add(d);
   for (const auto& d : experiment) add(d);
   add(HEBBSIM_BUILD_PLUGIN_DIR);
+  // Installed plugins beside this libhebbsim, wherever the prefix was moved to.
+  boost::dll::fs::error_code ec;
+  auto here = boost::dll::this_line_location(ec);
+  if (!ec) add((here.parent_path() / "hebbsim" / "plugins").string());
   add(HEBBSIM_INSTALL_PLUGIN_DIR);
 }
 
