@@ -16,5 +16,6 @@ Action add_run(CLI::App& app);
 Action add_validate(CLI::App& app);
 Action add_plugins(CLI::App& app);
 Action add_bench(CLI::App& app);
+Action add_sweep(CLI::App& app);
 
 }  // namespace hebbsim::cli
