@@ -31,6 +31,7 @@ find_package(Simbody REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(PLplot REQUIRED IMPORTED_TARGET plplot-c++)
 find_package(Threads REQUIRED)
 
 include(cmake/hebbsimPlugin.cmake)

@@ -17,7 +17,7 @@ target_compile_definitions(hebbsim_core PRIVATE
 target_link_libraries(hebbsim_core
   PUBLIC Eigen3::Eigen Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
   PRIVATE yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json ${Simbody_LIBRARIES}
-          ${OpenCV_LIBS} PkgConfig::OSMesa Threads::Threads)
+          ${OpenCV_LIBS} PkgConfig::OSMesa PkgConfig::PLplot Threads::Threads)
 
 # The command line tool.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)

@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libsimbody-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev
   libboost-dev libboost-filesystem-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libplplot-dev
+  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libplplot-dev plplot-driver-cairo
   ffmpeg
 )
 missing=()

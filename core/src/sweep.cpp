@@ -88,7 +88,8 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
 
 SweepSpec load_sweep(const std::string& path) {
   Node root = load_experiment(path);
-  check_keys(root, {"sweep", "description", "seeds", "first_seed", "studies"}, "the sweep");
+  check_keys(root, {"sweep", "description", "seeds", "first_seed", "studies", "report"},
+             "the sweep");
   SweepSpec spec;
   spec.name = root.at("sweep").text();
   if (const Node* n = root.find("seeds")) spec.seeds = static_cast<int>(n->as_int());
@@ -132,11 +133,37 @@ SweepSpec load_sweep(const std::string& path) {
     }
     spec.studies.push_back(st);
   }
+  if (const Node* r = root.find("report")) {
+    check_keys(*r, {"trajectories", "pixel_weights", "baseline"}, "report");
+    auto study = [&](const Node& n) {
+      const std::string name = n.text();
+      if (std::none_of(spec.studies.begin(), spec.studies.end(),
+                       [&](const StudySpec& s) { return s.name == name; }))
+        throw ConfigError(n.where(),
+                          "report names study '" + name + "', which the sweep does not have");
+      return name;
+    };
+    if (const Node* t = r->find("trajectories")) {
+      check_keys(*t, {"study", "phase"}, "report.trajectories");
+      spec.trajectory_study = study(t->at("study"));
+      spec.trajectory_phase = t->at("phase").text();
+    }
+    if (const Node* p = r->find("pixel_weights")) spec.pixel_weight_study = study(*p);
+    if (const Node* b = r->find("baseline")) spec.baseline_study = study(*b);
+  }
   return spec;
 }
 
 void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds) {
   std::ostringstream csv, md;
+  nlohmann::ordered_json summary{
+      {"sweep", spec.name},
+      {"seeds", seeds},
+      {"first_seed", spec.first_seed},
+      {"trajectories", {{"study", spec.trajectory_study}, {"phase", spec.trajectory_phase}}},
+      {"pixel_weights", spec.pixel_weight_study},
+      {"baseline", spec.baseline_study},
+      {"conditions", nlohmann::ordered_json::array()}};
   csv << "study,condition,phase,seed,attempts,successes,success_rate\n";
   md << "| condition | what | k/n | success | Wilson 95 % | paper |\n|---|---|---|---|---|---|\n";
   for (const StudySpec& st : spec.studies) {
@@ -154,6 +181,17 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
         ++runs;
       }
       auto [lo, hi] = wilson_interval(k, n);
+      summary["conditions"].push_back(
+          {{"study", st.name},
+           {"condition", c.name},
+           {"phase", c.phase},
+           {"label", c.label},
+           {"successes", k},
+           {"attempts", n},
+           {"runs", runs},
+           {"wilson95", {lo, hi}},
+           {"paper", c.paper >= 0 ? nlohmann::ordered_json(c.paper) : nlohmann::ordered_json()},
+           {"paper_note", c.paper_note}});
       std::string paper = c.paper >= 0 ? fmt::format("{:.1f} %", 100 * c.paper) : std::string("—");
       if (!c.paper_note.empty())
         paper = c.paper >= 0 ? paper + " (" + c.paper_note + ")" : c.paper_note;
@@ -169,6 +207,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
      << spec.first_seed + static_cast<std::uint64_t>(seeds) - 1 << ").\n";
   write_file_atomically(out + "/results.csv", csv.str());
   write_file_atomically(out + "/table.md", md.str());
+  write_file_atomically(out + "/sweep.json", summary.dump(2) + "\n");
 }
 
 int run_sweep(const SweepSpec& spec, const SweepOptions& options) {

@@ -29,6 +29,9 @@ struct StudySpec {
 
 struct SweepSpec {
   std::string name;
+  std::string trajectory_study, trajectory_phase;  // report: the run whose paths are drawn
+  std::string pixel_weight_study;                  // report: whose pixel-counter weights (Fig. 15)
+  std::string baseline_study;                      // report: plain Hebbian, beside the first study
   int seeds = 5;
   std::uint64_t first_seed = 1000;  // seeds are first_seed, first_seed + 1, ...
   std::vector<StudySpec> studies;   // in an order where weights_from comes first

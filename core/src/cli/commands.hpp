@@ -17,5 +17,6 @@ Action add_validate(CLI::App& app);
 Action add_plugins(CLI::App& app);
 Action add_bench(CLI::App& app);
 Action add_sweep(CLI::App& app);
+Action add_report(CLI::App& app);
 
 }  // namespace hebbsim::cli

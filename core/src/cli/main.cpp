@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   add(hebbsim::cli::add_plugins);
   add(hebbsim::cli::add_bench);
   add(hebbsim::cli::add_sweep);
+  add(hebbsim::cli::add_report);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,28 @@
+#include "report/report.hpp"
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+namespace hebbsim::cli {
+
+Action add_report(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "report", "figures (PNG, SVG) and index.html from a sweep's or a run's outputs");
+  auto dir = std::make_shared<std::string>();
+  cmd->add_option("dir", *dir, "a `hebbsim sweep --out` or `hebbsim run --out` directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  return [dir]() {
+    try {
+      auto figures = write_report(*dir);
+      std::cout << "wrote " << figures.size() << " figures and " << *dir << "/report/index.html\n";
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return kExitFailure;
+    }
+    return 0;
+  };
+}
+
+}  // namespace hebbsim::cli

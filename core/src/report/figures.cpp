@@ -1,0 +1,376 @@
+#include "report/figures.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <hebbsim/npy.hpp>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "report/csv.hpp"
+#include "report/plot.hpp"
+
+namespace fs = std::filesystem;
+
+namespace hebbsim {
+
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("no " + path);
+  return nlohmann::json::parse(in);
+}
+
+void require(const std::string& path) {
+  if (!fs::exists(path)) throw std::runtime_error("no " + path);
+}
+
+const char* kArm[] = {"shoulder_pitch", "shoulder_roll", "elbow",
+                      "wrist_prosup",   "wrist_pitch",   "wrist_yaw"};
+const char* kNeck[] = {"neck_pitch", "neck_yaw"};
+
+// Per attempt of a run: phase, success, target, takeover.
+struct AttemptRow {
+  std::string phase, target;
+  bool success = false;
+  double takeover = -1;
+};
+
+std::map<int, AttemptRow> read_attempts(const std::string& run) {
+  const CsvTable t = CsvTable::read(run + "/attempts.csv");
+  std::map<int, AttemptRow> out;
+  for (size_t r = 0; r < t.rows(); ++r) {
+    AttemptRow a;
+    a.phase = t.at(r, "phase");
+    a.success = t.at(r, "success") == "1";
+    a.target = t.has("target") ? t.at(r, "target") : "";
+    double tk = t.number(r, "takeover_s");
+    a.takeover = std::isnan(tk) ? -1 : tk;
+    out[std::stoi(t.at(r, "attempt"))] = a;
+  }
+  return out;
+}
+
+// The weights a run ended training with: weights_<first learning phase>.npy, or the first found.
+std::string weights_file(const std::string& run) {
+  if (fs::exists(run + "/weights_train.npy")) return run + "/weights_train.npy";
+  std::vector<std::string> found;
+  for (const auto& e : fs::directory_iterator(run)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("weights_", 0) == 0 && e.path().extension() == ".npy")
+      found.push_back(e.path().string());
+  }
+  if (found.empty()) throw std::runtime_error("no weights_*.npy in " + run);
+  std::sort(found.begin(), found.end());
+  return found.front();
+}
+
+// One heat map: weights from the neurons of (signal, channel) at `delay` to `joint`'s neurons.
+plot::Panel weight_panel(const NpyMatrix& w, const nlohmann::json& side, const std::string& signal,
+                         const std::string& channel, double delay, const std::string& joint,
+                         const std::string& unit) {
+  std::vector<size_t> rows, cols;
+  std::vector<double> row_centres, col_centres;
+  const auto& r = side["rows"];
+  for (size_t i = 0; i < r.size(); ++i)
+    if (r[i]["signal"] == signal && r[i]["channel"] == channel &&
+        std::abs(r[i]["delay_s"].get<double>() - delay) < 1e-9)
+      rows.push_back(i), row_centres.push_back(r[i]["centre"].get<double>());
+  const auto& c = side["columns"];
+  for (size_t i = 0; i < c.size(); ++i)
+    if (c[i]["joint"] == joint)
+      cols.push_back(i), col_centres.push_back(c[i]["centre"].get<double>());
+  if (rows.empty() || cols.empty())
+    throw std::runtime_error("the weights have no " + signal + "." + channel + " -> " + joint);
+  plot::Panel p;
+  p.title = channel;
+  p.xlabel = channel + " (" + unit + ")";
+  p.ylabel = joint + " velocity (deg/s)";
+  p.heat.z.assign(cols.size(), std::vector<double>(rows.size()));
+  for (size_t y = 0; y < cols.size(); ++y)
+    for (size_t x = 0; x < rows.size(); ++x) p.heat.z[y][x] = w.at(rows[x], cols[y]);
+  const double dx =
+      (row_centres.back() - row_centres.front()) / std::max<size_t>(1, rows.size() - 1);
+  const double dy =
+      (col_centres.back() - col_centres.front()) / std::max<size_t>(1, cols.size() - 1);
+  p.heat.xmin = row_centres.front() - dx / 2, p.heat.xmax = row_centres.back() + dx / 2;
+  p.heat.ymin = col_centres.front() - dy / 2, p.heat.ymax = col_centres.back() + dy / 2;
+  return p;
+}
+
+// A common colour scale for a figure's heat maps, symmetric around zero.
+void share_scale(std::vector<plot::Panel>& panels) {
+  double m = 1e-12;
+  for (const auto& p : panels)
+    for (const auto& row : p.heat.z)
+      for (double v : row) m = std::max(m, std::abs(v));
+  for (auto& p : panels) p.heat.zmin = -m, p.heat.zmax = m;
+}
+
+}  // namespace
+
+ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out) {
+  plot::Figure f;
+  f.width = 1400, f.height = 600;
+  plot::Panel p;
+  p.title = "Success per condition: hebbsim (bars, Wilson 95 %) and the paper (diamonds)";
+  p.ylabel = "success (%)";
+  p.ymin = 0, p.ymax = 105;
+  p.legend = true;
+  int x = 1;
+  for (const auto& c : sweep["conditions"]) {
+    const int n = c["attempts"].get<int>(), k = c["successes"].get<int>();
+    plot::Bar b;
+    b.x = x;
+    b.height = n ? 100.0 * k / n : 0;
+    b.lo = 100 * c["wilson95"][0].get<double>(), b.hi = 100 * c["wilson95"][1].get<double>();
+    b.colour = plot::Cyan;
+    p.bars.push_back(b);
+    if (!c["paper"].is_null())
+      p.markers.push_back({double(x), 100 * c["paper"].get<double>(), plot::Red, "paper"});
+    std::string name = c["condition"].get<std::string>();
+    if (name.rfind("condition", 0) == 0) name = name.substr(9);
+    p.xticks.push_back(name);
+    ++x;
+  }
+  p.xmin = 0.3, p.xmax = x - 0.3;
+  f.panels.push_back(p);
+  plot::save_figure(f, out + "/fig05_success");
+  return {"fig05_success",
+          "Fig. 5: success rate per condition, pooled over seeds, with Wilson 95 % intervals; the "
+          "paper's figures as diamonds where it gives them"};
+}
+
+std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,
+                                               const std::string& out) {
+  require(run + "/trajectories.csv");
+  const auto attempts = read_attempts(run);
+  const CsvTable t = CsvTable::read(run + "/trajectories.csv");
+  std::vector<std::string> targets;
+  for (const auto& [n, a] : attempts)
+    if (std::find(targets.begin(), targets.end(), a.target) == targets.end())
+      targets.push_back(a.target);
+  std::sort(targets.begin(), targets.end());
+  auto style_of = [&](const std::string& target, plot::Line& l) {
+    size_t i = std::find(targets.begin(), targets.end(), target) - targets.begin();
+    l.colour = i == 0 ? plot::Red : plot::Cyan;
+    l.style = i == 0 ? 1 : 2;
+    l.label = "target " + target;
+  };
+  // Group rows by attempt.
+  std::map<int, std::vector<size_t>> rows_of;
+  for (size_t r = 0; r < t.rows(); ++r) rows_of[std::stoi(t.at(r, "attempt"))].push_back(r);
+
+  auto joint_figure = [&](const std::vector<const char*>& joints, int columns, int rows,
+                          const std::string& file) {
+    plot::Figure f;
+    f.columns = columns, f.rows = rows;
+    f.width = 500 * columns, f.height = 330 * rows;
+    double takeover = -1;
+    for (const char* j : joints) {
+      plot::Panel p;
+      p.title = j;
+      p.xlabel = "time (s)";
+      p.ylabel = "angle (deg)";
+      p.legend = (j == joints.front());
+      for (const auto& [n, a] : attempts) {
+        if (a.phase != phase || !a.success) continue;
+        plot::Line l;
+        for (size_t r : rows_of[n]) l.x.push_back(t.number(r, "t")), l.y.push_back(t.number(r, j));
+        style_of(a.target, l);
+        p.lines.push_back(l);
+        takeover = a.takeover;
+      }
+      if (takeover >= 0) p.vlines.push_back(takeover);
+      f.panels.push_back(p);
+    }
+    if (f.panels.front().lines.empty())
+      throw std::runtime_error("no successful attempt in phase '" + phase + "' of " + run);
+    plot::save_figure(f, out + "/" + file);
+  };
+  joint_figure({std::begin(kArm), std::end(kArm)}, 2, 3, "fig06_arm_joints");
+  joint_figure({std::begin(kNeck), std::end(kNeck)}, 2, 1, "fig07_neck_joints");
+
+  plot::Figure f8;
+  f8.width = 800, f8.height = 700;
+  plot::Panel p;
+  p.title = "Hand paths, top view: teacher in training (solid green), robot in " + phase +
+            " (dashed blue)";
+  p.xlabel = "y (m, robot's right)";
+  p.ylabel = "x (m, backward)";
+  p.legend = true;
+  for (const auto& [n, a] : attempts) {
+    const bool training = a.takeover < 0, tested = a.phase == phase;
+    if (!training && !tested) continue;
+    plot::Line l;
+    for (size_t r : rows_of[n]) {
+      if (tested && t.at(r, "actor") != "robot") continue;
+      l.x.push_back(t.number(r, "hand_y")), l.y.push_back(t.number(r, "hand_x"));
+    }
+    l.colour = training ? plot::Green : plot::Blue;
+    l.style = training ? 1 : 2;
+    l.label = training ? "teacher (training)" : "robot (" + phase + ")";
+    p.lines.push_back(l);
+  }
+  f8.panels.push_back(p);
+  plot::save_figure(f8, out + "/fig08_hand_paths");
+  return {{"fig06_arm_joints", "Fig. 6: arm joint angles of the successful " + phase +
+                                   " attempts, by target (grey line: the robot takes over)"},
+          {"fig07_neck_joints", "Fig. 7: neck pitch and yaw of the same attempts"},
+          {"fig08_hand_paths",
+           "Fig. 8: hand paths in the horizontal plane, teacher (training) and robot (after "
+           "takeover)"}};
+}
+
+std::vector<ReportFigure> figures_weights(const std::string& run, const std::string& out) {
+  const std::string npy = weights_file(run);
+  const NpyMatrix w = read_npy(npy);
+  const nlohmann::json side = read_json(fs::path(npy).replace_extension(".json").string());
+  const std::vector<double> delays = side["delays_s"].get<std::vector<double>>();
+  std::vector<ReportFigure> made;
+  std::vector<std::string> encoders;
+  for (const auto& r : side["rows"])
+    if (r["signal"] == "encoders" &&
+        std::find(encoders.begin(), encoders.end(), r["channel"]) == encoders.end())
+      encoders.push_back(r["channel"]);
+  if (!encoders.empty()) {
+    for (double delay : {delays.front(), delays.back()}) {
+      plot::Figure f;
+      f.columns = 4, f.rows = 2;
+      f.width = 1600, f.height = 750;
+      for (const auto& e : encoders)
+        f.panels.push_back(weight_panel(w, side, "encoders", e, delay, "elbow", "deg"));
+      share_scale(f.panels);
+      const std::string file =
+          delay == delays.front() ? "fig09_weights_delay_first" : "fig10_weights_delay_last";
+      plot::save_figure(f, out + "/" + file);
+      made.push_back(
+          {file, fmt::format("Fig. {}: learned weights from the arm and neck encoders to the elbow "
+                             "velocity at delay {} s (red positive, blue negative, one scale)",
+                             delay == delays.front() ? 9 : 10, delay)});
+    }
+  }
+  const std::string means = run + "/weight_means.csv";
+  if (fs::exists(means)) {
+    const CsvTable t = CsvTable::read(means);
+    plot::Figure f;
+    plot::Panel p;
+    p.title = "Mean weight per delay over the time the network learned";
+    p.xlabel = "learning time (s)";
+    p.ylabel = "mean weight";
+    p.legend = true;
+    const int colours[] = {plot::Red, plot::Green, plot::Blue, plot::Orange, plot::Purple};
+    int i = 0;
+    for (const auto& col : t.header()) {
+      if (col.rfind("delay_", 0) != 0) continue;
+      plot::Line l;
+      for (size_t r = 0; r < t.rows(); ++r)
+        l.x.push_back(t.number(r, "learn_time_s")), l.y.push_back(t.number(r, col));
+      l.colour = colours[i++ % 5];
+      l.label = col.substr(6) + " s";
+      p.lines.push_back(l);
+    }
+    f.panels.push_back(p);
+    plot::save_figure(f, out + "/fig11_mean_weights");
+    made.push_back(
+        {"fig11_mean_weights", "Fig. 11-12: development of the mean weight, one line per delay"});
+  }
+  return made;
+}
+
+ReportFigure figure_weight_growth(const std::string& predictive_run, const std::string& hebbian_run,
+                                  const std::string& out) {
+  plot::Figure f;
+  f.columns = 2, f.width = 1400, f.height = 550;
+  for (const auto& [run, name] :
+       {std::pair{predictive_run, "predictive Hebbian"}, {hebbian_run, "plain Hebbian"}}) {
+    const CsvTable t = CsvTable::read(run + "/weight_means.csv");
+    plot::Panel p;
+    p.title = std::string(name) + ": mean weight (over all delays)";
+    p.xlabel = "learning time (s)";
+    p.ylabel = "mean weight";
+    plot::Line l;
+    for (size_t r = 0; r < t.rows(); ++r) {
+      double sum = 0;
+      int n = 0;
+      for (const auto& col : t.header())
+        if (col.rfind("delay_", 0) == 0) sum += t.number(r, col), ++n;
+      l.x.push_back(t.number(r, "learn_time_s")), l.y.push_back(n ? sum / n : 0);
+    }
+    l.colour = plot::Blue, l.width = 2;
+    p.lines.push_back(l);
+    f.panels.push_back(p);
+  }
+  plot::save_figure(f, out + "/fig_weight_growth");
+  return {"fig_weight_growth",
+          "Predictive against plain Hebbian learning on the same demonstrations: the prediction "
+          "term bounds the "
+          "growth of the weights (note the scales)"};
+}
+
+std::vector<ReportFigure> figures_pixel_weights(const std::string& run, const std::string& out) {
+  const std::string npy = weights_file(run);
+  const NpyMatrix w = read_npy(npy);
+  const nlohmann::json side = read_json(fs::path(npy).replace_extension(".json").string());
+  const double delay = side["delays_s"][0].get<double>();
+  // The red counters with the largest weights to the shoulder-roll velocity.
+  std::map<std::string, double> strength;
+  std::set<size_t> roll;
+  for (size_t i = 0; i < side["columns"].size(); ++i)
+    if (side["columns"][i]["joint"] == "shoulder_roll") roll.insert(i);
+  for (size_t j = 0; j < side["rows"].size(); ++j) {
+    const auto& r = side["rows"][j];
+    const std::string ch = r["channel"];
+    if (r["signal"] != "pixels" || ch.rfind("red", 0) != 0 ||
+        std::abs(r["delay_s"].get<double>() - delay) > 1e-9)
+      continue;
+    for (size_t i : roll) strength[ch] += std::abs(w.at(j, i));
+  }
+  if (strength.size() < 2)
+    throw std::runtime_error("the weights of " + run + " have no red pixel counters");
+  std::vector<std::pair<double, std::string>> ranked;
+  for (const auto& [ch, s] : strength) ranked.push_back({-s, ch});
+  std::sort(ranked.begin(), ranked.end());
+  plot::Figure f;
+  f.columns = 2, f.width = 1200, f.height = 500;
+  for (int i = 0; i < 2; ++i)
+    f.panels.push_back(
+        weight_panel(w, side, "pixels", ranked[i].second, delay, "shoulder_roll", "px"));
+  share_scale(f.panels);
+  plot::save_figure(f, out + "/fig15_pixel_weights");
+  return {{"fig15_pixel_weights",
+           "Fig. 15: weights from the two red pixel counters with the strongest weights to "
+           "the shoulder-roll velocity (random-sphere study, delay " +
+               fmt::format("{}", delay) + " s)"}};
+}
+
+std::vector<ReportFigure> figures_counters(const std::string& dir, const std::string& out) {
+  std::vector<std::string> found;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".png" && name.find("counters") != std::string::npos &&
+        e.path().string().find("/report/") == std::string::npos)
+      found.push_back(e.path().string());
+  }
+  if (found.empty())
+    throw std::runtime_error("no pixel-counter visualisation (*counters*.png) under " + dir);
+  std::sort(found.begin(), found.end());
+  std::vector<ReportFigure> made;
+  for (size_t i = 0; i < found.size() && i < 3; ++i) {
+    const std::string name = fmt::format("fig16_counters_{}", i + 1);
+    fs::copy_file(found[i], out + "/" + name + ".png", fs::copy_options::overwrite_existing);
+    made.push_back(
+        {name,
+         "Fig. 16: the left-eye image with the pixel-counter regions and their counts (" +
+             fs::path(found[i]).filename().string() + ")",
+         false});
+  }
+  return made;
+}
+
+}  // namespace hebbsim

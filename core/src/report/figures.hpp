@@ -1,0 +1,30 @@
+// The report's figures, each from the files a run or a sweep wrote. Each returns what it
+// drew, or throws (std::runtime_error) saying which data is missing.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "report/report.hpp"
+
+namespace hebbsim {
+
+// Fig. 5: success per condition with Wilson intervals, beside the paper's figures.
+ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out);
+// Fig. 6-8: arm and neck joints of the successful attempts of `phase`, by target, with the
+// takeover marked; the hand's x-y paths, teacher (training) against robot (phase).
+std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,
+                                               const std::string& out);
+// Fig. 9-12: weights from the encoders to the elbow velocity at the shortest and longest
+// delay; the mean weight per delay over the training time.
+std::vector<ReportFigure> figures_weights(const std::string& run, const std::string& out);
+// Predictive against plain Hebbian: mean weight over the training time.
+ReportFigure figure_weight_growth(const std::string& predictive_run, const std::string& hebbian_run,
+                                  const std::string& out);
+// Fig. 15: weights from the two strongest red pixel counters to the shoulder-roll velocity.
+std::vector<ReportFigure> figures_pixel_weights(const std::string& run, const std::string& out);
+// Fig. 16: the counters' visualisations a run wrote (eye images with regions and counts).
+std::vector<ReportFigure> figures_counters(const std::string& dir, const std::string& out);
+
+}  // namespace hebbsim

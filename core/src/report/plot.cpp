@@ -1,0 +1,189 @@
+#include "report/plot.hpp"
+
+#include <plplot/plstream.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+namespace hebbsim::plot {
+
+namespace {
+
+void set_palette(plstream& pls) {
+  const int rgb[][3] = {{255, 255, 255}, {0, 0, 0},       {200, 30, 30}, {0, 160, 200},
+                        {30, 150, 60},   {128, 128, 128}, {230, 130, 0}, {130, 60, 160},
+                        {40, 80, 200},   {210, 210, 210}};
+  pls.scmap0n(16);
+  for (int i = 0; i < 10; ++i) pls.scol0(i, rgb[i][0], rgb[i][1], rgb[i][2]);
+  // Colour map 1 for heat maps: blue (negative) - white - red (positive).
+  PLFLT pos[] = {0.0, 0.5, 1.0}, r[] = {0.15, 1.0, 0.75}, g[] = {0.3, 1.0, 0.1},
+        b[] = {0.75, 1.0, 0.1};
+  pls.scmap1n(256);
+  pls.scmap1l(true, 3, pos, r, g, b, nullptr);
+}
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  void add(double v) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  void finish(double given_lo, double given_hi, double pad) {
+    if (!std::isfinite(lo)) lo = 0, hi = 1;
+    if (hi - lo < 1e-12) lo -= 0.5, hi += 0.5;
+    double margin = (hi - lo) * pad;
+    lo -= margin, hi += margin;
+    if (!std::isnan(given_lo)) lo = given_lo;
+    if (!std::isnan(given_hi)) hi = given_hi;
+  }
+};
+
+void draw_panel(plstream& pls, const Panel& p) {
+  pls.adv(0);
+  pls.vsta();
+  Range x, y;
+  for (const Line& l : p.lines) {
+    for (double v : l.x) x.add(v);
+    for (double v : l.y) y.add(v);
+  }
+  for (const Bar& b : p.bars) {
+    x.add(b.x - p.bar_width), x.add(b.x + p.bar_width);
+    y.add(0), y.add(b.height), y.add(b.hi);
+  }
+  for (const Marker& m : p.markers) x.add(m.x), y.add(m.y);
+  if (!p.heat.z.empty())
+    x.add(p.heat.xmin), x.add(p.heat.xmax), y.add(p.heat.ymin), y.add(p.heat.ymax);
+  for (double v : p.vlines) x.add(v);
+  const double pad = p.heat.z.empty() ? 0.04 : 0.0;
+  x.finish(p.xmin, p.xmax, p.bars.empty() ? pad : 0.0);
+  y.finish(p.ymin, p.ymax, pad);
+  pls.wind(x.lo, x.hi, y.lo, y.hi);
+
+  if (!p.heat.z.empty()) {
+    const size_t rows = p.heat.z.size(), cols = p.heat.z[0].size();
+    std::vector<std::vector<PLFLT>> data(cols, std::vector<PLFLT>(rows));  // PLplot wants [x][y]
+    double zmin = p.heat.zmin, zmax = p.heat.zmax;
+    if (zmin == zmax) {
+      double m = 0;
+      for (const auto& row : p.heat.z)
+        for (double v : row) m = std::max(m, std::abs(v));
+      zmin = -std::max(m, 1e-12), zmax = std::max(m, 1e-12);  // symmetric: white is zero
+    }
+    for (size_t r = 0; r < rows; ++r)
+      for (size_t c = 0; c < cols; ++c) data[c][r] = p.heat.z[r][c];
+    std::vector<const PLFLT*> ptrs;
+    for (const auto& col : data) ptrs.push_back(col.data());
+    pls.image(ptrs.data(), static_cast<PLINT>(cols), static_cast<PLINT>(rows), p.heat.xmin,
+              p.heat.xmax, p.heat.ymin, p.heat.ymax, zmin, zmax, p.heat.xmin, p.heat.xmax,
+              p.heat.ymin, p.heat.ymax);
+  }
+  for (const Bar& b : p.bars) {
+    PLFLT bx[] = {b.x - p.bar_width / 2, b.x - p.bar_width / 2, b.x + p.bar_width / 2,
+                  b.x + p.bar_width / 2};
+    PLFLT by[] = {0, b.height, b.height, 0};
+    pls.col0(b.colour);
+    pls.fill(4, bx, by);
+    if (b.lo <= b.hi) {
+      pls.col0(Black);
+      pls.width(1.5);
+      pls.join(b.x, b.lo, b.x, b.hi);
+      pls.join(b.x - 0.1, b.lo, b.x + 0.1, b.lo);
+      pls.join(b.x - 0.1, b.hi, b.x + 0.1, b.hi);
+    }
+  }
+  for (double v : p.vlines) {
+    pls.col0(Grey);
+    pls.width(2.0);
+    pls.lsty(1);
+    pls.join(v, y.lo, v, y.hi);
+  }
+  for (const Line& l : p.lines) {
+    if (l.x.size() < 2) continue;
+    pls.col0(l.colour);
+    pls.lsty(l.style);
+    pls.width(l.width);
+    pls.line(static_cast<PLINT>(l.x.size()), l.x.data(), l.y.data());
+  }
+  pls.lsty(1);
+  pls.width(1.0);
+  for (const Marker& m : p.markers) {
+    pls.col0(m.colour);
+    PLFLT mx = m.x, my = m.y;
+    pls.schr(0, 1.6);
+    pls.string(1, &mx, &my, "◆");
+    pls.schr(0, 1.0);
+  }
+  pls.col0(Black);
+  if (!p.xticks.empty()) {
+    pls.box("bc", 0, 0, "bcnstgv", 0, 0);
+    for (size_t i = 0; i < p.xticks.size(); ++i)
+      pls.mtex("b", 1.2, (static_cast<double>(i + 1) - x.lo) / (x.hi - x.lo), 0.5,
+               p.xticks[i].c_str());
+  } else {
+    pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
+  }
+  pls.lab(p.xlabel.c_str(), p.ylabel.c_str(), p.title.c_str());
+
+  if (p.legend) {
+    std::vector<PLINT> opts, colours, styles, symbol_colours, symbol_numbers;
+    std::vector<PLFLT> widths, scales;
+    std::vector<std::string> texts;
+    std::vector<const char*> symbols;
+    for (const Line& l : p.lines) {
+      if (l.label.empty() || std::find(texts.begin(), texts.end(), l.label) != texts.end())
+        continue;
+      texts.push_back(l.label);
+      opts.push_back(PL_LEGEND_LINE);
+      colours.push_back(l.colour), styles.push_back(l.style), widths.push_back(l.width);
+      symbol_colours.push_back(0), symbol_numbers.push_back(0), scales.push_back(0),
+          symbols.push_back("");
+    }
+    for (const Marker& m : p.markers) {
+      if (m.label.empty() || std::find(texts.begin(), texts.end(), m.label) != texts.end())
+        continue;
+      texts.push_back(m.label);
+      opts.push_back(PL_LEGEND_SYMBOL);
+      colours.push_back(0), styles.push_back(1), widths.push_back(1);
+      symbol_colours.push_back(m.colour), symbol_numbers.push_back(1), scales.push_back(1.2);
+      symbols.push_back("◆");
+    }
+    if (!texts.empty()) {
+      std::vector<const char*> ctexts;
+      for (const auto& t : texts) ctexts.push_back(t.c_str());
+      std::vector<PLINT> text_colours(texts.size(), Black);
+      PLFLT w = 0, h = 0;
+      const PLINT n = static_cast<PLINT>(texts.size());
+      pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+                 PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.08,
+                 Background, Black, 1, 0, 0, n, opts.data(), 1.0, 0.8, 1.8, 0.0,
+                 text_colours.data(), ctexts.data(), nullptr, nullptr, nullptr, nullptr,
+                 colours.data(), styles.data(), widths.data(), symbol_colours.data(), scales.data(),
+                 symbol_numbers.data(), symbols.data());
+    }
+  }
+}
+
+void render(const Figure& f, const std::string& device, const std::string& file) {
+  auto pls = std::make_unique<plstream>();
+  pls->sdev(device.c_str());
+  pls->sfnam(file.c_str());
+  pls->spage(0, 0, f.width, f.height, 0, 0);
+  set_palette(*pls);
+  pls->ssub(f.columns, f.rows);
+  pls->init();
+  pls->sfont(PL_FCI_SANS, -1, -1);
+  for (const Panel& p : f.panels) draw_panel(*pls, p);
+  pls.reset();  // the destructor finishes the file
+  if (!std::filesystem::exists(file)) throw std::runtime_error("PLplot did not write " + file);
+}
+
+}  // namespace
+
+void save_figure(const Figure& figure, const std::string& path) {
+  render(figure, "pngcairo", path + ".png");
+  render(figure, "svg", path + ".svg");
+}
+
+}  // namespace hebbsim::plot

@@ -1,0 +1,63 @@
+// Declarative figures drawn with PLplot: describe panels (lines, bars with intervals,
+// markers, heat maps), then save_figure() renders them to PNG (cairo) and SVG.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace hebbsim::plot {
+
+// Palette indices (PLplot colour map 0).
+enum Colour { Background = 0, Black, Red, Cyan, Green, Grey, Orange, Purple, Blue, LightGrey };
+
+struct Line {
+  std::vector<double> x, y;
+  int colour = Black;
+  int style = 1;  // 1 solid, 2 dashed, ...
+  double width = 1.0;
+  std::string label;  // shown in the legend when not empty
+};
+
+struct Bar {
+  double x = 0, height = 0;
+  double lo = -1, hi = -1;  // interval; drawn when lo <= hi
+  int colour = Blue;
+};
+
+struct Marker {
+  double x = 0, y = 0;
+  int colour = Red;
+  std::string label;  // legend entry (the first marker with a label names them all)
+};
+
+struct Heatmap {
+  std::vector<std::vector<double>> z;  // z[row][col]: row along y, col along x
+  double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+  double zmin = 0, zmax = 0;  // equal: from the data
+};
+
+struct Panel {
+  std::string title, xlabel, ylabel;
+  double xmin = std::numeric_limits<double>::quiet_NaN(), xmax = xmin, ymin = xmin,
+         ymax = xmin;  // NaN: from data
+  std::vector<Line> lines;
+  std::vector<Bar> bars;
+  double bar_width = 0.6;
+  std::vector<std::string> xticks;  // labels at x = 1, 2, ... (bar charts)
+  std::vector<Marker> markers;
+  std::vector<double> vlines;  // grey vertical lines, e.g. the takeover time
+  Heatmap heat;
+  bool legend = false;
+};
+
+struct Figure {
+  int width = 1000, height = 700;
+  int columns = 1, rows = 1;
+  std::vector<Panel> panels;  // row by row
+};
+
+// Writes PATH.png and PATH.svg. Throws when PLplot cannot write them.
+void save_figure(const Figure& figure, const std::string& path);
+
+}  // namespace hebbsim::plot

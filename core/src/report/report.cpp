@@ -1,0 +1,154 @@
+#include "report/report.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "report/csv.hpp"
+#include "report/figures.hpp"
+#include "runner.hpp"
+
+namespace fs = std::filesystem;
+
+namespace hebbsim {
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+// The Markdown tables hebbsim writes, as HTML.
+std::string markdown_table_to_html(const std::string& md) {
+  std::ostringstream html;
+  std::istringstream in(md);
+  std::string line;
+  bool in_table = false, header = true;
+  while (std::getline(in, line)) {
+    if (line.rfind("|", 0) != 0) {
+      if (in_table) html << "</table>\n", in_table = false;
+      if (!line.empty()) html << "<p>" << html_escape(line) << "</p>\n";
+      continue;
+    }
+    if (line.find("|---") == 0) continue;
+    if (!in_table) html << "<table>\n", in_table = true, header = true;
+    html << "<tr>";
+    std::stringstream cells(line.substr(1));
+    std::string cell;
+    while (std::getline(cells, cell, '|')) {
+      size_t a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+      cell = a == std::string::npos ? "" : cell.substr(a, b - a + 1);
+      html << (header ? "<th>" : "<td>") << html_escape(cell) << (header ? "</th>" : "</td>");
+    }
+    html << "</tr>\n";
+    header = false;
+  }
+  if (in_table) html << "</table>\n";
+  return html.str();
+}
+
+}  // namespace
+
+std::vector<ReportFigure> write_report(const std::string& dir) {
+  const std::string out = dir + "/report";
+  fs::create_directories(out);
+  std::vector<ReportFigure> figures;
+  std::vector<std::string> notes;
+  std::string table_html;
+
+  auto attempt = [&](const std::string& what, const auto& draw) {
+    try {
+      for (ReportFigure& f : draw()) figures.push_back(f);
+    } catch (const std::exception& e) {
+      notes.push_back(what + ": not drawn (" + e.what() + ")");
+    }
+  };
+
+  if (fs::exists(dir + "/sweep.json")) {
+    auto sweep = nlohmann::json::parse(read_text(dir + "/sweep.json"));
+    table_html = markdown_table_to_html(read_text(dir + "/table.md"));
+    attempt("Fig. 5", [&] { return std::vector<ReportFigure>{figure_success(sweep, out)}; });
+    const std::string first_seed = "seed" + std::to_string(sweep["first_seed"].get<long long>());
+    const std::string tstudy = sweep["trajectories"]["study"].get<std::string>();
+    if (!tstudy.empty()) {
+      const std::string run = dir + "/runs/" + tstudy + "/" + first_seed;
+      const std::string phase = sweep["trajectories"]["phase"].get<std::string>();
+      attempt("trajectories", [&] { return figures_trajectories(run, phase, out); });
+      attempt("weights", [&] { return figures_weights(run, out); });
+      const std::string base = sweep["baseline"].get<std::string>();
+      if (!base.empty())
+        attempt("weight growth", [&] {
+          return std::vector<ReportFigure>{
+              figure_weight_growth(run, dir + "/runs/" + base + "/" + first_seed, out)};
+        });
+    }
+    const std::string pstudy = sweep["pixel_weights"].get<std::string>();
+    if (!pstudy.empty())
+      attempt("Fig. 15", [&] {
+        return figures_pixel_weights(dir + "/runs/" + pstudy + "/" + first_seed, out);
+      });
+  } else if (fs::exists(dir + "/summary.json")) {
+    auto summary = nlohmann::json::parse(read_text(dir + "/summary.json"));
+    std::ostringstream md;
+    md << "| phase | k/n | success | Wilson 95 % |\n|---|---|---|---|\n";
+    std::string test_phase;
+    for (const auto& p : summary["phases"]) {
+      md << fmt::format("| {} | {}/{} | {:.1f} % | {:.1f}–{:.1f} % |\n",
+                        p["name"].get<std::string>(), p["successes"].get<int>(),
+                        p["attempts"].get<int>(), 100 * p["success_rate"].get<double>(),
+                        100 * p["wilson95"][0].get<double>(), 100 * p["wilson95"][1].get<double>());
+      test_phase = p["name"].get<std::string>();  // the last phase: usually the test
+    }
+    table_html = markdown_table_to_html(md.str());
+    attempt("trajectories", [&] { return figures_trajectories(dir, test_phase, out); });
+    attempt("weights", [&] { return figures_weights(dir, out); });
+  } else {
+    throw std::runtime_error(dir + " holds neither a sweep (sweep.json) nor a run (summary.json)");
+  }
+  attempt("counters", [&] { return figures_counters(dir, out); });
+
+  std::ostringstream html;
+  html << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>hebbsim report</title>\n"
+       << "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}img{max-width:100%;"
+       << "border:1px solid #ddd}table{border-collapse:collapse}td,th{border:1px solid "
+          "#bbb;padding:4px 8px}"
+       << "figure{margin:2em 0}</style></head><body>\n<h1>hebbsim report</h1>\n<p>"
+       << html_escape(dir) << "</p>\n<h2>Results</h2>\n"
+       << table_html << "\n";
+  for (const ReportFigure& f : figures)
+    html << "<figure><img src=\"" << f.file << ".png\" alt=\"" << html_escape(f.caption)
+         << "\"><figcaption>" << html_escape(f.caption)
+         << (f.has_svg ? " (<a href=\"" + f.file + ".svg\">SVG</a>)" : std::string())
+         << "</figcaption></figure>\n";
+  if (!notes.empty()) {
+    html << "<h2>Not drawn</h2><ul>";
+    for (const auto& n : notes) html << "<li>" << html_escape(n) << "</li>";
+    html << "</ul>\n";
+  }
+  html << "</body></html>\n";
+  write_file_atomically(out + "/index.html", html.str());
+  return figures;
+}
+
+}  // namespace hebbsim
