@@ -86,6 +86,7 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
     throw ConfigError(plugins.where(),
                       "plugins must be a map of instance name to {plugin: ..., params: ...}");
   for (const auto& [name, entry] : plugins.entries()) {
+    if (entry.is_null()) continue;  // `name: null` removes an instance a base file declared
     const std::string owner = "plugin instance '" + name + "'";
     check_keys(entry, {"plugin", "rate_hz", "params"}, owner);
     const Node& type = entry.at("plugin");

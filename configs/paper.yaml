@@ -1,0 +1,52 @@
+# The paper's results table: `hebbsim sweep configs/paper.yaml --seeds 5 --jobs 2 --out out/paper`.
+# Seeds are replicates (teacher variability, cube positions, target order). The reported seeds
+# start at 1000; parameters were chosen on seeds below 100 (docs/parameters.md).
+sweep: paper
+seeds: 5
+first_seed: 1000
+studies:
+  d40_nohyp:
+    experiment: pairs/d40_nohyp.yaml
+    conditions:
+      condition1: {phase: test, label: "d=40 mm, no hypothesis, 4 s", paper: 0.925}
+      condition2: {phase: test_2s, label: "d=40 mm, no hypothesis, 2 s", paper_note: "sharp drop"}
+  d40_hyp:
+    experiment: pairs/d40_hyp.yaml
+    conditions:
+      condition3: {phase: test, label: "d=40 mm, hypothesis, 4 s"}
+      condition4: {phase: test_2s, label: "d=40 mm, hypothesis, 2 s", paper_note: "condition 2 + 29.2 points"}
+  d20_nohyp:
+    experiment: pairs/d20_nohyp.yaml
+    conditions:
+      condition5: {phase: test, label: "d=20 mm, no hypothesis, 4 s"}
+      condition6: {phase: test_2s, label: "d=20 mm, no hypothesis, 2 s"}
+  d20_hyp:
+    experiment: pairs/d20_hyp.yaml
+    conditions:
+      condition7: {phase: test, label: "d=20 mm, hypothesis, 4 s"}
+      condition8: {phase: test_2s, label: "d=20 mm, hypothesis, 2 s"}
+  two_button:
+    experiment: two_button.yaml
+    weights_from: d40_nohyp          # condition 1's trained weights, same seed
+    weights_file: weights_train.npy
+    set: ["phases.train.attempts=0"]
+    conditions:
+      two_button_4s: {phase: test_buttons_4s, label: "two-button task, 4 s", paper: 1.0}
+      two_button_2s: {phase: test_buttons_2s, label: "two-button task, 2 s", paper: 1.0}
+      after_two_button: {phase: test_pushing, label: "condition 1 after learning two-button", paper: 0.821}
+  random_sphere:
+    experiment: random_sphere.yaml
+    conditions:
+      random_sphere: {phase: test, label: "condition 1 with a random red sphere", paper: 0.925}
+  vision_only:
+    experiment: vision_only.yaml
+    conditions:
+      vision_only: {phase: test, label: "condition 1, vision input only", paper: 0.90}
+  hebbian:
+    experiment: hebbian.yaml
+    conditions:
+      hebbian: {phase: test, label: "condition 1, plain Hebbian rule (not in the paper)"}
+report:
+  trajectories: {study: d40_nohyp, phase: test}
+  pixel_weights: random_sphere
+  baseline: hebbian
