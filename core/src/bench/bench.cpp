@@ -10,7 +10,7 @@ Figures bench_render();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
-      {"config", "load and validate the default experiment (ms per load)", bench_config},
+      {"config", "load and merge a two-file experiment with an override (loads/s)", bench_config},
       {"render", "render the left eye (320x240) and count its pixels (frames/s, one core)", bench_render},
   };
 }
