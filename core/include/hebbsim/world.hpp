@@ -5,10 +5,11 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hebbsim {
@@ -32,8 +33,8 @@ struct ObjectSpec {
   Shape shape = Shape::Box;  // Box or Sphere
   Eigen::Vector3d size{0.04, 0.04, 0.04};
   Rgba rgba{1, 0, 0, 1};
-  double mass = 0.1;  // kg; ignored when fixed
-  bool fixed = false;  // static: does not move, still collides
+  double mass = 0.1;     // kg; ignored when fixed
+  bool fixed = false;    // static: does not move, still collides
   bool collides = true;  // false: visual only (a target marker, a distractor)
   double friction = 0.5;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // where a reset puts it
@@ -56,9 +57,9 @@ struct Image {
 };
 
 struct Contact {
-  int object = -1;      // object id
-  std::string link;     // robot link touching it ("palm", "finger", "forearm", ...) or "table"
-  double force = 0.0;   // normal force, N
+  int object = -1;     // object id
+  std::string link;    // robot link touching it ("palm", "finger", "forearm", ...) or "table"
+  double force = 0.0;  // normal force, N
 };
 
 class World {
@@ -70,12 +71,17 @@ class World {
 
   // ---- Joints: arm (7), neck (3), eyes (2); see scenes/icub_table.yaml ----
   virtual const std::vector<std::string>& joint_names() const = 0;
-  virtual int joint_index(const std::string& name) const = 0;  // throws when unknown
-  virtual double joint_angle(int joint) const = 0;               // rad
-  virtual double joint_velocity(int joint) const = 0;            // rad/s
+  virtual int joint_index(const std::string& name) const = 0;           // throws when unknown
+  virtual double joint_angle(int joint) const = 0;                      // rad
+  virtual double joint_velocity(int joint) const = 0;                   // rad/s
   virtual std::pair<double, double> joint_limits(int joint) const = 0;  // rad
   // Velocity to hold from the next physics step on; clamped at the joint limits.
   virtual void command_velocity(int joint, double rad_per_s) = 0;
+  // A joint's rotation axis now: a point on it and its unit direction, world frame
+  // (for controllers such as the gaze that need more than the hand's Jacobian).
+  virtual std::pair<Eigen::Vector3d, Eigen::Vector3d> joint_axis(int /*joint*/) const {
+    throw std::logic_error("this world does not report joint axes");
+  }
 
   // ---- Kinematics ----
   virtual Eigen::Isometry3d hand_pose() const = 0;  // palm frame in world

@@ -1,0 +1,260 @@
+#include "world/contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hebbsim::world {
+
+using SimTK::Transform;
+using SimTK::Vec3;
+
+namespace {
+
+Vec3 corner(const Vec3& half, int i) {
+  return {(i & 1) ? half[0] : -half[0], (i & 2) ? half[1] : -half[1], (i & 4) ? half[2] : -half[2]};
+}
+
+}  // namespace
+
+ContactModel::ContactModel(const SimTK::SimbodyMatterSubsystem& matter, ContactParams params,
+                           TablePlane table, double floor_z, double floor_friction)
+    : matter_(matter),
+      params_(params),
+      table_(table),
+      floor_z_(floor_z),
+      floor_friction_(floor_friction) {}
+
+ContactModel::Kin ContactModel::kinematics_of_body(const SimTK::State& state, int index) const {
+  const Body& b = bodies_[index];
+  if (!b.dynamic) return {b.pose, SimTK::SpatialVec(Vec3(0), Vec3(0))};
+  const SimTK::MobilizedBody& m = matter_.getMobilizedBody(b.body);
+  return {m.getBodyTransform(state), m.getBodyVelocity(state)};
+}
+
+ContactModel::Kin ContactModel::kinematics_of_mobod(const SimTK::State& state,
+                                                    SimTK::MobilizedBodyIndex body) const {
+  const SimTK::MobilizedBody& m = matter_.getMobilizedBody(body);
+  return {m.getBodyTransform(state), m.getBodyVelocity(state)};
+}
+
+void ContactModel::set_robot(std::vector<RobotSphere> spheres) {
+  robot_ = std::move(spheres);
+  groups_.clear();
+  for (int s = 0; s < static_cast<int>(robot_.size()); ++s) {
+    if (groups_.empty() || groups_.back().body != robot_[s].body)
+      groups_.push_back({robot_[s].body, s, 0, Vec3(0), 0});
+    groups_.back().count++;
+  }
+  for (Group& g : groups_) {
+    Vec3 sum(0);
+    for (int s = g.first; s < g.first + g.count; ++s) sum += robot_[s].center;
+    g.center = sum / g.count;
+    for (int s = g.first; s < g.first + g.count; ++s)
+      g.radius = std::max(g.radius, (robot_[s].center - g.center).norm() + robot_[s].radius);
+  }
+}
+
+Vec3 ContactModel::velocity_at(const Kin& k, const Vec3& p) {
+  return k.V[1] + k.V[0] % (p - k.X.p());
+}
+
+Vec3 ContactModel::sphere_center(const SimTK::State& state, int sphere) const {
+  return matter_.getMobilizedBody(robot_[sphere].body).getBodyTransform(state) *
+         robot_[sphere].center;
+}
+
+void ContactModel::finish(ContactPoint& c, const Vec3& v_rel, double mu) const {
+  const double vn = ~v_rel * c.normal;
+  c.normal_force = std::max(0.0, params_.stiffness * c.depth - params_.damping * vn);
+  const Vec3 vt = v_rel - vn * c.normal;
+  const double speed = vt.norm();
+  c.force = c.normal_force * c.normal -
+            (mu * c.normal_force / std::max(speed, params_.transition_velocity)) * vt;
+}
+
+void ContactModel::planes(const SimTK::State& state, int index,
+                          std::vector<ContactPoint>& out) const {
+  const Body& b = bodies_[index];
+  const Kin k = kinematics_of_body(state, index);
+  const double mu_table = std::sqrt(b.friction * table_.friction);
+  const double mu_floor = std::sqrt(b.friction * floor_friction_);
+  auto touch = [&](const Vec3& p, double bottom, ContactPoint::Other kind) {
+    const bool table = kind == ContactPoint::Other::Table;
+    const double plane = table ? table_.top : floor_z_;
+    const double depth = plane - bottom;
+    if (depth <= 0) return;
+    // Only the top of the table pushes up: an object below its edge falls on.
+    if (table && (depth > table_.thickness || p[0] < table_.x_min || p[0] > table_.x_max ||
+                  p[1] < table_.y_min || p[1] > table_.y_max))
+      return;
+    ContactPoint c;
+    c.object = index;
+    c.other_kind = kind;
+    c.point = Vec3(p[0], p[1], plane);
+    c.normal = Vec3(0, 0, 1);
+    c.depth = depth;
+    finish(c, velocity_at(k, c.point), table ? mu_table : mu_floor);
+    out.push_back(c);
+  };
+  if (b.shape == Shape::Sphere) {
+    const Vec3& p = k.X.p();
+    for (auto kind : {ContactPoint::Other::Table, ContactPoint::Other::Floor})
+      touch(p, p[2] - b.half[0], kind);
+    return;
+  }
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 p = k.X * corner(b.half, i);
+    for (auto kind : {ContactPoint::Other::Table, ContactPoint::Other::Floor}) touch(p, p[2], kind);
+  }
+}
+
+void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& sphere_kin,
+                                  int index, const Kin& kin, ContactPoint::Other kind, int other,
+                                  double mu, std::vector<ContactPoint>& out) const {
+  const Body& b = bodies_[index];
+  ContactPoint c;
+  c.object = index;
+  c.other_kind = kind;
+  c.other = other;
+  if (b.shape == Shape::Sphere) {
+    const Vec3 d = kin.X.p() - center;
+    const double dist = d.norm();
+    c.depth = radius + b.half[0] - dist;
+    if (c.depth <= 0 || dist < 1e-12) return;
+    c.normal = d / dist;
+    c.point = kin.X.p() - b.half[0] * c.normal;
+  } else {
+    const Vec3 l = ~kin.X * center;  // sphere centre in the box frame
+    Vec3 q;
+    for (int i = 0; i < 3; ++i) q[i] = std::clamp(l[i], -b.half[i], b.half[i]);
+    const Vec3 gap = l - q;
+    const double dist = gap.norm();
+    Vec3 outward;  // box frame, out of the box towards the sphere
+    if (dist > 1e-12) {
+      c.depth = radius - dist;
+      if (c.depth <= 0) return;
+      outward = gap / dist;
+    } else {  // the centre is inside: leave through the nearest face
+      int axis = 0;
+      double least = SimTK::Infinity;
+      for (int i = 0; i < 3; ++i) {
+        const double room = b.half[i] - std::abs(l[i]);
+        if (room < least) least = room, axis = i;
+      }
+      outward = Vec3(0);
+      outward[axis] = l[axis] >= 0 ? 1 : -1;
+      q[axis] = outward[axis] * b.half[axis];
+      c.depth = radius + least;
+    }
+    c.normal = -(kin.X.R() * outward);
+    c.point = kin.X * q;
+  }
+  finish(c, velocity_at(kin, c.point) - velocity_at(sphere_kin, c.point), mu);
+  out.push_back(c);
+}
+
+void ContactModel::box_against_box(int a, const Kin& ka, int b, const Kin& kb,
+                                   std::vector<ContactPoint>& out) const {
+  const double mu = std::sqrt(bodies_[a].friction * bodies_[b].friction);
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 p = ka.X * corner(bodies_[a].half, i);
+    const Vec3 l = ~kb.X * p;
+    const Vec3& h = bodies_[b].half;
+    int axis = -1;
+    double least = SimTK::Infinity;
+    for (int j = 0; j < 3; ++j) {
+      const double room = h[j] - std::abs(l[j]);
+      if (room <= 0) {
+        axis = -1;
+        break;
+      }
+      if (room < least) least = room, axis = j;
+    }
+    if (axis < 0) continue;
+    Vec3 outward(0);
+    outward[axis] = l[axis] >= 0 ? 1 : -1;
+    ContactPoint c;
+    c.object = a;
+    c.other_kind = ContactPoint::Other::Object;
+    c.other = b;
+    c.point = p;
+    c.normal = kb.X.R() * outward;
+    c.depth = least;
+    finish(c, velocity_at(ka, p) - velocity_at(kb, p), mu);
+    out.push_back(c);
+  }
+}
+
+void ContactModel::evaluate(const SimTK::State& state, std::vector<ContactPoint>& out) const {
+  out.clear();
+  const int n = static_cast<int>(bodies_.size());
+  std::vector<Kin> kin;
+  kin.reserve(bodies_.size());
+  for (int i = 0; i < n; ++i) kin.push_back(kinematics_of_body(state, i));
+  std::vector<Kin> robot_kin;
+  if (n > 0)
+    for (const Group& g : groups_) robot_kin.push_back(kinematics_of_mobod(state, g.body));
+  for (int i = 0; i < n; ++i) {
+    if (bodies_[i].dynamic) planes(state, i, out);
+    const Body& b = bodies_[i];
+    const double reach = b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
+    for (size_t g = 0; g < groups_.size(); ++g) {
+      const Kin& kg = robot_kin[g];
+      if ((kg.X * groups_[g].center - kin[i].X.p()).norm() > groups_[g].radius + reach) continue;
+      for (int s = groups_[g].first; s < groups_[g].first + groups_[g].count; ++s)
+        sphere_against(kg.X * robot_[s].center, robot_[s].radius, kg, i, kin[i],
+                       ContactPoint::Other::Robot, s, b.friction, out);
+    }
+    for (int j = i + 1; j < n; ++j) {
+      if (!bodies_[i].dynamic && !bodies_[j].dynamic) continue;
+      const bool si = bodies_[i].shape == Shape::Sphere, sj = bodies_[j].shape == Shape::Sphere;
+      const double mu = std::sqrt(bodies_[i].friction * bodies_[j].friction);
+      if (si) {
+        // j pushed by sphere i along +normal.
+        sphere_against(kin[i].X.p(), bodies_[i].half[0], kin[i], j, kin[j],
+                       ContactPoint::Other::Object, i, mu, out);
+      } else if (sj) {
+        sphere_against(kin[j].X.p(), bodies_[j].half[0], kin[j], i, kin[i],
+                       ContactPoint::Other::Object, j, mu, out);
+      } else {
+        box_against_box(i, kin[i], j, kin[j], out);
+        box_against_box(j, kin[j], i, kin[i], out);
+      }
+    }
+  }
+}
+
+void ContactModel::robot_on_table(const SimTK::State& state, double margin,
+                                  std::vector<RobotTableContact>& out) const {
+  out.clear();
+  for (const Group& g : groups_) {
+    const Transform& X = matter_.getMobilizedBody(g.body).getBodyTransform(state);
+    if ((X * g.center)[2] - g.radius > table_.top + margin) continue;
+    for (int s = g.first; s < g.first + g.count; ++s) {
+      const Vec3 c = X * robot_[s].center;
+      const double depth = table_.top - (c[2] - robot_[s].radius);
+      if (depth <= -margin || depth > table_.thickness + robot_[s].radius) continue;
+      if (c[0] < table_.x_min || c[0] > table_.x_max || c[1] < table_.y_min || c[1] > table_.y_max)
+        continue;
+      out.push_back({s, Vec3(c[0], c[1], table_.top), depth});
+    }
+  }
+}
+
+void ContactModel::apply(const SimTK::State& state,
+                         SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
+  std::vector<ContactPoint> contacts;
+  evaluate(state, contacts);
+  auto push = [&](int index, const Vec3& point, const Vec3& force) {
+    const Body& b = bodies_[index];
+    if (!b.dynamic) return;
+    const Vec3 origin = matter_.getMobilizedBody(b.body).getBodyTransform(state).p();
+    body_forces[b.body] += SimTK::SpatialVec((point - origin) % force, force);
+  };
+  for (const ContactPoint& c : contacts) {
+    push(c.object, c.point, c.force);
+    if (c.other_kind == ContactPoint::Other::Object) push(c.other, c.point, -c.force);
+  }
+}
+
+}  // namespace hebbsim::world

@@ -1,0 +1,141 @@
+// Penalty contact between the robot's collision spheres, the objects, the table top and
+// the floor, as one Simbody custom force.
+//
+// Why not Simbody's CompliantContactSubsystem: it has no sphere-box tracker, and a cube as
+// a triangle mesh goes through the elastic-foundation model, whose stiffness depends on the
+// tessellation and which costs far more per step. The shapes here are few and simple
+// (spheres, boxes, two planes), so exact closest-point tests are cheap: box corners against
+// the planes, sphere against box / sphere / plane, box corners inside another box.
+//
+// Model per contact point: normal force f = max(0, k*depth + c*depth_rate), friction
+// -mu*f*v_t/max(|v_t|, v_eps) (Coulomb, viscous below v_eps), mu = sqrt(mu_a*mu_b).
+#pragma once
+
+#include <simbody/Simbody.h>
+
+#include <hebbsim/world.hpp>
+#include <string>
+#include <vector>
+
+namespace hebbsim::world {
+
+struct ContactParams {
+  double stiffness = 5000;            // N/m
+  double damping = 10;                // N s/m
+  double transition_velocity = 0.01;  // m/s
+};
+
+// A collision sphere on a robot link (kinematically driven: it pushes, it is not pushed).
+struct RobotSphere {
+  SimTK::MobilizedBodyIndex body;
+  SimTK::Vec3 center;  // in the body frame
+  double radius = 0;
+  std::string name;  // "palm", "finger", ...
+};
+
+// An object as the contact model sees it.
+struct Body {
+  Shape shape = Shape::Box;
+  SimTK::Vec3 half{0.02, 0.02, 0.02};  // box half extents; sphere: x = radius
+  double friction = 0.5;
+  bool dynamic = false;  // a free Simbody body; otherwise fixed at `pose`
+  SimTK::MobilizedBodyIndex body;
+  SimTK::Transform pose;  // fixed objects only
+};
+
+// The table top: a plane at height `top` over a rectangle (x, y limits).
+struct TablePlane {
+  double top = 0, thickness = 0.03, x_min = 0, x_max = 0, y_min = 0, y_max = 0, friction = 0.5;
+};
+
+// Who touches whom: `object` against another object, a robot sphere, the table or floor.
+struct ContactPoint {
+  enum class Other { Object, Robot, Table, Floor };
+  int object = -1;  // the body pushed along +normal
+  Other other_kind = Other::Table;
+  int other = -1;           // object index or robot sphere index
+  SimTK::Vec3 point;        // ground frame
+  SimTK::Vec3 normal;       // unit, from the other towards `object`
+  double depth = 0;         // m
+  double normal_force = 0;  // N, >= 0
+  SimTK::Vec3 force;        // on `object` (the other gets -force), ground frame
+};
+
+// A robot sphere on or just above the table (for the arm's force limit, not a force).
+struct RobotTableContact {
+  int sphere = -1;
+  SimTK::Vec3 point;
+  double depth = 0;  // < 0: a gap
+};
+
+class ContactModel {
+ public:
+  ContactModel(const SimTK::SimbodyMatterSubsystem& matter, ContactParams params, TablePlane table,
+               double floor_z, double floor_friction);
+
+  // Spheres of one body must be consecutive.
+  void set_robot(std::vector<RobotSphere> spheres);
+  std::vector<Body>& bodies() { return bodies_; }
+  const std::vector<Body>& bodies() const { return bodies_; }
+  const std::vector<RobotSphere>& robot() const { return robot_; }
+
+  // Every touching pair in this state (realized to Velocity).
+  void evaluate(const SimTK::State& state, std::vector<ContactPoint>& out) const;
+  // Robot spheres over the table top closer to it than `margin` (or in it).
+  void robot_on_table(const SimTK::State& state, double margin,
+                      std::vector<RobotTableContact>& out) const;
+  double stiffness() const { return params_.stiffness; }
+  // Add the contact forces to the dynamic bodies.
+  void apply(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
+
+  SimTK::Vec3 sphere_center(const SimTK::State& state, int sphere) const;
+
+ private:
+  struct Kin {
+    SimTK::Transform X;
+    SimTK::SpatialVec V;  // angular, linear (of the body origin), ground frame
+  };
+  Kin kinematics_of_body(const SimTK::State& state, int index) const;
+  // The robot's spheres grouped by body, with a bounding sphere to skip far-away bodies.
+  struct Group {
+    SimTK::MobilizedBodyIndex body;
+    int first = 0, count = 0;
+    SimTK::Vec3 center;  // body frame
+    double radius = 0;
+  };
+  Kin kinematics_of_mobod(const SimTK::State& state, SimTK::MobilizedBodyIndex body) const;
+  static SimTK::Vec3 velocity_at(const Kin& k, const SimTK::Vec3& p);
+  // Fill depth_rate-dependent force fields of `c` from the relative velocity.
+  void finish(ContactPoint& c, const SimTK::Vec3& v_rel, double mu) const;
+  void planes(const SimTK::State& state, int index, std::vector<ContactPoint>& out) const;
+  void sphere_against(const SimTK::Vec3& center, double radius, const Kin& sphere_kin, int index,
+                      const Kin& kin, ContactPoint::Other kind, int other, double mu,
+                      std::vector<ContactPoint>& out) const;
+  void box_against_box(int a, const Kin& ka, int b, const Kin& kb,
+                       std::vector<ContactPoint>& out) const;
+
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  ContactParams params_;
+  TablePlane table_;
+  double floor_z_;
+  double floor_friction_;
+  std::vector<RobotSphere> robot_;
+  std::vector<Group> groups_;
+  std::vector<Body> bodies_;
+};
+
+// The custom force handing the contact forces to Simbody.
+class ContactForce : public SimTK::Force::Custom::Implementation {
+ public:
+  explicit ContactForce(const ContactModel& model) : model_(model) {}
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+    model_.apply(state, body_forces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  const ContactModel& model_;
+};
+
+}  // namespace hebbsim::world

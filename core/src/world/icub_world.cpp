@@ -1,0 +1,658 @@
+#include "world/icub_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace hebbsim {
+namespace world {
+
+using SimTK::MobilizedBodyIndex;
+using SimTK::Transform;
+using SimTK::Vec3;
+
+namespace {
+
+// Robot spheres closer to the table than this are watched by the force limit (covers the
+// distance a link moves in one guard period at any plausible speed).
+constexpr double kGuardMargin = 0.01;
+
+Eigen::Isometry3d dh(double a, double d, double alpha, double theta) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
+  T.translate(Eigen::Vector3d(a, 0, d));  // Tz(d) Tx(a) commute
+  T.rotate(Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
+  return T;
+}
+
+Transform to_simtk(const Eigen::Isometry3d& X) {
+  SimTK::Mat33 R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = X.linear()(r, c);
+  return Transform(SimTK::Rotation(R, true),
+                   Vec3(X.translation().x(), X.translation().y(), X.translation().z()));
+}
+
+Eigen::Isometry3d from_simtk(const Transform& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out.linear()(r, c) = X.R().asMat33()(r, c);
+    out.translation()[r] = X.p()[r];
+  }
+  return out;
+}
+
+Eigen::Vector3d from_simtk(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Vec3 to_simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// A frame at `center` whose z axis runs from `from` to `to` (capsules, cylinders).
+Eigen::Isometry3d segment_frame(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = 0.5 * (from + to);
+  X.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (to - from).normalized())
+          .toRotationMatrix();
+  return X;
+}
+
+// Mass properties in the body frame from a centre of mass and principal moments given in
+// the root frame at the reference posture (X_ref = the body's pose there).
+SimTK::MassProperties mass_properties(double mass, const Eigen::Vector3d& com_ref,
+                                      const Eigen::Vector3d& moments,
+                                      const Eigen::Isometry3d& X_ref) {
+  const Eigen::Vector3d c = X_ref.inverse() * com_ref;
+  const Eigen::Matrix3d R = X_ref.linear().transpose();
+  Eigen::Matrix3d I = R * moments.asDiagonal() * R.transpose();
+  I += mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() -
+               c * c.transpose());  // about the body origin
+  SimTK::Mat33 M;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) M(r, k) = 0.5 * (I(r, k) + I(k, r));
+  return SimTK::MassProperties(mass, to_simtk(c), SimTK::Inertia(M));
+}
+
+SimTK::MassProperties object_mass(const ObjectSpec& spec) {
+  const double m = spec.mass;
+  if (spec.shape == Shape::Sphere) {
+    const double r = spec.size.x();
+    return SimTK::MassProperties(m, Vec3(0), SimTK::Inertia(0.4 * m * r * r));
+  }
+  const Eigen::Vector3d& s = spec.size;
+  return SimTK::MassProperties(m, Vec3(0),
+                               SimTK::Inertia(m / 12 * (s.y() * s.y() + s.z() * s.z()),
+                                              m / 12 * (s.x() * s.x() + s.z() * s.z()),
+                                              m / 12 * (s.x() * s.x() + s.y() * s.y())));
+}
+
+// Collision spheres covering a part, in the part's own frame (z along capsules), spaced
+// at most one radius apart so that the surface between them dips by under 14 % of r.
+std::vector<std::pair<Eigen::Vector3d, double>> cover_with_spheres(const scene::Part& part) {
+  std::vector<std::pair<Eigen::Vector3d, double>> out;
+  auto spread = [](double half_span, double r) {
+    std::vector<double> at;
+    const double room = std::max(0.0, half_span - r);
+    const int n = room <= 0 ? 1 : static_cast<int>(std::ceil(2 * room / r)) + 1;
+    for (int i = 0; i < n; ++i) at.push_back(n == 1 ? 0.0 : -room + 2 * room * i / (n - 1));
+    return at;
+  };
+  switch (part.shape) {
+    case Shape::Sphere:
+      out.push_back({Eigen::Vector3d::Zero(), part.radius});
+      break;
+    case Shape::Capsule:
+    case Shape::Cylinder: {
+      const double half = 0.5 * (part.to - part.from).norm();
+      for (double z : spread(half + part.radius, part.radius))
+        out.push_back({Eigen::Vector3d(0, 0, z), part.radius});
+      break;
+    }
+    case Shape::Box: {
+      const Eigen::Vector3d h = 0.5 * part.size;
+      const double r = h.minCoeff();
+      for (double x : spread(h.x(), r))
+        for (double y : spread(h.y(), r))
+          for (double z : spread(h.z(), r)) out.push_back({Eigen::Vector3d(x, y, z), r});
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+IcubWorld::IcubWorld(scene::Scene scene)
+    : scene_(std::move(scene)),
+      joint_names_(scene::joint_order()),
+      matter_(system_),
+      forces_(system_) {
+  commanded_.assign(joint_names_.size(), 0.0);
+  for (const scene::Camera& c : scene_.cameras) camera_specs_.push_back(c.spec);
+}
+
+IcubWorld::~IcubWorld() = default;
+
+void IcubWorld::require_built(const char* what) const {
+  if (!built_)
+    throw std::logic_error(std::string("World::") + what + " before the world was built");
+}
+
+void IcubWorld::check_joint(int joint) const {
+  if (joint < 0 || joint >= static_cast<int>(joint_names_.size()))
+    throw std::out_of_range("no joint " + std::to_string(joint) + " (there are " +
+                            std::to_string(joint_names_.size()) + ")");
+}
+
+void IcubWorld::check_object(int object) const {
+  if (object < 0 || object >= static_cast<int>(objects_.size()))
+    throw std::out_of_range("no object " + std::to_string(object) + " (there are " +
+                            std::to_string(objects_.size()) + ")");
+}
+
+const SimTK::State& IcubWorld::state() const {
+  require_built("state");
+  return integrator_->getState();
+}
+
+int IcubWorld::add_object(const ObjectSpec& spec) {
+  if (built_) throw std::logic_error("add_object('" + spec.name + "') after the world was built");
+  if (spec.shape != Shape::Box && spec.shape != Shape::Sphere)
+    throw std::invalid_argument("object '" + spec.name + "': only boxes and spheres are supported");
+  const bool bad_size =
+      spec.shape == Shape::Box ? !(spec.size.minCoeff() > 0) : !(spec.size.x() > 0);
+  if (bad_size) throw std::invalid_argument("object '" + spec.name + "': size must be positive");
+  if (!spec.fixed && spec.collides && !(spec.mass > 0))
+    throw std::invalid_argument("object '" + spec.name + "': a free object needs a positive mass");
+  if (!(spec.friction >= 0))
+    throw std::invalid_argument("object '" + spec.name + "': friction must be >= 0");
+  for (const Object& o : objects_)
+    if (o.spec.name == spec.name)
+      throw std::invalid_argument("object '" + spec.name + "' added twice");
+  Object o;
+  o.spec = spec;
+  o.static_pose = spec.pose;
+  objects_.push_back(o);
+  return static_cast<int>(objects_.size()) - 1;
+}
+
+void IcubWorld::build() {
+  if (built_) throw std::logic_error("World::build called twice");
+  const scene::Physics& ph = scene_.physics;
+  SimTK::Force::Gravity(forces_, matter_, to_simtk(ph.gravity));
+
+  // ---- Robot: one Pin per DH joint (rotation about the previous frame's z axis) ----
+  const int n_joints = static_cast<int>(joint_names_.size());
+  joints_.resize(n_joints);
+  joint_body_.resize(n_joints);
+  std::map<std::string, Eigen::Isometry3d> reference;  // link -> body pose at all joints 0
+  reference["ground"] = Eigen::Isometry3d::Identity();
+  std::map<std::string, MobilizedBodyIndex> body_of;
+  body_of["ground"] = SimTK::GroundIndex;
+  std::map<MobilizedBodyIndex, std::vector<int>> joints_moving;  // body -> joints, base first
+  for (int c = 0; c < static_cast<int>(scene_.chains.size()); ++c) {
+    const scene::Chain& chain = scene_.chains[c];
+    Eigen::Isometry3d prefix(scene_.base);  // base and welded links, into the first joint's parent
+    SimTK::MobilizedBody* parent = &matter_.updGround();
+    Eigen::Isometry3d parent_ref = Eigen::Isometry3d::Identity();
+    std::vector<int> upstream;
+    for (const scene::DhLink& l : chain.links) {
+      if (l.fixed) {
+        prefix = prefix * dh(l.a, l.d, l.alpha, *l.fixed + l.offset);
+        continue;
+      }
+      const int j = joint_index(l.joint);
+      const Eigen::Isometry3d X_PF = prefix * Eigen::AngleAxisd(l.offset, Eigen::Vector3d::UnitZ());
+      const Eigen::Isometry3d link = dh(l.a, l.d, l.alpha, 0.0);  // F (after the rotation) to body
+      const Eigen::Isometry3d ref = parent_ref * X_PF * link;
+      SimTK::Body::Rigid body(mass_properties(l.mass, l.com, l.inertia, ref));
+      Joint& joint = joints_[j];
+      joint.name = l.joint;
+      joint.chain = c;
+      joint.lower = l.lower;
+      joint.upper = l.upper;
+      joint.mobod =
+          SimTK::MobilizedBody::Pin(*parent, to_simtk(X_PF), body, to_simtk(link.inverse()));
+      joint.motion = SimTK::Motion::Steady(joint.mobod, 0.0);
+      joint_body_[j] = joint.mobod.getMobilizedBodyIndex();
+      upstream.push_back(j);
+      joints_moving[joint_body_[j]] = upstream;
+      reference[l.joint] = ref;
+      body_of[l.joint] = joint_body_[j];
+      parent = &joint.mobod;
+      parent_ref = ref;
+      prefix = Eigen::Isometry3d::Identity();
+    }
+  }
+  hand_body_ = body_of.at(scene_.hand_link);
+  hand_chain_ = joints_moving.at(hand_body_);
+  body_chain_ = joints_moving;
+
+  // ---- Contact: robot spheres, table, floor, objects ----
+  world::TablePlane table;
+  table.top = scene_.table.top;
+  table.thickness = scene_.table.thickness;
+  table.x_min = scene_.table.center.x() - 0.5 * scene_.table.size.x();
+  table.x_max = scene_.table.center.x() + 0.5 * scene_.table.size.x();
+  table.y_min = scene_.table.center.y() - 0.5 * scene_.table.size.y();
+  table.y_max = scene_.table.center.y() + 0.5 * scene_.table.size.y();
+  table.friction = scene_.table.friction;
+  contact_ = std::make_unique<ContactModel>(
+      matter_, ContactParams{ph.stiffness, ph.damping, ph.transition_velocity}, table,
+      scene_.floor.z, scene_.table.friction);
+
+  std::vector<RobotSphere> spheres;
+  for (const scene::Part& part : scene_.parts) {
+    const Eigen::Isometry3d shape_ref =
+        part.shape == Shape::Capsule || part.shape == Shape::Cylinder
+            ? segment_frame(part.from, part.to)
+            : Eigen::Isometry3d(Eigen::Translation3d(part.center));
+    PartOnBody p{part, body_of.at(part.link), reference.at(part.link).inverse() * shape_ref};
+    parts_.push_back(p);
+    if (part.contact.empty()) continue;
+    for (const auto& [center, radius] : cover_with_spheres(part))
+      spheres.push_back(
+          {p.body, to_simtk(Eigen::Vector3d(p.in_body * center)), radius, part.contact});
+  }
+  contact_->set_robot(std::move(spheres));
+
+  for (Object& o : objects_) {
+    if (!o.spec.collides) continue;
+    Body b;
+    b.shape = o.spec.shape;
+    b.half = o.spec.shape == Shape::Sphere ? Vec3(o.spec.size.x())
+                                           : to_simtk(Eigen::Vector3d(0.5 * o.spec.size));
+    b.friction = o.spec.friction;
+    b.dynamic = !o.spec.fixed;
+    if (b.dynamic) {
+      o.mobod = SimTK::MobilizedBody::Free(matter_.updGround(), Transform(),
+                                           SimTK::Body::Rigid(object_mass(o.spec)), Transform());
+      b.body = o.mobod.getMobilizedBodyIndex();
+    } else {
+      b.pose = to_simtk(o.spec.pose);
+    }
+    o.contact_index = static_cast<int>(contact_->bodies().size());
+    contact_->bodies().push_back(b);
+  }
+  SimTK::Force::Custom(forces_, new ContactForce(*contact_));
+
+  for (const scene::Camera& c : scene_.cameras)
+    camera_body_.push_back(c.link.empty() ? MobilizedBodyIndex() : body_of.at(c.link));
+
+  system_.realizeTopology();
+  default_state_ = system_.getDefaultState();
+  integrator_ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(system_, ph.step);
+  integrator_->setAllowInterpolation(false);
+  built_ = true;
+  reset();
+}
+
+void IcubWorld::reset() {
+  require_built("reset");
+  SimTK::State s = default_state_;  // nothing of the previous attempt survives
+  for (Joint& j : joints_) j.mobod.setAngle(s, scene_.posture.at(j.name));
+  system_.realize(s, SimTK::Stage::Position);
+  for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
+    objects_[i].static_pose = objects_[i].spec.pose;
+    if (objects_[i].contact_index >= 0 && !contact_->bodies()[objects_[i].contact_index].dynamic)
+      contact_->bodies()[objects_[i].contact_index].pose = to_simtk(objects_[i].spec.pose);
+    place_object(s, i, objects_[i].spec.pose);
+  }
+  s.setTime(0);
+  system_.realize(s, SimTK::Stage::Position);
+  system_.prescribeU(s);
+  system_.realize(s, SimTK::Stage::Velocity);
+  integrator_->initialize(s);
+  std::fill(commanded_.begin(), commanded_.end(), 0.0);
+  prescribed_.assign(joints_.size(), 0.0);
+  health_.clear();
+}
+
+void IcubWorld::place_object(SimTK::State& s, int object, const Eigen::Isometry3d& pose) {
+  Object& o = objects_[object];
+  if (!o.mobod.isEmptyHandle()) {
+    o.mobod.setQToFitTransform(s, to_simtk(pose));
+    o.mobod.setUToFitVelocity(s, SimTK::SpatialVec(Vec3(0), Vec3(0)));
+  }
+}
+
+void IcubWorld::prescribe(const std::vector<double>& rates) {
+  if (rates == prescribed_) return;
+  SimTK::State& s = integrator_->updAdvancedState();
+  for (size_t j = 0; j < joints_.size(); ++j) joints_[j].motion.setRate(s, rates[j]);
+  system_.realize(s, SimTK::Stage::Position);
+  system_.prescribeU(s);
+  system_.realize(s, SimTK::Stage::Velocity);
+  integrator_->reinitialize(SimTK::Stage::Velocity, false);
+  prescribed_ = rates;
+}
+
+std::vector<double> IcubWorld::guarded_rates(double h) const {
+  const SimTK::State& s = state();
+  std::vector<double> rates = commanded_;
+  auto clamp_to_limits = [&] {
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      const double q = joints_[j].mobod.getAngle(s);
+      rates[j] = std::clamp(rates[j], (joints_[j].lower - q) / h, (joints_[j].upper - q) / h);
+    }
+  };
+  clamp_to_limits();
+
+  // Force limit, as a torque-limited servo would have it: no robot sphere may sink deeper
+  // into the table or an object than the depth at which its contact force reaches the
+  // limit. Each sphere near or in contact gives a half-space g.u <= b in joint-velocity
+  // space (g: the sphere's approach speed per joint rate; b: the depth left over h).
+  const double max_depth = scene_.physics.arm_force_limit / contact_->stiffness();
+  struct HalfSpace {
+    Eigen::VectorXd g;
+    double b;
+  };
+  std::vector<HalfSpace> limits;
+  auto add = [&](int sphere, const Vec3& point, const Vec3& into, double depth) {
+    const std::vector<int>& chain = body_chain_.at(contact_->robot()[sphere].body);
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<long>(joints_.size()));
+    for (int j : chain) {
+      const auto [origin, axis] = joint_axis(j);
+      g[j] = axis.cross(from_simtk(point) - origin).dot(from_simtk(into));
+    }
+    if (g.squaredNorm() > 1e-12) limits.push_back({g, (max_depth - depth) / h});
+  };
+  std::vector<ContactPoint> points;
+  contact_->evaluate(s, points);
+  for (const ContactPoint& c : points)
+    if (c.other_kind == ContactPoint::Other::Robot) add(c.other, c.point, c.normal, c.depth);
+  std::vector<RobotTableContact> table;
+  contact_->robot_on_table(s, kGuardMargin, table);
+  for (const RobotTableContact& c : table) add(c.sphere, c.point, Vec3(0, 0, -1), c.depth);
+  if (limits.empty()) return rates;
+
+  Eigen::Map<Eigen::VectorXd> u(rates.data(), static_cast<long>(rates.size()));
+  for (int sweep = 0; sweep < 8; ++sweep) {
+    bool changed = false;
+    for (const HalfSpace& l : limits) {
+      const double excess = l.g.dot(u) - l.b;
+      if (excess <= 0) continue;
+      u -= l.g * (excess / l.g.squaredNorm());
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  clamp_to_limits();
+  return rates;
+}
+
+void IcubWorld::step(double dt) {
+  require_built("step");
+  if (!(dt >= 0) || !std::isfinite(dt)) throw std::invalid_argument("World::step: bad dt");
+  if (!health_.empty()) return;  // a broken state stays put until the next reset
+  const double guard = scene_.physics.guard_period;
+  const double end = state().getTime() + dt;
+  try {
+    while (state().getTime() < end - 1e-9) {
+      const double h = std::min(guard, end - state().getTime());
+      prescribe(guarded_rates(h));
+      integrator_->stepTo(state().getTime() + h);
+      health_ = check_health();
+      if (!health_.empty()) return;
+    }
+  } catch (const std::exception& e) {
+    health_ = std::string("the physics failed: ") + e.what();
+  }
+}
+
+std::string IcubWorld::check_health() const {
+  const SimTK::State& s = state();
+  for (int i = 0; i < s.getNQ(); ++i)
+    if (!std::isfinite(s.getQ()[i]))
+      return "NaN in the joint/object positions at t=" + std::to_string(s.getTime());
+  for (int i = 0; i < s.getNU(); ++i)
+    if (!std::isfinite(s.getU()[i]))
+      return "NaN in the velocities at t=" + std::to_string(s.getTime());
+  for (const Object& o : objects_) {
+    if (o.mobod.isEmptyHandle()) continue;
+    const double speed = o.mobod.getBodyOriginVelocity(s).norm();
+    if (speed > scene_.physics.max_speed) {
+      std::ostringstream msg;
+      msg << "blow-up: object '" << o.spec.name << "' moves at " << speed << " m/s (limit "
+          << scene_.physics.max_speed << ") at t=" << s.getTime();
+      return msg.str();
+    }
+  }
+  return "";
+}
+
+std::string IcubWorld::health() const { return health_; }
+
+double IcubWorld::time() const { return state().getTime(); }
+
+int IcubWorld::joint_index(const std::string& name) const {
+  for (size_t i = 0; i < joint_names_.size(); ++i)
+    if (joint_names_[i] == name) return static_cast<int>(i);
+  std::string hint = closest_match(name, joint_names_);
+  throw std::invalid_argument("unknown joint '" + name + "'" +
+                              (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+}
+
+double IcubWorld::joint_angle(int joint) const {
+  check_joint(joint);
+  return joints_[joint].mobod.getAngle(state());
+}
+
+double IcubWorld::joint_velocity(int joint) const {
+  check_joint(joint);
+  return joints_[joint].mobod.getRate(state());
+}
+
+std::pair<double, double> IcubWorld::joint_limits(int joint) const {
+  check_joint(joint);
+  if (!built_) {
+    for (const scene::Chain& c : scene_.chains)
+      for (const scene::DhLink& l : c.links)
+        if (!l.fixed && l.joint == joint_names_[joint]) return {l.lower, l.upper};
+  }
+  return {joints_[joint].lower, joints_[joint].upper};
+}
+
+void IcubWorld::command_velocity(int joint, double rad_per_s) {
+  check_joint(joint);
+  if (!std::isfinite(rad_per_s))
+    throw std::invalid_argument("command_velocity(" + joint_names_[joint] +
+                                "): not a finite number");
+  commanded_[joint] = rad_per_s;
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint) const {
+  check_joint(joint);
+  const SimTK::MobilizedBody::Pin& m = joints_[joint].mobod;
+  const Transform X_GF =
+      m.getParentMobilizedBody().getBodyTransform(state()) * m.getDefaultInboardFrame();
+  return {from_simtk(X_GF.p()), from_simtk(Vec3(X_GF.z()))};
+}
+
+Eigen::Isometry3d IcubWorld::body_pose(MobilizedBodyIndex body) const {
+  return from_simtk(matter_.getMobilizedBody(body).getBodyTransform(state()));
+}
+
+Eigen::Isometry3d IcubWorld::hand_pose() const { return body_pose(hand_body_); }
+
+Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints) const {
+  const Eigen::Vector3d p = hand_pose().translation();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, static_cast<long>(joints.size()));
+  for (size_t k = 0; k < joints.size(); ++k) {
+    check_joint(joints[k]);
+    if (std::find(hand_chain_.begin(), hand_chain_.end(), joints[k]) == hand_chain_.end()) continue;
+    const auto [origin, axis] = joint_axis(joints[k]);
+    J.block<3, 1>(0, static_cast<long>(k)) = axis.cross(p - origin);
+    J.block<3, 1>(3, static_cast<long>(k)) = axis;
+  }
+  return J;
+}
+
+Eigen::Isometry3d IcubWorld::camera_pose(const std::string& camera) const {
+  for (size_t i = 0; i < scene_.cameras.size(); ++i) {
+    const scene::Camera& c = scene_.cameras[i];
+    if (c.spec.name != camera) continue;
+    if (camera_body_.size() > i && camera_body_[i].isValid()) return body_pose(camera_body_[i]);
+    // Fixed camera: z towards the target, x to the image's right (z x up), y down.
+    const Eigen::Vector3d z = (c.look_at - c.position).normalized();
+    Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+    if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitY();
+    x.normalize();
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear().col(0) = x;
+    X.linear().col(1) = z.cross(x);
+    X.linear().col(2) = z;
+    X.translation() = c.position;
+    return X;
+  }
+  throw std::invalid_argument("no camera '" + camera + "' in the scene");
+}
+
+Eigen::Isometry3d IcubWorld::object_pose(int object) const {
+  check_object(object);
+  const Object& o = objects_[object];
+  if (!o.mobod.isEmptyHandle()) return from_simtk(o.mobod.getBodyTransform(state()));
+  return o.static_pose;
+}
+
+void IcubWorld::set_object_pose(int object, const Eigen::Isometry3d& pose) {
+  check_object(object);
+  require_built("set_object_pose");
+  Object& o = objects_[object];
+  o.static_pose = pose;
+  if (o.mobod.isEmptyHandle()) {
+    if (o.contact_index >= 0) contact_->bodies()[o.contact_index].pose = to_simtk(pose);
+    return;
+  }
+  SimTK::State& s = integrator_->updAdvancedState();
+  place_object(s, object, pose);
+  system_.realize(s, SimTK::Stage::Velocity);
+  integrator_->reinitialize(SimTK::Stage::Position, false);
+}
+
+std::vector<Contact> IcubWorld::contacts() const {
+  std::vector<ContactPoint> points;
+  contact_->evaluate(state(), points);
+  std::vector<int> object_of(contact_->bodies().size(), -1);
+  for (int i = 0; i < static_cast<int>(objects_.size()); ++i)
+    if (objects_[i].contact_index >= 0) object_of[objects_[i].contact_index] = i;
+  std::vector<Contact> out;
+  auto add = [&](int object, const std::string& link, double force) {
+    for (Contact& c : out)
+      if (c.object == object && c.link == link) {
+        c.force += force;
+        return;
+      }
+    out.push_back({object, link, force});
+  };
+  for (const ContactPoint& c : points) {
+    const int object = object_of[c.object];
+    switch (c.other_kind) {
+      case ContactPoint::Other::Robot:
+        add(object, contact_->robot()[c.other].name, c.normal_force);
+        break;
+      case ContactPoint::Other::Table:
+        add(object, "table", c.normal_force);
+        break;
+      case ContactPoint::Other::Floor:
+        add(object, "floor", c.normal_force);
+        break;
+      case ContactPoint::Other::Object:
+        add(object, objects_[object_of[c.other]].spec.name, c.normal_force);
+        add(object_of[c.other], objects_[object].spec.name, c.normal_force);
+        break;
+    }
+  }
+  return out;
+}
+
+std::vector<Visual> IcubWorld::visuals() const {
+  std::vector<Visual> out;
+  for (const PartOnBody& p : parts_) {
+    Visual v;
+    v.shape = p.part.shape;
+    v.rgba = p.part.rgba;
+    v.pose = body_pose(p.body) * p.in_body;
+    switch (p.part.shape) {
+      case Shape::Box:
+        v.size = p.part.size;
+        break;
+      case Shape::Sphere:
+        v.size = Eigen::Vector3d::Constant(p.part.radius);
+        break;
+      case Shape::Capsule:
+      case Shape::Cylinder:
+        v.size = {p.part.radius, p.part.radius, (p.part.to - p.part.from).norm()};
+        break;
+    }
+    out.push_back(v);
+  }
+  const scene::Table& t = scene_.table;
+  Visual top;
+  top.shape = Shape::Box;
+  top.rgba = t.rgba;
+  top.size = {t.size.x(), t.size.y(), t.thickness};
+  top.pose = Eigen::Translation3d(t.center.x(), t.center.y(), t.top - 0.5 * t.thickness);
+  out.push_back(top);
+  const double leg_top = t.top - t.thickness, leg_length = leg_top - scene_.floor.z;
+  for (int sx : {-1, 1})
+    for (int sy : {-1, 1}) {
+      Visual leg;
+      leg.shape = Shape::Cylinder;
+      leg.rgba = t.rgba;
+      leg.size = {t.leg_radius, t.leg_radius, leg_length};
+      leg.pose = Eigen::Translation3d(t.center.x() + sx * (0.5 * t.size.x() - 2 * t.leg_radius),
+                                      t.center.y() + sy * (0.5 * t.size.y() - 2 * t.leg_radius),
+                                      leg_top - 0.5 * leg_length);
+      out.push_back(leg);
+    }
+  Visual floor;
+  floor.shape = Shape::Box;
+  floor.rgba = scene_.floor.rgba;
+  floor.size = {scene_.floor.size, scene_.floor.size, 0.01};
+  floor.pose = Eigen::Translation3d(t.center.x(), 0, scene_.floor.z - 0.005);
+  out.push_back(floor);
+  for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
+    const ObjectSpec& spec = objects_[i].spec;
+    Visual v;
+    v.shape = spec.shape;
+    v.rgba = spec.rgba;
+    v.size = spec.shape == Shape::Sphere ? Eigen::Vector3d::Constant(spec.size.x()) : spec.size;
+    v.pose = built_ ? object_pose(i) : spec.pose;
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<IcubWorld::SphereNow> IcubWorld::robot_spheres() const {
+  std::vector<SphereNow> out;
+  for (int s = 0; s < static_cast<int>(contact_->robot().size()); ++s)
+    out.push_back({from_simtk(contact_->sphere_center(state(), s)), contact_->robot()[s].radius,
+                   contact_->robot()[s].name});
+  return out;
+}
+
+void IcubWorld::set_joint_angles(const std::vector<double>& angles) {
+  require_built("set_joint_angles");
+  if (angles.size() != joints_.size())
+    throw std::invalid_argument("set_joint_angles: one angle per joint");
+  SimTK::State& s = integrator_->updAdvancedState();
+  for (size_t j = 0; j < joints_.size(); ++j) {
+    joints_[j].mobod.setAngle(s, std::clamp(angles[j], joints_[j].lower, joints_[j].upper));
+    joints_[j].motion.setRate(s, 0);
+  }
+  std::fill(commanded_.begin(), commanded_.end(), 0.0);
+  prescribed_.assign(joints_.size(), 0.0);
+  system_.realize(s, SimTK::Stage::Position);
+  system_.prescribeU(s);
+  system_.realize(s, SimTK::Stage::Velocity);
+  integrator_->reinitialize(SimTK::Stage::Position, false);
+}
+
+}  // namespace world
+
+std::unique_ptr<SimWorld> make_world(const std::string& scene_file) {
+  return std::make_unique<world::IcubWorld>(scene::load(scene_file));
+}
+
+}  // namespace hebbsim

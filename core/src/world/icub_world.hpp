@@ -1,0 +1,127 @@
+// SimWorld on Simbody: the iCub upper body (left arm and head from the iKin DH tables,
+// torso welded), a table, the objects tasks add, cameras. See docs/world.md.
+//
+// Control: every joint is driven kinematically by a Motion::Steady whose rate is the
+// commanded velocity (the paper commands joint velocities, and the real iCub's velocity
+// loop tracks them closely). The arm is not pushed back by what it touches; instead it is
+// force-limited like a torque-limited servo: a link pressing on the table or an object with
+// more than physics.arm_force_limit stops moving further into it (it may still slide along
+// it). Joint limits stop a joint exactly at the limit. Objects are free bodies integrated
+// with fixed-step semi-explicit Euler under gravity and penalty contact (world/contact.hpp).
+#pragma once
+
+#include <simbody/Simbody.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim_world.hpp"
+#include "world/contact.hpp"
+#include "world/scene.hpp"
+
+namespace hebbsim::world {
+
+class IcubWorld : public SimWorld {
+ public:
+  explicit IcubWorld(scene::Scene scene);
+  ~IcubWorld() override;
+
+  int add_object(const ObjectSpec& spec) override;
+
+  const std::vector<std::string>& joint_names() const override { return joint_names_; }
+  int joint_index(const std::string& name) const override;
+  double joint_angle(int joint) const override;
+  double joint_velocity(int joint) const override;
+  std::pair<double, double> joint_limits(int joint) const override;
+  void command_velocity(int joint, double rad_per_s) override;
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> joint_axis(int joint) const override;
+
+  Eigen::Isometry3d hand_pose() const override;
+  Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints) const override;
+  const std::vector<CameraSpec>& cameras() const override { return camera_specs_; }
+  Eigen::Isometry3d camera_pose(const std::string& camera) const override;
+
+  Eigen::Isometry3d object_pose(int object) const override;
+  void set_object_pose(int object, const Eigen::Isometry3d& pose) override;
+  std::vector<Contact> contacts() const override;
+
+  std::vector<Visual> visuals() const override;
+  double time() const override;
+
+  void build() override;
+  void reset() override;
+  void step(double dt) override;
+  std::string health() const override;
+
+  // ---- For tests and tools ----
+  const scene::Scene& scene() const { return scene_; }
+  // The robot's collision spheres now: centre (world) and radius, with their names.
+  struct SphereNow {
+    Eigen::Vector3d center;
+    double radius;
+    std::string name;
+  };
+  std::vector<SphereNow> robot_spheres() const;
+  double table_top() const { return scene_.table.top; }
+  // Set joint angles directly (rad, clamped to the limits), at rest; for tests.
+  void set_joint_angles(const std::vector<double>& angles);
+
+ private:
+  struct Joint {
+    std::string name;
+    int chain = 0;  // index in scene_.chains
+    double lower = 0, upper = 0;
+    SimTK::MobilizedBody::Pin mobod;
+    SimTK::Motion::Steady motion;
+  };
+  struct PartOnBody {
+    scene::Part part;
+    SimTK::MobilizedBodyIndex body;  // Ground for fixed parts
+    Eigen::Isometry3d in_body;       // pose of the shape (z along capsules) in the body frame
+  };
+  struct Object {
+    ObjectSpec spec;
+    int contact_index = -1;            // in contact_->bodies(), -1 when it does not collide
+    SimTK::MobilizedBody::Free mobod;  // valid for free, colliding objects
+    Eigen::Isometry3d static_pose = Eigen::Isometry3d::Identity();  // for the others
+  };
+
+  void require_built(const char* what) const;
+  void check_joint(int joint) const;
+  void check_object(int object) const;
+  const SimTK::State& state() const;
+  Eigen::Isometry3d body_pose(SimTK::MobilizedBodyIndex body) const;
+  // The velocities to prescribe over the next `h` seconds: commands, stopped at the joint
+  // limits and by the arm's force limit.
+  std::vector<double> guarded_rates(double h) const;
+  void prescribe(const std::vector<double>& rates);
+  void place_object(SimTK::State& state, int object, const Eigen::Isometry3d& pose);
+  std::string check_health() const;
+
+  scene::Scene scene_;
+  std::vector<std::string> joint_names_;
+  std::vector<CameraSpec> camera_specs_;
+  std::vector<Object> objects_;
+  std::vector<double> commanded_;
+  bool built_ = false;
+
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  std::unique_ptr<ContactModel> contact_;
+  std::vector<Joint> joints_;
+  std::vector<SimTK::MobilizedBodyIndex> joint_body_;  // per joint
+  std::vector<int> hand_chain_;                        // joints moving the palm, base first
+  std::map<SimTK::MobilizedBodyIndex, std::vector<int>> body_chain_;  // joints moving a body
+  std::vector<double> prescribed_;  // the rates the Motions hold now
+  std::string health_;
+  SimTK::MobilizedBodyIndex hand_body_;
+  std::vector<PartOnBody> parts_;
+  std::vector<SimTK::MobilizedBodyIndex> camera_body_;  // invalid for fixed cameras
+  std::unique_ptr<SimTK::SemiExplicitEulerIntegrator> integrator_;
+  SimTK::State default_state_;
+};
+
+}  // namespace hebbsim::world
