@@ -1,0 +1,1 @@
+hebbsim_add_plugin(gaze SOURCES gaze.cpp)

@@ -1,0 +1,1 @@
+hebbsim_add_plugin(joint_velocity SOURCES joint_velocity.cpp)

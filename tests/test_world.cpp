@@ -1,0 +1,467 @@
+// The Simbody iCub world: kinematics against iKin, joint limits, velocity tracking,
+// contact (rest, push, no passing through), resets, health, scene-file errors.
+// Cases are rows in tests/tables/world_*.csv and tests/tables/bad_scenes/.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "world/icub_world.hpp"
+
+namespace {
+
+using hebbsim::ObjectSpec;
+using hebbsim::world::IcubWorld;
+
+constexpr double kDeg = M_PI / 180.0;
+const std::string kScene = HEBBSIM_SOURCE_DIR "/scenes/icub_table.yaml";
+const std::string kTables = HEBBSIM_TEST_TABLES;
+
+// ---- A small CSV reader: header, then rows; '#' lines are comments ----
+using Row = std::map<std::string, std::string>;
+std::vector<Row> read_csv(const std::string& name) {
+  std::ifstream in(kTables + "/" + name);
+  if (!in) throw std::runtime_error("cannot open " + name);
+  std::vector<std::string> header;
+  std::vector<Row> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    Row row;
+    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::unique_ptr<IcubWorld> make(const std::function<void(IcubWorld&)>& add = {}) {
+  std::unique_ptr<hebbsim::SimWorld> w = hebbsim::make_world(kScene);
+  auto* icub = dynamic_cast<IcubWorld*>(w.get());
+  if (!icub) throw std::runtime_error("make_world did not make an IcubWorld");
+  w.release();
+  std::unique_ptr<IcubWorld> world(icub);
+  if (add) add(*world);
+  world->build();
+  return world;
+}
+
+ObjectSpec cube_at(const Eigen::Vector3d& p) {
+  ObjectSpec cube;
+  cube.name = "cube";
+  cube.pose.translation() = p;
+  return cube;
+}
+
+// ---- The iKin reference: a direct product of DH matrices (DESIGN part B) ----
+Eigen::Matrix4d dh(double a, double d, double alpha_deg, double theta_rad) {
+  const double ct = std::cos(theta_rad), st = std::sin(theta_rad);
+  const double ca = std::cos(alpha_deg * kDeg), sa = std::sin(alpha_deg * kDeg);
+  Eigen::Matrix4d T;
+  T << ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st, 0, sa, ca, d, 0, 0, 0, 1;
+  return T;
+}
+
+struct DhRow {
+  double a, d, alpha, offset;
+};
+const DhRow kArm[10] = {
+    {0.032, 0, 90, 0},       {0, -0.0055, 90, -90}, {0.0233647, -0.1433, -90, 105},
+    {0, 0.10774, -90, 90},   {0, 0, 90, -90},       {0.015, 0.15228, -90, 75},
+    {-0.015, 0, 90, 0},      {0, 0.1413, 90, -90},  {0, 0, 90, 90},
+    {0.0625, -0.02598, 0, 0}};
+const DhRow kEye[8] = {{0.032, 0, 90, 0},   {0, -0.0055, 90, -90}, {0, -0.2233, -90, -90},
+                       {0.0095, 0, 90, 90}, {0, 0, -90, -90},      {-0.0509, 0.08205, -90, 90},
+                       {0, -0.034, -90, 0}, {0, 0, 90, -90}};
+
+Eigen::Matrix4d chain_product(const DhRow* rows, int n,
+                              const std::vector<double>& q_rad /* n - 3 */) {
+  Eigen::Matrix4d T;
+  T << 0, -1, 0, 0, 0, 0, -1, 0, 1, 0, 0, 0, 0, 0, 0, 1;  // H0
+  for (int i = 0; i < n; ++i)
+    T = T *
+        dh(rows[i].a, rows[i].d, rows[i].alpha, (i < 3 ? 0 : q_rad[i - 3]) + rows[i].offset * kDeg);
+  return T;
+}
+
+// Drive the palm at a Cartesian velocity (damped least squares on the 6 commanded joints,
+// speeds capped like the teacher's), calling `each` after every 50 ms tick.
+void move_hand(IcubWorld& w, const Eigen::Vector3d& velocity, double seconds,
+               const std::function<void()>& each = {}) {
+  const std::vector<int> arm = {0, 1, 3, 4, 5, 6};
+  for (int tick = 0; tick < std::lround(seconds / 0.05); ++tick) {
+    const Eigen::MatrixXd J = w.hand_jacobian(arm).topRows(3);
+    Eigen::VectorXd qd =
+        J.transpose() *
+        (J * J.transpose() + 1e-4 * Eigen::Matrix3d::Identity()).ldlt().solve(velocity);
+    const double fastest = qd.cwiseAbs().maxCoeff();
+    if (fastest > 15 * kDeg) qd *= 15 * kDeg / fastest;
+    for (size_t i = 0; i < arm.size(); ++i) w.command_velocity(arm[i], qd[static_cast<long>(i)]);
+    w.step(0.05);
+    ASSERT_EQ(w.health(), "");
+    if (each) each();
+  }
+  for (int j : arm) w.command_velocity(j, 0);
+}
+
+double lowest_robot_point(const IcubWorld& w) {
+  double lowest = 1e9;
+  for (const auto& s : w.robot_spheres()) lowest = std::min(lowest, s.center.z() - s.radius);
+  return lowest;
+}
+
+// ---------------------------------------------------------------------------------------
+
+TEST(WorldKinematics, MatchesIkinDhProductOverTable) {
+  auto w = make();
+  const std::vector<Row> rows = read_csv("world_fk.csv");
+  ASSERT_GE(rows.size(), 5u);
+  for (const Row& row : rows) {
+    std::vector<double> q;
+    for (const std::string& name : w->joint_names()) q.push_back(std::stod(row.at(name)) * kDeg);
+    w->set_joint_angles(q);
+    for (size_t j = 0; j < q.size(); ++j)
+      ASSERT_NEAR(w->joint_angle(static_cast<int>(j)), q[j], 1e-12);
+    const Eigen::Matrix4d hand = chain_product(kArm, 10, {q.begin(), q.begin() + 7});
+    const Eigen::Matrix4d eye = chain_product(kEye, 8, {q.begin() + 7, q.end()});
+    const Eigen::Isometry3d model_hand = w->hand_pose(), model_eye = w->camera_pose("left_eye");
+    EXPECT_LT((model_hand.translation() - hand.block<3, 1>(0, 3)).norm(), 1e-3)
+        << "row " << row.at("elbow");
+    EXPECT_LT((model_hand.linear() - hand.block<3, 3>(0, 0)).norm(), 1e-6);
+    EXPECT_LT((model_eye.translation() - eye.block<3, 1>(0, 3)).norm(), 1e-3);
+    EXPECT_LT((model_eye.linear() - eye.block<3, 3>(0, 0)).norm(), 1e-6);
+
+    // The Jacobian against finite differences of the palm pose.
+    const std::vector<int> arm = {0, 1, 2, 3, 4, 5, 6, 9};
+    const Eigen::MatrixXd J = w->hand_jacobian(arm);
+    for (size_t k = 0; k < arm.size(); ++k) {
+      std::vector<double> q2 = q;
+      const double h = 1e-6;
+      q2[arm[k]] += q2[arm[k]] + h > w->joint_limits(arm[k]).second ? -h : h;
+      const double step = q2[arm[k]] - q[arm[k]];
+      w->set_joint_angles(q2);
+      const Eigen::Vector3d dp = (w->hand_pose().translation() - model_hand.translation()) / step;
+      const Eigen::AngleAxisd dr(w->hand_pose().linear() * model_hand.linear().transpose());
+      EXPECT_LT((J.block<3, 1>(0, static_cast<long>(k)) - dp).norm(), 1e-4) << "joint " << arm[k];
+      EXPECT_LT((J.block<3, 1>(3, static_cast<long>(k)) - dr.axis() * dr.angle() / step).norm(),
+                1e-4);
+      w->set_joint_angles(q);
+    }
+  }
+}
+
+TEST(WorldKinematics, CamerasLookWhereTheyShould) {
+  auto w = make();
+  std::vector<double> zero(w->joint_names().size(), 0.0);
+  w->set_joint_angles(zero);  // clamps the elbow and shoulder roll to their limits; head at 0
+  const Eigen::Isometry3d eye = w->camera_pose("left_eye");
+  // Head at 0: looks ahead (-x), image x to the robot's right (+y), image y down (-z).
+  EXPECT_LT((eye.linear().col(2) - Eigen::Vector3d(-1, 0, 0)).norm(), 1e-9);
+  EXPECT_LT((eye.linear().col(0) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-9);
+  EXPECT_LT((eye.linear().col(1) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-9);
+  EXPECT_LT(eye.translation().y(), 0);  // the left eye is on the robot's left
+  // The overview camera sees the table centre in front of it, with image y pointing down.
+  const Eigen::Isometry3d over = w->camera_pose("overview");
+  const Eigen::Vector3d table = over.inverse() * Eigen::Vector3d(-0.3, 0, -0.05);
+  EXPECT_GT(table.z(), 0.3);
+  EXPECT_LT(over.linear().col(1).z(), 0);
+  const hebbsim::CameraSpec& spec = w->cameras().at(0);
+  EXPECT_EQ(spec.name, "left_eye");
+  EXPECT_EQ(spec.width, 320);
+  EXPECT_DOUBLE_EQ(spec.fx, 257.34);
+}
+
+TEST(WorldKinematics, ResetPostureHasThePalmAboveTheTable) {
+  auto w = make();
+  const double above = w->hand_pose().translation().z() - w->table_top();
+  EXPECT_GT(above, 0.07);
+  EXPECT_LT(above, 0.12);
+  EXPECT_GT(lowest_robot_point(*w), w->table_top() + 0.02);
+  EXPECT_NEAR(w->joint_angle(w->joint_index("shoulder_yaw")), 7 * kDeg, 1e-12);
+}
+
+TEST(WorldJoints, LimitsHoldOverTable) {
+  for (const Row& row : read_csv("world_limits.csv")) {
+    auto w = make();
+    const int j = w->joint_index(row.at("joint"));
+    const auto [lower, upper] = w->joint_limits(j);
+    const double limit = row.at("limit") == "upper" ? upper : lower;
+    std::vector<double> q;
+    for (int k = 0; k < static_cast<int>(w->joint_names().size()); ++k)
+      q.push_back(w->joint_angle(k));
+    std::istringstream setup(row.count("setup") ? row.at("setup") : "");
+    for (std::string item; setup >> item;) {
+      const size_t eq = item.find('=');
+      q[w->joint_index(item.substr(0, eq))] = std::stod(item.substr(eq + 1)) * kDeg;
+    }
+    w->set_joint_angles(q);
+    w->command_velocity(j, std::stod(row.at("velocity_deg_s")) * kDeg);
+    const int ticks = static_cast<int>(std::lround(std::stod(row.at("seconds")) / 0.05));
+    for (int t = 0; t < ticks; ++t) {
+      w->step(0.05);
+      ASSERT_GE(w->joint_angle(j), lower - 1e-9) << row.at("joint");
+      ASSERT_LE(w->joint_angle(j), upper + 1e-9) << row.at("joint");
+    }
+    EXPECT_NEAR(w->joint_angle(j), limit, 1e-6) << row.at("joint");
+    EXPECT_NEAR(w->joint_velocity(j), 0, 1e-9) << row.at("joint");
+  }
+}
+
+TEST(WorldJoints, CommandedVelocityIsTrackedOverTable) {
+  for (const Row& row : read_csv("world_tracking.csv")) {
+    auto w = make();
+    const int j = w->joint_index(row.at("joint"));
+    const double command = std::stod(row.at("velocity_deg_s")) * kDeg;
+    w->command_velocity(j, command);
+    double error = 0;
+    double previous = w->joint_angle(j);
+    for (int t = 0; t < 20; ++t) {  // 1 s at 20 Hz
+      w->step(0.05);
+      const double now = w->joint_angle(j);
+      error += std::abs((now - previous) / 0.05 - command);
+      previous = now;
+    }
+    EXPECT_LT(error / 20, 0.05 * std::abs(command)) << row.at("joint");
+    EXPECT_NEAR(w->time(), 1.0, 1e-9);
+  }
+}
+
+TEST(WorldContact, CubeRestsWithoutDriftingOrSinking) {
+  const double top = -0.05;
+  const Eigen::Vector3d start(-0.30, -0.14, top + 0.02);
+  auto w = make([&](IcubWorld& world) { world.add_object(cube_at(start)); });
+  ASSERT_DOUBLE_EQ(w->table_top(), top);
+  for (int t = 0; t < 200; ++t) {  // 10 s
+    w->step(0.05);
+    ASSERT_EQ(w->health(), "");
+    const Eigen::Vector3d p = w->object_pose(0).translation();
+    ASSERT_GT(p.z(), top + 0.02 - 0.0005) << "sinks into the table at t=" << w->time();
+  }
+  const Eigen::Isometry3d end = w->object_pose(0);
+  EXPECT_LT((end.translation() - start).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(end.linear()).angle(), 0.01);
+  bool on_table = false;
+  for (const hebbsim::Contact& c : w->contacts())
+    on_table = on_table || (c.object == 0 && c.link == "table");
+  EXPECT_TRUE(on_table);
+}
+
+TEST(WorldContact, HandPushesTheCubeWhereItMovesOverTable) {
+  for (const Row& row : read_csv("world_push.csv")) {
+    const Eigen::Vector3d dir =
+        Eigen::Vector3d(std::stod(row.at("dx")), std::stod(row.at("dy")), 0).normalized();
+    auto w = make(
+        [&](IcubWorld& world) { world.add_object(cube_at(Eigen::Vector3d(-0.45, 0.2, -0.03))); });
+    // Lower the palm to cube height, then put the cube ahead of it.
+    const double cube_z = w->table_top() + 0.02;
+    move_hand(*w, Eigen::Vector3d(0, 0, (cube_z - w->hand_pose().translation().z()) / 2.0), 2.0);
+    // The cube goes `gap` beyond the hand's leading sphere, in line with it.
+    const std::vector<IcubWorld::SphereNow> spheres = w->robot_spheres();
+    const IcubWorld::SphereNow* lead = nullptr;
+    for (const auto& s : spheres)
+      if (s.name != "forearm" &&
+          (!lead || s.center.dot(dir) + s.radius > lead->center.dot(dir) + lead->radius))
+        lead = &s;
+    ASSERT_NE(lead, nullptr);
+    Eigen::Vector3d start = lead->center + (lead->radius + std::stod(row.at("gap")) + 0.02) * dir;
+    start.z() = cube_z;
+    w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(start)));
+    bool touched = false;
+    move_hand(*w, 0.04 * dir, std::stod(row.at("seconds")), [&] {
+      for (const hebbsim::Contact& c : w->contacts())
+        touched = touched || (c.object == 0 && c.link != "table");
+    });
+    const Eigen::Vector3d moved = w->object_pose(0).translation() - start;
+    EXPECT_TRUE(touched) << "dir " << dir.transpose();
+    EXPECT_GT(moved.dot(dir), 0.02) << "dir " << dir.transpose() << " moved " << moved.transpose();
+    EXPECT_GT(moved.dot(dir), 2 * std::abs(moved.dot(Eigen::Vector3d(-dir.y(), dir.x(), 0))))
+        << "dir " << dir.transpose() << " moved " << moved.transpose();
+    EXPECT_GT(w->object_pose(0).translation().z(), cube_z - 0.001);
+  }
+}
+
+TEST(WorldContact, HandCannotPassThroughTheTable) {
+  auto w = make();
+  double lowest = 1e9;
+  move_hand(*w, Eigen::Vector3d(0, 0, -0.06), 4.0,
+            [&] { lowest = std::min(lowest, lowest_robot_point(*w)); });
+  EXPECT_LT(lowest, w->table_top() + 0.001);  // it did reach the table
+  EXPECT_GT(lowest, w->table_top() - 0.003);  // and stopped on it
+  // Pushing down and forward at once: it slides along the top instead of sinking.
+  const double x0 = w->hand_pose().translation().x();
+  move_hand(*w, Eigen::Vector3d(-0.03, 0, -0.03), 2.0,
+            [&] { lowest = std::min(lowest, lowest_robot_point(*w)); });
+  EXPECT_GT(lowest, w->table_top() - 0.003);
+  EXPECT_LT(w->hand_pose().translation().x(), x0 - 0.01);
+}
+
+TEST(WorldContact, HandCannotPassThroughTheCube) {
+  auto w = make(
+      [&](IcubWorld& world) { world.add_object(cube_at(Eigen::Vector3d(-0.45, 0.2, -0.03))); });
+  const Eigen::Vector3d palm = w->hand_pose().translation();
+  const Eigen::Vector3d cube(palm.x(), palm.y(), w->table_top() + 0.02);
+  w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(cube)));
+  double worst = 0;  // deepest robot sphere inside the cube
+  move_hand(*w, Eigen::Vector3d(0, 0, -0.05), 3.0, [&] {
+    const Eigen::Isometry3d X = w->object_pose(0);
+    for (const auto& s : w->robot_spheres()) {
+      const Eigen::Vector3d l = X.inverse() * s.center;
+      const Eigen::Vector3d q = l.cwiseMax(-0.02).cwiseMin(0.02);
+      const double depth = (l - q).norm() < 1e-12 ? s.radius + (0.02 - l.cwiseAbs().maxCoeff())
+                                                  : s.radius - (l - q).norm();
+      worst = std::max(worst, depth);
+    }
+  });
+  double pressed = 0;
+  for (const hebbsim::Contact& c : w->contacts())
+    if (c.object == 0 && c.link != "table") pressed += c.force;
+  EXPECT_GT(pressed, 0.5);  // the hand does press on it
+  EXPECT_LT(worst, 0.004);  // without entering it
+  EXPECT_GT(w->object_pose(0).translation().z(),
+            w->table_top() + 0.02 - 0.002);  // nor pushing it into the table
+}
+
+TEST(WorldContact, PalmPressingAStaticSphereIsReportedAndForceLimited) {
+  ObjectSpec button;
+  button.name = "green";
+  button.shape = hebbsim::Shape::Sphere;
+  button.size = Eigen::Vector3d::Constant(0.03);  // radius
+  button.fixed = true;
+  button.rgba = {0, 1, 0, 1};
+  auto w = make([&](IcubWorld& world) { world.add_object(button); });
+  // Put the button just below the palm; press down.
+  const Eigen::Vector3d palm = w->hand_pose().translation();
+  w->set_object_pose(0,
+                     Eigen::Isometry3d(Eigen::Translation3d(palm - Eigen::Vector3d(0, 0, 0.07))));
+  move_hand(*w, Eigen::Vector3d(0, 0, -0.04), 3.0);
+  double force = 0;
+  std::string link;
+  for (const hebbsim::Contact& c : w->contacts())
+    if (c.object == 0) force += c.force, link = c.link;
+  EXPECT_GT(force, 1.0) << link;
+  EXPECT_LT(force, 4 * w->scene().physics.arm_force_limit);
+  EXPECT_TRUE(link == "palm" || link == "finger" || link == "thumb") << link;
+  EXPECT_EQ(w->object_pose(0).translation(), palm - Eigen::Vector3d(0, 0, 0.07));  // static stays
+}
+
+TEST(WorldReset, RestoresEverything) {
+  const Eigen::Vector3d start(-0.30, -0.14, -0.03);
+  auto w = make([&](IcubWorld& world) { world.add_object(cube_at(start)); });
+  std::vector<double> posture;
+  for (int j = 0; j < static_cast<int>(w->joint_names().size()); ++j)
+    posture.push_back(w->joint_angle(j));
+  const Eigen::Isometry3d hand = w->hand_pose();
+  for (int j = 0; j < 12; ++j) w->command_velocity(j, 0.2);
+  w->set_object_pose(0,
+                     Eigen::Isometry3d(Eigen::Translation3d(-0.2, 0.1, 0.1)));  // in the air: falls
+  for (int t = 0; t < 20; ++t) w->step(0.05);
+  ASSERT_GT((w->object_pose(0).translation() - start).norm(), 0.05);
+  w->reset();
+  EXPECT_EQ(w->time(), 0.0);
+  for (int j = 0; j < 12; ++j) {
+    EXPECT_EQ(w->joint_angle(j), posture[j]);
+    EXPECT_EQ(w->joint_velocity(j), 0.0);
+  }
+  EXPECT_TRUE(w->hand_pose().isApprox(hand, 1e-12));
+  EXPECT_TRUE(w->object_pose(0).isApprox(Eigen::Isometry3d(Eigen::Translation3d(start)), 1e-12));
+  w->step(0.05);  // commands were cleared too
+  for (int j = 0; j < 12; ++j) EXPECT_NEAR(w->joint_angle(j), posture[j], 1e-12);
+  // Two runs from a reset are bit-identical.
+  auto run = [&] {
+    w->reset();
+    w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(-0.3, -0.14, 0.0)));
+    w->command_velocity(0, 0.1);
+    for (int t = 0; t < 20; ++t) w->step(0.05);
+    return w->object_pose(0).matrix();
+  };
+  const Eigen::Matrix4d first = run();
+  EXPECT_EQ(run(), first);
+}
+
+TEST(WorldReset, ObjectsAreCheckedAndOnlyAddedBeforeBuild) {
+  auto w = make();
+  EXPECT_THROW(w->add_object(cube_at(Eigen::Vector3d::Zero())), std::logic_error);
+  EXPECT_THROW(w->joint_index("elbw"), std::invalid_argument);
+  EXPECT_THROW(w->command_velocity(0, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(w->camera_pose("right_eye"), std::invalid_argument);
+  std::unique_ptr<hebbsim::SimWorld> fresh = hebbsim::make_world(kScene);
+  ObjectSpec heavy = cube_at(Eigen::Vector3d::Zero());
+  heavy.mass = -1;
+  EXPECT_THROW(fresh->add_object(heavy), std::invalid_argument);
+}
+
+TEST(WorldHealth, ReportsABlowUpAndDoesNotHang) {
+  // A valid scene whose contact is far too stiff for its step: the cube explodes off the table.
+  std::ifstream in(kScene);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  const std::string from = "stiffness: 5000", to = "stiffness: 5.0e7";
+  ASSERT_NE(scene.find(from), std::string::npos);
+  scene.replace(scene.find(from), from.size(), to);
+  const std::string path = testing::TempDir() + "/unstable_scene.yaml";
+  std::ofstream(path) << scene;
+  std::unique_ptr<hebbsim::SimWorld> w = hebbsim::make_world(path);
+  w->add_object(cube_at(Eigen::Vector3d(-0.3, -0.14, -0.05 + 0.0195)));
+  w->build();
+  for (int t = 0; t < 40 && w->health().empty(); ++t) w->step(0.05);
+  EXPECT_NE(w->health(), "");
+  const double frozen = w->time();
+  w->step(0.05);  // a broken world does not go on
+  EXPECT_EQ(w->time(), frozen);
+  w->reset();
+  EXPECT_EQ(w->health(), "");
+}
+
+TEST(WorldScene, BadScenesGiveLocatedErrorsOverTable) {
+  const std::vector<Row> rows = read_csv("world_bad_scenes.csv");
+  ASSERT_GE(rows.size(), 6u);
+  for (const Row& row : rows) {
+    const std::string file = kTables + "/bad_scenes/" + row.at("file");
+    try {
+      hebbsim::make_world(file);
+      ADD_FAILURE() << row.at("file") << " loaded without error";
+    } catch (const hebbsim::ConfigError& e) {
+      EXPECT_EQ(e.where().file, file);
+      EXPECT_EQ(e.where().line, std::stoi(row.at("line"))) << row.at("file") << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(row.at("message")), std::string::npos)
+          << row.at("file") << ": " << e.what();
+    }
+  }
+}
+
+TEST(WorldVisuals, DescribeRobotTableAndObjects) {
+  auto w = make(
+      [&](IcubWorld& world) { world.add_object(cube_at(Eigen::Vector3d(-0.3, -0.14, -0.03))); });
+  const std::vector<hebbsim::Visual> v = w->visuals();
+  ASSERT_GT(v.size(), 20u);
+  const hebbsim::Visual& cube = v.back();
+  EXPECT_EQ(cube.shape, hebbsim::Shape::Box);
+  EXPECT_TRUE(cube.size.isApprox(Eigen::Vector3d::Constant(0.04)));
+  EXPECT_LT((cube.pose.translation() - Eigen::Vector3d(-0.3, -0.14, -0.03)).norm(), 1e-3);
+  // The hand's shapes surround the palm frame.
+  int near_palm = 0;
+  for (const hebbsim::Visual& s : v)
+    near_palm += (s.pose.translation() - w->hand_pose().translation()).norm() < 0.06;
+  EXPECT_GE(near_palm, 2);
+  // The table top is there, its surface at table_top.
+  bool table = false;
+  for (const hebbsim::Visual& s : v)
+    table =
+        table || (s.shape == hebbsim::Shape::Box &&
+                  std::abs(s.pose.translation().z() + 0.5 * s.size.z() - w->table_top()) < 1e-9 &&
+                  s.size.x() > 0.3);
+  EXPECT_TRUE(table);
+}
+
+}  // namespace
