@@ -108,7 +108,8 @@ robot:
     - {link: eyes_pan, shape: sphere, center: [-0.068, -0.034, 0.347], radius: 0.005, color: eye_black}
 
 # Every attempt starts here (deg): the palm about 9 cm above the table top, behind the
-# cube's start area, fingers pointing forward, ready to push away from the body.
+# cube's start area, fingers pointing forward, ready to push away from the body; the gaze
+# on the palm (the neck pitch sits at its iKin limit, the eyes tilt down the rest).
 posture:
   shoulder_pitch: -5
   shoulder_roll: 12
@@ -117,11 +118,11 @@ posture:
   wrist_prosup: -15
   wrist_pitch: -50
   wrist_yaw: 10
-  neck_pitch: -35
+  neck_pitch: -40          # the head looks at the palm (what the gaze actuator converges to)
   neck_roll: 0
-  neck_yaw: 10
-  eyes_tilt: 0
-  eyes_pan: 0
+  neck_yaw: 14
+  eyes_tilt: -17.5
+  eyes_pan: -4
 
 table:
   center: [-0.30, 0.0]     # x, y of the top's centre

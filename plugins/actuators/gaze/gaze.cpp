@@ -1,6 +1,6 @@
 // Actuator: a gaze controller that keeps the left hand near the centre of the left eye's
-// image by turning the neck (pitch and yaw by default), at a bounded speed, as iCub's gaze
-// controller does for a fixation point. Each tick: the rotation that would bring the
+// image by turning the neck and eyes (pitch, yaw, tilt, pan by default), at a bounded speed,
+// as iCub's gaze controller does for a fixation point. Each tick: the rotation that would bring the
 // optical axis onto the palm, scaled by a gain, is mapped to joint rates through the
 // joints' axes (least squares, ignoring the roll about the optical axis).
 #include <Eigen/Dense>
@@ -11,6 +11,7 @@
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+constexpr double kAtLimit = 1e-6;  // rad
 
 class Gaze : public hebbsim::Plugin {
  public:
@@ -18,8 +19,8 @@ class Gaze : public hebbsim::Plugin {
     using hebbsim::ParamType;
     return {
         {"camera", ParamType::String, "left_eye", "the camera that fixates the hand"},
-        {"joints", ParamType::Strings, "[neck_pitch, neck_yaw]",
-         "head joints the controller turns"},
+        {"joints", ParamType::Strings, "[neck_pitch, neck_yaw, eyes_tilt, eyes_pan]",
+         "head joints the controller turns (it shares the rotation among them, least norm)"},
         {"gain", ParamType::Double, "3", "1/s: angular rate per radian of gaze error"},
         {"max_speed", ParamType::Double, "30", "deg/s, the fastest any gaze joint turns"},
         {"dead_zone", ParamType::Double, "0.5", "deg: gaze errors below this are left alone"},
@@ -66,10 +67,25 @@ class Gaze : public hebbsim::Plugin {
       const Eigen::Vector3d omega = gain_ * error * turn.normalized();
       // Only rotations that move the optical axis matter: project out the roll about it.
       const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - axis * axis.transpose();
-      Eigen::MatrixXd A(3, static_cast<long>(joints_.size()));
-      for (size_t j = 0; j < joints_.size(); ++j)
-        A.col(static_cast<long>(j)) = across * world.joint_axis(joints_[j]).second;
-      rates = A.completeOrthogonalDecomposition().solve(across * omega);
+      // A joint at a limit and asked to go further is left out, and the others take over
+      // (the eyes finish a turn the neck cannot).
+      std::vector<bool> free(joints_.size(), true);
+      for (int pass = 0; pass < static_cast<int>(joints_.size()); ++pass) {
+        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3, static_cast<long>(joints_.size()));
+        for (size_t j = 0; j < joints_.size(); ++j)
+          if (free[j]) A.col(static_cast<long>(j)) = across * world.joint_axis(joints_[j]).second;
+        rates = A.completeOrthogonalDecomposition().solve(across * omega);
+        bool blocked = false;
+        for (size_t j = 0; j < joints_.size(); ++j) {
+          const auto [lower, upper] = world.joint_limits(joints_[j]);
+          const double q = world.joint_angle(joints_[j]), r = rates[static_cast<long>(j)];
+          if (free[j] && ((q >= upper - kAtLimit && r > 0) || (q <= lower + kAtLimit && r < 0))) {
+            free[j] = false;
+            blocked = true;
+          }
+        }
+        if (!blocked) break;
+      }
       const double fastest = rates.cwiseAbs().maxCoeff();
       if (fastest > max_speed_) rates *= max_speed_ / fastest;  // keep the direction
     }
