@@ -118,7 +118,9 @@ TEST_F(Video, WrittenVideoDecodesWithTheExpectedFramesAndShowsTheCube) {
     const int y = static_cast<int>(2 * kCubeV);
     // Mostly red (region outlines may cross the patch).
     EXPECT_GE(reddish_around(bgr, x, y), 80);
-    if (std::abs(mirror - x) > 60) EXPECT_EQ(reddish_around(bgr, mirror, y), 0);
+    if (std::abs(mirror - x) > 60) {
+      EXPECT_EQ(reddish_around(bgr, mirror, y), 0);
+    }
     // The overview shows the cube too.
     int overview_red = 0;
     for (int r = 0; r < kOverviewHeight; r += 2)
