@@ -1,11 +1,15 @@
-// Google Benchmark: the eye image (render, count, both) at 320 x 240, one core.
+// Google Benchmark: the eye image (render, count, both) at 320 x 240, one core, in the
+// stand-in scene; and World::render of the real scene when run from the repository root
+// (scenes/icub_table.yaml).
 #include "bench/render_scene.hpp"
 #include "render/pixel_counts.hpp"
 #include "render/renderer.hpp"
+#include "sim_world.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 
 namespace {
@@ -60,5 +64,29 @@ void BM_RenderAndCount(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderAndCount)->Unit(benchmark::kMicrosecond);
+
+void BM_RealSceneEyeAndCount(benchmark::State& state) {
+  renderer();  // sets LP_NUM_THREADS before the world's renderer exists
+  const std::string scene = "scenes/icub_table.yaml";
+  if (!std::filesystem::exists(scene)) {
+    state.SkipWithError("run from the repository root to load scenes/icub_table.yaml");
+    return;
+  }
+  std::unique_ptr<SimWorld> world = make_world(scene);
+  ObjectSpec cube;
+  cube.name = "cube";
+  cube.pose.translation() = Eigen::Vector3d(-0.30, -0.10, -0.03);
+  world->add_object(cube);
+  world->build();
+  world->reset();
+  const PixelCounter counter(grid_regions(default_small_grid(), default_large_grid(), 320, 240), 320, 240);
+  std::vector<double> counts;
+  for (auto _ : state) {
+    counter.count(world->render("left_eye"), counts);
+    benchmark::DoNotOptimize(counts.data());
+  }
+  state.counters["fps"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RealSceneEyeAndCount)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -1,12 +1,19 @@
 // `hebbsim bench render`: rendering the left eye (320 x 240) and counting its pixels, in
-// frames per second on one core (llvmpipe in the calling thread).
+// frames per second on one core (llvmpipe in the calling thread). The scene is the real
+// one (scenes/icub_table.yaml from the working directory, with the task's red cube) when it
+// loads, else a stand-in of about the same size; the figure `real_scene` says which.
 #include "bench/bench.hpp"
 #include "bench/render_scene.hpp"
 #include "render/pixel_counts.hpp"
 #include "render/renderer.hpp"
+#include "sim_world.hpp"
 
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <functional>
+#include <memory>
 
 namespace hebbsim {
 namespace {
@@ -61,27 +68,63 @@ Eigen::Isometry3d bench_eye_pose(double gaze_yaw_rad) {
   return pose;
 }
 
+namespace {
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+// Frames per wall-clock second of `frame` over about two seconds, after a warm-up; and per
+// second of this thread's CPU time (all the work runs in it), which other processes on a
+// shared machine disturb less.
+Figures frames_per_second(const std::function<void(int)>& frame) {
+  for (int i = 0; i < 50; ++i) frame(i);  // shader compilation, buffers
+  const double start = seconds_now(), start_cpu = thread_cpu_seconds();
+  int frames = 0;
+  while (seconds_now() - start < 2.0 || frames < 200) frame(frames++);
+  return {{"render_fps", frames / (seconds_now() - start)},
+          {"render_fps_cpu", frames / (thread_cpu_seconds() - start_cpu)}};
+}
+
+std::unique_ptr<SimWorld> real_world() {
+  const std::string scene = "scenes/icub_table.yaml";
+  if (!std::filesystem::exists(scene)) return nullptr;
+  std::unique_ptr<SimWorld> world = make_world(scene);
+  ObjectSpec cube;
+  cube.name = "cube";
+  cube.pose.translation() = Eigen::Vector3d(-0.30, -0.10, -0.03);  // on the table, in view
+  world->add_object(cube);
+  world->build();
+  world->reset();
+  return world;
+}
+
+}  // namespace
+
 Figures bench_render() {
   setenv("LP_NUM_THREADS", "0", 1);  // one core: rasterise in this thread (before any context)
-  Renderer renderer;
   CameraSpec eye;
   eye.name = "left_eye";
-  const std::vector<Visual> scene = bench_render_scene();
   const PixelCounter counter(grid_regions(default_small_grid(), default_large_grid(), eye.width,
                                           eye.height),
                              eye.width, eye.height);
   std::vector<double> counts;
-  double checksum = 0;
-  auto frame = [&](int i) {
+  if (std::unique_ptr<SimWorld> world = real_world()) {
+    // World::render: the visuals' poses from the multibody state, drawing, read-back.
+    Figures figures =
+        frames_per_second([&](int) { counter.count(world->render(eye.name), counts); });
+    figures["real_scene"] = 1;
+    return figures;
+  }
+  Renderer renderer;
+  const std::vector<Visual> scene = bench_render_scene();
+  Figures figures = frames_per_second([&](int i) {
     counter.count(renderer.render(scene, eye, bench_eye_pose(0.002 * (i % 50))), counts);
-    checksum += counts[0];
-  };
-  for (int i = 0; i < 50; ++i) frame(i);  // warm up (shader compilation, buffers)
-  const double start = seconds_now();
-  int frames = 0;
-  while (seconds_now() - start < 2.0 || frames < 200) frame(frames++);
-  const double elapsed = seconds_now() - start;
-  return {{"render_fps", frames / elapsed}, {"red_small_0_last", counts[0]}};
+  });
+  figures["real_scene"] = 0;
+  return figures;
 }
 
 }  // namespace hebbsim

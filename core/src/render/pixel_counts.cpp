@@ -218,6 +218,16 @@ PixelCounter make_pixel_counter(const Params& params, int width, int height) {
   return PixelCounter(std::move(regions), width, height, rule);
 }
 
+namespace {
+
+// Small text with a dark rim, readable on any background (a red count on the red cube).
+void outlined_text(cv::Mat& view, const std::string& text, cv::Point at, const cv::Scalar& colour) {
+  cv::putText(view, text, at, cv::FONT_HERSHEY_PLAIN, 0.8, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::putText(view, text, at, cv::FONT_HERSHEY_PLAIN, 0.8, colour, 1, cv::LINE_AA);
+}
+
+}  // namespace
+
 Image draw_counters(const Image& image, const PixelCounter& counter,
                     const std::vector<double>& counts, int scale) {
   if (static_cast<int>(counts.size()) != counter.size())
@@ -235,17 +245,19 @@ Image draw_counters(const Image& image, const PixelCounter& counter,
       const cv::Scalar outline = small ? cv::Scalar(255, 230, 0) : cv::Scalar(255, 255, 255);
       cv::rectangle(view, cv::Point(r.x0 * scale, r.y0 * scale),
                     cv::Point(r.x1 * scale - 1, r.y1 * scale - 1), outline, 1);
-      // Small regions label at their top left, large ones at their bottom left.
+      // Small regions are labelled at their top left. Large ones at the corner away from
+      // the image centre (top left in the top half, bottom left in the bottom half), which
+      // keeps their labels off the small regions in the default layout.
       const std::string label = std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1);
-      int y = small ? r.y0 * scale + 12 : r.y1 * scale - 6 - 12 * kColours;
-      cv::putText(view, label, cv::Point(r.x0 * scale + 3, y), cv::FONT_HERSHEY_PLAIN, 0.8,
-                  outline, 1, cv::LINE_AA);
+      const bool at_top = small || r.y0 + r.y1 < counter.height();
+      int y = at_top ? r.y0 * scale + 12 : r.y1 * scale - 6 - 12 * kColours;
+      const cv::Point at(r.x0 * scale + 3, y);
+      outlined_text(view, label, at, outline);
       for (int c = 0; c < kColours; ++c) {
         const double n = counts[counter.index(static_cast<Colour>(c), static_cast<int>(i))];
         y += 12;
         if (n <= 0) continue;
-        cv::putText(view, std::to_string(static_cast<long>(n)), cv::Point(r.x0 * scale + 3, y),
-                    cv::FONT_HERSHEY_PLAIN, 0.8, text_colour[c], 1, cv::LINE_AA);
+        outlined_text(view, std::to_string(static_cast<long>(n)), cv::Point(at.x, y), text_colour[c]);
       }
     }
   }
