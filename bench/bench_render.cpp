@@ -1,16 +1,16 @@
 // Google Benchmark: the eye image (render, count, both) at 320 x 240, one core, in the
 // stand-in scene; and World::render of the real scene when run from the repository root
 // (scenes/icub_table.yaml).
-#include "bench/render_scene.hpp"
-#include "render/pixel_counts.hpp"
-#include "render/renderer.hpp"
-#include "sim_world.hpp"
-
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+
+#include "bench/render_scene.hpp"
+#include "render/pixel_counts.hpp"
+#include "render/renderer.hpp"
+#include "sim_world.hpp"
 
 namespace {
 
@@ -43,7 +43,8 @@ BENCHMARK(BM_RenderEye)->Unit(benchmark::kMicrosecond);
 
 void BM_CountPixels(benchmark::State& state) {
   const Image image = renderer().render(bench_render_scene(), eye(), bench_eye_pose(0));
-  const PixelCounter counter(grid_regions(default_small_grid(), default_large_grid(), 320, 240), 320, 240);
+  const PixelCounter counter(grid_regions(default_small_grid(), default_large_grid(), 320, 240),
+                             320, 240);
   std::vector<double> counts;
   for (auto _ : state) {
     counter.count(image, counts);
@@ -54,7 +55,8 @@ BENCHMARK(BM_CountPixels)->Unit(benchmark::kMicrosecond);
 
 void BM_RenderAndCount(benchmark::State& state) {
   const std::vector<Visual> scene = bench_render_scene();
-  const PixelCounter counter(grid_regions(default_small_grid(), default_large_grid(), 320, 240), 320, 240);
+  const PixelCounter counter(grid_regions(default_small_grid(), default_large_grid(), 320, 240),
+                             320, 240);
   std::vector<double> counts;
   int i = 0;
   for (auto _ : state) {
@@ -79,7 +81,8 @@ void BM_RealSceneEyeAndCount(benchmark::State& state) {
   world->add_object(cube);
   world->build();
   world->reset();
-  const PixelCounter counter(grid_regions(default_small_grid(), default_large_grid(), 320, 240), 320, 240);
+  const PixelCounter counter(grid_regions(default_small_grid(), default_large_grid(), 320, 240),
+                             320, 240);
   std::vector<double> counts;
   for (auto _ : state) {
     counter.count(world->render("left_eye"), counts);

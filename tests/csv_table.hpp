@@ -13,7 +13,8 @@ namespace hebbsim::testing {
 
 class CsvRow {
  public:
-  CsvRow(std::map<std::string, std::string> cells, int line) : cells_(std::move(cells)), line_(line) {}
+  CsvRow(std::map<std::string, std::string> cells, int line)
+      : cells_(std::move(cells)), line_(line) {}
   const std::string& str(const std::string& column) const {
     auto it = cells_.find(column);
     if (it == cells_.end()) throw std::out_of_range("no column " + column);

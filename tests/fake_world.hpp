@@ -3,15 +3,14 @@
 // renderer. No physics: the parts of World a sensor test does not need throw.
 #pragma once
 
-#include "render/renderer.hpp"
-
 #include <hebbsim/world.hpp>
-
 #include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "render/renderer.hpp"
 
 namespace hebbsim::testing {
 

@@ -1,22 +1,20 @@
 // Pixel counters: the colour rule, which regions an object lights, counts that never fall
 // as an object approaches, and the pixel_counters plugin on the bus (driven by a FakeWorld).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <boost/filesystem.hpp>
+#include <hebbsim/config.hpp>
+#include <numeric>
+#include <random>
+#include <set>
+
 #include "csv_table.hpp"
 #include "fake_world.hpp"
 #include "plugin_loader.hpp"
 #include "render/pixel_counts.hpp"
 #include "render/video.hpp"
 #include "standalone_context.hpp"
-
-#include <hebbsim/config.hpp>
-
-#include <gtest/gtest.h>
-
-#include <boost/filesystem.hpp>
-
-#include <algorithm>
-#include <numeric>
-#include <random>
-#include <set>
 
 namespace hebbsim {
 namespace {
@@ -123,7 +121,8 @@ TEST(PixelCounters, DefaultLayoutHas8SmallAnd10LargeRegionsPerColour) {
   const PixelCounter counter = default_counter();
   ASSERT_EQ(counter.size(), 54);
   const auto& regions = counter.regions();
-  EXPECT_EQ(std::count_if(regions.begin(), regions.end(), [](const Region& r) { return r.small; }), 8);
+  EXPECT_EQ(std::count_if(regions.begin(), regions.end(), [](const Region& r) { return r.small; }),
+            8);
   // Small: 40 x 60 px cells over x 80-240, y 60-180; large: 64 x 120 px over the image.
   EXPECT_EQ(regions[0].x0, 80);
   EXPECT_EQ(regions[0].y0, 60);
@@ -212,7 +211,8 @@ TEST(PixelCounters, RegionsCanBeChosenByParameters) {
   for (const char* bad : {"small_grid: [4]", "small_area: [0.5, 0.2, 0.4, 0.8]", "min_value: 0",
                           "dominance: 0.5", "large_grid: [2.5, 1]"}) {
     SCOPED_TRACE(bad);
-    const Params params(pixel_counter_parameters(), parse_yaml_string(bad, "test"), "pixel_counters");
+    const Params params(pixel_counter_parameters(), parse_yaml_string(bad, "test"),
+                        "pixel_counters");
     EXPECT_THROW(make_pixel_counter(params, 320, 240), ConfigError);
   }
 }
@@ -232,10 +232,12 @@ class PixelCountersPlugin : public ::testing::Test {
   void TearDown() override { boost::filesystem::remove_all(output_dir_); }
 
   std::shared_ptr<Plugin> configured(const std::string& yaml) {
-    const PluginLibrary library = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("pixel_counters");
+    const PluginLibrary library =
+        PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("pixel_counters");
     EXPECT_EQ(library.kind, Kind::Sensor);
     std::shared_ptr<Plugin> plugin = library.create();
-    plugin->configure(Params(library.parameters, parse_yaml_string(yaml, "test"), "pixel_counters"), *ctx_);
+    plugin->configure(Params(library.parameters, parse_yaml_string(yaml, "test"), "pixel_counters"),
+                      *ctx_);
     return plugin;
   }
 
@@ -276,7 +278,8 @@ TEST_F(PixelCountersPlugin, PublishesTheCountsWithTableIMetadata) {
 
 TEST_F(PixelCountersPlugin, WritesCounterViewsAtTheChosenAttemptsAndTimes) {
   world_.scene.push_back(sphere_at({0, 0, 0.5}, 0.03, {0, 1, 0, 1}));
-  std::shared_ptr<Plugin> plugin = configured("snapshot_attempts: [1]\nsnapshot_times: [0, 2]\nsnapshot_scale: 2");
+  std::shared_ptr<Plugin> plugin =
+      configured("snapshot_attempts: [1]\nsnapshot_times: [0, 2]\nsnapshot_scale: 2");
   plugin->start(*ctx_);
   AttemptInfo& attempt = ctx_->mutable_attempt();
   for (int number : {0, 1}) {
@@ -297,7 +300,8 @@ TEST_F(PixelCountersPlugin, WritesCounterViewsAtTheChosenAttemptsAndTimes) {
   const Image view = read_image(output_dir_ + "/" + files[0]);
   EXPECT_EQ(view.width, 640);
   EXPECT_EQ(view.height, 480);
-  const std::uint8_t* centre = view.pixel(335, 228);  // inside the sphere, off the outlines and labels
+  const std::uint8_t* centre =
+      view.pixel(335, 228);  // inside the sphere, off the outlines and labels
   EXPECT_GT(centre[1], 2 * centre[0]);
 }
 

@@ -1,12 +1,12 @@
 // The OSMesa renderer: pinhole projection exactly as the intrinsics say, primitive sizes as
 // world.hpp defines them, determinism, images per camera.
-#include "csv_table.hpp"
-#include "fake_world.hpp"
-#include "render/renderer.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "csv_table.hpp"
+#include "fake_world.hpp"
+#include "render/renderer.hpp"
 
 namespace hebbsim {
 namespace {
@@ -82,8 +82,8 @@ TEST(Render, ProjectionMatchesThePinholeIntrinsics) {
         inside += expected;
         if (is_object(image, x, y) != expected && ++wrong <= 5)
           ADD_FAILURE() << "pixel (" << x << ", " << y << ") should " << (expected ? "" : "not ")
-                        << "be covered; square spans u " << u0 << ".." << u1 << ", v " << v0
-                        << ".." << v1;
+                        << "be covered; square spans u " << u0 << ".." << u1 << ", v " << v0 << ".."
+                        << v1;
       }
     }
     EXPECT_GT(inside, 50);
@@ -104,8 +104,8 @@ TEST(Render, PrimitiveSizesFollowTheVisualConventions) {
                                     : Shape::Capsule;
     v.size = {row.num("sx"), row.num("sy"), row.num("sz")};
     v.rgba = kRed;
-    v.pose.linear() =
-        Eigen::AngleAxisd(row.num("rot_x_deg") * kPi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    v.pose.linear() = Eigen::AngleAxisd(row.num("rot_x_deg") * kPi / 180, Eigen::Vector3d::UnitX())
+                          .toRotationMatrix();
     v.pose.translation() = Eigen::Vector3d(0, 0, row.num("Z"));
     const Extent e = object_extent(renderer.render({v}, eye, Eigen::Isometry3d::Identity()));
     EXPECT_NEAR(e.width(), row.num("width_px"), 1.5);
@@ -136,7 +136,8 @@ std::vector<Visual> cluttered_scene() {
     v.rgba = {0.1f * (i % 10), 0.6f, 1.0f - 0.07f * i, 1};
     v.pose.linear() = Eigen::AngleAxisd(0.4 * i, Eigen::Vector3d(1, 0.5 * i, -0.3).normalized())
                           .toRotationMatrix();
-    v.pose.translation() = Eigen::Vector3d(0.05 * (i % 5) - 0.1, 0.04 * (i % 3) - 0.04, 0.4 + 0.03 * i);
+    v.pose.translation() =
+        Eigen::Vector3d(0.05 * (i % 5) - 0.1, 0.04 * (i % 3) - 0.04, 0.4 + 0.03 * i);
     scene.push_back(v);
   }
   return scene;
@@ -171,8 +172,8 @@ TEST(Render, EachCameraKeepsItsOwnImage) {
   CameraSpec overview = eye;
   overview.name = "overview";
   overview.width = 640, overview.height = 480;
-  const Image& eye_image =
-      renderer.render({box_at({0, 0, 0.5}, {0.1, 0.1, 0.1}, kRed)}, eye, Eigen::Isometry3d::Identity());
+  const Image& eye_image = renderer.render({box_at({0, 0, 0.5}, {0.1, 0.1, 0.1}, kRed)}, eye,
+                                           Eigen::Isometry3d::Identity());
   const Image& wide = renderer.render({}, overview, Eigen::Isometry3d::Identity());
   EXPECT_EQ(eye_image.width, 320);
   EXPECT_EQ(wide.width, 640);
@@ -182,11 +183,11 @@ TEST(Render, EachCameraKeepsItsOwnImage) {
 
 TEST(Render, NearerObjectsHideFartherOnes) {
   Renderer renderer;
-  const Image& image = renderer.render({sphere_at({0, 0, 0.4}, 0.03, {0, 0, 1, 1}),
-                                        box_at({0, 0, 0.8}, {0.3, 0.3, 0.3}, kRed)},
-                                       testing::left_eye_spec(), Eigen::Isometry3d::Identity());
+  const Image& image = renderer.render(
+      {sphere_at({0, 0, 0.4}, 0.03, {0, 0, 1, 1}), box_at({0, 0, 0.8}, {0.3, 0.3, 0.3}, kRed)},
+      testing::left_eye_spec(), Eigen::Isometry3d::Identity());
   const std::uint8_t* centre = image.pixel(160, 120);
-  EXPECT_GT(centre[2], 2 * centre[0]);  // the blue sphere in front
+  EXPECT_GT(centre[2], 2 * centre[0]);     // the blue sphere in front
   EXPECT_TRUE(is_object(image, 160, 80));  // the red box around it
 }
 

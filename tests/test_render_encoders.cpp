@@ -1,13 +1,13 @@
 // The joint_encoders sensor: Table I channels on "encoders", values read from the world's
 // joint angles (radians) in degrees, published in start() and every step().
+#include <gtest/gtest.h>
+
+#include <hebbsim/config.hpp>
+
 #include "csv_table.hpp"
 #include "fake_world.hpp"
 #include "plugin_loader.hpp"
 #include "standalone_context.hpp"
-
-#include <hebbsim/config.hpp>
-
-#include <gtest/gtest.h>
 
 namespace hebbsim {
 namespace {
@@ -17,7 +17,8 @@ using testing::read_table;
 constexpr double kPi = 3.14159265358979323846;
 
 std::shared_ptr<Plugin> make_encoders(Context& ctx) {
-  const PluginLibrary library = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
+  const PluginLibrary library =
+      PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
   EXPECT_EQ(library.kind, Kind::Sensor);
   std::shared_ptr<Plugin> plugin = library.create();
   plugin->configure(Params(library.parameters, Node(), "joint_encoders"), ctx);
@@ -54,7 +55,8 @@ TEST(JointEncoders, ValuesAreTheJointAnglesInDegrees) {
   bool started = false;
   for (const auto& row : rows) {
     SCOPED_TRACE("encoder_angles.csv line " + std::to_string(row.line()));
-    for (const std::string& joint : joints) world.set_joint_angle(joint, row.num(joint) * kPi / 180);
+    for (const std::string& joint : joints)
+      world.set_joint_angle(joint, row.num(joint) * kPi / 180);
     // Joints that are not encoded must not leak in.
     for (const char* other : {"shoulder_yaw", "neck_roll", "eyes_tilt", "eyes_pan"})
       world.set_joint_angle(other, 0.3 + row.line());
@@ -67,16 +69,20 @@ TEST(JointEncoders, ValuesAreTheJointAnglesInDegrees) {
     ctx.bus().commit();
     const std::vector<double>& values = ctx.bus().get("encoders").values;
     ASSERT_EQ(values.size(), joints.size());
-    for (size_t i = 0; i < joints.size(); ++i) EXPECT_NEAR(values[i], row.num(joints[i]), 1e-9) << joints[i];
+    for (size_t i = 0; i < joints.size(); ++i)
+      EXPECT_NEAR(values[i], row.num(joints[i]), 1e-9) << joints[i];
   }
 }
 
 TEST(JointEncoders, PublishesOnTheConfiguredSignal) {
   testing::FakeWorld world;
   StandaloneContext ctx(".", &world);
-  const PluginLibrary library = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
+  const PluginLibrary library =
+      PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
   std::shared_ptr<Plugin> plugin = library.create();
-  plugin->configure(Params(library.parameters, parse_yaml_string("signal: arm.encoders", "test"), "joint_encoders"), ctx);
+  plugin->configure(Params(library.parameters, parse_yaml_string("signal: arm.encoders", "test"),
+                           "joint_encoders"),
+                    ctx);
   plugin->start(ctx);
   ctx.bus().commit();
   EXPECT_TRUE(ctx.bus().has("arm.encoders"));

@@ -1,15 +1,14 @@
 // Composed video frames and the video file: a written video decodes with OpenCV, has one
 // frame per tick of its duration, and shows the cube where the eye saw it.
-#include "fake_world.hpp"
-#include "render/pixel_counts.hpp"
-#include "render/video.hpp"
-
 #include <gtest/gtest.h>
 
 #include <boost/filesystem.hpp>
+#include <cmath>
 #include <opencv2/videoio.hpp>
 
-#include <cmath>
+#include "fake_world.hpp"
+#include "render/pixel_counts.hpp"
+#include "render/video.hpp"
 
 namespace hebbsim {
 namespace {
@@ -47,15 +46,16 @@ class Video : public ::testing::Test {
   Image frame(int i, int frames, const Hud& hud) {
     const CameraSpec eye = testing::left_eye_spec();
     const double z = 0.6;
-    world_.scene.back().pose.translation() =
-        Eigen::Vector3d((cube_u(i, frames) - eye.cx) * z / eye.fx, (kCubeV - eye.cy) * z / eye.fy, z);
+    world_.scene.back().pose.translation() = Eigen::Vector3d(
+        (cube_u(i, frames) - eye.cx) * z / eye.fx, (kCubeV - eye.cy) * z / eye.fy, z);
     const Image& eye_image = world_.render("left_eye");
     counter_.count(eye_image, counts_);
     return compose_frame(world_.render("overview"), eye_image, counter_, counts_, hud);
   }
 
   testing::FakeWorld world_;
-  PixelCounter counter_{grid_regions(default_small_grid(), default_large_grid(), 320, 240), 320, 240};
+  PixelCounter counter_{grid_regions(default_small_grid(), default_large_grid(), 320, 240), 320,
+                        240};
   std::vector<double> counts_;
   std::string dir_;
 };
@@ -83,7 +83,8 @@ TEST_F(Video, ComposedFramesHaveTheViewsAndAHud) {
   // The views are the same; only the HUD strip differs.
   const size_t views = 3u * teacher.width * kOverviewHeight;
   EXPECT_TRUE(std::equal(teacher.rgb.begin(), teacher.rgb.begin() + views, robot.rgb.begin()));
-  EXPECT_FALSE(std::equal(teacher.rgb.begin() + views, teacher.rgb.end(), robot.rgb.begin() + views));
+  EXPECT_FALSE(
+      std::equal(teacher.rgb.begin() + views, teacher.rgb.end(), robot.rgb.begin() + views));
 }
 
 TEST_F(Video, WrittenVideoDecodesWithTheExpectedFramesAndShowsTheCube) {

@@ -2,18 +2,18 @@
 // frames per second on one core (llvmpipe in the calling thread). The scene is the real
 // one (scenes/icub_table.yaml from the working directory, with the task's red cube) when it
 // loads, else a stand-in of about the same size; the figure `real_scene` says which.
-#include "bench/bench.hpp"
-#include "bench/render_scene.hpp"
-#include "render/pixel_counts.hpp"
-#include "render/renderer.hpp"
-#include "sim_world.hpp"
-
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <functional>
 #include <memory>
+
+#include "bench/bench.hpp"
+#include "bench/render_scene.hpp"
+#include "render/pixel_counts.hpp"
+#include "render/renderer.hpp"
+#include "sim_world.hpp"
 
 namespace hebbsim {
 namespace {
@@ -33,9 +33,11 @@ Visual primitive(Shape shape, Eigen::Vector3d size, Rgba rgba, Eigen::Vector3d a
 
 // World frame: x backward, y right, z up; the robot faces -x.
 std::vector<Visual> bench_render_scene() {
-  const Rgba white{0.92f, 0.92f, 0.92f, 1}, grey{0.35f, 0.35f, 0.38f, 1}, black{0.1f, 0.1f, 0.1f, 1};
+  const Rgba white{0.92f, 0.92f, 0.92f, 1}, grey{0.35f, 0.35f, 0.38f, 1},
+      black{0.1f, 0.1f, 0.1f, 1};
   std::vector<Visual> scene;
-  scene.push_back(primitive(Shape::Box, {0.4, 0.7, 0.03}, {0.55f, 0.4f, 0.25f, 1}, {-0.35, 0, -0.095}));
+  scene.push_back(
+      primitive(Shape::Box, {0.4, 0.7, 0.03}, {0.55f, 0.4f, 0.25f, 1}, {-0.35, 0, -0.095}));
   scene.push_back(primitive(Shape::Box, {0.04, 0.04, 0.04}, {1, 0, 0, 1}, {-0.3, -0.05, -0.06}));
   scene.push_back(primitive(Shape::Sphere, {0.02, 0, 0}, {0, 0.8f, 0, 1}, {-0.4, 0.1, -0.06}));
   scene.push_back(primitive(Shape::Box, {0.12, 0.2, 0.25}, white, {0.0, 0, 0.15}));  // chest
@@ -51,7 +53,7 @@ std::vector<Visual> bench_render_scene() {
                                 {-0.26, y - 0.015 + 0.01 * f, -0.01}, 1.57));
   }
   scene.push_back(primitive(Shape::Cylinder, {0.03, 0, 0.08}, grey, {0, 0, 0.31}));  // neck
-  scene.push_back(primitive(Shape::Sphere, {0.08, 0, 0}, white, {0, 0, 0.4}));        // head
+  scene.push_back(primitive(Shape::Sphere, {0.08, 0, 0}, white, {0, 0, 0.4}));       // head
   return scene;
 }
 
@@ -63,7 +65,8 @@ Eigen::Isometry3d bench_eye_pose(double gaze_yaw_rad) {
   look.col(0) = Eigen::Vector3d(0, 1, 0);                              // image x
   look.col(1) = look.col(2).cross(look.col(0));                        // image y (down)
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(gaze_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * look;
+  pose.linear() =
+      Eigen::AngleAxisd(gaze_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * look;
   pose.translation() = Eigen::Vector3d(-0.06, -0.034, 0.42);
   return pose;
 }
@@ -107,9 +110,9 @@ Figures bench_render() {
   setenv("LP_NUM_THREADS", "0", 1);  // one core: rasterise in this thread (before any context)
   CameraSpec eye;
   eye.name = "left_eye";
-  const PixelCounter counter(grid_regions(default_small_grid(), default_large_grid(), eye.width,
-                                          eye.height),
-                             eye.width, eye.height);
+  const PixelCounter counter(
+      grid_regions(default_small_grid(), default_large_grid(), eye.width, eye.height), eye.width,
+      eye.height);
   std::vector<double> counts;
   if (std::unique_ptr<SimWorld> world = real_world()) {
     // World::render: the visuals' poses from the multibody state, drawing, read-back.

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <hebbsim/world.hpp>
-
 #include <vector>
 
 namespace hebbsim {

@@ -3,15 +3,13 @@
 #pragma once
 
 #include <hebbsim/world.hpp>
-
 #include <opencv2/core.hpp>
 
 namespace hebbsim {
 
 // A header over the image's pixels (no copy); valid while the image is unchanged.
 inline cv::Mat as_mat(const Image& image) {
-  return cv::Mat(image.height, image.width, CV_8UC3,
-                 const_cast<std::uint8_t*>(image.rgb.data()));
+  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
 }
 
 inline Image from_mat(const cv::Mat& rgb) {

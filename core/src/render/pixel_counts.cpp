@@ -1,12 +1,11 @@
 #include "render/pixel_counts.hpp"
 
-#include "render/image_cv.hpp"
-
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "render/image_cv.hpp"
 
 namespace hebbsim {
 
@@ -42,8 +41,8 @@ std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& larg
       for (int col = 0; col < grid->cols; ++col) {
         Region region;
         region.small = is_small;
-        region.name = std::string(is_small ? "small_" : "large_") +
-                      std::to_string(row * grid->cols + col);
+        region.name =
+            std::string(is_small ? "small_" : "large_") + std::to_string(row * grid->cols + col);
         region.x0 = edge(grid->x0, grid->x1, col, grid->cols, width);
         region.x1 = edge(grid->x0, grid->x1, col + 1, grid->cols, width);
         region.y0 = edge(grid->y0, grid->y1, row, grid->rows, height);
@@ -90,8 +89,7 @@ PixelCounter::PixelCounter(std::vector<Region> regions, int width, int height, C
     : regions_(std::move(regions)), width_(width), height_(height), rule_(rule) {
   if (rule_.min_value < 1 || rule_.min_value > 255)
     throw std::invalid_argument("colour min_value must be in [1, 255]");
-  if (!(rule_.dominance >= 1.0))
-    throw std::invalid_argument("colour dominance must be at least 1");
+  if (!(rule_.dominance >= 1.0)) throw std::invalid_argument("colour dominance must be at least 1");
   if (rule_.dominance > 255) throw std::invalid_argument("colour dominance must be at most 255");
   dominance_64_ = static_cast<int>(std::lround(64 * rule_.dominance));
 
@@ -149,8 +147,7 @@ void PixelCounter::count(const Image& image, std::vector<double>& counts) const 
   if (image.width != width_ || image.height != height_)
     throw std::invalid_argument("pixel counter set up for " + std::to_string(width_) + "x" +
                                 std::to_string(height_) + ", image is " +
-                                std::to_string(image.width) + "x" +
-                                std::to_string(image.height));
+                                std::to_string(image.width) + "x" + std::to_string(image.height));
   std::fill(cell_counts_.begin(), cell_counts_.end(), std::array<int, kColours>{0, 0, 0});
   const int min_value = rule_.min_value, dominance_64 = dominance_64_;
   for (int y = 0; y < height_; ++y) {
@@ -177,7 +174,8 @@ std::vector<ParamSpec> pixel_counter_parameters() {
        "part of the image the small grid covers: x0, y0, x1, y1 in fractions of its size"},
       {"large_grid", ParamType::Doubles, "[5, 2]", "columns and rows of large regions"},
       {"large_area", ParamType::Doubles, "[0, 0, 1, 1]", "part of the image the large grid covers"},
-      {"min_value", ParamType::Int, "50", "a coloured pixel's dominant channel is at least this (0-255)"},
+      {"min_value", ParamType::Int, "50",
+       "a coloured pixel's dominant channel is at least this (0-255)"},
       {"dominance", ParamType::Double, "2.0",
        "a coloured pixel's dominant channel exceeds each other channel this many times"},
   };
@@ -208,7 +206,8 @@ PixelCounter make_pixel_counter(const Params& params, int width, int height) {
   if (min_value < 1 || min_value > 255) params.fail("min_value", "must be in [1, 255]");
   rule.min_value = static_cast<int>(min_value);
   rule.dominance = params.get_double("dominance");
-  if (!(rule.dominance >= 1.0 && rule.dominance <= 255)) params.fail("dominance", "must be in [1, 255]");
+  if (!(rule.dominance >= 1.0 && rule.dominance <= 255))
+    params.fail("dominance", "must be in [1, 255]");
   std::vector<Region> regions;
   try {
     regions = grid_regions(small, large, width, height);
@@ -231,8 +230,8 @@ void outlined_text(cv::Mat& view, const std::string& text, cv::Point at, const c
 Image draw_counters(const Image& image, const PixelCounter& counter,
                     const std::vector<double>& counts, int scale) {
   if (static_cast<int>(counts.size()) != counter.size())
-    throw std::invalid_argument("draw_counters: " + std::to_string(counts.size()) +
-                                " counts for " + std::to_string(counter.size()) + " counters");
+    throw std::invalid_argument("draw_counters: " + std::to_string(counts.size()) + " counts for " +
+                                std::to_string(counter.size()) + " counters");
   cv::Mat view;
   cv::resize(as_mat(image), view, cv::Size(), scale, scale, cv::INTER_NEAREST);
   const cv::Scalar text_colour[kColours] = {{255, 40, 40}, {40, 230, 40}, {70, 110, 255}};
@@ -248,7 +247,8 @@ Image draw_counters(const Image& image, const PixelCounter& counter,
       // Small regions are labelled at their top left. Large ones at the corner away from
       // the image centre (top left in the top half, bottom left in the bottom half), which
       // keeps their labels off the small regions in the default layout.
-      const std::string label = std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1);
+      const std::string label =
+          std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1);
       const bool at_top = small || r.y0 + r.y1 < counter.height();
       int y = at_top ? r.y0 * scale + 12 : r.y1 * scale - 6 - 12 * kColours;
       const cv::Point at(r.x0 * scale + 3, y);
@@ -257,7 +257,8 @@ Image draw_counters(const Image& image, const PixelCounter& counter,
         const double n = counts[counter.index(static_cast<Colour>(c), static_cast<int>(i))];
         y += 12;
         if (n <= 0) continue;
-        outlined_text(view, std::to_string(static_cast<long>(n)), cv::Point(at.x, y), text_colour[c]);
+        outlined_text(view, std::to_string(static_cast<long>(n)), cv::Point(at.x, y),
+                      text_colour[c]);
       }
     }
   }

@@ -3,11 +3,10 @@
 // order are documented in docs/vision.md.
 #pragma once
 
-#include <hebbsim/params.hpp>
-#include <hebbsim/world.hpp>
-
 #include <array>
 #include <cstdint>
+#include <hebbsim/params.hpp>
+#include <hebbsim/world.hpp>
 #include <string>
 #include <vector>
 

@@ -13,9 +13,9 @@
 #include "render/renderer.hpp"
 
 #define GL_GLEXT_PROTOTYPES
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <algorithm>
 #include <cmath>
@@ -187,7 +187,7 @@ struct Renderer::Impl {
   std::vector<GLuint> triangles;
   std::map<std::pair<int, int>, Target> targets;
   std::map<std::string, Image> images;  // per camera name
-  std::vector<std::uint8_t> rgba;        // read back as RGBA: Mesa's RGB path is far slower
+  std::vector<std::uint8_t> rgba;       // read back as RGBA: Mesa's RGB path is far slower
 
   Impl() {
     // llvmpipe rasterises in the calling thread unless the user chose otherwise: the eye
@@ -196,9 +196,12 @@ struct Renderer::Impl {
     // deterministic. Read once, when the first context is created in the process.
     setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     for (int slices : kSlicesOfLevel) levels.emplace_back(slices);
-    const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA,         OSMESA_DEPTH_BITS, 24,
-                              OSMESA_STENCIL_BITS, 0,                   OSMESA_ACCUM_BITS, 0,
-                              OSMESA_PROFILE,      OSMESA_COMPAT_PROFILE, 0};
+    // RGBA colour, a depth buffer, the compatibility profile for fixed-function GL.
+    // clang-format off
+    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
+                              OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
+                              OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+    // clang-format on
     context = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context) throw std::runtime_error("OSMesa: could not create an off-screen GL context");
     make_current();
@@ -224,7 +227,8 @@ struct Renderer::Impl {
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
-    if (glGetError() != GL_NO_ERROR) throw std::runtime_error("OpenGL: setting up the renderer failed");
+    if (glGetError() != GL_NO_ERROR)
+      throw std::runtime_error("OpenGL: setting up the renderer failed");
   }
 
   ~Impl() {
@@ -258,8 +262,7 @@ struct Renderer::Impl {
       glGenRenderbuffers(1, &target.depth);
       glBindRenderbuffer(GL_RENDERBUFFER, target.depth);
       glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                                target.depth);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target.depth);
       if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw std::runtime_error("OpenGL: incomplete framebuffer for " + std::to_string(width) +
                                  "x" + std::to_string(height));
@@ -312,8 +315,10 @@ struct Renderer::Impl {
     const Eigen::Vector3d c = view * visual.pose.translation();
     if (c.z() + radius < kNear) return;
     // The four side planes through the outer pixel edges (u = -0.5, u = width - 0.5, ...).
-    const double left = (-0.5 - camera.cx) / camera.fx, right = (camera.width - 0.5 - camera.cx) / camera.fx;
-    const double top = (-0.5 - camera.cy) / camera.fy, bottom = (camera.height - 0.5 - camera.cy) / camera.fy;
+    const double left = (-0.5 - camera.cx) / camera.fx,
+                 right = (camera.width - 0.5 - camera.cx) / camera.fx;
+    const double top = (-0.5 - camera.cy) / camera.fy,
+                 bottom = (camera.height - 0.5 - camera.cy) / camera.fy;
     if ((c.x() - left * c.z()) < -radius * std::hypot(1.0, left) ||
         (right * c.z() - c.x()) < -radius * std::hypot(1.0, right) ||
         (c.y() - top * c.z()) < -radius * std::hypot(1.0, top) ||
@@ -346,8 +351,8 @@ struct Renderer::Impl {
         append(round.tube, visual.pose, {s.x(), s.x(), s.z()}, zero, rgba);
         append(round.top_half, visual.pose, Eigen::Vector3d::Constant(s.x()), {0, 0, s.z() / 2},
                rgba);
-        append(round.bottom_half, visual.pose, Eigen::Vector3d::Constant(s.x()),
-               {0, 0, -s.z() / 2}, rgba);
+        append(round.bottom_half, visual.pose, Eigen::Vector3d::Constant(s.x()), {0, 0, -s.z() / 2},
+               rgba);
         break;
     }
   }

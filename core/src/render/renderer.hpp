@@ -3,7 +3,6 @@
 #pragma once
 
 #include <hebbsim/world.hpp>
-
 #include <memory>
 #include <vector>
 

@@ -1,15 +1,14 @@
 #include "render/video.hpp"
 
-#include "render/image_cv.hpp"
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <stdexcept>
+
+#include "render/image_cv.hpp"
 
 namespace hebbsim {
 namespace {
@@ -90,11 +89,11 @@ void draw_hud(cv::Mat& strip, const Hud& hud) {
     const double fraction = std::clamp(hud.rmse / kRmseFullScale, 0.0, 1.0);
     const int rmse_bar_w = right - rmse_size.width - 16 - bar_x;
     cv::rectangle(strip, cv::Rect(bar_x, 62, rmse_bar_w, 14), kDim, 1);
-    const cv::Scalar colour = fraction < 0.3 ? kSuccessColour
+    const cv::Scalar colour = fraction < 0.3   ? kSuccessColour
                               : fraction < 0.6 ? cv::Scalar(230, 200, 40)
                                                : kFailureColour;
-    cv::rectangle(strip, cv::Rect(bar_x, 62, static_cast<int>(rmse_bar_w * fraction), 14),
-                  colour, cv::FILLED);
+    cv::rectangle(strip, cv::Rect(bar_x, 62, static_cast<int>(rmse_bar_w * fraction), 14), colour,
+                  cv::FILLED);
   }
 }
 
@@ -119,16 +118,14 @@ Hud make_hud(const AttemptInfo& attempt, double rmse, std::optional<bool> succes
 
 Image compose_frame(const Image& third_person, const Image& eye, const PixelCounter& counter,
                     const std::vector<double>& counts, const Hud& hud) {
-  const Image eye_view =
-      draw_counters(eye, counter, counts.empty() ? std::vector<double>(counter.size(), 0.0) : counts,
-                    kEyeScale);
+  const Image eye_view = draw_counters(
+      eye, counter, counts.empty() ? std::vector<double>(counter.size(), 0.0) : counts, kEyeScale);
   const int top = std::max(third_person.height, eye_view.height);
   const int width = even(third_person.width + eye_view.width);
   const int height = even(top + kHudHeight);
   cv::Mat frame(height, width, CV_8UC3, kHudBackground);
   as_mat(third_person).copyTo(frame(cv::Rect(0, 0, third_person.width, third_person.height)));
-  as_mat(eye_view).copyTo(
-      frame(cv::Rect(third_person.width, 0, eye_view.width, eye_view.height)));
+  as_mat(eye_view).copyTo(frame(cv::Rect(third_person.width, 0, eye_view.width, eye_view.height)));
   text(frame, "left eye", third_person.width + 8, eye_view.height - 10, 0.5, kText);
   cv::Mat strip = frame(cv::Rect(0, top, width, height - top));
   draw_hud(strip, hud);
@@ -159,8 +156,8 @@ void VideoWriter::write(const Image& frame) {
       throw std::runtime_error("cannot open video " + path_ + " for writing");
     impl_->size = size;
   } else if (size != impl_->size) {
-    throw std::invalid_argument("video " + path_ + ": frame " + std::to_string(frame.width) +
-                                "x" + std::to_string(frame.height) + " after " +
+    throw std::invalid_argument("video " + path_ + ": frame " + std::to_string(frame.width) + "x" +
+                                std::to_string(frame.height) + " after " +
                                 std::to_string(impl_->size.width) + "x" +
                                 std::to_string(impl_->size.height));
   }

@@ -4,28 +4,27 @@
 // video file output through OpenCV.
 #pragma once
 
-#include "render/pixel_counts.hpp"
-
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/world.hpp>
-
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "render/pixel_counts.hpp"
+
 namespace hebbsim {
 
 struct Hud {
-  double time_s = 0;           // since the attempt began
-  double time_limit_s = 0;     // > 0: drawn as a progress bar
-  double takeover_s = -1;      // >= 0: marked on the bar
+  double time_s = 0;        // since the attempt began
+  double time_limit_s = 0;  // > 0: drawn as a progress bar
+  double takeover_s = -1;   // >= 0: marked on the bar
   Actor actor = Actor::Teacher;
-  bool stopped = false;        // the robot stopped itself
-  double rmse = -1;            // deg/s, RMSE of the 6 predicted joint velocities; < 0: none
-  int attempt = 0;             // over the whole run, from 0 (drawn from 1)
-  std::string phase;           // "train", "test_4s", ...
-  int phase_attempt = 0;       // inside the phase, from 0
+  bool stopped = false;         // the robot stopped itself
+  double rmse = -1;             // deg/s, RMSE of the 6 predicted joint velocities; < 0: none
+  int attempt = 0;              // over the whole run, from 0 (drawn from 1)
+  std::string phase;            // "train", "test_4s", ...
+  int phase_attempt = 0;        // inside the phase, from 0
   std::optional<bool> success;  // unknown while the attempt runs
 };
 

@@ -1,8 +1,7 @@
 // The arm and neck encoders of the paper (Table I): 6 arm joints and 2 neck joints, in
 // degrees, with the table's ranges and population sizes as channel metadata.
-#include <hebbsim/plugin.hpp>
-
 #include <cmath>
+#include <hebbsim/plugin.hpp>
 #include <string>
 #include <vector>
 

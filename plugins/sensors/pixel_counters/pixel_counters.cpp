@@ -2,17 +2,16 @@
 // paper's 54 vision sensors, Table I), published as the bus signal "pixels"; and, at chosen
 // attempts and times, a PNG of the eye image with the regions and their counts (Fig. 16).
 // Region layout and colour rule: render/pixel_counts.hpp, docs/vision.md.
-#include "render/pixel_counts.hpp"
-#include "render/video.hpp"
-
-#include <hebbsim/plugin.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <hebbsim/plugin.hpp>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "render/pixel_counts.hpp"
+#include "render/video.hpp"
 
 namespace {
 
@@ -45,7 +44,8 @@ class PixelCounters : public hebbsim::Plugin {
     signal_ = params.get_string("signal");
     for (const char* key : {"small_range", "large_range"}) {
       const std::vector<double> range = params.get_doubles(key);
-      if (range.size() != 2 || !(range[0] < range[1])) params.fail(key, "expected [min, max], min < max");
+      if (range.size() != 2 || !(range[0] < range[1]))
+        params.fail(key, "expected [min, max], min < max");
     }
     for (const char* key : {"small_neurons", "large_neurons"})
       if (params.get_int(key) < 1) params.fail(key, "must be at least 1");
@@ -59,7 +59,8 @@ class PixelCounters : public hebbsim::Plugin {
       if (snapshot_times_[i] < 0 || (i > 0 && snapshot_times_[i] <= snapshot_times_[i - 1]))
         params.fail("snapshot_times", "expected increasing times from 0");
     snapshot_scale_ = static_cast<int>(params.get_int("snapshot_scale"));
-    if (snapshot_scale_ < 1 || snapshot_scale_ > 8) params.fail("snapshot_scale", "must be in [1, 8]");
+    if (snapshot_scale_ < 1 || snapshot_scale_ > 8)
+      params.fail("snapshot_scale", "must be in [1, 8]");
   }
 
   void start(hebbsim::Context& ctx) override {
@@ -70,7 +71,8 @@ class PixelCounters : public hebbsim::Plugin {
       if (c.name == camera_) spec = &c;
       there += " " + c.name;
     }
-    if (!spec) params_.fail("camera", "no camera '" + camera_ + "' in the scene (there are:" + there + ")");
+    if (!spec)
+      params_.fail("camera", "no camera '" + camera_ + "' in the scene (there are:" + there + ")");
     counter_ = std::make_unique<hebbsim::PixelCounter>(
         hebbsim::make_pixel_counter(params_, spec->width, spec->height));
 
@@ -80,7 +82,8 @@ class PixelCounters : public hebbsim::Plugin {
     for (int i = 0; i < counter_->size(); ++i) {
       const bool small = regions[i % regions.size()].small;
       const std::vector<double> range = params_.get_doubles(small ? "small_range" : "large_range");
-      const int neurons = static_cast<int>(params_.get_int(small ? "small_neurons" : "large_neurons"));
+      const int neurons =
+          static_cast<int>(params_.get_int(small ? "small_neurons" : "large_neurons"));
       signal.channels.push_back({names[i], range[0], range[1], neurons, "px"});
     }
     counter_->count(world.render(camera_), counts_);
