@@ -71,6 +71,11 @@ class FakeWorld : public World {
   Eigen::Isometry3d camera_pose(const std::string& camera) const override {
     return poses_.at(camera);
   }
+  std::vector<std::string> object_names() const override {
+    std::vector<std::string> names;
+    for (size_t i = 0; i < scene.size(); ++i) names.push_back("visual" + std::to_string(i));
+    return names;
+  }
   Eigen::Isometry3d object_pose(int object) const override { return scene.at(object).pose; }
   void set_object_pose(int object, const Eigen::Isometry3d& pose) override {
     scene.at(object).pose = pose;

@@ -9,7 +9,9 @@ cmake --install "$build" --prefix "$work/prefix" >/dev/null
 cmake -S "$src/examples/third_party_plugin" -B "$work/example" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/example" >/dev/null
-"$work/prefix/bin/hebbsim" plugins --plugin-path "$work/example" --json | grep -q '"name": "sine_sensor"'
+listing=$("$work/prefix/bin/hebbsim" plugins --plugin-path "$work/example" --json)
+grep -q '"name": "sine_sensor"' <<<"$listing"
+grep -q '"name": "pixel_counters"' <<<"$listing"  # the installed plugins are found too
 "$work/prefix/bin/hebbsim" run "$src/examples/third_party_plugin/experiment.yaml" --quiet \
   --plugin-path "$work/example" --out "$work/out"
 rows=$(wc -l < "$work/out/sine_sensor.csv")
