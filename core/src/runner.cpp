@@ -231,6 +231,41 @@ Session::~Session() = default;
 
 SimWorld* Session::world() { return impl_->world.get(); }
 
+namespace {
+
+// A fresh attempt: its description, the world's reset, every plugin's begin_attempt.
+void begin_attempt(RunState& st, std::vector<Live>& live, SimWorld* world, const PhaseSpec& phase,
+                   int phase_index, int index, int number) {
+  st.attempt = AttemptInfo{};
+  st.attempt.phase = phase.name;
+  st.attempt.phase_index = phase_index;
+  st.attempt.index = index;
+  st.attempt.number = number;
+  st.attempt.learn = phase.learn;
+  st.attempt.takeover_s = phase.takeover_s;
+  st.attempt.hypothesis = phase.hypothesis;
+  st.attempt.time_limit_s = phase.time_limit_s;
+  st.attempt.tasks = phase.tasks;
+  st.ended = false;
+  st.success = false;
+  st.reason.clear();
+  st.annotations.clear();
+  if (world) world->reset();
+  for (int k = 0; k <= static_cast<int>(Kind::Network); ++k) {
+    for (Live& l : live)
+      if (static_cast<int>(l.kind()) == k) l.plugin->begin_attempt(*l.ctx);
+    st.bus.commit();
+  }
+}
+
+}  // namespace
+
+void Session::preview(int number) {
+  if (impl_->spec.phases.empty()) return;
+  for (int i = 0; i <= number; ++i)
+    begin_attempt(impl_->st, impl_->live, impl_->world.get(), impl_->spec.phases[0], 0, i, i);
+}
+
 RunResult Session::run() {
   const ExperimentSpec& spec = impl_->spec;
   const RunOptions& options = impl_->options;
@@ -254,26 +289,7 @@ RunResult Session::run() {
     const PhaseSpec& phase = spec.phases[pi];
     PhaseResult pr{phase.name, 0, 0};
     for (int i = 0; i < phase.attempts; ++i) {
-      st.attempt = AttemptInfo{};
-      st.attempt.phase = phase.name;
-      st.attempt.phase_index = static_cast<int>(pi);
-      st.attempt.index = i;
-      st.attempt.number = number++;
-      st.attempt.learn = phase.learn;
-      st.attempt.takeover_s = phase.takeover_s;
-      st.attempt.hypothesis = phase.hypothesis;
-      st.attempt.time_limit_s = phase.time_limit_s;
-      st.attempt.tasks = phase.tasks;
-      st.ended = false;
-      st.success = false;
-      st.reason.clear();
-      st.annotations.clear();
-      if (world) world->reset();
-      for (int k = 0; k <= static_cast<int>(Kind::Network); ++k) {
-        for (Live& l : live)
-          if (static_cast<int>(l.kind()) == k) l.plugin->begin_attempt(*l.ctx);
-        st.bus.commit();
-      }
+      begin_attempt(st, live, world.get(), phase, static_cast<int>(pi), i, number++);
 
       long long tick = 0, world_tick = 0;
       double robot_from = -1, stopped_at = -1;

@@ -65,6 +65,9 @@ class Session {
   // plugins' own files into options.out_dir (which must exist).
   RunResult run();
   SimWorld* world();
+  // Set the world up as attempt `number` of the first phase begins (every plugin's
+  // begin_attempt for attempts 0..number, nothing stepped): what `hebbsim render` draws.
+  void preview(int number);
 
  private:
   struct Impl;

@@ -18,5 +18,6 @@ Action add_plugins(CLI::App& app);
 Action add_bench(CLI::App& app);
 Action add_sweep(CLI::App& app);
 Action add_report(CLI::App& app);
+Action add_render(CLI::App& app);
 
 }  // namespace hebbsim::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   add(hebbsim::cli::add_bench);
   add(hebbsim::cli::add_sweep);
   add(hebbsim::cli::add_report);
+  add(hebbsim::cli::add_render);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

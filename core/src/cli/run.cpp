@@ -4,11 +4,23 @@
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "render/video_recorder.hpp"
 #include "runner.hpp"
 
 namespace fs = std::filesystem;
 
 namespace hebbsim::cli {
+
+namespace {
+
+// The video draws the regions of the experiment's pixel_counters instance (or the default).
+PixelCounter pixel_counter_of(const ExperimentSpec& spec) {
+  for (const auto& p : spec.plugins)
+    if (p.library.name == "pixel_counters") return make_pixel_counter(p.params, 320, 240);
+  return make_pixel_counter(Params(pixel_counter_parameters(), Node{}, "video"), 320, 240);
+}
+
+}  // namespace
 
 Action add_run(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -16,11 +28,17 @@ Action add_run(CLI::App& app) {
   struct Args : ExperimentArgs {
     std::string out;
     bool quiet = false;
+    std::string video, video_attempts = "all";
   };
   auto args = std::make_shared<Args>();
   args->add_to(*cmd);
   cmd->add_option("--out", args->out, "output directory (default: out/EXPERIMENT)");
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  cmd->add_option("--video", args->video,
+                  "write an off-screen rendered video (.mp4 or .avi) of the attempts");
+  cmd->add_option("--video-attempts", args->video_attempts,
+                  "which attempts the video shows: 'all' (default) or numbers and ranges over the "
+                  "run, e.g. 40-43");
   return [args]() {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
@@ -30,6 +48,20 @@ Action add_run(CLI::App& app) {
       RunOptions options;
       options.out_dir = out;
       options.progress = !args->quiet;
+      std::unique_ptr<VideoRecorder> video;
+      if (!args->video.empty()) {
+        if (spec->scene.empty())
+          throw ConfigError({args->file, 0, 0}, "--video needs an experiment with a scene");
+        VideoOptions vo;
+        vo.path = args->video;
+        try {
+          vo.attempts = parse_attempt_list(args->video_attempts);
+        } catch (const std::invalid_argument& e) {
+          throw ConfigError({"<command line: --video-attempts>", 0, 0}, e.what());
+        }
+        video = std::make_unique<VideoRecorder>(vo, pixel_counter_of(*spec), spec->control_hz);
+        options.observers.push_back(video.get());
+      }
       Session session(*spec, options);  // every check passed: now outputs may be written
       write_file_atomically(out + "/config.resolved.yaml", spec->config.to_yaml());
       RunResult result = session.run();

@@ -1,0 +1,48 @@
+#include <filesystem>
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "render/video.hpp"
+#include "runner.hpp"
+
+namespace hebbsim::cli {
+
+Action add_render(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "render", "write one off-screen rendered frame of an experiment's scene (PNG)");
+  struct Args : ExperimentArgs {
+    std::string camera = "overview", out;
+    int attempt = 0;
+  };
+  auto args = std::make_shared<Args>();
+  args->add_to(*cmd);
+  cmd->add_option("--camera", args->camera, "a camera of the scene (e.g. left_eye, overview)");
+  cmd->add_option("--out", args->out, "the image file (.png)")->required();
+  cmd->add_option("--attempt", args->attempt,
+                  "draw the objects as attempt N places them (N from 0)")
+      ->check(CLI::NonNegativeNumber);
+  return [args]() {
+    auto spec = args->load();
+    if (!spec) return kExitBadInput;
+    try {
+      if (spec->scene.empty())
+        throw ConfigError({args->file, 0, 0}, "the experiment has no scene to render");
+      RunOptions options;
+      options.out_dir = std::filesystem::temp_directory_path().string();
+      options.progress = false;
+      Session session(*spec, options);
+      session.preview(args->attempt);
+      write_image(args->out, session.world()->render(args->camera));
+      std::cout << "wrote " << args->out << "\n";
+    } catch (const ConfigError& e) {
+      std::cerr << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return kExitFailure;
+    }
+    return 0;
+  };
+}
+
+}  // namespace hebbsim::cli

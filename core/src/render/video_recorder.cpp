@@ -1,0 +1,69 @@
+#include "render/video_recorder.hpp"
+
+#include <cmath>
+#include <hebbsim/bus.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace hebbsim {
+
+std::set<int> parse_attempt_list(const std::string& text) {
+  std::set<int> out;
+  if (text.empty() || text == "all") return out;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    try {
+      size_t dash = part.find('-');
+      size_t used = 0;
+      if (dash == std::string::npos) {
+        out.insert(std::stoi(part, &used));
+        if (used != part.size()) throw std::invalid_argument(part);
+      } else {
+        int a = std::stoi(part.substr(0, dash)), b = std::stoi(part.substr(dash + 1));
+        if (a < 0 || b < a) throw std::invalid_argument(part);
+        for (int i = a; i <= b; ++i) out.insert(i);
+      }
+    } catch (const std::exception&) {
+      throw std::invalid_argument(
+          "expected 'all' or attempt numbers and ranges like 0,3,40-43, not '" + text + "'");
+    }
+  }
+  return out;
+}
+
+VideoRecorder::VideoRecorder(VideoOptions options, PixelCounter counter, double fps)
+    : options_(std::move(options)),
+      counter_(std::move(counter)),
+      fps_(fps),
+      writer_(options_.path, fps) {}
+
+bool VideoRecorder::wanted(int attempt) const {
+  return options_.attempts.empty() || options_.attempts.count(attempt) > 0;
+}
+
+Image VideoRecorder::frame(SimWorld& world, const AttemptInfo& attempt, double rmse,
+                           std::optional<bool> success) {
+  // Render the eye first and count it before the overview reuses the renderer's buffer.
+  const Image eye = world.render(options_.eye);
+  counter_.count(eye, counts_);
+  const Image& third = world.render(options_.third_person);
+  return compose_frame(third, eye, counter_, counts_, make_hud(attempt, rmse, success));
+}
+
+void VideoRecorder::on_control_tick(const TickView& view) {
+  if (!view.world || !wanted(view.attempt.number)) return;
+  const Signal* rmse = view.bus.find(signals::kNetworkRmse);
+  last_rmse_ =
+      rmse && !rmse->values.empty() && std::isfinite(rmse->values[0]) ? rmse->values[0] : -1;
+  writer_.write(frame(*view.world, view.attempt, last_rmse_, std::nullopt));
+}
+
+void VideoRecorder::on_attempt_end(const AttemptResult& result, SimWorld* world) {
+  if (!world || !wanted(result.attempt.number)) return;
+  const Image last = frame(*world, result.attempt, last_rmse_, result.success);
+  for (int i = 0; i < static_cast<int>(std::lround(options_.hold_s * fps_)); ++i)
+    writer_.write(last);
+}
+
+}  // namespace hebbsim

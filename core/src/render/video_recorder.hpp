@@ -1,0 +1,48 @@
+// `hebbsim run --video FILE`: records chosen attempts as they run, one frame per control
+// tick (so the video plays in real time): third-person view, eye view with the counter
+// regions, and the teacher's HUD (Fig. 4).
+#pragma once
+
+#include <memory>
+#include <set>
+#include <string>
+
+#include "render/pixel_counts.hpp"
+#include "render/video.hpp"
+#include "runner.hpp"
+
+namespace hebbsim {
+
+struct VideoOptions {
+  std::string path;
+  std::set<int> attempts;  // attempt numbers over the run; empty: every attempt
+  std::string third_person = "overview";
+  std::string eye = "left_eye";
+  double hold_s = 1.0;  // the last frame, with the outcome, is held this long
+};
+
+// "all", or a list of numbers and ranges: "0,3,40-43". Throws std::invalid_argument.
+std::set<int> parse_attempt_list(const std::string& text);
+
+class VideoRecorder : public RunObserver {
+ public:
+  // `counter` draws the regions: build it from the pixel_counters instance's parameters.
+  VideoRecorder(VideoOptions options, PixelCounter counter, double fps);
+  void on_control_tick(const TickView& view) override;
+  void on_attempt_end(const AttemptResult& result, SimWorld* world) override;
+  int frames() const { return writer_.frames(); }
+
+ private:
+  bool wanted(int attempt) const;
+  Image frame(SimWorld& world, const AttemptInfo& attempt, double rmse,
+              std::optional<bool> success);
+
+  VideoOptions options_;
+  PixelCounter counter_;
+  double fps_;
+  VideoWriter writer_;
+  std::vector<double> counts_;
+  double last_rmse_ = -1;
+};
+
+}  // namespace hebbsim
