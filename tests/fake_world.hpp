@@ -76,11 +76,6 @@ class FakeWorld : public World {
     return names;
   }
   Eigen::Isometry3d object_pose(int object) const override { return scene.at(object).pose; }
-  std::vector<std::string> object_names() const override {
-    std::vector<std::string> names;
-    for (size_t i = 0; i < scene.size(); ++i) names.push_back("visual_" + std::to_string(i));
-    return names;
-  }
   void set_object_pose(int object, const Eigen::Isometry3d& pose) override {
     scene.at(object).pose = pose;
   }
