@@ -6,10 +6,13 @@ namespace hebbsim {
 
 // Each benchmark lives in its own file in this folder.
 Figures bench_config();
+Figures bench_physics();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
       {"config", "load and validate the default experiment (ms per load)", bench_config},
+      {"physics", "simulated s per CPU s: 10 s of the arm pushing the cube, 20 Hz control",
+       bench_physics},
   };
 }
 

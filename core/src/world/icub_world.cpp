@@ -18,6 +18,8 @@ namespace {
 // Robot spheres closer to the table than this are watched by the force limit (covers the
 // distance a link moves in one guard period at any plausible speed).
 constexpr double kGuardMargin = 0.01;
+// rad/s: smaller changes of a joint's rate are not worth re-prescribing (see prescribe()).
+constexpr double kRateTolerance = 1e-4;
 
 Eigen::Isometry3d dh(double a, double d, double alpha, double theta) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -316,8 +318,18 @@ void IcubWorld::place_object(SimTK::State& s, int object, const Eigen::Isometry3
   }
 }
 
-void IcubWorld::prescribe(const std::vector<double>& rates) {
-  if (rates == prescribed_) return;
+void IcubWorld::prescribe(const std::vector<double>& rates, double h) {
+  // Changing a Motion rate costs a re-realization, so rates that differ from the held ones
+  // by less than kRateTolerance are not re-prescribed, as long as the held ones still stop
+  // at the joint limits and a joint that should stand still does.
+  bool same = true;
+  const SimTK::State& now = state();
+  for (size_t j = 0; j < rates.size() && same; ++j) {
+    const double q = joints_[j].mobod.getAngle(now), held = prescribed_[j];
+    same = std::abs(rates[j] - held) < kRateTolerance && (rates[j] == 0) == (held == 0) &&
+           q + held * h <= joints_[j].upper && q + held * h >= joints_[j].lower;
+  }
+  if (same) return;
   SimTK::State& s = integrator_->updAdvancedState();
   for (size_t j = 0; j < joints_.size(); ++j) joints_[j].motion.setRate(s, rates[j]);
   system_.realize(s, SimTK::Stage::Position);
@@ -348,13 +360,14 @@ std::vector<double> IcubWorld::guarded_rates(double h) const {
     double b;
   };
   std::vector<HalfSpace> limits;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> axes;  // joint axes, when first needed
   auto add = [&](int sphere, const Vec3& point, const Vec3& into, double depth) {
     const std::vector<int>& chain = body_chain_.at(contact_->robot()[sphere].body);
     Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<long>(joints_.size()));
-    for (int j : chain) {
-      const auto [origin, axis] = joint_axis(j);
-      g[j] = axis.cross(from_simtk(point) - origin).dot(from_simtk(into));
-    }
+    if (axes.empty())
+      for (int j = 0; j < static_cast<int>(joints_.size()); ++j) axes.push_back(joint_axis(j));
+    for (int j : chain)
+      g[j] = axes[j].second.cross(from_simtk(point) - axes[j].first).dot(from_simtk(into));
     if (g.squaredNorm() > 1e-12) limits.push_back({g, (max_depth - depth) / h});
   };
   std::vector<ContactPoint> points;
@@ -390,7 +403,7 @@ void IcubWorld::step(double dt) {
   try {
     while (state().getTime() < end - 1e-9) {
       const double h = std::min(guard, end - state().getTime());
-      prescribe(guarded_rates(h));
+      prescribe(guarded_rates(h), h);
       integrator_->stepTo(state().getTime() + h);
       health_ = check_health();
       if (!health_.empty()) return;

@@ -96,7 +96,7 @@ class IcubWorld : public SimWorld {
   // The velocities to prescribe over the next `h` seconds: commands, stopped at the joint
   // limits and by the arm's force limit.
   std::vector<double> guarded_rates(double h) const;
-  void prescribe(const std::vector<double>& rates);
+  void prescribe(const std::vector<double>& rates, double h);
   void place_object(SimTK::State& state, int object, const Eigen::Isometry3d& pose);
   std::string check_health() const;
 
