@@ -17,7 +17,7 @@ target_compile_definitions(hebbsim_core PRIVATE
 target_link_libraries(hebbsim_core
   PUBLIC Eigen3::Eigen Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
   PRIVATE yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json ${Simbody_LIBRARIES}
-          ${OpenCV_LIBS} PkgConfig::OSMesa Threads::Threads)
+          ${OpenCV_LIBS} PkgConfig::OSMesa PkgConfig::PLplot Threads::Threads)
 
 # The command line tool.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
@@ -26,7 +26,4 @@ set_target_properties(hebbsim_cli PROPERTIES OUTPUT_NAME hebbsim)
 target_include_directories(hebbsim_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(hebbsim_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(hebbsim_cli PRIVATE HEBBSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(hebbsim_cli PRIVATE hebbsim_core fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json)
-if(TARGET CLI11::CLI11)
-  target_link_libraries(hebbsim_cli PRIVATE CLI11::CLI11)
-endif()
+target_link_libraries(hebbsim_cli PRIVATE hebbsim_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

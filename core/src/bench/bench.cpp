@@ -10,7 +10,7 @@ Figures bench_physics();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
-      {"config", "load and validate the default experiment (ms per load)", bench_config},
+      {"config", "load and merge a two-file experiment with an override (loads/s)", bench_config},
       {"physics", "simulated s per CPU s: 10 s of the arm pushing the cube, 20 Hz control",
        bench_physics},
   };

@@ -521,6 +521,12 @@ Eigen::Isometry3d IcubWorld::camera_pose(const std::string& camera) const {
   throw std::invalid_argument("no camera '" + camera + "' in the scene");
 }
 
+std::vector<std::string> IcubWorld::object_names() const {
+  std::vector<std::string> names;
+  for (const Object& o : objects_) names.push_back(o.spec.name);
+  return names;
+}
+
 Eigen::Isometry3d IcubWorld::object_pose(int object) const {
   check_object(object);
   const Object& o = objects_[object];

@@ -43,6 +43,7 @@ class IcubWorld : public SimWorld {
   const std::vector<CameraSpec>& cameras() const override { return camera_specs_; }
   Eigen::Isometry3d camera_pose(const std::string& camera) const override;
 
+  std::vector<std::string> object_names() const override;
   Eigen::Isometry3d object_pose(int object) const override;
   void set_object_pose(int object, const Eigen::Isometry3d& pose) override;
   std::vector<Contact> contacts() const override;
