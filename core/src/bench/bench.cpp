@@ -6,12 +6,16 @@ namespace hebbsim {
 
 // Each benchmark lives in its own file in this folder.
 Figures bench_config();
+Figures bench_physics();
 Figures bench_render();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
       {"config", "load and merge a two-file experiment with an override (loads/s)", bench_config},
-      {"render", "render the left eye (320x240) and count its pixels (frames/s, one core)", bench_render},
+      {"physics", "simulated s per CPU s: 10 s of the arm pushing the cube, 20 Hz control",
+       bench_physics},
+      {"render", "render the left eye (320x240) and count its pixels (frames/s, one core)",
+       bench_render},
   };
 }
 
