@@ -191,6 +191,36 @@ TEST(Render, NearerObjectsHideFartherOnes) {
   EXPECT_TRUE(is_object(image, 160, 80));  // the red box around it
 }
 
+TEST(Render, DrawsTheFacesTowardsTheCameraLitByAmbientAndHeadlight) {
+  Renderer renderer;
+  // Camera = world frame here; the world light comes from (0.35, -0.25, 1), behind the
+  // box's front face (normal -z), so that face gets ambient 0.38 + headlight 0.22 only.
+  // Had the culling been reversed, the back face (normal +z) would show, lit by the sun.
+  const Image& image = renderer.render({box_at({0, 0, 0.5}, {0.1, 0.1, 0.1}, kRed)},
+                                       testing::left_eye_spec(), Eigen::Isometry3d::Identity());
+  const std::uint8_t* centre = image.pixel(160, 120);
+  EXPECT_NEAR(centre[0], 0.60 * 255, 2);
+  EXPECT_EQ(centre[1], 0);
+  EXPECT_EQ(centre[2], 0);
+}
+
+TEST(Render, AShapeAroundTheCameraDoesNotBlindIt) {
+  Renderer renderer;
+  // An eye ball around the camera, and a white box around it all (a room).
+  const Image& image = renderer.render(
+      {sphere_at({0.002, 0, 0.001}, 0.014, {0.97f, 0.97f, 0.97f, 1}),
+       box_at({0, 0, 0}, {5, 5, 5}, {1, 1, 1, 1}), box_at({0, 0, 0.5}, {0.05, 0.05, 0.05}, kRed)},
+      testing::left_eye_spec(), Eigen::Isometry3d::Identity());
+  EXPECT_TRUE(is_object(image, 160, 120));
+  EXPECT_EQ(object_extent(image).pixels,
+            object_extent(renderer.render({box_at({0, 0, 0.5}, {0.05, 0.05, 0.05}, kRed)},
+                                          testing::left_eye_spec(), Eigen::Isometry3d::Identity()))
+                .pixels);
+  const std::uint8_t* corner = image.pixel(5, 5);
+  EXPECT_EQ(corner[0], corner[1]);  // the background, not white walls or the ball
+  EXPECT_LT(corner[0], 200);
+}
+
 TEST(Render, RejectsBadCameras) {
   Renderer renderer;
   CameraSpec bad = testing::left_eye_spec();

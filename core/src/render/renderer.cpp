@@ -168,6 +168,26 @@ double bounding_radius(const Visual& visual) {
   return s.norm();
 }
 
+// Whether a world point lies inside the (convex) visual. From inside, every face of a
+// convex shape faces away and is culled, so such a visual cannot be seen.
+bool contains(const Visual& visual, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d p = visual.pose.inverse() * point;
+  const Eigen::Vector3d& s = visual.size;
+  switch (visual.shape) {
+    case Shape::Box:
+      return (p.cwiseAbs().array() < 0.5 * s.array()).all();
+    case Shape::Sphere:
+      return p.norm() < s.x();
+    case Shape::Cylinder:
+      return std::abs(p.z()) < 0.5 * s.z() && std::hypot(p.x(), p.y()) < s.x();
+    case Shape::Capsule: {
+      const double along = std::clamp(p.z(), -0.5 * s.z(), 0.5 * s.z());
+      return (p - Eigen::Vector3d(0, 0, along)).norm() < s.x();
+    }
+  }
+  return false;
+}
+
 struct Target {
   GLuint framebuffer = 0;
   GLuint colour = 0;
@@ -308,12 +328,15 @@ struct Renderer::Impl {
     }
   }
 
-  // Adds the visual unless it lies outside the camera's view; round shapes with as many
-  // slices as their size in the image needs. `view` maps world to camera coordinates.
-  void add(const Visual& visual, const CameraSpec& camera, const Eigen::Isometry3d& view) {
+  // Adds the visual unless it lies outside the camera's view or around the camera (an eye
+  // ball); round shapes with as many slices as their size in the image needs. `view` maps
+  // world to camera coordinates.
+  void add(const Visual& visual, const CameraSpec& camera, const Eigen::Isometry3d& view,
+           const Eigen::Vector3d& camera_position) {
     const double radius = bounding_radius(visual);
     const Eigen::Vector3d c = view * visual.pose.translation();
     if (c.z() + radius < kNear) return;
+    if (c.norm() < radius && contains(visual, camera_position)) return;
     // The four side planes through the outer pixel edges (u = -0.5, u = width - 0.5, ...).
     const double left = (-0.5 - camera.cx) / camera.fx,
                  right = (camera.width - 0.5 - camera.cx) / camera.fx;
@@ -383,7 +406,7 @@ const Image& Renderer::render(const std::vector<Visual>& scene, const CameraSpec
   r.normals.clear();
   r.colours.clear();
   r.triangles.clear();
-  for (const Visual& visual : scene) r.add(visual, camera, view);
+  for (const Visual& visual : scene) r.add(visual, camera, view, camera_pose.translation());
   if (!r.triangles.empty()) {
     glVertexPointer(3, GL_FLOAT, 0, r.positions.data());
     glNormalPointer(GL_FLOAT, 0, r.normals.data());

@@ -52,9 +52,9 @@ void draw_hud(cv::Mat& strip, const Hud& hud) {
   strip.setTo(kHudBackground);
   const int w = strip.cols;
   // Left: attempt and phase, who acts, outcome.
-  text(strip, "attempt " + std::to_string(hud.attempt + 1), 12, 30, 0.8, kText, 2);
+  text(strip, "attempt " + std::to_string(hud.attempt), 12, 30, 0.8, kText, 2);
   if (!hud.phase.empty())
-    text(strip, hud.phase + " #" + std::to_string(hud.phase_attempt + 1), 12, 60, 0.6, kDim);
+    text(strip, hud.phase + " #" + std::to_string(hud.phase_attempt), 12, 60, 0.6, kDim);
   int x = 220;
   const bool robot = hud.actor == Actor::Robot;
   x = badge(strip, robot ? (hud.stopped ? "ROBOT (stopped)" : "ROBOT") : "TEACHER", x, 36,

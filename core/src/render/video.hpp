@@ -22,7 +22,7 @@ struct Hud {
   Actor actor = Actor::Teacher;
   bool stopped = false;         // the robot stopped itself
   double rmse = -1;             // deg/s, RMSE of the 6 predicted joint velocities; < 0: none
-  int attempt = 0;              // over the whole run, from 0 (drawn from 1)
+  int attempt = 0;              // over the whole run, from 0 (drawn as in attempts.csv)
   std::string phase;            // "train", "test_4s", ...
   int phase_attempt = 0;        // inside the phase, from 0
   std::optional<bool> success;  // unknown while the attempt runs
