@@ -87,6 +87,23 @@ TEST_F(Video, ComposedFramesHaveTheViewsAndAHud) {
       std::equal(teacher.rgb.begin() + views, teacher.rgb.end(), robot.rgb.begin() + views));
 }
 
+TEST_F(Video, ComposingIntoAReusedFrameGivesTheSamePixels) {
+  Hud hud;
+  hud.rmse = 1.0;
+  const Image first = frame(0, 3, hud);
+  Image reused = frame(2, 3, hud);  // other content first, then overwritten in place
+  const CameraSpec eye = testing::left_eye_spec();
+  const double z = 0.6;
+  world_.scene.back().pose.translation() =
+      Eigen::Vector3d((cube_u(0, 3) - eye.cx) * z / eye.fx, (kCubeV - eye.cy) * z / eye.fy, z);
+  const Image& eye_image = world_.render("left_eye");
+  counter_.count(eye_image, counts_);
+  compose_frame(world_.render("overview"), eye_image, counter_, counts_, hud, reused);
+  EXPECT_EQ(reused.width, first.width);
+  EXPECT_EQ(reused.height, first.height);
+  EXPECT_TRUE(reused.rgb == first.rgb);
+}
+
 TEST_F(Video, WrittenVideoDecodesWithTheExpectedFramesAndShowsTheCube) {
   const double fps = 10, duration_s = 2.0;
   const int frames = static_cast<int>(std::lround(fps * duration_s));

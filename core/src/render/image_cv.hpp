@@ -4,6 +4,7 @@
 
 #include <hebbsim/world.hpp>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace hebbsim {
 
@@ -22,5 +23,10 @@ inline Image from_mat(const cv::Mat& rgb) {
   rgb.copyTo(pixels);  // same size and type: writes into image.rgb
   return image;
 }
+
+class PixelCounter;
+// draw_counters (pixel_counts.hpp) into `view`, which is `scale` times the image's size.
+void draw_counters_into(cv::Mat& view, const Image& image, const PixelCounter& counter,
+                        const std::vector<double>& counts, int scale);
 
 }  // namespace hebbsim

@@ -227,13 +227,14 @@ void outlined_text(cv::Mat& view, const std::string& text, cv::Point at, const c
 
 }  // namespace
 
-Image draw_counters(const Image& image, const PixelCounter& counter,
-                    const std::vector<double>& counts, int scale) {
+void draw_counters_into(cv::Mat& view, const Image& image, const PixelCounter& counter,
+                        const std::vector<double>& counts, int scale) {
   if (static_cast<int>(counts.size()) != counter.size())
     throw std::invalid_argument("draw_counters: " + std::to_string(counts.size()) + " counts for " +
                                 std::to_string(counter.size()) + " counters");
-  cv::Mat view;
-  cv::resize(as_mat(image), view, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  CV_Assert(view.rows == scale * image.height && view.cols == scale * image.width &&
+            view.type() == CV_8UC3);
+  cv::resize(as_mat(image), view, view.size(), 0, 0, cv::INTER_NEAREST);  // in place
   const cv::Scalar text_colour[kColours] = {{255, 40, 40}, {40, 230, 40}, {70, 110, 255}};
   const auto& regions = counter.regions();
   // Large regions first so that the small ones stay visible on top.
@@ -262,7 +263,17 @@ Image draw_counters(const Image& image, const PixelCounter& counter,
       }
     }
   }
-  return from_mat(view);
+}
+
+Image draw_counters(const Image& image, const PixelCounter& counter,
+                    const std::vector<double>& counts, int scale) {
+  Image out;
+  out.width = scale * image.width;
+  out.height = scale * image.height;
+  out.rgb.resize(3 * static_cast<size_t>(out.width) * out.height);
+  cv::Mat view = as_mat(out);
+  draw_counters_into(view, image, counter, counts, scale);
+  return out;
 }
 
 }  // namespace hebbsim

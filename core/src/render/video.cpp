@@ -116,20 +116,38 @@ Hud make_hud(const AttemptInfo& attempt, double rmse, std::optional<bool> succes
   return hud;
 }
 
+void compose_frame(const Image& third_person, const Image& eye, const PixelCounter& counter,
+                   const std::vector<double>& counts, const Hud& hud, Image& frame) {
+  const int eye_w = kEyeScale * eye.width, eye_h = kEyeScale * eye.height;
+  const int top = std::max(third_person.height, eye_h);
+  frame.width = even(third_person.width + eye_w);
+  frame.height = even(top + kHudHeight);
+  frame.rgb.resize(3 * static_cast<size_t>(frame.width) * frame.height);  // kept between frames
+  cv::Mat m = as_mat(frame);
+  // Fill only what the views leave uncovered: the frame is large and written every tick.
+  m(cv::Rect(0, top, frame.width, frame.height - top)).setTo(kHudBackground);
+  m(cv::Rect(third_person.width + eye_w, 0, frame.width - third_person.width - eye_w, top))
+      .setTo(kHudBackground);
+  m(cv::Rect(0, third_person.height, third_person.width, top - third_person.height))
+      .setTo(kHudBackground);
+  m(cv::Rect(third_person.width, eye_h, eye_w, top - eye_h)).setTo(kHudBackground);
+  as_mat(third_person).copyTo(m(cv::Rect(0, 0, third_person.width, third_person.height)));
+  cv::Mat eye_view = m(cv::Rect(third_person.width, 0, eye_w, eye_h));
+  if (counts.empty()) {
+    draw_counters_into(eye_view, eye, counter, std::vector<double>(counter.size(), 0.0), kEyeScale);
+  } else {
+    draw_counters_into(eye_view, eye, counter, counts, kEyeScale);
+  }
+  text(m, "left eye", third_person.width + 8, eye_h - 10, 0.5, kText);
+  cv::Mat strip = m(cv::Rect(0, top, frame.width, frame.height - top));
+  draw_hud(strip, hud);
+}
+
 Image compose_frame(const Image& third_person, const Image& eye, const PixelCounter& counter,
                     const std::vector<double>& counts, const Hud& hud) {
-  const Image eye_view = draw_counters(
-      eye, counter, counts.empty() ? std::vector<double>(counter.size(), 0.0) : counts, kEyeScale);
-  const int top = std::max(third_person.height, eye_view.height);
-  const int width = even(third_person.width + eye_view.width);
-  const int height = even(top + kHudHeight);
-  cv::Mat frame(height, width, CV_8UC3, kHudBackground);
-  as_mat(third_person).copyTo(frame(cv::Rect(0, 0, third_person.width, third_person.height)));
-  as_mat(eye_view).copyTo(frame(cv::Rect(third_person.width, 0, eye_view.width, eye_view.height)));
-  text(frame, "left eye", third_person.width + 8, eye_view.height - 10, 0.5, kText);
-  cv::Mat strip = frame(cv::Rect(0, top, width, height - top));
-  draw_hud(strip, hud);
-  return from_mat(frame);
+  Image frame;
+  compose_frame(third_person, eye, counter, counts, hud, frame);
+  return frame;
 }
 
 struct VideoWriter::Impl {

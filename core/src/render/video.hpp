@@ -36,6 +36,9 @@ Hud make_hud(const AttemptInfo& attempt, double rmse, std::optional<bool> succes
 // are the counter values of `eye` (PixelCounter::count); empty: only the outlines.
 Image compose_frame(const Image& third_person, const Image& eye, const PixelCounter& counter,
                     const std::vector<double>& counts, const Hud& hud);
+// The same into `frame`, reusing its memory (no allocation from the second frame on).
+void compose_frame(const Image& third_person, const Image& eye, const PixelCounter& counter,
+                   const std::vector<double>& counts, const Hud& hud, Image& frame);
 
 // Appends frames to a video file: mp4v for .mp4/.m4v/.mov, MJPG for .avi. The size is the
 // first frame's; later frames must match.
