@@ -221,6 +221,13 @@ TEST(Render, AShapeAroundTheCameraDoesNotBlindIt) {
   EXPECT_LT(corner[0], 200);
 }
 
+TEST(Render, AFlatBoxIsDrawnLit) {
+  Renderer renderer;
+  const Image& image = renderer.render({box_at({0, 0, 0.5}, {0.1, 0.1, 0}, kRed)},
+                                       testing::left_eye_spec(), Eigen::Isometry3d::Identity());
+  EXPECT_NEAR(image.pixel(160, 120)[0], 0.60 * 255, 2);  // as a face-on cube's front face
+}
+
 TEST(Render, RejectsBadCameras) {
   Renderer renderer;
   CameraSpec bad = testing::left_eye_spec();

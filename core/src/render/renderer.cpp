@@ -314,7 +314,9 @@ struct Renderer::Impl {
               const Eigen::Vector3d& offset, const GLubyte (&rgba)[4]) {
     const Eigen::Matrix3d linear = pose.linear() * scale.asDiagonal();
     const Eigen::Vector3d translation = pose * offset;
-    const Eigen::Matrix3d normal_map = pose.linear() * scale.cwiseInverse().asDiagonal();
+    // (A zero extent, a flat box, keeps finite normals.)
+    const Eigen::Matrix3d normal_map =
+        pose.linear() * scale.cwiseMax(1e-12).cwiseInverse().asDiagonal();
     const GLuint base = static_cast<GLuint>(positions.size() / 3);
     for (GLuint index : mesh.triangles) triangles.push_back(base + index);
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
