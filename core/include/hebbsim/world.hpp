@@ -7,7 +7,9 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hebbsim {
@@ -75,6 +77,11 @@ class World {
   virtual std::pair<double, double> joint_limits(int joint) const = 0;  // rad
   // Velocity to hold from the next physics step on; clamped at the joint limits.
   virtual void command_velocity(int joint, double rad_per_s) = 0;
+  // A joint's rotation axis now: a point on it and its unit direction, world frame
+  // (for controllers such as the gaze that need more than the hand's Jacobian).
+  virtual std::pair<Eigen::Vector3d, Eigen::Vector3d> joint_axis(int /*joint*/) const {
+    throw std::logic_error("this world does not report joint axes");
+  }
 
   // ---- Kinematics ----
   virtual Eigen::Isometry3d hand_pose() const = 0;  // palm frame in world
