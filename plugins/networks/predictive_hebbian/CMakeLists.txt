@@ -1,0 +1,1 @@
+hebbsim_add_plugin(predictive_hebbian SOURCES predictive_hebbian.cpp LIBRARIES hebbsim_network_common)

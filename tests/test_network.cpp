@@ -1,0 +1,587 @@
+// The network plugins (predictive_hebbian, hebbian) driven alone through a
+// StandaloneContext: synthetic signals on the bus in, network.* signals and files out.
+// Many tests read the afferent code through the prediction network: with weights loaded
+// as an identity matrix, network.activation is the afferent activation itself.
+#include "plugin_loader.hpp"
+#include "standalone_context.hpp"
+
+#include <gtest/gtest.h>
+
+#include <hebbsim/config.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hebbsim {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+
+// ---- small helpers --------------------------------------------------------------------
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  double num(std::size_t row, const std::string& column) const { return std::stod(str(row, column)); }
+  std::string str(std::size_t row, const std::string& column) const {
+    for (std::size_t c = 0; c < header.size(); ++c)
+      if (header[c] == column) return rows.at(row).at(c);
+    throw std::runtime_error("no column " + column);
+  }
+};
+
+Table read_table(const std::string& name) {
+  std::ifstream in(std::string(HEBBSIM_TEST_TABLES) + "/" + name);
+  if (!in) throw std::runtime_error("cannot open table " + name);
+  Table t;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) fields.push_back(f);
+    (t.header.empty() ? t.header : t.rows.emplace_back()) = fields;
+  }
+  return t;
+}
+
+std::string read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// An .npy writer independent of the plugin's (so loading is checked against the format).
+void write_npy(const fs::path& path, std::size_t rows, std::size_t cols, const std::vector<float>& w) {
+  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(rows) +
+                       ", " + std::to_string(cols) + "), }";
+  while ((10 + header.size() + 1) % 64 != 0) header += ' ';
+  header += '\n';
+  std::ofstream out(path, std::ios::binary);
+  out.write("\x93NUMPY\x01\x00", 8);
+  const char len[2] = {static_cast<char>(header.size() & 0xff), static_cast<char>(header.size() >> 8)};
+  out.write(len, 2);
+  out << header;
+  out.write(reinterpret_cast<const char*>(w.data()), static_cast<std::streamsize>(w.size() * 4));
+}
+
+double gaussian(double value, double min, double max, int neurons, int k) {
+  const double sigma = (max - min) / (2.0 * neurons);
+  const double centre = neurons == 1 ? 0.5 * (min + max) : min + k * (max - min) / (neurons - 1);
+  return std::exp(-(centre - value) * (centre - value) / (2 * sigma * sigma));
+}
+
+Signal channels(const std::string& prefix, int count, double min, double max, int neurons,
+                const std::string& unit) {
+  Signal s;
+  for (int c = 0; c < count; ++c) s.channels.push_back({prefix + std::to_string(c), min, max, neurons, unit});
+  s.values.assign(count, 0.0);
+  return s;
+}
+
+Signal table2_teacher() {
+  Signal s;
+  const char* names[] = {"shoulder_pitch", "shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch", "wrist_yaw"};
+  const int neurons[] = {45, 45, 45, 33, 33, 33};
+  for (int j = 0; j < 6; ++j) s.channels.push_back({names[j], j == 5 ? -20.0 : -15.0, j == 5 ? 20.0 : 15.0, neurons[j], "deg/s"});
+  s.values.assign(6, 0.0);
+  return s;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hebbsim_test_network_" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// One network plugin in its own context: publish the input signals on bus(), then start().
+class Net {
+ public:
+  Net(const std::string& plugin, const std::string& params_yaml, const fs::path& dir, double rate_hz = 20)
+      : ctx(dir.string(), nullptr, 7, rate_hz) {
+    PluginLibrary lib = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(plugin);
+    params_ = Params(lib.parameters, parse_yaml_string(params_yaml, "test"), plugin);
+    plugin_ = lib.create();
+    ctx.mutable_attempt().phase = "train";
+  }
+  Bus& bus() { return ctx.bus(); }
+  AttemptInfo& attempt() { return ctx.mutable_attempt(); }
+  void start() {
+    bus().commit();
+    plugin_->configure(params_, ctx);
+    plugin_->start(ctx);
+    bus().commit();
+  }
+  void begin(bool learn, Actor actor = Actor::Teacher) {
+    attempt().learn = learn;
+    attempt().actor = actor;
+    attempt().time_s = 0;
+    plugin_->begin_attempt(ctx);
+  }
+  void step() {  // inputs set with bus().set(...) since the last step
+    bus().commit();
+    plugin_->step(ctx);
+    bus().commit();
+    attempt().time_s += 1 / ctx.rate_hz();
+  }
+  void end(bool success) {
+    plugin_->end_attempt(success, ctx);
+    ++attempt().index;
+    ++attempt().number;
+  }
+  void end_phase(const std::string& phase) {
+    attempt().phase = phase;
+    plugin_->end_phase(ctx);
+  }
+  const std::vector<double>& out(const std::string& name) { return bus().get("network." + name).values; }
+
+  StandaloneContext ctx;
+
+ private:
+  Params params_;
+  std::shared_ptr<Plugin> plugin_;
+};
+
+// Identity weights (afferent j -> efferent j), written as .npy.
+std::string identity_weights(const fs::path& dir, std::size_t n) {
+  std::vector<float> w(n * n, 0.0f);
+  for (std::size_t j = 0; j < n; ++j) w[j * n + j] = 1.0f;
+  const fs::path path = dir / "identity.npy";
+  write_npy(path, n, n, w);
+  return path.string();
+}
+
+// ---- tests ------------------------------------------------------------------------------
+
+TEST(Network, PopulationCodeMatchesTable) {
+  const Table t = read_table("network_population_code.csv");
+  ASSERT_FALSE(t.rows.empty());
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double value = t.num(r, "value"), min = t.num(r, "min"), max = t.num(r, "max");
+    const int neurons = static_cast<int>(t.num(r, "neurons")), k = static_cast<int>(t.num(r, "neuron"));
+    const double expected = t.num(r, "activation");
+    for (const char* kernel : {"dense", "sparse"}) {
+      SCOPED_TRACE("row " + std::to_string(r) + " kernel " + kernel);
+      const fs::path dir = fresh_dir("code");
+      Net net("predictive_hebbian",
+              std::string("{inputs: [s], hypotheses: '', delays: [0], kernel: ") + kernel +
+                  ", load_weights: " + identity_weights(dir, neurons) + "}",
+              dir);
+      net.bus().publish("s", channels("c", 1, min, max, neurons, "u"));
+      net.bus().publish("teacher.command", channels("j", 1, -1, 1, neurons, "u"));
+      net.start();
+      net.begin(false, Actor::Robot);
+      net.bus().set("s", {value});
+      net.step();
+      const double got = net.out("activation").at(k);
+      // The sparse kernel drops activations below its cutoff (1e-6).
+      const double want = std::string(kernel) == "sparse" && expected < 1e-6 ? 0.0 : expected;
+      EXPECT_NEAR(got, want, 1e-6 * std::max(1e-3, want));
+    }
+  }
+}
+
+TEST(Network, DelayQueueReadsTheSampleFromExactlyTheDelayAgo) {
+  const Table t = read_table("network_delays.csv");
+  ASSERT_FALSE(t.rows.empty());
+  auto sample = [](int k) { return -60.0 + 0.7 * k; };  // distinct, far from the range ends
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    SCOPED_TRACE("row " + std::to_string(r));
+    const double delay = t.num(r, "delay_s"), rate = t.num(r, "rate_hz");
+    const int steps = static_cast<int>(t.num(r, "steps")), source = static_cast<int>(t.num(r, "source"));
+    const fs::path dir = fresh_dir("delay");
+    std::ostringstream params;
+    params << "{inputs: [s], hypotheses: '', decoder: gaussian, delays: [" << delay
+           << "], load_weights: " << identity_weights(dir, 101) << "}";
+    Net net("predictive_hebbian", params.str(), dir, rate);
+    net.bus().publish("s", channels("c", 1, -100, 100, 101, "deg"));
+    net.bus().publish("teacher.command", channels("j", 1, -100, 100, 101, "deg"));
+    net.start();
+    // A first attempt fills the queue with other values: nothing may leak into the next.
+    net.begin(false, Actor::Robot);
+    for (int k = 0; k < 80; ++k) {
+      net.bus().set("s", {50.0 - k});
+      net.step();
+    }
+    net.end(true);
+    net.begin(false, Actor::Robot);
+    for (int k = 0; k <= steps; ++k) {
+      net.bus().set("s", {sample(k)});
+      net.step();
+    }
+    // The Gaussian decoder recovers the coded value from the (identity-mapped) activation.
+    EXPECT_NEAR(net.out("command").at(0), sample(source), 1e-3);
+  }
+}
+
+TEST(Network, OneStepIsLmsForPredictiveAndHebbianForBaseline) {
+  const Table t = read_table("network_lms.csv");
+  ASSERT_FALSE(t.rows.empty());
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    SCOPED_TRACE("row " + std::to_string(r));
+    const std::string plugin = t.str(r, "plugin");
+    const double eta = t.num(r, "eta"), x = t.num(r, "x"), y = t.num(r, "y"), cutoff = t.num(r, "cutoff");
+    const int n_channels = static_cast<int>(t.num(r, "channels"));
+    std::ostringstream params;
+    params << "{inputs: [s], hypotheses: '', delays: [0], eta: " << eta << ", kernel: " << t.str(r, "kernel")
+           << ", cutoff: " << cutoff << "}";
+    Net net(plugin, params.str(), fresh_dir("lms"));
+    net.bus().publish("s", channels("c", n_channels, -50, 50, 35, "deg"));
+    net.bus().publish("teacher.command", table2_teacher());
+    net.start();
+    double norm2 = 0;  // |u|^2 of this input, with the plugin's cutoff
+    for (int k = 0; k < 35; ++k) {
+      const double a = gaussian(x, -50, 50, 35, k);
+      if (a >= cutoff) norm2 += n_channels * a * a;
+    }
+    std::vector<double> e;  // the teacher's code
+    const Signal teacher = table2_teacher();
+    for (const Channel& c : teacher.channels)
+      for (int k = 0; k < c.neurons; ++k) e.push_back(gaussian(y, c.min, c.max, c.neurons, k));
+
+    net.begin(true);
+    net.bus().set("s", std::vector<double>(n_channels, x));
+    net.bus().set("teacher.command", std::vector<double>(6, y));
+    std::vector<std::vector<double>> preds;
+    for (int s = 0; s < 3; ++s) {
+      net.step();
+      preds.push_back(net.out("activation"));
+    }
+    ASSERT_EQ(preds[0].size(), e.size());
+    const double factor = 1 - eta * norm2;
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      EXPECT_EQ(preds[0][i], 0.0);  // zero weights predict nothing
+      if (plugin == "predictive_hebbian") {
+        EXPECT_NEAR(e[i] - preds[1][i], factor * e[i], 2e-6);
+        EXPECT_NEAR(e[i] - preds[2][i], factor * factor * e[i], 2e-6);
+      } else {
+        EXPECT_NEAR(preds[1][i], eta * norm2 * e[i], 2e-6);
+        EXPECT_NEAR(preds[2][i], 2 * eta * norm2 * e[i], 2e-6);
+      }
+    }
+  }
+}
+
+TEST(Network, PredictionGetsLearnedWeightsEverySyncPeriod) {
+  // sync_period 0.5 s at 20 Hz: 10 learning steps on stale (zero) predictions, then a copy.
+  const double eta = 0.01, x = 0, y = 0;
+  Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, sync_period: 0.5, eta: 0.01}",
+          fresh_dir("sync"));
+  net.bus().publish("s", channels("c", 1, -50, 50, 35, "deg"));
+  net.bus().publish("teacher.command", table2_teacher());
+  net.start();
+  double norm2 = 0;
+  for (int k = 0; k < 35; ++k) norm2 += std::pow(gaussian(x, -50, 50, 35, k), 2);
+  net.begin(true);
+  net.bus().set("teacher.command", std::vector<double>(6, y));
+  const std::size_t peak = 22;  // shoulder_pitch neuron at 0 deg/s
+  for (int s = 0; s < 10; ++s) {
+    net.step();
+    EXPECT_EQ(net.out("activation").at(peak), 0.0) << "step " << s;
+  }
+  net.step();  // sees the weights after 10 updates, each with e_pred = 0
+  EXPECT_NEAR(net.out("activation").at(peak), 10 * eta * norm2, 1e-5);
+}
+
+TEST(Network, LearnsAMappingThatNeedsTheDelayedInput) {
+  // y(t) = 10 cos(2 pi t / 5) from x(t) = 40 sin(2 pi t / 5): not a function of x(t)
+  // alone (x rises and falls through the same values), but of x(t) and x(t - 1.5 s).
+  const fs::path dir = fresh_dir("mapping");
+  Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', delays: [0, 1.5], eta: 0.2}", dir);
+  net.bus().publish("s", channels("c", 1, -50, 50, 35, "deg"));
+  net.bus().publish("teacher.command", channels("j", 1, -15, 15, 45, "deg/s"));
+  net.start();
+  auto run = [&](bool learn, double shift) {
+    net.begin(learn);
+    double sq = 0;
+    int n = 0;
+    for (int k = 0; k < 240; ++k) {
+      const double t = k / 20.0 + shift;
+      net.bus().set("s", {40 * std::sin(2 * kPi * t / 5)});
+      net.bus().set("teacher.command", {10 * std::cos(2 * kPi * t / 5)});
+      net.step();
+      if (k >= 30) {  // once the delayed input is real
+        sq += std::pow(net.out("rmse").at(0), 2);
+        ++n;
+      }
+    }
+    net.end(true);
+    return std::sqrt(sq / n);
+  };
+  const double before = run(false, 0.3);
+  for (int a = 0; a < 15; ++a) run(true, 0.37 * a);
+  const double after = run(false, 0.3);
+  EXPECT_GT(before, 5.0);
+  EXPECT_LT(after, 0.6);  // WTA resolution: half a neuron spacing is 0.34 deg/s
+  // The per-attempt RMSE file has a row per attempt.
+  std::ifstream csv(dir / "prediction_rmse.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 17);
+}
+
+TEST(Network, FailedAttemptLeavesTheWeightsExactlyAsBefore) {
+  for (const char* sync : {"0", "0.5"}) {
+    SCOPED_TRACE(std::string("sync_period ") + sync);
+    const fs::path dir = fresh_dir(std::string("failed_") + sync);
+    Net net("predictive_hebbian", std::string("{inputs: [s], hypotheses: '', eta: 0.05, sync_period: ") + sync + "}", dir);
+    net.bus().publish("s", channels("c", 3, -50, 50, 35, "deg"));
+    net.bus().publish("teacher.command", table2_teacher());
+    net.start();
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> x(-50, 50), y(-15, 15);
+    auto attempt = [&](bool success, std::vector<double>* last_activation) {
+      net.begin(true);
+      for (int k = 0; k < 100; ++k) {
+        net.bus().set("s", {x(rng), x(rng), x(rng)});
+        net.bus().set("teacher.command", std::vector<double>(6, y(rng)));
+        net.step();
+      }
+      if (last_activation) *last_activation = net.out("activation");
+      net.end(success);
+    };
+    attempt(true, nullptr);
+    net.end_phase("before");
+    std::vector<double> during;
+    attempt(false, &during);
+    net.end_phase("after");
+    const std::string before = read_bytes(dir / "weights_before.npy");
+    ASSERT_GT(before.size(), 128u);
+    EXPECT_EQ(before, read_bytes(dir / "weights_after.npy"));
+    // The failed attempt did learn (tentatively): its predictions were not all zero.
+    double energy = 0;
+    for (double a : during) energy += a * a;
+    EXPECT_GT(energy, 0.0);
+  }
+}
+
+TEST(Network, SaveThenLoadIsBitExact) {
+  const fs::path dir = fresh_dir("save_load");
+  std::vector<double> probe;
+  auto setup = [](Net& net) {
+    net.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
+    net.bus().publish("pixels", channels("p", 6, 120, 1600, 20, "px"));
+    net.bus().publish("task.hypotheses", channels("h", 2, 0, 1, 0, ""));
+    net.bus().publish("teacher.command", table2_teacher());
+    net.start();
+  };
+  auto probe_step = [](Net& net) {
+    net.attempt().hypothesis = true;
+    net.begin(false, Actor::Robot);
+    net.bus().set("encoders", std::vector<double>(8, 12.5));
+    net.bus().set("pixels", std::vector<double>(6, 700));
+    net.bus().set("task.hypotheses", {0, 1});
+    net.step();
+    return net.out("activation");
+  };
+  {
+    Net net("predictive_hebbian", "{eta: 0.002, init_sd: 0.01}", dir);
+    setup(net);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> x(-100, 100), px(120, 1600), y(-15, 15);
+    net.attempt().hypothesis = true;
+    net.begin(true);
+    for (int k = 0; k < 100; ++k) {
+      std::vector<double> e(8), p(6);
+      for (double& v : e) v = x(rng);
+      for (double& v : p) v = px(rng);
+      net.bus().set("encoders", e);
+      net.bus().set("pixels", p);
+      net.bus().set("task.hypotheses", {1, 0});
+      net.bus().set("teacher.command", std::vector<double>(6, y(rng)));
+      net.step();
+    }
+    net.end(true);
+    net.end_phase("train");
+    probe = probe_step(net);
+  }
+  const fs::path saved = dir / "weights_train.npy";
+  Net loaded("predictive_hebbian", "{load_weights: " + saved.string() + "}", dir);
+  setup(loaded);
+  loaded.end_phase("reloaded");
+  EXPECT_EQ(read_bytes(saved), read_bytes(dir / "weights_reloaded.npy"));
+  EXPECT_EQ(probe, probe_step(loaded));
+
+  // The sidecar names every row and column; a network of another layout refuses the file.
+  std::ifstream sidecar(dir / "weights_train.json");
+  std::stringstream json;
+  json << sidecar.rdbuf();
+  EXPECT_NE(json.str().find("\"delay_s\": 1.5"), std::string::npos);
+  EXPECT_NE(json.str().find("\"joint\": \"wrist_yaw\""), std::string::npos);
+  Net other("predictive_hebbian", "{delays: [0, 1.5], load_weights: " + saved.string() + "}", dir);
+  other.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
+  other.bus().publish("pixels", channels("p", 6, 120, 1600, 20, "px"));
+  other.bus().publish("teacher.command", table2_teacher());
+  EXPECT_THROW(other.start(), std::runtime_error);
+}
+
+TEST(Network, StopFiresOnListedActivationPatterns) {
+  const Table t = read_table("network_stop.csv");
+  ASSERT_FALSE(t.rows.empty());
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    SCOPED_TRACE("row " + std::to_string(r));
+    const fs::path dir = fresh_dir("stop");
+    // One afferent neuron (a 1-neuron population at its centre: activation 1) whose weights
+    // are the efferent activation pattern: the max of joint j is m_j, at its 4th neuron.
+    const Signal teacher = table2_teacher();
+    std::vector<float> w;
+    for (std::size_t j = 0; j < 6; ++j) {
+      const double m = t.num(r, "m" + std::to_string(j + 1));
+      for (int k = 0; k < teacher.channels[j].neurons; ++k) w.push_back(static_cast<float>(k == 3 ? m : m - 0.5));
+    }
+    write_npy(dir / "pattern.npy", 1, w.size(), w);
+    std::ostringstream params;
+    params << "{inputs: [bias], hypotheses: '', delays: [0], stop_threshold: " << t.num(r, "stop_threshold")
+           << ", load_weights: " << (dir / "pattern.npy").string() << "}";
+    Net net("predictive_hebbian", params.str(), dir);
+    net.bus().publish("bias", channels("b", 1, 0, 2, 1, ""));
+    net.bus().publish("teacher.command", teacher);
+    net.start();
+    net.begin(false, Actor::Robot);
+    net.bus().set("bias", {1.0});
+    net.step();
+    EXPECT_EQ(net.out("stop").at(0), t.num(r, "stop"));
+    EXPECT_FLOAT_EQ(net.out("activation").at(3), w[3]);
+  }
+}
+
+TEST(Network, HypothesisNeuronsFollowEq4OnlyWhenGiven) {
+  const Table t = read_table("network_hypotheses.csv");
+  ASSERT_FALSE(t.rows.empty());
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    SCOPED_TRACE("row " + std::to_string(r));
+    const fs::path dir = fresh_dir("hyp");
+    // Afferent: 1 bias neuron + 2 x 35 hypothesis neurons, mapped 1:1 to 71 efferent ones.
+    std::ostringstream params;
+    params << "{inputs: [bias], delays: [0], cutoff: 0, hypothesis_tau: " << t.num(r, "tau")
+           << ", load_weights: " << identity_weights(dir, 71) << "}";
+    Net net("predictive_hebbian", params.str(), dir);
+    net.bus().publish("bias", channels("b", 1, 0, 2, 1, ""));
+    net.bus().publish("task.hypotheses", channels("target_", 2, 0, 1, 0, ""));
+    Signal teacher = channels("j", 1, 0, 2, 1, "deg/s");
+    teacher.channels.push_back({"h0", -1, 1, 35, ""});
+    teacher.channels.push_back({"h1", -1, 1, 35, ""});
+    teacher.values.assign(3, 0.0);
+    net.bus().publish("teacher.command", teacher);
+    net.start();
+    net.attempt().hypothesis = t.num(r, "hypothesis") != 0;
+    net.begin(false, Actor::Robot);
+    net.attempt().time_s = t.num(r, "time_s");
+    net.bus().set("bias", {1.0});
+    net.bus().set("task.hypotheses", {t.num(r, "lambda0"), t.num(r, "lambda1")});
+    net.step();
+    const std::vector<double>& a = net.out("activation");
+    for (int h = 0; h < 2; ++h) {
+      const double mu = t.num(r, "lambda" + std::to_string(h)) * std::cos(2 * kPi * t.num(r, "time_s") / t.num(r, "tau"));
+      for (int k = 0; k < 35; ++k) {
+        const double want = net.attempt().hypothesis ? gaussian(mu, -1, 1, 35, k) : 0.0;
+        EXPECT_NEAR(a.at(1 + h * 35 + k), want, 1e-6) << "hypothesis " << h << " neuron " << k;
+      }
+    }
+  }
+}
+
+TEST(Network, DecodersRecoverTheCodedValue) {
+  const double value = 3.3;  // between two centres of a 45-neuron code over [-15, 15]
+  const double spacing = 30.0 / 44;
+  for (const char* decoder : {"wta", "centroid", "gaussian"}) {
+    SCOPED_TRACE(decoder);
+    const fs::path dir = fresh_dir("decoder");
+    Net net("predictive_hebbian",
+            std::string("{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, decoder: ") + decoder +
+                ", load_weights: " + identity_weights(dir, 45) + "}",
+            dir);
+    net.bus().publish("s", channels("c", 1, -15, 15, 45, "deg/s"));
+    net.bus().publish("teacher.command", channels("j", 1, -15, 15, 45, "deg/s"));
+    net.start();
+    net.begin(false, Actor::Robot);
+    net.bus().set("s", {value});
+    net.step();
+    const double got = net.out("command").at(0);
+    const double nearest = -15 + std::round((value + 15) / spacing) * spacing;
+    const std::string name = decoder;
+    if (name == "wta") {
+      EXPECT_NEAR(got, nearest, 1e-12);
+    } else if (name == "centroid") {
+      EXPECT_LT(std::abs(got - value), std::abs(nearest - value));
+    } else {
+      EXPECT_NEAR(got, value, 1e-4);
+    }
+  }
+}
+
+// The sparse kernel with cutoff 0 is the dense reference exactly; with the default cutoff
+// (1e-6) it differs by what the dropped activations would have contributed.
+TEST(Network, SparseKernelMatchesDenseReferenceAtPaperSize) {
+  const char* variants[] = {"{kernel: dense", "{kernel: sparse, cutoff: 0", "{kernel: sparse"};
+  std::vector<std::vector<double>> activations[3], commands[3];
+  for (int v = 0; v < 3; ++v) {
+    Net net("predictive_hebbian", std::string(variants[v]) + ", eta: 0.002, init_sd: 0.02}", fresh_dir("dense"));
+    net.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
+    net.bus().publish("pixels", channels("p", 54, 120, 1600, 20, "px"));
+    net.bus().publish("task.hypotheses", channels("h", 2, 0, 1, 0, ""));
+    net.bus().publish("teacher.command", table2_teacher());
+    net.start();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> x(-100, 100), px(120, 1600), y(-15, 15);
+    net.attempt().hypothesis = true;
+    for (int a = 0; a < 2; ++a) {
+      net.begin(a == 0, a == 0 ? Actor::Teacher : Actor::Robot);
+      for (int k = 0; k < 80; ++k) {
+        std::vector<double> e(8), p(54);
+        for (double& val : e) val = x(rng);
+        for (double& val : p) val = px(rng);
+        net.bus().set("encoders", e);
+        net.bus().set("pixels", p);
+        net.bus().set("task.hypotheses", {1, 0});
+        net.bus().set("teacher.command", std::vector<double>(6, y(rng)));
+        net.step();
+        activations[v].push_back(net.out("activation"));
+        commands[v].push_back(net.out("command"));
+      }
+      net.end(true);
+    }
+  }
+  EXPECT_EQ(activations[0], activations[1]);
+  EXPECT_EQ(commands[0], commands[1]);
+  double max_diff = 0;
+  for (std::size_t s = 0; s < activations[0].size(); ++s)
+    for (std::size_t i = 0; i < activations[0][s].size(); ++i)
+      max_diff = std::max(max_diff, std::abs(activations[0][s][i] - activations[2][s][i]));
+  std::cout << "max |activation(sparse, cutoff 1e-6) - activation(dense)| = " << max_diff << "\n";
+  EXPECT_LT(max_diff, 1e-5);
+}
+
+TEST(Network, RejectsBadParameters) {
+  const fs::path dir = fresh_dir("bad");
+  const char* cases[] = {"{delays: [0, 1.525]}", "{sync_period: 0.01}", "{decoder: median}",
+                         "{kernel: gpu}", "{cutoff: 1}", "{eta: -1}"};
+  for (const char* params : cases) {
+    SCOPED_TRACE(params);
+    Net net("predictive_hebbian", params, dir);
+    net.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
+    net.bus().publish("pixels", channels("p", 6, 120, 1600, 20, "px"));
+    net.bus().publish("teacher.command", table2_teacher());
+    EXPECT_THROW(net.start(), ConfigError);
+  }
+  Net net("predictive_hebbian", "{codes: {pixels: {nonexistent_channel: {neurons: 3}}}}", dir);
+  net.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
+  net.bus().publish("pixels", channels("p", 6, 120, 1600, 20, "px"));
+  net.bus().publish("teacher.command", table2_teacher());
+  EXPECT_THROW(net.start(), ConfigError);
+}
+
+}  // namespace
+}  // namespace hebbsim
