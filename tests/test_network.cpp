@@ -112,7 +112,9 @@ class Net {
   Net(const std::string& plugin, const std::string& params_yaml, const fs::path& dir, double rate_hz = 20)
       : ctx(dir.string(), nullptr, 7, rate_hz) {
     PluginLibrary lib = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(plugin);
-    params_ = Params(lib.parameters, parse_yaml_string(params_yaml, "test"), plugin);
+    Node given = parse_yaml_string(params_yaml, "test");
+    if (!given.has("publish_activation")) given["publish_activation"] = Node::scalar("true");
+    params_ = Params(lib.parameters, given, plugin);
     plugin_ = lib.create();
     ctx.mutable_attempt().phase = "train";
   }

@@ -6,10 +6,12 @@ namespace hebbsim {
 
 // Each benchmark lives in its own file in this folder.
 Figures bench_config();
+Figures bench_network();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
       {"config", "load and validate the default experiment (ms per load)", bench_config},
+      {"network", "predictive Hebbian network at the paper's size: steps/s, sparse vs dense", bench_network},
   };
 }
 

@@ -1,5 +1,6 @@
 #include "associative_network.hpp"
 
+#include "kernels.hpp"
 #include "npy.hpp"
 
 #include <nlohmann/json.hpp>
@@ -109,6 +110,10 @@ std::vector<ParamSpec> AssociativeNetwork::parameters(Rule rule) {
       {"log_period", ParamType::Double, "1",
        "seconds between rows of weight_means.csv (a multiple of the step period; 0 = every "
        "step); a row is also written at the end of every attempt"},
+      {"publish_activation", ParamType::Bool, "false",
+       "also publish <signals>.activation: the prediction network's activation of every "
+       "efferent neuron (Eq. 2), channels jJnK = joint J, neuron K (off by default: it costs "
+       "a 234-channel bus copy per step)"},
       {"signals", ParamType::String, "network",
        "prefix of the published signals: <signals>.command, .stop, .rmse, .activation"},
   };
@@ -156,6 +161,7 @@ void AssociativeNetwork::configure(const Params& params, Context& ctx) {
   init_sd_ = params.get_double("init_sd");
   if (!(init_sd_ >= 0)) params.fail("init_sd", "must be >= 0");
   save_ = params.get_bool("save_weights");
+  publish_activation_ = params.get_bool("publish_activation");
   log_steps_ = std::max(1, whole_steps(params, "log_period", params.get_double("log_period"), dt_));
 }
 
@@ -264,6 +270,9 @@ void AssociativeNetwork::start(Context& ctx) {
   if (!load_path_.empty()) load_weights(load_path_);
   w_committed_ = w_learn_;
   if (separate_prediction_) w_pred_ = w_learn_;
+  deferred_rows_.clear();
+  deferred_flag_.assign(n_aff_, 0);
+  deferred_scale_.assign(n_aff_, 0);
   touched_attempt_.assign(n_aff_, 0);
   touched_sync_.assign(n_aff_, 0);
   rows_attempt_.clear();
@@ -286,11 +295,13 @@ void AssociativeNetwork::start(Context& ctx) {
   bus.publish(prefix_ + ".rmse",
               {{{"rmse", 0, 0, 0, teacher.channels.front().unit}}, {std::nan("")}});
   Signal activation;
-  for (const Population& j : joints_)
-    for (int k = 0; k < j.code.neurons(); ++k)
-      activation.channels.push_back({j.channel + "@" + number(j.code.centre(k)), 0, 1, 0, ""});
+  // Short channel names (jJnK: joint J, neuron K) stay in the strings' inline buffer: the
+  // bus copies channel metadata on every set().
+  for (std::size_t j = 0; j < joints_.size(); ++j)
+    for (int k = 0; k < joints_[j].code.neurons(); ++k)
+      activation.channels.push_back({"j" + std::to_string(j) + "n" + std::to_string(k), 0, 1, 0, ""});
   activation.values.assign(n_eff_, 0.0);
-  bus.publish(prefix_ + ".activation", std::move(activation));
+  if (publish_activation_) bus.publish(prefix_ + ".activation", std::move(activation));
 
   const std::filesystem::path dir(ctx.output_dir());
   std::filesystem::create_directories(dir);
@@ -320,10 +331,10 @@ void AssociativeNetwork::begin_attempt(Context&) {
 
 void AssociativeNetwork::encode_afferent(Context& ctx) {
   const Bus& bus = ctx.bus();
-  std::vector<const Signal*> signals;
-  for (const std::string& name : inputs_) signals.push_back(&bus.get(name));
+  input_signals_.clear();
+  for (const std::string& name : inputs_) input_signals_.push_back(&bus.get(name));
   auto value_of = [&](const Population& p) {
-    const Signal& s = *signals[p.input];
+    const Signal& s = *input_signals_[p.input];
     if (static_cast<std::size_t>(p.channel_index) >= s.values.size())
       throw std::runtime_error("network: signal '" + p.signal + "' lost channel " + p.channel);
     return s.values[p.channel_index];
@@ -374,19 +385,41 @@ void AssociativeNetwork::encode_afferent(Context& ctx) {
 // Eq. 2: e_pred_i = sum_j w_ij u_j, accumulated row by row (each efferent sum in the
 // same order in both kernels, so the dense kernel differs only by the dropped terms).
 void AssociativeNetwork::predict() {
-  const std::vector<Weight>& w = prediction_weights();
+  std::vector<Weight>& w = prediction_weights();
   std::fill(pred_.begin(), pred_.end(), Weight(0));
-  Weight* __restrict y = pred_.data();
-  const int n = n_eff_;
-  auto add_row = [&](int j, Weight u) {
-    const Weight* __restrict row = w.data() + static_cast<std::size_t>(j) * n;
-    for (int i = 0; i < n; ++i) y[i] += u * row[i];
-  };
   if (dense_) {
-    for (int j = 0; j < n_aff_; ++j) add_row(j, u_[j]);
-  } else {
-    for (const Active& a : active_) add_row(a.index, a.value);
+    accumulate_dense(pred_.data(), w.data(), n_eff_, u_.data(), n_aff_);
+    return;
   }
+  if (deferred_rows_.empty()) {
+    accumulate_rows(pred_.data(), w.data(), n_eff_, active_.data(), active_.size());
+    return;
+  }
+  // Runs of active rows with and without a pending update, in the active order.
+  for (std::size_t begin = 0; begin < active_.size();) {
+    const bool pending = deferred_flag_[active_[begin].index];
+    std::size_t end = begin + 1;
+    while (end < active_.size() && deferred_flag_[active_[end].index] == pending) ++end;
+    if (pending) {
+      update_and_accumulate_rows(pred_.data(), w.data(), n_eff_, active_.data() + begin, end - begin,
+                                 deferred_scale_.data(), deferred_err_.data());
+      for (std::size_t a = begin; a < end; ++a) deferred_flag_[active_[a].index] = 0;
+    } else {
+      accumulate_rows(pred_.data(), w.data(), n_eff_, active_.data() + begin, end - begin);
+    }
+    begin = end;
+  }
+  flush_deferred();  // rows that were active at the last step but are not now
+}
+
+void AssociativeNetwork::flush_deferred() {
+  for (int j : deferred_rows_) {
+    if (!deferred_flag_[j]) continue;
+    add_scaled(w_learn_.data() + static_cast<std::size_t>(j) * n_eff_, n_eff_, deferred_scale_[j],
+               deferred_err_.data());
+    deferred_flag_[j] = 0;
+  }
+  deferred_rows_.clear();
 }
 
 void AssociativeNetwork::decode() {
@@ -456,12 +489,17 @@ void AssociativeNetwork::learn(Context& ctx) {
     ctx.log("warning: eta*|u|^2 = " + number(eta_ * norm2) +
             " >= 2: the learning rule diverges (lower eta or set normalized: true)");
   }
-  const int n = n_eff_;
-  const Weight* __restrict err = err_.data();
+  const bool defer = !dense_ && !separate_prediction_;
+  if (defer) deferred_err_ = err_;
   auto update_row = [&](int j, Weight u) {
     const Weight scale = static_cast<Weight>(eta * u);
-    Weight* __restrict row = w_learn_.data() + static_cast<std::size_t>(j) * n;
-    for (int i = 0; i < n; ++i) row[i] += scale * err[i];
+    if (defer) {
+      deferred_flag_[j] = 1;
+      deferred_scale_[j] = scale;
+      deferred_rows_.push_back(j);
+    } else {
+      add_scaled(w_learn_.data() + static_cast<std::size_t>(j) * n_eff_, n_eff_, scale, err_.data());
+    }
     touch(j);
     const std::size_t block = j < hyp_offset_ ? j / block_ : delay_steps_.size();
     block_sums_[block] += static_cast<double>(scale) * error_sum;
@@ -519,11 +557,13 @@ void AssociativeNetwork::step(Context& ctx) {
   bus.set(prefix_ + ".command", command_);
   bus.set(prefix_ + ".stop", {stop_});
   bus.set(prefix_ + ".rmse", {rmse_});
-  bus.set(prefix_ + ".activation", std::vector<double>(pred_.begin(), pred_.end()));
+  if (publish_activation_)
+    bus.set(prefix_ + ".activation", std::vector<double>(pred_.begin(), pred_.end()));
   log_means(ctx, false);
 }
 
 void AssociativeNetwork::end_attempt(bool success, Context& ctx) {
+  flush_deferred();
   const AttemptInfo& attempt = ctx.attempt();
   const std::size_t n = n_eff_;
   const bool learned = !rows_attempt_.empty();
@@ -556,6 +596,7 @@ void AssociativeNetwork::end_attempt(bool success, Context& ctx) {
 }
 
 void AssociativeNetwork::end_phase(Context& ctx) {
+  flush_deferred();
   if (!save_) return;
   const std::string phase = ctx.attempt().phase;
   const std::filesystem::path path =

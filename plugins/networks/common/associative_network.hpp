@@ -64,6 +64,7 @@ class AssociativeNetwork : public Plugin {
   void decode();
   void learn(Context& ctx);
   void sync_prediction();
+  void flush_deferred();
   std::vector<Weight>& prediction_weights() { return separate_prediction_ ? w_pred_ : w_learn_; }
   void touch(int row);
   void recompute_means();
@@ -80,7 +81,7 @@ class AssociativeNetwork : public Plugin {
   std::vector<double> delays_s_;
   std::vector<int> delay_steps_;
   double eta_ = 0, stop_threshold_ = 0.1, cutoff_ = 0, hyp_tau_ = 60, init_sd_ = 0;
-  bool normalized_ = false, dense_ = false, save_ = true;
+  bool normalized_ = false, dense_ = false, save_ = true, publish_activation_ = false;
   int sync_steps_ = 1, hyp_neurons_ = 35, decoder_window_ = 2, log_steps_ = 1;
   Decoder decoder_ = Decoder::WinnerTakeAll;
   double dt_ = 0.05;
@@ -97,11 +98,18 @@ class AssociativeNetwork : public Plugin {
   std::vector<char> touched_attempt_, touched_sync_;
   std::vector<int> rows_attempt_, rows_sync_;
   int steps_since_sync_ = 0;
+  // A learning step's update waits for the next prediction, which applies it while it
+  // reads the same rows (one pass over memory instead of two); only when the prediction
+  // network reads the learning buffer (sync every step) with the sparse kernel.
+  std::vector<int> deferred_rows_;
+  std::vector<char> deferred_flag_;
+  std::vector<Weight> deferred_scale_, deferred_err_;
   std::vector<double> block_sums_;  // sum of the learning weights per delay (+ hypotheses)
 
   // Per-step state.
   DelayQueue<std::vector<Active>> sparse_queue_;
   DelayQueue<std::vector<Weight>> dense_queue_;
+  std::vector<const Signal*> input_signals_;  // this step's input signals, by inputs_ index
   std::vector<Active> active_;     // sparse afferent code, all delays + hypotheses
   std::vector<Weight> u_;          // dense afferent code (dense kernel)
   std::vector<Weight> e_, pred_, err_;

@@ -40,11 +40,32 @@ void PopulationCode::encode_sparse(double value, double cutoff, int offset,
       neurons_ == 1
           ? 0
           : static_cast<int>(std::lround(std::clamp((value - min_) / spacing_, 0.0, neurons_ - 1.0)));
-  if (activation(value, nearest) < cutoff) return;
-  int lo = nearest, hi = nearest;
-  while (lo > 0 && activation(value, lo - 1) >= cutoff) --lo;
-  while (hi < neurons_ - 1 && activation(value, hi + 1) >= cutoff) ++hi;
-  for (int k = lo; k <= hi; ++k) out.push_back({offset + k, static_cast<Weight>(activation(value, k))});
+  // Walk out from the nearest centre with the Gaussian's ratio recurrence: with
+  // d = chi_k - mu and spacing h, a_(k+1) / a_k = exp(-(2 d h + h^2) / (2 sigma^2)), and
+  // that ratio itself shrinks by q = exp(-h^2 / sigma^2) per neuron: 3 exp per population.
+  const double d0 = centre(nearest) - value;
+  const double a0 = std::exp(-d0 * d0 * inv_two_sigma2_);
+  if (a0 < cutoff) return;
+  const double h = spacing_;
+  const double q = std::exp(-2 * h * h * inv_two_sigma2_);
+  const std::size_t first = out.size();  // left neighbours, walked outwards, then reversed
+  double a = a0, ratio = std::exp((2 * d0 * h - h * h) * inv_two_sigma2_);
+  for (int k = nearest - 1; k >= 0; --k) {
+    a *= ratio;
+    ratio *= q;
+    if (a < cutoff) break;
+    out.push_back({offset + k, static_cast<Weight>(a)});
+  }
+  std::reverse(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  out.push_back({offset + nearest, static_cast<Weight>(a0)});
+  a = a0;
+  ratio = std::exp(-(2 * d0 * h + h * h) * inv_two_sigma2_);
+  for (int k = nearest + 1; k < neurons_; ++k) {
+    a *= ratio;
+    ratio *= q;
+    if (a < cutoff) break;
+    out.push_back({offset + k, static_cast<Weight>(a)});
+  }
 }
 
 }  // namespace hebbsim::networks

@@ -1,0 +1,120 @@
+#include "bench/network.hpp"
+
+#include "bench/bench.hpp"
+#include "plugin_loader.hpp"
+
+#include <hebbsim/config.hpp>
+
+#include <filesystem>
+#include <random>
+#include <unistd.h>
+
+namespace hebbsim {
+
+namespace {
+
+Signal coded(const std::string& prefix, int count, double min, double max, int neurons,
+             const std::string& unit) {
+  Signal s;
+  for (int c = 0; c < count; ++c)
+    s.channels.push_back({prefix + std::to_string(c), min, max, neurons, unit});
+  s.values.assign(count, 0.0);
+  return s;
+}
+
+std::string bench_dir(const NetworkBenchOptions& o) {
+  static int counter = 0;  // one directory per fixture, removed by its destructor
+  return (std::filesystem::temp_directory_path() /
+          ("hebbsim_bench_network_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) +
+           "_" + o.kernel))
+      .string();
+}
+
+}  // namespace
+
+NetworkBench::NetworkBench(const NetworkBenchOptions& o) : dir_(bench_dir(o)), ctx_(dir_, nullptr, 1, 20) {
+  PluginLibrary lib = PluginLoader({}, {}).find(o.plugin);
+  const Params params(lib.parameters, parse_yaml_string("{kernel: " + o.kernel + ", init_sd: 0.001}", "bench"),
+                      o.plugin);
+  plugin_ = lib.create();
+  Bus& bus = ctx_.bus();
+  bus.publish("encoders", coded("encoder", 8, -100, 100, 35, "deg"));
+  bus.publish("pixels", coded("pixels", o.pixel_channels, 120, 1600, 20, "px"));
+  Signal hyp = coded("target", 2, 0, 1, 0, "");
+  hyp.values = {1, 0};
+  bus.publish("task.hypotheses", hyp);
+  Signal teacher = coded("joint", 6, -15, 15, 45, "deg/s");
+  for (int j = 3; j < 6; ++j) teacher.channels[j].neurons = 33;  // Table II: 3x45 + 3x33
+  bus.publish("teacher.command", teacher);
+  bus.commit();
+  AttemptInfo& a = ctx_.mutable_attempt();
+  a.phase = "bench";
+  a.learn = o.learn;
+  a.actor = o.learn ? Actor::Teacher : Actor::Robot;
+  a.hypothesis = true;
+  plugin_->configure(params, ctx_);
+  plugin_->start(ctx_);
+  bus.commit();
+  plugin_->begin_attempt(ctx_);
+
+  // A pool of smooth random inputs (a random walk), drawn before timing.
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> walk(0, 1);
+  std::vector<double> e(8, 0), p(o.pixel_channels, 860), t(6, 0);
+  for (int f = 0; f < 256; ++f) {
+    for (double& v : e) v = std::clamp(v + 2 * walk(rng), -100.0, 100.0);
+    for (double& v : p) v = std::clamp(v + 20 * walk(rng), 120.0, 1600.0);
+    for (double& v : t) v = std::clamp(v + walk(rng), -15.0, 15.0);
+    encoders_.push_back(e);
+    pixels_.push_back(p);
+    teacher_.push_back(t);
+  }
+  afferent_ = (8 * 35 + o.pixel_channels * 20) * 3 + 2 * 35;
+}
+
+NetworkBench::~NetworkBench() {
+  plugin_.reset();
+  std::error_code ignored;
+  std::filesystem::remove_all(dir_, ignored);
+}
+
+void NetworkBench::step() {
+  const std::size_t f = frame_++ % encoders_.size();
+  Bus& bus = ctx_.bus();
+  bus.set("encoders", encoders_[f]);
+  bus.set("pixels", pixels_[f]);
+  bus.set("teacher.command", teacher_[f]);
+  bus.commit();
+  plugin_->step(ctx_);
+  ctx_.mutable_attempt().time_s += 0.05;
+}
+
+double network_steps_per_s(const NetworkBenchOptions& options, double min_seconds) {
+  NetworkBench bench(options);
+  for (int i = 0; i < 20; ++i) bench.step();  // warm up (caches, first allocations)
+  long steps = 0;
+  const double t0 = seconds_now();
+  double elapsed = 0;
+  do {
+    for (int i = 0; i < 50; ++i) bench.step();
+    steps += 50;
+    elapsed = seconds_now() - t0;
+  } while (elapsed < min_seconds);
+  return steps / elapsed;
+}
+
+Figures bench_network() {
+  Figures f;
+  f["network_learn_steps_per_s"] = network_steps_per_s({"predictive_hebbian", "sparse", true, 54}, 1.0);
+  f["network_predict_steps_per_s"] = network_steps_per_s({"predictive_hebbian", "sparse", false, 54}, 1.0);
+  f["network_learn_dense_steps_per_s"] = network_steps_per_s({"predictive_hebbian", "dense", true, 54}, 1.0);
+  f["network_predict_dense_steps_per_s"] = network_steps_per_s({"predictive_hebbian", "dense", false, 54}, 1.0);
+  f["network_learn_speedup_vs_dense"] = f["network_learn_steps_per_s"] / f["network_learn_dense_steps_per_s"];
+  f["network_predict_speedup_vs_dense"] =
+      f["network_predict_steps_per_s"] / f["network_predict_dense_steps_per_s"];
+  f["network_afferent_neurons"] = (8 * 35 + 54 * 20) * 3 + 2 * 35;
+  f["network_efferent_neurons"] = 3 * 45 + 3 * 33;
+  return f;
+}
+
+}  // namespace hebbsim

@@ -1,0 +1,41 @@
+// The network benchmark's fixture (shared by `hebbsim bench network` and
+// bench/bench_network.cpp): a network plugin at the paper's size (8 encoders x 35,
+// N pixel counters x 20, 3 delays, 2 hypotheses x 35; 6 joints, 234 efferent neurons)
+// stepped on pre-drawn pseudo-random inputs.
+#pragma once
+
+#include "standalone_context.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hebbsim {
+
+struct NetworkBenchOptions {
+  std::string plugin = "predictive_hebbian";
+  std::string kernel = "sparse";  // or "dense" (the reference implementation)
+  bool learn = true;              // learning step (teacher acts) or prediction step (robot)
+  int pixel_channels = 54;        // 54 in the paper; more to scale the network up
+};
+
+class NetworkBench {
+ public:
+  explicit NetworkBench(const NetworkBenchOptions& options);
+  ~NetworkBench();
+  void step();  // one network step on the next input frame
+  int afferent_neurons() const { return afferent_; }
+
+ private:
+  std::string dir_;
+  StandaloneContext ctx_;
+  std::shared_ptr<Plugin> plugin_;
+  std::vector<std::vector<double>> encoders_, pixels_, teacher_;
+  std::size_t frame_ = 0;
+  int afferent_ = 0;
+};
+
+// Steps per second of `options` over at least `min_seconds` of wall clock.
+double network_steps_per_s(const NetworkBenchOptions& options, double min_seconds);
+
+}  // namespace hebbsim
