@@ -2,23 +2,22 @@
 // StandaloneContext: synthetic signals on the bus in, network.* signals and files out.
 // Many tests read the afferent code through the prediction network: with weights loaded
 // as an identity matrix, network.activation is the afferent activation itself.
-#include "plugin_loader.hpp"
-#include "standalone_context.hpp"
-
 #include <gtest/gtest.h>
-
-#include <hebbsim/config.hpp>
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <hebbsim/config.hpp>
 #include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "plugin_loader.hpp"
+#include "standalone_context.hpp"
 
 namespace hebbsim {
 namespace {
@@ -31,7 +30,9 @@ constexpr double kPi = 3.14159265358979323846;
 struct Table {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
-  double num(std::size_t row, const std::string& column) const { return std::stod(str(row, column)); }
+  double num(std::size_t row, const std::string& column) const {
+    return std::stod(str(row, column));
+  }
   std::string str(std::size_t row, const std::string& column) const {
     for (std::size_t c = 0; c < header.size(); ++c)
       if (header[c] == column) return rows.at(row).at(c);
@@ -63,14 +64,16 @@ std::string read_bytes(const fs::path& path) {
 }
 
 // An .npy writer independent of the plugin's (so loading is checked against the format).
-void write_npy(const fs::path& path, std::size_t rows, std::size_t cols, const std::vector<float>& w) {
-  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(rows) +
-                       ", " + std::to_string(cols) + "), }";
+void write_npy(const fs::path& path, std::size_t rows, std::size_t cols,
+               const std::vector<float>& w) {
+  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" +
+                       std::to_string(rows) + ", " + std::to_string(cols) + "), }";
   while ((10 + header.size() + 1) % 64 != 0) header += ' ';
   header += '\n';
   std::ofstream out(path, std::ios::binary);
   out.write("\x93NUMPY\x01\x00", 8);
-  const char len[2] = {static_cast<char>(header.size() & 0xff), static_cast<char>(header.size() >> 8)};
+  const char len[2] = {static_cast<char>(header.size() & 0xff),
+                       static_cast<char>(header.size() >> 8)};
   out.write(len, 2);
   out << header;
   out.write(reinterpret_cast<const char*>(w.data()), static_cast<std::streamsize>(w.size() * 4));
@@ -85,22 +88,27 @@ double gaussian(double value, double min, double max, int neurons, int k) {
 Signal channels(const std::string& prefix, int count, double min, double max, int neurons,
                 const std::string& unit) {
   Signal s;
-  for (int c = 0; c < count; ++c) s.channels.push_back({prefix + std::to_string(c), min, max, neurons, unit});
+  for (int c = 0; c < count; ++c)
+    s.channels.push_back({prefix + std::to_string(c), min, max, neurons, unit});
   s.values.assign(count, 0.0);
   return s;
 }
 
 Signal table2_teacher() {
   Signal s;
-  const char* names[] = {"shoulder_pitch", "shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch", "wrist_yaw"};
+  const char* names[] = {"shoulder_pitch", "shoulder_roll", "elbow",
+                         "wrist_prosup",   "wrist_pitch",   "wrist_yaw"};
   const int neurons[] = {45, 45, 45, 33, 33, 33};
-  for (int j = 0; j < 6; ++j) s.channels.push_back({names[j], j == 5 ? -20.0 : -15.0, j == 5 ? 20.0 : 15.0, neurons[j], "deg/s"});
+  for (int j = 0; j < 6; ++j)
+    s.channels.push_back(
+        {names[j], j == 5 ? -20.0 : -15.0, j == 5 ? 20.0 : 15.0, neurons[j], "deg/s"});
   s.values.assign(6, 0.0);
   return s;
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hebbsim_test_network_" + std::to_string(::getpid())) / name;
+  const fs::path dir =
+      fs::temp_directory_path() / ("hebbsim_test_network_" + std::to_string(::getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -109,7 +117,8 @@ fs::path fresh_dir(const std::string& name) {
 // One network plugin in its own context: publish the input signals on bus(), then start().
 class Net {
  public:
-  Net(const std::string& plugin, const std::string& params_yaml, const fs::path& dir, double rate_hz = 20)
+  Net(const std::string& plugin, const std::string& params_yaml, const fs::path& dir,
+      double rate_hz = 20)
       : ctx(dir.string(), nullptr, 7, rate_hz) {
     PluginLibrary lib = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(plugin);
     Node given = parse_yaml_string(params_yaml, "test");
@@ -147,7 +156,9 @@ class Net {
     attempt().phase = phase;
     plugin_->end_phase(ctx);
   }
-  const std::vector<double>& out(const std::string& name) { return bus().get("network." + name).values; }
+  const std::vector<double>& out(const std::string& name) {
+    return bus().get("network." + name).values;
+  }
 
   StandaloneContext ctx;
 
@@ -172,7 +183,8 @@ TEST(Network, PopulationCodeMatchesTable) {
   ASSERT_FALSE(t.rows.empty());
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const double value = t.num(r, "value"), min = t.num(r, "min"), max = t.num(r, "max");
-    const int neurons = static_cast<int>(t.num(r, "neurons")), k = static_cast<int>(t.num(r, "neuron"));
+    const int neurons = static_cast<int>(t.num(r, "neurons")),
+              k = static_cast<int>(t.num(r, "neuron"));
     const double expected = t.num(r, "activation");
     for (const char* kernel : {"dense", "sparse"}) {
       SCOPED_TRACE("row " + std::to_string(r) + " kernel " + kernel);
@@ -202,7 +214,8 @@ TEST(Network, DelayQueueReadsTheSampleFromExactlyTheDelayAgo) {
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     SCOPED_TRACE("row " + std::to_string(r));
     const double delay = t.num(r, "delay_s"), rate = t.num(r, "rate_hz");
-    const int steps = static_cast<int>(t.num(r, "steps")), source = static_cast<int>(t.num(r, "source"));
+    const int steps = static_cast<int>(t.num(r, "steps")),
+              source = static_cast<int>(t.num(r, "source"));
     const fs::path dir = fresh_dir("delay");
     std::ostringstream params;
     params << "{inputs: [s], hypotheses: '', decoder: gaussian, delays: [" << delay
@@ -234,21 +247,25 @@ TEST(Network, OneStepIsLmsForPredictiveAndHebbianForBaseline) {
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     SCOPED_TRACE("row " + std::to_string(r));
     const std::string plugin = t.str(r, "plugin");
-    const double eta = t.num(r, "eta"), x = t.num(r, "x"), y = t.num(r, "y"), cutoff = t.num(r, "cutoff");
+    const double eta = t.num(r, "eta"), x = t.num(r, "x"), y = t.num(r, "y"),
+                 cutoff = t.num(r, "cutoff");
     const int n_channels = static_cast<int>(t.num(r, "channels"));
     std::ostringstream params;
-    params << "{inputs: [s], hypotheses: '', delays: [0], eta: " << eta << ", kernel: " << t.str(r, "kernel")
-           << ", cutoff: " << cutoff << "}";
+    const bool normalized = t.str(r, "normalized") == "true";
+    params << "{inputs: [s], hypotheses: '', delays: [0], eta: " << eta
+           << ", kernel: " << t.str(r, "kernel") << ", cutoff: " << cutoff
+           << ", normalized: " << t.str(r, "normalized") << "}";
     Net net(plugin, params.str(), fresh_dir("lms"));
-    net.bus().publish("s", channels("c", n_channels, -50, 50, 35, "deg"));
+    net.bus().publish("s", channels("c", n_channels, -100, 100, 35, "deg"));
     net.bus().publish("teacher.command", table2_teacher());
     net.start();
     double norm2 = 0;  // |u|^2 of this input, with the plugin's cutoff
     for (int k = 0; k < 35; ++k) {
-      const double a = gaussian(x, -50, 50, 35, k);
+      const double a = gaussian(x, -100, 100, 35, k);
       if (a >= cutoff) norm2 += n_channels * a * a;
     }
-    std::vector<double> e;  // the teacher's code
+    const double step_gain = normalized ? eta : eta * norm2;  // eta_effective * |u|^2
+    std::vector<double> e;                                    // the teacher's code
     const Signal teacher = table2_teacher();
     for (const Channel& c : teacher.channels)
       for (int k = 0; k < c.neurons; ++k) e.push_back(gaussian(y, c.min, c.max, c.neurons, k));
@@ -262,15 +279,16 @@ TEST(Network, OneStepIsLmsForPredictiveAndHebbianForBaseline) {
       preds.push_back(net.out("activation"));
     }
     ASSERT_EQ(preds[0].size(), e.size());
-    const double factor = 1 - eta * norm2;
+    const double factor = 1 - step_gain;
+    const double tolerance = 1e-5;  // float32 weights, sums over up to ~400 active neurons
     for (std::size_t i = 0; i < e.size(); ++i) {
       EXPECT_EQ(preds[0][i], 0.0);  // zero weights predict nothing
       if (plugin == "predictive_hebbian") {
-        EXPECT_NEAR(e[i] - preds[1][i], factor * e[i], 2e-6);
-        EXPECT_NEAR(e[i] - preds[2][i], factor * factor * e[i], 2e-6);
+        EXPECT_NEAR(e[i] - preds[1][i], factor * e[i], tolerance);
+        EXPECT_NEAR(e[i] - preds[2][i], factor * factor * e[i], tolerance);
       } else {
-        EXPECT_NEAR(preds[1][i], eta * norm2 * e[i], 2e-6);
-        EXPECT_NEAR(preds[2][i], 2 * eta * norm2 * e[i], 2e-6);
+        EXPECT_NEAR(preds[1][i], step_gain * e[i], tolerance);
+        EXPECT_NEAR(preds[2][i], 2 * step_gain * e[i], tolerance);
       }
     }
   }
@@ -279,7 +297,8 @@ TEST(Network, OneStepIsLmsForPredictiveAndHebbianForBaseline) {
 TEST(Network, PredictionGetsLearnedWeightsEverySyncPeriod) {
   // sync_period 0.5 s at 20 Hz: 10 learning steps on stale (zero) predictions, then a copy.
   const double eta = 0.01, x = 0, y = 0;
-  Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, sync_period: 0.5, eta: 0.01}",
+  Net net("predictive_hebbian",
+          "{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, sync_period: 0.5, eta: 0.01}",
           fresh_dir("sync"));
   net.bus().publish("s", channels("c", 1, -50, 50, 35, "deg"));
   net.bus().publish("teacher.command", table2_teacher());
@@ -338,7 +357,9 @@ TEST(Network, FailedAttemptLeavesTheWeightsExactlyAsBefore) {
   for (const char* sync : {"0", "0.5"}) {
     SCOPED_TRACE(std::string("sync_period ") + sync);
     const fs::path dir = fresh_dir(std::string("failed_") + sync);
-    Net net("predictive_hebbian", std::string("{inputs: [s], hypotheses: '', eta: 0.05, sync_period: ") + sync + "}", dir);
+    Net net("predictive_hebbian",
+            std::string("{inputs: [s], hypotheses: '', eta: 0.05, sync_period: ") + sync + "}",
+            dir);
     net.bus().publish("s", channels("c", 3, -50, 50, 35, "deg"));
     net.bus().publish("teacher.command", table2_teacher());
     net.start();
@@ -441,12 +462,14 @@ TEST(Network, StopFiresOnListedActivationPatterns) {
     std::vector<float> w;
     for (std::size_t j = 0; j < 6; ++j) {
       const double m = t.num(r, "m" + std::to_string(j + 1));
-      for (int k = 0; k < teacher.channels[j].neurons; ++k) w.push_back(static_cast<float>(k == 3 ? m : m - 0.5));
+      for (int k = 0; k < teacher.channels[j].neurons; ++k)
+        w.push_back(static_cast<float>(k == 3 ? m : m - 0.5));
     }
     write_npy(dir / "pattern.npy", 1, w.size(), w);
     std::ostringstream params;
-    params << "{inputs: [bias], hypotheses: '', delays: [0], stop_threshold: " << t.num(r, "stop_threshold")
-           << ", load_weights: " << (dir / "pattern.npy").string() << "}";
+    params << "{inputs: [bias], hypotheses: '', delays: [0], stop_threshold: "
+           << t.num(r, "stop_threshold") << ", load_weights: " << (dir / "pattern.npy").string()
+           << "}";
     Net net("predictive_hebbian", params.str(), dir);
     net.bus().publish("bias", channels("b", 1, 0, 2, 1, ""));
     net.bus().publish("teacher.command", teacher);
@@ -486,7 +509,8 @@ TEST(Network, HypothesisNeuronsFollowEq4OnlyWhenGiven) {
     net.step();
     const std::vector<double>& a = net.out("activation");
     for (int h = 0; h < 2; ++h) {
-      const double mu = t.num(r, "lambda" + std::to_string(h)) * std::cos(2 * kPi * t.num(r, "time_s") / t.num(r, "tau"));
+      const double mu = t.num(r, "lambda" + std::to_string(h)) *
+                        std::cos(2 * kPi * t.num(r, "time_s") / t.num(r, "tau"));
       for (int k = 0; k < 35; ++k) {
         const double want = net.attempt().hypothesis ? gaussian(mu, -1, 1, 35, k) : 0.0;
         EXPECT_NEAR(a.at(1 + h * 35 + k), want, 1e-6) << "hypothesis " << h << " neuron " << k;
@@ -502,8 +526,8 @@ TEST(Network, DecodersRecoverTheCodedValue) {
     SCOPED_TRACE(decoder);
     const fs::path dir = fresh_dir("decoder");
     Net net("predictive_hebbian",
-            std::string("{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, decoder: ") + decoder +
-                ", load_weights: " + identity_weights(dir, 45) + "}",
+            std::string("{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, decoder: ") +
+                decoder + ", load_weights: " + identity_weights(dir, 45) + "}",
             dir);
     net.bus().publish("s", channels("c", 1, -15, 15, 45, "deg/s"));
     net.bus().publish("teacher.command", channels("j", 1, -15, 15, 45, "deg/s"));
@@ -530,7 +554,8 @@ TEST(Network, SparseKernelMatchesDenseReferenceAtPaperSize) {
   const char* variants[] = {"{kernel: dense", "{kernel: sparse, cutoff: 0", "{kernel: sparse"};
   std::vector<std::vector<double>> activations[3], commands[3];
   for (int v = 0; v < 3; ++v) {
-    Net net("predictive_hebbian", std::string(variants[v]) + ", eta: 0.002, init_sd: 0.02}", fresh_dir("dense"));
+    Net net("predictive_hebbian", std::string(variants[v]) + ", eta: 0.002, init_sd: 0.02}",
+            fresh_dir("dense"));
     net.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
     net.bus().publish("pixels", channels("p", 54, 120, 1600, 20, "px"));
     net.bus().publish("task.hypotheses", channels("h", 2, 0, 1, 0, ""));
@@ -562,14 +587,21 @@ TEST(Network, SparseKernelMatchesDenseReferenceAtPaperSize) {
   for (std::size_t s = 0; s < activations[0].size(); ++s)
     for (std::size_t i = 0; i < activations[0][s].size(); ++i)
       max_diff = std::max(max_diff, std::abs(activations[0][s][i] - activations[2][s][i]));
-  std::cout << "max |activation(sparse, cutoff 1e-6) - activation(dense)| = " << max_diff << "\n";
+  double max_command_diff = 0;
+  for (std::size_t s = 0; s < commands[0].size(); ++s)
+    for (std::size_t j = 0; j < commands[0][s].size(); ++j)
+      max_command_diff =
+          std::max(max_command_diff, std::abs(commands[0][s][j] - commands[2][s][j]));
+  std::cout << "sparse (cutoff 1e-6) vs dense over " << activations[0].size()
+            << " steps: max |activation difference| = " << max_diff
+            << ", max |command difference| = " << max_command_diff << " deg/s\n";
   EXPECT_LT(max_diff, 1e-5);
 }
 
 TEST(Network, RejectsBadParameters) {
   const fs::path dir = fresh_dir("bad");
   const char* cases[] = {"{delays: [0, 1.525]}", "{sync_period: 0.01}", "{decoder: median}",
-                         "{kernel: gpu}", "{cutoff: 1}", "{eta: -1}"};
+                         "{kernel: gpu}",        "{cutoff: 1}",         "{eta: -1}"};
   for (const char* params : cases) {
     SCOPED_TRACE(params);
     Net net("predictive_hebbian", params, dir);

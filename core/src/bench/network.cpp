@@ -1,13 +1,15 @@
 #include "bench/network.hpp"
 
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <hebbsim/config.hpp>
+#include <random>
+
 #include "bench/bench.hpp"
 #include "plugin_loader.hpp"
-
-#include <hebbsim/config.hpp>
-
-#include <filesystem>
-#include <random>
-#include <unistd.h>
 
 namespace hebbsim {
 
@@ -32,9 +34,11 @@ std::string bench_dir(const NetworkBenchOptions& o) {
 
 }  // namespace
 
-NetworkBench::NetworkBench(const NetworkBenchOptions& o) : dir_(bench_dir(o)), ctx_(dir_, nullptr, 1, 20) {
+NetworkBench::NetworkBench(const NetworkBenchOptions& o)
+    : dir_(bench_dir(o)), ctx_(dir_, nullptr, 1, 20) {
   PluginLibrary lib = PluginLoader({}, {}).find(o.plugin);
-  const Params params(lib.parameters, parse_yaml_string("{kernel: " + o.kernel + ", init_sd: 0.001}", "bench"),
+  const Params params(lib.parameters,
+                      parse_yaml_string("{kernel: " + o.kernel + ", init_sd: 0.001}", "bench"),
                       o.plugin);
   plugin_ = lib.create();
   Bus& bus = ctx_.bus();
@@ -89,27 +93,45 @@ void NetworkBench::step() {
   ctx_.mutable_attempt().time_s += 0.05;
 }
 
-double network_steps_per_s(const NetworkBenchOptions& options, double min_seconds) {
+namespace {
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+}  // namespace
+
+NetworkRate network_steps_per_s(const NetworkBenchOptions& options, double min_seconds) {
   NetworkBench bench(options);
   for (int i = 0; i < 20; ++i) bench.step();  // warm up (caches, first allocations)
   long steps = 0;
-  const double t0 = seconds_now();
-  double elapsed = 0;
+  const double wall0 = seconds_now(), cpu0 = thread_cpu_seconds();
+  double wall = 0;
   do {
     for (int i = 0; i < 50; ++i) bench.step();
     steps += 50;
-    elapsed = seconds_now() - t0;
-  } while (elapsed < min_seconds);
-  return steps / elapsed;
+    wall = seconds_now() - wall0;
+  } while (wall < min_seconds);
+  return {steps / (thread_cpu_seconds() - cpu0), steps / wall};
 }
 
+// Steps per second of the thread's CPU time (one core, whatever else the machine runs);
+// the *_wall keys give the same per wall-clock second.
 Figures bench_network() {
   Figures f;
-  f["network_learn_steps_per_s"] = network_steps_per_s({"predictive_hebbian", "sparse", true, 54}, 1.0);
-  f["network_predict_steps_per_s"] = network_steps_per_s({"predictive_hebbian", "sparse", false, 54}, 1.0);
-  f["network_learn_dense_steps_per_s"] = network_steps_per_s({"predictive_hebbian", "dense", true, 54}, 1.0);
-  f["network_predict_dense_steps_per_s"] = network_steps_per_s({"predictive_hebbian", "dense", false, 54}, 1.0);
-  f["network_learn_speedup_vs_dense"] = f["network_learn_steps_per_s"] / f["network_learn_dense_steps_per_s"];
+  for (const char* kernel : {"sparse", "dense"}) {
+    for (const bool learn : {true, false}) {
+      const NetworkRate rate = network_steps_per_s({"predictive_hebbian", kernel, learn, 54}, 1.0);
+      const std::string key = std::string("network_") + (learn ? "learn" : "predict") +
+                              (std::string(kernel) == "dense" ? "_dense" : "") + "_steps_per_s";
+      f[key] = rate.cpu;
+      f[key + "_wall"] = rate.wall;
+    }
+  }
+  f["network_learn_speedup_vs_dense"] =
+      f["network_learn_steps_per_s"] / f["network_learn_dense_steps_per_s"];
   f["network_predict_speedup_vs_dense"] =
       f["network_predict_steps_per_s"] / f["network_predict_dense_steps_per_s"];
   f["network_afferent_neurons"] = (8 * 35 + 54 * 20) * 3 + 2 * 35;

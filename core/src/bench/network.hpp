@@ -4,11 +4,11 @@
 // stepped on pre-drawn pseudo-random inputs.
 #pragma once
 
-#include "standalone_context.hpp"
-
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "standalone_context.hpp"
 
 namespace hebbsim {
 
@@ -35,7 +35,11 @@ class NetworkBench {
   int afferent_ = 0;
 };
 
-// Steps per second of `options` over at least `min_seconds` of wall clock.
-double network_steps_per_s(const NetworkBenchOptions& options, double min_seconds);
+struct NetworkRate {
+  double cpu;   // steps per second of this thread's CPU time (one core)
+  double wall;  // steps per wall-clock second
+};
+// Steps per second of `options`, run for at least `min_seconds` of wall clock.
+NetworkRate network_steps_per_s(const NetworkBenchOptions& options, double min_seconds);
 
 }  // namespace hebbsim

@@ -1,19 +1,18 @@
 #include "associative_network.hpp"
 
-#include "kernels.hpp"
-#include "npy.hpp"
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
+
+#include "kernels.hpp"
+#include "npy.hpp"
 
 namespace hebbsim::networks {
 
@@ -32,8 +31,7 @@ std::string number(double v) {
 std::string file_safe(const std::string& name) {
   std::string out = name.empty() ? "phase" : name;
   for (char& c : out)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-      c = '_';
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) c = '_';
   return out;
 }
 
@@ -138,13 +136,18 @@ void AssociativeNetwork::configure(const Params& params, Context& ctx) {
   if (!(eta_ >= 0)) params.fail("eta", "must be >= 0");
   normalized_ = params.get_bool("normalized");
   if (normalized_ && eta_ >= 2) params.fail("eta", "normalised LMS needs 0 <= eta < 2");
-  sync_steps_ = std::max(1, whole_steps(params, "sync_period", params.get_double("sync_period"), dt_));
+  sync_steps_ =
+      std::max(1, whole_steps(params, "sync_period", params.get_double("sync_period"), dt_));
   separate_prediction_ = sync_steps_ > 1;
   const std::string decoder = params.get_string("decoder");
-  if (decoder == "wta") decoder_ = Decoder::WinnerTakeAll;
-  else if (decoder == "centroid") decoder_ = Decoder::Centroid;
-  else if (decoder == "gaussian") decoder_ = Decoder::Gaussian;
-  else params.fail("decoder", "'" + decoder + "' is not one of wta, centroid, gaussian");
+  if (decoder == "wta")
+    decoder_ = Decoder::WinnerTakeAll;
+  else if (decoder == "centroid")
+    decoder_ = Decoder::Centroid;
+  else if (decoder == "gaussian")
+    decoder_ = Decoder::Gaussian;
+  else
+    params.fail("decoder", "'" + decoder + "' is not one of wta, centroid, gaussian");
   decoder_window_ = static_cast<int>(params.get_int("decoder_window"));
   if (decoder_window_ < 0) params.fail("decoder_window", "must be >= 0");
   stop_threshold_ = params.get_double("stop_threshold");
@@ -172,9 +175,12 @@ std::optional<PopulationCode> AssociativeNetwork::code_for(const std::string& si
   int neurons = channel.neurons;
   auto apply = [&](const Node& spec) {
     for (const auto& [key, value] : spec.entries()) {
-      if (key == "neurons") neurons = static_cast<int>(value.as_int());
-      else if (key == "min") min = value.as_double();
-      else if (key == "max") max = value.as_double();
+      if (key == "neurons")
+        neurons = static_cast<int>(value.as_int());
+      else if (key == "min")
+        min = value.as_double();
+      else if (key == "max")
+        max = value.as_double();
     }
   };
   if (const Node* s = codes_.is_map() ? codes_.find(signal) : nullptr) {
@@ -200,8 +206,9 @@ void AssociativeNetwork::build_layout(Context& ctx) {
                          std::find(inputs_.begin(), inputs_.end(), signal) != inputs_.end();
       if (!known || !spec.is_map())
         throw ConfigError(codes_.key_where(signal),
-                          "codes: '" + signal + "' is not an input or the teacher signal, or "
-                          "its value is not a map");
+                          "codes: '" + signal +
+                              "' is not an input or the teacher signal, or "
+                              "its value is not a map");
       const Signal* s = bus.find(signal);
       for (const auto& [key, value] : spec.entries()) {
         if (key == "neurons" || key == "min" || key == "max") continue;
@@ -226,8 +233,8 @@ void AssociativeNetwork::build_layout(Context& ctx) {
                 " has no neuron count: not coded (use `codes` to code it)");
         continue;
       }
-      sensors_.push_back({inputs_[i], s.channels[c].name, static_cast<int>(c),
-                          static_cast<int>(i), *code, block_});
+      sensors_.push_back({inputs_[i], s.channels[c].name, static_cast<int>(c), static_cast<int>(i),
+                          *code, block_});
       block_ += code->neurons();
     }
   }
@@ -256,7 +263,8 @@ void AssociativeNetwork::build_layout(Context& ctx) {
                        *code_for(teacher_signal_, teacher.channels[c], true), n_eff_});
     n_eff_ += joints_.back().code.neurons();
   }
-  if (joints_.empty()) throw std::runtime_error("network: '" + teacher_signal_ + "' has no channels");
+  if (joints_.empty())
+    throw std::runtime_error("network: '" + teacher_signal_ + "' has no channels");
 }
 
 void AssociativeNetwork::start(Context& ctx) {
@@ -294,14 +302,17 @@ void AssociativeNetwork::start(Context& ctx) {
   bus.publish(prefix_ + ".stop", {{{"stop", 0, 1, 0, ""}}, {0.0}});
   bus.publish(prefix_ + ".rmse",
               {{{"rmse", 0, 0, 0, teacher.channels.front().unit}}, {std::nan("")}});
-  Signal activation;
-  // Short channel names (jJnK: joint J, neuron K) stay in the strings' inline buffer: the
-  // bus copies channel metadata on every set().
-  for (std::size_t j = 0; j < joints_.size(); ++j)
-    for (int k = 0; k < joints_[j].code.neurons(); ++k)
-      activation.channels.push_back({"j" + std::to_string(j) + "n" + std::to_string(k), 0, 1, 0, ""});
-  activation.values.assign(n_eff_, 0.0);
-  if (publish_activation_) bus.publish(prefix_ + ".activation", std::move(activation));
+  if (publish_activation_) {
+    // Short channel names (jJnK: joint J, neuron K) stay in the strings' inline buffer:
+    // the bus copies channel metadata on every set().
+    Signal activation;
+    for (std::size_t j = 0; j < joints_.size(); ++j)
+      for (int k = 0; k < joints_[j].code.neurons(); ++k)
+        activation.channels.push_back(
+            {"j" + std::to_string(j) + "n" + std::to_string(k), 0, 1, 0, ""});
+    activation.values.assign(n_eff_, 0.0);
+    bus.publish(prefix_ + ".activation", std::move(activation));
+  }
 
   const std::filesystem::path dir(ctx.output_dir());
   std::filesystem::create_directories(dir);
@@ -314,8 +325,8 @@ void AssociativeNetwork::start(Context& ctx) {
   means_csv_ << "\n";
 
   std::ostringstream msg;
-  msg << (rule_ == Rule::PredictiveHebbian ? "predictive Hebbian" : "Hebbian") << " network: "
-      << n_aff_ << " afferent neurons (" << sensors_.size() << " sensor channels x "
+  msg << (rule_ == Rule::PredictiveHebbian ? "predictive Hebbian" : "Hebbian")
+      << " network: " << n_aff_ << " afferent neurons (" << sensors_.size() << " sensor channels x "
       << delay_steps_.size() << " delays + " << hypotheses_.size() << " hypotheses), " << n_eff_
       << " efferent neurons, " << (dense_ ? "dense" : "sparse") << " kernel";
   ctx.log(msg.str());
@@ -346,9 +357,8 @@ void AssociativeNetwork::encode_afferent(Context& ctx) {
   if (attempt.hypothesis && !hypotheses_.empty()) hyp = bus.find(hypotheses_signal_);
   const double phase = std::cos(2 * kPi * attempt.time_s / hyp_tau_);
   auto hyp_mu = [&](const Population& p) {
-    const double lambda = p.channel_index < static_cast<int>(hyp->values.size())
-                              ? hyp->values[p.channel_index]
-                              : 0.0;
+    const double lambda =
+        p.channel_index < static_cast<int>(hyp->values.size()) ? hyp->values[p.channel_index] : 0.0;
     return lambda * phase;
   };
 
@@ -362,8 +372,10 @@ void AssociativeNetwork::encode_afferent(Context& ctx) {
       std::copy(code.begin(), code.end(), u_.begin() + k * block_);
     }
     for (const Population& p : hypotheses_) {
-      if (hyp) p.code.encode_dense(hyp_mu(p), u_.data() + p.offset);
-      else std::fill(u_.begin() + p.offset, u_.begin() + p.offset + p.code.neurons(), Weight(0));
+      if (hyp)
+        p.code.encode_dense(hyp_mu(p), u_.data() + p.offset);
+      else
+        std::fill(u_.begin() + p.offset, u_.begin() + p.offset + p.code.neurons(), Weight(0));
     }
     return;
   }
@@ -371,11 +383,19 @@ void AssociativeNetwork::encode_afferent(Context& ctx) {
   slot.clear();
   for (const Population& p : sensors_) p.code.encode_sparse(value_of(p), cutoff_, p.offset, slot);
   sparse_queue_.push();
-  active_.clear();
+  // Sized first and filled by index: push_back of this small struct went through a
+  // store-forwarding stall per element.
+  std::size_t total = 0;
+  for (int lag : delay_steps_) total += sparse_queue_.at(lag).size();
+  active_.resize(total);
+  Active* out = active_.data();
   for (std::size_t k = 0; k < delay_steps_.size(); ++k) {
-    const int shift = static_cast<int>(k) * block_;
-    for (const Active& a : sparse_queue_.at(delay_steps_[k]))
-      active_.push_back({a.index + shift, a.value});
+    const std::int32_t shift = static_cast<std::int32_t>(k) * block_;
+    for (const Active& a : sparse_queue_.at(delay_steps_[k])) {
+      out->index = a.index + shift;
+      out->value = a.value;
+      ++out;
+    }
   }
   if (hyp)
     for (const Population& p : hypotheses_)
@@ -401,8 +421,8 @@ void AssociativeNetwork::predict() {
     std::size_t end = begin + 1;
     while (end < active_.size() && deferred_flag_[active_[end].index] == pending) ++end;
     if (pending) {
-      update_and_accumulate_rows(pred_.data(), w.data(), n_eff_, active_.data() + begin, end - begin,
-                                 deferred_scale_.data(), deferred_err_.data());
+      update_and_accumulate_rows(pred_.data(), w.data(), n_eff_, active_.data() + begin,
+                                 end - begin, deferred_scale_.data(), deferred_err_.data());
       for (std::size_t a = begin; a < end; ++a) deferred_flag_[active_[a].index] = 0;
     } else {
       accumulate_rows(pred_.data(), w.data(), n_eff_, active_.data() + begin, end - begin);
@@ -433,8 +453,8 @@ void AssociativeNetwork::decode() {
     double value = p.code.centre(peak);
     if (decoder_ == Decoder::Centroid) {
       double mass = 0, moment = 0;
-      for (int k = std::max(0, peak - decoder_window_); k <= std::min(n - 1, peak + decoder_window_);
-           ++k) {
+      for (int k = std::max(0, peak - decoder_window_);
+           k <= std::min(n - 1, peak + decoder_window_); ++k) {
         if (a[k] <= 0) continue;
         mass += a[k];
         moment += a[k] * p.code.centre(k);
@@ -498,7 +518,8 @@ void AssociativeNetwork::learn(Context& ctx) {
       deferred_scale_[j] = scale;
       deferred_rows_.push_back(j);
     } else {
-      add_scaled(w_learn_.data() + static_cast<std::size_t>(j) * n_eff_, n_eff_, scale, err_.data());
+      add_scaled(w_learn_.data() + static_cast<std::size_t>(j) * n_eff_, n_eff_, scale,
+                 err_.data());
     }
     touch(j);
     const std::size_t block = j < hyp_offset_ ? j / block_ : delay_steps_.size();
@@ -570,8 +591,10 @@ void AssociativeNetwork::end_attempt(bool success, Context& ctx) {
   for (int row : rows_attempt_) {
     auto learn_row = w_learn_.begin() + row * n;
     auto committed_row = w_committed_.begin() + row * n;
-    if (success) std::copy_n(learn_row, n, committed_row);
-    else std::copy_n(committed_row, n, learn_row);
+    if (success)
+      std::copy_n(learn_row, n, committed_row);
+    else
+      std::copy_n(committed_row, n, learn_row);
     if (separate_prediction_) std::copy_n(learn_row, n, w_pred_.begin() + row * n);
     touched_attempt_[row] = 0;
     touched_sync_[row] = 0;
@@ -642,19 +665,30 @@ std::string AssociativeNetwork::sidecar_json(const std::string& phase) const {
   for (std::size_t k = 0; k < delay_steps_.size(); ++k)
     for (const Population& p : sensors_)
       for (int n = 0; n < p.code.neurons(); ++n)
-        rows.push_back({{"kind", "sensor"}, {"signal", p.signal}, {"channel", p.channel},
-                        {"neuron", n}, {"centre", p.code.centre(n)}, {"delay_s", delays_s_[k]}});
+        rows.push_back({{"kind", "sensor"},
+                        {"signal", p.signal},
+                        {"channel", p.channel},
+                        {"neuron", n},
+                        {"centre", p.code.centre(n)},
+                        {"delay_s", delays_s_[k]}});
   for (const Population& p : hypotheses_)
     for (int n = 0; n < p.code.neurons(); ++n)
-      rows.push_back({{"kind", "hypothesis"}, {"signal", p.signal}, {"channel", p.channel},
-                      {"neuron", n}, {"centre", p.code.centre(n)}, {"delay_s", 0.0}});
+      rows.push_back({{"kind", "hypothesis"},
+                      {"signal", p.signal},
+                      {"channel", p.channel},
+                      {"neuron", n},
+                      {"centre", p.code.centre(n)},
+                      {"delay_s", 0.0}});
   for (const Population& p : joints_)
     for (int n = 0; n < p.code.neurons(); ++n)
       columns.push_back({{"joint", p.channel}, {"neuron", n}, {"centre", p.code.centre(n)}});
   for (const auto* group : {&sensors_, &hypotheses_, &joints_})
     for (const Population& p : *group)
-      codes.push_back({{"signal", p.signal}, {"channel", p.channel}, {"min", p.code.min()},
-                       {"max", p.code.max()}, {"neurons", p.code.neurons()},
+      codes.push_back({{"signal", p.signal},
+                       {"channel", p.channel},
+                       {"min", p.code.min()},
+                       {"max", p.code.max()},
+                       {"neurons", p.code.neurons()},
                        {"sigma", p.code.sigma()}});
   json doc = {
       {"format", "hebbsim.network_weights/1"},
@@ -662,8 +696,9 @@ std::string AssociativeNetwork::sidecar_json(const std::string& phase) const {
       {"phase", phase},
       {"dtype", "float32"},
       {"shape", {n_aff_, n_eff_}},
-      {"layout", "W[row = afferent neuron j, column = efferent neuron i]; "
-                 "e_pred[i] = sum_j W[j][i] * u[j]"},
+      {"layout",
+       "W[row = afferent neuron j, column = efferent neuron i]; "
+       "e_pred[i] = sum_j W[j][i] * u[j]"},
       {"delays_s", delays_s_},
       {"rate_hz", 1.0 / dt_},
       {"attempts_committed", attempts_committed_},
@@ -687,9 +722,8 @@ void AssociativeNetwork::load_weights(const std::string& path) {
   NpyMatrix m = read_npy(path);
   if (m.rows != static_cast<std::size_t>(n_aff_) || m.cols != static_cast<std::size_t>(n_eff_))
     throw std::runtime_error("load_weights: " + path + " is " + std::to_string(m.rows) + " x " +
-                             std::to_string(m.cols) + ", the network is " +
-                             std::to_string(n_aff_) + " x " + std::to_string(n_eff_) +
-                             " (afferent x efferent)");
+                             std::to_string(m.cols) + ", the network is " + std::to_string(n_aff_) +
+                             " x " + std::to_string(n_eff_) + " (afferent x efferent)");
   const std::string sidecar = std::filesystem::path(path).replace_extension(".json").string();
   if (std::filesystem::exists(sidecar)) {
     std::ifstream in(sidecar);

@@ -13,15 +13,14 @@
 // during the attempt are tracked, so neither costs a full copy).
 #pragma once
 
-#include "delay_queue.hpp"
-#include "population_code.hpp"
-
-#include <hebbsim/plugin.hpp>
-
 #include <fstream>
+#include <hebbsim/plugin.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "delay_queue.hpp"
+#include "population_code.hpp"
 
 namespace hebbsim::networks {
 
@@ -50,9 +49,9 @@ class AssociativeNetwork : public Plugin {
     std::string signal;   // bus signal ("encoders", "task.hypotheses", "teacher.command")
     std::string channel;  // channel name in it
     int channel_index = 0;
-    int input = 0;        // index into inputs_ (sensor populations)
+    int input = 0;  // index into inputs_ (sensor populations)
     PopulationCode code;
-    int offset = 0;       // first neuron: inside the delay block (sensors), absolute otherwise
+    int offset = 0;  // first neuron: inside the delay block (sensors), absolute otherwise
   };
 
   void build_layout(Context& ctx);
@@ -110,8 +109,8 @@ class AssociativeNetwork : public Plugin {
   DelayQueue<std::vector<Active>> sparse_queue_;
   DelayQueue<std::vector<Weight>> dense_queue_;
   std::vector<const Signal*> input_signals_;  // this step's input signals, by inputs_ index
-  std::vector<Active> active_;     // sparse afferent code, all delays + hypotheses
-  std::vector<Weight> u_;          // dense afferent code (dense kernel)
+  std::vector<Active> active_;                // sparse afferent code, all delays + hypotheses
+  std::vector<Weight> u_;                     // dense afferent code (dense kernel)
   std::vector<Weight> e_, pred_, err_;
   std::vector<double> command_, teacher_values_;
   double stop_ = 0, rmse_ = 0;

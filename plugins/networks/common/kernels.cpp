@@ -16,9 +16,10 @@ inline void add_row(Weight* __restrict y, const Weight* __restrict row, int n, W
 
 // Four rows per pass keep y in registers: y[i] = (((y[i] + u0 r0[i]) + u1 r1[i]) + ...),
 // the same sums in the same order as four single-row passes.
-inline void add_rows4(Weight* __restrict y, const Weight* __restrict r0, const Weight* __restrict r1,
-                      const Weight* __restrict r2, const Weight* __restrict r3, int n, Weight u0,
-                      Weight u1, Weight u2, Weight u3) {
+inline void add_rows4(Weight* __restrict y, const Weight* __restrict r0,
+                      const Weight* __restrict r1, const Weight* __restrict r2,
+                      const Weight* __restrict r3, int n, Weight u0, Weight u1, Weight u2,
+                      Weight u3) {
   for (int i = 0; i < n; ++i) {
     Weight t = y[i];
     t += u0 * r0[i];
@@ -66,7 +67,8 @@ void update_and_accumulate_rows(Weight* y, Weight* w, int n, const Active* activ
   const auto row = [&](std::size_t a) { return w + static_cast<std::size_t>(active[a].index) * n; };
   std::size_t a = 0;
   for (; a + 4 <= count; a += 4) {
-    const Weight u[4] = {active[a].value, active[a + 1].value, active[a + 2].value, active[a + 3].value};
+    const Weight u[4] = {active[a].value, active[a + 1].value, active[a + 2].value,
+                         active[a + 3].value};
     const Weight s[4] = {scale[active[a].index], scale[active[a + 1].index],
                          scale[active[a + 2].index], scale[active[a + 3].index]};
     update_add_rows4(y, row(a), row(a + 1), row(a + 2), row(a + 3), n, u, s, err);

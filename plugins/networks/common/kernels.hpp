@@ -4,9 +4,9 @@
 // are bit-identical whichever variant runs.
 #pragma once
 
-#include "population_code.hpp"
-
 #include <cstddef>
+
+#include "population_code.hpp"
 
 namespace hebbsim::networks {
 

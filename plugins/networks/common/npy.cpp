@@ -52,7 +52,8 @@ NpyMatrix read_npy(const std::string& path) {
   unsigned char version[2];
   in.read(magic, 6);
   in.read(reinterpret_cast<char*>(version), 2);
-  if (!in || std::memcmp(magic, kMagic, 6) != 0) throw std::runtime_error(path + " is not a .npy file");
+  if (!in || std::memcmp(magic, kMagic, 6) != 0)
+    throw std::runtime_error(path + " is not a .npy file");
   std::size_t length = 0;
   if (version[0] == 1) {
     unsigned char b[2];

@@ -7,12 +7,24 @@
 
 namespace hebbsim::networks {
 
+namespace {
+
+// Written field by field in place: push_back of a braced temporary went through a
+// store-forwarding stall per element (two 4-byte stores read back as one 8-byte load).
+inline void append(std::vector<Active>& out, int index, double value) {
+  Active& a = out.emplace_back();
+  a.index = index;
+  a.value = static_cast<Weight>(value);
+}
+
+}  // namespace
+
 PopulationCode::PopulationCode(double min, double max, int neurons)
     : min_(min), max_(max), neurons_(neurons) {
   if (neurons < 1) throw std::invalid_argument("a population needs at least 1 neuron");
   if (!(max > min))
-    throw std::invalid_argument("a population needs max > min (got [" + std::to_string(min) +
-                                ", " + std::to_string(max) + "])");
+    throw std::invalid_argument("a population needs max > min (got [" + std::to_string(min) + ", " +
+                                std::to_string(max) + "])");
   sigma_ = (max - min) / (2.0 * neurons);
   spacing_ = neurons > 1 ? (max - min) / (neurons - 1) : 0.0;
   inv_two_sigma2_ = 1.0 / (2.0 * sigma_ * sigma_);
@@ -32,14 +44,12 @@ void PopulationCode::encode_sparse(double value, double cutoff, int offset,
                                    std::vector<Active>& out) const {
   if (!std::isfinite(value)) return;
   if (cutoff <= 0) {
-    for (int k = 0; k < neurons_; ++k)
-      out.push_back({offset + k, static_cast<Weight>(activation(value, k))});
+    for (int k = 0; k < neurons_; ++k) append(out, offset + k, activation(value, k));
     return;
   }
-  const int nearest =
-      neurons_ == 1
-          ? 0
-          : static_cast<int>(std::lround(std::clamp((value - min_) / spacing_, 0.0, neurons_ - 1.0)));
+  const int nearest = neurons_ == 1 ? 0
+                                    : static_cast<int>(std::lround(std::clamp(
+                                          (value - min_) / spacing_, 0.0, neurons_ - 1.0)));
   // Walk out from the nearest centre with the Gaussian's ratio recurrence: with
   // d = chi_k - mu and spacing h, a_(k+1) / a_k = exp(-(2 d h + h^2) / (2 sigma^2)), and
   // that ratio itself shrinks by q = exp(-h^2 / sigma^2) per neuron: 3 exp per population.
@@ -54,17 +64,17 @@ void PopulationCode::encode_sparse(double value, double cutoff, int offset,
     a *= ratio;
     ratio *= q;
     if (a < cutoff) break;
-    out.push_back({offset + k, static_cast<Weight>(a)});
+    append(out, offset + k, a);
   }
   std::reverse(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
-  out.push_back({offset + nearest, static_cast<Weight>(a0)});
+  append(out, offset + nearest, a0);
   a = a0;
   ratio = std::exp(-(2 * d0 * h + h * h) * inv_two_sigma2_);
   for (int k = nearest + 1; k < neurons_; ++k) {
     a *= ratio;
     ratio *= q;
     if (a < cutoff) break;
-    out.push_back({offset + k, static_cast<Weight>(a)});
+    append(out, offset + k, a);
   }
 }
 

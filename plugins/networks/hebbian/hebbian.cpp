@@ -7,7 +7,9 @@ namespace hebbsim::networks {
 class Hebbian : public AssociativeNetwork {
  public:
   Hebbian() : AssociativeNetwork(Rule::Hebbian) {}
-  static std::vector<ParamSpec> parameters() { return AssociativeNetwork::parameters(Rule::Hebbian); }
+  static std::vector<ParamSpec> parameters() {
+    return AssociativeNetwork::parameters(Rule::Hebbian);
+  }
 };
 
 }  // namespace hebbsim::networks
