@@ -113,7 +113,9 @@ std::vector<ParamSpec> AssociativeNetwork::parameters(Rule rule) {
        "efferent neuron (Eq. 2), channels jJnK = joint J, neuron K (off by default: it costs "
        "a 234-channel bus copy per step)"},
       {"signals", ParamType::String, "network",
-       "prefix of the published signals: <signals>.command, .stop, .rmse, .activation"},
+       "prefix of the published signals: <signals>.command, .stop, .rmse, .activation; "
+       "with another prefix than 'network' the output files start with '<signals>_' (so "
+       "a baseline can run beside the main network)"},
   };
 }
 
@@ -316,9 +318,9 @@ void AssociativeNetwork::start(Context& ctx) {
 
   const std::filesystem::path dir(ctx.output_dir());
   std::filesystem::create_directories(dir);
-  rmse_csv_.open(dir / "prediction_rmse.csv");
+  rmse_csv_.open(dir / (file_prefix() + "prediction_rmse.csv"));
   rmse_csv_ << "phase,attempt,number,success,teacher_steps,learn_steps,learning,rmse\n";
-  means_csv_.open(dir / "weight_means.csv");
+  means_csv_.open(dir / (file_prefix() + "weight_means.csv"));
   means_csv_ << "time_s,learn_time_s,phase,attempt";
   for (double d : delays_s_) means_csv_ << ",delay_" << number(d);
   if (!hypotheses_.empty()) means_csv_ << ",hypotheses";
@@ -622,8 +624,8 @@ void AssociativeNetwork::end_phase(Context& ctx) {
   flush_deferred();
   if (!save_) return;
   const std::string phase = ctx.attempt().phase;
-  const std::filesystem::path path =
-      std::filesystem::path(ctx.output_dir()) / ("weights_" + file_safe(phase) + ".npy");
+  const std::filesystem::path path = std::filesystem::path(ctx.output_dir()) /
+                                     (file_prefix() + "weights_" + file_safe(phase) + ".npy");
   save_weights(path.string(), phase);
 }
 

@@ -71,6 +71,9 @@ class AssociativeNetwork : public Plugin {
   void save_weights(const std::string& path, const std::string& phase) const;
   void load_weights(const std::string& path);
   std::string sidecar_json(const std::string& phase) const;
+  // Output files of a network publishing under another prefix than "network" start with
+  // that prefix, so two networks can share an output directory.
+  std::string file_prefix() const { return prefix_ == "network" ? "" : prefix_ + "_"; }
 
   Rule rule_;
   // Parameters.
