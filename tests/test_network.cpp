@@ -390,6 +390,86 @@ TEST(Network, FailedAttemptLeavesTheWeightsExactlyAsBefore) {
   }
 }
 
+// The .npy data of a weights file (header length at bytes 8-9, format 1.0).
+std::vector<float> npy_data(const fs::path& path) {
+  const std::string bytes = read_bytes(path);
+  const std::size_t header =
+      10 + static_cast<unsigned char>(bytes.at(8)) + 256 * static_cast<unsigned char>(bytes.at(9));
+  std::vector<float> w((bytes.size() - header) / 4);
+  std::memcpy(w.data(), bytes.data() + header, w.size() * 4);
+  return w;
+}
+
+TEST(Network, LearnsOnlyWhileTheTeacherActsInALearningPhase) {
+  const fs::path dir = fresh_dir("when");
+  Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', eta: 0.05}", dir);
+  net.bus().publish("s", channels("c", 2, -50, 50, 35, "deg"));
+  net.bus().publish("teacher.command", table2_teacher());
+  net.start();
+  auto attempt = [&](bool learn, double takeover_step) {
+    net.begin(learn);
+    for (int k = 0; k < 40; ++k) {
+      if (k == takeover_step) net.attempt().actor = Actor::Robot;
+      net.bus().set("s", {k - 20.0, 20.0 - k});
+      net.bus().set("teacher.command", std::vector<double>(6, 5.0));
+      net.step();
+    }
+    net.end(true);
+  };
+  auto all_zero = [&](const std::string& phase) {
+    net.end_phase(phase);
+    for (float w : npy_data(dir / ("weights_" + phase + ".npy")))
+      if (w != 0) return false;
+    return true;
+  };
+  attempt(false, -1);  // a test phase: the teacher acts, nothing is learned
+  EXPECT_TRUE(all_zero("test"));
+  attempt(true, 0);  // a learning phase, but the robot acts from the start
+  EXPECT_TRUE(all_zero("robot"));
+  attempt(true, 20);  // the teacher acts for 1 s: learned
+  EXPECT_FALSE(all_zero("takeover"));
+}
+
+TEST(Network, WeightMeansPerDelayMatchTheWeightsFile) {
+  const fs::path dir = fresh_dir("means");
+  Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', eta: 0.01, log_period: 0}", dir);
+  net.bus().publish("s", channels("c", 4, -50, 50, 35, "deg"));
+  net.bus().publish("teacher.command", table2_teacher());
+  net.start();
+  net.begin(true);
+  for (int k = 0; k < 100; ++k) {
+    const double x = 40 * std::sin(k / 10.0);
+    net.bus().set("s", {x, -x, 0.5 * x, 10});
+    net.bus().set("teacher.command", std::vector<double>(6, 0.2 * x));
+    net.step();
+  }
+  net.end(true);
+  net.end_phase("train");
+  const std::vector<float> w = npy_data(dir / "weights_train.npy");
+  const std::size_t block = 4 * 35 * 234;  // one delay: 4 channels x 35 neurons x 234
+  ASSERT_EQ(w.size(), 3 * block);
+  std::ifstream csv(dir / "weight_means.csv");
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(csv, line);) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    rows.push_back(f);
+  }
+  ASSERT_EQ(rows.front(), (std::vector<std::string>{"time_s", "learn_time_s", "phase", "attempt",
+                                                    "delay_0", "delay_1.5", "delay_3"}));
+  ASSERT_EQ(rows.size(), 1u + 100 + 1);  // header, every step, end of the attempt
+  for (int d = 0; d < 3; ++d) {
+    double sum = 0;
+    for (std::size_t i = d * block; i < (d + 1) * block; ++i) sum += w[i];
+    EXPECT_NEAR(std::stod(rows.back()[4 + d]), sum / block, 1e-9);
+    // The per-step value (tracked incrementally) agrees with the exact one.
+    EXPECT_NEAR(std::stod(rows[rows.size() - 2][4 + d]), sum / block,
+                1e-6 * std::abs(sum / block) + 1e-9);
+  }
+  EXPECT_GT(std::stod(rows.back()[4]), 0.0);
+}
+
 TEST(Network, SaveThenLoadIsBitExact) {
   const fs::path dir = fresh_dir("save_load");
   std::vector<double> probe;
