@@ -30,52 +30,51 @@ PopulationCode::PopulationCode(double min, double max, int neurons)
   inv_two_sigma2_ = 1.0 / (2.0 * sigma_ * sigma_);
 }
 
-double PopulationCode::activation(double value, int k) const {
-  const double d = centre(k) - value;
-  return std::exp(-d * d * inv_two_sigma2_);
-}
-
-void PopulationCode::encode_dense(double value, Weight* out) const {
-  for (int k = 0; k < neurons_; ++k)
-    out[k] = !std::isfinite(value) ? Weight(0) : static_cast<Weight>(activation(value, k));
-}
-
-void PopulationCode::encode_sparse(double value, double cutoff, int offset,
-                                   std::vector<Active>& out) const {
+template <class Emit>
+void PopulationCode::walk(double value, double cutoff, Emit&& emit) const {
   if (!std::isfinite(value)) return;
-  if (cutoff <= 0) {
-    for (int k = 0; k < neurons_; ++k) append(out, offset + k, activation(value, k));
-    return;
-  }
   const int nearest = neurons_ == 1 ? 0
                                     : static_cast<int>(std::lround(std::clamp(
                                           (value - min_) / spacing_, 0.0, neurons_ - 1.0)));
   // Walk out from the nearest centre with the Gaussian's ratio recurrence: with
   // d = chi_k - mu and spacing h, a_(k+1) / a_k = exp(-(2 d h + h^2) / (2 sigma^2)), and
-  // that ratio itself shrinks by q = exp(-h^2 / sigma^2) per neuron: 3 exp per population.
+  // that ratio itself shrinks by q = exp(-h^2 / sigma^2) per neuron: 4 exp per population, whatever
+  // its size. Activation falls off monotonically on both sides, so stopping at the cutoff is exact.
   const double d0 = centre(nearest) - value;
   const double a0 = std::exp(-d0 * d0 * inv_two_sigma2_);
-  if (a0 < cutoff) return;
+  if (a0 < cutoff || a0 == 0) return;
   const double h = spacing_;
   const double q = std::exp(-2 * h * h * inv_two_sigma2_);
-  const std::size_t first = out.size();  // left neighbours, walked outwards, then reversed
   double a = a0, ratio = std::exp((2 * d0 * h - h * h) * inv_two_sigma2_);
   for (int k = nearest - 1; k >= 0; --k) {
     a *= ratio;
     ratio *= q;
-    if (a < cutoff) break;
-    append(out, offset + k, a);
+    if (a < cutoff || a == 0) break;
+    emit(k, a);
   }
-  std::reverse(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
-  append(out, offset + nearest, a0);
+  emit(nearest, a0);
   a = a0;
   ratio = std::exp(-(2 * d0 * h + h * h) * inv_two_sigma2_);
   for (int k = nearest + 1; k < neurons_; ++k) {
     a *= ratio;
     ratio *= q;
-    if (a < cutoff) break;
-    append(out, offset + k, a);
+    if (a < cutoff || a == 0) break;
+    emit(k, a);
   }
+}
+
+void PopulationCode::encode_dense(double value, Weight* out) const {
+  std::fill(out, out + neurons_, Weight(0));
+  walk(value, 0.0, [&](int k, double a) { out[k] = static_cast<Weight>(a); });
+}
+
+void PopulationCode::encode_sparse(double value, double cutoff, int offset,
+                                   std::vector<Active>& out) const {
+  const std::size_t first = out.size();
+  walk(value, cutoff, [&](int k, double a) { append(out, offset + k, a); });
+  // The walk emits the left neighbours outwards first: put the few neurons in index order.
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+            [](const Active& x, const Active& y) { return x.index < y.index; });
 }
 
 }  // namespace hebbsim::networks
