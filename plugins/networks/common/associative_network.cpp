@@ -271,11 +271,13 @@ void AssociativeNetwork::build_layout(Context& ctx) {
 
 void AssociativeNetwork::start(Context& ctx) {
   build_layout(ctx);
-  const std::size_t size = static_cast<std::size_t>(n_aff_) * n_eff_;
-  w_learn_.assign(size, 0);
+  stride_ = padded(n_eff_);
+  w_learn_.assign(static_cast<std::size_t>(n_aff_) * stride_, 0);
   if (init_sd_ > 0) {
     std::normal_distribution<double> normal(0, init_sd_);
-    for (Weight& w : w_learn_) w = static_cast<Weight>(normal(ctx.rng()));
+    for (std::size_t j = 0; j < static_cast<std::size_t>(n_aff_); ++j)
+      for (int i = 0; i < n_eff_; ++i)
+        w_learn_[j * stride_ + i] = static_cast<Weight>(normal(ctx.rng()));
   }
   if (!load_path_.empty()) load_weights(load_path_);
   w_committed_ = w_learn_;
@@ -292,9 +294,9 @@ void AssociativeNetwork::start(Context& ctx) {
   sparse_queue_ = DelayQueue<std::vector<Active>>(max_lag);
   dense_queue_ = DelayQueue<std::vector<Weight>>(max_lag);
   u_.assign(dense_ ? n_aff_ : 0, 0);
-  e_.assign(n_eff_, 0);
-  pred_.assign(n_eff_, 0);
-  err_.assign(n_eff_, 0);
+  e_.assign(stride_, 0);
+  pred_.assign(stride_, 0);
+  err_.assign(stride_, 0);
   command_.assign(joints_.size(), 0);
   recompute_means();
 
@@ -407,14 +409,14 @@ void AssociativeNetwork::encode_afferent(Context& ctx) {
 // Eq. 2: e_pred_i = sum_j w_ij u_j, accumulated row by row (each efferent sum in the
 // same order in both kernels, so the dense kernel differs only by the dropped terms).
 void AssociativeNetwork::predict() {
-  std::vector<Weight>& w = prediction_weights();
+  WeightBuffer& w = prediction_weights();
   std::fill(pred_.begin(), pred_.end(), Weight(0));
   if (dense_) {
-    accumulate_dense(pred_.data(), w.data(), n_eff_, u_.data(), n_aff_);
+    accumulate_dense(pred_.data(), w.data(), stride_, u_.data(), n_aff_);
     return;
   }
   if (deferred_rows_.empty()) {
-    accumulate_rows(pred_.data(), w.data(), n_eff_, active_.data(), active_.size());
+    accumulate_rows(pred_.data(), w.data(), stride_, active_.data(), active_.size());
     return;
   }
   // Runs of active rows with and without a pending update, in the active order.
@@ -423,11 +425,11 @@ void AssociativeNetwork::predict() {
     std::size_t end = begin + 1;
     while (end < active_.size() && deferred_flag_[active_[end].index] == pending) ++end;
     if (pending) {
-      update_and_accumulate_rows(pred_.data(), w.data(), n_eff_, active_.data() + begin,
+      update_and_accumulate_rows(pred_.data(), w.data(), stride_, active_.data() + begin,
                                  end - begin, deferred_scale_.data(), deferred_err_.data());
       for (std::size_t a = begin; a < end; ++a) deferred_flag_[active_[a].index] = 0;
     } else {
-      accumulate_rows(pred_.data(), w.data(), n_eff_, active_.data() + begin, end - begin);
+      accumulate_rows(pred_.data(), w.data(), stride_, active_.data() + begin, end - begin);
     }
     begin = end;
   }
@@ -437,7 +439,7 @@ void AssociativeNetwork::predict() {
 void AssociativeNetwork::flush_deferred() {
   for (int j : deferred_rows_) {
     if (!deferred_flag_[j]) continue;
-    add_scaled(w_learn_.data() + static_cast<std::size_t>(j) * n_eff_, n_eff_, deferred_scale_[j],
+    add_scaled(w_learn_.data() + static_cast<std::size_t>(j) * stride_, stride_, deferred_scale_[j],
                deferred_err_.data());
     deferred_flag_[j] = 0;
   }
@@ -520,7 +522,7 @@ void AssociativeNetwork::learn(Context& ctx) {
       deferred_scale_[j] = scale;
       deferred_rows_.push_back(j);
     } else {
-      add_scaled(w_learn_.data() + static_cast<std::size_t>(j) * n_eff_, n_eff_, scale,
+      add_scaled(w_learn_.data() + static_cast<std::size_t>(j) * stride_, stride_, scale,
                  err_.data());
     }
     touch(j);
@@ -538,7 +540,7 @@ void AssociativeNetwork::learn(Context& ctx) {
 void AssociativeNetwork::sync_prediction() {
   steps_since_sync_ = 0;
   if (!separate_prediction_) return;
-  const std::size_t n = n_eff_;
+  const std::size_t n = stride_;
   for (int row : rows_sync_) {
     std::copy_n(w_learn_.begin() + row * n, n, w_pred_.begin() + row * n);
     touched_sync_[row] = 0;
@@ -581,14 +583,14 @@ void AssociativeNetwork::step(Context& ctx) {
   bus.set(prefix_ + ".stop", {stop_});
   bus.set(prefix_ + ".rmse", {rmse_});
   if (publish_activation_)
-    bus.set(prefix_ + ".activation", std::vector<double>(pred_.begin(), pred_.end()));
+    bus.set(prefix_ + ".activation", std::vector<double>(pred_.begin(), pred_.begin() + n_eff_));
   log_means(ctx, false);
 }
 
 void AssociativeNetwork::end_attempt(bool success, Context& ctx) {
   flush_deferred();
   const AttemptInfo& attempt = ctx.attempt();
-  const std::size_t n = n_eff_;
+  const std::size_t n = stride_;
   const bool learned = !rows_attempt_.empty();
   for (int row : rows_attempt_) {
     auto learn_row = w_learn_.begin() + row * n;
@@ -636,10 +638,10 @@ void AssociativeNetwork::finish(Context&) {
 
 void AssociativeNetwork::recompute_means() {
   block_sums_.assign(delay_steps_.size() + 1, 0.0);
-  const std::size_t n = n_eff_;
+  const std::size_t n = stride_;
   for (int j = 0; j < n_aff_; ++j) {
     double sum = 0;
-    for (std::size_t i = 0; i < n; ++i) sum += w_learn_[j * n + i];
+    for (int i = 0; i < n_eff_; ++i) sum += w_learn_[j * n + i];
     block_sums_[j < hyp_offset_ ? j / block_ : delay_steps_.size()] += sum;
   }
 }
@@ -713,7 +715,10 @@ std::string AssociativeNetwork::sidecar_json(const std::string& phase) const {
 }
 
 void AssociativeNetwork::save_weights(const std::string& path, const std::string& phase) const {
-  write_npy(path, n_aff_, n_eff_, w_committed_.data());
+  std::vector<float> unpadded(static_cast<std::size_t>(n_aff_) * n_eff_);
+  for (std::size_t j = 0; j < static_cast<std::size_t>(n_aff_); ++j)
+    std::copy_n(w_committed_.begin() + j * stride_, n_eff_, unpadded.begin() + j * n_eff_);
+  write_npy(path, n_aff_, n_eff_, unpadded.data());
   const std::string sidecar = std::filesystem::path(path).replace_extension(".json").string();
   std::ofstream out(sidecar);
   out << sidecar_json(phase) << "\n";
@@ -741,7 +746,8 @@ void AssociativeNetwork::load_weights(const std::string& path) {
                                    ", this network has " + b[r].dump());
     }
   }
-  w_learn_ = std::move(m.data);
+  for (std::size_t j = 0; j < m.rows; ++j)
+    std::copy_n(m.data.begin() + j * m.cols, m.cols, w_learn_.begin() + j * stride_);
 }
 
 }  // namespace hebbsim::networks

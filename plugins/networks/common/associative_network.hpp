@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "delay_queue.hpp"
+#include "kernels.hpp"
 #include "population_code.hpp"
 
 namespace hebbsim::networks {
@@ -64,7 +65,7 @@ class AssociativeNetwork : public Plugin {
   void learn(Context& ctx);
   void sync_prediction();
   void flush_deferred();
-  std::vector<Weight>& prediction_weights() { return separate_prediction_ ? w_pred_ : w_learn_; }
+  WeightBuffer& prediction_weights() { return separate_prediction_ ? w_pred_ : w_learn_; }
   void touch(int row);
   void recompute_means();
   void log_means(Context& ctx, bool force);
@@ -93,9 +94,10 @@ class AssociativeNetwork : public Plugin {
   int block_ = 0;       // afferent neurons per delay
   int hyp_offset_ = 0;  // first hypothesis neuron
   int n_aff_ = 0, n_eff_ = 0;
+  int stride_ = 0;  // floats per row of W: n_eff_ padded to a cache line
 
   // Weights and their bookkeeping.
-  std::vector<Weight> w_learn_, w_committed_, w_pred_;
+  WeightBuffer w_learn_, w_committed_, w_pred_;  // n_aff_ rows of stride_ (padding: 0)
   bool separate_prediction_ = false;
   std::vector<char> touched_attempt_, touched_sync_;
   std::vector<int> rows_attempt_, rows_sync_;
@@ -105,7 +107,8 @@ class AssociativeNetwork : public Plugin {
   // network reads the learning buffer (sync every step) with the sparse kernel.
   std::vector<int> deferred_rows_;
   std::vector<char> deferred_flag_;
-  std::vector<Weight> deferred_scale_, deferred_err_;
+  std::vector<Weight> deferred_scale_;
+  WeightBuffer deferred_err_;
   std::vector<double> block_sums_;  // sum of the learning weights per delay (+ hypotheses)
 
   // Per-step state.
@@ -114,7 +117,7 @@ class AssociativeNetwork : public Plugin {
   std::vector<const Signal*> input_signals_;  // this step's input signals, by inputs_ index
   std::vector<Active> active_;                // sparse afferent code, all delays + hypotheses
   std::vector<Weight> u_;                     // dense afferent code (dense kernel)
-  std::vector<Weight> e_, pred_, err_;
+  WeightBuffer e_, pred_, err_;               // stride_ long (padding: 0)
   std::vector<double> command_, teacher_values_;
   double stop_ = 0, rmse_ = 0;
   bool warned_unstable_ = false;

@@ -10,7 +10,14 @@ namespace hebbsim::networks {
 
 namespace {
 
+template <class T>
+inline T* aligned(T* p) {
+  return static_cast<T*>(__builtin_assume_aligned(p, 64));
+}
+
 inline void add_row(Weight* __restrict y, const Weight* __restrict row, int n, Weight u) {
+  y = aligned(y);
+  row = aligned(row);
   for (int i = 0; i < n; ++i) y[i] += u * row[i];
 }
 
@@ -32,6 +39,9 @@ inline void add_rows4(Weight* __restrict y, const Weight* __restrict r0,
 
 inline void update_add_row(Weight* __restrict y, Weight* __restrict row, int n, Weight u, Weight s,
                            const Weight* __restrict err) {
+  y = aligned(y);
+  row = aligned(row);
+  err = aligned(err);
   for (int i = 0; i < n; ++i) {
     const Weight r = row[i] + s * err[i];
     row[i] = r;
@@ -42,6 +52,12 @@ inline void update_add_row(Weight* __restrict y, Weight* __restrict row, int n, 
 inline void update_add_rows4(Weight* __restrict y, Weight* __restrict r0, Weight* __restrict r1,
                              Weight* __restrict r2, Weight* __restrict r3, int n, const Weight* u,
                              const Weight* s, const Weight* __restrict err) {
+  y = aligned(y);
+  r0 = aligned(r0);
+  r1 = aligned(r1);
+  r2 = aligned(r2);
+  r3 = aligned(r3);
+  err = aligned(err);
   for (int i = 0; i < n; ++i) {
     const Weight e = err[i];
     const Weight w0 = r0[i] + s[0] * e, w1 = r1[i] + s[1] * e, w2 = r2[i] + s[2] * e,
@@ -97,6 +113,8 @@ void accumulate_dense(Weight* y, const Weight* w, int n, const Weight* u, int ro
 
 HEBBSIM_MULTIVERSION
 void add_scaled(Weight* __restrict row, int n, Weight scale, const Weight* __restrict err) {
+  row = aligned(row);
+  err = aligned(err);
   for (int i = 0; i < n; ++i) row[i] += scale * err[i];
 }
 
