@@ -10,7 +10,7 @@ Figures bench_network();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
-      {"config", "load and validate the default experiment (ms per load)", bench_config},
+      {"config", "load and merge a two-file experiment with an override (loads/s)", bench_config},
       {"network", "predictive Hebbian network at the paper's size: steps/s, sparse vs dense", bench_network},
   };
 }
