@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <hebbsim/npy.hpp>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,7 +13,6 @@
 #include <stdexcept>
 
 #include "kernels.hpp"
-#include "npy.hpp"
 
 namespace hebbsim::networks {
 
