@@ -1,0 +1,1 @@
+hebbsim_add_plugin(object_pushing SOURCES object_pushing.cpp)

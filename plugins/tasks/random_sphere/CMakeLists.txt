@@ -1,0 +1,1 @@
+hebbsim_add_plugin(random_sphere SOURCES random_sphere.cpp)

@@ -1,0 +1,76 @@
+// Random sphere (paper §IV.D.2): a red sphere at a random place in a square on the floor
+// in front of the robot, moved at every attempt. A visual distractor only: it never
+// collides and never decides an attempt; it runs beside the main task as its own instance.
+#include "../common/task_common.hpp"
+
+#include <hebbsim/plugin.hpp>
+
+#include <string>
+#include <vector>
+
+namespace hebbsim::tasks {
+
+class RandomSphere : public Plugin {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    return {
+        {"square_center", ParamType::Doubles, "[-0.80, -0.10]",
+         "centre [x, y] of the square on the floor (m)"},
+        {"square_size", ParamType::Double, "0.4", "side of the square (m)"},
+        {"floor_z", ParamType::Double, "-0.60", "height of the floor (m); must match the scene"},
+        {"radius", ParamType::Double, "0.05", "sphere radius (m)"},
+        {"rgba", ParamType::Doubles, "[1, 0, 0, 1]", "colour"},
+    };
+  }
+
+  void configure(const Params& params, Context& ctx) override {
+    center_ = read_xy(params.node("square_center"), "square_center");
+    side_ = params.get_double("square_size");
+    if (!(side_ > 0)) params.fail("square_size", "must be > 0");
+    floor_z_ = params.get_double("floor_z");
+    radius_ = params.get_double("radius");
+    if (!(radius_ > 0)) params.fail("radius", "must be > 0");
+    std::vector<double> rgba = params.get_doubles("rgba");
+    if (rgba.size() != 4) params.fail("rgba", "must be [r, g, b, a] in 0..1");
+    for (double c : rgba)
+      if (!(c >= 0 && c <= 1)) params.fail("rgba", "must be [r, g, b, a] in 0..1");
+    ObjectSpec sphere;
+    sphere.name = ctx.instance() + ".sphere";
+    sphere.shape = Shape::Sphere;
+    sphere.size = Eigen::Vector3d::Constant(radius_);
+    sphere.rgba = {float(rgba[0]), float(rgba[1]), float(rgba[2]), float(rgba[3])};
+    sphere.fixed = true;
+    sphere.collides = false;
+    sphere.pose = translation(on_floor(center_));
+    sphere_ = ctx.world().add_object(sphere);
+  }
+
+  void begin_attempt(Context& ctx) override {
+    if (!ctx.attempt().task_active(ctx.instance())) {  // not in this phase: out of sight
+      ctx.world().set_object_pose(sphere_, parked(sphere_));
+      return;
+    }
+    Eigen::Vector2d p = center_ + Eigen::Vector2d(uniform(ctx.rng(), -side_ / 2, side_ / 2),
+                                                  uniform(ctx.rng(), -side_ / 2, side_ / 2));
+    ctx.world().set_object_pose(sphere_, translation(on_floor(p)));
+    ctx.annotate("sphere_x", metres(p.x()));
+    ctx.annotate("sphere_y", metres(p.y()));
+  }
+
+  // Nothing to judge: the sphere only has to be seen.
+  void step(Context& /*ctx*/) override {}
+
+ private:
+  Eigen::Vector3d on_floor(const Eigen::Vector2d& xy) const {
+    return {xy.x(), xy.y(), floor_z_ + radius_};
+  }
+
+  Eigen::Vector2d center_;
+  double side_ = 0, floor_z_ = 0, radius_ = 0;
+  int sphere_ = -1;
+};
+
+}  // namespace hebbsim::tasks
+
+HEBBSIM_PLUGIN(hebbsim::tasks::RandomSphere, Task, "random_sphere",
+               "a red sphere at a random place on the floor in front of the robot (distractor)")

@@ -1,0 +1,1 @@
+hebbsim_add_plugin(scripted SOURCES scripted.cpp)

@@ -1,0 +1,353 @@
+// A scripted demonstrator standing in for the paper's human with a 6-DOF SpaceNavigator:
+// it watches the scene (task.goal and the world's object poses), decides a Cartesian hand
+// velocity like a person would (approach behind the cube on the line to the target, push,
+// stop at the target; or come down on the green sphere), and turns it into the 6 commanded
+// joint velocities through the hand Jacobian (damped least squares, Table II limits).
+// Every attempt it varies speed, path, timing and adds smooth noise, all from its seed. It
+// never knows when the robot will take over and keeps publishing its best guess throughout.
+#include "../../tasks/common/task_common.hpp"
+
+#include <hebbsim/plugin.hpp>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace hebbsim::teachers {
+
+namespace goal = tasks::goal;
+using tasks::uniform;
+
+class Scripted : public Plugin {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    return {
+        {"speed", ParamType::Double, "0.03", "typical hand speed when moving freely (m/s)"},
+        {"push_speed", ParamType::Double, "0.02", "typical hand speed while pushing (m/s)"},
+        {"press_speed", ParamType::Double, "0.02", "typical speed coming down on a sphere (m/s)"},
+        {"variation", ParamType::Double, "0.2",
+         "per-attempt spread of those speeds: a factor drawn from [1 - v, 1 + v]"},
+        {"reaction_s", ParamType::Doubles, "[0.2, 0.6]",
+         "[min, max] delay before the first movement (s)"},
+        {"pause_s", ParamType::Doubles, "[0.0, 0.4]",
+         "[min, max] pause behind the cube before pushing (s)"},
+        {"noise", ParamType::Double, "0.004",
+         "standard deviation of the smooth (Ornstein-Uhlenbeck) velocity noise (m/s)"},
+        {"noise_tau_s", ParamType::Double, "0.5", "correlation time of that noise (s)"},
+        {"path_spread", ParamType::Double, "0.01",
+         "per-attempt random sideways offset of the approach path (m)"},
+        {"push_point", ParamType::Doubles, "[0.045, 0, 0.010]",
+         "the point of the hand (palm frame, m) steered while pushing: the fingers' centre"},
+        {"press_point", ParamType::Doubles, "[-0.021, 0.028, 0.014]",
+         "the point of the hand (palm frame, m) brought onto a sphere: the palm's lower edge"},
+        {"push_height", ParamType::Double, "0.015",
+         "height of the push point above the cube's centre while pushing (m)"},
+        {"clearance", ParamType::Double, "0.015",
+         "gap kept behind the cube before the push begins (m)"},
+        {"contact_offset", ParamType::Double, "0.012",
+         "distance from the push point to the hand's surface that meets the cube (m)"},
+        {"lift", ParamType::Double, "0.06",
+         "height above the object at which the hand travels over it (m)"},
+        {"press_depth", ParamType::Double, "0.015",
+         "how far below the sphere's top the palm aims when pressing (m)"},
+        {"smoothing_s", ParamType::Double, "0.3",
+         "time constant of the hand's velocity response, a person's smoothness (s)"},
+        {"position_gain", ParamType::Double, "2.0", "1/s, towards a point"},
+        {"orientation_gain", ParamType::Double, "1.0", "1/s, holding the initial palm orientation"},
+        {"orientation_weight", ParamType::Double, "1.0",
+         "how much of the orientation correction to apply in the position's null space (0..1)"},
+        {"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"},
+    };
+  }
+
+  void configure(const Params& params, Context& /*ctx*/) override {
+    auto positive = [&](const char* name) {
+      double v = params.get_double(name);
+      if (!(v > 0)) params.fail(name, "must be > 0");
+      return v;
+    };
+    auto non_negative = [&](const char* name) {
+      double v = params.get_double(name);
+      if (!(v >= 0)) params.fail(name, "must be >= 0");
+      return v;
+    };
+    auto range = [&](const char* name) {
+      std::vector<double> v = params.get_doubles(name);
+      if (v.size() != 2 || !(v[0] >= 0) || !(v[1] >= v[0]))
+        params.fail(name, "must be [min, max] with 0 <= min <= max");
+      return std::array<double, 2>{v[0], v[1]};
+    };
+    speed_ = positive("speed");
+    push_speed_ = positive("push_speed");
+    press_speed_ = positive("press_speed");
+    variation_ = non_negative("variation");
+    if (variation_ >= 1) params.fail("variation", "must be < 1");
+    reaction_ = range("reaction_s");
+    pause_ = range("pause_s");
+    noise_ = non_negative("noise");
+    noise_tau_ = positive("noise_tau_s");
+    path_spread_ = non_negative("path_spread");
+    push_height_ = params.get_double("push_height");
+    clearance_ = non_negative("clearance");
+    contact_offset_ = non_negative("contact_offset");
+    lift_ = non_negative("lift");
+    press_depth_ = non_negative("press_depth");
+    smoothing_ = non_negative("smoothing_s");
+    position_gain_ = positive("position_gain");
+    auto point = [&](const char* name) {
+      std::vector<double> v = params.get_doubles(name);
+      if (v.size() != 3) params.fail(name, "must be [x, y, z] in the palm frame (m)");
+      return Eigen::Vector3d(v[0], v[1], v[2]);
+    };
+    push_point_ = point("push_point");
+    press_point_ = point("press_point");
+    orientation_gain_ = non_negative("orientation_gain");
+    orientation_weight_ = non_negative("orientation_weight");
+    if (orientation_weight_ > 1) params.fail("orientation_weight", "must be in 0..1");
+    damping_ = non_negative("damping");
+  }
+
+  void start(Context& ctx) override {
+    World& world = ctx.world();
+    for (size_t i = 0; i < kJoints.size(); ++i) {
+      joints_[i] = world.joint_index(kJoints[i]);
+      limits_[i] = world.joint_limits(joints_[i]);
+    }
+    Signal command;
+    for (size_t i = 0; i < kJoints.size(); ++i)
+      command.channels.push_back({kJoints[i], -kMaxDegS[i], kMaxDegS[i], kNeurons[i], "deg/s"});
+    command.values.assign(kJoints.size(), 0.0);
+    ctx.bus().publish(signals::kTeacherCommand, command);
+    Signal phase;
+    phase.channels.push_back({"phase", 0, 4, 0, ""});
+    phase.values = {0};
+    ctx.bus().publish("teacher.phase", phase);
+  }
+
+  void begin_attempt(Context& ctx) override {
+    std::mt19937_64& rng = ctx.rng();
+    auto factor = [&] { return uniform(rng, 1 - variation_, 1 + variation_); };
+    speed_now_ = speed_ * factor();
+    push_speed_now_ = push_speed_ * factor();
+    press_speed_now_ = press_speed_ * factor();
+    reaction_now_ = uniform(rng, reaction_[0], reaction_[1]);
+    pause_now_ = uniform(rng, pause_[0], pause_[1]);
+    side_offset_ = uniform(rng, -path_spread_, path_spread_);
+    height_offset_ = uniform(rng, -0.3, 0.3) * path_spread_;
+    phase_ = Phase::Wait;
+    phase_since_ = 0;
+    velocity_.setZero();
+    noise_state_.setZero();
+    orientation_ = ctx.world().hand_pose().linear();
+  }
+
+  void step(Context& ctx) override {
+    const double dt = 1.0 / ctx.rate_hz();
+    const double t = ctx.attempt().time_s;
+    const Signal* g = ctx.bus().find(goal::kSignal);
+    Eigen::Vector3d wanted = Eigen::Vector3d::Zero();
+    const bool pushing = g && g->values[goal::kAction] == goal::kPush;
+    tool_ = pushing ? push_point_ : press_point_;
+    if (g && std::isfinite(g->values[goal::kAction]) && t >= reaction_now_)
+      wanted = pushing ? push(ctx, g->values, t) : press(ctx, g->values, t);
+    if (phase_ == Phase::Wait && t >= reaction_now_) enter(Phase::Approach, t);
+    // A person's hand does not jump: first-order response, plus smooth tremor/drift.
+    const double a = smoothing_ > 0 ? 1 - std::exp(-dt / smoothing_) : 1.0;
+    velocity_ += a * (wanted - velocity_);
+    const double decay = std::exp(-dt / noise_tau_);
+    for (int k = 0; k < 3; ++k)
+      noise_state_[k] = decay * noise_state_[k] +
+                        noise_ * std::sqrt(1 - decay * decay) * gaussian(ctx.rng());
+    Eigen::Vector3d v = velocity_;
+    if (wanted.norm() > 1e-6) v += noise_state_;  // no tremor while deliberately still
+
+    ctx.bus().set(signals::kTeacherCommand, joint_command(ctx.world(), v));
+    ctx.bus().set("teacher.phase", {static_cast<double>(phase_)});
+  }
+
+ private:
+  enum class Phase { Wait = 0, Approach = 1, Align = 2, Push = 3, Done = 4 };
+
+  static inline const std::array<const char*, 6> kJoints = {
+      "shoulder_pitch", "shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch", "wrist_yaw"};
+  static constexpr std::array<double, 6> kMaxDegS = {15, 15, 15, 15, 15, 20};  // Table II
+  static constexpr std::array<int, 6> kNeurons = {45, 45, 45, 33, 33, 33};
+
+  void enter(Phase p, double t) {
+    phase_ = p;
+    phase_since_ = t;
+  }
+
+  // Velocity towards a point: full speed far away, slowing in the last centimetres.
+  Eigen::Vector3d towards(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double speed) const {
+    Eigen::Vector3d d = to - from;
+    double n = d.norm();
+    if (n < 1e-9) return Eigen::Vector3d::Zero();
+    return d / n * std::min(speed, position_gain_ * n);
+  }
+
+  Eigen::Vector3d tool_position(World& world) const { return world.hand_pose() * tool_; }
+
+  Eigen::Vector3d push(Context& ctx, const std::vector<double>& g, double t) {
+    World& world = ctx.world();
+    const Eigen::Vector3d hand = tool_position(world);
+    const Eigen::Vector3d cube =
+        world.object_pose(static_cast<int>(g[goal::kObject])).translation();
+    const Eigen::Vector2d target(g[goal::kTargetX], g[goal::kTargetY]);
+    const double half = g[goal::kObjectSize] / 2;
+    const Eigen::Vector2d to_target = target - cube.head<2>();
+    const double remaining = to_target.norm();
+    // In the target area with some margin: done, hold still (the task judges).
+    const Eigen::Vector2d area(g[goal::kTargetHalfX], g[goal::kTargetHalfY]);
+    if (((cube.head<2>() - target).cwiseAbs() - 0.6 * area).maxCoeff() <= 0) {
+      enter(Phase::Done, t);
+      return Eigen::Vector3d::Zero();
+    }
+    if (phase_ == Phase::Done) enter(Phase::Approach, t);  // it slid out again
+    const Eigen::Vector2d u = remaining > 1e-6 ? Eigen::Vector2d(to_target / remaining)
+                                               : Eigen::Vector2d(-1, 0);
+    const Eigen::Vector2d side(-u.y(), u.x());
+    const double z_push = cube.z() + push_height_ + height_offset_;
+    const double contact = half + contact_offset_;  // push point to cube centre, touching
+    const Eigen::Vector2d rel = hand.head<2>() - cube.head<2>();
+    const double along = rel.dot(u), across = rel.dot(side);
+
+    // Lost the cube (it slipped sideways or the hand got past it): start over.
+    if (phase_ == Phase::Push && (std::abs(across) > half || along > -half)) enter(Phase::Approach, t);
+    const Eigen::Vector2d pre = cube.head<2>() - u * (contact + clearance_) + side * side_offset_;
+    if (phase_ == Phase::Approach) {
+      const bool behind = along < -(contact - 0.003) && std::abs(across) < half + 0.02;
+      const double over = cube.z() + half + lift_;
+      if ((hand.head<2>() - pre).norm() > 0.012) {
+        // Not behind the cube and low: up first, so as not to knock it on the way.
+        if (!behind && hand.z() < over - 0.4 * lift_)
+          return towards(hand, {hand.x(), hand.y(), over}, speed_now_);
+        return towards(hand, {pre.x(), pre.y(), std::max(z_push, hand.z())}, speed_now_);
+      }
+      const Eigen::Vector3d down(pre.x(), pre.y(), z_push);
+      if ((hand - down).norm() > 0.01) return towards(hand, down, speed_now_);
+      enter(Phase::Align, t);
+    }
+    if (phase_ == Phase::Align) {
+      // A moment behind the cube, lining up, as a person settles before pushing.
+      if (t - phase_since_ < pause_now_) return towards(hand, {pre.x(), pre.y(), z_push}, speed_now_);
+      enter(Phase::Push, t);
+    }
+    // Push: along the line to the target, steering the hand back onto the line through the
+    // cube's centre, slowing as the cube nears the target.
+    const double speed = push_speed_now_ * std::clamp(remaining / 0.05, 0.5, 1.0);
+    const Eigen::Vector2d v = u * speed - side * (position_gain_ * across);
+    return {v.x(), v.y(), position_gain_ * (z_push - hand.z())};
+  }
+
+  Eigen::Vector3d press(Context& ctx, const std::vector<double>& g, double t) {
+    const Eigen::Vector3d hand = tool_position(ctx.world());
+    const Eigen::Vector3d sphere(g[goal::kObjectX], g[goal::kObjectY], g[goal::kObjectZ]);
+    const double r = g[goal::kObjectSize] / 2;
+    const Eigen::Vector3d above =
+        sphere + Eigen::Vector3d(side_offset_ * 0.3, side_offset_ * 0.3, r + lift_);
+    if (phase_ == Phase::Approach) {
+      if ((hand - above).norm() < 0.012) enter(Phase::Align, t);
+      else return towards(hand, above, speed_now_);
+    }
+    if (phase_ == Phase::Align) {
+      if (t - phase_since_ >= pause_now_) enter(Phase::Push, t);
+      else return towards(hand, above, speed_now_);
+    }
+    const Eigen::Vector3d pressed = sphere + Eigen::Vector3d(0, 0, r - press_depth_);
+    return towards(hand, pressed, press_speed_now_);
+  }
+
+  // Cartesian palm velocity (and holding the initial orientation) to joint velocities, in
+  // deg/s, within Table II. Joints at a limit that the solution would push further are
+  // taken out and the rest solved again.
+  std::vector<double> joint_command(World& world, const Eigen::Vector3d& v) {
+    const std::vector<int> joints(joints_.begin(), joints_.end());
+    Eigen::MatrixXd jacobian = world.hand_jacobian(joints);
+    const Eigen::Matrix3d r = world.hand_pose().linear();
+    // The steered point sits at offset R * tool from the palm origin: v = v_o - (R tool) x w.
+    const Eigen::Vector3d offset = r * tool_;
+    Eigen::Matrix3d cross;
+    cross << 0, -offset.z(), offset.y(), offset.z(), 0, -offset.x(), -offset.y(), offset.x(), 0;
+    jacobian.topRows(3) -= cross * jacobian.bottomRows(3);
+    Eigen::AngleAxisd error(orientation_ * r.transpose());
+    const Eigen::Vector3d omega = orientation_gain_ * error.angle() * error.axis();
+
+    // Position first; the orientation hold only in what the position leaves free, so a
+    // joint at its limit costs orientation, never the hand's path.
+    std::array<bool, 6> free;
+    free.fill(true);
+    Eigen::VectorXd qdot = Eigen::VectorXd::Zero(6);
+    for (int pass = 0; pass < 3; ++pass) {
+      Eigen::MatrixXd jp = jacobian.topRows(3), jo = jacobian.bottomRows(3);
+      for (int i = 0; i < 6; ++i)
+        if (!free[i]) jp.col(i).setZero(), jo.col(i).setZero();
+      const Eigen::MatrixXd jp_pinv = damped_pinv(jp);
+      const Eigen::VectorXd primary = jp_pinv * v;
+      const Eigen::MatrixXd null = Eigen::MatrixXd::Identity(6, 6) - jp_pinv * jp;
+      const Eigen::MatrixXd jo_null = jo * null;
+      qdot = primary + null * (orientation_weight_ * damped_pinv(jo_null) * (omega - jo * primary));
+      bool changed = false;
+      for (int i = 0; i < 6; ++i) {
+        const double q = world.joint_angle(joints_[i]);
+        const double margin = 2.0 * M_PI / 180;
+        if (free[i] && ((q <= limits_[i].first + margin && qdot[i] < 0) ||
+                        (q >= limits_[i].second - margin && qdot[i] > 0))) {
+          free[i] = false;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    std::vector<double> deg(6);
+    double scale = 1;
+    for (int i = 0; i < 6; ++i) {
+      deg[i] = qdot[i] * 180 / M_PI;
+      scale = std::max(scale, std::abs(deg[i]) / kMaxDegS[i]);
+    }
+    for (double& d : deg) d /= scale;  // keeps the direction of the hand's motion
+    return deg;
+  }
+
+  // Damped least-squares inverse: J^T (J J^T + lambda^2 I)^-1.
+  Eigen::MatrixXd damped_pinv(const Eigen::MatrixXd& j) const {
+    Eigen::MatrixXd jjt = j * j.transpose();
+    jjt.diagonal().array() += damping_ * damping_;
+    return j.transpose() * jjt.ldlt().solve(Eigen::MatrixXd::Identity(j.rows(), j.rows()));
+  }
+
+  static double gaussian(std::mt19937_64& rng) {
+    // Box-Muller on portable uniforms: the same numbers on every standard library.
+    const double u1 = 1 - uniform(rng, 0, 1), u2 = uniform(rng, 0, 1);
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  }
+
+  double speed_ = 0, push_speed_ = 0, press_speed_ = 0, variation_ = 0;
+  std::array<double, 2> reaction_{}, pause_{};
+  double noise_ = 0, noise_tau_ = 1, path_spread_ = 0, push_height_ = 0, clearance_ = 0;
+  double contact_offset_ = 0, lift_ = 0, press_depth_ = 0, smoothing_ = 0;
+  double position_gain_ = 1, orientation_gain_ = 0, orientation_weight_ = 0, damping_ = 0;
+  Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero(), press_point_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tool_ = Eigen::Vector3d::Zero();  // the point steered this tick (palm frame)
+
+  std::array<int, 6> joints_{};
+  std::array<std::pair<double, double>, 6> limits_{};
+
+  double speed_now_ = 0, push_speed_now_ = 0, press_speed_now_ = 0;
+  double reaction_now_ = 0, pause_now_ = 0, side_offset_ = 0, height_offset_ = 0;
+  Phase phase_ = Phase::Wait;
+  double phase_since_ = 0;
+  Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d noise_state_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d orientation_ = Eigen::Matrix3d::Identity();
+};
+
+}  // namespace hebbsim::teachers
+
+HEBBSIM_PLUGIN(hebbsim::teachers::Scripted, Teacher, "scripted",
+               "demonstrator: Cartesian hand velocities like a SpaceNavigator user, through the "
+               "hand Jacobian to the 6 arm joint velocities")

@@ -1,0 +1,74 @@
+// Rows of a test table (tests/tables/*.csv): a header line, then one case per line; blank
+// lines and lines starting with '#' are skipped. Cells are read by column name.
+#pragma once
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hebbsim::testing {
+
+class CsvRow {
+ public:
+  CsvRow(std::map<std::string, std::string> cells, int line) : cells_(std::move(cells)), line_(line) {}
+  const std::string& str(const std::string& column) const {
+    auto it = cells_.find(column);
+    if (it == cells_.end()) throw std::out_of_range("no column " + column);
+    return it->second;
+  }
+  double num(const std::string& column) const { return std::stod(str(column)); }
+  int integer(const std::string& column) const { return std::stoi(str(column)); }
+  // A space-separated list of integers ("" = none).
+  std::vector<int> ints(const std::string& column) const {
+    std::vector<int> out;
+    std::istringstream in(str(column));
+    for (int v; in >> v;) out.push_back(v);
+    return out;
+  }
+  int line() const { return line_; }
+
+ private:
+  std::map<std::string, std::string> cells_;
+  int line_;
+};
+
+inline std::vector<CsvRow> read_table(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open table " + path);
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream s(line);
+    while (std::getline(s, cell, ',')) {
+      const auto b = cell.find_first_not_of(" \t"), e = cell.find_last_not_of(" \t\r");
+      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+    }
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  std::vector<std::string> header;
+  std::vector<CsvRow> rows;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    std::vector<std::string> cells = split(line);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    if (cells.size() != header.size())
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": " +
+                               std::to_string(cells.size()) + " cells, header has " +
+                               std::to_string(header.size()));
+    std::map<std::string, std::string> named;
+    for (size_t i = 0; i < cells.size(); ++i) named[header[i]] = cells[i];
+    rows.emplace_back(std::move(named), number);
+  }
+  if (rows.empty()) throw std::runtime_error("table " + path + " has no rows");
+  return rows;
+}
+
+}  // namespace hebbsim::testing
