@@ -19,11 +19,11 @@ class ObjectPushing : public Plugin {
     std::vector<ParamSpec> specs = {
         {"d", ParamType::Double, "0.04",
          "side of the square the cube's centre starts in (m); the paper uses 0.04 and 0.02"},
-        {"start_center", ParamType::Doubles, "[-0.30, -0.15]", "centre [x, y] of that square (m)"},
+        {"start_center", ParamType::Doubles, "[-0.30, -0.20]", "centre [x, y] of that square (m)"},
         {"cube_size", ParamType::Double, "0.04", "edge of the red cube (m)"},
         {"cube_mass", ParamType::Double, "0.1", "kg"},
         {"cube_friction", ParamType::Double, "0.5", "friction coefficient of the cube"},
-        {"targets", ParamType::Any, "{left: [-0.38, -0.21], right: [-0.38, -0.09]}",
+        {"targets", ParamType::Any, "{left: [-0.38, -0.29], right: [-0.40, -0.18]}",
          "map name -> [x, y] centre of each target (m), in the order of the task.hypotheses "
          "channels"},
         {"target_size", ParamType::Doubles, "[0.06, 0.06]",
@@ -48,9 +48,10 @@ class ObjectPushing : public Plugin {
     cube_size_ = params.get_double("cube_size");
     if (!(cube_size_ > 0)) params.fail("cube_size", "must be > 0");
     start_center_ = read_xy(params.node("start_center"), "start_center");
-    if (!table_.contains(start_center_, d_ / 2 + cube_size_ / 2))
-      params.fail("start_center", "the start square (d = " + std::to_string(d_) +
-                                      ") with the cube must lie on the table");
+    if (!table_.contains(start_center_, d_ / 2 + cube_size_ / 2))  // blame what was written
+      params.fail(params.given("start_center") || !params.given("d") ? "start_center" : "d",
+                  "the start square (d = " + metres(d_) + " m around " + metres(start_center_.x()) +
+                      ", " + metres(start_center_.y()) + ") with the cube must lie on the table");
     target_half_ = read_xy(params.node("target_size"), "target_size") / 2;
     if (target_half_.minCoeff() <= 0) params.fail("target_size", "both extents must be > 0");
     time_limit_s_ = params.get_double("time_limit_s");

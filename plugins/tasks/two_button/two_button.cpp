@@ -17,7 +17,7 @@ class TwoButton : public Plugin {
  public:
   static std::vector<ParamSpec> parameters() {
     std::vector<ParamSpec> specs = {
-        {"places", ParamType::Any, "{left: [-0.30, -0.20], right: [-0.30, -0.08]}",
+        {"places", ParamType::Any, "{left: [-0.30, -0.25], right: [-0.30, -0.09]}",
          "map name -> [x, y] of the two places the spheres rest at (m); the task.hypotheses "
          "channel of a place is 1 when the green sphere is there"},
         {"radius", ParamType::Double, "0.03", "sphere radius (m)"},

@@ -1,0 +1,221 @@
+// Task plugins without physics: judgement on hand-placed cubes (tasks_judgement.csv),
+// bad parameters (tasks_bad_params.csv), two-button contacts, randomisation ranges,
+// balanced targets, hypotheses, determinism and parking when a phase does not run a task.
+#include "csv_table.hpp"
+#include "kinematic_world.hpp"
+#include "plugin_loader.hpp"
+#include "standalone_context.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <memory>
+#include <set>
+
+namespace hebbsim::testing {
+namespace {
+
+std::string unsemicolon(std::string s) {
+  for (char& c : s)
+    if (c == ';') c = ',';
+  return s;
+}
+
+// One task plugin configured against a kinematic world, with its own context.
+struct TaskUnderTest {
+  KinematicWorld world;
+  StandaloneContext ctx{".", &world, 7};
+  std::shared_ptr<Plugin> plugin;
+
+  TaskUnderTest(const std::string& name, const std::string& yaml) {
+    PluginLibrary lib = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(name);
+    plugin = lib.create();
+    ctx.set_instance("task");
+    ctx.mutable_attempt().tasks = {"task"};
+    plugin->configure(Params(lib.parameters, parse_yaml_string(yaml, name + ".yaml"), name), ctx);
+    plugin->start(ctx);
+    ctx.bus().commit();
+  }
+  void begin() {
+    ctx.ended = false;
+    ctx.annotations.clear();
+    ctx.mutable_attempt().time_s = 0;
+    ctx.mutable_attempt().stopped = false;
+    world.reset();
+    plugin->begin_attempt(ctx);
+    ctx.bus().commit();
+  }
+  void step(int ticks = 1) {
+    for (int i = 0; i < ticks && !ctx.ended; ++i) {
+      ctx.mutable_attempt().time_s += 0.05;
+      plugin->step(ctx);
+      ctx.bus().commit();
+    }
+  }
+  std::string annotation(const std::string& column) const {
+    for (auto& [c, v] : ctx.annotations)
+      if (c == column) return v;
+    return "";
+  }
+};
+
+class Judgement : public ::testing::TestWithParam<CsvRow> {};
+
+TEST_P(Judgement, CubePlacedByHand) {
+  const CsvRow& row = GetParam();
+  TaskUnderTest t("object_pushing", "{choice: cycle}");
+  for (int i = 0; i <= row.integer("target"); ++i) t.begin();  // cycle: 0 = left, 1 = right
+  ASSERT_EQ(t.annotation("target"), row.integer("target") == 0 ? "left" : "right");
+  t.world.set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(row.num("x"), row.num("y"), row.num("z"))));
+  t.ctx.mutable_attempt().stopped = row.integer("stopped") != 0;
+  t.step(10);  // 0.5 s: long enough for a stopped, resting cube to count as at rest
+  const std::string outcome = row.str("outcome");
+  if (outcome == "none") {
+    EXPECT_FALSE(t.ctx.ended) << "line " << row.line() << ": ended with " << t.ctx.reason_;
+  } else {
+    ASSERT_TRUE(t.ctx.ended) << "line " << row.line();
+    EXPECT_EQ(t.ctx.success_, outcome == "success") << "line " << row.line() << ": " << t.ctx.reason_;
+    EXPECT_NE(t.ctx.reason_.find(row.str("reason")), std::string::npos) << t.ctx.reason_;
+    EXPECT_FALSE(t.annotation("end_x").empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, Judgement,
+                         ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_judgement.csv")),
+                         [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
+
+class BadParams : public ::testing::TestWithParam<CsvRow> {};
+
+TEST_P(BadParams, FailAtTheKey) {
+  const CsvRow& row = GetParam();
+  const std::string plugin = row.str("plugin");
+  try {
+    TaskUnderTest t(plugin, unsemicolon(row.str("params")));
+    t.plugin->start(t.ctx);
+    FAIL() << "line " << row.line() << ": no error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(plugin + ".yaml:" + row.str("where")), std::string::npos) << what;
+    EXPECT_NE(what.find(unsemicolon(row.str("message"))), std::string::npos) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, BadParams,
+                         ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_bad_params.csv")),
+                         [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
+
+TEST(Tasks, UnknownTaskNamesTheNearestOne) {
+  try {
+    PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("object_pushin");
+    FAIL() << "found a plugin that does not exist";
+  } catch (const PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find("object_pushing"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ObjectPushing, StartsInsideTheSquareBalancedAndDeterministic) {
+  for (double d : {0.04, 0.02}) {
+    TaskUnderTest a("object_pushing", "{d: " + std::to_string(d) + "}");
+    TaskUnderTest b("object_pushing", "{d: " + std::to_string(d) + "}");
+    std::map<std::string, int> targets;
+    double min_x = 1, max_x = -1, min_y = 1, max_y = -1;
+    for (int i = 0; i < 40; ++i) {
+      a.begin();
+      b.begin();
+      const Eigen::Vector3d p = a.world.object_pose(0).translation();
+      EXPECT_EQ(p, b.world.object_pose(0).translation()) << "same seed, same start";
+      EXPECT_NEAR(p.z(), -0.05 + 0.02, 1e-12) << "resting on the table top";
+      min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x());
+      min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
+      ++targets[a.annotation("target")];
+      const Signal& h = a.ctx.bus().get(signals::kHypotheses);
+      ASSERT_EQ(h.channels.size(), 2u);
+      EXPECT_EQ(h.values[a.annotation("target") == "left" ? 0 : 1], 1.0);
+      EXPECT_EQ(h.values[0] + h.values[1], 1.0);
+    }
+    EXPECT_GE(min_x, -0.30 - d / 2);
+    EXPECT_LE(max_x, -0.30 + d / 2);
+    EXPECT_GE(min_y, -0.20 - d / 2);
+    EXPECT_LE(max_y, -0.20 + d / 2);
+    EXPECT_GT(max_x - min_x, 0.8 * d) << "the whole square is used";
+    EXPECT_GT(max_y - min_y, 0.8 * d);
+    EXPECT_EQ(targets["left"], 20);
+    EXPECT_EQ(targets["right"], 20);
+  }
+}
+
+TEST(ObjectPushing, TargetsAreGreenFlatVisualOnlyMarkers) {
+  TaskUnderTest t("object_pushing", "{}");
+  ASSERT_EQ(t.world.objects.size(), 3u);
+  for (int i : {1, 2}) {
+    const ObjectSpec& m = t.world.objects[i].spec;
+    EXPECT_FALSE(m.collides);
+    EXPECT_TRUE(m.fixed);
+    EXPECT_LT(m.size.z(), 0.005);
+    EXPECT_GT(m.rgba[1], 0.5f);
+    EXPECT_LT(m.rgba[0], 0.1f);
+  }
+  EXPECT_EQ(t.world.objects[0].spec.size, Eigen::Vector3d::Constant(0.04));
+  EXPECT_GT(t.world.objects[0].spec.rgba[0], 0.9f);
+  const double distance = (t.world.objects[1].pose.translation() - t.world.objects[2].pose.translation()).norm();
+  EXPECT_GT(distance, 0.06) << "targets distinct";
+}
+
+TEST(ObjectPushing, TimeLimitAndParkingWhenInactive) {
+  TaskUnderTest t("object_pushing", "{time_limit_s: 2}");
+  t.begin();
+  t.step(39);
+  EXPECT_FALSE(t.ctx.ended);
+  t.step(1);
+  EXPECT_TRUE(t.ctx.ended);
+  EXPECT_EQ(t.ctx.reason_, "time limit");
+  t.ctx.mutable_attempt().tasks = {"other"};
+  t.begin();
+  EXPECT_LT(t.world.object_pose(0).translation().z(), -5.0) << "cube out of sight";
+  EXPECT_LT(t.world.object_pose(1).translation().z(), -5.0) << "marker out of sight";
+}
+
+TEST(TwoButton, GreenPressedByPalmSucceedsRedFails) {
+  TaskUnderTest t("two_button", "{choice: cycle}");
+  t.begin();  // green at left
+  const int green = 0, red = 1;
+  EXPECT_NEAR(t.world.object_pose(green).translation().y(), -0.25, 1e-12);
+  EXPECT_NEAR(t.world.object_pose(red).translation().y(), -0.09, 1e-12);
+  t.world.extra_contacts = {{green, "finger", 1.0}};
+  t.step();
+  EXPECT_FALSE(t.ctx.ended) << "a finger is not a press";
+  t.world.extra_contacts = {{green, "palm", 1.0}};
+  t.step();
+  ASSERT_TRUE(t.ctx.ended);
+  EXPECT_TRUE(t.ctx.success_);
+
+  t.begin();  // green at right
+  EXPECT_NEAR(t.world.object_pose(green).translation().y(), -0.09, 1e-12);
+  t.world.extra_contacts = {{red, "forearm", 1.0}};
+  t.step();
+  ASSERT_TRUE(t.ctx.ended);
+  EXPECT_FALSE(t.ctx.success_);
+  EXPECT_NE(t.ctx.reason_.find("red"), std::string::npos);
+  EXPECT_EQ(t.ctx.bus().get(signals::kHypotheses).values, (std::vector<double>{0, 1}));
+}
+
+TEST(RandomSphere, InTheSquareOnTheFloorVisualOnly) {
+  TaskUnderTest t("random_sphere", "{}");
+  ASSERT_EQ(t.world.objects.size(), 1u);
+  EXPECT_FALSE(t.world.objects[0].spec.collides);
+  std::set<double> xs;
+  for (int i = 0; i < 50; ++i) {
+    t.begin();
+    const Eigen::Vector3d p = t.world.object_pose(0).translation();
+    EXPECT_LE(std::abs(p.x() + 0.80), 0.2);
+    EXPECT_LE(std::abs(p.y() + 0.10), 0.2);
+    EXPECT_NEAR(p.z(), -0.60 + 0.05, 1e-12);
+    xs.insert(p.x());
+    t.step(5);
+    EXPECT_FALSE(t.ctx.ended) << "a distractor never ends an attempt";
+  }
+  EXPECT_EQ(xs.size(), 50u);
+}
+
+}  // namespace
+}  // namespace hebbsim::testing
