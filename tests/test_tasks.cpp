@@ -21,6 +21,16 @@ std::string unsemicolon(std::string s) {
   return s;
 }
 
+// Libraries stay loaded for the whole test program: an exception thrown in a plugin
+// (a ConfigError from configure) may run code of that library after the plugin is gone.
+const PluginLibrary& library(const std::string& name) {
+  static std::map<std::string, PluginLibrary> loaded;
+  auto it = loaded.find(name);
+  if (it == loaded.end())
+    it = loaded.emplace(name, PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(name)).first;
+  return it->second;
+}
+
 // One task plugin configured against a kinematic world, with its own context.
 struct TaskUnderTest {
   KinematicWorld world;
@@ -28,7 +38,7 @@ struct TaskUnderTest {
   std::shared_ptr<Plugin> plugin;
 
   TaskUnderTest(const std::string& name, const std::string& yaml) {
-    PluginLibrary lib = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(name);
+    const PluginLibrary& lib = library(name);
     plugin = lib.create();
     ctx.set_instance("task");
     ctx.mutable_attempt().tasks = {"task"};
