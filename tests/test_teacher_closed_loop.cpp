@@ -1,8 +1,10 @@
 // The scripted teacher alone succeeds at every task (tests/tables/tasks_closed_loop.csv),
-// closed loop through the kinematic world. HEBBSIM_ATTEMPTS=200 runs the full count.
+// closed loop through the kinematic world or the Simbody world (column `world`).
+// HEBBSIM_ATTEMPTS=200 runs the full count; HEBBSIM_TRACE=1 prints every tick.
 #include "closed_loop.hpp"
 #include "csv_table.hpp"
 #include "kinematic_world.hpp"
+#include "sim_world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -27,18 +29,28 @@ struct Figures {
 };
 
 Figures run_row(const CsvRow& row, int attempts) {
-  KinematicWorld world;
-  Loop loop(world, static_cast<std::uint64_t>(row.integer("seed")));
+  std::unique_ptr<KinematicWorld> kinematic;
+  std::unique_ptr<SimWorld> simbody;
+  World* world;
+  if (row.str("world") == "simbody") {
+    simbody = make_world(HEBBSIM_SOURCE_DIR "/scenes/icub_table.yaml");
+    world = simbody.get();
+  } else {
+    kinematic = std::make_unique<KinematicWorld>();
+    world = kinematic.get();
+  }
+  Loop loop(*world, static_cast<std::uint64_t>(row.integer("seed")));
   loop.add(row.str("task"), "task", unsemicolon(row.str("params")));
   if (row.integer("sphere")) loop.add("random_sphere", "sphere", "{}");
   loop.add("scripted", "teacher", "{}");
+  if (simbody) simbody->build();
   loop.start();
   const int watch = row.str("task") == "object_pushing" ? 0 : -1;  // the cube is object 0
   if (std::getenv("HEBBSIM_TRACE")) {  // one line per tick: time, phase, palm, cube, command
     loop.on_tick = [&] {
       const LoopState& st = loop.state();
-      const Eigen::Vector3d h = world.hand_pose().translation();
-      const Eigen::Vector3d c = world.object_pose(0).translation();
+      const Eigen::Vector3d h = world->hand_pose().translation();
+      const Eigen::Vector3d c = world->object_pose(0).translation();
       std::cout << st.attempt.number << " " << st.attempt.time_s << " phase "
                 << st.bus.get("teacher.phase").values[0] << " palm " << h.transpose() << " obj0 "
                 << c.transpose() << " cmd";
@@ -46,10 +58,12 @@ Figures run_row(const CsvRow& row, int attempts) {
       std::cout << "\n";
     };
   }
+  auto reset = [&] { simbody ? simbody->reset() : kinematic->reset(); };
+  auto physics = [&](double dt) { simbody ? simbody->step(dt) : kinematic->step(dt); };
   Figures f;
   for (int i = 0; i < attempts; ++i) {
-    AttemptOutcome out = loop.attempt([&] { world.reset(); }, [&](double dt) { world.step(dt); },
-                                      [&] { apply_arm_command(world, loop.state().bus); }, 30.0, watch);
+    AttemptOutcome out = loop.attempt(reset, physics, [&] { apply_arm_command(*world, loop.state().bus); },
+                                      30.0, watch);
     ++f.attempts;
     f.successes += out.success;
     f.duration += out.duration_s;

@@ -43,6 +43,11 @@ class IcubWorld : public SimWorld {
   const std::vector<CameraSpec>& cameras() const override { return camera_specs_; }
   Eigen::Isometry3d camera_pose(const std::string& camera) const override;
 
+  std::vector<std::string> object_names() const override {  // LOCAL SCAFFOLD, NOT COMMITTED
+    std::vector<std::string> n;
+    for (const auto& o : objects_) n.push_back(o.spec.name);
+    return n;
+  }
   Eigen::Isometry3d object_pose(int object) const override;
   void set_object_pose(int object, const Eigen::Isometry3d& pose) override;
   std::vector<Contact> contacts() const override;

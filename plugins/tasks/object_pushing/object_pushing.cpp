@@ -19,11 +19,11 @@ class ObjectPushing : public Plugin {
     std::vector<ParamSpec> specs = {
         {"d", ParamType::Double, "0.04",
          "side of the square the cube's centre starts in (m); the paper uses 0.04 and 0.02"},
-        {"start_center", ParamType::Doubles, "[-0.30, -0.20]", "centre [x, y] of that square (m)"},
+        {"start_center", ParamType::Doubles, "[-0.33, -0.20]", "centre [x, y] of that square (m)"},
         {"cube_size", ParamType::Double, "0.04", "edge of the red cube (m)"},
         {"cube_mass", ParamType::Double, "0.1", "kg"},
         {"cube_friction", ParamType::Double, "0.5", "friction coefficient of the cube"},
-        {"targets", ParamType::Any, "{left: [-0.38, -0.29], right: [-0.40, -0.18]}",
+        {"targets", ParamType::Any, "{left: [-0.38, -0.27], right: [-0.40, -0.17]}",
          "map name -> [x, y] centre of each target (m), in the order of the task.hypotheses "
          "channels"},
         {"target_size", ParamType::Doubles, "[0.06, 0.06]",
