@@ -155,7 +155,7 @@ enum Index {
   kObjectSize,                   // cube edge or sphere diameter (m)
   kTargetX, kTargetY, kTargetZ,  // where the object's centre must go (push), or = object
   kTargetHalfX, kTargetHalfY,    // half extents of the success area (push), or 0
-  kAvoidX, kAvoidY, kAvoidZ,     // an object not to touch (the red button); NaN if none
+  kAvoidX, kAvoidY, kAvoidZ,     // the red button, or the nearest wrong target; NaN if none
   kCount
 };
 

@@ -23,10 +23,10 @@ class ObjectPushing : public Plugin {
         {"cube_size", ParamType::Double, "0.04", "edge of the red cube (m)"},
         {"cube_mass", ParamType::Double, "0.1", "kg"},
         {"cube_friction", ParamType::Double, "0.5", "friction coefficient of the cube"},
-        {"targets", ParamType::Any, "{left: [-0.38, -0.27], right: [-0.40, -0.17]}",
+        {"targets", ParamType::Any, "{left: [-0.38, -0.27], right: [-0.40, -0.195]}",
          "map name -> [x, y] centre of each target (m), in the order of the task.hypotheses "
          "channels"},
-        {"target_size", ParamType::Doubles, "[0.06, 0.06]",
+        {"target_size", ParamType::Doubles, "[0.07, 0.07]",
          "extent [along x, along y] of each target area (m): success when the cube's centre "
          "is inside it; the green marker shows exactly this area"},
         {"choice", ParamType::String, "balanced",
@@ -195,6 +195,16 @@ class ObjectPushing : public Plugin {
     g[goal::kTargetZ] = table_.top_z + cube_size_ / 2;
     g[goal::kTargetHalfX] = target_half_.x();
     g[goal::kTargetHalfY] = target_half_.y();
+    // The nearest other target: where the cube must not go.
+    double nearest = INFINITY;
+    for (size_t i = 0; i < targets_.size(); ++i) {
+      const double distance = (targets_[i] - targets_[target_]).norm();
+      if (static_cast<int>(i) == target_ || distance >= nearest) continue;
+      nearest = distance;
+      g[goal::kAvoidX] = targets_[i].x();
+      g[goal::kAvoidY] = targets_[i].y();
+      g[goal::kAvoidZ] = table_.top_z;
+    }
     ctx.bus().set(goal::kSignal, g);
   }
 

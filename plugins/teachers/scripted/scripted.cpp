@@ -27,7 +27,7 @@ class Scripted : public Plugin {
   static std::vector<ParamSpec> parameters() {
     return {
         {"speed", ParamType::Double, "0.03", "typical hand speed when moving freely (m/s)"},
-        {"push_speed", ParamType::Double, "0.02", "typical hand speed while pushing (m/s)"},
+        {"push_speed", ParamType::Double, "0.015", "typical hand speed while pushing (m/s)"},
         {"press_speed", ParamType::Double, "0.02", "typical speed coming down on a sphere (m/s)"},
         {"variation", ParamType::Double, "0.2",
          "per-attempt spread of those speeds: a factor drawn from [1 - v, 1 + v]"},
@@ -199,14 +199,23 @@ class Scripted : public Plugin {
         world.object_pose(static_cast<int>(g[goal::kObject])).translation();
     const Eigen::Vector2d target(g[goal::kTargetX], g[goal::kTargetY]);
     const double half = g[goal::kObjectSize] / 2;
-    const Eigen::Vector2d to_target = target - cube.head<2>();
-    const double remaining = to_target.norm();
     // In the target area with some margin: done, hold still (the task judges).
     const Eigen::Vector2d area(g[goal::kTargetHalfX], g[goal::kTargetHalfY]);
     if (((cube.head<2>() - target).cwiseAbs() - 0.6 * area).maxCoeff() <= 0) {
       enter(Phase::Done, t);
       return Eigen::Vector3d::Zero();
     }
+    // Aim for the nearest point well inside the area, as a person would: the shortest push.
+    Eigen::Vector2d aim = cube.head<2>().cwiseMax(target - 0.5 * area).cwiseMin(target + 0.5 * area);
+    // ... on the side away from another target the cube must not end up in.
+    const Eigen::Vector2d avoid(g[goal::kAvoidX], g[goal::kAvoidY]);
+    if (avoid.allFinite()) {
+      const Eigen::Vector2d away = (target - avoid).cwiseQuotient(area);
+      const int axis = std::abs(away.x()) > std::abs(away.y()) ? 0 : 1;
+      aim[axis] = target[axis] + (away[axis] > 0 ? 0.4 : -0.4) * area[axis];
+    }
+    const Eigen::Vector2d to_target = aim - cube.head<2>();
+    const double remaining = to_target.norm();
     if (phase_ == Phase::Done) enter(Phase::Approach, t);  // it slid out again
     const Eigen::Vector2d u = remaining > 1e-6 ? Eigen::Vector2d(to_target / remaining)
                                                : Eigen::Vector2d(-1, 0);
@@ -217,7 +226,8 @@ class Scripted : public Plugin {
     const double along = rel.dot(u), across = rel.dot(side);
 
     // Lost the cube (it slipped sideways or the hand got past it): start over.
-    if (phase_ == Phase::Push && (std::abs(across) > half || along > -half)) enter(Phase::Approach, t);
+    if (phase_ == Phase::Push && (std::abs(across) > half + 0.005 || along > -0.5 * half))
+      enter(Phase::Approach, t);
     const Eigen::Vector2d pre = cube.head<2>() - u * (contact + clearance_) + side * side_offset_;
     if (phase_ == Phase::Approach) {
       const bool behind = along < -(contact - 0.003) && std::abs(across) < half + 0.02;
