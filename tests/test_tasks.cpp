@@ -181,7 +181,8 @@ TEST(ObjectPushing, TimeLimitAndParkingWhenInactive) {
   EXPECT_EQ(t.ctx.reason_, "time limit");
   t.ctx.mutable_attempt().tasks = {"other"};
   t.begin();
-  EXPECT_LT(t.world.object_pose(0).translation().z(), -5.0) << "cube out of sight";
+  EXPECT_GT(t.world.object_pose(0).translation().x(), 0.3) << "cube behind the robot";
+  EXPECT_NEAR(t.world.object_pose(0).translation().z(), -0.58, 1e-12) << "on the floor";
   EXPECT_LT(t.world.object_pose(1).translation().z(), -5.0) << "marker out of sight";
 }
 

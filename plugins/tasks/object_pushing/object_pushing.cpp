@@ -36,6 +36,9 @@ class ObjectPushing : public Plugin {
         {"rest_speed", ParamType::Double, "0.005",
          "after a stop, the cube is at rest below this speed (m/s) ..."},
         {"rest_time_s", ParamType::Double, "0.3", "... held this long (s)"},
+        {"park_at", ParamType::Doubles, "[0.6, -0.3, -0.58]",
+         "where the cube rests in phases that do not run this task: on the floor behind the "
+         "robot, out of sight (m; z = the floor's height + half the cube)"},
     };
     for (ParamSpec& s : table_parameters()) specs.push_back(s);
     return specs;
@@ -57,6 +60,9 @@ class ObjectPushing : public Plugin {
     time_limit_s_ = params.get_double("time_limit_s");
     if (!(time_limit_s_ > 0)) params.fail("time_limit_s", "must be > 0");
     rest_ = RestDetector(params.get_double("rest_speed"), params.get_double("rest_time_s"));
+    std::vector<double> park = params.get_doubles("park_at");
+    if (park.size() != 3) params.fail("park_at", "must be [x, y, z] (m)");
+    park_ = translation({park[0], park[1], park[2]});
 
     const Node& targets = params.node("targets");
     if (!targets.is_map() || targets.entries().empty())
@@ -112,7 +118,7 @@ class ObjectPushing : public Plugin {
     ended_ = false;
     if (!ctx.attempt().task_active(ctx.instance())) {  // another task's phase: out of sight
       ended_ = true;
-      ctx.world().set_object_pose(cube_, parked(cube_));
+      ctx.world().set_object_pose(cube_, park_);  // it has mass: it must rest on something
       for (int m : markers_) ctx.world().set_object_pose(m, parked(m));
       return;
     }
@@ -223,6 +229,7 @@ class ObjectPushing : public Plugin {
   Table table_;
   double d_ = 0, cube_size_ = 0, time_limit_s_ = 0;
   Eigen::Vector2d start_center_, target_half_, start_;
+  Eigen::Isometry3d park_ = Eigen::Isometry3d::Identity();
   std::vector<std::string> target_names_;
   std::vector<Eigen::Vector2d> targets_;
   VariantChooser chooser_{VariantChooser::Mode::Balanced, 1};
