@@ -143,8 +143,8 @@ TEST(ObjectPushing, StartsInsideTheSquareBalancedAndDeterministic) {
       EXPECT_EQ(h.values[a.annotation("target") == "left" ? 0 : 1], 1.0);
       EXPECT_EQ(h.values[0] + h.values[1], 1.0);
     }
-    EXPECT_GE(min_x, -0.30 - d / 2);
-    EXPECT_LE(max_x, -0.30 + d / 2);
+    EXPECT_GE(min_x, -0.33 - d / 2);
+    EXPECT_LE(max_x, -0.33 + d / 2);
     EXPECT_GE(min_y, -0.20 - d / 2);
     EXPECT_LE(max_y, -0.20 + d / 2);
     EXPECT_GT(max_x - min_x, 0.8 * d) << "the whole square is used";

@@ -165,7 +165,10 @@ class Scripted : public Plugin {
     Eigen::Vector3d v = velocity_;
     if (wanted.norm() > 1e-6) v += noise_state_;  // no tremor while deliberately still
 
-    ctx.bus().set(signals::kTeacherCommand, joint_command(ctx.world(), v));
+    // Holding still is exactly still (no orientation hold creeping into the command).
+    const bool still = wanted.isZero() && v.norm() < 1e-4;
+    ctx.bus().set(signals::kTeacherCommand,
+                  still ? std::vector<double>(6, 0.0) : joint_command(ctx.world(), v));
     ctx.bus().set("teacher.phase", {static_cast<double>(phase_)});
   }
 
