@@ -43,11 +43,7 @@ class IcubWorld : public SimWorld {
   const std::vector<CameraSpec>& cameras() const override { return camera_specs_; }
   Eigen::Isometry3d camera_pose(const std::string& camera) const override;
 
-  std::vector<std::string> object_names() const override {  // LOCAL SCAFFOLD, NOT COMMITTED
-    std::vector<std::string> n;
-    for (const auto& o : objects_) n.push_back(o.spec.name);
-    return n;
-  }
+  std::vector<std::string> object_names() const override;
   Eigen::Isometry3d object_pose(int object) const override;
   void set_object_pose(int object, const Eigen::Isometry3d& pose) override;
   std::vector<Contact> contacts() const override;
@@ -101,7 +97,7 @@ class IcubWorld : public SimWorld {
   // The velocities to prescribe over the next `h` seconds: commands, stopped at the joint
   // limits and by the arm's force limit.
   std::vector<double> guarded_rates(double h) const;
-  void prescribe(const std::vector<double>& rates);
+  void prescribe(const std::vector<double>& rates, double h);
   void place_object(SimTK::State& state, int object, const Eigen::Isometry3d& pose);
   std::string check_health() const;
 
