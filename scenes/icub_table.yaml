@@ -19,8 +19,9 @@ physics:
   guard_period: 0.002      # s, how often joint limits and the arm's force limit act
   gravity: [0, 0, -9.81]
   contact:
-    stiffness: 5000        # N/m per contact point (linear spring)
-    damping: 5             # N s/m per contact point
+    stiffness: 5000        # N/m per contact point (linear spring), for a body of reference_mass
+    damping: 5             # N s/m per contact point, for a body of reference_mass
+    reference_mass: 0.1    # kg: both scale with the lighter moving body's mass (same frequencies)
     transition_velocity: 0.03  # m/s, below it friction is viscous (no stick-slip)
   arm_force_limit: 8       # N: a link pressing harder stops moving further into it
   max_speed: 5             # m/s, any body faster than this is a blow-up

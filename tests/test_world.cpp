@@ -236,32 +236,42 @@ TEST(WorldJoints, CommandedVelocityIsTrackedOverTable) {
   }
 }
 
-TEST(WorldContact, CubeRestsWithoutDriftingOrSinking) {
-  const double top = -0.05;
-  const Eigen::Vector3d start(-0.30, -0.14, top + 0.02);
-  auto w = make([&](IcubWorld& world) { world.add_object(cube_at(start)); });
-  ASSERT_DOUBLE_EQ(w->table_top(), top);
-  for (int t = 0; t < 200; ++t) {  // 10 s
-    w->step(0.05);
-    ASSERT_EQ(w->health(), "");
-    const Eigen::Vector3d p = w->object_pose(0).translation();
-    ASSERT_GT(p.z(), top + 0.02 - 0.0005) << "sinks into the table at t=" << w->time();
+TEST(WorldContact, ObjectsRestWithoutDriftingOrSinkingOverTable) {
+  for (const Row& row : read_csv("world_rest.csv")) {
+    const double top = -0.05, size = std::stod(row.at("size"));
+    const bool sphere = row.at("shape") == "sphere";
+    const double half = sphere ? size : 0.5 * size;
+    const Eigen::Vector3d start(std::stod(row.at("x")), std::stod(row.at("y")), top + half);
+    ObjectSpec spec = cube_at(start);
+    spec.shape = sphere ? hebbsim::Shape::Sphere : hebbsim::Shape::Box;
+    spec.size = Eigen::Vector3d::Constant(size);
+    spec.mass = std::stod(row.at("mass"));
+    auto w = make([&](IcubWorld& world) { world.add_object(spec); });
+    ASSERT_DOUBLE_EQ(w->table_top(), top);
+    const std::string what = row.at("shape") + " " + row.at("mass") + " kg";
+    for (int t = 0; t < 200; ++t) {  // 10 s
+      w->step(0.05);
+      ASSERT_EQ(w->health(), "") << what;
+      ASSERT_GT(w->object_pose(0).translation().z(), start.z() - 0.0005)
+          << what << " sinks at t=" << w->time();
+    }
+    const Eigen::Isometry3d end = w->object_pose(0);
+    EXPECT_LT((end.translation() - start).norm(), 1e-3) << what;
+    EXPECT_LT(Eigen::AngleAxisd(end.linear()).angle(), 0.01) << what;
+    bool on_table = false;
+    for (const hebbsim::Contact& c : w->contacts())
+      on_table = on_table || (c.object == 0 && c.link == "table");
+    EXPECT_TRUE(on_table) << what;
   }
-  const Eigen::Isometry3d end = w->object_pose(0);
-  EXPECT_LT((end.translation() - start).norm(), 1e-3);
-  EXPECT_LT(Eigen::AngleAxisd(end.linear()).angle(), 0.01);
-  bool on_table = false;
-  for (const hebbsim::Contact& c : w->contacts())
-    on_table = on_table || (c.object == 0 && c.link == "table");
-  EXPECT_TRUE(on_table);
 }
 
 TEST(WorldContact, HandPushesTheCubeWhereItMovesOverTable) {
   for (const Row& row : read_csv("world_push.csv")) {
     const Eigen::Vector3d dir =
         Eigen::Vector3d(std::stod(row.at("dx")), std::stod(row.at("dy")), 0).normalized();
-    auto w = make(
-        [&](IcubWorld& world) { world.add_object(cube_at(Eigen::Vector3d(-0.45, 0.2, -0.03))); });
+    ObjectSpec cube = cube_at(Eigen::Vector3d(-0.45, 0.2, -0.03));
+    cube.mass = std::stod(row.at("mass"));
+    auto w = make([&](IcubWorld& world) { world.add_object(cube); });
     // Lower the palm to cube height, then put the cube ahead of it.
     const double cube_z = w->table_top() + 0.02;
     move_hand(*w, Eigen::Vector3d(0, 0, (cube_z - w->hand_pose().translation().z()) / 2.0), 2.0);

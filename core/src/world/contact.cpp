@@ -63,9 +63,18 @@ Vec3 ContactModel::sphere_center(const SimTK::State& state, int sphere) const {
          robot_[sphere].center;
 }
 
+double ContactModel::scale(int a, int b) const {
+  double mass = SimTK::Infinity;
+  for (int i : {a, b})
+    if (i >= 0 && bodies_[i].dynamic) mass = std::min(mass, bodies_[i].mass);
+  return std::isfinite(mass) ? mass / params_.reference_mass : 1.0;
+}
+
 void ContactModel::finish(ContactPoint& c, const Vec3& v_rel, double mu) const {
   const double vn = ~v_rel * c.normal;
-  c.normal_force = std::max(0.0, params_.stiffness * c.depth - params_.damping * vn);
+  const double s = scale(c.object, c.other_kind == ContactPoint::Other::Object ? c.other : -1);
+  c.stiffness = s * params_.stiffness;
+  c.normal_force = std::max(0.0, c.stiffness * c.depth - s * params_.damping * vn);
   const Vec3 vt = v_rel - vn * c.normal;
   const double speed = vt.norm();
   c.force = c.normal_force * c.normal -

@@ -19,9 +19,13 @@
 
 namespace hebbsim::world {
 
+// Stiffness and damping are for a body of reference_mass and scale with the (lighter)
+// moving body's mass, so that every object has the same contact frequencies: stable at
+// the step whatever its mass, with the same sink depth at rest (about 0.05 mm).
 struct ContactParams {
   double stiffness = 5000;            // N/m
   double damping = 10;                // N s/m
+  double reference_mass = 0.1;        // kg
   double transition_velocity = 0.01;  // m/s
 };
 
@@ -39,6 +43,7 @@ struct Body {
   SimTK::Vec3 half{0.02, 0.02, 0.02};  // box half extents; sphere: x = radius
   double friction = 0.5;
   bool dynamic = false;  // a free Simbody body; otherwise fixed at `pose`
+  double mass = 0;       // kg, dynamic bodies
   SimTK::MobilizedBodyIndex body;
   SimTK::Transform pose;  // fixed objects only
 };
@@ -58,6 +63,7 @@ struct ContactPoint {
   SimTK::Vec3 normal;       // unit, from the other towards `object`
   double depth = 0;         // m
   double normal_force = 0;  // N, >= 0
+  double stiffness = 0;     // N/m, of this contact (see ContactParams)
   SimTK::Vec3 force;        // on `object` (the other gets -force), ground frame
 };
 
@@ -107,6 +113,8 @@ class ContactModel {
   static SimTK::Vec3 velocity_at(const Kin& k, const SimTK::Vec3& p);
   // Fill depth_rate-dependent force fields of `c` from the relative velocity.
   void finish(ContactPoint& c, const SimTK::Vec3& v_rel, double mu) const;
+  // Stiffness scale of a contact of body `a` with body `b` (-1: robot, table, floor).
+  double scale(int a, int b) const;
   void planes(const SimTK::State& state, int index, std::vector<ContactPoint>& out) const;
   void sphere_against(const SimTK::Vec3& center, double radius, const Kin& sphere_kin, int index,
                       const Kin& kin, ContactPoint::Other kind, int other, double mu,

@@ -240,8 +240,8 @@ void IcubWorld::build() {
   table.y_max = scene_.table.center.y() + 0.5 * scene_.table.size.y();
   table.friction = scene_.table.friction;
   contact_ = std::make_unique<ContactModel>(
-      matter_, ContactParams{ph.stiffness, ph.damping, ph.transition_velocity}, table,
-      scene_.floor.z, scene_.table.friction);
+      matter_, ContactParams{ph.stiffness, ph.damping, ph.reference_mass, ph.transition_velocity},
+      table, scene_.floor.z, scene_.table.friction);
 
   std::vector<RobotSphere> spheres;
   for (const scene::Part& part : scene_.parts) {
@@ -266,6 +266,7 @@ void IcubWorld::build() {
                                            : to_simtk(Eigen::Vector3d(0.5 * o.spec.size));
     b.friction = o.spec.friction;
     b.dynamic = !o.spec.fixed;
+    b.mass = o.spec.mass;
     if (b.dynamic) {
       o.mobod = SimTK::MobilizedBody::Free(matter_.updGround(), Transform(),
                                            SimTK::Body::Rigid(object_mass(o.spec)), Transform());
@@ -354,14 +355,14 @@ std::vector<double> IcubWorld::guarded_rates(double h) const {
   // into the table or an object than the depth at which its contact force reaches the
   // limit. Each sphere near or in contact gives a half-space g.u <= b in joint-velocity
   // space (g: the sphere's approach speed per joint rate; b: the depth left over h).
-  const double max_depth = scene_.physics.arm_force_limit / contact_->stiffness();
+  const double limit = scene_.physics.arm_force_limit;
   struct HalfSpace {
     Eigen::VectorXd g;
     double b;
   };
   std::vector<HalfSpace> limits;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> axes;  // joint axes, when first needed
-  auto add = [&](int sphere, const Vec3& point, const Vec3& into, double depth) {
+  auto add = [&](int sphere, const Vec3& point, const Vec3& into, double depth, double max_depth) {
     const std::vector<int>& chain = body_chain_.at(contact_->robot()[sphere].body);
     Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<long>(joints_.size()));
     if (axes.empty())
@@ -373,10 +374,12 @@ std::vector<double> IcubWorld::guarded_rates(double h) const {
   std::vector<ContactPoint> points;
   contact_->evaluate(s, points);
   for (const ContactPoint& c : points)
-    if (c.other_kind == ContactPoint::Other::Robot) add(c.other, c.point, c.normal, c.depth);
+    if (c.other_kind == ContactPoint::Other::Robot)
+      add(c.other, c.point, c.normal, c.depth, limit / c.stiffness);
   std::vector<RobotTableContact> table;
   contact_->robot_on_table(s, kGuardMargin, table);
-  for (const RobotTableContact& c : table) add(c.sphere, c.point, Vec3(0, 0, -1), c.depth);
+  for (const RobotTableContact& c : table)
+    add(c.sphere, c.point, Vec3(0, 0, -1), c.depth, limit / contact_->stiffness());
   if (limits.empty()) return rates;
 
   Eigen::Map<Eigen::VectorXd> u(rates.data(), static_cast<long>(rates.size()));

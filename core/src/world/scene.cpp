@@ -93,9 +93,12 @@ Physics parse_physics(const Node& n) {
     throw ConfigError(n.where(), "physics.guard_period must be at least physics.step");
   if (const Node* v = n.find("gravity")) p.gravity = vec3(*v);
   if (const Node* c = n.find("contact")) {
-    check_keys(*c, "physics.contact", {"stiffness", "damping", "transition_velocity"});
+    check_keys(*c, "physics.contact",
+               {"stiffness", "damping", "reference_mass", "transition_velocity"});
     if (const Node* v = c->find("stiffness")) p.stiffness = positive(*v, "contact stiffness");
     if (const Node* v = c->find("damping")) p.damping = positive(*v, "contact damping", true);
+    if (const Node* v = c->find("reference_mass"))
+      p.reference_mass = positive(*v, "contact reference_mass");
     if (const Node* v = c->find("transition_velocity"))
       p.transition_velocity = positive(*v, "contact transition_velocity");
   }

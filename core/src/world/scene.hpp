@@ -54,7 +54,7 @@ struct Physics {
   double step = 0.001;
   double guard_period = 0.002;
   Eigen::Vector3d gravity{0, 0, -9.81};
-  double stiffness = 5000, damping = 10, transition_velocity = 0.01;
+  double stiffness = 5000, damping = 10, reference_mass = 0.1, transition_velocity = 0.01;
   double arm_force_limit = 8;
   double max_speed = 5;
 };
