@@ -192,8 +192,7 @@ void IcubWorld::build() {
   std::map<std::string, MobilizedBodyIndex> body_of;
   body_of["ground"] = SimTK::GroundIndex;
   std::map<MobilizedBodyIndex, std::vector<int>> joints_moving;  // body -> joints, base first
-  for (int c = 0; c < static_cast<int>(scene_.chains.size()); ++c) {
-    const scene::Chain& chain = scene_.chains[c];
+  for (const scene::Chain& chain : scene_.chains) {
     Eigen::Isometry3d prefix(scene_.base);  // base and welded links, into the first joint's parent
     SimTK::MobilizedBody* parent = &matter_.updGround();
     Eigen::Isometry3d parent_ref = Eigen::Isometry3d::Identity();
@@ -210,7 +209,6 @@ void IcubWorld::build() {
       SimTK::Body::Rigid body(mass_properties(l.mass, l.com, l.inertia, ref));
       Joint& joint = joints_[j];
       joint.name = l.joint;
-      joint.chain = c;
       joint.lower = l.lower;
       joint.upper = l.upper;
       joint.mobod =

@@ -72,7 +72,6 @@ class IcubWorld : public SimWorld {
  private:
   struct Joint {
     std::string name;
-    int chain = 0;  // index in scene_.chains
     double lower = 0, upper = 0;
     SimTK::MobilizedBody::Pin mobod;
     SimTK::Motion::Steady motion;

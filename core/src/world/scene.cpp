@@ -113,7 +113,6 @@ DhLink parse_link(const Node& n, const std::set<std::string>& known_joints) {
              {"joint", "a", "d", "alpha", "offset", "fixed", "limits", "mass", "com", "inertia"},
              {"joint", "a", "d", "alpha", "offset"});
   DhLink l;
-  l.where = n.where();
   l.joint = n.at("joint").text();
   l.a = n.at("a").as_double();
   l.d = n.at("d").as_double();
@@ -156,7 +155,6 @@ Part parse_part(const Node& n, const ColorTable& colors, const std::set<std::str
              {"link", "shape", "center", "size", "from", "to", "radius", "color", "contact"},
              {"link", "shape", "color"});
   Part p;
-  p.where = n.where();
   p.link = n.at("link").text();
   if (!links.count(p.link)) {
     std::vector<std::string> names(links.begin(), links.end());

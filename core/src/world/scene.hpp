@@ -22,7 +22,6 @@ struct DhLink {
   double mass = 0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      // root frame, reference posture
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();  // principal moments about the com
-  Location where;
 };
 
 struct Chain {
@@ -41,7 +40,6 @@ struct Part {
   double radius = 0;
   Rgba rgba{1, 1, 1, 1};
   std::string contact;  // contact name ("palm", ...); empty: visual only
-  Location where;
 };
 
 struct Camera {
