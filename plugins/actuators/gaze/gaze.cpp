@@ -103,4 +103,4 @@ class Gaze : public hebbsim::Plugin {
 }  // namespace
 
 HEBBSIM_PLUGIN(Gaze, Actuator, "gaze",
-               "turns the neck so that the left hand stays near the image centre")
+               "turns the neck and eyes so that the left hand stays near the image centre")
