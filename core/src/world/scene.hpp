@@ -22,7 +22,6 @@ struct DhLink {
   double mass = 0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      // root frame, reference posture
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();  // principal moments about the com
-  Location where;
 };
 
 struct Chain {
@@ -41,7 +40,6 @@ struct Part {
   double radius = 0;
   Rgba rgba{1, 1, 1, 1};
   std::string contact;  // contact name ("palm", ...); empty: visual only
-  Location where;
 };
 
 struct Camera {
@@ -54,7 +52,7 @@ struct Physics {
   double step = 0.001;
   double guard_period = 0.002;
   Eigen::Vector3d gravity{0, 0, -9.81};
-  double stiffness = 5000, damping = 10, transition_velocity = 0.01;
+  double stiffness = 5000, damping = 10, reference_mass = 0.1, transition_velocity = 0.01;
   double arm_force_limit = 8;
   double max_speed = 5;
 };
