@@ -12,6 +12,8 @@ target_include_directories(hebbsim_core
 target_compile_options(hebbsim_core PRIVATE -Wall -Wextra)
 target_compile_definitions(hebbsim_core PRIVATE
   HEBBSIM_VERSION="${PROJECT_VERSION}"
+  HEBBSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HEBBSIM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hebbsim"
   HEBBSIM_BUILD_PLUGIN_DIR="${HEBBSIM_PLUGIN_OUTPUT_DIR}"
   HEBBSIM_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/hebbsim/plugins")
 target_link_libraries(hebbsim_core

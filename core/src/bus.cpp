@@ -8,22 +8,28 @@ void Bus::publish(const std::string& name, Signal signal) {
     throw std::invalid_argument("signal '" + name + "': " + std::to_string(signal.values.size()) +
                                 " values for " + std::to_string(signal.channels.size()) +
                                 " channels");
+  pending_values_.erase(name);  // a publish after a set() wins
   pending_[name] = std::move(signal);
 }
 
 void Bus::set(const std::string& name, const std::vector<double>& values) {
-  auto it = pending_.find(name);
-  if (it == pending_.end()) {
-    auto cur = current_.find(name);
-    if (cur == current_.end())
-      throw std::invalid_argument("signal '" + name + "' was never published");
-    it = pending_.emplace(name, cur->second).first;
+  // Only the values travel: channel lists (names, ranges) are copied once, at publish.
+  size_t channels = 0;
+  if (auto it = pending_.find(name); it != pending_.end()) {
+    channels = it->second.channels.size();
+  } else if (auto cur = current_.find(name); cur != current_.end()) {
+    channels = cur->second.channels.size();
+  } else {
+    throw std::invalid_argument("signal '" + name + "' was never published");
   }
-  if (values.size() != it->second.channels.size())
-    throw std::invalid_argument("signal '" + name + "': " + std::to_string(values.size()) +
-                                " values for " + std::to_string(it->second.channels.size()) +
-                                " channels");
-  it->second.values = values;
+  if (values.size() != channels)
+    throw std::invalid_argument("signal '" + name + "': " + std::to_string(values.size()) + " values for " +
+                                std::to_string(channels) + " channels");
+  if (auto it = pending_.find(name); it != pending_.end()) {
+    it->second.values = values;
+  } else {
+    pending_values_[name] = values;
+  }
 }
 
 bool Bus::has(const std::string& name) const { return current_.count(name) > 0; }
@@ -49,12 +55,15 @@ std::vector<std::string> Bus::names() const {
 
 void Bus::commit() {
   for (auto& [n, s] : pending_) current_[n] = std::move(s);
+  for (auto& [n, v] : pending_values_) current_[n].values.swap(v);
   pending_.clear();
+  pending_values_.clear();
 }
 
 void Bus::clear() {
   current_.clear();
   pending_.clear();
+  pending_values_.clear();
 }
 
 }  // namespace hebbsim

@@ -44,7 +44,8 @@ class Bus {
 
  private:
   std::map<std::string, Signal> current_;
-  std::map<std::string, Signal> pending_;
+  std::map<std::string, Signal> pending_;                     // published this phase
+  std::map<std::string, std::vector<double>> pending_values_;  // set() on committed signals
 };
 
 // Signal names the core and the bundled plugins agree on.

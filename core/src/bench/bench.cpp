@@ -1,6 +1,10 @@
 #include "bench/bench.hpp"
 
 #include <chrono>
+#include <stdexcept>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
 
 namespace hebbsim {
 
@@ -9,6 +13,7 @@ Figures bench_config();
 Figures bench_physics();
 Figures bench_network();
 Figures bench_render();
+Figures bench_closed_loop();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
@@ -17,7 +22,28 @@ std::vector<Benchmark> builtin_benchmarks() {
       {"network", "predictive Hebbian network at the paper's size: steps/s, sparse vs dense", bench_network},
       {"render", "render the left eye (320x240) and count its pixels (frames/s, one core)",
        bench_render},
+      {"closed-loop", "condition 1 shortened to 10 attempts: simulated s per CPU s, everything on",
+       bench_closed_loop},
   };
+}
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+std::string data_file(const std::string& relative) {
+  std::vector<std::string> roots;
+  if (const char* env = std::getenv("HEBBSIM_DATA_DIR")) roots.push_back(env);
+  roots.push_back(HEBBSIM_SOURCE_DIR);
+  roots.push_back(HEBBSIM_INSTALL_DATA_DIR);
+  for (const auto& root : roots) {
+    const std::filesystem::path p = std::filesystem::path(root) / relative;
+    if (std::filesystem::exists(p)) return p.string();
+  }
+  throw std::runtime_error("cannot find " + relative + " under $HEBBSIM_DATA_DIR, " HEBBSIM_SOURCE_DIR
+                           " or " HEBBSIM_INSTALL_DATA_DIR);
 }
 
 double seconds_now() {

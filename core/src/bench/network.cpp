@@ -93,16 +93,6 @@ void NetworkBench::step() {
   ctx_.mutable_attempt().time_s += 0.05;
 }
 
-namespace {
-
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-}  // namespace
-
 NetworkRate network_steps_per_s(const NetworkBenchOptions& options, double min_seconds) {
   NetworkBench bench(options);
   for (int i = 0; i < 20; ++i) bench.step();  // warm up (caches, first allocations)

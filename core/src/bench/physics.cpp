@@ -15,12 +15,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 // The palm's Cartesian velocity over the scenario: down to cube height, forward through
 // the cube, then a sideways sweep.
 Eigen::Vector3d palm_velocity(double t, const World& world) {
@@ -32,13 +26,7 @@ Eigen::Vector3d palm_velocity(double t, const World& world) {
 
 }  // namespace
 
-std::string default_scene_file() {
-  if (const char* env = std::getenv("HEBBSIM_SCENE")) return env;
-  const std::filesystem::path here(__FILE__);  // core/src/bench/physics.cpp
-  return (here.parent_path().parent_path().parent_path().parent_path() / "scenes" /
-          "icub_table.yaml")
-      .string();
-}
+std::string default_scene_file() { return data_file("scenes/icub_table.yaml"); }
 
 std::unique_ptr<SimWorld> make_physics_bench_world(const std::string& scene_file) {
   std::unique_ptr<SimWorld> world = make_world(scene_file);
