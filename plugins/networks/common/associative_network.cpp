@@ -71,9 +71,10 @@ std::vector<ParamSpec> AssociativeNetwork::parameters(Rule rule) {
       {"hypothesis_tau", ParamType::Double, "60",
        "period tau (s) of the hypothesis pattern mu = lambda*cos(2*pi*t/tau), t = time in the "
        "attempt"},
-      {"eta", ParamType::Double, predictive ? "0.0005" : "0.0001",
+      {"eta", ParamType::Double, predictive ? "0.002" : "0.0001",
        predictive ? "learning rate of Eq. 3. Each step is LMS: stable for 0 < eta*|u|^2 < 2, "
-                    "|u|^2 ~ 1.03 x active populations (~194 at the paper's size, so < 0.0103)"
+                    "|u|^2 ~ 1.03 x active populations (~194 at the paper's size, so < 0.0103; "
+                    "the default gives eta*|u|^2 ~ 0.4)"
                   : "learning rate of the plain Hebbian rule dw = eta*u*e (weights grow "
                     "without bound; the decoded command is scale-free)"},
       {"normalized", ParamType::Bool, "false",
