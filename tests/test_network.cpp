@@ -207,6 +207,26 @@ TEST(Network, PopulationCodeMatchesTable) {
   }
 }
 
+TEST(Network, CodesOverrideTheChannelMetadata) {
+  // The bus says 35 neurons over [-100, 100]; `codes` makes channel c0 11 neurons over
+  // [0, 10] and every other channel of s 5 neurons over [-1, 1].
+  const fs::path dir = fresh_dir("codes");
+  Net net("predictive_hebbian",
+          "{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, load_weights: " +
+              identity_weights(dir, 16) +
+              ", codes: {s: {neurons: 5, min: -1, max: 1, c0: {neurons: 11, min: 0, max: 10}}}}",
+          dir);
+  net.bus().publish("s", channels("c", 2, -100, 100, 35, "deg"));
+  net.bus().publish("teacher.command", channels("j", 1, -1, 1, 16, "u"));
+  net.start();
+  net.begin(false, Actor::Robot);
+  net.bus().set("s", {6.3, -0.2});
+  net.step();
+  const std::vector<double>& a = net.out("activation");
+  for (int k = 0; k < 11; ++k) EXPECT_NEAR(a.at(k), gaussian(6.3, 0, 10, 11, k), 1e-6) << k;
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(a.at(11 + k), gaussian(-0.2, -1, 1, 5, k), 1e-6) << k;
+}
+
 TEST(Network, DelayQueueReadsTheSampleFromExactlyTheDelayAgo) {
   const Table t = read_table("network_delays.csv");
   ASSERT_FALSE(t.rows.empty());
