@@ -28,6 +28,7 @@ PopulationCode::PopulationCode(double min, double max, int neurons)
   sigma_ = (max - min) / (2.0 * neurons);
   spacing_ = neurons > 1 ? (max - min) / (neurons - 1) : 0.0;
   inv_two_sigma2_ = 1.0 / (2.0 * sigma_ * sigma_);
+  ratio_decay_ = std::exp(-2 * spacing_ * spacing_ * inv_two_sigma2_);
 }
 
 template <class Emit>
@@ -37,15 +38,17 @@ void PopulationCode::walk(double value, double cutoff, Emit&& emit) const {
                                     : static_cast<int>(std::lround(std::clamp(
                                           (value - min_) / spacing_, 0.0, neurons_ - 1.0)));
   // Walk out from the nearest centre with the Gaussian's ratio recurrence: with
-  // d = chi_k - mu and spacing h, a_(k+1) / a_k = exp(-(2 d h + h^2) / (2 sigma^2)), and
-  // that ratio itself shrinks by q = exp(-h^2 / sigma^2) per neuron: 4 exp per population, whatever
-  // its size. Activation falls off monotonically on both sides, so stopping at the cutoff is exact.
+  // d = chi_k - mu and spacing h, a_(k+1) / a_k = exp(-(2 d h + h^2) / (2 sigma^2)); that
+  // ratio shrinks by q = exp(-h^2 / sigma^2) per neuron (precomputed), and the first ratio to
+  // the right is q over the first to the left: 2 exp per population, whatever its size.
+  // Activation falls off monotonically on both sides, so stopping at the cutoff is exact.
   const double d0 = centre(nearest) - value;
   const double a0 = std::exp(-d0 * d0 * inv_two_sigma2_);
   if (a0 < cutoff || a0 == 0) return;
   const double h = spacing_;
-  const double q = std::exp(-2 * h * h * inv_two_sigma2_);
-  double a = a0, ratio = std::exp((2 * d0 * h - h * h) * inv_two_sigma2_);
+  const double q = ratio_decay_;
+  const double left_ratio = std::exp((2 * d0 * h - h * h) * inv_two_sigma2_);
+  double a = a0, ratio = left_ratio;
   for (int k = nearest - 1; k >= 0; --k) {
     a *= ratio;
     ratio *= q;
@@ -54,7 +57,8 @@ void PopulationCode::walk(double value, double cutoff, Emit&& emit) const {
   }
   emit(nearest, a0);
   a = a0;
-  ratio = std::exp(-(2 * d0 * h + h * h) * inv_two_sigma2_);
+  // The first ratios on both sides multiply to q (the exponents add to -2 h^2 / (2 sigma^2)).
+  ratio = left_ratio > 0 ? q / left_ratio : std::exp(-(2 * d0 * h + h * h) * inv_two_sigma2_);
   for (int k = nearest + 1; k < neurons_; ++k) {
     a *= ratio;
     ratio *= q;

@@ -48,6 +48,7 @@ class PopulationCode {
   int neurons_ = 1;
   double sigma_ = 0.5, spacing_ = 0;
   double inv_two_sigma2_ = 2;
+  double ratio_decay_ = 1;  // exp(-spacing^2 / sigma^2): how the neighbour ratio shrinks
 };
 
 }  // namespace hebbsim::networks
