@@ -3,6 +3,7 @@
 // Many tests read the afferent code through the prediction network: with weights loaded
 // as an identity matrix, network.activation is the afferent activation itself.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
