@@ -107,13 +107,24 @@ Signal table2_teacher() {
   return s;
 }
 
+fs::path scratch_root() {
+  return fs::temp_directory_path() / ("hebbsim_test_network_" + std::to_string(::getpid()));
+}
+
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("hebbsim_test_network_" + std::to_string(::getpid())) / name;
+  const fs::path dir = scratch_root() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
 }
+
+// Removes this process's scratch directories when the tests are done.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(scratch_root()); }
+};
+const ::testing::Environment* const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 // One network plugin in its own context: publish the input signals on bus(), then start().
 class Net {
