@@ -4,17 +4,16 @@
 // commit after each.
 #pragma once
 
-#include "plugin_loader.hpp"
-
-#include <hebbsim/plugin.hpp>
-
 #include <cstdint>
 #include <functional>
+#include <hebbsim/plugin.hpp>
 #include <map>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "plugin_loader.hpp"
 
 namespace hebbsim::testing {
 
@@ -76,7 +75,8 @@ class Loop {
   }
 
   // Instances are configured in the order added; their kind decides when they step.
-  Plugin& add(const std::string& plugin, const std::string& instance, const std::string& params_yaml) {
+  Plugin& add(const std::string& plugin, const std::string& instance,
+              const std::string& params_yaml) {
     PluginLibrary lib = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(plugin);
     Entry e{lib.kind, lib.create(),
             std::make_unique<LoopContext>(state_, instance, seed_ ^ fnv(instance), rate_hz_)};
@@ -95,8 +95,10 @@ class Loop {
     }
   }
 
-  AttemptOutcome attempt(const std::function<void()>& reset, const std::function<void(double)>& physics,
-                         const std::function<void()>& actuate, double time_limit_s, int watch_object = -1) {
+  AttemptOutcome attempt(const std::function<void()>& reset,
+                         const std::function<void(double)>& physics,
+                         const std::function<void()>& actuate, double time_limit_s,
+                         int watch_object = -1) {
     const std::vector<std::string> tasks = state_.attempt.tasks;
     state_.attempt = AttemptInfo{};
     state_.attempt.tasks = tasks;

@@ -7,12 +7,10 @@
 // the Simbody world answers "does it work physically".
 #pragma once
 
-#include <hebbsim/world.hpp>
-
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
+#include <hebbsim/world.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,13 +28,14 @@ class KinematicWorld : public World {
     names_ = {"shoulder_pitch", "shoulder_roll", "shoulder_yaw", "elbow",
               "wrist_prosup",   "wrist_pitch",   "wrist_yaw",    "neck_pitch",
               "neck_roll",      "neck_yaw",      "eyes_tilt",    "eyes_pan"};
-    const double lim[12][2] = {{-95.5, 5}, {0, 160.8}, {-37, 100}, {5.5, 106}, {-50, 50}, {-65, 10},
-                               {-25, 25},  {-40, 30},  {-70, 60},  {-55, 55},  {-35, 15}, {-50, 50}};
+    const double lim[12][2] = {{-95.5, 5}, {0, 160.8}, {-37, 100}, {5.5, 106},
+                               {-50, 50},  {-65, 10},  {-25, 25},  {-40, 30},
+                               {-70, 60},  {-55, 55},  {-35, 15},  {-50, 50}};
     for (auto& l : lim) limits_.push_back({deg(l[0]), deg(l[1])});
     angles_.assign(12, 0.0);
     velocities_.assign(12, 0.0);
-    initial_ = {deg(-5), deg(12), deg(7), deg(95), deg(-15), deg(-50), deg(10),
-                deg(-35), 0,       deg(10), 0,      0};
+    initial_ = {deg(-5), deg(12),  deg(7), deg(95), deg(-15), deg(-50),
+                deg(10), deg(-35), 0,      deg(10), 0,        0};
     // The palm and finger boxes in the palm frame (x along the fingers): points 1 cm apart.
     add_hand_points("palm", {-0.021, 0, 0.014}, {0.075, 0.056, 0.028});
     add_hand_points("finger", {0.045, 0, 0.010}, {0.057, 0.056, 0.020});
@@ -45,7 +44,7 @@ class KinematicWorld : public World {
 
   // ---- Test controls ----
   double table_top_z = -0.05;
-  std::vector<double> initial_;  // the posture reset() returns to (rad)
+  std::vector<double> initial_;         // the posture reset() returns to (rad)
   std::vector<Contact> extra_contacts;  // reported by contacts() besides the computed ones
   std::vector<Object> objects;
 
@@ -122,7 +121,8 @@ class KinematicWorld : public World {
       if (!o.spec.collides) continue;
       for (const auto& [link, points] : hand_points_) {
         bool touching = false;
-        for (const Eigen::Vector3d& p : points) touching = touching || distance(o, hand * p) < kPointRadius + 1e-3;
+        for (const Eigen::Vector3d& p : points)
+          touching = touching || distance(o, hand * p) < kPointRadius + 1e-3;
         if (touching) out.push_back({static_cast<int>(i), link, 1.0});
       }
     }
@@ -142,15 +142,18 @@ class KinematicWorld : public World {
   static constexpr double kPointRadius = 0.006;
   static double deg(double d) { return d * M_PI / 180; }
 
-  void add_hand_points(const std::string& link, const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
+  void add_hand_points(const std::string& link, const Eigen::Vector3d& centre,
+                       const Eigen::Vector3d& size) {
     std::vector<Eigen::Vector3d> points;
     const Eigen::Vector3d inner = size - Eigen::Vector3d::Constant(2 * kPointRadius);
     Eigen::Vector3i n;
-    for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>(std::ceil(inner[k] / 0.01)) + 1);
+    for (int k = 0; k < 3; ++k)
+      n[k] = std::max(1, static_cast<int>(std::ceil(inner[k] / 0.01)) + 1);
     for (int a = 0; a < n[0]; ++a)
       for (int b = 0; b < n[1]; ++b)
         for (int c = 0; c < n[2]; ++c) {
-          Eigen::Vector3d f(n[0] > 1 ? double(a) / (n[0] - 1) - 0.5 : 0, n[1] > 1 ? double(b) / (n[1] - 1) - 0.5 : 0,
+          Eigen::Vector3d f(n[0] > 1 ? double(a) / (n[0] - 1) - 0.5 : 0,
+                            n[1] > 1 ? double(b) / (n[1] - 1) - 0.5 : 0,
                             n[2] > 1 ? double(c) / (n[2] - 1) - 0.5 : 0);
           points.push_back(centre + inner.cwiseProduct(f));
         }
@@ -160,9 +163,9 @@ class KinematicWorld : public World {
   // Base, then the frame after each DH row (3 torso rows held at 0, then the 7 arm rows).
   static std::vector<Eigen::Isometry3d> chain(const std::vector<double>& q) {
     static const double dh[10][4] = {
-        {0.032, 0, 90, 0},       {0, -0.0055, 90, -90},    {0.0233647, -0.1433, -90, 105},
-        {0, 0.10774, -90, 90},   {0, 0, 90, -90},          {0.015, 0.15228, -90, 75},
-        {-0.015, 0, 90, 0},      {0, 0.1413, 90, -90},     {0, 0, 90, 90},
+        {0.032, 0, 90, 0},       {0, -0.0055, 90, -90}, {0.0233647, -0.1433, -90, 105},
+        {0, 0.10774, -90, 90},   {0, 0, 90, -90},       {0.015, 0.15228, -90, 75},
+        {-0.015, 0, 90, 0},      {0, 0.1413, 90, -90},  {0, 0, 90, 90},
         {0.0625, -0.02598, 0, 0}};
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.linear() << 0, -1, 0, 0, 0, -1, 1, 0, 0;

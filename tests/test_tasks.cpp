@@ -1,16 +1,16 @@
 // Task plugins without physics: judgement on hand-placed cubes (tasks_judgement.csv),
 // bad parameters (tasks_bad_params.csv), two-button contacts, randomisation ranges,
 // balanced targets, hypotheses, determinism and parking when a phase does not run a task.
-#include "csv_table.hpp"
-#include "kinematic_world.hpp"
-#include "plugin_loader.hpp"
-#include "standalone_context.hpp"
-
 #include <gtest/gtest.h>
 
 #include <map>
 #include <memory>
 #include <set>
+
+#include "csv_table.hpp"
+#include "kinematic_world.hpp"
+#include "plugin_loader.hpp"
+#include "standalone_context.hpp"
 
 namespace hebbsim::testing {
 namespace {
@@ -76,7 +76,8 @@ TEST_P(Judgement, CubePlacedByHand) {
   TaskUnderTest t("object_pushing", "{choice: cycle}");
   for (int i = 0; i <= row.integer("target"); ++i) t.begin();  // cycle: 0 = left, 1 = right
   ASSERT_EQ(t.annotation("target"), row.integer("target") == 0 ? "left" : "right");
-  t.world.set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(row.num("x"), row.num("y"), row.num("z"))));
+  t.world.set_object_pose(
+      0, Eigen::Isometry3d(Eigen::Translation3d(row.num("x"), row.num("y"), row.num("z"))));
   t.ctx.mutable_attempt().stopped = row.integer("stopped") != 0;
   t.step(10);  // 0.5 s: long enough for a stopped, resting cube to count as at rest
   const std::string outcome = row.str("outcome");
@@ -84,15 +85,16 @@ TEST_P(Judgement, CubePlacedByHand) {
     EXPECT_FALSE(t.ctx.ended) << "line " << row.line() << ": ended with " << t.ctx.reason_;
   } else {
     ASSERT_TRUE(t.ctx.ended) << "line " << row.line();
-    EXPECT_EQ(t.ctx.success_, outcome == "success") << "line " << row.line() << ": " << t.ctx.reason_;
+    EXPECT_EQ(t.ctx.success_, outcome == "success")
+        << "line " << row.line() << ": " << t.ctx.reason_;
     EXPECT_NE(t.ctx.reason_.find(row.str("reason")), std::string::npos) << t.ctx.reason_;
     EXPECT_FALSE(t.annotation("end_x").empty());
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Rows, Judgement,
-                         ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_judgement.csv")),
-                         [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
+INSTANTIATE_TEST_SUITE_P(
+    Rows, Judgement, ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_judgement.csv")),
+    [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
 
 class BadParams : public ::testing::TestWithParam<CsvRow> {};
 
@@ -110,9 +112,9 @@ TEST_P(BadParams, FailAtTheKey) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Rows, BadParams,
-                         ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_bad_params.csv")),
-                         [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
+INSTANTIATE_TEST_SUITE_P(
+    Rows, BadParams, ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_bad_params.csv")),
+    [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
 
 TEST(Tasks, UnknownTaskNamesTheNearestOne) {
   try {
@@ -167,7 +169,8 @@ TEST(ObjectPushing, TargetsAreGreenFlatVisualOnlyMarkers) {
   }
   EXPECT_EQ(t.world.objects[0].spec.size, Eigen::Vector3d::Constant(0.04));
   EXPECT_GT(t.world.objects[0].spec.rgba[0], 0.9f);
-  const double distance = (t.world.objects[1].pose.translation() - t.world.objects[2].pose.translation()).norm();
+  const double distance =
+      (t.world.objects[1].pose.translation() - t.world.objects[2].pose.translation()).norm();
   EXPECT_GT(distance, 0.06) << "targets distinct";
 }
 

@@ -1,13 +1,13 @@
 // The scripted teacher on its own: what it publishes (Table II layout), that it stays
 // within the limits, that its seed decides everything, that it keeps commanding while the
 // robot acts (the network's RMSE is computed against it), and its parameter checks.
-#include "closed_loop.hpp"
-#include "kinematic_world.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
+
+#include "closed_loop.hpp"
+#include "kinematic_world.hpp"
 
 namespace hebbsim::testing {
 namespace {
@@ -15,7 +15,8 @@ namespace {
 using Commands = std::vector<std::vector<double>>;
 
 // One object_pushing attempt with the teacher acting (or not: `apply` false), its commands.
-Commands demonstrate(std::uint64_t seed, bool apply, Actor actor = Actor::Teacher, int attempts = 1) {
+Commands demonstrate(std::uint64_t seed, bool apply, Actor actor = Actor::Teacher,
+                     int attempts = 1) {
   KinematicWorld world;
   Loop loop(world, seed);
   loop.add("object_pushing", "task", "{}");

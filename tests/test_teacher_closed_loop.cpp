@@ -1,16 +1,16 @@
 // The scripted teacher alone succeeds at every task (tests/tables/tasks_closed_loop.csv),
 // closed loop through the kinematic world or the Simbody world (column `world`).
 // HEBBSIM_ATTEMPTS=200 runs the full count; HEBBSIM_TRACE=1 prints every tick.
-#include "closed_loop.hpp"
-#include "csv_table.hpp"
-#include "kinematic_world.hpp"
-#include "sim_world.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <iostream>
 #include <map>
+
+#include "closed_loop.hpp"
+#include "csv_table.hpp"
+#include "kinematic_world.hpp"
+#include "sim_world.hpp"
 
 namespace hebbsim::testing {
 namespace {
@@ -62,8 +62,8 @@ Figures run_row(const CsvRow& row, int attempts) {
   auto physics = [&](double dt) { simbody ? simbody->step(dt) : kinematic->step(dt); };
   Figures f;
   for (int i = 0; i < attempts; ++i) {
-    AttemptOutcome out = loop.attempt(reset, physics, [&] { apply_arm_command(*world, loop.state().bus); },
-                                      30.0, watch);
+    AttemptOutcome out = loop.attempt(
+        reset, physics, [&] { apply_arm_command(*world, loop.state().bus); }, 30.0, watch);
     ++f.attempts;
     f.successes += out.success;
     f.duration += out.duration_s;
@@ -99,9 +99,10 @@ TEST_P(TeacherClosedLoop, SucceedsAlmostAlways) {
   EXPECT_EQ(f.targets.size(), 2u) << "both targets must come up";
 }
 
-INSTANTIATE_TEST_SUITE_P(Rows, TeacherClosedLoop,
-                         ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_closed_loop.csv")),
-                         [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
+INSTANTIATE_TEST_SUITE_P(
+    Rows, TeacherClosedLoop,
+    ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_closed_loop.csv")),
+    [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
 
 }  // namespace
 }  // namespace hebbsim::testing

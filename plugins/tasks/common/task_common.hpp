@@ -3,15 +3,13 @@
 // and the task.goal signal the scripted teacher reads.
 #pragma once
 
-#include <hebbsim/plugin.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <hebbsim/plugin.hpp>
 #include <numeric>
 #include <random>
 #include <string>
@@ -39,7 +37,8 @@ inline std::vector<ParamSpec> table_parameters() {
        "centre [x, y] of the table top in the root frame (m); must match the scene"},
       {"table_size", ParamType::Doubles, "[0.40, 0.70]",
        "extent [along x, along y] of the table top (m); must match the scene"},
-      {"table_top_z", ParamType::Double, "-0.05", "height of the table top (m); must match the scene"},
+      {"table_top_z", ParamType::Double, "-0.05",
+       "height of the table top (m); must match the scene"},
   };
 }
 
@@ -71,7 +70,8 @@ inline int uniform_index(std::mt19937_64& rng, int n) {
   const std::uint64_t range = static_cast<std::uint64_t>(n);
   const std::uint64_t limit = UINT64_MAX - UINT64_MAX % range;
   std::uint64_t r;
-  do r = rng(); while (r >= limit);
+  do r = rng();
+  while (r >= limit);
   return static_cast<int>(r % range);
 }
 
@@ -94,9 +94,12 @@ class VariantChooser {
 
   int next(std::mt19937_64& rng) {
     switch (mode_) {
-      case Mode::Random: return uniform_index(rng, n_);
-      case Mode::Cycle: return count_++ % n_;
-      case Mode::Balanced: break;
+      case Mode::Random:
+        return uniform_index(rng, n_);
+      case Mode::Cycle:
+        return count_++ % n_;
+      case Mode::Balanced:
+        break;
     }
     if (block_.empty()) {
       block_.resize(n_);
@@ -151,20 +154,26 @@ enum Action { kPush = 0, kPress = 1 };
 enum Index {
   kAction = 0,  // Action
   kObject,      // world object id: the cube to push, the sphere to press
-  kObjectX, kObjectY, kObjectZ,  // its centre now (m)
-  kObjectSize,                   // cube edge or sphere diameter (m)
-  kTargetX, kTargetY, kTargetZ,  // where the object's centre must go (push), or = object
-  kTargetHalfX, kTargetHalfY,    // half extents of the success area (push), or 0
-  kAvoidX, kAvoidY, kAvoidZ,     // the red button, or the nearest wrong target; NaN if none
+  kObjectX,
+  kObjectY,
+  kObjectZ,     // its centre now (m)
+  kObjectSize,  // cube edge or sphere diameter (m)
+  kTargetX,
+  kTargetY,
+  kTargetZ,  // where the object's centre must go (push), or = object
+  kTargetHalfX,
+  kTargetHalfY,  // half extents of the success area (push), or 0
+  kAvoidX,
+  kAvoidY,
+  kAvoidZ,  // the red button, or the nearest wrong target; NaN if none
   kCount
 };
 
 inline Signal make_signal() {
-  static const char* names[kCount] = {"action",        "object",        "object_x",
-                                      "object_y",      "object_z",      "object_size",
-                                      "target_x",      "target_y",      "target_z",
-                                      "target_half_x", "target_half_y", "avoid_x",
-                                      "avoid_y",       "avoid_z"};
+  static const char* names[kCount] = {"action",   "object",        "object_x",      "object_y",
+                                      "object_z", "object_size",   "target_x",      "target_y",
+                                      "target_z", "target_half_x", "target_half_y", "avoid_x",
+                                      "avoid_y",  "avoid_z"};
   Signal s;
   for (int i = 0; i < kCount; ++i) {
     Channel c;
@@ -209,8 +218,6 @@ inline Eigen::Isometry3d translation(const Eigen::Vector3d& p) {
 
 // Where a task that the phase does not run puts its objects: far below the floor, out of
 // every camera's sight; each object `slot` apart so parked objects never touch.
-inline Eigen::Isometry3d parked(int slot) {
-  return translation({0.0, 0.5 * slot, -20.0});
-}
+inline Eigen::Isometry3d parked(int slot) { return translation({0.0, 0.5 * slot, -20.0}); }
 
 }  // namespace hebbsim::tasks

@@ -3,13 +3,12 @@
 // far side of the table. Success: the cube's centre inside the target's area; the cube
 // in another target's area, off the table, still outside when the robot stopped and the
 // cube came to rest, or the time limit: failure.
-#include "../common/task_common.hpp"
-
-#include <hebbsim/plugin.hpp>
-
 #include <cmath>
+#include <hebbsim/plugin.hpp>
 #include <string>
 #include <vector>
+
+#include "../common/task_common.hpp"
 
 namespace hebbsim::tasks {
 
@@ -66,7 +65,8 @@ class ObjectPushing : public Plugin {
 
     const Node& targets = params.node("targets");
     if (!targets.is_map() || targets.entries().empty())
-      throw ConfigError(targets.where(), "targets must be a map name -> [x, y] with at least one entry");
+      throw ConfigError(targets.where(),
+                        "targets must be a map name -> [x, y] with at least one entry");
     for (const auto& [name, value] : targets.entries()) {
       Eigen::Vector2d t = read_xy(value, "target '" + name + "'");
       if (!table_.contains(t, 0) || !table_.contains(t + target_half_, 0) ||
@@ -176,7 +176,8 @@ class ObjectPushing : public Plugin {
 
   // Just above the table top, so the renderer never fights over the same depth.
   Eigen::Isometry3d marker_pose(size_t i) const {
-    return translation({targets_[i].x(), targets_[i].y(), table_.top_z + kMarkerThickness / 2 + 0.0005});
+    return translation(
+        {targets_[i].x(), targets_[i].y(), table_.top_z + kMarkerThickness / 2 + 0.0005});
   }
   Eigen::Vector3d on_table(const Eigen::Vector2d& xy) const {
     return {xy.x(), xy.y(), table_.top_z + cube_size_ / 2};

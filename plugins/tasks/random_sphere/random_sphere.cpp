@@ -1,12 +1,11 @@
 // Random sphere (paper §IV.D.2): a red sphere at a random place in a square on the floor
 // in front of the robot, moved at every attempt. A visual distractor only: it never
 // collides and never decides an attempt; it runs beside the main task as its own instance.
-#include "../common/task_common.hpp"
-
 #include <hebbsim/plugin.hpp>
-
 #include <string>
 #include <vector>
+
+#include "../common/task_common.hpp"
 
 namespace hebbsim::tasks {
 

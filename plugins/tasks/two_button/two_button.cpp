@@ -2,14 +2,13 @@
 // two fixed places; which place holds the green one is random per attempt. Success: a
 // pressing link (the palm) touches the green sphere; failure: any part of the robot
 // touches the red one, the robot stopped first, or the time limit.
-#include "../common/task_common.hpp"
-
-#include <hebbsim/plugin.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <hebbsim/plugin.hpp>
 #include <string>
 #include <vector>
+
+#include "../common/task_common.hpp"
 
 namespace hebbsim::tasks {
 
@@ -52,9 +51,9 @@ class TwoButton : public Plugin {
       if (!table_.contains(p, radius_))
         throw ConfigError(value.where(), "place '" + name + "': the sphere is not on the table");
       if (!places_.empty() && (p - places_[0]).norm() < 2 * radius_ + kMinGap)
-        throw ConfigError(value.where(), "place '" + name + "' is too close to '" + place_names_[0] +
-                                             "': the spheres need " + metres(kMinGap) +
-                                             " m between them");
+        throw ConfigError(value.where(), "place '" + name + "' is too close to '" +
+                                             place_names_[0] + "': the spheres need " +
+                                             metres(kMinGap) + " m between them");
       place_names_.push_back(name);
       places_.push_back(p);
     }

@@ -5,17 +5,15 @@
 // joint velocities through the hand Jacobian (damped least squares, Table II limits).
 // Every attempt it varies speed, path, timing and adds smooth noise, all from its seed. It
 // never knows when the robot will take over and keeps publishing its best guess throughout.
-#include "../../tasks/common/task_common.hpp"
-
-#include <hebbsim/plugin.hpp>
-
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <hebbsim/plugin.hpp>
 #include <string>
 #include <vector>
+
+#include "../../tasks/common/task_common.hpp"
 
 namespace hebbsim::teachers {
 
@@ -160,8 +158,8 @@ class Scripted : public Plugin {
     velocity_ += a * (wanted - velocity_);
     const double decay = std::exp(-dt / noise_tau_);
     for (int k = 0; k < 3; ++k)
-      noise_state_[k] = decay * noise_state_[k] +
-                        noise_ * std::sqrt(1 - decay * decay) * gaussian(ctx.rng());
+      noise_state_[k] =
+          decay * noise_state_[k] + noise_ * std::sqrt(1 - decay * decay) * gaussian(ctx.rng());
     Eigen::Vector3d v = velocity_;
     if (wanted.norm() > 1e-6) v += noise_state_;  // no tremor while deliberately still
 
@@ -186,7 +184,8 @@ class Scripted : public Plugin {
   }
 
   // Velocity towards a point: full speed far away, slowing in the last centimetres.
-  Eigen::Vector3d towards(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double speed) const {
+  Eigen::Vector3d towards(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                          double speed) const {
     Eigen::Vector3d d = to - from;
     double n = d.norm();
     if (n < 1e-9) return Eigen::Vector3d::Zero();
@@ -209,7 +208,8 @@ class Scripted : public Plugin {
       return Eigen::Vector3d::Zero();
     }
     // Aim for the nearest point well inside the area, as a person would: the shortest push.
-    Eigen::Vector2d aim = cube.head<2>().cwiseMax(target - 0.5 * area).cwiseMin(target + 0.5 * area);
+    Eigen::Vector2d aim =
+        cube.head<2>().cwiseMax(target - 0.5 * area).cwiseMin(target + 0.5 * area);
     // ... on the side away from another target the cube must not end up in.
     const Eigen::Vector2d avoid(g[goal::kAvoidX], g[goal::kAvoidY]);
     if (avoid.allFinite()) {
@@ -220,8 +220,8 @@ class Scripted : public Plugin {
     const Eigen::Vector2d to_target = aim - cube.head<2>();
     const double remaining = to_target.norm();
     if (phase_ == Phase::Done) enter(Phase::Approach, t);  // it slid out again
-    const Eigen::Vector2d u = remaining > 1e-6 ? Eigen::Vector2d(to_target / remaining)
-                                               : Eigen::Vector2d(-1, 0);
+    const Eigen::Vector2d u =
+        remaining > 1e-6 ? Eigen::Vector2d(to_target / remaining) : Eigen::Vector2d(-1, 0);
     const Eigen::Vector2d side(-u.y(), u.x());
     const double z_push = cube.z() + push_height_ + height_offset_;
     const double contact = half + contact_offset_;  // push point to cube centre, touching
@@ -247,7 +247,8 @@ class Scripted : public Plugin {
     }
     if (phase_ == Phase::Align) {
       // A moment behind the cube, lining up, as a person settles before pushing.
-      if (t - phase_since_ < pause_now_) return towards(hand, {pre.x(), pre.y(), z_push}, speed_now_);
+      if (t - phase_since_ < pause_now_)
+        return towards(hand, {pre.x(), pre.y(), z_push}, speed_now_);
       enter(Phase::Push, t);
     }
     // Push: along the line to the target, steering the hand back onto the line through the
@@ -264,12 +265,16 @@ class Scripted : public Plugin {
     const Eigen::Vector3d above =
         sphere + Eigen::Vector3d(side_offset_ * 0.3, side_offset_ * 0.3, r + lift_);
     if (phase_ == Phase::Approach) {
-      if ((hand - above).norm() < 0.012) enter(Phase::Align, t);
-      else return towards(hand, above, speed_now_);
+      if ((hand - above).norm() < 0.012)
+        enter(Phase::Align, t);
+      else
+        return towards(hand, above, speed_now_);
     }
     if (phase_ == Phase::Align) {
-      if (t - phase_since_ >= pause_now_) enter(Phase::Push, t);
-      else return towards(hand, above, speed_now_);
+      if (t - phase_since_ >= pause_now_)
+        enter(Phase::Push, t);
+      else
+        return towards(hand, above, speed_now_);
     }
     const Eigen::Vector3d pressed = sphere + Eigen::Vector3d(0, 0, r - press_depth_);
     return towards(hand, pressed, press_speed_now_);
