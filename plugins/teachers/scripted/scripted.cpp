@@ -24,7 +24,7 @@ class Scripted : public Plugin {
  public:
   static std::vector<ParamSpec> parameters() {
     return {
-        {"speed", ParamType::Double, "0.03", "typical hand speed when moving freely (m/s)"},
+        {"speed", ParamType::Double, "0.04", "typical hand speed when moving freely (m/s)"},
         {"push_speed", ParamType::Double, "0.015", "typical hand speed while pushing (m/s)"},
         {"press_speed", ParamType::Double, "0.02", "typical speed coming down on a sphere (m/s)"},
         {"variation", ParamType::Double, "0.2",
