@@ -22,7 +22,7 @@ class ObjectPushing : public Plugin {
         {"cube_size", ParamType::Double, "0.04", "edge of the red cube (m)"},
         {"cube_mass", ParamType::Double, "0.1", "kg"},
         {"cube_friction", ParamType::Double, "0.5", "friction coefficient of the cube"},
-        {"targets", ParamType::Any, "{left: [-0.38, -0.27], right: [-0.40, -0.195]}",
+        {"targets", ParamType::Any, "{left: [-0.38, -0.28], right: [-0.40, -0.195]}",
          "map name -> [x, y] centre of each target (m), in the order of the task.hypotheses "
          "channels"},
         {"target_size", ParamType::Doubles, "[0.07, 0.07]",
