@@ -221,9 +221,9 @@ TEST(RandomSphere, InTheSquareOnTheFloorVisualOnly) {
   for (int i = 0; i < 50; ++i) {
     t.begin();
     const Eigen::Vector3d p = t.world.object_pose(0).translation();
-    EXPECT_LE(std::abs(p.x() + 0.80), 0.2);
-    EXPECT_LE(std::abs(p.y() + 0.10), 0.2);
-    EXPECT_NEAR(p.z(), -0.60 + 0.05, 1e-12);
+    EXPECT_LE(std::abs(p.x() + 1.30), 0.2);
+    EXPECT_LE(std::abs(p.y() + 0.15), 0.2);
+    EXPECT_NEAR(p.z(), -0.60 + 0.06, 1e-12);
     xs.insert(p.x());
     t.step(5);
     EXPECT_FALSE(t.ctx.ended) << "a distractor never ends an attempt";

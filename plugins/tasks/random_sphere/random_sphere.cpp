@@ -1,5 +1,7 @@
 // Random sphere (paper §IV.D.2): a red sphere at a random place in a square on the floor
-// in front of the robot, moved at every attempt. A visual distractor only: it never
+// in front of the robot, moved at every attempt. The default square lies beyond the floor
+// that the table hides from the left eye (about x > -1.1 m), so the sphere shows in the
+// upper part of the image, as in the paper. A visual distractor only: it never
 // collides and never decides an attempt; it runs beside the main task as its own instance.
 #include <hebbsim/plugin.hpp>
 #include <string>
@@ -13,11 +15,11 @@ class RandomSphere : public Plugin {
  public:
   static std::vector<ParamSpec> parameters() {
     return {
-        {"square_center", ParamType::Doubles, "[-0.80, -0.10]",
+        {"square_center", ParamType::Doubles, "[-1.30, -0.15]",
          "centre [x, y] of the square on the floor (m)"},
         {"square_size", ParamType::Double, "0.4", "side of the square (m)"},
         {"floor_z", ParamType::Double, "-0.60", "height of the floor (m); must match the scene"},
-        {"radius", ParamType::Double, "0.05", "sphere radius (m)"},
+        {"radius", ParamType::Double, "0.06", "sphere radius (m)"},
         {"rgba", ParamType::Doubles, "[1, 0, 0, 1]", "colour"},
     };
   }
