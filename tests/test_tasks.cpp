@@ -69,52 +69,45 @@ struct TaskUnderTest {
   }
 };
 
-class Judgement : public ::testing::TestWithParam<CsvRow> {};
-
-TEST_P(Judgement, CubePlacedByHand) {
-  const CsvRow& row = GetParam();
-  TaskUnderTest t("object_pushing", "{choice: cycle}");
-  for (int i = 0; i <= row.integer("target"); ++i) t.begin();  // cycle: 0 = left, 1 = right
-  ASSERT_EQ(t.annotation("target"), row.integer("target") == 0 ? "left" : "right");
-  t.world.set_object_pose(
-      0, Eigen::Isometry3d(Eigen::Translation3d(row.num("x"), row.num("y"), row.num("z"))));
-  t.ctx.mutable_attempt().stopped = row.integer("stopped") != 0;
-  t.step(10);  // 0.5 s: long enough for a stopped, resting cube to count as at rest
-  const std::string outcome = row.str("outcome");
-  if (outcome == "none") {
-    EXPECT_FALSE(t.ctx.ended) << "line " << row.line() << ": ended with " << t.ctx.reason_;
-  } else {
-    ASSERT_TRUE(t.ctx.ended) << "line " << row.line();
-    EXPECT_EQ(t.ctx.success_, outcome == "success")
-        << "line " << row.line() << ": " << t.ctx.reason_;
-    EXPECT_NE(t.ctx.reason_.find(row.str("reason")), std::string::npos) << t.ctx.reason_;
-    EXPECT_FALSE(t.annotation("end_x").empty());
+// One test over all rows (each row its own trace): one process instead of one per row.
+TEST(ObjectPushing, JudgesHandPlacedCubes) {
+  for (const CsvRow& row : read_table(HEBBSIM_TEST_TABLES "/tasks_judgement.csv")) {
+    SCOPED_TRACE(row.str("name"));
+    TaskUnderTest t("object_pushing", "{choice: cycle}");
+    for (int i = 0; i <= row.integer("target"); ++i) t.begin();  // cycle: 0 = left, 1 = right
+    EXPECT_EQ(t.annotation("target"), row.integer("target") == 0 ? "left" : "right");
+    t.world.set_object_pose(
+        0, Eigen::Isometry3d(Eigen::Translation3d(row.num("x"), row.num("y"), row.num("z"))));
+    t.ctx.mutable_attempt().stopped = row.integer("stopped") != 0;
+    t.step(10);  // 0.5 s: long enough for a stopped, resting cube to count as at rest
+    const std::string outcome = row.str("outcome");
+    if (outcome == "none") {
+      EXPECT_FALSE(t.ctx.ended) << "line " << row.line() << ": ended with " << t.ctx.reason_;
+    } else {
+      EXPECT_TRUE(t.ctx.ended) << "line " << row.line();
+      EXPECT_EQ(t.ctx.success_, outcome == "success")
+          << "line " << row.line() << ": " << t.ctx.reason_;
+      EXPECT_NE(t.ctx.reason_.find(row.str("reason")), std::string::npos) << t.ctx.reason_;
+      EXPECT_FALSE(t.annotation("end_x").empty());
+    }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Rows, Judgement, ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_judgement.csv")),
-    [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
-
-class BadParams : public ::testing::TestWithParam<CsvRow> {};
-
-TEST_P(BadParams, FailAtTheKey) {
-  const CsvRow& row = GetParam();
-  const std::string plugin = row.str("plugin");
-  try {
-    TaskUnderTest t(plugin, unsemicolon(row.str("params")));
-    t.plugin->start(t.ctx);
-    FAIL() << "line " << row.line() << ": no error";
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(plugin + ".yaml:" + row.str("where")), std::string::npos) << what;
-    EXPECT_NE(what.find(unsemicolon(row.str("message"))), std::string::npos) << what;
+TEST(Tasks, BadParametersFailAtTheKey) {
+  for (const CsvRow& row : read_table(HEBBSIM_TEST_TABLES "/tasks_bad_params.csv")) {
+    SCOPED_TRACE(row.str("name"));
+    const std::string plugin = row.str("plugin");
+    try {
+      TaskUnderTest t(plugin, unsemicolon(row.str("params")));
+      t.plugin->start(t.ctx);
+      ADD_FAILURE() << "line " << row.line() << ": no error";
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(plugin + ".yaml:" + row.str("where")), std::string::npos) << what;
+      EXPECT_NE(what.find(unsemicolon(row.str("message"))), std::string::npos) << what;
+    }
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(
-    Rows, BadParams, ::testing::ValuesIn(read_table(HEBBSIM_TEST_TABLES "/tasks_bad_params.csv")),
-    [](const ::testing::TestParamInfo<CsvRow>& info) { return info.param.str("name"); });
 
 TEST(Tasks, UnknownTaskNamesTheNearestOne) {
   try {
