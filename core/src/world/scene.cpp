@@ -93,9 +93,12 @@ Physics parse_physics(const Node& n) {
     throw ConfigError(n.where(), "physics.guard_period must be at least physics.step");
   if (const Node* v = n.find("gravity")) p.gravity = vec3(*v);
   if (const Node* c = n.find("contact")) {
-    check_keys(*c, "physics.contact", {"stiffness", "damping", "transition_velocity"});
+    check_keys(*c, "physics.contact",
+               {"stiffness", "damping", "reference_mass", "transition_velocity"});
     if (const Node* v = c->find("stiffness")) p.stiffness = positive(*v, "contact stiffness");
     if (const Node* v = c->find("damping")) p.damping = positive(*v, "contact damping", true);
+    if (const Node* v = c->find("reference_mass"))
+      p.reference_mass = positive(*v, "contact reference_mass");
     if (const Node* v = c->find("transition_velocity"))
       p.transition_velocity = positive(*v, "contact transition_velocity");
   }
@@ -110,7 +113,6 @@ DhLink parse_link(const Node& n, const std::set<std::string>& known_joints) {
              {"joint", "a", "d", "alpha", "offset", "fixed", "limits", "mass", "com", "inertia"},
              {"joint", "a", "d", "alpha", "offset"});
   DhLink l;
-  l.where = n.where();
   l.joint = n.at("joint").text();
   l.a = n.at("a").as_double();
   l.d = n.at("d").as_double();
@@ -153,7 +155,6 @@ Part parse_part(const Node& n, const ColorTable& colors, const std::set<std::str
              {"link", "shape", "center", "size", "from", "to", "radius", "color", "contact"},
              {"link", "shape", "color"});
   Part p;
-  p.where = n.where();
   p.link = n.at("link").text();
   if (!links.count(p.link)) {
     std::vector<std::string> names(links.begin(), links.end());
