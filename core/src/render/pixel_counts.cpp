@@ -1,12 +1,11 @@
 #include "render/pixel_counts.hpp"
 
-#include "render/image_cv.hpp"
-
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "render/image_cv.hpp"
 
 namespace hebbsim {
 
@@ -42,8 +41,8 @@ std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& larg
       for (int col = 0; col < grid->cols; ++col) {
         Region region;
         region.small = is_small;
-        region.name = std::string(is_small ? "small_" : "large_") +
-                      std::to_string(row * grid->cols + col);
+        region.name =
+            std::string(is_small ? "small_" : "large_") + std::to_string(row * grid->cols + col);
         region.x0 = edge(grid->x0, grid->x1, col, grid->cols, width);
         region.x1 = edge(grid->x0, grid->x1, col + 1, grid->cols, width);
         region.y0 = edge(grid->y0, grid->y1, row, grid->rows, height);
@@ -58,15 +57,41 @@ std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& larg
   return regions;
 }
 
+namespace {
+
+// Branch-free form of PixelCounter::classify over pixels [x0, x1) of a row: a pixel is
+// coloured when its largest channel m is at least min_value and beats the middle one; m is
+// then the only maximum. Integer arithmetic, so every clone counts the same; the AVX2 clone
+// vectorises the interleaved RGB loads (baseline x86-64 cannot).
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void count_span(const std::uint8_t* row, int x0, int x1, int min_value, int dominance_64,
+                std::array<int, kColours>& counts) {
+  int red = 0, green = 0, blue = 0;
+  for (int x = x0; x < x1; ++x) {
+    const int r = row[3 * x], g = row[3 * x + 1], b = row[3 * x + 2];
+    const int m = std::max(r, std::max(g, b));
+    const int mid = std::max(std::min(r, g), std::min(std::max(r, g), b));
+    const int coloured = (m >= min_value) & (64 * m > dominance_64 * mid);
+    red += coloured & (r == m);
+    green += coloured & (g == m);
+    blue += coloured & (b == m);
+  }
+  counts[0] += red;
+  counts[1] += green;
+  counts[2] += blue;
+}
+
+}  // namespace
+
 PixelCounter::PixelCounter(std::vector<Region> regions, int width, int height, ColourRule rule)
     : regions_(std::move(regions)), width_(width), height_(height), rule_(rule) {
   if (rule_.min_value < 1 || rule_.min_value > 255)
     throw std::invalid_argument("colour min_value must be in [1, 255]");
-  if (!(rule_.dominance >= 1.0))
-    throw std::invalid_argument("colour dominance must be at least 1");
-  // v > dominance * o  <=>  o < v / dominance: the largest such integer o.
-  for (int v = 0; v < 256; ++v)
-    beaten_below_[v] = static_cast<int>(std::ceil(v / rule_.dominance)) - 1;
+  if (!(rule_.dominance >= 1.0)) throw std::invalid_argument("colour dominance must be at least 1");
+  if (rule_.dominance > 255) throw std::invalid_argument("colour dominance must be at most 255");
+  dominance_64_ = static_cast<int>(std::lround(64 * rule_.dominance));
 
   std::vector<int> xs{0, width_}, ys{0, height_};
   for (const Region& r : regions_) {
@@ -88,6 +113,7 @@ PixelCounter::PixelCounter(std::vector<Region> regions, int width, int height, C
     return cell;
   };
   cell_of_column_ = cells_along(xs, width_);
+  column_edges_ = xs;
   cell_of_row_ = cells_along(ys, height_);
   cell_cols_ = static_cast<int>(xs.size()) - 1;
   const int cell_rows = static_cast<int>(ys.size()) - 1;
@@ -110,9 +136,10 @@ std::vector<std::string> PixelCounter::names() const {
 }
 
 int PixelCounter::classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
-  if (r >= rule_.min_value && g <= beaten_below_[r] && b <= beaten_below_[r]) return 0;
-  if (g >= rule_.min_value && r <= beaten_below_[g] && b <= beaten_below_[g]) return 1;
-  if (b >= rule_.min_value && r <= beaten_below_[b] && g <= beaten_below_[b]) return 2;
+  auto beats = [this](int c, int other) { return 64 * c > dominance_64_ * other; };
+  if (r >= rule_.min_value && beats(r, g) && beats(r, b)) return 0;
+  if (g >= rule_.min_value && beats(g, r) && beats(g, b)) return 1;
+  if (b >= rule_.min_value && beats(b, r) && beats(b, g)) return 2;
   return -1;
 }
 
@@ -120,15 +147,15 @@ void PixelCounter::count(const Image& image, std::vector<double>& counts) const 
   if (image.width != width_ || image.height != height_)
     throw std::invalid_argument("pixel counter set up for " + std::to_string(width_) + "x" +
                                 std::to_string(height_) + ", image is " +
-                                std::to_string(image.width) + "x" +
-                                std::to_string(image.height));
+                                std::to_string(image.width) + "x" + std::to_string(image.height));
   std::fill(cell_counts_.begin(), cell_counts_.end(), std::array<int, kColours>{0, 0, 0});
-  const std::uint8_t* p = image.rgb.data();
+  const int min_value = rule_.min_value, dominance_64 = dominance_64_;
   for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* row = image.rgb.data() + 3 * static_cast<size_t>(y) * width_;
     std::array<int, kColours>* row_cells = &cell_counts_[cell_of_row_[y] * cell_cols_];
-    for (int x = 0; x < width_; ++x, p += 3) {
-      const int colour = classify(p[0], p[1], p[2]);
-      if (colour >= 0) ++row_cells[cell_of_column_[x]][colour];
+    for (int cell = 0; cell < cell_cols_; ++cell) {
+      count_span(row, column_edges_[cell], column_edges_[cell + 1], min_value, dominance_64,
+                 row_cells[cell]);
     }
   }
   counts.assign(size(), 0.0);
@@ -147,7 +174,8 @@ std::vector<ParamSpec> pixel_counter_parameters() {
        "part of the image the small grid covers: x0, y0, x1, y1 in fractions of its size"},
       {"large_grid", ParamType::Doubles, "[5, 2]", "columns and rows of large regions"},
       {"large_area", ParamType::Doubles, "[0, 0, 1, 1]", "part of the image the large grid covers"},
-      {"min_value", ParamType::Int, "50", "a coloured pixel's dominant channel is at least this (0-255)"},
+      {"min_value", ParamType::Int, "50",
+       "a coloured pixel's dominant channel is at least this (0-255)"},
       {"dominance", ParamType::Double, "2.0",
        "a coloured pixel's dominant channel exceeds each other channel this many times"},
   };
@@ -178,7 +206,8 @@ PixelCounter make_pixel_counter(const Params& params, int width, int height) {
   if (min_value < 1 || min_value > 255) params.fail("min_value", "must be in [1, 255]");
   rule.min_value = static_cast<int>(min_value);
   rule.dominance = params.get_double("dominance");
-  if (!(rule.dominance >= 1.0)) params.fail("dominance", "must be at least 1");
+  if (!(rule.dominance >= 1.0 && rule.dominance <= 255))
+    params.fail("dominance", "must be in [1, 255]");
   std::vector<Region> regions;
   try {
     regions = grid_regions(small, large, width, height);
@@ -188,11 +217,21 @@ PixelCounter make_pixel_counter(const Params& params, int width, int height) {
   return PixelCounter(std::move(regions), width, height, rule);
 }
 
+namespace {
+
+// Small text with a dark rim, readable on any background (a red count on the red cube).
+void outlined_text(cv::Mat& view, const std::string& text, cv::Point at, const cv::Scalar& colour) {
+  cv::putText(view, text, at, cv::FONT_HERSHEY_PLAIN, 0.8, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::putText(view, text, at, cv::FONT_HERSHEY_PLAIN, 0.8, colour, 1, cv::LINE_AA);
+}
+
+}  // namespace
+
 Image draw_counters(const Image& image, const PixelCounter& counter,
                     const std::vector<double>& counts, int scale) {
   if (static_cast<int>(counts.size()) != counter.size())
-    throw std::invalid_argument("draw_counters: " + std::to_string(counts.size()) +
-                                " counts for " + std::to_string(counter.size()) + " counters");
+    throw std::invalid_argument("draw_counters: " + std::to_string(counts.size()) + " counts for " +
+                                std::to_string(counter.size()) + " counters");
   cv::Mat view;
   cv::resize(as_mat(image), view, cv::Size(), scale, scale, cv::INTER_NEAREST);
   const cv::Scalar text_colour[kColours] = {{255, 40, 40}, {40, 230, 40}, {70, 110, 255}};
@@ -205,17 +244,21 @@ Image draw_counters(const Image& image, const PixelCounter& counter,
       const cv::Scalar outline = small ? cv::Scalar(255, 230, 0) : cv::Scalar(255, 255, 255);
       cv::rectangle(view, cv::Point(r.x0 * scale, r.y0 * scale),
                     cv::Point(r.x1 * scale - 1, r.y1 * scale - 1), outline, 1);
-      // Small regions label at their top left, large ones at their bottom left.
-      const std::string label = std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1);
-      int y = small ? r.y0 * scale + 12 : r.y1 * scale - 6 - 12 * kColours;
-      cv::putText(view, label, cv::Point(r.x0 * scale + 3, y), cv::FONT_HERSHEY_PLAIN, 0.8,
-                  outline, 1, cv::LINE_AA);
+      // Small regions are labelled at their top left. Large ones at the corner away from
+      // the image centre (top left in the top half, bottom left in the bottom half), which
+      // keeps their labels off the small regions in the default layout.
+      const std::string label =
+          std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1);
+      const bool at_top = small || r.y0 + r.y1 < counter.height();
+      int y = at_top ? r.y0 * scale + 12 : r.y1 * scale - 6 - 12 * kColours;
+      const cv::Point at(r.x0 * scale + 3, y);
+      outlined_text(view, label, at, outline);
       for (int c = 0; c < kColours; ++c) {
         const double n = counts[counter.index(static_cast<Colour>(c), static_cast<int>(i))];
         y += 12;
         if (n <= 0) continue;
-        cv::putText(view, std::to_string(static_cast<long>(n)), cv::Point(r.x0 * scale + 3, y),
-                    cv::FONT_HERSHEY_PLAIN, 0.8, text_colour[c], 1, cv::LINE_AA);
+        outlined_text(view, std::to_string(static_cast<long>(n)), cv::Point(at.x, y),
+                      text_colour[c]);
       }
     }
   }
