@@ -23,6 +23,8 @@ ConfigError::ConfigError(Location where, const std::string& message)
       where_(std::move(where)),
       message_(message) {}
 
+ConfigError::~ConfigError() = default;
+
 Node Node::scalar(std::string text, Location where) {
   Node n;
   n.type_ = Type::Scalar;

@@ -21,6 +21,9 @@ struct Location {
 class ConfigError : public std::runtime_error {
  public:
   ConfigError(Location where, const std::string& message);
+  // Out of line: the vtable lives in libhebbsim, not in the plugin that threw, so the
+  // exception survives the plugin library being unloaded while it is in flight.
+  ~ConfigError() override;
   const Location& where() const { return where_; }
   const std::string& message() const { return message_; }
 

@@ -21,7 +21,7 @@ struct PhysicsRun {
 std::unique_ptr<SimWorld> make_physics_bench_world(const std::string& scene_file);
 // One attempt (reset first); only the physics steps are timed.
 PhysicsRun run_physics_scenario(SimWorld& world, double seconds = 10.0, double control_hz = 20.0);
-// scenes/icub_table.yaml: $HEBBSIM_SCENE if set, else the one in this source tree.
+// scenes/icub_table.yaml, found by data_file() (bench.hpp).
 std::string default_scene_file();
 
 }  // namespace hebbsim
