@@ -11,20 +11,20 @@ using namespace hebbsim::test;
 class BadExperiment : public ::testing::TestWithParam<size_t> {};
 
 TEST_P(BadExperiment, ReportsWhereAndWhat) {
-  static const Table table = read_table(kTables + "/bad_experiments.csv");
-  const size_t row = GetParam();
+  static const std::vector<CsvRow> table = read_table(kTables + "/bad_experiments.csv");
+  const CsvRow& row = table.at(GetParam());
   const std::string dir = kTables + "/experiments/";
-  const std::string file = dir + table.get(row, "file");
-  const std::string where = dir + table.get(row, "error_file") + ":" + table.get(row, "line") +
-                            ":" + table.get(row, "column") + ": error: ";
+  const std::string file = dir + row.str("file");
+  const std::string where =
+      dir + row.str("error_file") + ":" + row.str("line") + ":" + row.str("column") + ": error: ";
   for (const std::string& verb :
        {std::string("validate"), "run --out " + ::testing::TempDir() + "/bad_run"}) {
     Result r = run_hebbsim(verb + " " + file + " --plugin-path " + kTestPlugins);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(where), std::string::npos) << "expected '" << where << "' in:\n"
                                                        << r.output;
-    EXPECT_NE(r.output.find(table.get(row, "fragment")), std::string::npos)
-        << "expected '" << table.get(row, "fragment") << "' in:\n"
+    EXPECT_NE(r.output.find(row.str("fragment")), std::string::npos)
+        << "expected '" << row.str("fragment") << "' in:\n"
         << r.output;
   }
   // Bad input writes nothing.
@@ -34,7 +34,7 @@ TEST_P(BadExperiment, ReportsWhereAndWhat) {
 
 INSTANTIATE_TEST_SUITE_P(
     Table, BadExperiment,
-    ::testing::Range<size_t>(0, read_table(kTables + "/bad_experiments.csv").rows.size()));
+    ::testing::Range<size_t>(0, read_table(kTables + "/bad_experiments.csv").size()));
 
 TEST(Validate, AcceptsAGoodExperiment) {
   Result r =

@@ -13,18 +13,18 @@ using namespace hebbsim;
 using namespace hebbsim::test;
 
 TEST(PluginLoader, RefusesBrokenLibrariesNamingTheFile) {
-  const Table table = read_table(kTables + "/bad_plugins.csv");
-  ASSERT_FALSE(table.rows.empty());
+  const std::vector<CsvRow> table = read_table(kTables + "/bad_plugins.csv");
+  ASSERT_FALSE(table.empty());
   PluginLoader loader({kTestPlugins}, {});
-  for (size_t i = 0; i < table.rows.size(); ++i) {
-    const std::string path = kTestPlugins + "/" + table.get(i, "library");
+  for (const CsvRow& row : table) {
+    const std::string path = kTestPlugins + "/" + row.str("library");
     try {
       loader.open(path);
       ADD_FAILURE() << path << " was accepted";
     } catch (const PluginError& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find(path), std::string::npos) << what;
-      EXPECT_NE(what.find(table.get(i, "fragment")), std::string::npos) << what;
+      EXPECT_NE(what.find(row.str("fragment")), std::string::npos) << what;
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment.hpp"
+#include "report/csv.hpp"
 #include "runner.hpp"
 #include "stats.hpp"
 #include "test_support.hpp"
@@ -52,15 +53,15 @@ TEST(Scheduler, SummaryCountsEveryPhase) {
   ASSERT_EQ(summary["phases"].size(), 2u);
   EXPECT_EQ(summary["phases"][0]["name"], "train");
   EXPECT_EQ(summary["phases"][0]["attempts"], 5);
-  const Table attempts = read_table(out + "/attempts.csv");
-  ASSERT_EQ(attempts.rows.size(), 9u);
+  const CsvTable attempts = CsvTable::read(out + "/attempts.csv");
+  ASSERT_EQ(attempts.rows(), 9u);
   int successes = 0;
-  for (size_t i = 0; i < 5; ++i) successes += std::stoi(attempts.get(i, "success"));
+  for (size_t i = 0; i < 5; ++i) successes += std::stoi(attempts.at(i, "success"));
   EXPECT_EQ(summary["phases"][0]["successes"], successes);
-  EXPECT_EQ(attempts.get(0, "label"), "hello");
+  EXPECT_EQ(attempts.at(0, "label"), "hello");
   // Without a network the robot stops at takeover (1 s), which the log records.
-  EXPECT_EQ(attempts.get(5, "robot_from_s"), "1");
-  EXPECT_EQ(attempts.get(5, "stopped_at_s"), "1");
+  EXPECT_EQ(attempts.at(5, "robot_from_s"), "1");
+  EXPECT_EQ(attempts.at(5, "stopped_at_s"), "1");
   // The resolved config loads again as an experiment.
   Node resolved = load_experiment(out + "/config.resolved.yaml");
   EXPECT_EQ(resolved.at("phases").at("test").at("takeover_s").as_double(), 1.0);
@@ -70,10 +71,10 @@ TEST(Scheduler, StepsAtTheDeclaredRate) {
   // test_task records its step count: at 20 Hz an attempt of d seconds has 20 d steps.
   const std::string out =
       run_to(kTables + "/experiments/good.yaml", ::testing::TempDir() + "/rate");
-  const Table attempts = read_table(out + "/attempts.csv");
-  for (size_t i = 0; i < attempts.rows.size(); ++i) {
-    double d = std::stod(attempts.get(i, "duration_s"));
-    EXPECT_EQ(std::stoi(attempts.get(i, "steps")), static_cast<int>(std::lround(d * 20)))
+  const CsvTable attempts = CsvTable::read(out + "/attempts.csv");
+  for (size_t i = 0; i < attempts.rows(); ++i) {
+    double d = std::stod(attempts.at(i, "duration_s"));
+    EXPECT_EQ(std::stoi(attempts.at(i, "steps")), static_cast<int>(std::lround(d * 20)))
         << "row " << i;
   }
 }

@@ -1,4 +1,5 @@
-// Helpers the tests share: CSV tables, running the hebbsim executable, reading files.
+// Helpers the tests share: running the hebbsim executable, reading files. Test tables:
+// csv_table.hpp; CSV files hebbsim writes: report/csv.hpp (CsvTable).
 #pragma once
 
 #include <array>
@@ -8,41 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "csv_table.hpp"
+
 namespace hebbsim::test {
 
-// A CSV table with a header row; fields may not contain commas (keep tables simple).
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::string get(size_t row, const std::string& column) const {
-    for (size_t c = 0; c < header.size(); ++c)
-      if (header[c] == column) return rows.at(row).at(c);
-    throw std::runtime_error("no column " + column);
-  }
-};
-
-inline Table read_table(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open table " + path);
-  Table t;
-  std::string line;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> out;
-    std::stringstream ss(l);
-    std::string f;
-    while (std::getline(ss, f, ',')) out.push_back(f);
-    if (!l.empty() && l.back() == ',') out.push_back("");
-    return out;
-  };
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (t.header.empty())
-      t.header = split(line);
-    else
-      t.rows.push_back(split(line));
-  }
-  return t;
-}
+using hebbsim::testing::CsvRow;
+using hebbsim::testing::read_table;
 
 inline std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

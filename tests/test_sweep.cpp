@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "report/csv.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -16,13 +17,13 @@ TEST(Sweep, PoolsSeedsAndResumesWithoutRedoingFinishedRuns) {
   Result first = run_hebbsim(cmd);
   ASSERT_EQ(first.exit_code, 0) << first.output;
 
-  const Table results = read_table(out + "/results.csv");
-  EXPECT_EQ(results.rows.size(), 9u);  // 3 conditions x 3 seeds
+  const hebbsim::CsvTable results = hebbsim::CsvTable::read(out + "/results.csv");
+  EXPECT_EQ(results.rows(), 9u);  // 3 conditions x 3 seeds
   int k = 0, n = 0;
-  for (size_t i = 0; i < results.rows.size(); ++i) {
-    if (results.get(i, "condition") != "trained") continue;
-    k += std::stoi(results.get(i, "successes"));
-    n += std::stoi(results.get(i, "attempts"));
+  for (size_t i = 0; i < results.rows(); ++i) {
+    if (results.at(i, "condition") != "trained") continue;
+    k += std::stoi(results.at(i, "successes"));
+    n += std::stoi(results.at(i, "attempts"));
   }
   EXPECT_EQ(n, 15);
   const std::string table = read_file(out + "/table.md");

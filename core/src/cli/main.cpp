@@ -1,8 +1,10 @@
 // hebbsim: run, validate and inspect experiments. See `hebbsim --help`.
+#include <hebbsim/config.hpp>
 #include <iostream>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "plugin_loader.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"hebbsim: predictive Hebbian learning on a simulated iCub, declared in YAML"};
@@ -27,7 +29,19 @@ int main(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? 0 : hebbsim::cli::kExitBadInput;
   }
-  for (auto& [sub, action] : commands)
-    if (sub->parsed()) return action();
+  // Bad input is exit 2 with the message; anything else that stops a command is exit 1.
+  try {
+    for (auto& [sub, action] : commands)
+      if (sub->parsed()) return action();
+  } catch (const hebbsim::ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return hebbsim::cli::kExitBadInput;
+  } catch (const hebbsim::PluginError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return hebbsim::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return hebbsim::cli::kExitFailure;
+  }
   return hebbsim::cli::kExitBadInput;
 }

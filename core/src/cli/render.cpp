@@ -24,23 +24,15 @@ Action add_render(CLI::App& app) {
   return [args]() {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
-    try {
-      if (spec->scene.empty())
-        throw ConfigError({args->file, 0, 0}, "the experiment has no scene to render");
-      RunOptions options;
-      options.out_dir = std::filesystem::temp_directory_path().string();
-      options.progress = false;
-      Session session(*spec, options);
-      session.preview(args->attempt);
-      write_image(args->out, session.world()->render(args->camera));
-      std::cout << "wrote " << args->out << "\n";
-    } catch (const ConfigError& e) {
-      std::cerr << e.what() << "\n";
-      return kExitBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return kExitFailure;
-    }
+    if (spec->scene.empty())
+      throw ConfigError({args->file, 0, 0}, "the experiment has no scene to render");
+    RunOptions options;
+    options.out_dir = std::filesystem::temp_directory_path().string();
+    options.progress = false;
+    Session session(*spec, options);
+    session.preview(args->attempt);
+    write_image(args->out, session.world()->render(args->camera));
+    std::cout << "wrote " << args->out << "\n";
     return 0;
   };
 }

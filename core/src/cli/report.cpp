@@ -14,13 +14,8 @@ Action add_report(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   return [dir]() {
-    try {
-      auto figures = write_report(*dir);
-      std::cout << "wrote " << figures.size() << " figures and " << *dir << "/report/index.html\n";
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return kExitFailure;
-    }
+    auto figures = write_report(*dir);
+    std::cout << "wrote " << figures.size() << " figures and " << *dir << "/report/index.html\n";
     return 0;
   };
 }

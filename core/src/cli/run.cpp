@@ -43,41 +43,33 @@ Action add_run(CLI::App& app) {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
     const std::string out = args->out.empty() ? "out/" + spec->name : args->out;
-    try {
-      fs::create_directories(out);
-      RunOptions options;
-      options.out_dir = out;
-      options.progress = !args->quiet;
-      std::unique_ptr<VideoRecorder> video;
-      if (!args->video.empty()) {
-        if (spec->scene.empty())
-          throw ConfigError({args->file, 0, 0}, "--video needs an experiment with a scene");
-        VideoOptions vo;
-        vo.path = args->video;
-        try {
-          vo.attempts = parse_attempt_list(args->video_attempts);
-        } catch (const std::invalid_argument& e) {
-          throw ConfigError({"<command line: --video-attempts>", 0, 0}, e.what());
-        }
-        video = std::make_unique<VideoRecorder>(vo, pixel_counter_of(*spec), spec->control_hz);
-        options.observers.push_back(video.get());
+    fs::create_directories(out);
+    RunOptions options;
+    options.out_dir = out;
+    options.progress = !args->quiet;
+    std::unique_ptr<VideoRecorder> video;
+    if (!args->video.empty()) {
+      if (spec->scene.empty())
+        throw ConfigError({args->file, 0, 0}, "--video needs an experiment with a scene");
+      VideoOptions vo;
+      vo.path = args->video;
+      try {
+        vo.attempts = parse_attempt_list(args->video_attempts);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError({"<command line: --video-attempts>", 0, 0}, e.what());
       }
-      Session session(*spec, options);  // every check passed: now outputs may be written
-      write_file_atomically(out + "/config.resolved.yaml", spec->config.to_yaml());
-      RunResult result = session.run();
-      for (const auto& p : result.phases)
-        std::cout << fmt::format("{:<20} {:>3}/{:<3} {:6.1f} %\n", p.name, p.successes, p.attempts,
-                                 p.attempts ? 100.0 * p.successes / p.attempts : 0.0);
-      std::cout << fmt::format(
-          "simulated {:.1f} s in {:.1f} s ({:.1f}x real time); outputs in {}\n", result.simulated_s,
-          result.wall_s, result.wall_s > 0 ? result.simulated_s / result.wall_s : 0.0, out);
-    } catch (const ConfigError& e) {
-      std::cerr << e.what() << "\n";
-      return kExitBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return kExitFailure;
+      video = std::make_unique<VideoRecorder>(vo, pixel_counter_of(*spec), spec->control_hz);
+      options.observers.push_back(video.get());
     }
+    Session session(*spec, options);  // every check passed: now outputs may be written
+    write_file_atomically(out + "/config.resolved.yaml", spec->config.to_yaml());
+    RunResult result = session.run();
+    for (const auto& p : result.phases)
+      std::cout << fmt::format("{:<20} {:>3}/{:<3} {:6.1f} %\n", p.name, p.successes, p.attempts,
+                               p.attempts ? 100.0 * p.successes / p.attempts : 0.0);
+    std::cout << fmt::format("simulated {:.1f} s in {:.1f} s ({:.1f}x real time); outputs in {}\n",
+                             result.simulated_s, result.wall_s,
+                             result.wall_s > 0 ? result.simulated_s / result.wall_s : 0.0, out);
     return 0;
   };
 }

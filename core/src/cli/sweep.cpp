@@ -32,26 +32,18 @@ Action add_sweep(CLI::App& app) {
                   "directory searched first for plugins, repeatable");
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
   return [args]() {
-    try {
-      SweepSpec spec = load_sweep(args->file);
-      SweepOptions options;
-      options.out_dir = args->out;
-      options.seeds = args->seeds;
-      options.jobs = args->jobs;
-      options.plugin_paths = args->plugin_paths;
-      options.progress = !args->quiet;
-      options.hebbsim_exe = std::filesystem::read_symlink("/proc/self/exe").string();
-      int failed = run_sweep(spec, options);
-      std::cout << std::ifstream(args->out + "/table.md").rdbuf();
-      if (failed) {
-        std::cerr << failed << " runs failed; see their log.txt under " << args->out << "/runs\n";
-        return kExitFailure;
-      }
-    } catch (const ConfigError& e) {
-      std::cerr << e.what() << "\n";
-      return kExitBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
+    SweepSpec spec = load_sweep(args->file);
+    SweepOptions options;
+    options.out_dir = args->out;
+    options.seeds = args->seeds;
+    options.jobs = args->jobs;
+    options.plugin_paths = args->plugin_paths;
+    options.progress = !args->quiet;
+    options.hebbsim_exe = std::filesystem::read_symlink("/proc/self/exe").string();
+    int failed = run_sweep(spec, options);
+    std::cout << std::ifstream(args->out + "/table.md").rdbuf();
+    if (failed) {
+      std::cerr << failed << " runs failed; see their log.txt under " << args->out << "/runs\n";
       return kExitFailure;
     }
     return 0;

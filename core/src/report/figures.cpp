@@ -103,12 +103,21 @@ plot::Panel weight_panel(const NpyMatrix& w, const nlohmann::json& side, const s
   return p;
 }
 
-// A common colour scale for a figure's heat maps, symmetric around zero.
+// A common colour scale for a figure's heat maps, symmetric around zero, saturating at the
+// 99th percentile of the non-zero magnitudes: a few large weights would wash out the rest.
 void share_scale(std::vector<plot::Panel>& panels) {
-  double m = 1e-12;
+  std::vector<double> magnitudes;
   for (const auto& p : panels)
     for (const auto& row : p.heat.z)
-      for (double v : row) m = std::max(m, std::abs(v));
+      for (double v : row)
+        if (v != 0) magnitudes.push_back(std::abs(v));
+  double m = 1e-12;
+  if (!magnitudes.empty()) {
+    auto at =
+        magnitudes.begin() + static_cast<long>(0.99 * static_cast<double>(magnitudes.size() - 1));
+    std::nth_element(magnitudes.begin(), at, magnitudes.end());
+    m = std::max(m, *at);
+  }
   for (auto& p : panels) p.heat.zmin = -m, p.heat.zmax = m;
 }
 
@@ -251,7 +260,8 @@ std::vector<ReportFigure> figures_weights(const std::string& run, const std::str
       plot::save_figure(f, out + "/" + file);
       made.push_back(
           {file, fmt::format("Fig. {}: learned weights from the arm and neck encoders to the elbow "
-                             "velocity at delay {} s (red positive, blue negative, one scale)",
+                             "velocity at delay {} s (red positive, blue negative; one scale, "
+                             "saturated at the 99th percentile)",
                              delay == delays.front() ? 9 : 10, delay)});
     }
   }
@@ -353,12 +363,13 @@ std::vector<ReportFigure> figures_counters(const std::string& dir, const std::st
   std::vector<std::string> found;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    if (e.path().extension() == ".png" && name.find("counters") != std::string::npos &&
+    if (e.path().extension() == ".png" && name.rfind("pixels_attempt", 0) == 0 &&
         e.path().string().find("/report/") == std::string::npos)
       found.push_back(e.path().string());
   }
   if (found.empty())
-    throw std::runtime_error("no pixel-counter visualisation (*counters*.png) under " + dir);
+    throw std::runtime_error(
+        "no pixel-counter view (pixels_attempt*.png, written by pixel_counters) under " + dir);
   std::sort(found.begin(), found.end());
   std::vector<ReportFigure> made;
   for (size_t i = 0; i < found.size() && i < 3; ++i) {

@@ -24,7 +24,7 @@ ReportFigure figure_weight_growth(const std::string& predictive_run, const std::
                                   const std::string& out);
 // Fig. 15: weights from the two strongest red pixel counters to the shoulder-roll velocity.
 std::vector<ReportFigure> figures_pixel_weights(const std::string& run, const std::string& out);
-// Fig. 16: the counters' visualisations a run wrote (eye images with regions and counts).
+// Fig. 16: the counters' views a run wrote (pixels_attempt*.png: eye image, regions, counts).
 std::vector<ReportFigure> figures_counters(const std::string& dir, const std::string& out);
 
 }  // namespace hebbsim

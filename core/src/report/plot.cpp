@@ -72,12 +72,13 @@ void draw_panel(plstream& pls, const Panel& p) {
       zmin = -std::max(m, 1e-12), zmax = std::max(m, 1e-12);  // symmetric: white is zero
     }
     for (size_t r = 0; r < rows; ++r)
-      for (size_t c = 0; c < cols; ++c) data[c][r] = p.heat.z[r][c];
+      for (size_t c = 0; c < cols; ++c)
+        data[c][r] = std::clamp(p.heat.z[r][c], zmin, zmax);  // saturate
     std::vector<const PLFLT*> ptrs;
     for (const auto& col : data) ptrs.push_back(col.data());
-    pls.image(ptrs.data(), static_cast<PLINT>(cols), static_cast<PLINT>(rows), p.heat.xmin,
-              p.heat.xmax, p.heat.ymin, p.heat.ymax, zmin, zmax, p.heat.xmin, p.heat.xmax,
-              p.heat.ymin, p.heat.ymax);
+    // imagefr, not image: image rescales colours to each panel's own data range.
+    pls.imagefr(ptrs.data(), static_cast<PLINT>(cols), static_cast<PLINT>(rows), p.heat.xmin,
+                p.heat.xmax, p.heat.ymin, p.heat.ymax, zmin, zmax, zmin, zmax, nullptr, nullptr);
   }
   for (const Bar& b : p.bars) {
     PLFLT bx[] = {b.x - p.bar_width / 2, b.x - p.bar_width / 2, b.x + p.bar_width / 2,
@@ -124,7 +125,8 @@ void draw_panel(plstream& pls, const Panel& p) {
   } else {
     pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
   }
-  pls.lab(p.xlabel.c_str(), p.ylabel.c_str(), p.title.c_str());
+  pls.lab(p.xlabel.c_str(), p.ylabel.c_str(), "");
+  pls.mtex("t", 3.4, 0.5, 0.5, p.title.c_str());  // above the axis' exponent label
 
   if (p.legend) {
     std::vector<PLINT> opts, colours, styles, symbol_colours, symbol_numbers;
@@ -174,6 +176,7 @@ void render(const Figure& f, const std::string& device, const std::string& file)
   pls->ssub(f.columns, f.rows);
   pls->init();
   pls->sfont(PL_FCI_SANS, -1, -1);
+  if (f.columns * f.rows > 2) pls->schr(0, 0.8);  // small panels: smaller text
   for (const Panel& p : f.panels) draw_panel(*pls, p);
   pls.reset();  // the destructor finishes the file
   if (!std::filesystem::exists(file)) throw std::runtime_error("PLplot did not write " + file);

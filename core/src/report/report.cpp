@@ -95,6 +95,7 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
       const std::string run = dir + "/runs/" + tstudy + "/" + first_seed;
       const std::string phase = sweep["trajectories"]["phase"].get<std::string>();
       attempt("trajectories", [&] { return figures_trajectories(run, phase, out); });
+      attempt("counters", [&] { return figures_counters(run, out); });
       attempt("weights", [&] { return figures_weights(run, out); });
       const std::string base = sweep["baseline"].get<std::string>();
       if (!base.empty())
@@ -123,10 +124,10 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     table_html = markdown_table_to_html(md.str());
     attempt("trajectories", [&] { return figures_trajectories(dir, test_phase, out); });
     attempt("weights", [&] { return figures_weights(dir, out); });
+    attempt("counters", [&] { return figures_counters(dir, out); });
   } else {
     throw std::runtime_error(dir + " holds neither a sweep (sweep.json) nor a run (summary.json)");
   }
-  attempt("counters", [&] { return figures_counters(dir, out); });
 
   std::ostringstream html;
   html << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>hebbsim report</title>\n"
