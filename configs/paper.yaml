@@ -42,10 +42,10 @@ studies:
     experiment: vision_only.yaml
     conditions:
       vision_only: {phase: test, label: "condition 1, vision input only", paper: 0.90}
-  hebbian:
+  hebbian:                           # training only: the weight-growth figure of the report
     experiment: hebbian.yaml
-    conditions:
-      hebbian: {phase: test, label: "condition 1, plain Hebbian rule (not in the paper)"}
+    set: ["phases.test.attempts=0"]
+    conditions: {}
 report:
   trajectories: {study: d40_nohyp, phase: test}
   pixel_weights: random_sphere
