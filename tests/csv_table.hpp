@@ -20,6 +20,13 @@ class CsvRow {
     if (it == cells_.end()) throw std::out_of_range("no column " + column);
     return it->second;
   }
+  // Prose or YAML in a cell: cells cannot hold commas, so the table writes ';' for them.
+  std::string text(const std::string& column) const {
+    std::string s = str(column);
+    for (char& c : s)
+      if (c == ';') c = ',';
+    return s;
+  }
   double num(const std::string& column) const { return std::stod(str(column)); }
   int integer(const std::string& column) const { return std::stoi(str(column)); }
   // A space-separated list of integers ("" = none).

@@ -23,8 +23,8 @@ TEST_P(BadExperiment, ReportsWhereAndWhat) {
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(where), std::string::npos) << "expected '" << where << "' in:\n"
                                                        << r.output;
-    EXPECT_NE(r.output.find(row.str("fragment")), std::string::npos)
-        << "expected '" << row.str("fragment") << "' in:\n"
+    EXPECT_NE(r.output.find(row.text("fragment")), std::string::npos)
+        << "expected '" << row.text("fragment") << "' in:\n"
         << r.output;
   }
   // Bad input writes nothing.

@@ -15,12 +15,6 @@
 namespace hebbsim::testing {
 namespace {
 
-std::string unsemicolon(std::string s) {
-  for (char& c : s)
-    if (c == ';') c = ',';
-  return s;
-}
-
 // Libraries stay loaded for the whole test program: an exception thrown in a plugin
 // (a ConfigError from configure) may run code of that library after the plugin is gone.
 const PluginLibrary& library(const std::string& name) {
@@ -98,13 +92,13 @@ TEST(Tasks, BadParametersFailAtTheKey) {
     SCOPED_TRACE(row.str("name"));
     const std::string plugin = row.str("plugin");
     try {
-      TaskUnderTest t(plugin, unsemicolon(row.str("params")));
+      TaskUnderTest t(plugin, row.text("params"));
       t.plugin->start(t.ctx);
       ADD_FAILURE() << "line " << row.line() << ": no error";
     } catch (const ConfigError& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find(plugin + ".yaml:" + row.str("where")), std::string::npos) << what;
-      EXPECT_NE(what.find(unsemicolon(row.str("message"))), std::string::npos) << what;
+      EXPECT_NE(what.find(row.text("message")), std::string::npos) << what;
     }
   }
 }

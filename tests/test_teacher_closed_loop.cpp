@@ -15,12 +15,6 @@
 namespace hebbsim::testing {
 namespace {
 
-std::string unsemicolon(std::string s) {
-  for (char& c : s)
-    if (c == ';') c = ',';
-  return s;
-}
-
 struct Figures {
   int successes = 0, attempts = 0;
   double duration = 0, first_motion = 0;
@@ -40,7 +34,7 @@ Figures run_row(const CsvRow& row, int attempts) {
     world = kinematic.get();
   }
   Loop loop(*world, static_cast<std::uint64_t>(row.integer("seed")));
-  loop.add(row.str("task"), "task", unsemicolon(row.str("params")));
+  loop.add(row.str("task"), "task", row.text("params"));
   if (row.integer("sphere")) loop.add("random_sphere", "sphere", "{}");
   loop.add("scripted", "teacher", "{}");
   if (simbody) simbody->build();
