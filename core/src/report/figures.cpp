@@ -125,7 +125,7 @@ void share_scale(std::vector<plot::Panel>& panels) {
 
 ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out) {
   plot::Figure f;
-  f.width = 1400, f.height = 600;
+  f.width = 1500, f.height = 620;
   plot::Panel p;
   p.title = "Success per condition: hebbsim (bars, Wilson 95 %) and the paper (diamonds)";
   p.ylabel = "success (%)";
@@ -144,6 +144,7 @@ ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out)
       p.markers.push_back({double(x), 100 * c["paper"].get<double>(), plot::Red, "paper"});
     std::string name = c["condition"].get<std::string>();
     if (name.rfind("condition", 0) == 0) name = name.substr(9);
+    std::replace(name.begin(), name.end(), '_', ' ');
     p.xticks.push_back(name);
     ++x;
   }

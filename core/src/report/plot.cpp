@@ -119,9 +119,15 @@ void draw_panel(plstream& pls, const Panel& p) {
   pls.col0(Black);
   if (!p.xticks.empty()) {
     pls.box("bc", 0, 0, "bcnstgv", 0, 0);
-    for (size_t i = 0; i < p.xticks.size(); ++i)
-      pls.mtex("b", 1.2, (static_cast<double>(i + 1) - x.lo) / (x.hi - x.lo), 0.5,
+    const bool stagger = std::any_of(p.xticks.begin(), p.xticks.end(),
+                                     [](const std::string& t) { return t.size() > 3; });
+    for (size_t i = 0; i < p.xticks.size(); ++i) {
+      const double disp = stagger && i % 2 ? 2.6 : 1.2;  // long labels on two rows, smaller
+      pls.schr(0, stagger ? 0.75 : 1.0);
+      pls.mtex("b", disp, (static_cast<double>(i + 1) - x.lo) / (x.hi - x.lo), 0.5,
                p.xticks[i].c_str());
+    }
+    pls.schr(0, 1.0);
   } else {
     pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
   }
