@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/network.hpp"
 #include "plugin_loader.hpp"
 #include "standalone_context.hpp"
 
@@ -84,15 +85,6 @@ double gaussian(double value, double min, double max, int neurons, int k) {
   const double sigma = (max - min) / (2.0 * neurons);
   const double centre = neurons == 1 ? 0.5 * (min + max) : min + k * (max - min) / (neurons - 1);
   return std::exp(-(centre - value) * (centre - value) / (2 * sigma * sigma));
-}
-
-Signal channels(const std::string& prefix, int count, double min, double max, int neurons,
-                const std::string& unit) {
-  Signal s;
-  for (int c = 0; c < count; ++c)
-    s.channels.push_back({prefix + std::to_string(c), min, max, neurons, unit});
-  s.values.assign(count, 0.0);
-  return s;
 }
 
 Signal table2_teacher() {
@@ -205,8 +197,8 @@ TEST(Network, PopulationCodeMatchesTable) {
               std::string("{inputs: [s], hypotheses: '', delays: [0], kernel: ") + kernel +
                   ", load_weights: " + identity_weights(dir, neurons) + "}",
               dir);
-      net.bus().publish("s", channels("c", 1, min, max, neurons, "u"));
-      net.bus().publish("teacher.command", channels("j", 1, -1, 1, neurons, "u"));
+      net.bus().publish("s", coded_signal("c", 1, min, max, neurons, "u"));
+      net.bus().publish("teacher.command", coded_signal("j", 1, -1, 1, neurons, "u"));
       net.start();
       net.begin(false, Actor::Robot);
       net.bus().set("s", {value});
@@ -228,8 +220,8 @@ TEST(Network, CodesOverrideTheChannelMetadata) {
               identity_weights(dir, 16) +
               ", codes: {s: {neurons: 5, min: -1, max: 1, c0: {neurons: 11, min: 0, max: 10}}}}",
           dir);
-  net.bus().publish("s", channels("c", 2, -100, 100, 35, "deg"));
-  net.bus().publish("teacher.command", channels("j", 1, -1, 1, 16, "u"));
+  net.bus().publish("s", coded_signal("c", 2, -100, 100, 35, "deg"));
+  net.bus().publish("teacher.command", coded_signal("j", 1, -1, 1, 16, "u"));
   net.start();
   net.begin(false, Actor::Robot);
   net.bus().set("s", {6.3, -0.2});
@@ -253,8 +245,8 @@ TEST(Network, DelayQueueReadsTheSampleFromExactlyTheDelayAgo) {
     params << "{inputs: [s], hypotheses: '', decoder: gaussian, delays: [" << delay
            << "], load_weights: " << identity_weights(dir, 101) << "}";
     Net net("predictive_hebbian", params.str(), dir, rate);
-    net.bus().publish("s", channels("c", 1, -100, 100, 101, "deg"));
-    net.bus().publish("teacher.command", channels("j", 1, -100, 100, 101, "deg"));
+    net.bus().publish("s", coded_signal("c", 1, -100, 100, 101, "deg"));
+    net.bus().publish("teacher.command", coded_signal("j", 1, -100, 100, 101, "deg"));
     net.start();
     // A first attempt fills the queue with other values: nothing may leak into the next.
     net.begin(false, Actor::Robot);
@@ -288,7 +280,7 @@ TEST(Network, OneStepIsLmsForPredictiveAndHebbianForBaseline) {
            << ", kernel: " << t.str(r, "kernel") << ", cutoff: " << cutoff
            << ", normalized: " << t.str(r, "normalized") << "}";
     Net net(plugin, params.str(), fresh_dir("lms"));
-    net.bus().publish("s", channels("c", n_channels, -100, 100, 35, "deg"));
+    net.bus().publish("s", coded_signal("c", n_channels, -100, 100, 35, "deg"));
     net.bus().publish("teacher.command", table2_teacher());
     net.start();
     double norm2 = 0;  // |u|^2 of this input, with the plugin's cutoff
@@ -332,7 +324,7 @@ TEST(Network, PredictionGetsLearnedWeightsEverySyncPeriod) {
   Net net("predictive_hebbian",
           "{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, sync_period: 0.5, eta: 0.01}",
           fresh_dir("sync"));
-  net.bus().publish("s", channels("c", 1, -50, 50, 35, "deg"));
+  net.bus().publish("s", coded_signal("c", 1, -50, 50, 35, "deg"));
   net.bus().publish("teacher.command", table2_teacher());
   net.start();
   double norm2 = 0;
@@ -353,8 +345,8 @@ TEST(Network, LearnsAMappingThatNeedsTheDelayedInput) {
   // alone (x rises and falls through the same values), but of x(t) and x(t - 1.5 s).
   const fs::path dir = fresh_dir("mapping");
   Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', delays: [0, 1.5], eta: 0.2}", dir);
-  net.bus().publish("s", channels("c", 1, -50, 50, 35, "deg"));
-  net.bus().publish("teacher.command", channels("j", 1, -15, 15, 45, "deg/s"));
+  net.bus().publish("s", coded_signal("c", 1, -50, 50, 35, "deg"));
+  net.bus().publish("teacher.command", coded_signal("j", 1, -15, 15, 45, "deg/s"));
   net.start();
   auto run = [&](bool learn, double shift) {
     net.begin(learn);
@@ -392,7 +384,7 @@ TEST(Network, FailedAttemptLeavesTheWeightsExactlyAsBefore) {
     Net net("predictive_hebbian",
             std::string("{inputs: [s], hypotheses: '', eta: 0.05, sync_period: ") + sync + "}",
             dir);
-    net.bus().publish("s", channels("c", 3, -50, 50, 35, "deg"));
+    net.bus().publish("s", coded_signal("c", 3, -50, 50, 35, "deg"));
     net.bus().publish("teacher.command", table2_teacher());
     net.start();
     std::mt19937 rng(3);
@@ -435,7 +427,7 @@ std::vector<float> npy_data(const fs::path& path) {
 TEST(Network, LearnsOnlyWhileTheTeacherActsInALearningPhase) {
   const fs::path dir = fresh_dir("when");
   Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', eta: 0.05}", dir);
-  net.bus().publish("s", channels("c", 2, -50, 50, 35, "deg"));
+  net.bus().publish("s", coded_signal("c", 2, -50, 50, 35, "deg"));
   net.bus().publish("teacher.command", table2_teacher());
   net.start();
   auto attempt = [&](bool learn, double takeover_step) {
@@ -465,7 +457,7 @@ TEST(Network, LearnsOnlyWhileTheTeacherActsInALearningPhase) {
 TEST(Network, WeightMeansPerDelayMatchTheWeightsFile) {
   const fs::path dir = fresh_dir("means");
   Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', eta: 0.01, log_period: 0}", dir);
-  net.bus().publish("s", channels("c", 4, -50, 50, 35, "deg"));
+  net.bus().publish("s", coded_signal("c", 4, -50, 50, 35, "deg"));
   net.bus().publish("teacher.command", table2_teacher());
   net.start();
   net.begin(true);
@@ -506,9 +498,9 @@ TEST(Network, SaveThenLoadIsBitExact) {
   const fs::path dir = fresh_dir("save_load");
   std::vector<double> probe;
   auto setup = [](Net& net) {
-    net.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
-    net.bus().publish("pixels", channels("p", 6, 120, 1600, 20, "px"));
-    net.bus().publish("task.hypotheses", channels("h", 2, 0, 1, 0, ""));
+    net.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+    net.bus().publish("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
+    net.bus().publish("task.hypotheses", coded_signal("h", 2, 0, 1, 0, ""));
     net.bus().publish("teacher.command", table2_teacher());
     net.start();
   };
@@ -556,8 +548,8 @@ TEST(Network, SaveThenLoadIsBitExact) {
   EXPECT_NE(json.str().find("\"delay_s\": 1.5"), std::string::npos);
   EXPECT_NE(json.str().find("\"joint\": \"wrist_yaw\""), std::string::npos);
   Net other("predictive_hebbian", "{delays: [0, 1.5], load_weights: " + saved.string() + "}", dir);
-  other.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
-  other.bus().publish("pixels", channels("p", 6, 120, 1600, 20, "px"));
+  other.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+  other.bus().publish("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
   other.bus().publish("teacher.command", table2_teacher());
   EXPECT_THROW(other.start(), std::runtime_error);
 }
@@ -583,7 +575,7 @@ TEST(Network, StopFiresOnListedActivationPatterns) {
            << t.num(r, "stop_threshold") << ", load_weights: " << (dir / "pattern.npy").string()
            << "}";
     Net net("predictive_hebbian", params.str(), dir);
-    net.bus().publish("bias", channels("b", 1, 0, 2, 1, ""));
+    net.bus().publish("bias", coded_signal("b", 1, 0, 2, 1, ""));
     net.bus().publish("teacher.command", teacher);
     net.start();
     net.begin(false, Actor::Robot);
@@ -605,9 +597,9 @@ TEST(Network, HypothesisNeuronsFollowEq4OnlyWhenGiven) {
     params << "{inputs: [bias], delays: [0], cutoff: 0, hypothesis_tau: " << t.num(r, "tau")
            << ", load_weights: " << identity_weights(dir, 71) << "}";
     Net net("predictive_hebbian", params.str(), dir);
-    net.bus().publish("bias", channels("b", 1, 0, 2, 1, ""));
-    net.bus().publish("task.hypotheses", channels("target_", 2, 0, 1, 0, ""));
-    Signal teacher = channels("j", 1, 0, 2, 1, "deg/s");
+    net.bus().publish("bias", coded_signal("b", 1, 0, 2, 1, ""));
+    net.bus().publish("task.hypotheses", coded_signal("target_", 2, 0, 1, 0, ""));
+    Signal teacher = coded_signal("j", 1, 0, 2, 1, "deg/s");
     teacher.channels.push_back({"h0", -1, 1, 35, ""});
     teacher.channels.push_back({"h1", -1, 1, 35, ""});
     teacher.values.assign(3, 0.0);
@@ -641,8 +633,8 @@ TEST(Network, DecodersRecoverTheCodedValue) {
             std::string("{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, decoder: ") +
                 decoder + ", load_weights: " + identity_weights(dir, 45) + "}",
             dir);
-    net.bus().publish("s", channels("c", 1, -15, 15, 45, "deg/s"));
-    net.bus().publish("teacher.command", channels("j", 1, -15, 15, 45, "deg/s"));
+    net.bus().publish("s", coded_signal("c", 1, -15, 15, 45, "deg/s"));
+    net.bus().publish("teacher.command", coded_signal("j", 1, -15, 15, 45, "deg/s"));
     net.start();
     net.begin(false, Actor::Robot);
     net.bus().set("s", {value});
@@ -668,9 +660,9 @@ TEST(Network, SparseKernelMatchesDenseReferenceAtPaperSize) {
   for (int v = 0; v < 3; ++v) {
     Net net("predictive_hebbian", std::string(variants[v]) + ", eta: 0.002, init_sd: 0.02}",
             fresh_dir("dense"));
-    net.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
-    net.bus().publish("pixels", channels("p", 54, 120, 1600, 20, "px"));
-    net.bus().publish("task.hypotheses", channels("h", 2, 0, 1, 0, ""));
+    net.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+    net.bus().publish("pixels", coded_signal("p", 54, 120, 1600, 20, "px"));
+    net.bus().publish("task.hypotheses", coded_signal("h", 2, 0, 1, 0, ""));
     net.bus().publish("teacher.command", table2_teacher());
     net.start();
     std::mt19937 rng(11);
@@ -717,14 +709,14 @@ TEST(Network, RejectsBadParameters) {
   for (const char* params : cases) {
     SCOPED_TRACE(params);
     Net net("predictive_hebbian", params, dir);
-    net.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
-    net.bus().publish("pixels", channels("p", 6, 120, 1600, 20, "px"));
+    net.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+    net.bus().publish("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
     net.bus().publish("teacher.command", table2_teacher());
     EXPECT_THROW(net.start(), ConfigError);
   }
   Net net("predictive_hebbian", "{codes: {pixels: {nonexistent_channel: {neurons: 3}}}}", dir);
-  net.bus().publish("encoders", channels("e", 8, -100, 100, 35, "deg"));
-  net.bus().publish("pixels", channels("p", 6, 120, 1600, 20, "px"));
+  net.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+  net.bus().publish("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
   net.bus().publish("teacher.command", table2_teacher());
   EXPECT_THROW(net.start(), ConfigError);
 }

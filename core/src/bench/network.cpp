@@ -13,16 +13,16 @@
 
 namespace hebbsim {
 
-namespace {
-
-Signal coded(const std::string& prefix, int count, double min, double max, int neurons,
-             const std::string& unit) {
+Signal coded_signal(const std::string& prefix, int count, double min, double max, int neurons,
+                    const std::string& unit) {
   Signal s;
   for (int c = 0; c < count; ++c)
     s.channels.push_back({prefix + std::to_string(c), min, max, neurons, unit});
   s.values.assign(count, 0.0);
   return s;
 }
+
+namespace {
 
 std::string bench_dir(const NetworkBenchOptions& o) {
   static int counter = 0;  // one directory per fixture, removed by its destructor
@@ -42,12 +42,12 @@ NetworkBench::NetworkBench(const NetworkBenchOptions& o)
                       o.plugin);
   plugin_ = lib.create();
   Bus& bus = ctx_.bus();
-  bus.publish("encoders", coded("encoder", 8, -100, 100, 35, "deg"));
-  bus.publish("pixels", coded("pixels", o.pixel_channels, 120, 1600, 20, "px"));
-  Signal hyp = coded("target", 2, 0, 1, 0, "");
+  bus.publish("encoders", coded_signal("encoder", 8, -100, 100, 35, "deg"));
+  bus.publish("pixels", coded_signal("pixels", o.pixel_channels, 120, 1600, 20, "px"));
+  Signal hyp = coded_signal("target", 2, 0, 1, 0, "");
   hyp.values = {1, 0};
   bus.publish("task.hypotheses", hyp);
-  Signal teacher = coded("joint", 6, -15, 15, 45, "deg/s");
+  Signal teacher = coded_signal("joint", 6, -15, 15, 45, "deg/s");
   for (int j = 3; j < 6; ++j) teacher.channels[j].neurons = 33;  // Table II: 3x45 + 3x33
   bus.publish("teacher.command", teacher);
   bus.commit();

@@ -12,6 +12,11 @@
 
 namespace hebbsim {
 
+// A signal of `count` channels named prefix0, prefix1, ... with one range and population
+// size, all values 0: the synthetic sensors of the network's benchmark and tests.
+Signal coded_signal(const std::string& prefix, int count, double min, double max, int neurons,
+                    const std::string& unit);
+
 struct NetworkBenchOptions {
   std::string plugin = "predictive_hebbian";
   std::string kernel = "sparse";  // or "dense" (the reference implementation)
