@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-# Plugins export one symbol each; everything else stays hidden.
+# Hidden by default: libhebbsim exports its SDK (HEBBSIM_API), a plugin its entry point.
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
@@ -22,7 +22,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)  # Boost.DLL (the plugin loader)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
@@ -49,12 +49,16 @@ if(benchmark_FOUND)
   add_subdirectory(bench)
 endif()
 
-# ---- install: headers, libhebbsim, plugins, CMake package ----
+# ---- install: the SDK (headers, libhebbsim, hebbsim::plugin, CMake package), the
+# runtime and the executable, the plugins ----
 install(DIRECTORY core/include/hebbsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS hebbsim_core hebbsim_cli EXPORT hebbsimTargets
+install(TARGETS hebbsim_sdk hebbsim_plugin EXPORT hebbsimTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hebbsim_runtime hebbsim_cli
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT hebbsimTargets NAMESPACE hebbsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hebbsim)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/hebbsimConfig.cmake.in

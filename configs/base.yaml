@@ -20,6 +20,7 @@ plugins:
   network:
     plugin: predictive_hebbian           # the learning and prediction networks
     params: {inputs: [encoders, pixels], delays: [0, 1.5, 3]}
+  arbiter: {plugin: takeover}            # the teacher acts until takeover_s, then the network
 phases:
   train: {attempts: 40, learn: true}
   test: {attempts: 40, takeover_s: 4}

@@ -1,23 +1,44 @@
-# libhebbsim_core: the framework (config, plugin runtime, scheduler, world, renderer),
-# shared so that plugins and the hebbsim executable use one copy of it.
-file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER core_sources EXCLUDE REGEX "/src/cli/")
+# libhebbsim (target hebbsim::sdk): what plugins link against — configuration, parameters,
+# the bus, the task and vision pieces, the test kit. Hidden visibility: only what
+# core/include/hebbsim/ marks HEBBSIM_API is exported.
+file(GLOB sdk_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/*.cpp)
+list(REMOVE_ITEM sdk_sources ${CMAKE_CURRENT_SOURCE_DIR}/sdk/plugin_entry.cpp)
+add_library(hebbsim_sdk SHARED ${sdk_sources})
+add_library(hebbsim::sdk ALIAS hebbsim_sdk)
+set_target_properties(hebbsim_sdk PROPERTIES OUTPUT_NAME hebbsim EXPORT_NAME sdk
+                                             VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(hebbsim_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(hebbsim_sdk PRIVATE -Wall -Wextra)
+target_link_libraries(hebbsim_sdk PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 
-add_library(hebbsim_core SHARED ${core_sources})
-set_target_properties(hebbsim_core PROPERTIES CXX_VISIBILITY_PRESET default VISIBILITY_INLINES_HIDDEN OFF
-                                              OUTPUT_NAME hebbsim)
-target_include_directories(hebbsim_core
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${Simbody_INCLUDE_DIR})
-target_compile_options(hebbsim_core PRIVATE -Wall -Wextra)
-target_compile_definitions(hebbsim_core PRIVATE
+# hebbsim::plugin: the entry point every plugin library carries (static, one copy each).
+add_library(hebbsim_plugin STATIC ${CMAKE_CURRENT_SOURCE_DIR}/sdk/plugin_entry.cpp)
+add_library(hebbsim::plugin ALIAS hebbsim_plugin)
+set_target_properties(hebbsim_plugin PROPERTIES EXPORT_NAME plugin POSITION_INDEPENDENT_CODE ON)
+target_compile_options(hebbsim_plugin PRIVATE -Wall -Wextra)
+target_link_libraries(hebbsim_plugin PUBLIC hebbsim_sdk)
+
+# libhebbsim_runtime: the simulator (plugin loader, scheduler, Simbody world, OSMesa
+# renderer, videos, report, sweep, benchmarks). The executable and the tests link it;
+# plugins never do.
+file(GLOB_RECURSE runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(FILTER runtime_sources EXCLUDE REGEX "/src/cli/")
+add_library(hebbsim_runtime SHARED ${runtime_sources})
+set_target_properties(hebbsim_runtime PROPERTIES CXX_VISIBILITY_PRESET default
+                                                 VISIBILITY_INLINES_HIDDEN OFF)
+target_include_directories(hebbsim_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                           PRIVATE ${Simbody_INCLUDE_DIR})
+target_compile_options(hebbsim_runtime PRIVATE -Wall -Wextra)
+target_compile_definitions(hebbsim_runtime PRIVATE
   HEBBSIM_VERSION="${PROJECT_VERSION}"
   HEBBSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HEBBSIM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hebbsim"
+  HEBBSIM_BUILD_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
   HEBBSIM_BUILD_PLUGIN_DIR="${HEBBSIM_PLUGIN_OUTPUT_DIR}"
-  HEBBSIM_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/hebbsim/plugins")
-target_link_libraries(hebbsim_core
-  PUBLIC Eigen3::Eigen Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
+  HEBBSIM_INSTALL_PLUGIN_SUBDIR="hebbsim/plugins")
+target_link_libraries(hebbsim_runtime
+  PUBLIC hebbsim_sdk Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
   PRIVATE yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json ${Simbody_LIBRARIES}
           ${OpenCV_LIBS} PkgConfig::OSMesa PkgConfig::PLplot Threads::Threads)
 
@@ -25,7 +46,6 @@ target_link_libraries(hebbsim_core
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(hebbsim_cli ${cli_sources})
 set_target_properties(hebbsim_cli PROPERTIES OUTPUT_NAME hebbsim)
-target_include_directories(hebbsim_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(hebbsim_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(hebbsim_cli PRIVATE HEBBSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(hebbsim_cli PRIVATE hebbsim_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hebbsim_cli PRIVATE hebbsim_runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

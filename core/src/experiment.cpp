@@ -66,7 +66,10 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
     spec.config["seed"] =
         Node::scalar(std::to_string(*options.seed), {"<command line: --seed>", 0, 0});
   }
-  if (const Node* s = c.find("scene"); s && !s->is_null()) spec.scene = resolve_path(*s);
+  if (const Node* s = c.find("scene"); s && !s->is_null()) {
+    spec.scene = resolve_path(*s);
+    spec.config["scene"] = Node::scalar(spec.scene, s->where());
+  }
   if (const Node* p = c.find("physics_hz")) spec.physics_hz = positive(*p, "physics_hz");
   if (const Node* p = c.find("control_hz")) spec.control_hz = positive(*p, "control_hz");
   if (const Node* p = c.find("record_hz")) spec.record_hz = positive(*p, "record_hz");
@@ -77,7 +80,12 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
   if (const Node* paths = c.find("plugin_paths")) {
     if (!paths->is_sequence() && !paths->is_null())
       throw ConfigError(paths->where(), "plugin_paths must be a list of directories");
-    for (const Node& p : paths->items()) spec.plugin_paths.push_back(resolve_path(p));
+    Node absolute = Node::of_type(Node::Type::Sequence, paths->where());
+    for (const Node& p : paths->items()) {
+      spec.plugin_paths.push_back(resolve_path(p));
+      absolute.push_back(Node::scalar(spec.plugin_paths.back(), p.where()));
+    }
+    spec.config["plugin_paths"] = absolute;
   }
 
   PluginLoader loader(options.plugin_paths, spec.plugin_paths);
@@ -94,14 +102,22 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
     inst.name = name;
     inst.where = plugins.key_where(name);
     try {
-      inst.library = loader.find(type.text());
+      inst.type = loader.find(type.text());
     } catch (const PluginError& e) {
       throw ConfigError(type.where(), e.what());
     }
+    for (const std::string& s : loader.scan().shadowed)
+      if (s.rfind("plugin '" + inst.type.name + "' ", 0) == 0) spec.warnings.push_back(s);
     const Node* params = entry.find("params");
-    inst.params = Params(inst.library.parameters,
+    inst.params = Params(inst.type.parameters,
                          params ? *params : Node::of_type(Node::Type::Map, entry.where()),
-                         owner + " (" + inst.library.name + ")");
+                         owner + " (" + inst.type.name + ")");
+    // Paths written relative to their file are absolute in config.resolved.yaml.
+    for (const ParamSpec& ps : inst.type.parameters)
+      if (ps.type == ParamType::Path && inst.params.given(ps.name) &&
+          !inst.params.get_path(ps.name).empty())
+        spec.config["plugins"][name]["params"][ps.name] =
+            Node::scalar(inst.params.get_path(ps.name), inst.params.where(ps.name));
     inst.rate_hz = spec.control_hz;
     if (const Node* r = entry.find("rate_hz")) {
       inst.rate_hz = positive(*r, "rate_hz");
@@ -114,12 +130,12 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
   // Phase order, stable within a kind (the declared order).
   std::stable_sort(spec.plugins.begin(), spec.plugins.end(),
                    [](const PluginInstance& a, const PluginInstance& b) {
-                     return static_cast<int>(a.library.kind) < static_cast<int>(b.library.kind);
+                     return static_cast<int>(a.type.kind) < static_cast<int>(b.type.kind);
                    });
 
   std::vector<std::string> task_names;
   for (const auto& p : spec.plugins)
-    if (p.library.kind == Kind::Task) task_names.push_back(p.name);
+    if (p.type.kind == Kind::Task) task_names.push_back(p.name);
 
   const Node& phases = c.at("phases");
   if (!phases.is_map() || phases.entries().empty())
@@ -130,6 +146,7 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
                owner);
     PhaseSpec ph;
     ph.name = name;
+    ph.where = phases.key_where(name);
     const Node& attempts = p.at("attempts");
     long long n = attempts.as_int();
     if (n < 0) throw ConfigError(attempts.where(), "attempts must be 0 or more");

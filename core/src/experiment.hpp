@@ -13,7 +13,7 @@ namespace hebbsim {
 
 struct PluginInstance {
   std::string name;  // the key under plugins:
-  PluginLibrary library;
+  PluginType type;
   Params params;
   double rate_hz = 0;
   long long period_ticks = 1;  // physics ticks between two steps
@@ -22,6 +22,7 @@ struct PluginInstance {
 
 struct PhaseSpec {
   std::string name;
+  Location where;  // the phase's key in the file
   int attempts = 0;
   bool learn = false;
   double takeover_s = -1;  // < 0: the teacher acts throughout
@@ -41,6 +42,7 @@ struct ExperimentSpec {
   std::vector<std::string> plugin_paths;
   std::vector<PluginInstance> plugins;  // in phase order: actuators, sensors, tasks, ...
   std::vector<PhaseSpec> phases;
+  std::vector<std::string> warnings;  // e.g. a plugin that shadows another of its name
 };
 
 struct LoadOptions {
@@ -49,7 +51,9 @@ struct LoadOptions {
   std::optional<std::uint64_t> seed;      // --seed
 };
 
-// Load, merge and check an experiment. Throws ConfigError (or PluginError).
+// Load, merge and check an experiment. Throws ConfigError (or PluginError). Paths in
+// spec.config (scene, plugin_paths, Path parameters) are made absolute, so that
+// config.resolved.yaml loads again from any directory.
 ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& options);
 
 }  // namespace hebbsim

@@ -3,37 +3,19 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <boost/dll/import.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <filesystem>
-#include <set>
+#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
 
 namespace hebbsim {
 
-const char* to_string(Kind kind) {
-  switch (kind) {
-    case Kind::Actuator:
-      return "actuator";
-    case Kind::Sensor:
-      return "sensor";
-    case Kind::Task:
-      return "task";
-    case Kind::Teacher:
-      return "teacher";
-    case Kind::Network:
-      return "network";
-  }
-  return "?";
-}
-
 namespace {
 
-constexpr const char* kEntry = "hebbsim_plugin_info";
 constexpr const char* kPrefix = "libhebbsim_";
 constexpr const char* kSuffix = ".so";
 
@@ -53,17 +35,36 @@ std::string stdlib_of(const std::string& compiler) {
   return slash == std::string::npos ? compiler : compiler.substr(slash + 3);
 }
 
-std::string plugin_name_of(const fs::path& file) {
-  std::string f = file.filename().string();
-  if (f.rfind(kPrefix, 0) != 0 || f.size() <= std::string(kPrefix).size() + 3) return "";
-  if (f.compare(f.size() - 3, 3, kSuffix) != 0) return "";
-  return f.substr(std::string(kPrefix).size(), f.size() - std::string(kPrefix).size() - 3);
+std::string hex(std::uint64_t v) {
+  std::ostringstream s;
+  s << std::hex << v;
+  return s.str();
+}
+
+// The plugins that come with this hebbsim: the build tree's when this runtime is the build
+// tree's, else the installed ones beside it (wherever the prefix was moved to).
+std::string own_plugin_dir() {
+  boost::dll::fs::error_code ec;
+  const auto here = boost::dll::this_line_location(ec);
+  if (ec) return HEBBSIM_BUILD_PLUGIN_DIR;
+  std::error_code fec;
+  const fs::path dir = fs::weakly_canonical(here.parent_path().string(), fec);
+  if (dir == fs::weakly_canonical(HEBBSIM_BUILD_LIB_DIR, fec)) return HEBBSIM_BUILD_PLUGIN_DIR;
+  return (dir / HEBBSIM_INSTALL_PLUGIN_SUBDIR).string();
 }
 
 }  // namespace
 
-std::shared_ptr<Plugin> PluginLibrary::create() const {
-  Plugin* raw = info->create();
+std::shared_ptr<Plugin> PluginType::create() const {
+  Plugin* raw = nullptr;
+  try {
+    raw = info->create();
+  } catch (const std::exception& e) {
+    throw PluginError("plugin '" + name + "' (" + path + ") failed to create: " + e.what());
+  } catch (...) {
+    throw PluginError("plugin '" + name + "' (" + path + ") failed to create (a non-standard exception)");
+  }
+  if (!raw) throw PluginError("plugin '" + name + "' (" + path + ") created no object");
   auto lib = library;
   auto destroy = info->destroy;
   // The deleter owns a reference to the library: it is unloaded only after the last object.
@@ -79,17 +80,16 @@ PluginLoader::PluginLoader(const std::vector<std::string>& cli,
   for (const auto& d : cli) add(d);
   for (const auto& d : split_path_list(std::getenv("HEBBSIM_PLUGIN_PATH"))) add(d);
   for (const auto& d : experiment) add(d);
-  add(HEBBSIM_BUILD_PLUGIN_DIR);
-  // Installed plugins beside this libhebbsim, wherever the prefix was moved to.
-  boost::dll::fs::error_code ec;
-  auto here = boost::dll::this_line_location(ec);
-  if (!ec) add((here.parent_path() / "hebbsim" / "plugins").string());
-  add(HEBBSIM_INSTALL_PLUGIN_DIR);
+  add(own_plugin_dir());
 }
 
-std::string PluginLoader::file_name(const std::string& name) { return kPrefix + name + kSuffix; }
+bool PluginLoader::is_library_file(const std::string& path) {
+  const std::string f = fs::path(path).filename().string();
+  return f.size() > std::string(kPrefix).size() + 3 && f.rfind(kPrefix, 0) == 0 &&
+         f.compare(f.size() - 3, 3, kSuffix) == 0;
+}
 
-PluginLibrary PluginLoader::open(const std::string& path) const {
+std::vector<PluginType> PluginLoader::open(const std::string& path) const {
   const std::string who = "plugin library '" + path + "'";
   auto lib = std::make_shared<boost::dll::shared_library>();
   boost::dll::fs::error_code ec;
@@ -105,98 +105,120 @@ PluginLibrary PluginLoader::open(const std::string& path) const {
     throw PluginError(who + " cannot be loaded: " + why +
                       " (is it a shared library built for this machine?)");
   }
-  if (!lib->has(kEntry))
-    throw PluginError(who + " has no entry symbol '" + kEntry +
-                      "': it is not a hebbsim plugin, or was built without HEBBSIM_PLUGIN(...)");
-  auto entry = boost::dll::import_alias<const PluginInfo*()>(*lib, kEntry);
-  const PluginInfo* info = entry();
-  if (!info) throw PluginError(who + ": its entry symbol returned no plugin info");
-  // The API version is the first field of every version of PluginInfo: check it first.
+  if (!lib->has(kEntrySymbol))
+    throw PluginError(who + " has no entry symbol '" + kEntrySymbol +
+                      "': it is not a hebbsim plugin library (register a plugin with "
+                      "HEBBSIM_PLUGIN and link hebbsim::plugin)");
+  const LibraryInfo* info = lib->get<const LibraryInfo*()>(kEntrySymbol)();
+  if (!info) throw PluginError(who + ": its entry point returned nothing");
+  // The API version and contract come first in every version of LibraryInfo.
   if (info->api_version != kApiVersion)
     throw PluginError(who + " was built for hebbsim plugin API " +
                       std::to_string(info->api_version) + ", but this hebbsim speaks API " +
                       std::to_string(kApiVersion) + ": rebuild the plugin");
-  if (info->plugin_size != sizeof(Plugin) || info->context_size != sizeof(Context))
-    throw PluginError(who + " disagrees on the size of hebbsim::Plugin/Context (" +
-                      std::to_string(info->plugin_size) + "/" + std::to_string(info->context_size) +
-                      " vs " + std::to_string(sizeof(Plugin)) + "/" +
-                      std::to_string(sizeof(Context)) +
-                      "): built against other headers; rebuild it");
+  if (info->contract != kContract)
+    throw PluginError(who + " was built against other hebbsim headers (contract " +
+                      hex(info->contract) + ", this hebbsim " + hex(kContract) +
+                      "): its virtual functions or structs may differ; rebuild it");
   const std::string ours = HEBBSIM_COMPILER " / " HEBBSIM_STDLIB;
-  if (stdlib_of(info->compiler) != stdlib_of(ours))
-    throw PluginError(who + " was built with '" + info->compiler + "', this hebbsim with '" + ours +
+  if (!info->compiler || stdlib_of(info->compiler) != stdlib_of(ours))
+    throw PluginError(who + " was built with '" + (info->compiler ? info->compiler : "?") +
+                      "', this hebbsim with '" + ours +
                       "': the C++ standard libraries are not compatible");
-  if (info->kind < 0 || info->kind > static_cast<int>(Kind::Network))
-    throw PluginError(who + " declares an unknown kind " + std::to_string(info->kind));
+  if (info->count < 1 || !info->plugins) throw PluginError(who + " registers no plugin");
 
-  PluginLibrary out;
-  out.path = path;
-  out.name = info->name;
-  out.kind = static_cast<Kind>(info->kind);
-  out.description = info->description;
-  out.compiler = info->compiler;
-  out.api_version = info->api_version;
-  out.parameters = info->parameters();
-  out.library = lib;
-  out.info = info;
+  std::vector<PluginType> out;
+  for (int i = 0; i < info->count; ++i) {
+    const PluginInfo& p = info->plugins[i];
+    const std::string which = who + ", plugin #" + std::to_string(i + 1);
+    if (!p.name || !*p.name) throw PluginError(which + " has no name");
+    if (!p.create || !p.destroy || !p.parameters)
+      throw PluginError(which + " ('" + p.name + "') lacks create, destroy or parameters");
+    if (p.kind < 0 || p.kind >= kKinds)
+      throw PluginError(which + " ('" + p.name + "') declares an unknown kind " +
+                        std::to_string(p.kind));
+    PluginType t;
+    t.name = p.name;
+    t.kind = static_cast<Kind>(p.kind);
+    t.description = p.description ? p.description : "";
+    t.path = path;
+    t.compiler = info->compiler;
+    t.api_version = info->api_version;
+    try {
+      t.parameters = p.parameters();
+    } catch (...) {
+      throw PluginError(which + " ('" + p.name + "') failed to list its parameters");
+    }
+    t.library = lib;
+    t.info = &p;
+    out.push_back(std::move(t));
+  }
   return out;
 }
 
-PluginLibrary PluginLoader::find(const std::string& name) const {
-  const std::string file = file_name(name);
+const PluginLoader::Scan& PluginLoader::scan() const {
+  if (scan_) return *scan_;
+  scan_ = std::make_unique<Scan>();
+  Scan& out = *scan_;
+  std::map<std::string, std::string> first;  // plugin name -> library that has it
+  for (const auto& dir : search_path_) {
+    out.names_by_dir.emplace_back();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (is_library_file(e.path().string())) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      std::vector<PluginType> types;
+      try {
+        types = open(f.string());
+      } catch (const PluginError& e) {
+        out.refused.push_back(e.what());
+        continue;
+      }
+      for (PluginType& t : types) {
+        out.names_by_dir.back().push_back(t.name);
+        if (auto it = first.find(t.name); it != first.end()) {
+          out.shadowed.push_back("plugin '" + t.name + "' of " + t.path + " is shadowed by " +
+                                 it->second + ", earlier on the search path");
+          continue;
+        }
+        first[t.name] = t.path;
+        out.found.push_back(std::move(t));
+      }
+    }
+    std::sort(out.names_by_dir.back().begin(), out.names_by_dir.back().end());
+  }
+  return out;
+}
+
+PluginType PluginLoader::find(const std::string& name) const {
+  const Scan& s = scan();
+  for (const PluginType& t : s.found)
+    if (t.name == name) return t;
   std::ostringstream searched;
   std::vector<std::string> names_seen;
-  for (const auto& dir : search_path_) {
-    fs::path candidate = fs::path(dir) / file;
+  for (size_t i = 0; i < search_path_.size(); ++i) {
+    const std::string& dir = search_path_[i];
+    const std::vector<std::string>& here = s.names_by_dir[i];
     std::error_code ec;
-    if (fs::exists(candidate, ec)) return open(candidate.string());
-    std::vector<std::string> here;
-    if (fs::is_directory(dir, ec)) {
-      for (const auto& e : fs::directory_iterator(dir, ec)) {
-        std::string n = plugin_name_of(e.path());
-        if (!n.empty()) here.push_back(n);
-      }
-      std::sort(here.begin(), here.end());
-    }
     searched << "\n  " << dir << ": ";
     if (!fs::is_directory(dir, ec)) {
       searched << "(no such directory)";
     } else if (here.empty()) {
       searched << "(no plugins)";
     } else {
-      for (size_t i = 0; i < here.size(); ++i) searched << (i ? ", " : "") << here[i];
+      for (size_t k = 0; k < here.size(); ++k) searched << (k ? ", " : "") << here[k];
     }
     names_seen.insert(names_seen.end(), here.begin(), here.end());
   }
-  std::string msg = "no plugin '" + name + "' (file " + file + ")";
+  std::string msg = "no plugin '" + name + "'";
   std::string near = closest_match(name, names_seen);
   if (!near.empty()) msg += "; did you mean '" + near + "'?";
   msg += "\nsearched:" + searched.str();
+  for (const std::string& r : s.refused) msg += "\nrefused: " + r;
   throw PluginError(msg);
-}
-
-PluginLoader::Scan PluginLoader::scan() const {
-  Scan out;
-  std::set<std::string> seen;
-  for (const auto& dir : search_path_) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (!plugin_name_of(e.path()).empty()) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
-      std::string n = plugin_name_of(f);
-      if (seen.count(n)) continue;
-      seen.insert(n);
-      try {
-        out.found.push_back(open(f.string()));
-      } catch (const PluginError& e) {
-        out.refused.push_back(e.what());
-      }
-    }
-  }
-  return out;
 }
 
 }  // namespace hebbsim

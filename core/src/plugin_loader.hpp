@@ -1,5 +1,5 @@
-// Finds plugin libraries, checks their ABI handshake, and creates plugin objects that
-// keep their library loaded for as long as they live.
+// Finds plugin libraries on the search path, checks their handshake, and creates plugin
+// objects that keep their library loaded for as long as they live.
 #pragma once
 
 #include <hebbsim/plugin.hpp>
@@ -14,18 +14,18 @@ class shared_library;
 
 namespace hebbsim {
 
-// A library that could not be used; what() names the file and why.
+// A library or plugin that could not be used; what() names the file and why.
 class PluginError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-// A loaded library that passed the handshake.
-struct PluginLibrary {
-  std::string path;
+// One plugin of a library that passed the handshake.
+struct PluginType {
   std::string name;
   Kind kind = Kind::Sensor;
   std::string description;
+  std::string path;  // the library file
   std::string compiler;
   int api_version = 0;
   std::vector<ParamSpec> parameters;
@@ -39,29 +39,33 @@ struct PluginLibrary {
 class PluginLoader {
  public:
   // The search path, in order: `cli` (--plugin-path), then $HEBBSIM_PLUGIN_PATH, then the
-  // experiment's plugin_paths, then the build and install directories.
+  // experiment's plugin_paths, then the plugins of this hebbsim (its build tree's when it
+  // runs from one, else <libdir>/hebbsim/plugins beside libhebbsim).
   PluginLoader(const std::vector<std::string>& cli, const std::vector<std::string>& experiment);
 
   const std::vector<std::string>& search_path() const { return search_path_; }
 
-  // The file name a plugin NAME is looked for under: libhebbsim_NAME.so.
-  static std::string file_name(const std::string& name);
+  // Library files are libhebbsim_*.so; each may hold several plugins.
+  static bool is_library_file(const std::string& path);
 
-  // Load and check one library. Throws PluginError naming the file.
-  PluginLibrary open(const std::string& path) const;
-  // The first libhebbsim_NAME.so on the search path. Throws PluginError listing every
-  // directory searched and what was found there (with "did you mean ...").
-  PluginLibrary find(const std::string& name) const;
+  // Load and check one library: its plugins. Throws PluginError naming the file.
+  std::vector<PluginType> open(const std::string& path) const;
+  // The first plugin NAME on the search path. Throws PluginError listing every directory
+  // searched and the plugins found there (with "did you mean ...").
+  PluginType find(const std::string& name) const;
 
   struct Scan {
-    std::vector<PluginLibrary> found;
-    std::vector<std::string> refused;  // one message per library that failed the checks
+    std::vector<PluginType> found;       // the first of each name, in search order
+    std::vector<std::string> refused;    // one message per library that failed the checks
+    std::vector<std::string> shadowed;   // a name found again further down the path
+    std::vector<std::vector<std::string>> names_by_dir;  // search_path()[i]: plugins there
   };
-  // Every plugin library on the search path (the first of each name wins).
-  Scan scan() const;
+  // Every plugin on the search path (scanned once, then remembered).
+  const Scan& scan() const;
 
  private:
   std::vector<std::string> search_path_;
+  mutable std::unique_ptr<Scan> scan_;
 };
 
 }  // namespace hebbsim

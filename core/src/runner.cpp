@@ -2,15 +2,19 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <hebbsim/signals.hpp>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "bench/bench.hpp"
+#include "render/video.hpp"
 #include "stats.hpp"
 
 namespace fs = std::filesystem;
@@ -41,9 +45,31 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 
 namespace {
 
+// Which hook a plugin is in: what it may change depends on it.
+enum class Stage { Configure, Start, BeginAttempt, Step, EndAttempt, EndPhase, Finish };
+const char* to_string(Stage s) {
+  switch (s) {
+    case Stage::Configure:
+      return "configure";
+    case Stage::Start:
+      return "start";
+    case Stage::BeginAttempt:
+      return "begin_attempt";
+    case Stage::Step:
+      return "step";
+    case Stage::EndAttempt:
+      return "end_attempt";
+    case Stage::EndPhase:
+      return "end_phase";
+    case Stage::Finish:
+      return "finish";
+  }
+  return "?";
+}
+
 // What every plugin context of one run shares.
 struct RunState {
-  Bus bus;
+  Bus bus;  // unrestricted: the host's
   SimWorld* world = nullptr;
   AttemptInfo attempt;
   bool ended = false;
@@ -56,22 +82,74 @@ struct RunState {
 
 class PluginContext : public Context {
  public:
-  PluginContext(RunState& run, std::string instance, double rate_hz, std::uint64_t seed)
-      : run_(run), instance_(std::move(instance)), rate_hz_(rate_hz), rng_(seed) {}
+  PluginContext(RunState& run, const PluginInstance& instance, std::uint64_t seed,
+                PluginWiring& wiring)
+      : run_(run),
+        instance_(instance),
+        rng_(seed),
+        wiring_(wiring),
+        ports_{label(), {}, {}},
+        bus_(run.bus.client(&ports_)) {}
 
-  Bus& bus() override { return run_.bus; }
+  std::string label() const {
+    return "plugin instance '" + instance_.name + "' (" + instance_.type.name + ")";
+  }
+  Stage stage = Stage::Configure;
+
+  const std::string& instance() const override { return instance_.name; }
+  double rate_hz() const override { return instance_.rate_hz; }
+  const AttemptInfo& attempt() const override { return run_.attempt; }
+  std::mt19937_64& rng() override { return rng_; }
+  const std::string& output_dir() const override { return run_.out_dir; }
+  void log(const std::string& message) override {
+    if (!run_.quiet) std::cerr << "  " << instance_.name << ": " << message << "\n";
+  }
+
+  void publishes(const std::string& signal, const Location& where,
+                 const std::vector<Channel>& channels) override {
+    declaring("publishes");
+    wiring_.publishes.push_back({signal, located(where), Need::Required, channels});
+    ports_.publishes.insert(signal);
+  }
+  void reads(const std::string& signal, const Location& where, Need need) override {
+    declaring("reads");
+    wiring_.reads.push_back({signal, located(where), need, {}});
+    ports_.reads.insert(signal);
+  }
+  void shares(const std::string& signal, const std::string& shared) override {
+    declaring("shares");
+    if (instance_.type.kind != Kind::Task)
+      throw std::logic_error(label() + " shares '" + signal + "': only tasks share signals");
+    if (!ports_.publishes.count(signal))
+      throw std::logic_error(label() + " shares '" + signal + "', which it does not publish");
+    wiring_.shares.emplace_back(signal, shared);
+  }
+  Bus& bus() override { return bus_; }
+
   bool has_world() const override { return run_.world != nullptr; }
-  World& world() override {
+  const World& world() const override {
     if (!run_.world)
-      throw std::runtime_error(instance_ + " needs a world, but the experiment has no scene");
+      throw std::runtime_error(instance_.name + " needs a world, but the experiment has no scene");
+    if (stage == Stage::Configure || stage == Stage::Start) wiring_.uses_world = true;
     return *run_.world;
   }
-  std::mt19937_64& rng() override { return rng_; }
-  const AttemptInfo& attempt() const override { return run_.attempt; }
-  const std::string& instance() const override { return instance_; }
-  double rate_hz() const override { return rate_hz_; }
-  const std::string& output_dir() const override { return run_.out_dir; }
+  World& edit_world() override {
+    const Kind kind = instance_.type.kind;
+    const bool allowed = stage == Stage::Configure ||
+                         (stage == Stage::BeginAttempt && kind == Kind::Task) ||
+                         (stage == Stage::Step && kind == Kind::Actuator);
+    if (!allowed)
+      throw std::logic_error(label() + " may not change the world in " + to_string(stage) +
+                             "(): objects are added in configure(), placed by tasks in "
+                             "begin_attempt(), and joints commanded by actuators in step()");
+    static_cast<const PluginContext*>(this)->world();
+    return *run_.world;
+  }
+
   void end_attempt(bool success, const std::string& reason) override {
+    const Kind kind = instance_.type.kind;
+    if (kind != Kind::Task && kind != Kind::Arbiter)
+      throw std::logic_error(label() + " may not end an attempt: only tasks and arbiters do");
     if (run_.ended) return;  // the first verdict stands
     run_.ended = true;
     run_.success = success;
@@ -85,22 +163,54 @@ class PluginContext : public Context {
       }
     run_.annotations.emplace_back(column, value);
   }
-  void log(const std::string& message) override {
-    if (!run_.quiet) std::cerr << "  " << instance_ << ": " << message << "\n";
+  void save_image(const std::string& file, const Image& image, const Overlay& overlay,
+                  int scale) override {
+    if (file.empty() || file.find('/') != std::string::npos || file[0] == '.')
+      throw std::invalid_argument(label() + ": save_image takes a plain file name, not '" +
+                                  file + "'");
+    write_image((fs::path(run_.out_dir) / file).string(),
+                draw_overlay_boxes(image, overlay, "", scale));
   }
 
  private:
+  void declaring(const char* what) const {
+    if (stage != Stage::Configure)
+      throw std::logic_error(label() + " " + what + " a signal in " + to_string(stage) +
+                             "(): signals are declared in configure()");
+  }
+  Location located(const Location& where) const {
+    return where.file.empty() ? instance_.where : where;
+  }
+
   RunState& run_;
-  std::string instance_;
-  double rate_hz_;
+  const PluginInstance& instance_;
   std::mt19937_64 rng_;
+  PluginWiring& wiring_;
+  BusPorts ports_;
+  Bus bus_;
 };
 
 struct Live {
   const PluginInstance* spec;
   std::shared_ptr<Plugin> plugin;
   std::unique_ptr<PluginContext> ctx;
-  Kind kind() const { return spec->library.kind; }
+  Kind kind() const { return spec->type.kind; }
+
+  // Calls a hook: errors name the plugin and the hook (configuration errors pass as they are).
+  template <class F>
+  void call(Stage stage, F&& hook) {
+    ctx->stage = stage;
+    try {
+      hook();
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(ctx->label() + " in " + to_string(stage) + "(): " + e.what());
+    } catch (...) {
+      throw std::runtime_error(ctx->label() + " threw a non-standard exception in " +
+                               to_string(stage) + "()");
+    }
+  }
 };
 
 std::string csv_escape(const std::string& s) {
@@ -163,9 +273,9 @@ class TrajectoryLog {
     for (const auto& o : world.object_names()) out_ << "," << o << "_x," << o << "_y," << o << "_z";
     out_ << "\n";
   }
-  void write(const AttemptInfo& a, const SimWorld& world) {
+  void write(const AttemptInfo& a, bool robot, const SimWorld& world) {
     out_ << a.number << "," << csv_escape(a.phase) << "," << num(a.time_s) << ","
-         << (a.actor == Actor::Teacher ? "teacher" : "robot");
+         << (robot ? "robot" : "teacher");
     for (size_t j = 0; j < world.joint_names().size(); ++j)
       out_ << "," << num(world.joint_angle(static_cast<int>(j)) * 180.0 / M_PI);
     Eigen::Vector3d h = world.hand_pose().translation();
@@ -182,18 +292,13 @@ class TrajectoryLog {
   std::ofstream out_;
 };
 
-// The arm command layout of Table II, used when no teacher publishes one.
-Signal default_arm_signal() {
-  Signal s;
-  const char* names[] = {"shoulder_pitch", "shoulder_roll", "elbow",
-                         "wrist_prosup",   "wrist_pitch",   "wrist_yaw"};
-  const int neurons[] = {45, 45, 45, 33, 33, 33};
-  const double limit[] = {15, 15, 15, 15, 15, 20};
-  for (int i = 0; i < 6; ++i)
-    s.channels.push_back({names[i], -limit[i], limit[i], neurons[i], "deg/s"});
-  s.values.assign(6, 0.0);
-  return s;
-}
+// A signal the protocol publishes for the phase's active task (task.goal, ...): a copy of
+// the contributing task's own signal.
+struct SharedSignal {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> contributors;  // task instance, own signal
+  std::vector<double> idle;  // the first contributor's start values: no task active
+};
 
 }  // namespace
 
@@ -202,81 +307,190 @@ struct Session::Impl {
   RunOptions options;
   RunState st;
   std::unique_ptr<SimWorld> world;
+  std::vector<PluginWiring> wiring;
   std::vector<Live> live;
+  std::vector<SharedSignal> shared;
   double start_wall = seconds_now();
+
+  void check_wiring() const;
+  void check_published() const;
+  void publish_shared(bool declare);
+  void begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number);
+  void commit_kind(int kind) {
+    st.bus.commit();
+    if (kind == static_cast<int>(Kind::Task) && !shared.empty()) publish_shared(false);
+  }
+  Overlay overlay() const {
+    Overlay o;
+    for (const Live& l : live) l.plugin->draw_overlay(o);
+    return o;
+  }
+  bool control(const char* signal) const {
+    const Signal* s = st.bus.find(signal);
+    return s && !s->values.empty() && s->values[0] > 0.5;
+  }
 };
 
-Session::Session(const ExperimentSpec& spec, RunOptions options)
-    : impl_(new Impl{spec, std::move(options), {}, {}, {}}) {
-  RunState& st = impl_->st;
-  st.out_dir = impl_->options.out_dir;
-  st.quiet = !impl_->options.progress;
-  if (!spec.scene.empty()) impl_->world = make_world(spec.scene);
-  st.world = impl_->world.get();
-  auto& live = impl_->live;
-  for (const PluginInstance& p : spec.plugins)
-    live.push_back(
-        {&p, p.library.create(),
-         std::make_unique<PluginContext>(st, p.name, p.rate_hz, plugin_seed(spec.seed, p.name))});
-  for (Live& l : live) l.plugin->configure(l.spec->params, *l.ctx);
-  if (st.world) impl_->world->build();
-  for (int k = 0; k <= static_cast<int>(Kind::Network); ++k) {
-    for (Live& l : live)
-      if (static_cast<int>(l.kind()) == k) l.plugin->start(*l.ctx);
-    st.bus.commit();
+// Every signal has at most one publisher; every required read has one; shared signals
+// have tasks as their only source and one contributor per phase.
+void Session::Impl::check_wiring() const {
+  std::map<std::string, const PluginWiring::Port*> port_of;
+  std::map<std::string, const PluginWiring*> publisher;
+  for (const PluginWiring& w : wiring)
+    for (const auto& port : w.publishes) {
+      if (auto it = publisher.find(port.signal); it != publisher.end())
+        throw ConfigError(port.where, "plugin instances '" + it->second->instance->name +
+                                          "' and '" + w.instance->name + "' both publish '" +
+                                          port.signal + "' (" + port_of[port.signal]->where.str() +
+                                          "); rename one of them");
+      publisher[port.signal] = &w;
+      port_of[port.signal] = &port;
+    }
+  std::map<std::string, std::vector<std::string>> sharers;  // shared signal -> tasks
+  for (const PluginWiring& w : wiring)
+    for (const auto& [own, name] : w.shares) {
+      if (auto it = publisher.find(name); it != publisher.end())
+        throw ConfigError(port_of[name]->where,
+                          "plugin instance '" + it->second->instance->name + "' publishes '" +
+                              name + "', which tasks share (" + w.instance->name +
+                              "): the protocol publishes it for the active task");
+      sharers[name].push_back(w.instance->name);
+    }
+  std::vector<std::string> published;
+  for (const auto& [name, w] : publisher) published.push_back(name);
+  for (const auto& [name, tasks] : sharers) published.push_back(name);
+  for (const PluginWiring& w : wiring)
+    for (const auto& port : w.reads) {
+      if (port.need == Need::Optional || publisher.count(port.signal) ||
+          sharers.count(port.signal))
+        continue;
+      std::string msg = "plugin instance '" + w.instance->name + "' reads '" + port.signal +
+                        "', which no plugin publishes";
+      const std::string near = closest_match(port.signal, published);
+      if (!near.empty()) msg += "; did you mean '" + near + "'?";
+      std::string all;
+      for (const auto& p : published) all += (all.empty() ? "" : ", ") + p;
+      msg += " (published: " + (all.empty() ? std::string("none") : all) + ")";
+      throw ConfigError(port.where, msg);
+    }
+  for (const PhaseSpec& phase : spec.phases)
+    for (const auto& [name, tasks] : sharers) {
+      if (phase.attempts == 0) continue;
+      std::vector<std::string> active;
+      for (const std::string& t : tasks)
+        if (std::find(phase.tasks.begin(), phase.tasks.end(), t) != phase.tasks.end())
+          active.push_back(t);
+      if (active.size() > 1)
+        throw ConfigError(phase.where, "phase '" + phase.name + "' runs tasks '" + active[0] +
+                                           "' and '" + active[1] + "', which both share '" +
+                                           name + "': run them in different phases");
+    }
+}
+
+// After start: every declared signal is on the bus, with its declared channels.
+void Session::Impl::check_published() const {
+  for (const PluginWiring& w : wiring)
+    for (const auto& port : w.publishes) {
+      const Signal* s = st.bus.find(port.signal);
+      if (!s)
+        throw ConfigError(port.where, "plugin instance '" + w.instance->name +
+                                          "' declared '" + port.signal +
+                                          "' but did not publish it in start()");
+      if (port.channels.empty()) continue;
+      bool same = s->channels.size() == port.channels.size();
+      for (size_t i = 0; same && i < port.channels.size(); ++i)
+        same = s->channels[i].name == port.channels[i].name;
+      if (!same)
+        throw ConfigError(port.where, "plugin instance '" + w.instance->name + "' published '" +
+                                          port.signal + "' with other channels than it declared");
+    }
+}
+
+// The protocol's copy of the active task's shared signals. `declare`: at start, publish
+// them with the first contributor's channels (all contributors must have the same).
+void Session::Impl::publish_shared(bool declare) {
+  for (SharedSignal& s : shared) {
+    if (declare) {
+      const Signal& first = st.bus.get(s.contributors.front().second);
+      for (const auto& [task, own] : s.contributors) {
+        const Signal& other = st.bus.get(own);
+        bool same = other.channels.size() == first.channels.size();
+        for (size_t i = 0; same && i < first.channels.size(); ++i)
+          same = other.channels[i].name == first.channels[i].name;
+        if (!same) {
+          const PluginInstance* inst = nullptr;
+          for (const PluginInstance& p : spec.plugins)
+            if (p.name == task) inst = &p;
+          throw ConfigError(inst->where, "tasks '" + s.contributors.front().first + "' and '" +
+                                             task + "' share '" + s.name +
+                                             "' with different channels (" + own + " has " +
+                                             std::to_string(other.channels.size()) + ", " +
+                                             s.contributors.front().second + " " +
+                                             std::to_string(first.channels.size()) + ")");
+        }
+      }
+      s.idle = first.values;
+      st.bus.publish(s.name, first);
+      continue;
+    }
+    const std::vector<double>* values = &s.idle;
+    for (const auto& [task, own] : s.contributors)
+      if (st.attempt.task_active(task)) values = &st.bus.get(own).values;
+    st.bus.set(s.name, *values);
   }
+  st.bus.commit();
+}
+
+Session::Session(const ExperimentSpec& spec, RunOptions options)
+    : impl_(new Impl{spec, std::move(options), {}, {}, {}, {}, {}}) {
+  Impl& im = *impl_;
+  RunState& st = im.st;
+  st.out_dir = im.options.out_dir;
+  st.quiet = !im.options.progress;
+  if (!spec.scene.empty()) im.world = make_world(spec.scene);
+  st.world = im.world.get();
+  im.wiring.reserve(spec.plugins.size());
+  for (const PluginInstance& p : spec.plugins) {
+    im.wiring.push_back({&p, {}, {}, {}, false});
+    im.live.push_back({&p, p.type.create(),
+                       std::make_unique<PluginContext>(st, p, plugin_seed(spec.seed, p.name),
+                                                       im.wiring.back())});
+  }
+  for (Live& l : im.live) l.call(Stage::Configure, [&] { l.plugin->configure(l.spec->params, *l.ctx); });
+  im.check_wiring();
+  for (const PluginWiring& w : im.wiring)
+    for (const auto& [own, name] : w.shares) {
+      auto it = std::find_if(im.shared.begin(), im.shared.end(),
+                             [&](const SharedSignal& s) { return s.name == name; });
+      if (it == im.shared.end()) it = im.shared.insert(im.shared.end(), SharedSignal{name, {}, {}});
+      it->contributors.emplace_back(w.instance->name, own);
+    }
+  if (st.world) im.world->build();
+  for (int k = 0; k < kKinds; ++k) {
+    for (Live& l : im.live)
+      if (static_cast<int>(l.kind()) == k) l.call(Stage::Start, [&] { l.plugin->start(*l.ctx); });
+    st.bus.commit();
+    if (k == static_cast<int>(Kind::Task) && !im.shared.empty()) im.publish_shared(true);
+  }
+  im.check_published();
 }
 
 Session::~Session() = default;
 
 SimWorld* Session::world() { return impl_->world.get(); }
-
-namespace {
-
-// A fresh attempt: its description, the world's reset, every plugin's begin_attempt.
-void begin_attempt(RunState& st, std::vector<Live>& live, SimWorld* world, const PhaseSpec& phase,
-                   int phase_index, int index, int number) {
-  st.attempt = AttemptInfo{};
-  st.attempt.phase = phase.name;
-  st.attempt.phase_index = phase_index;
-  st.attempt.index = index;
-  st.attempt.number = number;
-  st.attempt.learn = phase.learn;
-  st.attempt.takeover_s = phase.takeover_s;
-  st.attempt.hypothesis = phase.hypothesis;
-  st.attempt.time_limit_s = phase.time_limit_s;
-  st.attempt.tasks = phase.tasks;
-  st.ended = false;
-  st.success = false;
-  st.reason.clear();
-  st.annotations.clear();
-  if (world) world->reset();
-  for (int k = 0; k <= static_cast<int>(Kind::Network); ++k) {
-    for (Live& l : live)
-      if (static_cast<int>(l.kind()) == k) l.plugin->begin_attempt(*l.ctx);
-    st.bus.commit();
-  }
-}
-
-}  // namespace
-
-void Session::preview(int number) {
-  if (impl_->spec.phases.empty()) return;
-  for (int i = 0; i <= number; ++i)
-    begin_attempt(impl_->st, impl_->live, impl_->world.get(), impl_->spec.phases[0], 0, i, i);
-}
+const Bus& Session::bus() const { return impl_->st.bus; }
+const std::vector<PluginWiring>& Session::wiring() const { return impl_->wiring; }
 
 RunResult Session::run() {
-  const ExperimentSpec& spec = impl_->spec;
-  const RunOptions& options = impl_->options;
-  RunState& st = impl_->st;
-  auto& world = impl_->world;
-  auto& live = impl_->live;
-  const double start_wall = impl_->start_wall;
+  Impl& im = *impl_;
+  const ExperimentSpec& spec = im.spec;
+  const RunOptions& options = im.options;
+  RunState& st = im.st;
+  auto& world = im.world;
+  auto& live = im.live;
   const double dt = 1.0 / spec.physics_hz;
   const long long control_period = std::llround(spec.physics_hz / spec.control_hz);
   const long long record_period = std::llround(spec.physics_hz / spec.record_hz);
-  const double stop_grace_s = 5.0;  // a stopped robot whose task does not decide fails after this
 
   AttemptLog attempts(options.out_dir + "/attempts.csv");
   std::unique_ptr<TrajectoryLog> trajectories;
@@ -289,7 +503,7 @@ RunResult Session::run() {
     const PhaseSpec& phase = spec.phases[pi];
     PhaseResult pr{phase.name, 0, 0};
     for (int i = 0; i < phase.attempts; ++i) {
-      begin_attempt(st, live, world.get(), phase, static_cast<int>(pi), i, number++);
+      im.begin_attempt(phase, static_cast<int>(pi), i, number++);
 
       long long tick = 0, world_tick = 0;
       double robot_from = -1, stopped_at = -1;
@@ -312,9 +526,10 @@ RunResult Session::run() {
           if (kind == Kind::Task && !st.attempt.task_active(l.spec->name)) continue;
           if (!any) flush();
           any = true;
-          l.plugin->step(*l.ctx);
+          l.call(Stage::Step, [&] { l.plugin->step(*l.ctx); });
         }
-        if (any) st.bus.commit();
+        if (any) im.commit_kind(static_cast<int>(kind));
+        return any;
       };
       const long long limit_ticks = std::llround(phase.time_limit_s * spec.physics_hz);
       while (!st.ended) {
@@ -326,42 +541,20 @@ RunResult Session::run() {
         run_kind(Kind::Task, tick);
         run_kind(Kind::Teacher, tick);
         run_kind(Kind::Network, tick);
-        if (tick % control_period == 0) {
-          // The actuation manager: the teacher until takeover, then the network until it stops.
-          AttemptInfo& a = st.attempt;
-          if (a.actor == Actor::Teacher && a.takeover_s >= 0 && a.time_s + 1e-12 >= a.takeover_s) {
-            a.actor = Actor::Robot;
-            robot_from = a.time_s;
-          }
-          const Signal* teacher = st.bus.find(signals::kTeacherCommand);
-          Signal cmd = teacher ? *teacher : default_arm_signal();
-          if (a.actor == Actor::Robot) {
-            const Signal* net = st.bus.find(signals::kNetworkCommand);
-            const Signal* stop = st.bus.find(signals::kNetworkStop);
-            if (!a.stopped && (!net || (stop && !stop->values.empty() && stop->values[0] > 0.5))) {
-              a.stopped = true;
-              stopped_at = a.time_s;
-            }
-            if (a.stopped || !net)
-              std::fill(cmd.values.begin(), cmd.values.end(), 0.0);
-            else
-              cmd.values = net->values;
-          }
-          st.bus.publish(signals::kArmCommand, std::move(cmd));
-          st.bus.commit();
-          if (!options.observers.empty()) {
-            flush();
-            TickView view{st.attempt, st.bus, world.get()};
-            for (RunObserver* o : options.observers) o->on_control_tick(view);
-          }
-          if (a.stopped && a.time_s - stopped_at > stop_grace_s && !st.ended) {
-            st.ended = true;
-            st.reason = "robot stopped; the task did not succeed";
-          }
+        if (run_kind(Kind::Arbiter, tick)) {
+          // The control state as the arbiter left it, for attempts.csv.
+          if (robot_from < 0 && im.control(signals::kActor)) robot_from = st.attempt.time_s;
+          if (stopped_at < 0 && im.control(signals::kStopped)) stopped_at = st.attempt.time_s;
+        }
+        if (!options.observers.empty() && tick % control_period == 0) {
+          flush();
+          const Overlay overlay = im.overlay();
+          TickView view{st.attempt, st.bus, world.get(), overlay};
+          for (RunObserver* o : options.observers) o->on_control_tick(view);
         }
         if (trajectories && tick % record_period == 0) {
           flush();
-          trajectories->write(st.attempt, *world);
+          trajectories->write(st.attempt, im.control(signals::kActor), *world);
         }
         if (!st.ended && tick >= limit_ticks) {
           st.ended = true;
@@ -372,13 +565,16 @@ RunResult Session::run() {
       const double duration = st.attempt.time_s;
       for (Live& l : live)
         if (l.kind() != Kind::Task || st.attempt.task_active(l.spec->name))
-          l.plugin->end_attempt(st.success, *l.ctx);
+          l.call(Stage::EndAttempt, [&] { l.plugin->end_attempt(st.success, *l.ctx); });
       st.bus.commit();
       attempts.write(st.attempt, st.success, st.reason, duration, robot_from, stopped_at,
                      st.annotations);
       if (trajectories) trajectories->flush();
-      AttemptResult ar{st.attempt, st.success, st.reason, duration};
-      for (RunObserver* o : options.observers) o->on_attempt_end(ar, world.get());
+      if (!options.observers.empty()) {
+        const Overlay overlay = im.overlay();
+        AttemptResult ar{st.attempt, st.success, st.reason, duration, overlay};
+        for (RunObserver* o : options.observers) o->on_attempt_end(ar, world.get());
+      }
       result.simulated_s += duration;
       ++pr.attempts;
       pr.successes += st.success ? 1 : 0;
@@ -387,10 +583,10 @@ RunResult Session::run() {
                                  phase.attempts, st.success ? "success" : "failure", st.reason,
                                  duration, pr.successes, pr.attempts);
     }
-    for (Live& l : live) l.plugin->end_phase(*l.ctx);
+    for (Live& l : live) l.call(Stage::EndPhase, [&] { l.plugin->end_phase(*l.ctx); });
     result.phases.push_back(pr);
   }
-  for (Live& l : live) l.plugin->finish(*l.ctx);
+  for (Live& l : live) l.call(Stage::Finish, [&] { l.plugin->finish(*l.ctx); });
 
   nlohmann::ordered_json summary;
   summary["experiment"] = spec.name;
@@ -406,7 +602,7 @@ RunResult Session::run() {
          {"wilson95", {lo, hi}}});
   }
   summary["simulated_s"] = result.simulated_s;
-  result.wall_s = seconds_now() - start_wall;
+  result.wall_s = seconds_now() - im.start_wall;
   // Wall-clock figures vary run to run: they go to timing.json, so that every other output
   // of a run is byte-identical for the same seed.
   nlohmann::ordered_json timing{
@@ -416,6 +612,37 @@ RunResult Session::run() {
   write_file_atomically(options.out_dir + "/timing.json", timing.dump(2) + "\n");
   write_file_atomically(options.out_dir + "/summary.json", summary.dump(2) + "\n");
   return result;
+}
+
+// A fresh attempt: its description, the world's reset, every plugin's begin_attempt.
+void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int index,
+                                  int number) {
+  st.attempt = AttemptInfo{};
+  st.attempt.phase = phase.name;
+  st.attempt.phase_index = phase_index;
+  st.attempt.index = index;
+  st.attempt.number = number;
+  st.attempt.learn = phase.learn;
+  st.attempt.takeover_s = phase.takeover_s;
+  st.attempt.hypothesis = phase.hypothesis;
+  st.attempt.time_limit_s = phase.time_limit_s;
+  st.attempt.tasks = phase.tasks;
+  st.ended = false;
+  st.success = false;
+  st.reason.clear();
+  st.annotations.clear();
+  if (world) world->reset();
+  for (int k = 0; k < kKinds; ++k) {
+    for (Live& l : live)
+      if (static_cast<int>(l.kind()) == k)
+        l.call(Stage::BeginAttempt, [&] { l.plugin->begin_attempt(*l.ctx); });
+    commit_kind(k);
+  }
+}
+
+void Session::preview(int number) {
+  if (impl_->spec.phases.empty()) return;
+  for (int i = 0; i <= number; ++i) impl_->begin_attempt(impl_->spec.phases[0], 0, i, i);
 }
 
 }  // namespace hebbsim

@@ -1,13 +1,15 @@
 // The scheduler: runs an experiment's phases and attempts tick by tick.
 //
 // One tick is one physics step (1 / physics_hz). Inside a tick the phases run in a fixed
-// order: actuate, physics, sense, task, teacher, network, arbitrate. A plugin steps on the
-// ticks that are multiples of its period; each phase reads the bus as committed by the
+// order: actuate, physics, sense, task, teach, learn/predict, arbitrate. A plugin steps on
+// the ticks that are multiples of its period; each phase reads the bus as committed by the
 // phase before. Physics is advanced lazily (several ticks in one call) up to the moment a
-// plugin looks at the world, which gives the same result as stepping every tick.
+// plugin looks at the world. The scheduler knows no plugin: who acts is the arbiter's
+// (control.actor, control.stopped), what a task shares (task.*) is the active task's.
 #pragma once
 
 #include <functional>
+#include <hebbsim/overlay.hpp>
 #include <string>
 #include <vector>
 
@@ -26,7 +28,8 @@ struct PhaseResult {
 struct TickView {
   const AttemptInfo& attempt;
   const Bus& bus;
-  SimWorld* world;  // null without a scene
+  SimWorld* world;         // null without a scene
+  const Overlay& overlay;  // what every plugin draws now
 };
 
 struct AttemptResult {
@@ -34,6 +37,7 @@ struct AttemptResult {
   bool success;
   std::string reason;
   double duration_s;
+  const Overlay& overlay;
 };
 
 class RunObserver {
@@ -55,8 +59,23 @@ struct RunResult {
   double wall_s = 0;
 };
 
-// One experiment, set up: the world built, every plugin created, configured and started.
-// Setting up is what `hebbsim validate` does, so plugins' own checks run there too.
+// How the plugins of an experiment are wired, as they declared it in configure().
+struct PluginWiring {
+  const PluginInstance* instance;
+  struct Port {
+    std::string signal;
+    Location where;
+    Need need = Need::Required;
+    std::vector<Channel> channels;  // publishes: the declared layout, if fixed
+  };
+  std::vector<Port> publishes, reads;
+  std::vector<std::pair<std::string, std::string>> shares;  // own signal -> task.* signal
+  bool uses_world = false;  // looked at or changed the world while setting up
+};
+
+// One experiment, set up: the world built, every plugin created, configured (its wiring
+// checked) and started. Setting up is what `hebbsim validate` does, so plugins' own checks
+// run there too.
 class Session {
  public:
   Session(const ExperimentSpec& spec, RunOptions options);
@@ -65,6 +84,8 @@ class Session {
   // plugins' own files into options.out_dir (which must exist).
   RunResult run();
   SimWorld* world();
+  const Bus& bus() const;  // after start: every signal with its channels
+  const std::vector<PluginWiring>& wiring() const;
   // Set the world up as attempt `number` of the first phase begins (every plugin's
   // begin_attempt for attempts 0..number, nothing stepped): what `hebbsim render` draws.
   void preview(int number);

@@ -9,7 +9,7 @@ namespace hebbsim {
 SimWorld::SimWorld() = default;
 SimWorld::~SimWorld() = default;
 
-const Image& SimWorld::render(const std::string& camera) {
+const Image& SimWorld::render(const std::string& camera) const {
   for (const CameraSpec& spec : cameras()) {
     if (spec.name != camera) continue;
     if (!renderer_) renderer_ = std::make_unique<Renderer>();  // the GL context only when asked

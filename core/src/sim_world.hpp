@@ -26,10 +26,10 @@ class SimWorld : public World {
   virtual std::string health() const = 0;
 
   // Drawn by the off-screen renderer from visuals(), camera_pose() and cameras().
-  const Image& render(const std::string& camera) override;
+  const Image& render(const std::string& camera) const override;
 
  private:
-  std::unique_ptr<Renderer> renderer_;
+  mutable std::unique_ptr<Renderer> renderer_;  // the GL context, made when first asked
 };
 
 // Build a world from a scene file (scenes/icub_table.yaml). Errors are ConfigErrors

@@ -4,9 +4,14 @@
 // Snapshot semantics: within one scheduler phase every plugin reads the values committed
 // at the end of the previous phase; what it publishes becomes visible after the phase.
 // So the order of plugins inside a phase never changes results.
+//
+// Declared access: a plugin's Bus is a handle on the experiment's signals that lets it
+// publish and read only the signals it declared (Context::publishes / Context::reads).
 #pragma once
 
-#include <map>
+#include <hebbsim/export.hpp>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,8 +30,17 @@ struct Signal {
   std::vector<double> values;  // one per channel
 };
 
-class Bus {
+// What one client of the bus may do: the signals it publishes and reads.
+struct BusPorts {
+  std::string client;  // e.g. "plugin instance 'network'"
+  std::set<std::string> publishes, reads;
+};
+
+class HEBBSIM_API Bus {
  public:
+  // A bus of its own on which anything may be published and read (tools, tests).
+  Bus();
+
   // Declare a signal (its channels) and its first values. Visible after the next commit.
   void publish(const std::string& name, Signal signal);
   // Replace the values of an already published signal (same number of channels).
@@ -36,26 +50,23 @@ class Bus {
   bool has(const std::string& name) const;
   const Signal* find(const std::string& name) const;
   const Signal& get(const std::string& name) const;  // throws, listing the signals there are
-  std::vector<std::string> names() const;
+  std::vector<std::string> names() const;            // every committed signal
 
-  // Make everything published since the last commit visible (end of a phase).
+  // ---- The host's side ----
+  // A handle on the same signals for one client: publishing or reading a signal outside
+  // `ports` throws std::logic_error naming the client. `ports` must outlive the handle.
+  Bus client(const BusPorts* ports) const;
+  // Make everything published since the last commit visible (end of a phase). Only an
+  // unrestricted bus commits: the host decides when a phase ends.
   void commit();
   void clear();
 
  private:
-  std::map<std::string, Signal> current_;
-  std::map<std::string, Signal> pending_;                     // published this phase
-  std::map<std::string, std::vector<double>> pending_values_;  // set() on committed signals
+  struct Store;
+  Bus(std::shared_ptr<Store> store, const BusPorts* ports);
+  void check(const std::string& name, bool write) const;
+  std::shared_ptr<Store> store_;
+  const BusPorts* ports_ = nullptr;  // null: unrestricted
 };
-
-// Signal names the core and the bundled plugins agree on.
-namespace signals {
-inline constexpr const char* kTeacherCommand = "teacher.command";  // deg/s, 6 joints
-inline constexpr const char* kNetworkCommand = "network.command";  // deg/s, 6 joints
-inline constexpr const char* kNetworkStop = "network.stop";        // 1 when it wants to stop
-inline constexpr const char* kNetworkRmse = "network.rmse";        // RMSE vs teacher, deg/s
-inline constexpr const char* kArmCommand = "arm.command";          // what the actuators execute
-inline constexpr const char* kHypotheses = "task.hypotheses";      // 0/1 per target
-}  // namespace signals
 
 }  // namespace hebbsim

@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
+#include <hebbsim/export.hpp>
+
 namespace hebbsim {
 
-struct Location {
+struct HEBBSIM_API Location {
   std::string file;  // "<command line>" for --set overrides
   int line = 0;      // 1-based; 0 when unknown
   int column = 0;    // 1-based
@@ -18,7 +20,7 @@ struct Location {
 };
 
 // Every user-facing configuration problem. what() is "FILE:LINE:COL: error: message".
-class ConfigError : public std::runtime_error {
+class HEBBSIM_API ConfigError : public std::runtime_error {
  public:
   ConfigError(Location where, const std::string& message);
   // Out of line: the vtable lives in libhebbsim, not in the plugin that threw, so the
@@ -33,7 +35,7 @@ class ConfigError : public std::runtime_error {
 };
 
 // A YAML value: null, scalar, sequence or map. Maps keep the order of their keys.
-class Node {
+class HEBBSIM_API Node {
  public:
   enum class Type { Null, Scalar, Sequence, Map };
 
@@ -87,17 +89,17 @@ class Node {
 };
 
 // Parse one YAML file (no `extends:` handling). Syntax errors become ConfigError.
-Node parse_yaml_file(const std::string& path);
-Node parse_yaml_string(const std::string& text, const std::string& name);
+HEBBSIM_API Node parse_yaml_file(const std::string& path);
+HEBBSIM_API Node parse_yaml_string(const std::string& text, const std::string& name);
 
 // Load an experiment: follows `extends:` (a path or a list of paths, relative to the
 // file), detects cycles, merges base first, then applies `--set a.b.c=value` overrides.
-Node load_experiment(const std::string& path, const std::vector<std::string>& overrides = {});
+HEBBSIM_API Node load_experiment(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // A path written in the config, made absolute relative to the file that wrote it.
-std::string resolve_path(const Node& node);
+HEBBSIM_API std::string resolve_path(const Node& node);
 
 // "did you mean ..." helper: the closest candidate within a small edit distance, or "".
-std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+HEBBSIM_API std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace hebbsim

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <hebbsim/export.hpp>
+
 namespace hebbsim {
 
 struct NpyMatrix {
@@ -14,8 +16,8 @@ struct NpyMatrix {
   float at(std::size_t r, std::size_t c) const { return data[r * cols + c]; }
 };
 
-void write_npy(const std::string& path, std::size_t rows, std::size_t cols, const float* data);
+HEBBSIM_API void write_npy(const std::string& path, std::size_t rows, std::size_t cols, const float* data);
 // Throws std::runtime_error naming the file when it is not a 2-D '<f4' C-order array.
-NpyMatrix read_npy(const std::string& path);
+HEBBSIM_API NpyMatrix read_npy(const std::string& path);
 
 }  // namespace hebbsim

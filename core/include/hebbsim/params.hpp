@@ -4,13 +4,16 @@
 #pragma once
 
 #include <hebbsim/config.hpp>
+#include <hebbsim/export.hpp>
 #include <string>
 #include <vector>
 
 namespace hebbsim {
 
-enum class ParamType { Bool, Int, Double, String, Doubles, Strings, Any };
-const char* to_string(ParamType type);
+// Path: a file or directory, relative to the YAML file that wrote it (config.resolved.yaml
+// holds it absolute, so that it loads again from anywhere).
+enum class ParamType { Bool, Int, Double, String, Doubles, Strings, Path, Any };
+HEBBSIM_API const char* to_string(ParamType type);
 
 struct ParamSpec {
   std::string name;
@@ -21,7 +24,7 @@ struct ParamSpec {
 };
 
 // A plugin's validated parameters: every declared key has a value (given or default).
-class Params {
+class HEBBSIM_API Params {
  public:
   Params() = default;
   // Checks `given` (a map or null) against `specs`; throws ConfigError at the offending key.
@@ -33,9 +36,13 @@ class Params {
   const std::string& get_string(const std::string& name) const;
   std::vector<double> get_doubles(const std::string& name) const;
   std::vector<std::string> get_strings(const std::string& name) const;
+  // A Path parameter made absolute (relative to the file that wrote it); "" stays "".
+  std::string get_path(const std::string& name) const;
   // Any value (nested maps, lists of maps): the plugin reads it itself, with locations.
   const Node& node(const std::string& name) const;
   bool given(const std::string& name) const;  // set in the config, not defaulted
+  // Where a parameter was written; for a default, where the plugin's instance was.
+  Location where(const std::string& name) const;
 
   // Throw a ConfigError located at parameter `name` (for range checks in plugins).
   [[noreturn]] void fail(const std::string& name, const std::string& message) const;

@@ -1,11 +1,12 @@
-// The plugin contract. A plugin is one class deriving from hebbsim::Plugin, registered
-// with HEBBSIM_PLUGIN in one shared library. The scheduler calls it in the phase of its
-// kind, at its rate; it talks to the rest of the experiment through the Context.
+// The plugin contract. A plugin is a class deriving from hebbsim::Plugin, registered with
+// HEBBSIM_PLUGIN (one library may register several). The scheduler calls it in the phase
+// of its kind, at its rate; it talks to the rest of the experiment through the Context.
 #pragma once
 
-#include <boost/dll/alias.hpp>
-#include <cstddef>
 #include <hebbsim/bus.hpp>
+#include <hebbsim/config.hpp>
+#include <hebbsim/export.hpp>
+#include <hebbsim/overlay.hpp>
 #include <hebbsim/params.hpp>
 #include <hebbsim/world.hpp>
 #include <random>
@@ -14,28 +15,24 @@
 
 namespace hebbsim {
 
-// Bumped whenever Plugin, Context or anything they expose changes layout or meaning.
-inline constexpr int kApiVersion = 1;
+// The kinds, in the order their phases run inside one tick: actuators, (physics), sensors,
+// tasks, teachers, networks, arbiters. The kind fixes the phase and what a plugin may change.
+enum class Kind { Actuator = 0, Sensor = 1, Task = 2, Teacher = 3, Network = 4, Arbiter = 5 };
+inline constexpr int kKinds = 6;
+HEBBSIM_API const char* to_string(Kind kind);
+HEBBSIM_API const char* phase_of(Kind kind);  // "actuate", "sense", "task", ...
 
-// The kinds, in the order their phases run inside one control tick (after the
-// actuators and physics): sensor, task, teacher, network; then the core arbitrates.
-enum class Kind { Actuator = 0, Sensor = 1, Task = 2, Teacher = 3, Network = 4 };
-const char* to_string(Kind kind);
-
-enum class Actor { Teacher, Robot };
-
-// What the current attempt is, as the protocol declares it.
+// What the current attempt is, as the protocol declares it. Read-only to plugins; who acts
+// and whether the robot stopped are the arbiter's signals (hebbsim/signals.hpp).
 struct AttemptInfo {
   std::string phase;  // the protocol phase, e.g. "train", "test_4s"
   int phase_index = 0;
   int index = 0;            // attempt number inside the phase, from 0
   int number = 0;           // attempt number over the whole run, from 0
   bool learn = false;       // the phase learns (only while the teacher acts)
-  double takeover_s = -1;   // robot acts from here on; < 0: the teacher acts throughout
+  double takeover_s = -1;   // the robot may act from here on; < 0: the teacher acts throughout
   bool hypothesis = false;  // hypothesis labels are given to the network
   double time_limit_s = 0;
-  Actor actor = Actor::Teacher;  // who acts now
-  bool stopped = false;          // the robot was told to stop (network stop signal)
   // The task instances this phase runs. Only they are stepped and may end the attempt;
   // every task still gets begin_attempt, where an inactive one parks its objects out of
   // sight (the world's reset puts them back at their spawn poses).
@@ -48,31 +45,56 @@ struct AttemptInfo {
   double time_s = 0;  // seconds since the attempt began
 };
 
-class Context {
- public:
-  virtual ~Context() = default;
+enum class Need { Required, Optional };
 
-  virtual Bus& bus() = 0;
-  virtual bool has_world() const = 0;
-  virtual World& world() = 0;  // throws when the experiment has no scene
+class HEBBSIM_API Context {
+ public:
+  virtual ~Context();
+
+  // ---- Who and when ----
+  virtual const std::string& instance() const = 0;  // the plugin's name in the experiment
+  virtual double rate_hz() const = 0;               // how often step() runs
+  virtual const AttemptInfo& attempt() const = 0;
   // This plugin's own random stream, derived from the master seed and the instance name.
   virtual std::mt19937_64& rng() = 0;
-  virtual const AttemptInfo& attempt() const = 0;
-  virtual const std::string& instance() const = 0;    // the plugin's name in the experiment
-  virtual double rate_hz() const = 0;                 // how often step() runs
   virtual const std::string& output_dir() const = 0;  // where the plugin may write files
-
-  // Tasks: end the current attempt (after this tick), and add columns to attempts.csv.
-  virtual void end_attempt(bool success, const std::string& reason) = 0;
-  virtual void annotate(const std::string& column, const std::string& value) = 0;
-
   virtual void log(const std::string& message) = 0;
+
+  // ---- Wiring, declared in configure() ----
+  // A signal this plugin publishes (at most one publisher per signal), with its channels
+  // when they are fixed already (publish must then match them). `where` (default: the
+  // instance's line) is what errors point at.
+  virtual void publishes(const std::string& signal, const Location& where = {},
+                         const std::vector<Channel>& channels = {}) = 0;
+  // A signal this plugin reads: a required one must have a publisher.
+  virtual void reads(const std::string& signal, const Location& where = {},
+                     Need need = Need::Required) = 0;
+  // Tasks: while this task is active, the protocol publishes `shared` (e.g. task.goal) as
+  // a copy of `signal`, one of this task's own. All tasks sharing it have its channels.
+  virtual void shares(const std::string& signal, const std::string& shared) = 0;
+  // The signals, limited to what was declared (the bus refuses anything else).
+  virtual Bus& bus() = 0;
+
+  // ---- The world ----
+  virtual bool has_world() const = 0;
+  virtual const World& world() const = 0;  // throws when the experiment has no scene
+  // The world to change: in configure() (add objects), a task's begin_attempt() (place
+  // them) and an actuator's step() (command joints). Anywhere else it throws.
+  virtual World& edit_world() = 0;
+
+  // ---- The protocol ----
+  // Tasks and arbiters: end the current attempt (after this tick); the first verdict stands.
+  virtual void end_attempt(bool success, const std::string& reason) = 0;
+  virtual void annotate(const std::string& column, const std::string& value) = 0;  // attempts.csv
+  // Write `image` (PNG) as output_dir()/file with `overlay`'s boxes drawn, `scale` x larger.
+  virtual void save_image(const std::string& file, const Image& image, const Overlay& overlay,
+                          int scale) = 0;
 };
 
-class Plugin {
+class HEBBSIM_API Plugin {
  public:
-  virtual ~Plugin() = default;
-  // Once, while the world is being built: read parameters, add objects.
+  virtual ~Plugin();
+  // Once, while the world is being built: read parameters, declare signals, add objects.
   virtual void configure(const Params& /*params*/, Context& /*ctx*/) {}
   // Once, after every plugin is configured and the world is built. Plugins start in phase
   // order, with a bus commit after each kind: a network sees every sensor's channels.
@@ -83,56 +105,10 @@ class Plugin {
   virtual void end_attempt(bool /*success*/, Context& /*ctx*/) {}
   virtual void end_phase(Context& /*ctx*/) {}
   virtual void finish(Context& /*ctx*/) {}  // end of the run: write outputs
-};
-
-// ---- The C-compatible edge, checked before any C++ object crosses it ----
-struct PluginInfo {
-  int api_version;
-  const char* compiler;      // compiler and standard library the plugin was built with
-  std::size_t plugin_size;   // sizeof(Plugin) as the plugin saw it
-  std::size_t context_size;  // sizeof(Context)
-  int kind;                  // Kind
-  const char* name;
-  const char* description;
-  Plugin* (*create)();
-  void (*destroy)(Plugin*);
-  std::vector<ParamSpec> (*parameters)();
+  // What this plugin adds to videos and snapshots; called between steps.
+  virtual void draw_overlay(Overlay& /*overlay*/) const {}
 };
 
 }  // namespace hebbsim
 
-#define HEBBSIM_STRINGIFY2(x) #x
-#define HEBBSIM_STRINGIFY(x) HEBBSIM_STRINGIFY2(x)
-#if defined(__clang__)
-#define HEBBSIM_COMPILER "clang " __clang_version__
-#elif defined(__GNUC__)
-#define HEBBSIM_COMPILER "gcc " __VERSION__
-#else
-#define HEBBSIM_COMPILER "unknown"
-#endif
-#if defined(_GLIBCXX_USE_CXX11_ABI)
-#define HEBBSIM_STDLIB "libstdc++ cxx11-abi=" HEBBSIM_STRINGIFY(_GLIBCXX_USE_CXX11_ABI)
-#else
-#define HEBBSIM_STDLIB "other"
-#endif
-
-// Register `Class` (with a static `std::vector<hebbsim::ParamSpec> parameters()`) as the
-// plugin of this library. KIND is a hebbsim::Kind enumerator name, e.g. Sensor.
-#define HEBBSIM_PLUGIN(Class, KIND, NAME, DESCRIPTION)      \
-  namespace hebbsim_registration {                          \
-  const ::hebbsim::PluginInfo* info() {                     \
-    static const ::hebbsim::PluginInfo plugin_info{         \
-        ::hebbsim::kApiVersion,                             \
-        HEBBSIM_COMPILER " / " HEBBSIM_STDLIB,              \
-        sizeof(::hebbsim::Plugin),                          \
-        sizeof(::hebbsim::Context),                         \
-        static_cast<int>(::hebbsim::Kind::KIND),            \
-        NAME,                                               \
-        DESCRIPTION,                                        \
-        []() -> ::hebbsim::Plugin* { return new Class(); }, \
-        [](::hebbsim::Plugin* p) { delete p; },             \
-        []() { return Class::parameters(); }};              \
-    return &plugin_info;                                    \
-  }                                                         \
-  }                                                         \
-  BOOST_DLL_ALIAS(hebbsim_registration::info, hebbsim_plugin_info)
+#include <hebbsim/edge.hpp>

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <hebbsim/export.hpp>
+
 namespace hebbsim {
 
 using Rgba = std::array<float, 4>;
@@ -62,9 +64,12 @@ struct Contact {
   double force = 0.0;  // normal force, N
 };
 
-class World {
+// Plugins see the world through Context: every plugin may query it (`const World&`); only
+// what Context::edit_world allows changes it (tasks placing objects, actuators commanding
+// joints).
+class HEBBSIM_API World {
  public:
-  virtual ~World() = default;
+  virtual ~World();
 
   // ---- Building (only during plugin configure, before the first attempt) ----
   virtual int add_object(const ObjectSpec& spec) = 0;  // returns the object id
@@ -98,7 +103,8 @@ class World {
 
   // ---- Rendering ----
   virtual std::vector<Visual> visuals() const = 0;  // everything, in world coordinates
-  virtual const Image& render(const std::string& camera) = 0;
+  // The camera's view now; valid until the next render() of this world.
+  virtual const Image& render(const std::string& camera) const = 0;
 
   // ---- Time ----
   virtual double time() const = 0;  // seconds since the attempt's reset

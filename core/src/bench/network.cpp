@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <hebbsim/config.hpp>
+#include <hebbsim/signals.hpp>
 #include <random>
 
 #include "bench/bench.hpp"
@@ -35,13 +36,13 @@ std::string bench_dir(const NetworkBenchOptions& o) {
 }  // namespace
 
 NetworkBench::NetworkBench(const NetworkBenchOptions& o)
-    : dir_(bench_dir(o)), ctx_(dir_, nullptr, 1, 20) {
-  PluginLibrary lib = PluginLoader({}, {}).find(o.plugin);
+    : dir_(bench_dir(o)), ctx_(nullptr, "network", 1, 20, dir_) {
+  PluginType lib = PluginLoader({}, {}).find(o.plugin);
   const Params params(lib.parameters,
                       parse_yaml_string("{kernel: " + o.kernel + ", init_sd: 0.001}", "bench"),
                       o.plugin);
   plugin_ = lib.create();
-  Bus& bus = ctx_.bus();
+  Bus& bus = ctx_.signals();
   bus.publish("encoders", coded_signal("encoder", 8, -100, 100, 35, "deg"));
   bus.publish("pixels", coded_signal("pixels", o.pixel_channels, 120, 1600, 20, "px"));
   Signal hyp = coded_signal("target", 2, 0, 1, 0, "");
@@ -50,15 +51,15 @@ NetworkBench::NetworkBench(const NetworkBenchOptions& o)
   Signal teacher = coded_signal("joint", 6, -15, 15, 45, "deg/s");
   for (int j = 3; j < 6; ++j) teacher.channels[j].neurons = 33;  // Table II: 3x45 + 3x33
   bus.publish("teacher.command", teacher);
+  bus.publish(signals::kActor, {{{"actor", 0, 1, 0, ""}}, {o.learn ? signals::kTeacher : signals::kRobot}});
   bus.commit();
-  AttemptInfo& a = ctx_.mutable_attempt();
+  AttemptInfo& a = ctx_.attempt_info();
   a.phase = "bench";
   a.learn = o.learn;
-  a.actor = o.learn ? Actor::Teacher : Actor::Robot;
   a.hypothesis = true;
   plugin_->configure(params, ctx_);
   plugin_->start(ctx_);
-  bus.commit();
+  ctx_.commit();
   plugin_->begin_attempt(ctx_);
 
   // A pool of smooth random inputs (a random walk), drawn before timing.
@@ -84,13 +85,13 @@ NetworkBench::~NetworkBench() {
 
 void NetworkBench::step() {
   const std::size_t f = frame_++ % encoders_.size();
-  Bus& bus = ctx_.bus();
+  Bus& bus = ctx_.signals();
   bus.set("encoders", encoders_[f]);
   bus.set("pixels", pixels_[f]);
   bus.set("teacher.command", teacher_[f]);
   bus.commit();
   plugin_->step(ctx_);
-  ctx_.mutable_attempt().time_s += 0.05;
+  ctx_.attempt_info().time_s += 0.05;
 }
 
 NetworkRate network_steps_per_s(const NetworkBenchOptions& options, double min_seconds) {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "standalone_context.hpp"
+#include <hebbsim/testing.hpp>
 
 namespace hebbsim {
 
@@ -33,7 +33,7 @@ class NetworkBench {
 
  private:
   std::string dir_;
-  StandaloneContext ctx_;
+  testing::TestContext ctx_;
   std::shared_ptr<Plugin> plugin_;
   std::vector<std::vector<double>> encoders_, pixels_, teacher_;
   std::size_t frame_ = 0;

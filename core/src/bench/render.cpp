@@ -11,7 +11,7 @@
 
 #include "bench/bench.hpp"
 #include "bench/render_scene.hpp"
-#include "render/pixel_counts.hpp"
+#include <hebbsim/pixel_counter.hpp>
 #include "render/renderer.hpp"
 #include "sim_world.hpp"
 

@@ -21,12 +21,13 @@ std::optional<ExperimentSpec> ExperimentArgs::load() const {
   if (seed) options.seed = static_cast<std::uint64_t>(*seed);
   try {
     ExperimentSpec spec = load_experiment_spec(file, options);
+    for (const std::string& w : spec.warnings) std::cerr << "warning: " << w << "\n";
     if (load_weights.empty()) return spec;
     // --load-weights is a parameter of every network instance.
     const std::string weights = std::filesystem::absolute(load_weights).string();
     bool any = false;
     for (const auto& p : spec.plugins) {
-      if (p.library.kind != Kind::Network) continue;
+      if (p.type.kind != Kind::Network) continue;
       options.overrides.push_back("plugins." + p.name + ".params.load_weights=" + weights);
       any = true;
     }

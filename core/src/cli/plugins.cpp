@@ -18,7 +18,7 @@ Action add_plugins(CLI::App& app) {
   cmd->add_flag("--json", args->json, "print a JSON array");
   return [args]() {
     PluginLoader loader(args->paths, {});
-    PluginLoader::Scan scan = loader.scan();
+    const PluginLoader::Scan& scan = loader.scan();
     if (args->json) {
       nlohmann::ordered_json out = nlohmann::ordered_json::array();
       for (const auto& p : scan.found) {
@@ -52,6 +52,7 @@ Action add_plugins(CLI::App& app) {
       }
     }
     for (const auto& r : scan.refused) std::cerr << "refused: " << r << "\n";
+    for (const auto& s : scan.shadowed) std::cerr << "shadowed: " << s << "\n";
     return 0;
   };
 }

@@ -11,17 +11,6 @@ namespace fs = std::filesystem;
 
 namespace hebbsim::cli {
 
-namespace {
-
-// The video draws the regions of the experiment's pixel_counters instance (or the default).
-PixelCounter pixel_counter_of(const ExperimentSpec& spec) {
-  for (const auto& p : spec.plugins)
-    if (p.library.name == "pixel_counters") return make_pixel_counter(p.params, 320, 240);
-  return make_pixel_counter(Params(pixel_counter_parameters(), Node{}, "video"), 320, 240);
-}
-
-}  // namespace
-
 Action add_run(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "run", "run an experiment: attempts.csv, trajectories.csv, summary.json, ...");
@@ -58,7 +47,7 @@ Action add_run(CLI::App& app) {
       } catch (const std::invalid_argument& e) {
         throw ConfigError({"<command line: --video-attempts>", 0, 0}, e.what());
       }
-      video = std::make_unique<VideoRecorder>(vo, pixel_counter_of(*spec), spec->control_hz);
+      video = std::make_unique<VideoRecorder>(vo, spec->control_hz);
       options.observers.push_back(video.get());
     }
     Session session(*spec, options);  // every check passed: now outputs may be written

@@ -24,9 +24,4 @@ inline Image from_mat(const cv::Mat& rgb) {
   return image;
 }
 
-class PixelCounter;
-// draw_counters (pixel_counts.hpp) into `view`, which is `scale` times the image's size.
-void draw_counters_into(cv::Mat& view, const Image& image, const PixelCounter& counter,
-                        const std::vector<double>& counts, int scale);
-
 }  // namespace hebbsim

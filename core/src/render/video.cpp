@@ -1,5 +1,7 @@
 #include "render/video.hpp"
 
+#include <opencv2/core.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,14 +17,11 @@ namespace {
 
 constexpr int kHudHeight = 96;
 constexpr int kEyeScale = 2;
-constexpr double kRmseFullScale = 10.0;  // deg/s at the end of the RMSE bar
 
 // All colours RGB (the Mats here hold RGB, see image_cv.hpp).
 const cv::Scalar kHudBackground(28, 30, 34);
 const cv::Scalar kText(235, 235, 235);
 const cv::Scalar kDim(140, 140, 150);
-const cv::Scalar kTeacherColour(70, 140, 255);
-const cv::Scalar kRobotColour(255, 160, 40);
 const cv::Scalar kSuccessColour(60, 200, 80);
 const cv::Scalar kFailureColour(230, 60, 60);
 
@@ -48,23 +47,25 @@ int badge(cv::Mat& m, const std::string& s, int x, int y, const cv::Scalar& colo
   return x + size.width + 28;
 }
 
+cv::Scalar colour_of(const Rgba& c) {
+  return cv::Scalar(std::lround(255 * c[0]), std::lround(255 * c[1]), std::lround(255 * c[2]));
+}
+
 void draw_hud(cv::Mat& strip, const Hud& hud) {
   strip.setTo(kHudBackground);
   const int w = strip.cols;
-  // Left: attempt and phase, who acts, outcome.
+  // Left: attempt and phase, the plugins' badges (who acts), outcome.
   text(strip, "attempt " + std::to_string(hud.attempt), 12, 30, 0.8, kText, 2);
   if (!hud.phase.empty())
     text(strip, hud.phase + " #" + std::to_string(hud.phase_attempt), 12, 60, 0.6, kDim);
   int x = 220;
-  const bool robot = hud.actor == Actor::Robot;
-  x = badge(strip, robot ? (hud.stopped ? "ROBOT (stopped)" : "ROBOT") : "TEACHER", x, 36,
-            robot ? kRobotColour : kTeacherColour);
+  for (const Overlay::Badge& b : hud.badges) x = badge(strip, b.text, x, 36, colour_of(b.colour));
   if (hud.success) {
     badge(strip, *hud.success ? "SUCCESS" : "FAILED", x, 36,
           *hud.success ? kSuccessColour : kFailureColour);
   }
 
-  // Right: the timer on top (as in the paper's Fig. 4), the RMSE below.
+  // Right: the timer on top (as in the paper's Fig. 4), the gauges below (the RMSE).
   const int right = w - 12;
   const std::string timer = format("%.1f s", hud.time_s);
   int baseline = 0;
@@ -73,27 +74,57 @@ void draw_hud(cv::Mat& strip, const Hud& hud) {
   const int bar_x = std::max(12, w / 2 - 40), bar_w = right - timer_size.width - 16 - bar_x;
   if (hud.time_limit_s > 0 && bar_w > 20) {
     const double fraction = std::clamp(hud.time_s / hud.time_limit_s, 0.0, 1.0);
+    // The bar in the colour of the first badge (who acts), as the badge says it.
+    const cv::Scalar fill = hud.badges.empty() ? kText : colour_of(hud.badges.front().colour);
     cv::rectangle(strip, cv::Rect(bar_x, 16, bar_w, 14), kDim, 1);
-    cv::rectangle(strip, cv::Rect(bar_x, 16, static_cast<int>(bar_w * fraction), 14),
-                  robot ? kRobotColour : kTeacherColour, cv::FILLED);
+    cv::rectangle(strip, cv::Rect(bar_x, 16, static_cast<int>(bar_w * fraction), 14), fill,
+                  cv::FILLED);
     if (hud.takeover_s >= 0 && hud.takeover_s <= hud.time_limit_s) {
       const int tx = bar_x + static_cast<int>(bar_w * hud.takeover_s / hud.time_limit_s);
       cv::line(strip, cv::Point(tx, 12), cv::Point(tx, 34), kText, 2);
     }
   }
-  const std::string rmse =
-      hud.rmse >= 0 ? format("RMSE %.2f deg/s", hud.rmse) : std::string("RMSE -");
-  const cv::Size rmse_size = cv::getTextSize(rmse, cv::FONT_HERSHEY_SIMPLEX, 0.6, 1, &baseline);
-  text(strip, rmse, right - rmse_size.width, 76, 0.6, kText);
-  if (hud.rmse >= 0 && bar_w > 20) {
-    const double fraction = std::clamp(hud.rmse / kRmseFullScale, 0.0, 1.0);
-    const int rmse_bar_w = right - rmse_size.width - 16 - bar_x;
-    cv::rectangle(strip, cv::Rect(bar_x, 62, rmse_bar_w, 14), kDim, 1);
-    const cv::Scalar colour = fraction < 0.3   ? kSuccessColour
-                              : fraction < 0.6 ? cv::Scalar(230, 200, 40)
-                                               : kFailureColour;
-    cv::rectangle(strip, cv::Rect(bar_x, 62, static_cast<int>(rmse_bar_w * fraction), 14), colour,
-                  cv::FILLED);
+  int y = 76;
+  for (const Overlay::Gauge& g : hud.gauges) {
+    const cv::Size size = cv::getTextSize(g.text, cv::FONT_HERSHEY_SIMPLEX, 0.6, 1, &baseline);
+    text(strip, g.text, right - size.width, y, 0.6, kText);
+    const int gauge_w = right - size.width - 16 - bar_x;
+    if (g.fraction >= 0 && gauge_w > 20) {
+      cv::rectangle(strip, cv::Rect(bar_x, y - 14, gauge_w, 14), kDim, 1);
+      cv::rectangle(strip,
+                    cv::Rect(bar_x, y - 14,
+                             static_cast<int>(gauge_w * std::clamp(g.fraction, 0.0, 1.0)), 14),
+                    colour_of(g.colour), cv::FILLED);
+    }
+    y -= 22;  // further gauges stack upwards, between the timer and the first
+  }
+}
+
+// Small text with a dark rim, readable on any background (a red count on the red cube).
+void outlined_text(cv::Mat& view, const std::string& s, cv::Point at, const cv::Scalar& colour) {
+  cv::putText(view, s, at, cv::FONT_HERSHEY_PLAIN, 0.8, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::putText(view, s, at, cv::FONT_HERSHEY_PLAIN, 0.8, colour, 1, cv::LINE_AA);
+}
+
+// `image` into `view` (scale times its size), then the boxes of `camera` ("" for all).
+void draw_boxes_into(cv::Mat& view, const Image& image, const Overlay& overlay,
+                     const std::string& camera, int scale) {
+  CV_Assert(view.rows == scale * image.height && view.cols == scale * image.width &&
+            view.type() == CV_8UC3);
+  cv::resize(as_mat(image), view, view.size(), 0, 0, cv::INTER_NEAREST);  // in place
+  constexpr int kLine = 12;  // pixels between label lines
+  for (const Overlay::Box& box : overlay.boxes) {
+    if (!camera.empty() && box.camera != camera) continue;
+    const cv::Scalar outline = colour_of(box.outline);
+    cv::rectangle(view, cv::Point(box.x0 * scale, box.y0 * scale),
+                  cv::Point(box.x1 * scale - 1, box.y1 * scale - 1), outline, 1);
+    const int lines = static_cast<int>(box.labels.size());
+    int y = box.labels_at_top ? box.y0 * scale + kLine : box.y1 * scale - 6 - kLine * (lines - 1);
+    for (const Overlay::Line& line : box.labels) {
+      if (!line.text.empty())
+        outlined_text(view, line.text, cv::Point(box.x0 * scale + 3, y), colour_of(line.colour));
+      y += kLine;
+    }
   }
 }
 
@@ -101,23 +132,33 @@ int even(int n) { return n + (n & 1); }
 
 }  // namespace
 
-Hud make_hud(const AttemptInfo& attempt, double rmse, std::optional<bool> success) {
+Hud make_hud(const AttemptInfo& attempt, const Overlay& overlay, std::optional<bool> success) {
   Hud hud;
   hud.time_s = attempt.time_s;
   hud.time_limit_s = attempt.time_limit_s;
   hud.takeover_s = attempt.takeover_s;
-  hud.actor = attempt.actor;
-  hud.stopped = attempt.stopped;
-  hud.rmse = rmse;
   hud.attempt = attempt.number;
   hud.phase = attempt.phase;
   hud.phase_attempt = attempt.index;
   hud.success = success;
+  hud.badges = overlay.badges;
+  hud.gauges = overlay.gauges;
   return hud;
 }
 
-void compose_frame(const Image& third_person, const Image& eye, const PixelCounter& counter,
-                   const std::vector<double>& counts, const Hud& hud, Image& frame) {
+Image draw_overlay_boxes(const Image& image, const Overlay& overlay, const std::string& camera,
+                         int scale) {
+  Image out;
+  out.width = scale * image.width;
+  out.height = scale * image.height;
+  out.rgb.resize(3 * static_cast<size_t>(out.width) * out.height);
+  cv::Mat view = as_mat(out);
+  draw_boxes_into(view, image, overlay, camera, scale);
+  return out;
+}
+
+void compose_frame(const Image& third_person, const Image& eye, const std::string& eye_camera,
+                   const Overlay& overlay, const Hud& hud, Image& frame) {
   const int eye_w = kEyeScale * eye.width, eye_h = kEyeScale * eye.height;
   const int top = std::max(third_person.height, eye_h);
   frame.width = even(third_person.width + eye_w);
@@ -133,21 +174,10 @@ void compose_frame(const Image& third_person, const Image& eye, const PixelCount
   m(cv::Rect(third_person.width, eye_h, eye_w, top - eye_h)).setTo(kHudBackground);
   as_mat(third_person).copyTo(m(cv::Rect(0, 0, third_person.width, third_person.height)));
   cv::Mat eye_view = m(cv::Rect(third_person.width, 0, eye_w, eye_h));
-  if (counts.empty()) {
-    draw_counters_into(eye_view, eye, counter, std::vector<double>(counter.size(), 0.0), kEyeScale);
-  } else {
-    draw_counters_into(eye_view, eye, counter, counts, kEyeScale);
-  }
-  text(m, "left eye", third_person.width + 8, eye_h - 10, 0.5, kText);
+  draw_boxes_into(eye_view, eye, overlay, eye_camera, kEyeScale);
+  text(m, eye_camera, third_person.width + 8, eye_h - 10, 0.5, kText);
   cv::Mat strip = m(cv::Rect(0, top, frame.width, frame.height - top));
   draw_hud(strip, hud);
-}
-
-Image compose_frame(const Image& third_person, const Image& eye, const PixelCounter& counter,
-                    const std::vector<double>& counts, const Hud& hud) {
-  Image frame;
-  compose_frame(third_person, eye, counter, counts, hud, frame);
-  return frame;
 }
 
 struct VideoWriter::Impl {

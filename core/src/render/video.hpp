@@ -1,9 +1,10 @@
-// Video frames of an experiment, like the teacher's view in the paper (Fig. 4): a
-// third-person view, the eye image with its pixel-counter regions, and a HUD strip (who
-// acts, timer, RMSE of the predicted joint velocities, attempt, outcome). Plus PNG and
-// video file output through OpenCV.
+// Pictures of an experiment: video frames like the teacher's view in the paper (Fig. 4) —
+// a third-person view, the eye image with what plugins draw on it (the pixel-counter
+// regions), and a HUD strip (attempt, timer, the plugins' badges and gauges, outcome) —
+// images with overlays, and PNG and video file output through OpenCV.
 #pragma once
 
+#include <hebbsim/overlay.hpp>
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/world.hpp>
 #include <memory>
@@ -11,34 +12,33 @@
 #include <string>
 #include <vector>
 
-#include "render/pixel_counts.hpp"
-
 namespace hebbsim {
 
 struct Hud {
   double time_s = 0;        // since the attempt began
   double time_limit_s = 0;  // > 0: drawn as a progress bar
   double takeover_s = -1;   // >= 0: marked on the bar
-  Actor actor = Actor::Teacher;
-  bool stopped = false;         // the robot stopped itself
-  double rmse = -1;             // deg/s, RMSE of the 6 predicted joint velocities; < 0: none
-  int attempt = 0;              // over the whole run, from 0 (drawn as in attempts.csv)
-  std::string phase;            // "train", "test_4s", ...
-  int phase_attempt = 0;        // inside the phase, from 0
+  int attempt = 0;          // over the whole run, from 0 (drawn as in attempts.csv)
+  std::string phase;        // "train", "test_4s", ...
+  int phase_attempt = 0;    // inside the phase, from 0
   std::optional<bool> success;  // unknown while the attempt runs
+  std::vector<Overlay::Badge> badges;  // from the plugins (who acts, ...)
+  std::vector<Overlay::Gauge> gauges;  // from the plugins (the prediction error, ...)
 };
 
-// The HUD of an attempt as the scheduler describes it.
-Hud make_hud(const AttemptInfo& attempt, double rmse, std::optional<bool> success = {});
+// The HUD of an attempt as the scheduler describes it, with the plugins' rows.
+Hud make_hud(const AttemptInfo& attempt, const Overlay& overlay, std::optional<bool> success = {});
 
-// [third person | eye view with counters, enlarged 2x] above a HUD strip. Frames from the
-// same image sizes have the same size (even width and height, as encoders want). `counts`
-// are the counter values of `eye` (PixelCounter::count); empty: only the outlines.
-Image compose_frame(const Image& third_person, const Image& eye, const PixelCounter& counter,
-                    const std::vector<double>& counts, const Hud& hud);
-// The same into `frame`, reusing its memory (no allocation from the second frame on).
-void compose_frame(const Image& third_person, const Image& eye, const PixelCounter& counter,
-                   const std::vector<double>& counts, const Hud& hud, Image& frame);
+// `image` enlarged `scale` times with the overlay's boxes drawn on it: those of `camera`,
+// or all of them when `camera` is empty.
+Image draw_overlay_boxes(const Image& image, const Overlay& overlay, const std::string& camera,
+                         int scale);
+
+// [third person | eye view with its overlay boxes, enlarged 2x] above a HUD strip. Frames
+// from the same image sizes have the same size (even width and height, as encoders want).
+// The result goes into `frame`, reusing its memory (no allocation from the second on).
+void compose_frame(const Image& third_person, const Image& eye, const std::string& eye_camera,
+                   const Overlay& overlay, const Hud& hud, Image& frame);
 
 // Appends frames to a video file: mp4v for .mp4/.m4v/.mov, MJPG for .avi. The size is the
 // first frame's; later frames must match.

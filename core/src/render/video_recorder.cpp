@@ -1,7 +1,6 @@
 #include "render/video_recorder.hpp"
 
 #include <cmath>
-#include <hebbsim/bus.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,36 +31,30 @@ std::set<int> parse_attempt_list(const std::string& text) {
   return out;
 }
 
-VideoRecorder::VideoRecorder(VideoOptions options, PixelCounter counter, double fps)
-    : options_(std::move(options)),
-      counter_(std::move(counter)),
-      fps_(fps),
-      writer_(options_.path, fps) {}
+VideoRecorder::VideoRecorder(VideoOptions options, double fps)
+    : options_(std::move(options)), fps_(fps), writer_(options_.path, fps) {}
 
 bool VideoRecorder::wanted(int attempt) const {
   return options_.attempts.empty() || options_.attempts.count(attempt) > 0;
 }
 
-Image VideoRecorder::frame(SimWorld& world, const AttemptInfo& attempt, double rmse,
-                           std::optional<bool> success) {
-  // Render the eye first and count it before the overview reuses the renderer's buffer.
-  const Image eye = world.render(options_.eye);
-  counter_.count(eye, counts_);
+const Image& VideoRecorder::frame(SimWorld& world, const AttemptInfo& attempt,
+                                  const Overlay& overlay, std::optional<bool> success) {
+  // The eye is copied before the overview reuses the renderer's buffer.
+  eye_ = world.render(options_.eye);
   const Image& third = world.render(options_.third_person);
-  return compose_frame(third, eye, counter_, counts_, make_hud(attempt, rmse, success));
+  compose_frame(third, eye_, options_.eye, overlay, make_hud(attempt, overlay, success), frame_);
+  return frame_;
 }
 
 void VideoRecorder::on_control_tick(const TickView& view) {
   if (!view.world || !wanted(view.attempt.number)) return;
-  const Signal* rmse = view.bus.find(signals::kNetworkRmse);
-  last_rmse_ =
-      rmse && !rmse->values.empty() && std::isfinite(rmse->values[0]) ? rmse->values[0] : -1;
-  writer_.write(frame(*view.world, view.attempt, last_rmse_, std::nullopt));
+  writer_.write(frame(*view.world, view.attempt, view.overlay, std::nullopt));
 }
 
 void VideoRecorder::on_attempt_end(const AttemptResult& result, SimWorld* world) {
   if (!world || !wanted(result.attempt.number)) return;
-  const Image last = frame(*world, result.attempt, last_rmse_, result.success);
+  const Image& last = frame(*world, result.attempt, result.overlay, result.success);
   for (int i = 0; i < static_cast<int>(std::lround(options_.hold_s * fps_)); ++i)
     writer_.write(last);
 }

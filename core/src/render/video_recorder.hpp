@@ -1,13 +1,12 @@
 // `hebbsim run --video FILE`: records chosen attempts as they run, one frame per control
-// tick (so the video plays in real time): third-person view, eye view with the counter
-// regions, and the teacher's HUD (Fig. 4).
+// tick (so the video plays in real time): third-person view, eye view with what plugins
+// draw on it, and the teacher's HUD (Fig. 4).
 #pragma once
 
 #include <memory>
 #include <set>
 #include <string>
 
-#include "render/pixel_counts.hpp"
 #include "render/video.hpp"
 #include "runner.hpp"
 
@@ -26,23 +25,20 @@ std::set<int> parse_attempt_list(const std::string& text);
 
 class VideoRecorder : public RunObserver {
  public:
-  // `counter` draws the regions: build it from the pixel_counters instance's parameters.
-  VideoRecorder(VideoOptions options, PixelCounter counter, double fps);
+  VideoRecorder(VideoOptions options, double fps);
   void on_control_tick(const TickView& view) override;
   void on_attempt_end(const AttemptResult& result, SimWorld* world) override;
   int frames() const { return writer_.frames(); }
 
  private:
   bool wanted(int attempt) const;
-  Image frame(SimWorld& world, const AttemptInfo& attempt, double rmse,
-              std::optional<bool> success);
+  const Image& frame(SimWorld& world, const AttemptInfo& attempt, const Overlay& overlay,
+                     std::optional<bool> success);
 
   VideoOptions options_;
-  PixelCounter counter_;
   double fps_;
   VideoWriter writer_;
-  std::vector<double> counts_;
-  double last_rmse_ = -1;
+  Image eye_, frame_;
 };
 
 }  // namespace hebbsim

@@ -40,7 +40,7 @@ class Gaze : public hebbsim::Plugin {
     std::vector<double> offset = params.get_doubles("offset");
     if (offset.size() != 3) params.fail("offset", "needs 3 numbers");
     offset_ = Eigen::Vector3d(offset[0], offset[1], offset[2]);
-    hebbsim::World& world = ctx.world();
+    const hebbsim::World& world = ctx.world();
     bool found = false;
     for (const hebbsim::CameraSpec& c : world.cameras()) found = found || c.name == camera_;
     if (!found) params.fail("camera", "no camera '" + camera_ + "' in the scene");
@@ -55,7 +55,7 @@ class Gaze : public hebbsim::Plugin {
   }
 
   void step(hebbsim::Context& ctx) override {
-    hebbsim::World& world = ctx.world();
+    const hebbsim::World& world = ctx.world();
     const Eigen::Isometry3d eye = world.camera_pose(camera_);
     const Eigen::Vector3d target = world.hand_pose() * offset_;
     const Eigen::Vector3d axis = eye.linear().col(2);
@@ -89,8 +89,9 @@ class Gaze : public hebbsim::Plugin {
       const double fastest = rates.cwiseAbs().maxCoeff();
       if (fastest > max_speed_) rates *= max_speed_ / fastest;  // keep the direction
     }
+    hebbsim::World& joints = ctx.edit_world();
     for (size_t j = 0; j < joints_.size(); ++j)
-      world.command_velocity(joints_[j], rates[static_cast<long>(j)]);
+      joints.command_velocity(joints_[j], rates[static_cast<long>(j)]);
   }
 
  private:
@@ -103,4 +104,4 @@ class Gaze : public hebbsim::Plugin {
 }  // namespace
 
 HEBBSIM_PLUGIN(Gaze, Actuator, "gaze",
-               "turns the neck and eyes so that the left hand stays near the image centre")
+               "turns the neck and eyes so that the left hand stays near the image centre");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <hebbsim/plugin.hpp>
+#include <hebbsim/signals.hpp>
 #include <stdexcept>
 
 namespace {
@@ -16,7 +17,7 @@ class JointVelocity : public hebbsim::Plugin {
   static std::vector<hebbsim::ParamSpec> parameters() {
     using hebbsim::ParamType;
     return {
-        {"signal", ParamType::String, "arm.command",
+        {"signal", ParamType::String, hebbsim::signals::kArmCommand,
          "bus signal to execute, one channel per joint, deg/s"},
         {"joints", ParamType::Strings,
          "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
@@ -32,6 +33,8 @@ class JointVelocity : public hebbsim::Plugin {
 
   void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
     signal_ = params.get_string("signal");
+    signal_where_ = params.where("signal");
+    ctx.reads(signal_, signal_where_);
     names_ = params.get_strings("joints");
     max_speed_ = params.get_doubles("max_speed");
     if (max_speed_.size() != names_.size())
@@ -44,7 +47,7 @@ class JointVelocity : public hebbsim::Plugin {
       params.fail("hold_angles", "needs one angle per held joint");
     hold_speed_ = params.get_double("hold_speed") * kDeg;
     if (!(hold_speed_ > 0)) params.fail("hold_speed", "must be positive");
-    hebbsim::World& world = ctx.world();
+    const hebbsim::World& world = ctx.world();
     auto lookup = [&](const std::string& key, const std::string& name) {
       try {
         return world.joint_index(name);
@@ -56,19 +59,25 @@ class JointVelocity : public hebbsim::Plugin {
     for (const std::string& n : hold_names_) held_.push_back(lookup("hold", n));
   }
 
+  // The command is published by a later phase (the arbiter): checked once every plugin started.
+  void begin_attempt(hebbsim::Context& ctx) override {
+    if (checked_) return;
+    checked_ = true;
+    const hebbsim::Signal& command = ctx.bus().get(signal_);
+    if (command.channels.size() != joints_.size())
+      throw hebbsim::ConfigError(signal_where_, "signal '" + signal_ + "' has " +
+                                                    std::to_string(command.channels.size()) +
+                                                    " channels, but " +
+                                                    std::to_string(joints_.size()) +
+                                                    " joints are to be driven");
+  }
+
   void step(hebbsim::Context& ctx) override {
-    hebbsim::World& world = ctx.world();
-    const hebbsim::Signal* command = ctx.bus().find(signal_);
+    hebbsim::World& world = ctx.edit_world();
+    const hebbsim::Signal& command = ctx.bus().get(signal_);
     for (size_t i = 0; i < joints_.size(); ++i) {
-      double deg_per_s = 0;  // no command yet: stand still
-      if (command) {
-        if (command->values.size() != joints_.size())
-          throw std::runtime_error("joint_velocity: signal '" + signal_ + "' has " +
-                                   std::to_string(command->values.size()) + " channels, expected " +
-                                   std::to_string(joints_.size()));
-        deg_per_s = command->values[i];
-        if (!std::isfinite(deg_per_s)) deg_per_s = 0;
-      }
+      double deg_per_s = command.values[i];
+      if (!std::isfinite(deg_per_s)) deg_per_s = 0;
       world.command_velocity(joints_[i],
                              std::clamp(deg_per_s, -max_speed_[i], max_speed_[i]) * kDeg);
     }
@@ -82,14 +91,16 @@ class JointVelocity : public hebbsim::Plugin {
 
  private:
   std::string signal_;
+  hebbsim::Location signal_where_;
   std::vector<std::string> names_, hold_names_;
   std::vector<double> max_speed_, hold_angles_;
   double hold_speed_ = 0;
   std::vector<int> joints_, held_;
+  bool checked_ = false;
 };
 
 }  // namespace
 
 HEBBSIM_PLUGIN(
     JointVelocity, Actuator, "joint_velocity",
-    "drives the arm joints at the velocities of a bus signal (deg/s), clamped to Table II")
+    "drives the arm joints at the velocities of a bus signal (deg/s), clamped to Table II");

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <hebbsim/signals.hpp>
+
 #include "kernels.hpp"
 
 namespace hebbsim::networks {
@@ -98,7 +100,7 @@ std::vector<ParamSpec> AssociativeNetwork::parameters(Rule rule) {
        "(exact, slower)"},
       {"kernel", ParamType::String, "sparse",
        "sparse (active neurons only) or dense (reference: every afferent neuron, no cutoff)"},
-      {"load_weights", ParamType::String, "''",
+      {"load_weights", ParamType::Path, "''",
        "a weights .npy (float32, afferent x efferent) to start from; its .json sidecar, if "
        "present, must describe the same layout"},
       {"init_sd", ParamType::Double, "0",
@@ -113,6 +115,9 @@ std::vector<ParamSpec> AssociativeNetwork::parameters(Rule rule) {
        "also publish <signals>.activation: the prediction network's activation of every "
        "efferent neuron (Eq. 2), channels jJnK = joint J, neuron K (off by default: it costs "
        "a 234-channel bus copy per step)"},
+      {"actor", ParamType::String, signals::kActor,
+       "bus signal saying who acts (0 the teacher, 1 the robot): the network learns only while "
+       "the teacher acts; without it on the bus, the teacher always acts"},
       {"signals", ParamType::String, "network",
        "prefix of the published signals: <signals>.command, .stop, .rmse, .activation; "
        "with another prefix than 'network' the output files start with '<signals>_' (so "
@@ -128,9 +133,7 @@ void AssociativeNetwork::configure(const Params& params, Context& ctx) {
   teacher_signal_ = params.get_string("teacher");
   hypotheses_signal_ = params.get_string("hypotheses");
   prefix_ = params.get_string("signals");
-  load_path_ = params.get_string("load_weights");
-  if (!load_path_.empty() && params.given("load_weights"))
-    load_path_ = resolve_path(params.node("load_weights"));
+  load_path_ = params.get_path("load_weights");
   delays_s_ = params.get_doubles("delays");
   if (delays_s_.empty()) params.fail("delays", "needs at least one delay");
   delay_steps_.clear();
@@ -169,6 +172,18 @@ void AssociativeNetwork::configure(const Params& params, Context& ctx) {
   save_ = params.get_bool("save_weights");
   publish_activation_ = params.get_bool("publish_activation");
   log_steps_ = std::max(1, whole_steps(params, "log_period", params.get_double("log_period"), dt_));
+  actor_signal_ = params.get_string("actor");
+
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    ctx.reads(inputs_[i], params.given("inputs") ? params.node("inputs").items()[i].where()
+                                                 : params.where("inputs"));
+  ctx.reads(teacher_signal_, params.where("teacher"));
+  if (!hypotheses_signal_.empty())
+    ctx.reads(hypotheses_signal_, params.where("hypotheses"), Need::Optional);
+  ctx.reads(actor_signal_, params.where("actor"), Need::Optional);
+  for (const char* output : {".command", ".stop", ".rmse"})
+    ctx.publishes(prefix_ + output, params.where("signals"));
+  if (publish_activation_) ctx.publishes(prefix_ + ".activation", params.where("signals"));
 }
 
 std::optional<PopulationCode> AssociativeNetwork::code_for(const std::string& signal,
@@ -557,7 +572,9 @@ void AssociativeNetwork::step(Context& ctx) {
   decode();
 
   const Signal* teacher = bus.find(teacher_signal_);
-  const bool teacher_acts = attempt.actor == Actor::Teacher && teacher != nullptr;
+  const Signal* actor = bus.find(actor_signal_);
+  const bool teacher_acts =
+      teacher != nullptr && (!actor || actor->values[0] == signals::kTeacher);
   rmse_ = std::nan("");
   if (teacher_acts) {
     teacher_values_ = teacher->values;
@@ -630,6 +647,21 @@ void AssociativeNetwork::end_phase(Context& ctx) {
   const std::filesystem::path path = std::filesystem::path(ctx.output_dir()) /
                                      (file_prefix() + "weights_" + file_safe(phase) + ".npy");
   save_weights(path.string(), phase);
+}
+
+void AssociativeNetwork::draw_overlay(Overlay& overlay) const {
+  constexpr double kFullScale = 10.0;  // deg/s at the end of the bar
+  if (!std::isfinite(rmse_)) {
+    overlay.gauges.push_back({"RMSE -", -1, {1, 1, 1, 1}});
+    return;
+  }
+  const double fraction = std::clamp(rmse_ / kFullScale, 0.0, 1.0);
+  const Rgba colour = fraction < 0.3   ? Rgba{60 / 255.f, 200 / 255.f, 80 / 255.f, 1}
+                      : fraction < 0.6 ? Rgba{230 / 255.f, 200 / 255.f, 40 / 255.f, 1}
+                                       : Rgba{230 / 255.f, 60 / 255.f, 60 / 255.f, 1};
+  char text[48];
+  std::snprintf(text, sizeof text, "RMSE %.2f deg/s", rmse_);
+  overlay.gauges.push_back({text, fraction, colour});
 }
 
 void AssociativeNetwork::finish(Context&) {

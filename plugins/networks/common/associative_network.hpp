@@ -13,6 +13,7 @@
 // during the attempt are tracked, so neither costs a full copy).
 #pragma once
 
+#include <cmath>
 #include <fstream>
 #include <hebbsim/plugin.hpp>
 #include <optional>
@@ -44,6 +45,7 @@ class AssociativeNetwork : public Plugin {
   void end_attempt(bool success, Context& ctx) override;
   void end_phase(Context& ctx) override;
   void finish(Context& ctx) override;
+  void draw_overlay(Overlay& overlay) const override;
 
  private:
   struct Population {
@@ -79,7 +81,7 @@ class AssociativeNetwork : public Plugin {
   Rule rule_;
   // Parameters.
   std::vector<std::string> inputs_;
-  std::string teacher_signal_, hypotheses_signal_, prefix_, load_path_;
+  std::string teacher_signal_, hypotheses_signal_, actor_signal_, prefix_, load_path_;
   Node codes_;
   std::vector<double> delays_s_;
   std::vector<int> delay_steps_;
@@ -119,7 +121,7 @@ class AssociativeNetwork : public Plugin {
   std::vector<Weight> u_;                     // dense afferent code (dense kernel)
   WeightBuffer e_, pred_, err_;               // stride_ long (padding: 0)
   std::vector<double> command_, teacher_values_;
-  double stop_ = 0, rmse_ = 0;
+  double stop_ = 0, rmse_ = std::nan("");
   bool warned_unstable_ = false;
 
   // Statistics and outputs.

@@ -16,4 +16,4 @@ class Hebbian : public AssociativeNetwork {
 
 HEBBSIM_PLUGIN(hebbsim::networks::Hebbian, Network, "hebbian",
                "plain Hebbian baseline (dw = eta*u*e) on the same time-delayed Gaussian "
-               "input as predictive_hebbian")
+               "input as predictive_hebbian");

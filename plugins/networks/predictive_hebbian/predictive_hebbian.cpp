@@ -15,4 +15,4 @@ class PredictiveHebbian : public AssociativeNetwork {
 
 HEBBSIM_PLUGIN(hebbsim::networks::PredictiveHebbian, Network, "predictive_hebbian",
                "two networks in parallel: learning (predictive Hebbian rule, Eq. 3) and "
-               "prediction (Eq. 2) on Gaussian-coded, time-delayed sensor input")
+               "prediction (Eq. 2) on Gaussian-coded, time-delayed sensor input");

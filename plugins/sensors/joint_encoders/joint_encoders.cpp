@@ -27,20 +27,17 @@ class JointEncoders : public hebbsim::Plugin {
     return {{"signal", hebbsim::ParamType::String, "encoders", "bus signal to publish on"}};
   }
 
-  void configure(const hebbsim::Params& params, hebbsim::Context&) override {
+  void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
     signal_ = params.get_string("signal");
+    for (const Encoder& e : kEncoders) {
+      joints_.push_back(ctx.world().joint_index(e.joint));
+      channels_.push_back({e.joint, e.min_deg, e.max_deg, kNeurons, "deg"});
+    }
+    ctx.publishes(signal_, params.where("signal"), channels_);
   }
 
   void start(hebbsim::Context& ctx) override {
-    hebbsim::World& world = ctx.world();
-    hebbsim::Signal signal;
-    joints_.clear();
-    for (const Encoder& e : kEncoders) {
-      joints_.push_back(world.joint_index(e.joint));
-      signal.channels.push_back({e.joint, e.min_deg, e.max_deg, kNeurons, "deg"});
-    }
-    signal.values = read(world);
-    ctx.bus().publish(signal_, std::move(signal));
+    ctx.bus().publish(signal_, {channels_, read(ctx.world())});
   }
 
   void step(hebbsim::Context& ctx) override { ctx.bus().set(signal_, read(ctx.world())); }
@@ -55,9 +52,10 @@ class JointEncoders : public hebbsim::Plugin {
 
   std::string signal_ = "encoders";
   std::vector<int> joints_;
+  std::vector<hebbsim::Channel> channels_;
 };
 
 }  // namespace
 
 HEBBSIM_PLUGIN(JointEncoders, Sensor, "joint_encoders",
-               "the 6 arm and 2 neck joint angles in degrees (Table I ranges and neurons)")
+               "the 6 arm and 2 neck joint angles in degrees (Table I ranges and neurons)");

@@ -1,17 +1,16 @@
 // Red, green and blue pixel counts of the left-eye image over small and large regions (the
-// paper's 54 vision sensors, Table I), published as the bus signal "pixels"; and, at chosen
-// attempts and times, a PNG of the eye image with the regions and their counts (Fig. 16).
-// Region layout and colour rule: render/pixel_counts.hpp, docs/vision.md.
+// paper's 54 vision sensors, Table I), published as the bus signal "pixels"; its regions
+// drawn on the eye in videos; and, at chosen attempts and times, a PNG of the eye image
+// with the regions and their counts (Fig. 16). Region layout and colour rule:
+// hebbsim/pixel_counter.hpp, docs/vision.md.
 #include <cmath>
 #include <cstdio>
+#include <hebbsim/pixel_counter.hpp>
 #include <hebbsim/plugin.hpp>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
-
-#include "render/pixel_counts.hpp"
-#include "render/video.hpp"
 
 namespace {
 
@@ -38,8 +37,7 @@ class PixelCounters : public hebbsim::Plugin {
     return specs;
   }
 
-  void configure(const hebbsim::Params& params, hebbsim::Context&) override {
-    params_ = params;
+  void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
     camera_ = params.get_string("camera");
     signal_ = params.get_string("signal");
     for (const char* key : {"small_range", "large_range"}) {
@@ -61,34 +59,31 @@ class PixelCounters : public hebbsim::Plugin {
     snapshot_scale_ = static_cast<int>(params.get_int("snapshot_scale"));
     if (snapshot_scale_ < 1 || snapshot_scale_ > 8)
       params.fail("snapshot_scale", "must be in [1, 8]");
-  }
 
-  void start(hebbsim::Context& ctx) override {
-    hebbsim::World& world = ctx.world();
     const hebbsim::CameraSpec* spec = nullptr;
     std::string there;
-    for (const hebbsim::CameraSpec& c : world.cameras()) {
+    for (const hebbsim::CameraSpec& c : ctx.world().cameras()) {
       if (c.name == camera_) spec = &c;
       there += " " + c.name;
     }
     if (!spec)
-      params_.fail("camera", "no camera '" + camera_ + "' in the scene (there are:" + there + ")");
+      params.fail("camera", "no camera '" + camera_ + "' in the scene (there are:" + there + ")");
     counter_ = std::make_unique<hebbsim::PixelCounter>(
-        hebbsim::make_pixel_counter(params_, spec->width, spec->height));
-
-    hebbsim::Signal signal;
+        hebbsim::make_pixel_counter(params, spec->width, spec->height));
     const std::vector<std::string> names = counter_->names();
     const auto& regions = counter_->regions();
     for (int i = 0; i < counter_->size(); ++i) {
       const bool small = regions[i % regions.size()].small;
-      const std::vector<double> range = params_.get_doubles(small ? "small_range" : "large_range");
-      const int neurons =
-          static_cast<int>(params_.get_int(small ? "small_neurons" : "large_neurons"));
-      signal.channels.push_back({names[i], range[0], range[1], neurons, "px"});
+      const std::vector<double> range = params.get_doubles(small ? "small_range" : "large_range");
+      const int neurons = static_cast<int>(params.get_int(small ? "small_neurons" : "large_neurons"));
+      channels_.push_back({names[i], range[0], range[1], neurons, "px"});
     }
-    counter_->count(world.render(camera_), counts_);
-    signal.values = counts_;
-    ctx.bus().publish(signal_, std::move(signal));
+    ctx.publishes(signal_, params.where("signal"), channels_);
+  }
+
+  void start(hebbsim::Context& ctx) override {
+    counter_->count(ctx.world().render(camera_), counts_);
+    ctx.bus().publish(signal_, {channels_, counts_});
   }
 
   void begin_attempt(hebbsim::Context&) override { next_snapshot_ = 0; }
@@ -109,24 +104,30 @@ class PixelCounters : public hebbsim::Plugin {
     }
     if (!due) return;
     char name[96];
-    std::snprintf(name, sizeof name, "/%s_attempt%03d_t%05.2fs.png", ctx.instance().c_str(),
+    std::snprintf(name, sizeof name, "%s_attempt%03d_t%05.2fs.png", ctx.instance().c_str(),
                   attempt.number, attempt.time_s);
-    hebbsim::write_image(ctx.output_dir() + name,
-                         hebbsim::draw_counters(image, *counter_, counts_, snapshot_scale_));
+    hebbsim::Overlay view;
+    hebbsim::add_counter_boxes(view, camera_, *counter_, counts_);
+    ctx.save_image(name, image, view, snapshot_scale_);
+  }
+
+  // The regions and their latest counts on the camera's image.
+  void draw_overlay(hebbsim::Overlay& overlay) const override {
+    hebbsim::add_counter_boxes(overlay, camera_, *counter_, counts_);
   }
 
  private:
-  hebbsim::Params params_;
   std::string camera_, signal_;
   std::set<int> snapshot_attempts_;
   std::vector<double> snapshot_times_;
   size_t next_snapshot_ = 0;
   int snapshot_scale_ = 2;
   std::unique_ptr<hebbsim::PixelCounter> counter_;
+  std::vector<hebbsim::Channel> channels_;
   std::vector<double> counts_;
 };
 
 }  // namespace
 
 HEBBSIM_PLUGIN(PixelCounters, Sensor, "pixel_counters",
-               "red, green and blue pixel counts of the eye image in 8 small and 10 large regions")
+               "red, green and blue pixel counts of the eye image in 8 small and 10 large regions");

@@ -4,10 +4,10 @@
 // upper part of the image, as in the paper. A visual distractor only: it never
 // collides and never decides an attempt; it runs beside the main task as its own instance.
 #include <hebbsim/plugin.hpp>
+#include <hebbsim/random.hpp>
+#include <hebbsim/task.hpp>
 #include <string>
 #include <vector>
-
-#include "../common/task_common.hpp"
 
 namespace hebbsim::tasks {
 
@@ -25,9 +25,9 @@ class RandomSphere : public Plugin {
   }
 
   void configure(const Params& params, Context& ctx) override {
-    center_ = read_xy(params.node("square_center"), "square_center");
-    side_ = params.get_double("square_size");
-    if (!(side_ > 0)) params.fail("square_size", "must be > 0");
+    square_.center = read_xy(params.node("square_center"), "square_center");
+    square_.side = params.get_double("square_size");
+    if (!(square_.side > 0)) params.fail("square_size", "must be > 0");
     floor_z_ = params.get_double("floor_z");
     radius_ = params.get_double("radius");
     if (!(radius_ > 0)) params.fail("radius", "must be > 0");
@@ -42,18 +42,18 @@ class RandomSphere : public Plugin {
     sphere.rgba = {float(rgba[0]), float(rgba[1]), float(rgba[2]), float(rgba[3])};
     sphere.fixed = true;
     sphere.collides = false;
-    sphere.pose = translation(on_floor(center_));
-    sphere_ = ctx.world().add_object(sphere);
+    sphere.pose = translation(on_floor(square_.center));
+    sphere_ = ctx.edit_world().add_object(sphere);
   }
 
   void begin_attempt(Context& ctx) override {
+    World& world = ctx.edit_world();
     if (!ctx.attempt().task_active(ctx.instance())) {  // not in this phase: out of sight
-      ctx.world().set_object_pose(sphere_, parked(sphere_));
+      park(world, {sphere_});
       return;
     }
-    Eigen::Vector2d p = center_ + Eigen::Vector2d(uniform(ctx.rng(), -side_ / 2, side_ / 2),
-                                                  uniform(ctx.rng(), -side_ / 2, side_ / 2));
-    ctx.world().set_object_pose(sphere_, translation(on_floor(p)));
+    const Eigen::Vector2d p = square_.sample(ctx.rng());
+    world.set_object_pose(sphere_, translation(on_floor(p)));
     ctx.annotate("sphere_x", metres(p.x()));
     ctx.annotate("sphere_y", metres(p.y()));
   }
@@ -66,12 +66,12 @@ class RandomSphere : public Plugin {
     return {xy.x(), xy.y(), floor_z_ + radius_};
   }
 
-  Eigen::Vector2d center_;
-  double side_ = 0, floor_z_ = 0, radius_ = 0;
+  StartSquare square_;
+  double floor_z_ = 0, radius_ = 0;
   int sphere_ = -1;
 };
 
 }  // namespace hebbsim::tasks
 
 HEBBSIM_PLUGIN(hebbsim::tasks::RandomSphere, Task, "random_sphere",
-               "a red sphere at a random place on the floor in front of the robot (distractor)")
+               "a red sphere at a random place on the floor in front of the robot (distractor)");

@@ -4,11 +4,12 @@
 // touches the red one, the robot stopped first, or the time limit.
 #include <algorithm>
 #include <cmath>
+#include <hebbsim/goal.hpp>
 #include <hebbsim/plugin.hpp>
+#include <hebbsim/signals.hpp>
+#include <hebbsim/task.hpp>
 #include <string>
 #include <vector>
-
-#include "../common/task_common.hpp"
 
 namespace hebbsim::tasks {
 
@@ -17,7 +18,7 @@ class TwoButton : public Plugin {
   static std::vector<ParamSpec> parameters() {
     std::vector<ParamSpec> specs = {
         {"places", ParamType::Any, "{left: [-0.30, -0.25], right: [-0.30, -0.09]}",
-         "map name -> [x, y] of the two places the spheres rest at (m); the task.hypotheses "
+         "map name -> [x, y] of the two places the spheres rest at (m); the hypotheses "
          "channel of a place is 1 when the green sphere is there"},
         {"radius", ParamType::Double, "0.03", "sphere radius (m)"},
         {"press_links", ParamType::Strings, "[palm]",
@@ -28,12 +29,12 @@ class TwoButton : public Plugin {
         {"time_limit_s", ParamType::Double, "20",
          "fail after this long, unless the protocol gives the attempt its own limit"},
     };
-    for (ParamSpec& s : table_parameters()) specs.push_back(s);
+    for (ParamSpec& s : Table::parameters()) specs.push_back(s);
     return specs;
   }
 
   void configure(const Params& params, Context& ctx) override {
-    table_ = read_table(params);
+    table_ = Table::read(params);
     radius_ = params.get_double("radius");
     if (!(radius_ > 0)) params.fail("radius", "must be > 0");
     press_links_ = params.get_strings("press_links");
@@ -59,7 +60,15 @@ class TwoButton : public Plugin {
     }
     chooser_ = VariantChooser(VariantChooser::parse(params, "choice"), 2);
 
-    World& world = ctx.world();
+    goal_signal_ = ctx.instance() + ".goal";
+    hypotheses_signal_ = ctx.instance() + ".hypotheses";
+    ctx.publishes(goal_signal_, {}, Goal::signal().channels);
+    ctx.publishes(hypotheses_signal_, params.where("places"), hypotheses(place_names_).channels);
+    ctx.shares(goal_signal_, signals::kGoal);
+    ctx.shares(hypotheses_signal_, signals::kHypotheses);
+    ctx.reads(signals::kStopped, {}, Need::Optional);
+
+    World& world = ctx.edit_world();
     for (int colour = 0; colour < 2; ++colour) {
       ObjectSpec sphere;
       sphere.name = ctx.instance() + (colour == kGreen ? ".green" : ".red");
@@ -73,39 +82,38 @@ class TwoButton : public Plugin {
   }
 
   void start(Context& ctx) override {
-    ctx.bus().publish(signals::kHypotheses, make_hypotheses(place_names_));
-    ctx.bus().publish(goal::kSignal, goal::make_signal());
+    ctx.bus().publish(hypotheses_signal_, hypotheses(place_names_));
+    ctx.bus().publish(goal_signal_, Goal::signal());
   }
 
   void begin_attempt(Context& ctx) override {
     ended_ = false;
+    World& world = ctx.edit_world();
     if (!ctx.attempt().task_active(ctx.instance())) {  // another task's phase: out of sight
       ended_ = true;
-      for (int s : sphere_) ctx.world().set_object_pose(s, parked(s));
+      park(world, {sphere_[kGreen], sphere_[kRed]});
       return;
     }
     green_place_ = chooser_.next(ctx.rng());
-    ctx.world().set_object_pose(sphere_[kGreen], translation(on_table(places_[green_place_])));
-    ctx.world().set_object_pose(sphere_[kRed], translation(on_table(places_[1 - green_place_])));
-    Signal hypotheses = make_hypotheses(place_names_);
-    hypotheses.values = one_hot(green_place_, 2);
-    ctx.bus().publish(signals::kHypotheses, hypotheses);
-    std::vector<double> g(goal::kCount, std::nan(""));
+    world.set_object_pose(sphere_[kGreen], translation(on_table(places_[green_place_])));
+    world.set_object_pose(sphere_[kRed], translation(on_table(places_[1 - green_place_])));
+    ctx.bus().publish(hypotheses_signal_, hypotheses(place_names_, green_place_));
+    std::vector<double> g = Goal::none();
     const Eigen::Vector3d green = on_table(places_[green_place_]);
     const Eigen::Vector3d red = on_table(places_[1 - green_place_]);
-    g[goal::kAction] = goal::kPress;
-    g[goal::kObject] = sphere_[kGreen];
-    g[goal::kObjectX] = g[goal::kTargetX] = green.x();
-    g[goal::kObjectY] = g[goal::kTargetY] = green.y();
-    g[goal::kObjectZ] = g[goal::kTargetZ] = green.z();
-    g[goal::kObjectSize] = 2 * radius_;
-    g[goal::kTargetHalfX] = g[goal::kTargetHalfY] = 0;
-    g[goal::kAvoidX] = red.x();
-    g[goal::kAvoidY] = red.y();
-    g[goal::kAvoidZ] = red.z();
-    Signal goal_signal = goal::make_signal();
-    goal_signal.values = g;
-    ctx.bus().publish(goal::kSignal, goal_signal);
+    g[Goal::kAction] = Goal::kPress;
+    g[Goal::kObject] = sphere_[kGreen];
+    g[Goal::kObjectX] = g[Goal::kTargetX] = green.x();
+    g[Goal::kObjectY] = g[Goal::kTargetY] = green.y();
+    g[Goal::kObjectZ] = g[Goal::kTargetZ] = green.z();
+    g[Goal::kObjectSize] = 2 * radius_;
+    g[Goal::kTargetHalfX] = g[Goal::kTargetHalfY] = 0;
+    g[Goal::kAvoidX] = red.x();
+    g[Goal::kAvoidY] = red.y();
+    g[Goal::kAvoidZ] = red.z();
+    Signal goal = Goal::signal();
+    goal.values = g;
+    ctx.bus().publish(goal_signal_, goal);
     ctx.annotate("task", "two_button");
     ctx.annotate("target", place_names_[green_place_]);
   }
@@ -127,8 +135,10 @@ class TwoButton : public Plugin {
     // Touching both in one tick: the red one counts; a press must be clean.
     if (touched_red) return finish(ctx, false, "touched the red sphere with " + red_link);
     if (pressed) return finish(ctx, true, "pressed the green sphere");
+    const Signal* stopped = ctx.bus().find(signals::kStopped);
+    if (stopped && stopped->values[0] > 0.5)
+      return finish(ctx, false, "robot stopped before pressing");
     const AttemptInfo& attempt = ctx.attempt();
-    if (attempt.stopped) return finish(ctx, false, "robot stopped before pressing");
     const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : time_limit_s_;
     if (attempt.time_s >= limit - 1e-9) return finish(ctx, false, "time limit");
   }
@@ -151,6 +161,7 @@ class TwoButton : public Plugin {
   std::vector<std::string> place_names_;
   std::vector<Eigen::Vector2d> places_;
   VariantChooser chooser_{VariantChooser::Mode::Balanced, 2};
+  std::string goal_signal_, hypotheses_signal_;
   int sphere_[2] = {-1, -1};
   int green_place_ = 0;
   bool ended_ = false;
@@ -159,4 +170,4 @@ class TwoButton : public Plugin {
 }  // namespace hebbsim::tasks
 
 HEBBSIM_PLUGIN(hebbsim::tasks::TwoButton, Task, "two_button",
-               "press the palm on the green one of two static spheres, never touch the red one")
+               "press the palm on the green one of two static spheres, never touch the red one");

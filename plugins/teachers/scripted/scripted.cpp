@@ -9,21 +9,29 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <hebbsim/goal.hpp>
 #include <hebbsim/plugin.hpp>
+#include <hebbsim/random.hpp>
+#include <hebbsim/signals.hpp>
 #include <string>
 #include <vector>
 
-#include "../../tasks/common/task_common.hpp"
-
 namespace hebbsim::teachers {
-
-namespace goal = tasks::goal;
-using tasks::uniform;
 
 class Scripted : public Plugin {
  public:
   static std::vector<ParamSpec> parameters() {
     return {
+        {"signal", ParamType::String, signals::kTeacherCommand,
+         "bus signal of the command: joint velocities (deg/s), one channel per joint"},
+        {"goal", ParamType::String, signals::kGoal, "bus signal of the goal (hebbsim/goal.hpp)"},
+        {"joints", ParamType::Strings,
+         "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
+         "the arm joints the teacher moves, in channel order (paper Table II)"},
+        {"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
+         "deg/s per joint: the command's range; the hand slows down so that none is exceeded"},
+        {"neurons", ParamType::Doubles, "[45, 45, 45, 33, 33, 33]",
+         "population size per joint, for networks that code the command (Table II)"},
         {"speed", ParamType::Double, "0.04", "typical hand speed when moving freely (m/s)"},
         {"push_speed", ParamType::Double, "0.015", "typical hand speed while pushing (m/s)"},
         {"press_speed", ParamType::Double, "0.02", "typical speed coming down on a sphere (m/s)"},
@@ -62,7 +70,34 @@ class Scripted : public Plugin {
     };
   }
 
-  void configure(const Params& params, Context& /*ctx*/) override {
+  void configure(const Params& params, Context& ctx) override {
+    signal_ = params.get_string("signal");
+    goal_ = params.get_string("goal");
+    const std::vector<std::string> joints = params.get_strings("joints");
+    if (joints.size() != kJoints)
+      params.fail("joints", "the teacher moves exactly " + std::to_string(kJoints) + " joints");
+    const std::vector<double> max_speed = params.get_doubles("max_speed");
+    const std::vector<double> neurons = params.get_doubles("neurons");
+    if (max_speed.size() != kJoints) params.fail("max_speed", "needs one value per joint");
+    if (neurons.size() != kJoints) params.fail("neurons", "needs one value per joint");
+    command_.clear();
+    for (size_t i = 0; i < kJoints; ++i) {
+      if (!(max_speed[i] > 0)) params.fail("max_speed", "speeds must be positive");
+      if (!(neurons[i] >= 1) || neurons[i] != std::floor(neurons[i]))
+        params.fail("neurons", "population sizes are whole numbers from 1");
+      try {
+        joints_[i] = ctx.world().joint_index(joints[i]);
+      } catch (const std::exception& e) {
+        params.fail("joints", e.what());
+      }
+      limits_[i] = ctx.world().joint_limits(joints_[i]);
+      max_deg_s_[i] = max_speed[i];
+      command_.push_back({joints[i], -max_speed[i], max_speed[i], static_cast<int>(neurons[i]),
+                          "deg/s"});
+    }
+    ctx.publishes(signal_, params.where("signal"), command_);
+    ctx.publishes("teacher.phase");
+    ctx.reads(goal_, params.where("goal"), Need::Optional);
     auto positive = [&](const char* name) {
       double v = params.get_double(name);
       if (!(v > 0)) params.fail(name, "must be > 0");
@@ -110,16 +145,7 @@ class Scripted : public Plugin {
   }
 
   void start(Context& ctx) override {
-    World& world = ctx.world();
-    for (size_t i = 0; i < kJoints.size(); ++i) {
-      joints_[i] = world.joint_index(kJoints[i]);
-      limits_[i] = world.joint_limits(joints_[i]);
-    }
-    Signal command;
-    for (size_t i = 0; i < kJoints.size(); ++i)
-      command.channels.push_back({kJoints[i], -kMaxDegS[i], kMaxDegS[i], kNeurons[i], "deg/s"});
-    command.values.assign(kJoints.size(), 0.0);
-    ctx.bus().publish(signals::kTeacherCommand, command);
+    ctx.bus().publish(signal_, {command_, std::vector<double>(kJoints, 0.0)});
     Signal phase;
     phase.channels.push_back({"phase", 0, 4, 0, ""});
     phase.values = {0};
@@ -146,11 +172,11 @@ class Scripted : public Plugin {
   void step(Context& ctx) override {
     const double dt = 1.0 / ctx.rate_hz();
     const double t = ctx.attempt().time_s;
-    const Signal* g = ctx.bus().find(goal::kSignal);
+    const Signal* g = ctx.bus().find(goal_);
     Eigen::Vector3d wanted = Eigen::Vector3d::Zero();
-    const bool pushing = g && g->values[goal::kAction] == goal::kPush;
+    const bool pushing = g && g->values[Goal::kAction] == Goal::kPush;
     tool_ = pushing ? push_point_ : press_point_;
-    if (g && std::isfinite(g->values[goal::kAction]) && t >= reaction_now_)
+    if (g && std::isfinite(g->values[Goal::kAction]) && t >= reaction_now_)
       wanted = pushing ? push(ctx, g->values, t) : press(ctx, g->values, t);
     if (phase_ == Phase::Wait && t >= reaction_now_) enter(Phase::Approach, t);
     // A person's hand does not jump: first-order response, plus smooth tremor/drift.
@@ -165,18 +191,14 @@ class Scripted : public Plugin {
 
     // Holding still is exactly still (no orientation hold creeping into the command).
     const bool still = wanted.isZero() && v.norm() < 1e-4;
-    ctx.bus().set(signals::kTeacherCommand,
-                  still ? std::vector<double>(6, 0.0) : joint_command(ctx.world(), v));
+    ctx.bus().set(signal_, still ? std::vector<double>(kJoints, 0.0) : joint_command(ctx.world(), v));
     ctx.bus().set("teacher.phase", {static_cast<double>(phase_)});
   }
 
  private:
   enum class Phase { Wait = 0, Approach = 1, Align = 2, Push = 3, Done = 4 };
 
-  static inline const std::array<const char*, 6> kJoints = {
-      "shoulder_pitch", "shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch", "wrist_yaw"};
-  static constexpr std::array<double, 6> kMaxDegS = {15, 15, 15, 15, 15, 20};  // Table II
-  static constexpr std::array<int, 6> kNeurons = {45, 45, 45, 33, 33, 33};
+  static constexpr size_t kJoints = 6;  // the solver below is for a 6-joint arm
 
   void enter(Phase p, double t) {
     phase_ = p;
@@ -192,17 +214,17 @@ class Scripted : public Plugin {
     return d / n * std::min(speed, position_gain_ * n);
   }
 
-  Eigen::Vector3d tool_position(World& world) const { return world.hand_pose() * tool_; }
+  Eigen::Vector3d tool_position(const World& world) const { return world.hand_pose() * tool_; }
 
   Eigen::Vector3d push(Context& ctx, const std::vector<double>& g, double t) {
-    World& world = ctx.world();
+    const World& world = ctx.world();
     const Eigen::Vector3d hand = tool_position(world);
     const Eigen::Vector3d cube =
-        world.object_pose(static_cast<int>(g[goal::kObject])).translation();
-    const Eigen::Vector2d target(g[goal::kTargetX], g[goal::kTargetY]);
-    const double half = g[goal::kObjectSize] / 2;
+        world.object_pose(static_cast<int>(g[Goal::kObject])).translation();
+    const Eigen::Vector2d target(g[Goal::kTargetX], g[Goal::kTargetY]);
+    const double half = g[Goal::kObjectSize] / 2;
     // In the target area with some margin: done, hold still (the task judges).
-    const Eigen::Vector2d area(g[goal::kTargetHalfX], g[goal::kTargetHalfY]);
+    const Eigen::Vector2d area(g[Goal::kTargetHalfX], g[Goal::kTargetHalfY]);
     if (((cube.head<2>() - target).cwiseAbs() - 0.6 * area).maxCoeff() <= 0) {
       enter(Phase::Done, t);
       return Eigen::Vector3d::Zero();
@@ -211,7 +233,7 @@ class Scripted : public Plugin {
     Eigen::Vector2d aim =
         cube.head<2>().cwiseMax(target - 0.5 * area).cwiseMin(target + 0.5 * area);
     // ... on the side away from another target the cube must not end up in.
-    const Eigen::Vector2d avoid(g[goal::kAvoidX], g[goal::kAvoidY]);
+    const Eigen::Vector2d avoid(g[Goal::kAvoidX], g[Goal::kAvoidY]);
     if (avoid.allFinite()) {
       const Eigen::Vector2d away = (target - avoid).cwiseQuotient(area);
       const int axis = std::abs(away.x()) > std::abs(away.y()) ? 0 : 1;
@@ -260,8 +282,8 @@ class Scripted : public Plugin {
 
   Eigen::Vector3d press(Context& ctx, const std::vector<double>& g, double t) {
     const Eigen::Vector3d hand = tool_position(ctx.world());
-    const Eigen::Vector3d sphere(g[goal::kObjectX], g[goal::kObjectY], g[goal::kObjectZ]);
-    const double r = g[goal::kObjectSize] / 2;
+    const Eigen::Vector3d sphere(g[Goal::kObjectX], g[Goal::kObjectY], g[Goal::kObjectZ]);
+    const double r = g[Goal::kObjectSize] / 2;
     const Eigen::Vector3d above =
         sphere + Eigen::Vector3d(side_offset_ * 0.3, side_offset_ * 0.3, r + lift_);
     if (phase_ == Phase::Approach) {
@@ -283,7 +305,7 @@ class Scripted : public Plugin {
   // Cartesian palm velocity (and holding the initial orientation) to joint velocities, in
   // deg/s, within Table II. Joints at a limit that the solution would push further are
   // taken out and the rest solved again.
-  std::vector<double> joint_command(World& world, const Eigen::Vector3d& v) {
+  std::vector<double> joint_command(const World& world, const Eigen::Vector3d& v) {
     const std::vector<int> joints(joints_.begin(), joints_.end());
     Eigen::MatrixXd jacobian = world.hand_jacobian(joints);
     const Eigen::Matrix3d r = world.hand_pose().linear();
@@ -325,7 +347,7 @@ class Scripted : public Plugin {
     double scale = 1;
     for (int i = 0; i < 6; ++i) {
       deg[i] = qdot[i] * 180 / M_PI;
-      scale = std::max(scale, std::abs(deg[i]) / kMaxDegS[i]);
+      scale = std::max(scale, std::abs(deg[i]) / max_deg_s_[i]);
     }
     for (double& d : deg) d /= scale;  // keeps the direction of the hand's motion
     return deg;
@@ -338,12 +360,6 @@ class Scripted : public Plugin {
     return j.transpose() * jjt.ldlt().solve(Eigen::MatrixXd::Identity(j.rows(), j.rows()));
   }
 
-  static double gaussian(std::mt19937_64& rng) {
-    // Box-Muller on portable uniforms: the same numbers on every standard library.
-    const double u1 = 1 - uniform(rng, 0, 1), u2 = uniform(rng, 0, 1);
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
-  }
-
   double speed_ = 0, push_speed_ = 0, press_speed_ = 0, variation_ = 0;
   std::array<double, 2> reaction_{}, pause_{};
   double noise_ = 0, noise_tau_ = 1, path_spread_ = 0, push_height_ = 0, clearance_ = 0;
@@ -352,8 +368,11 @@ class Scripted : public Plugin {
   Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero(), press_point_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tool_ = Eigen::Vector3d::Zero();  // the point steered this tick (palm frame)
 
-  std::array<int, 6> joints_{};
-  std::array<std::pair<double, double>, 6> limits_{};
+  std::string signal_, goal_;
+  std::vector<Channel> command_;
+  std::array<int, kJoints> joints_{};
+  std::array<std::pair<double, double>, kJoints> limits_{};
+  std::array<double, kJoints> max_deg_s_{};
 
   double speed_now_ = 0, push_speed_now_ = 0, press_speed_now_ = 0;
   double reaction_now_ = 0, pause_now_ = 0, side_offset_ = 0, height_offset_ = 0;
@@ -368,4 +387,4 @@ class Scripted : public Plugin {
 
 HEBBSIM_PLUGIN(hebbsim::teachers::Scripted, Teacher, "scripted",
                "demonstrator: Cartesian hand velocities like a SpaceNavigator user, through the "
-               "hand Jacobian to the 6 arm joint velocities")
+               "hand Jacobian to the 6 arm joint velocities");

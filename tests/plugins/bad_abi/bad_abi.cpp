@@ -1,12 +1,9 @@
-// A plugin that claims a future API version: the loader must refuse it by name.
+// A library that claims a future API version: the loader must refuse it by name.
 #include <hebbsim/plugin.hpp>
 
-namespace {
-const hebbsim::PluginInfo* future_info() {
-  static const hebbsim::PluginInfo info{
-      hebbsim::kApiVersion + 41, "gcc 99", 1, 1, 0, "bad_abi", "", nullptr, nullptr, nullptr};
+extern "C" __attribute__((visibility("default"))) const hebbsim::LibraryInfo*
+hebbsim_plugin_library() {
+  static const hebbsim::LibraryInfo info{hebbsim::kApiVersion + 41, hebbsim::kContract,
+                                         "gcc 99 / libstdc++ cxx11-abi=1", 0, nullptr};
   return &info;
 }
-}  // namespace
-
-BOOST_DLL_ALIAS(future_info, hebbsim_plugin_info)

@@ -44,4 +44,4 @@ class TestTask : public hebbsim::Plugin {
 
 }  // namespace
 
-HEBBSIM_PLUGIN(TestTask, Task, "test_task", "test-only task with random outcomes")
+HEBBSIM_PLUGIN(TestTask, Task, "test_task", "test-only task with random outcomes");

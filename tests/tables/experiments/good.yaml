@@ -7,6 +7,9 @@ plugins:
   task:
     plugin: test_task
     params: {p_success: 0.6, label: hello}
+  arbiter:                  # no teacher, no network: the robot stops at takeover
+    plugin: takeover
+    params: {teacher: '', robot: '', stop: ''}
 phases:
   train: {attempts: 5, learn: true}
   test: {attempts: 4, takeover_s: 1.0}

@@ -17,6 +17,8 @@ const char* to_string(ParamType type) {
       return "list of doubles";
     case ParamType::Strings:
       return "list of strings";
+    case ParamType::Path:
+      return "path";
     case ParamType::Any:
       return "any";
   }
@@ -59,6 +61,9 @@ void check_type(const ParamSpec& spec, const Node& value, const std::string& own
       break;
     case ParamType::String:
       if (!value.is_scalar()) fail("a string");
+      break;
+    case ParamType::Path:
+      if (!value.is_scalar()) fail("a path (a string)");
       break;
     case ParamType::Doubles:
       if (!value.is_sequence()) fail("a list of numbers");
@@ -133,6 +138,18 @@ std::vector<std::string> Params::get_strings(const std::string& name) const {
   std::vector<std::string> out;
   for (const Node& i : node(name).items()) out.push_back(i.text());
   return out;
+}
+
+std::string Params::get_path(const std::string& name) const {
+  const Node& n = node(name);
+  if (n.text().empty()) return "";
+  if (given(name)) return resolve_path(n);
+  // A default is relative to where the experiment runs, not to a "<default ...>" text.
+  return resolve_path(Node::scalar(n.text(), {"<default>", 0, 0}));
+}
+
+Location Params::where(const std::string& name) const {
+  return given(name) ? node(name).where() : values_.where();
 }
 
 bool Params::given(const std::string& name) const {

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdint>
+#include <hebbsim/export.hpp>
+#include <hebbsim/overlay.hpp>
 #include <hebbsim/params.hpp>
 #include <hebbsim/world.hpp>
 #include <string>
@@ -14,7 +16,7 @@ namespace hebbsim {
 
 enum class Colour { Red = 0, Green = 1, Blue = 2 };
 inline constexpr int kColours = 3;
-const char* to_string(Colour colour);  // "red", "green", "blue"
+HEBBSIM_API const char* to_string(Colour colour);  // "red", "green", "blue"
 
 // A rectangle of pixels [x0, x1) x [y0, y1).
 struct Region {
@@ -34,11 +36,11 @@ struct RegionGrid {
 // The default layout: small regions a 4 x 2 grid over the central half of the image (where
 // the gaze keeps the hand and the objects it pushes), large regions a 5 x 2 grid over the
 // whole image (the periphery, and the top/bottom split the random-sphere distractor tests).
-RegionGrid default_small_grid();
-RegionGrid default_large_grid();
+HEBBSIM_API RegionGrid default_small_grid();
+HEBBSIM_API RegionGrid default_large_grid();
 
 // The small grid's regions, then the large grid's, in pixels of a width x height image.
-std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& large, int width,
+HEBBSIM_API std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& large, int width,
                                  int height);
 
 // A pixel is of colour c when its channel c is at least min_value and exceeds each other
@@ -50,7 +52,7 @@ struct ColourRule {
   double dominance = 2.0;
 };
 
-class PixelCounter {
+class HEBBSIM_API PixelCounter {
  public:
   PixelCounter(std::vector<Region> regions, int width, int height, ColourRule rule = {});
 
@@ -86,15 +88,15 @@ class PixelCounter {
 
 // The parameters that choose the layout and the colour rule (small_grid, small_area,
 // large_grid, large_area, min_value, dominance), with the defaults above; the
-// pixel_counters plugin declares them, and whoever draws its regions (the video) builds the
-// same counter from the same config.
-std::vector<ParamSpec> pixel_counter_parameters();
+// pixel_counters plugin declares them; a vision plugin of one's own may too.
+HEBBSIM_API std::vector<ParamSpec> pixel_counter_parameters();
 // Throws a located ConfigError (Params::fail) for a grid or rule that makes no sense.
-PixelCounter make_pixel_counter(const Params& params, int width, int height);
+HEBBSIM_API PixelCounter make_pixel_counter(const Params& params, int width, int height);
 
-// The Fig. 16-style view: the image enlarged `scale` times, each region outlined (small in
-// yellow, large in white) with its non-zero counts written in their colour.
-Image draw_counters(const Image& image, const PixelCounter& counter,
-                    const std::vector<double>& counts, int scale = 2);
+// The regions as boxes on `camera`'s image (Fig. 16): small ones outlined in yellow on top
+// of the large ones in white, each labelled (s3, L0) with its non-zero counts in their
+// colour; `counts` empty: outlines and labels only.
+HEBBSIM_API void add_counter_boxes(Overlay& overlay, const std::string& camera,
+                                   const PixelCounter& counter, const std::vector<double>& counts);
 
 }  // namespace hebbsim

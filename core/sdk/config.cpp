@@ -353,7 +353,7 @@ std::string resolve_path(const Node& node) {
   const std::string& file = node.where().file;
   fs::path base =
       (file.empty() || file[0] == '<') ? fs::current_path() : fs::path(file).parent_path();
-  return (base / p).lexically_normal().string();
+  return fs::absolute(base / p).lexically_normal().string();
 }
 
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {

@@ -1,11 +1,7 @@
-#include "render/pixel_counts.hpp"
-
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
+#include <hebbsim/pixel_counter.hpp>
 #include <stdexcept>
-
-#include "render/image_cv.hpp"
 
 namespace hebbsim {
 
@@ -217,63 +213,38 @@ PixelCounter make_pixel_counter(const Params& params, int width, int height) {
   return PixelCounter(std::move(regions), width, height, rule);
 }
 
-namespace {
-
-// Small text with a dark rim, readable on any background (a red count on the red cube).
-void outlined_text(cv::Mat& view, const std::string& text, cv::Point at, const cv::Scalar& colour) {
-  cv::putText(view, text, at, cv::FONT_HERSHEY_PLAIN, 0.8, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::putText(view, text, at, cv::FONT_HERSHEY_PLAIN, 0.8, colour, 1, cv::LINE_AA);
-}
-
-}  // namespace
-
-void draw_counters_into(cv::Mat& view, const Image& image, const PixelCounter& counter,
-                        const std::vector<double>& counts, int scale) {
-  if (static_cast<int>(counts.size()) != counter.size())
-    throw std::invalid_argument("draw_counters: " + std::to_string(counts.size()) + " counts for " +
-                                std::to_string(counter.size()) + " counters");
-  CV_Assert(view.rows == scale * image.height && view.cols == scale * image.width &&
-            view.type() == CV_8UC3);
-  cv::resize(as_mat(image), view, view.size(), 0, 0, cv::INTER_NEAREST);  // in place
-  const cv::Scalar text_colour[kColours] = {{255, 40, 40}, {40, 230, 40}, {70, 110, 255}};
+void add_counter_boxes(Overlay& overlay, const std::string& camera, const PixelCounter& counter,
+                       const std::vector<double>& counts) {
+  if (!counts.empty() && static_cast<int>(counts.size()) != counter.size())
+    throw std::invalid_argument("add_counter_boxes: " + std::to_string(counts.size()) +
+                                " counts for " + std::to_string(counter.size()) + " counters");
+  const Rgba count_colour[kColours] = {
+      {1, 40 / 255.f, 40 / 255.f, 1}, {40 / 255.f, 230 / 255.f, 40 / 255.f, 1},
+      {70 / 255.f, 110 / 255.f, 1, 1}};
   const auto& regions = counter.regions();
   // Large regions first so that the small ones stay visible on top.
   for (bool small : {false, true}) {
     for (size_t i = 0; i < regions.size(); ++i) {
       const Region& r = regions[i];
       if (r.small != small) continue;
-      const cv::Scalar outline = small ? cv::Scalar(255, 230, 0) : cv::Scalar(255, 255, 255);
-      cv::rectangle(view, cv::Point(r.x0 * scale, r.y0 * scale),
-                    cv::Point(r.x1 * scale - 1, r.y1 * scale - 1), outline, 1);
+      Overlay::Box box;
+      box.camera = camera;
+      box.x0 = r.x0, box.y0 = r.y0, box.x1 = r.x1, box.y1 = r.y1;
+      box.outline = small ? Rgba{1, 230 / 255.f, 0, 1} : Rgba{1, 1, 1, 1};
       // Small regions are labelled at their top left. Large ones at the corner away from
       // the image centre (top left in the top half, bottom left in the bottom half), which
       // keeps their labels off the small regions in the default layout.
-      const std::string label =
-          std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1);
-      const bool at_top = small || r.y0 + r.y1 < counter.height();
-      int y = at_top ? r.y0 * scale + 12 : r.y1 * scale - 6 - 12 * kColours;
-      const cv::Point at(r.x0 * scale + 3, y);
-      outlined_text(view, label, at, outline);
+      box.labels_at_top = small || r.y0 + r.y1 < counter.height();
+      box.labels.push_back({std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1),
+                            box.outline});
       for (int c = 0; c < kColours; ++c) {
-        const double n = counts[counter.index(static_cast<Colour>(c), static_cast<int>(i))];
-        y += 12;
-        if (n <= 0) continue;
-        outlined_text(view, std::to_string(static_cast<long>(n)), cv::Point(at.x, y),
-                      text_colour[c]);
+        const double n =
+            counts.empty() ? 0 : counts[counter.index(static_cast<Colour>(c), static_cast<int>(i))];
+        box.labels.push_back({n > 0 ? std::to_string(static_cast<long>(n)) : "", count_colour[c]});
       }
+      overlay.boxes.push_back(std::move(box));
     }
   }
-}
-
-Image draw_counters(const Image& image, const PixelCounter& counter,
-                    const std::vector<double>& counts, int scale) {
-  Image out;
-  out.width = scale * image.width;
-  out.height = scale * image.height;
-  out.rgb.resize(3 * static_cast<size_t>(out.width) * out.height);
-  cv::Mat view = as_mat(out);
-  draw_counters_into(view, image, counter, counts, scale);
-  return out;
 }
 
 }  // namespace hebbsim

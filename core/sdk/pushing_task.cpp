@@ -1,0 +1,223 @@
+#include <cmath>
+#include <hebbsim/goal.hpp>
+#include <hebbsim/pushing_task.hpp>
+#include <hebbsim/signals.hpp>
+
+namespace hebbsim::tasks {
+
+struct PushingTask::State {
+  Table table;
+  StartSquare start_square;
+  TargetAreas targets;
+  double cube_size = 0, time_limit_s = 0;
+  Eigen::Isometry3d park = Eigen::Isometry3d::Identity();
+  VariantChooser chooser;
+  RestDetector rest;
+  std::string goal_signal, hypotheses_signal;
+  int cube = -1;
+  std::vector<int> markers;
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();
+  int target = 0;
+  bool ended = false;
+
+  Eigen::Vector3d on_table(const Eigen::Vector2d& xy) const {
+    return {xy.x(), xy.y(), table.top_z + cube_size / 2};
+  }
+};
+
+PushingTask::PushingTask() : s_(std::make_unique<State>()) {}
+PushingTask::~PushingTask() = default;
+
+const TargetAreas& PushingTask::targets() const { return s_->targets; }
+int PushingTask::target() const { return s_->target; }
+
+std::vector<ParamSpec> PushingTask::parameters() {
+  std::vector<ParamSpec> specs = {
+      {"d", ParamType::Double, "0.04",
+       "side of the square the cube's centre starts in (m); the paper uses 0.04 and 0.02"},
+      {"start_center", ParamType::Doubles, "[-0.33, -0.20]", "centre [x, y] of that square (m)"},
+      {"cube_size", ParamType::Double, "0.04", "edge of the red cube (m)"},
+      {"cube_mass", ParamType::Double, "0.1", "kg"},
+      {"cube_friction", ParamType::Double, "0.5", "friction coefficient of the cube"},
+      {"targets", ParamType::Any, "{left: [-0.38, -0.28], right: [-0.40, -0.195]}",
+       "map name -> [x, y] centre of each target (m), in the order of the hypotheses channels"},
+      {"target_size", ParamType::Doubles, "[0.07, 0.07]",
+       "extent [along x, along y] of each target area (m): success when the cube's centre "
+       "is inside it; the green marker shows exactly this area"},
+      {"choice", ParamType::String, "balanced",
+       "which target each attempt: balanced (each once per block, shuffled), random, cycle"},
+      {"time_limit_s", ParamType::Double, "30",
+       "fail after this long, unless the protocol gives the attempt its own limit"},
+      {"rest_speed", ParamType::Double, "0.005",
+       "after a stop, the cube is at rest below this speed (m/s) ..."},
+      {"rest_time_s", ParamType::Double, "0.3", "... held this long (s)"},
+      {"park_at", ParamType::Doubles, "[0.6, -0.3, -0.58]",
+       "where the cube rests in phases that do not run this task: on the floor behind the "
+       "robot, out of sight (m; z = the floor's height + half the cube)"},
+  };
+  for (ParamSpec& s : Table::parameters()) specs.push_back(s);
+  return specs;
+}
+
+void PushingTask::configure(const Params& params, Context& ctx) {
+  State& s = *s_;
+  s.table = Table::read(params);
+  const double d = params.get_double("d");
+  if (!(d > 0)) params.fail("d", "must be > 0 (the side of the start square, m)");
+  s.cube_size = params.get_double("cube_size");
+  if (!(s.cube_size > 0)) params.fail("cube_size", "must be > 0");
+  s.start_square = {read_xy(params.node("start_center"), "start_center"), d};
+  const Eigen::Vector2d& c = s.start_square.center;
+  if (!s.table.contains(c, d / 2 + s.cube_size / 2))  // blame what was written
+    params.fail(params.given("start_center") || !params.given("d") ? "start_center" : "d",
+                "the start square (d = " + metres(d) + " m around " + metres(c.x()) + ", " +
+                    metres(c.y()) + ") with the cube must lie on the table");
+  const Eigen::Vector2d half = read_xy(params.node("target_size"), "target_size") / 2;
+  if (half.minCoeff() <= 0) params.fail("target_size", "both extents must be > 0");
+  s.time_limit_s = params.get_double("time_limit_s");
+  if (!(s.time_limit_s > 0)) params.fail("time_limit_s", "must be > 0");
+  s.rest = RestDetector(params.get_double("rest_speed"), params.get_double("rest_time_s"));
+  const std::vector<double> park = params.get_doubles("park_at");
+  if (park.size() != 3) params.fail("park_at", "must be [x, y, z] (m)");
+  s.park = translation({park[0], park[1], park[2]});
+
+  const Node& targets = params.node("targets");
+  s.targets = TargetAreas(targets, half, s.table);
+  for (int i = 0; i < s.targets.size(); ++i)
+    if (s.start_square.overlaps(s.targets.center(i), half))
+      throw ConfigError(targets.entries()[i].second.where(),
+                        "target '" + s.targets.name(i) + "' overlaps the start square");
+  s.chooser = VariantChooser(VariantChooser::parse(params, "choice"), s.targets.size());
+
+  s.goal_signal = ctx.instance() + ".goal";
+  s.hypotheses_signal = ctx.instance() + ".hypotheses";
+  ctx.publishes(s.goal_signal, {}, Goal::signal().channels);
+  ctx.publishes(s.hypotheses_signal, params.where("targets"),
+                hypotheses(s.targets.names()).channels);
+  ctx.shares(s.goal_signal, signals::kGoal);
+  ctx.shares(s.hypotheses_signal, signals::kHypotheses);
+  ctx.reads(signals::kStopped, {}, Need::Optional);
+
+  World& world = ctx.edit_world();
+  ObjectSpec cube;
+  cube.name = ctx.instance() + ".cube";
+  cube.shape = Shape::Box;
+  cube.size = Eigen::Vector3d::Constant(s.cube_size);
+  cube.rgba = {1, 0, 0, 1};
+  cube.mass = params.get_double("cube_mass");
+  cube.friction = params.get_double("cube_friction");
+  cube.pose = translation(s.on_table(c));
+  s.cube = world.add_object(cube);
+  s.markers = s.targets.add_markers(world, ctx.instance() + ".target.", s.table);
+}
+
+void PushingTask::start(Context& ctx) {
+  ctx.bus().publish(s_->hypotheses_signal, hypotheses(s_->targets.names()));
+  ctx.bus().publish(s_->goal_signal, Goal::signal());
+}
+
+namespace {
+
+// The goal for the cube at `cube` and target `target`.
+std::vector<double> goal_values(const TargetAreas& targets, int target, int cube_id,
+                                const Eigen::Vector3d& cube, double cube_size, double top_z) {
+  std::vector<double> g = Goal::none();
+  g[Goal::kAction] = Goal::kPush;
+  g[Goal::kObject] = cube_id;
+  g[Goal::kObjectX] = cube.x();
+  g[Goal::kObjectY] = cube.y();
+  g[Goal::kObjectZ] = cube.z();
+  g[Goal::kObjectSize] = cube_size;
+  g[Goal::kTargetX] = targets.center(target).x();
+  g[Goal::kTargetY] = targets.center(target).y();
+  g[Goal::kTargetZ] = top_z + cube_size / 2;
+  g[Goal::kTargetHalfX] = targets.half().x();
+  g[Goal::kTargetHalfY] = targets.half().y();
+  // The nearest other target: where the cube must not go.
+  if (const int avoid = targets.nearest_other(target); avoid >= 0) {
+    g[Goal::kAvoidX] = targets.center(avoid).x();
+    g[Goal::kAvoidY] = targets.center(avoid).y();
+    g[Goal::kAvoidZ] = top_z;
+  }
+  return g;
+}
+
+void annotate_end(Context& ctx, const Eigen::Vector3d& p, const Eigen::Vector2d& target) {
+  ctx.annotate("end_x", metres(p.x()));
+  ctx.annotate("end_y", metres(p.y()));
+  ctx.annotate("target_error", metres((p.head<2>() - target).norm()));
+}
+
+}  // namespace
+
+void PushingTask::begin_attempt(Context& ctx) {
+  State& s = *s_;
+  s.ended = false;
+  World& world = ctx.edit_world();
+  if (!ctx.attempt().task_active(ctx.instance())) {  // another task's phase: out of sight
+    s.ended = true;
+    world.set_object_pose(s.cube, s.park);  // it has mass: it must rest on something
+    park(world, s.markers);
+    return;
+  }
+  s.target = s.chooser.next(ctx.rng());
+  s.start = s.start_square.sample(ctx.rng());
+  world.set_object_pose(s.cube, translation(s.on_table(s.start)));
+  for (size_t i = 0; i < s.markers.size(); ++i)
+    world.set_object_pose(s.markers[i], s.targets.marker_pose(static_cast<int>(i), s.table));
+  s.rest.reset(s.on_table(s.start));
+  ctx.bus().publish(s.hypotheses_signal, hypotheses(s.targets.names(), s.target));
+  ctx.bus().publish(s.goal_signal, Goal::signal());
+  ctx.bus().set(s.goal_signal, goal_values(s.targets, s.target, s.cube, s.on_table(s.start),
+                                           s.cube_size, s.table.top_z));
+  ctx.annotate("task", "object_pushing");
+  ctx.annotate("target", s.targets.name(s.target));
+  ctx.annotate("d", metres(s.start_square.side));
+  ctx.annotate("start_x", metres(s.start.x()));
+  ctx.annotate("start_y", metres(s.start.y()));
+}
+
+std::optional<PushingTask::Verdict> PushingTask::judge(const Eigen::Vector3d& /*cube*/,
+                                                       int area) const {
+  if (area < 0) return std::nullopt;
+  if (area == s_->target) return Verdict{true, "cube in target " + s_->targets.name(area)};
+  return Verdict{false, "cube in wrong target " + s_->targets.name(area)};
+}
+
+void PushingTask::step(Context& ctx) {
+  State& s = *s_;
+  if (s.ended) return;
+  const Eigen::Vector3d p = ctx.world().object_pose(s.cube).translation();
+  ctx.bus().set(s.goal_signal,
+                goal_values(s.targets, s.target, s.cube, p, s.cube_size, s.table.top_z));
+  const AttemptInfo& attempt = ctx.attempt();
+  const bool at_rest = s.rest.update(p, 1.0 / ctx.rate_hz());
+  auto finish = [&](bool success, const std::string& reason) {
+    annotate_end(ctx, p, s.targets.center(s.target));
+    s.ended = true;
+    ctx.end_attempt(success, reason);
+  };
+
+  if (p.z() < s.table.top_z || !s.table.contains(p.head<2>()))
+    return finish(false, "cube off the table");
+  // Upright on the table (not lifted, not balanced on the hand): judged where it is.
+  if (std::abs(p.z() - s.on_table(p.head<2>()).z()) < s.cube_size / 2) {
+    if (const std::optional<Verdict> v = judge(p, s.targets.area_of(p.head<2>())))
+      return finish(v->success, v->reason);
+  }
+  const Signal* stopped = ctx.bus().find(signals::kStopped);
+  if (stopped && stopped->values[0] > 0.5 && at_rest)
+    return finish(false, "robot stopped, cube at rest outside the target");
+  const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : s.time_limit_s;
+  if (attempt.time_s >= limit - 1e-9) return finish(false, "time limit");
+}
+
+void PushingTask::end_attempt(bool /*success*/, Context& ctx) {
+  // Ended by someone else (the protocol's time limit, a stopped robot): still record
+  // where the cube was.
+  if (!s_->ended)
+    annotate_end(ctx, ctx.world().object_pose(s_->cube).translation(),
+                 s_->targets.center(s_->target));
+}
+
+}  // namespace hebbsim::tasks

@@ -1,0 +1,1 @@
+hebbsim_add_plugin(takeover SOURCES takeover.cpp)

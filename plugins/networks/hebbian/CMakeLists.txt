@@ -1,1 +1,0 @@
-hebbsim_add_plugin(hebbian SOURCES hebbian.cpp LIBRARIES hebbsim_network_common)

@@ -1,1 +1,0 @@
-hebbsim_add_plugin(predictive_hebbian SOURCES predictive_hebbian.cpp LIBRARIES hebbsim_network_common)
