@@ -3,6 +3,6 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cp
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${Simbody_INCLUDE_DIR})
-  target_link_libraries(${name} PRIVATE hebbsim_core benchmark::benchmark_main)
+  target_include_directories(${name} PRIVATE ${Simbody_INCLUDE_DIR})
+  target_link_libraries(${name} PRIVATE hebbsim_runtime benchmark::benchmark_main)
 endforeach()

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "bench/render_scene.hpp"
-#include "render/pixel_counts.hpp"
+#include <hebbsim/pixel_counter.hpp>
 #include "render/renderer.hpp"
 #include "sim_world.hpp"
 

@@ -5,14 +5,14 @@ include(GoogleTest)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${Simbody_INCLUDE_DIR})
+  target_include_directories(${name} PRIVATE ${Simbody_INCLUDE_DIR})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE
     HEBBSIM_TEST_TABLES="${CMAKE_CURRENT_SOURCE_DIR}/tables"
     HEBBSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HEBBSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
     HEBBSIM_EXE="$<TARGET_FILE:hebbsim_cli>")
-  target_link_libraries(${name} PRIVATE hebbsim_core GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json
+  target_link_libraries(${name} PRIVATE hebbsim_runtime GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json
                         ${Simbody_LIBRARIES} ${OpenCV_LIBS})
   add_dependencies(${name} hebbsim_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

@@ -133,7 +133,7 @@ class KinematicWorld : public World {
     for (const Object& o : objects) out.push_back({o.spec.shape, o.spec.size, o.spec.rgba, o.pose});
     return out;
   }
-  const Image& render(const std::string&) override {
+  const Image& render(const std::string&) const override {
     throw std::logic_error("KinematicWorld does not render");
   }
   double time() const override { return time_; }

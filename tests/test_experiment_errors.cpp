@@ -48,7 +48,8 @@ TEST(Validate, UnknownPluginListsEveryPathSearched) {
                          kTestPlugins);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("searched:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(kTestPlugins + ": bad_abi, no_symbol, not_a_library, test_task"),
+  EXPECT_NE(r.output.find(kTestPlugins + ": misbehaving, null_create, test_task"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("refused: plugin library '" + kTestPlugins + "/libhebbsim_bad_abi.so'"),
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find(std::string(HEBBSIM_BINARY_DIR) + "/plugins"), std::string::npos)

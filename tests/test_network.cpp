@@ -1,5 +1,5 @@
 // The network plugins (predictive_hebbian, hebbian) driven alone through a
-// StandaloneContext: synthetic signals on the bus in, network.* signals and files out.
+// hebbsim::testing::TestContext: synthetic signals on the bus in, network.* signals and files out.
 // Many tests read the afferent code through the prediction network: with weights loaded
 // as an identity matrix, network.activation is the afferent activation itself.
 #include <gtest/gtest.h>
@@ -17,9 +17,11 @@
 #include <string>
 #include <vector>
 
+#include <hebbsim/signals.hpp>
+#include <hebbsim/testing.hpp>
+
 #include "bench/network.hpp"
 #include "plugin_loader.hpp"
-#include "standalone_context.hpp"
 
 namespace hebbsim {
 namespace {
@@ -123,25 +125,30 @@ class Net {
  public:
   Net(const std::string& plugin, const std::string& params_yaml, const fs::path& dir,
       double rate_hz = 20)
-      : ctx(dir.string(), nullptr, 7, rate_hz) {
-    PluginLibrary lib = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(plugin);
+      : ctx(nullptr, "network", 7, rate_hz, dir.string()) {
+    PluginType lib = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(plugin);
     Node given = parse_yaml_string(params_yaml, "test");
     if (!given.has("publish_activation")) given["publish_activation"] = Node::scalar("true");
     params_ = Params(lib.parameters, given, plugin);
     plugin_ = lib.create();
-    ctx.mutable_attempt().phase = "train";
+    ctx.attempt_info().phase = "train";
   }
-  Bus& bus() { return ctx.bus(); }
-  AttemptInfo& attempt() { return ctx.mutable_attempt(); }
+  Bus& bus() { return ctx.signals(); }
+  AttemptInfo& attempt() { return ctx.attempt_info(); }
+  // Who acts, as the arbiter says it (control.actor).
+  void set_robot(bool robot) {
+    bus().publish(signals::kActor,
+                  {{{"actor", 0, 1, 0, ""}}, {robot ? signals::kRobot : signals::kTeacher}});
+  }
   void start() {
     bus().commit();
     plugin_->configure(params_, ctx);
     plugin_->start(ctx);
     bus().commit();
   }
-  void begin(bool learn, Actor actor = Actor::Teacher) {
+  void begin(bool learn, bool robot = false) {
     attempt().learn = learn;
-    attempt().actor = actor;
+    set_robot(robot);
     attempt().time_s = 0;
     plugin_->begin_attempt(ctx);
   }
@@ -164,7 +171,7 @@ class Net {
     return bus().get("network." + name).values;
   }
 
-  StandaloneContext ctx;
+  testing::TestContext ctx;
 
  private:
   Params params_;
@@ -200,7 +207,7 @@ TEST(Network, PopulationCodeMatchesTable) {
       net.bus().publish("s", coded_signal("c", 1, min, max, neurons, "u"));
       net.bus().publish("teacher.command", coded_signal("j", 1, -1, 1, neurons, "u"));
       net.start();
-      net.begin(false, Actor::Robot);
+      net.begin(false, true);
       net.bus().set("s", {value});
       net.step();
       const double got = net.out("activation").at(k);
@@ -223,7 +230,7 @@ TEST(Network, CodesOverrideTheChannelMetadata) {
   net.bus().publish("s", coded_signal("c", 2, -100, 100, 35, "deg"));
   net.bus().publish("teacher.command", coded_signal("j", 1, -1, 1, 16, "u"));
   net.start();
-  net.begin(false, Actor::Robot);
+  net.begin(false, true);
   net.bus().set("s", {6.3, -0.2});
   net.step();
   const std::vector<double>& a = net.out("activation");
@@ -249,13 +256,13 @@ TEST(Network, DelayQueueReadsTheSampleFromExactlyTheDelayAgo) {
     net.bus().publish("teacher.command", coded_signal("j", 1, -100, 100, 101, "deg"));
     net.start();
     // A first attempt fills the queue with other values: nothing may leak into the next.
-    net.begin(false, Actor::Robot);
+    net.begin(false, true);
     for (int k = 0; k < 80; ++k) {
       net.bus().set("s", {50.0 - k});
       net.step();
     }
     net.end(true);
-    net.begin(false, Actor::Robot);
+    net.begin(false, true);
     for (int k = 0; k <= steps; ++k) {
       net.bus().set("s", {sample(k)});
       net.step();
@@ -433,7 +440,7 @@ TEST(Network, LearnsOnlyWhileTheTeacherActsInALearningPhase) {
   auto attempt = [&](bool learn, double takeover_step) {
     net.begin(learn);
     for (int k = 0; k < 40; ++k) {
-      if (k == takeover_step) net.attempt().actor = Actor::Robot;
+      if (k == takeover_step) net.set_robot(true);
       net.bus().set("s", {k - 20.0, 20.0 - k});
       net.bus().set("teacher.command", std::vector<double>(6, 5.0));
       net.step();
@@ -506,7 +513,7 @@ TEST(Network, SaveThenLoadIsBitExact) {
   };
   auto probe_step = [](Net& net) {
     net.attempt().hypothesis = true;
-    net.begin(false, Actor::Robot);
+    net.begin(false, true);
     net.bus().set("encoders", std::vector<double>(8, 12.5));
     net.bus().set("pixels", std::vector<double>(6, 700));
     net.bus().set("task.hypotheses", {0, 1});
@@ -578,7 +585,7 @@ TEST(Network, StopFiresOnListedActivationPatterns) {
     net.bus().publish("bias", coded_signal("b", 1, 0, 2, 1, ""));
     net.bus().publish("teacher.command", teacher);
     net.start();
-    net.begin(false, Actor::Robot);
+    net.begin(false, true);
     net.bus().set("bias", {1.0});
     net.step();
     EXPECT_EQ(net.out("stop").at(0), t.num(r, "stop"));
@@ -606,7 +613,7 @@ TEST(Network, HypothesisNeuronsFollowEq4OnlyWhenGiven) {
     net.bus().publish("teacher.command", teacher);
     net.start();
     net.attempt().hypothesis = t.num(r, "hypothesis") != 0;
-    net.begin(false, Actor::Robot);
+    net.begin(false, true);
     net.attempt().time_s = t.num(r, "time_s");
     net.bus().set("bias", {1.0});
     net.bus().set("task.hypotheses", {t.num(r, "lambda0"), t.num(r, "lambda1")});
@@ -636,7 +643,7 @@ TEST(Network, DecodersRecoverTheCodedValue) {
     net.bus().publish("s", coded_signal("c", 1, -15, 15, 45, "deg/s"));
     net.bus().publish("teacher.command", coded_signal("j", 1, -15, 15, 45, "deg/s"));
     net.start();
-    net.begin(false, Actor::Robot);
+    net.begin(false, true);
     net.bus().set("s", {value});
     net.step();
     const double got = net.out("command").at(0);
@@ -669,7 +676,7 @@ TEST(Network, SparseKernelMatchesDenseReferenceAtPaperSize) {
     std::uniform_real_distribution<double> x(-100, 100), px(120, 1600), y(-15, 15);
     net.attempt().hypothesis = true;
     for (int a = 0; a < 2; ++a) {
-      net.begin(a == 0, a == 0 ? Actor::Teacher : Actor::Robot);
+      net.begin(a == 0, a != 0);
       for (int k = 0; k < 80; ++k) {
         std::vector<double> e(8), p(54);
         for (double& val : e) val = x(rng);

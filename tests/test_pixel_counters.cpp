@@ -1,27 +1,27 @@
 // Pixel counters: the colour rule, which regions an object lights, counts that never fall
-// as an object approaches, and the pixel_counters plugin on the bus (driven by a FakeWorld).
+// as an object approaches, and the pixel_counters plugin on the bus (driven by a RenderedWorld).
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <boost/filesystem.hpp>
 #include <hebbsim/config.hpp>
 #include <numeric>
 #include <random>
 #include <set>
 
+#include <hebbsim/pixel_counter.hpp>
+#include <hebbsim/testing.hpp>
+
 #include "csv_table.hpp"
-#include "fake_world.hpp"
 #include "plugin_loader.hpp"
-#include "render/pixel_counts.hpp"
 #include "render/video.hpp"
-#include "standalone_context.hpp"
+#include "rendered_world.hpp"
 
 namespace hebbsim {
 namespace {
 
 using testing::box_at;
 using testing::CsvRow;
-using testing::FakeWorld;
+using testing::RenderedWorld;
 using testing::read_table;
 using testing::sphere_at;
 
@@ -138,7 +138,7 @@ TEST(PixelCounters, DefaultLayoutHas8SmallAnd10LargeRegionsPerColour) {
 }
 
 TEST(PixelCounters, ObjectsLightTheirColourInTheExpectedRegionsOnly) {
-  FakeWorld world;
+  RenderedWorld world;
   const PixelCounter counter = default_counter();
   for (const auto& row : read_table(HEBBSIM_TEST_TABLES "/pixel_regions.csv")) {
     SCOPED_TRACE("pixel_regions.csv line " + std::to_string(row.line()));
@@ -168,7 +168,7 @@ TEST(PixelCounters, ObjectsLightTheirColourInTheExpectedRegionsOnly) {
 }
 
 TEST(PixelCounters, CountsGrowAsAnObjectComesCloser) {
-  FakeWorld world;
+  RenderedWorld world;
   const PixelCounter counter = default_counter();
   for (const auto& row : read_table(HEBBSIM_TEST_TABLES "/pixel_approach.csv")) {
     SCOPED_TRACE("pixel_approach.csv line " + std::to_string(row.line()));
@@ -222,17 +222,11 @@ TEST(PixelCounters, RegionsCanBeChosenByParameters) {
 class PixelCountersPlugin : public ::testing::Test {
  protected:
   void SetUp() override {
-    output_dir_ = (boost::filesystem::temp_directory_path() /
-                   boost::filesystem::unique_path("hebbsim-pixels-%%%%%%"))
-                      .string();
-    boost::filesystem::create_directories(output_dir_);
-    ctx_ = std::make_unique<StandaloneContext>(output_dir_, &world_);
-    ctx_->set_instance("pixels");
+    ctx_ = std::make_unique<testing::TestContext>(&world_, "pixels");
   }
-  void TearDown() override { boost::filesystem::remove_all(output_dir_); }
 
   std::shared_ptr<Plugin> configured(const std::string& yaml) {
-    const PluginLibrary library =
+    const PluginType library =
         PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("pixel_counters");
     EXPECT_EQ(library.kind, Kind::Sensor);
     std::shared_ptr<Plugin> plugin = library.create();
@@ -241,9 +235,8 @@ class PixelCountersPlugin : public ::testing::Test {
     return plugin;
   }
 
-  FakeWorld world_;
-  std::string output_dir_;
-  std::unique_ptr<StandaloneContext> ctx_;
+  RenderedWorld world_;
+  std::unique_ptr<testing::TestContext> ctx_;
 };
 
 TEST_F(PixelCountersPlugin, PublishesTheCountsWithTableIMetadata) {
@@ -251,8 +244,8 @@ TEST_F(PixelCountersPlugin, PublishesTheCountsWithTableIMetadata) {
   world_.scene.push_back(box_at({0, 0, 0.5}, {0.04, 0.04, 0.04}, {1, 0, 0, 1}));
   std::shared_ptr<Plugin> plugin = configured("snapshot_attempts: []");
   plugin->start(*ctx_);
-  ctx_->bus().commit();
-  const Signal& pixels = ctx_->bus().get("pixels");
+  ctx_->commit();
+  const Signal& pixels = ctx_->signals().get("pixels");
   ASSERT_EQ(pixels.channels.size(), 54u);
   for (const Channel& c : pixels.channels) {
     const bool small = c.name.find("_small_") != std::string::npos;
@@ -269,11 +262,11 @@ TEST_F(PixelCountersPlugin, PublishesTheCountsWithTableIMetadata) {
   // step() follows the world: move the cube to the far right.
   world_.scene.back().pose.translation() = Eigen::Vector3d(0.25, 0.1, 0.5);
   plugin->step(*ctx_);
-  ctx_->bus().commit();
+  ctx_->commit();
   default_counter().count(world_.render("left_eye"), expected);
-  EXPECT_EQ(ctx_->bus().get("pixels").values, expected);
-  EXPECT_EQ(ctx_->bus().get("pixels").values[default_counter().index(Colour::Red, 1)], 0);
-  EXPECT_GT(ctx_->bus().get("pixels").values[default_counter().index(Colour::Red, 8 + 9)], 0);
+  EXPECT_EQ(ctx_->signals().get("pixels").values, expected);
+  EXPECT_EQ(ctx_->signals().get("pixels").values[default_counter().index(Colour::Red, 1)], 0);
+  EXPECT_GT(ctx_->signals().get("pixels").values[default_counter().index(Colour::Red, 8 + 9)], 0);
 }
 
 TEST_F(PixelCountersPlugin, WritesCounterViewsAtTheChosenAttemptsAndTimes) {
@@ -281,7 +274,7 @@ TEST_F(PixelCountersPlugin, WritesCounterViewsAtTheChosenAttemptsAndTimes) {
   std::shared_ptr<Plugin> plugin =
       configured("snapshot_attempts: [1]\nsnapshot_times: [0, 2]\nsnapshot_scale: 2");
   plugin->start(*ctx_);
-  AttemptInfo& attempt = ctx_->mutable_attempt();
+  AttemptInfo& attempt = ctx_->attempt_info();
   for (int number : {0, 1}) {
     attempt.number = number;
     plugin->begin_attempt(*ctx_);
@@ -290,24 +283,26 @@ TEST_F(PixelCountersPlugin, WritesCounterViewsAtTheChosenAttemptsAndTimes) {
       plugin->step(*ctx_);
     }
   }
-  std::vector<std::string> files;
-  for (const auto& entry : boost::filesystem::directory_iterator(output_dir_))
-    files.push_back(entry.path().filename().string());
-  std::sort(files.begin(), files.end());
-  ASSERT_EQ(files.size(), 2u);
-  EXPECT_EQ(files[0], "pixels_attempt001_t00.00s.png");
-  EXPECT_EQ(files[1], "pixels_attempt001_t02.00s.png");
-  const Image view = read_image(output_dir_ + "/" + files[0]);
+  const auto& saved = ctx_->saved_images();
+  ASSERT_EQ(saved.size(), 2u);
+  EXPECT_EQ(saved[0].file, "pixels_attempt001_t00.00s.png");
+  EXPECT_EQ(saved[1].file, "pixels_attempt001_t02.00s.png");
+  EXPECT_EQ(saved[0].overlay.boxes.size(), 18u) << "every region";
+  // What the host writes: the eye enlarged twice, the regions drawn on it.
+  const Image view = draw_overlay_boxes(saved[0].image, saved[0].overlay, "", saved[0].scale);
   EXPECT_EQ(view.width, 640);
   EXPECT_EQ(view.height, 480);
   const std::uint8_t* centre =
       view.pixel(335, 228);  // inside the sphere, off the outlines and labels
   EXPECT_GT(centre[1], 2 * centre[0]);
+  const std::uint8_t* edge = view.pixel(0, 0);  // the outline of the first large region
+  EXPECT_EQ(edge[0], 255);
+  EXPECT_EQ(edge[1], 255);
+  EXPECT_EQ(edge[2], 255);
 }
 
 TEST_F(PixelCountersPlugin, RejectsAnUnknownCamera) {
-  std::shared_ptr<Plugin> plugin = configured("camera: right_eye");
-  EXPECT_THROW(plugin->start(*ctx_), ConfigError);
+  EXPECT_THROW(configured("camera: right_eye"), ConfigError);
 }
 
 }  // namespace

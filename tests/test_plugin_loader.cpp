@@ -5,8 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <hebbsim/testing.hpp>
+
 #include "plugin_loader.hpp"
-#include "standalone_context.hpp"
 #include "test_support.hpp"
 
 using namespace hebbsim;
@@ -19,7 +20,7 @@ TEST(PluginLoader, RefusesBrokenLibrariesNamingTheFile) {
   for (const CsvRow& row : table) {
     const std::string path = kTestPlugins + "/" + row.str("library");
     try {
-      loader.open(path);
+      (void)loader.open(path);
       ADD_FAILURE() << path << " was accepted";
     } catch (const PluginError& e) {
       const std::string what = e.what();
@@ -31,11 +32,11 @@ TEST(PluginLoader, RefusesBrokenLibrariesNamingTheFile) {
 
 TEST(PluginLoader, ScanListsGoodPluginsAndRefusalsWithoutCrashing) {
   PluginLoader loader({kTestPlugins}, {});
-  PluginLoader::Scan scan = loader.scan();
+  const PluginLoader::Scan& scan = loader.scan();
   bool found = false;
   for (const auto& p : scan.found) found |= (p.name == "test_task" && p.kind == Kind::Task);
   EXPECT_TRUE(found);
-  EXPECT_GE(scan.refused.size(), 3u);
+  EXPECT_GE(scan.refused.size(), 5u);
 }
 
 TEST(PluginLoader, ObjectKeepsItsLibraryLoaded) {
@@ -43,18 +44,18 @@ TEST(PluginLoader, ObjectKeepsItsLibraryLoaded) {
   std::vector<ParamSpec> specs;
   {
     PluginLoader loader({kTestPlugins}, {});
-    PluginLibrary lib = loader.find("test_task");
+    PluginType lib = loader.find("test_task");
     specs = lib.parameters;
     task = lib.create();
   }  // the loader and the library handle are gone; the object must still work
-  StandaloneContext ctx;
+  hebbsim::testing::TestContext ctx;
   Node given = parse_yaml_string("{label: x, p_success: 1.0, max_s: 0.0}", "test");
   task->configure(Params(specs, given, "test_task"), ctx);
   task->begin_attempt(ctx);
-  ctx.mutable_attempt().time_s = 1.0;
+  ctx.attempt_info().time_s = 1.0;
   task->step(ctx);
-  EXPECT_TRUE(ctx.ended);
-  EXPECT_TRUE(ctx.success_);
+  EXPECT_TRUE(ctx.ended());
+  EXPECT_TRUE(ctx.success());
 }
 
 TEST(PluginLoader, SearchOrderIsFlagThenEnvironmentThenExperimentThenBuild) {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "csv_table.hpp"
-#include "fake_world.hpp"
+#include "rendered_world.hpp"
 #include "render/renderer.hpp"
 
 namespace hebbsim {

@@ -5,9 +5,9 @@
 #include <hebbsim/config.hpp>
 
 #include "csv_table.hpp"
-#include "fake_world.hpp"
+#include "rendered_world.hpp"
 #include "plugin_loader.hpp"
-#include "standalone_context.hpp"
+#include <hebbsim/testing.hpp>
 
 namespace hebbsim {
 namespace {
@@ -17,7 +17,7 @@ using testing::read_table;
 constexpr double kPi = 3.14159265358979323846;
 
 std::shared_ptr<Plugin> make_encoders(Context& ctx) {
-  const PluginLibrary library =
+  const PluginType library =
       PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
   EXPECT_EQ(library.kind, Kind::Sensor);
   std::shared_ptr<Plugin> plugin = library.create();
@@ -26,11 +26,11 @@ std::shared_ptr<Plugin> make_encoders(Context& ctx) {
 }
 
 TEST(JointEncoders, ChannelsAreTableI) {
-  testing::FakeWorld world;
-  StandaloneContext ctx(".", &world);
+  testing::RenderedWorld world;
+  testing::TestContext ctx(&world, "encoders");
   make_encoders(ctx)->start(ctx);
-  ctx.bus().commit();
-  const Signal& encoders = ctx.bus().get("encoders");
+  ctx.commit();
+  const Signal& encoders = ctx.signals().get("encoders");
   const auto rows = read_table(HEBBSIM_TEST_TABLES "/encoder_channels.csv");
   ASSERT_EQ(encoders.channels.size(), rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -45,8 +45,8 @@ TEST(JointEncoders, ChannelsAreTableI) {
 }
 
 TEST(JointEncoders, ValuesAreTheJointAnglesInDegrees) {
-  testing::FakeWorld world;
-  StandaloneContext ctx(".", &world);
+  testing::RenderedWorld world;
+  testing::TestContext ctx(&world, "encoders");
   std::shared_ptr<Plugin> plugin = make_encoders(ctx);
   const auto rows = read_table(HEBBSIM_TEST_TABLES "/encoder_angles.csv");
   const std::vector<std::string> joints = {"shoulder_pitch", "shoulder_roll", "elbow",
@@ -66,8 +66,8 @@ TEST(JointEncoders, ValuesAreTheJointAnglesInDegrees) {
     } else {
       plugin->step(ctx);
     }
-    ctx.bus().commit();
-    const std::vector<double>& values = ctx.bus().get("encoders").values;
+    ctx.commit();
+    const std::vector<double>& values = ctx.signals().get("encoders").values;
     ASSERT_EQ(values.size(), joints.size());
     for (size_t i = 0; i < joints.size(); ++i)
       EXPECT_NEAR(values[i], row.num(joints[i]), 1e-9) << joints[i];
@@ -75,18 +75,18 @@ TEST(JointEncoders, ValuesAreTheJointAnglesInDegrees) {
 }
 
 TEST(JointEncoders, PublishesOnTheConfiguredSignal) {
-  testing::FakeWorld world;
-  StandaloneContext ctx(".", &world);
-  const PluginLibrary library =
+  testing::RenderedWorld world;
+  testing::TestContext ctx(&world, "encoders");
+  const PluginType library =
       PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
   std::shared_ptr<Plugin> plugin = library.create();
   plugin->configure(Params(library.parameters, parse_yaml_string("signal: arm.encoders", "test"),
                            "joint_encoders"),
                     ctx);
   plugin->start(ctx);
-  ctx.bus().commit();
-  EXPECT_TRUE(ctx.bus().has("arm.encoders"));
-  EXPECT_FALSE(ctx.bus().has("encoders"));
+  ctx.commit();
+  EXPECT_TRUE(ctx.signals().has("arm.encoders"));
+  EXPECT_FALSE(ctx.signals().has("encoders"));
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #include <numeric>
 
-#include "render/pixel_counts.hpp"
+#include <hebbsim/pixel_counter.hpp>
 #include "sim_world.hpp"
 
 namespace hebbsim {

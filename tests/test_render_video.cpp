@@ -6,9 +6,10 @@
 #include <cmath>
 #include <opencv2/videoio.hpp>
 
-#include "fake_world.hpp"
-#include "render/pixel_counts.hpp"
+#include <hebbsim/pixel_counter.hpp>
+
 #include "render/video.hpp"
+#include "rendered_world.hpp"
 
 namespace hebbsim {
 namespace {
@@ -48,12 +49,20 @@ class Video : public ::testing::Test {
     const double z = 0.6;
     world_.scene.back().pose.translation() = Eigen::Vector3d(
         (cube_u(i, frames) - eye.cx) * z / eye.fx, (kCubeV - eye.cy) * z / eye.fy, z);
-    const Image& eye_image = world_.render("left_eye");
-    counter_.count(eye_image, counts_);
-    return compose_frame(world_.render("overview"), eye_image, counter_, counts_, hud);
+    return compose(hud);
   }
 
-  testing::FakeWorld world_;
+  // The frame of the world as it is, with the counters' boxes on the eye.
+  Image compose(const Hud& hud, Image frame = {}) {
+    const Image eye_image = world_.render("left_eye");
+    counter_.count(eye_image, counts_);
+    Overlay overlay;
+    add_counter_boxes(overlay, "left_eye", counter_, counts_);
+    compose_frame(world_.render("overview"), eye_image, "left_eye", overlay, hud, frame);
+    return frame;
+  }
+
+  testing::RenderedWorld world_;
   PixelCounter counter_{grid_regions(default_small_grid(), default_large_grid(), 320, 240), 320,
                         240};
   std::vector<double> counts_;
@@ -72,11 +81,13 @@ int reddish_around(const cv::Mat& bgr, int x, int y) {
 
 TEST_F(Video, ComposedFramesHaveTheViewsAndAHud) {
   Hud hud;
-  hud.time_s = 1.5, hud.time_limit_s = 10, hud.takeover_s = 4, hud.rmse = 3.2;
+  hud.time_s = 1.5, hud.time_limit_s = 10, hud.takeover_s = 4;
+  hud.badges = {{"TEACHER", {0.3f, 0.5f, 1, 1}}};
+  hud.gauges = {{"RMSE 3.20 deg/s", 0.32, {0.9f, 0.8f, 0.2f, 1}}};
   const Image teacher = frame(0, 2, hud);
   EXPECT_EQ(teacher.width, kOverviewWidth + 2 * 320);
   EXPECT_EQ(teacher.height, kOverviewHeight + 96);
-  hud.actor = Actor::Robot;
+  hud.badges = {{"ROBOT", {1, 0.6f, 0.2f, 1}}};
   hud.success = true;
   const Image robot = frame(0, 2, hud);
   ASSERT_EQ(robot.rgb.size(), teacher.rgb.size());
@@ -89,16 +100,14 @@ TEST_F(Video, ComposedFramesHaveTheViewsAndAHud) {
 
 TEST_F(Video, ComposingIntoAReusedFrameGivesTheSamePixels) {
   Hud hud;
-  hud.rmse = 1.0;
+  hud.gauges = {{"RMSE 1.00 deg/s", 0.1, {0.2f, 0.8f, 0.3f, 1}}};
   const Image first = frame(0, 3, hud);
   Image reused = frame(2, 3, hud);  // other content first, then overwritten in place
   const CameraSpec eye = testing::left_eye_spec();
   const double z = 0.6;
   world_.scene.back().pose.translation() =
       Eigen::Vector3d((cube_u(0, 3) - eye.cx) * z / eye.fx, (kCubeV - eye.cy) * z / eye.fy, z);
-  const Image& eye_image = world_.render("left_eye");
-  counter_.count(eye_image, counts_);
-  compose_frame(world_.render("overview"), eye_image, counter_, counts_, hud, reused);
+  reused = compose(hud, std::move(reused));
   EXPECT_EQ(reused.width, first.width);
   EXPECT_EQ(reused.height, first.height);
   EXPECT_TRUE(reused.rgb == first.rgb);

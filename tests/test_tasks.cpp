@@ -7,18 +7,20 @@
 #include <memory>
 #include <set>
 
+#include <hebbsim/signals.hpp>
+#include <hebbsim/testing.hpp>
+
 #include "csv_table.hpp"
 #include "kinematic_world.hpp"
 #include "plugin_loader.hpp"
-#include "standalone_context.hpp"
 
 namespace hebbsim::testing {
 namespace {
 
 // Libraries stay loaded for the whole test program: an exception thrown in a plugin
 // (a ConfigError from configure) may run code of that library after the plugin is gone.
-const PluginLibrary& library(const std::string& name) {
-  static std::map<std::string, PluginLibrary> loaded;
+const PluginType& library(const std::string& name) {
+  static std::map<std::string, PluginType> loaded;
   auto it = loaded.find(name);
   if (it == loaded.end())
     it = loaded.emplace(name, PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(name)).first;
@@ -28,39 +30,37 @@ const PluginLibrary& library(const std::string& name) {
 // One task plugin configured against a kinematic world, with its own context.
 struct TaskUnderTest {
   KinematicWorld world;
-  StandaloneContext ctx{".", &world, 7};
+  TestContext ctx{&world, "task", 7};
   std::shared_ptr<Plugin> plugin;
 
   TaskUnderTest(const std::string& name, const std::string& yaml) {
-    const PluginLibrary& lib = library(name);
+    const PluginType& lib = library(name);
     plugin = lib.create();
-    ctx.set_instance("task");
-    ctx.mutable_attempt().tasks = {"task"};
+    ctx.attempt_info().tasks = {"task"};
     plugin->configure(Params(lib.parameters, parse_yaml_string(yaml, name + ".yaml"), name), ctx);
     plugin->start(ctx);
-    ctx.bus().commit();
+    ctx.commit();
   }
   void begin() {
-    ctx.ended = false;
-    ctx.annotations.clear();
-    ctx.mutable_attempt().time_s = 0;
-    ctx.mutable_attempt().stopped = false;
+    ctx.next_attempt();
+    set_stopped(false);
     world.reset();
     plugin->begin_attempt(ctx);
-    ctx.bus().commit();
+    ctx.commit();
   }
   void step(int ticks = 1) {
-    for (int i = 0; i < ticks && !ctx.ended; ++i) {
-      ctx.mutable_attempt().time_s += 0.05;
+    for (int i = 0; i < ticks && !ctx.ended(); ++i) {
+      ctx.attempt_info().time_s += 0.05;
       plugin->step(ctx);
-      ctx.bus().commit();
+      ctx.commit();
     }
   }
-  std::string annotation(const std::string& column) const {
-    for (auto& [c, v] : ctx.annotations)
-      if (c == column) return v;
-    return "";
+  // The arbiter's control.stopped, as the task reads it.
+  void set_stopped(bool stopped) {
+    ctx.signals().publish(signals::kStopped, {{{"stopped", 0, 1, 0, ""}}, {stopped ? 1.0 : 0.0}});
+    ctx.commit();
   }
+  std::string annotation(const std::string& column) const { return ctx.annotation(column); }
 };
 
 // One test over all rows (each row its own trace): one process instead of one per row.
@@ -72,16 +72,16 @@ TEST(ObjectPushing, JudgesHandPlacedCubes) {
     EXPECT_EQ(t.annotation("target"), row.integer("target") == 0 ? "left" : "right");
     t.world.set_object_pose(
         0, Eigen::Isometry3d(Eigen::Translation3d(row.num("x"), row.num("y"), row.num("z"))));
-    t.ctx.mutable_attempt().stopped = row.integer("stopped") != 0;
+    t.set_stopped(row.integer("stopped") != 0);
     t.step(10);  // 0.5 s: long enough for a stopped, resting cube to count as at rest
     const std::string outcome = row.str("outcome");
     if (outcome == "none") {
-      EXPECT_FALSE(t.ctx.ended) << "line " << row.line() << ": ended with " << t.ctx.reason_;
+      EXPECT_FALSE(t.ctx.ended()) << "line " << row.line() << ": ended with " << t.ctx.reason();
     } else {
-      EXPECT_TRUE(t.ctx.ended) << "line " << row.line();
-      EXPECT_EQ(t.ctx.success_, outcome == "success")
-          << "line " << row.line() << ": " << t.ctx.reason_;
-      EXPECT_NE(t.ctx.reason_.find(row.str("reason")), std::string::npos) << t.ctx.reason_;
+      EXPECT_TRUE(t.ctx.ended()) << "line " << row.line();
+      EXPECT_EQ(t.ctx.success(), outcome == "success")
+          << "line " << row.line() << ": " << t.ctx.reason();
+      EXPECT_NE(t.ctx.reason().find(row.str("reason")), std::string::npos) << t.ctx.reason();
       EXPECT_FALSE(t.annotation("end_x").empty());
     }
   }
@@ -127,7 +127,7 @@ TEST(ObjectPushing, StartsInsideTheSquareBalancedAndDeterministic) {
       min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x());
       min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
       ++targets[a.annotation("target")];
-      const Signal& h = a.ctx.bus().get(signals::kHypotheses);
+      const Signal& h = a.ctx.signals().get(signals::kHypotheses);
       ASSERT_EQ(h.channels.size(), 2u);
       EXPECT_EQ(h.values[a.annotation("target") == "left" ? 0 : 1], 1.0);
       EXPECT_EQ(h.values[0] + h.values[1], 1.0);
@@ -165,11 +165,11 @@ TEST(ObjectPushing, TimeLimitAndParkingWhenInactive) {
   TaskUnderTest t("object_pushing", "{time_limit_s: 2}");
   t.begin();
   t.step(39);
-  EXPECT_FALSE(t.ctx.ended);
+  EXPECT_FALSE(t.ctx.ended());
   t.step(1);
-  EXPECT_TRUE(t.ctx.ended);
-  EXPECT_EQ(t.ctx.reason_, "time limit");
-  t.ctx.mutable_attempt().tasks = {"other"};
+  EXPECT_TRUE(t.ctx.ended());
+  EXPECT_EQ(t.ctx.reason(), "time limit");
+  t.ctx.attempt_info().tasks = {"other"};
   t.begin();
   EXPECT_GT(t.world.object_pose(0).translation().x(), 0.3) << "cube behind the robot";
   EXPECT_NEAR(t.world.object_pose(0).translation().z(), -0.58, 1e-12) << "on the floor";
@@ -184,20 +184,20 @@ TEST(TwoButton, GreenPressedByPalmSucceedsRedFails) {
   EXPECT_NEAR(t.world.object_pose(red).translation().y(), -0.09, 1e-12);
   t.world.extra_contacts = {{green, "finger", 1.0}};
   t.step();
-  EXPECT_FALSE(t.ctx.ended) << "a finger is not a press";
+  EXPECT_FALSE(t.ctx.ended()) << "a finger is not a press";
   t.world.extra_contacts = {{green, "palm", 1.0}};
   t.step();
-  ASSERT_TRUE(t.ctx.ended);
-  EXPECT_TRUE(t.ctx.success_);
+  ASSERT_TRUE(t.ctx.ended());
+  EXPECT_TRUE(t.ctx.success());
 
   t.begin();  // green at right
   EXPECT_NEAR(t.world.object_pose(green).translation().y(), -0.09, 1e-12);
   t.world.extra_contacts = {{red, "forearm", 1.0}};
   t.step();
-  ASSERT_TRUE(t.ctx.ended);
-  EXPECT_FALSE(t.ctx.success_);
-  EXPECT_NE(t.ctx.reason_.find("red"), std::string::npos);
-  EXPECT_EQ(t.ctx.bus().get(signals::kHypotheses).values, (std::vector<double>{0, 1}));
+  ASSERT_TRUE(t.ctx.ended());
+  EXPECT_FALSE(t.ctx.success());
+  EXPECT_NE(t.ctx.reason().find("red"), std::string::npos);
+  EXPECT_EQ(t.ctx.signals().get(signals::kHypotheses).values, (std::vector<double>{0, 1}));
 }
 
 TEST(RandomSphere, InTheSquareOnTheFloorVisualOnly) {
@@ -213,7 +213,7 @@ TEST(RandomSphere, InTheSquareOnTheFloorVisualOnly) {
     EXPECT_NEAR(p.z(), -0.60 + 0.06, 1e-12);
     xs.insert(p.x());
     t.step(5);
-    EXPECT_FALSE(t.ctx.ended) << "a distractor never ends an attempt";
+    EXPECT_FALSE(t.ctx.ended()) << "a distractor never ends an attempt";
   }
   EXPECT_EQ(xs.size(), 50u);
 }

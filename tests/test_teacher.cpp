@@ -15,22 +15,18 @@ namespace {
 using Commands = std::vector<std::vector<double>>;
 
 // One object_pushing attempt with the teacher acting (or not: `apply` false), its commands.
-Commands demonstrate(std::uint64_t seed, bool apply, Actor actor = Actor::Teacher,
-                     int attempts = 1) {
+Commands demonstrate(std::uint64_t seed, bool apply, int attempts = 1) {
   KinematicWorld world;
   Loop loop(world, seed);
   loop.add("object_pushing", "task", "{}");
   loop.add("scripted", "teacher", "{}");
   loop.start();
   Commands commands;
-  loop.on_tick = [&] {
-    loop.state().attempt.actor = actor;
-    commands.push_back(loop.state().bus.get(signals::kTeacherCommand).values);
-  };
+  loop.on_tick = [&] { commands.push_back(loop.bus().get(signals::kTeacherCommand).values); };
   for (int i = 0; i < attempts; ++i)
     loop.attempt([&] { world.reset(); }, [&](double dt) { world.step(dt); },
                  [&] {
-                   if (apply) apply_arm_command(world, loop.state().bus);
+                   if (apply) apply_arm_command(world, loop.bus());
                  },
                  apply ? 30.0 : 6.0);
   return commands;
@@ -41,7 +37,7 @@ TEST(Scripted, PublishesTableTwoLayout) {
   Loop loop(world, 1);
   loop.add("scripted", "teacher", "{}");
   loop.start();
-  const Signal& s = loop.state().bus.get(signals::kTeacherCommand);
+  const Signal& s = loop.bus().get(signals::kTeacherCommand);
   const std::vector<std::string> names = {"shoulder_pitch", "shoulder_roll", "elbow",
                                           "wrist_prosup",   "wrist_pitch",   "wrist_yaw"};
   const std::vector<int> neurons = {45, 45, 45, 33, 33, 33};
@@ -57,9 +53,9 @@ TEST(Scripted, PublishesTableTwoLayout) {
 }
 
 TEST(Scripted, WithinLimitsMovingAndSeedDetermined) {
-  const Commands a = demonstrate(11, true, Actor::Teacher, 3);
-  const Commands b = demonstrate(11, true, Actor::Teacher, 3);
-  const Commands c = demonstrate(12, true, Actor::Teacher, 3);
+  const Commands a = demonstrate(11, true, 3);
+  const Commands b = demonstrate(11, true, 3);
+  const Commands c = demonstrate(12, true, 3);
   EXPECT_EQ(a, b) << "same seed, same demonstration";
   EXPECT_NE(a, c) << "another seed, another demonstration";
   const std::vector<double> limit = {15, 15, 15, 15, 15, 20};
@@ -74,7 +70,7 @@ TEST(Scripted, WithinLimitsMovingAndSeedDetermined) {
 
 TEST(Scripted, KeepsCommandingWhileTheRobotActs) {
   // The robot "acts" by holding still: the teacher must keep asking for motion.
-  const Commands commands = demonstrate(5, false, Actor::Robot);
+  const Commands commands = demonstrate(5, false);
   ASSERT_GT(commands.size(), 100u);
   double late = 0;
   for (size_t k = 60; k < commands.size(); ++k)
@@ -89,8 +85,8 @@ TEST(Scripted, IdleWithoutATask) {
   loop.start();
   int ticks = 0;
   loop.on_tick = [&] {
-    for (double v : loop.state().bus.get(signals::kTeacherCommand).values) EXPECT_EQ(v, 0.0);
-    if (++ticks == 40) loop.state().ended = true;
+    for (double v : loop.bus().get(signals::kTeacherCommand).values) EXPECT_EQ(v, 0.0);
+    if (++ticks == 40) loop.stop();
   };
   loop.attempt([&] { world.reset(); }, [&](double dt) { world.step(dt); }, [] {}, 10.0);
   EXPECT_EQ(ticks, 40);

@@ -42,13 +42,13 @@ Figures run_row(const CsvRow& row, int attempts) {
   const int watch = row.str("task") == "object_pushing" ? 0 : -1;  // the cube is object 0
   if (std::getenv("HEBBSIM_TRACE")) {  // one line per tick: time, phase, palm, cube, command
     loop.on_tick = [&] {
-      const LoopState& st = loop.state();
+      const AttemptInfo& a = loop.attempt_info();
       const Eigen::Vector3d h = world->hand_pose().translation();
       const Eigen::Vector3d c = world->object_pose(0).translation();
-      std::cout << st.attempt.number << " " << st.attempt.time_s << " phase "
-                << st.bus.get("teacher.phase").values[0] << " palm " << h.transpose() << " obj0 "
-                << c.transpose() << " cmd";
-      for (double v : st.bus.get(signals::kTeacherCommand).values) std::cout << " " << v;
+      std::cout << a.number << " " << a.time_s << " phase "
+                << loop.bus().get("teacher.phase").values[0] << " palm " << h.transpose()
+                << " obj0 " << c.transpose() << " cmd";
+      for (double v : loop.bus().get(signals::kTeacherCommand).values) std::cout << " " << v;
       std::cout << "\n";
     };
   }
@@ -57,7 +57,7 @@ Figures run_row(const CsvRow& row, int attempts) {
   Figures f;
   for (int i = 0; i < attempts; ++i) {
     AttemptOutcome out = loop.attempt(
-        reset, physics, [&] { apply_arm_command(*world, loop.state().bus); }, 30.0, watch);
+        reset, physics, [&] { apply_arm_command(*world, loop.bus()); }, 30.0, watch);
     ++f.attempts;
     f.successes += out.success;
     f.duration += out.duration_s;

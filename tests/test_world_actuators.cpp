@@ -6,8 +6,10 @@
 #include <cmath>
 #include <memory>
 
+#include <hebbsim/signals.hpp>
+#include <hebbsim/testing.hpp>
+
 #include "plugin_loader.hpp"
-#include "standalone_context.hpp"
 #include "world/icub_world.hpp"
 
 namespace {
@@ -18,11 +20,11 @@ constexpr double kDeg = M_PI / 180.0;
 struct Rig {
   std::unique_ptr<hebbsim::SimWorld> world =
       hebbsim::make_world(HEBBSIM_SOURCE_DIR "/scenes/icub_table.yaml");
-  hebbsim::StandaloneContext ctx{".", world.get(), 1, 20.0};
+  hebbsim::testing::TestContext ctx{world.get(), "actuator", 1, 20.0};
   std::shared_ptr<hebbsim::Plugin> plugin;
 
   explicit Rig(const std::string& name, const std::string& params_yaml = "") {
-    const hebbsim::PluginLibrary lib =
+    const hebbsim::PluginType lib =
         hebbsim::PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(name);
     EXPECT_EQ(lib.kind, hebbsim::Kind::Actuator);
     plugin = lib.create();
@@ -39,15 +41,17 @@ struct Rig {
          {"shoulder_pitch", "shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch", "wrist_yaw"})
       s.channels.push_back({n, -15, 15, 45, "deg/s"});
     s.values = deg_per_s;
-    ctx.bus().publish(hebbsim::signals::kArmCommand, s);
-    ctx.bus().commit();
+    ctx.signals().publish(hebbsim::signals::kArmCommand, s);
+    ctx.commit();
   }
 };
 
 TEST(JointVelocityActuator, ExecutesArmCommandClampedToTableTwo) {
   Rig rig("joint_velocity");
   hebbsim::SimWorld& w = *rig.world;
-  rig.plugin->step(rig.ctx);  // no command on the bus yet: nothing moves
+  rig.publish_command({0, 0, 0, 0, 0, 0});  // what the arbiter publishes at start
+  rig.plugin->begin_attempt(rig.ctx);
+  rig.plugin->step(rig.ctx);
   rig.world->step(0.05);
   for (int j = 0; j < 12; ++j) EXPECT_EQ(w.joint_velocity(j), 0.0);
 
@@ -70,6 +74,7 @@ TEST(JointVelocityActuator, HoldsShoulderYawAtSevenDegrees) {
   const int yaw = w.joint_index("shoulder_yaw");
   q[yaw] = 10 * kDeg;
   w.set_joint_angles(q);
+  rig.publish_command({0, 0, 0, 0, 0, 0});
   for (int t = 0; t < 10; ++t) {
     rig.plugin->step(rig.ctx);
     w.step(0.05);
@@ -83,9 +88,9 @@ TEST(JointVelocityActuator, RefusesASignalOfTheWrongSize) {
   hebbsim::Signal s;
   s.channels.resize(3);
   s.values = {1, 2, 3};
-  rig.ctx.bus().publish(hebbsim::signals::kArmCommand, s);
-  rig.ctx.bus().commit();
-  EXPECT_THROW(rig.plugin->step(rig.ctx), std::runtime_error);
+  rig.ctx.signals().publish(hebbsim::signals::kArmCommand, s);
+  rig.ctx.commit();
+  EXPECT_THROW(rig.plugin->begin_attempt(rig.ctx), hebbsim::ConfigError);
 }
 
 TEST(JointVelocityActuator, ChecksItsParameters) {

@@ -1,6 +1,7 @@
 // A test double of hebbsim::World for the renderer and the sensors: a settable list of
 // visuals, cameras at settable poses, and joints at settable angles; rendered with the real
-// renderer. No physics: the parts of World a sensor test does not need throw.
+// (core-internal) renderer. No physics: the parts of World a sensor test does not need
+// throw. hebbsim/testing.hpp's FakeWorld is the installed one, without a renderer.
 #pragma once
 
 #include <hebbsim/world.hpp>
@@ -21,9 +22,9 @@ inline CameraSpec left_eye_spec() {
   return eye;
 }
 
-class FakeWorld : public World {
+class RenderedWorld : public World {
  public:
-  FakeWorld() {
+  RenderedWorld() {
     joint_names_ = {"shoulder_pitch", "shoulder_roll", "shoulder_yaw", "elbow",
                     "wrist_prosup",   "wrist_pitch",   "wrist_yaw",    "neck_pitch",
                     "neck_roll",      "neck_yaw",      "eyes_tilt",    "eyes_pan"};
@@ -81,7 +82,7 @@ class FakeWorld : public World {
   }
   std::vector<Contact> contacts() const override { return {}; }
   std::vector<Visual> visuals() const override { return scene; }
-  const Image& render(const std::string& camera) override {
+  const Image& render(const std::string& camera) const override {
     for (const CameraSpec& spec : cameras_)
       if (spec.name == camera) return renderer_.render(scene, spec, poses_.at(camera));
     throw std::out_of_range("no camera " + camera);
@@ -90,13 +91,13 @@ class FakeWorld : public World {
 
  private:
   [[noreturn]] static void unsupported(const char* what) {
-    throw std::logic_error(std::string("FakeWorld has no ") + what);
+    throw std::logic_error(std::string("RenderedWorld has no ") + what);
   }
   std::vector<std::string> joint_names_;
   std::vector<double> angles_;
   std::vector<CameraSpec> cameras_;
   std::map<std::string, Eigen::Isometry3d> poses_;
-  Renderer renderer_;
+  mutable Renderer renderer_;
 };
 
 // Helpers for placing things in front of a camera at the identity pose (camera frame =
