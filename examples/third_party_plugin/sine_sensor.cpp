@@ -1,10 +1,9 @@
 // An example sensor from outside the hebbsim tree: a sine wave of configurable frequency
 // on the bus, with the metadata a network needs to encode it. It writes what it sensed
 // to sine_sensor.csv, so you can see it ran.
-#include <hebbsim/plugin.hpp>
-
 #include <cmath>
 #include <fstream>
+#include <hebbsim/plugin.hpp>
 
 namespace {
 
@@ -12,34 +11,35 @@ class SineSensor : public hebbsim::Plugin {
  public:
   static std::vector<hebbsim::ParamSpec> parameters() {
     return {{"frequency_hz", hebbsim::ParamType::Double, "0.5", "frequency of the wave"},
-            {"neurons", hebbsim::ParamType::Int, "21", "population size suggested to networks"}};
+            {"neurons", hebbsim::ParamType::Int, "21", "population size suggested to networks"},
+            {"signal", hebbsim::ParamType::String, "sine", "bus signal to publish on"}};
   }
-  void configure(const hebbsim::Params& params, hebbsim::Context&) override {
+  void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
     frequency_ = params.get_double("frequency_hz");
     if (frequency_ <= 0) params.fail("frequency_hz", "must be positive");
-    neurons_ = static_cast<int>(params.get_int("neurons"));
+    channel_ = {"sine", -1.0, 1.0, static_cast<int>(params.get_int("neurons")), ""};
+    signal_ = params.get_string("signal");
+    ctx.publishes(signal_, params.where("signal"), {channel_});  // what it publishes, declared
   }
   void start(hebbsim::Context& ctx) override {
-    hebbsim::Signal s;
-    s.channels.push_back({"sine", -1.0, 1.0, neurons_, ""});
-    s.values.push_back(0.0);
-    ctx.bus().publish("sine", s);
+    ctx.bus().publish(signal_, {{channel_}, {0.0}});
     log_.open(ctx.output_dir() + "/sine_sensor.csv");
     log_ << "attempt,t,value\n";
   }
   void step(hebbsim::Context& ctx) override {
     const double t = ctx.attempt().time_s;
     const double v = std::sin(2 * M_PI * frequency_ * t);
-    ctx.bus().set("sine", {v});
+    ctx.bus().set(signal_, {v});
     log_ << ctx.attempt().number << "," << t << "," << v << "\n";
   }
 
  private:
   double frequency_ = 0.5;
-  int neurons_ = 21;
+  hebbsim::Channel channel_;
+  std::string signal_;
   std::ofstream log_;
 };
 
 }  // namespace
 
-HEBBSIM_PLUGIN(SineSensor, Sensor, "sine_sensor", "example out-of-tree sensor: a sine wave")
+HEBBSIM_PLUGIN(SineSensor, Sensor, "sine_sensor", "example out-of-tree sensor: a sine wave");
