@@ -55,3 +55,18 @@ TEST(Validate, UnknownPluginListsEveryPathSearched) {
   EXPECT_NE(r.output.find(std::string(HEBBSIM_BINARY_DIR) + "/plugins"), std::string::npos)
       << r.output;
 }
+
+// A plugin that breaks the rules is stopped with a message naming it and what it did
+// (tests/tables/plugin_faults.csv), never a crash.
+TEST(PluginFaults, AreReportedNamingThePlugin) {
+  for (const CsvRow& row : read_table(kTables + "/plugin_faults.csv")) {
+    SCOPED_TRACE(row.str("fault"));
+    Result r = run_hebbsim("run " + kTables + "/experiments/misbehaving.yaml --quiet --out " +
+                           ::testing::TempDir() + "/faults --plugin-path " + kTestPlugins +
+                           " --set plugins.task.params.fault=" + row.str("fault"));
+    EXPECT_EQ(r.exit_code, row.integer("exit")) << r.output;
+    EXPECT_NE(r.output.find(row.text("fragment")), std::string::npos)
+        << "expected '" << row.text("fragment") << "' in:\n"
+        << r.output;
+  }
+}

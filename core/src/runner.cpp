@@ -452,7 +452,13 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
   im.wiring.reserve(spec.plugins.size());
   for (const PluginInstance& p : spec.plugins) {
     im.wiring.push_back({&p, {}, {}, {}, false});
-    im.live.push_back({&p, p.type.create(),
+    std::shared_ptr<Plugin> plugin;
+    try {
+      plugin = p.type.create();
+    } catch (const PluginError& e) {
+      throw ConfigError(p.where, e.what());
+    }
+    im.live.push_back({&p, std::move(plugin),
                        std::make_unique<PluginContext>(st, p, plugin_seed(spec.seed, p.name),
                                                        im.wiring.back())});
   }

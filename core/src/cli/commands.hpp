@@ -19,5 +19,6 @@ Action add_bench(CLI::App& app);
 Action add_sweep(CLI::App& app);
 Action add_report(CLI::App& app);
 Action add_render(CLI::App& app);
+Action add_describe(CLI::App& app);
 
 }  // namespace hebbsim::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   };
   add(hebbsim::cli::add_run);
   add(hebbsim::cli::add_validate);
+  add(hebbsim::cli::add_describe);
   add(hebbsim::cli::add_plugins);
   add(hebbsim::cli::add_bench);
   add(hebbsim::cli::add_sweep);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "inspect/graph.hpp"
 #include "render/video_recorder.hpp"
 #include "runner.hpp"
 
@@ -52,6 +53,7 @@ Action add_run(CLI::App& app) {
     }
     Session session(*spec, options);  // every check passed: now outputs may be written
     write_file_atomically(out + "/config.resolved.yaml", spec->config.to_yaml());
+    write_file_atomically(out + "/graph.dot", wiring_dot(*spec, session));
     RunResult result = session.run();
     for (const auto& p : result.phases)
       std::cout << fmt::format("{:<20} {:>3}/{:<3} {:6.1f} %\n", p.name, p.successes, p.attempts,

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "inspect/graph.hpp"
 #include "runner.hpp"
 
 namespace hebbsim::cli {
@@ -9,8 +10,13 @@ namespace hebbsim::cli {
 Action add_validate(CLI::App& app) {
   auto* cmd = app.add_subcommand("validate",
                                  "check an experiment without running it (exit 0 valid, 2 not)");
-  auto args = std::make_shared<ExperimentArgs>();
+  struct Args : ExperimentArgs {
+    std::string graph;
+  };
+  auto args = std::make_shared<Args>();
   args->add_to(*cmd);
+  cmd->add_option("--graph", args->graph,
+                  "also draw the data flow (plugins, signals, phases, rates) as .dot, .svg or .png");
   return [args]() {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
@@ -20,6 +26,7 @@ Action add_validate(CLI::App& app) {
       options.out_dir = std::filesystem::temp_directory_path().string();
       options.progress = false;
       Session session(*spec, options);
+      if (!args->graph.empty()) write_graph(args->graph, wiring_dot(*spec, session));
     } catch (const ConfigError& e) {
       std::cerr << e.what() << "\n";
       return kExitBadInput;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "inspect/graph.hpp"
 #include "report/csv.hpp"
 #include "report/figures.hpp"
 #include "runner.hpp"
@@ -85,6 +86,19 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     }
   };
 
+  // The data flow of a run (graph.dot, written by `hebbsim run`), drawn by Graphviz.
+  auto graph = [&](const std::string& run) {
+    attempt("data flow", [&] {
+      if (!fs::exists(run + "/graph.dot")) throw std::runtime_error("no graph.dot in " + run);
+      const std::string dot = read_text(run + "/graph.dot");
+      write_graph(out + "/graph.svg", dot);
+      write_graph(out + "/graph.png", dot);
+      return std::vector<ReportFigure>{
+          {"graph", "How the plugins are wired: each phase's plugins (plugin, rate), the signals "
+                    "they publish and read, the shared task signals, the world", true}};
+    });
+  };
+
   if (fs::exists(dir + "/sweep.json")) {
     auto sweep = nlohmann::json::parse(read_text(dir + "/sweep.json"));
     table_html = markdown_table_to_html(read_text(dir + "/table.md"));
@@ -94,6 +108,7 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     if (!tstudy.empty()) {
       const std::string run = dir + "/runs/" + tstudy + "/" + first_seed;
       const std::string phase = sweep["trajectories"]["phase"].get<std::string>();
+      graph(run);
       attempt("trajectories", [&] { return figures_trajectories(run, phase, out); });
       attempt("counters", [&] { return figures_counters(run, out); });
       attempt("weights", [&] { return figures_weights(run, out); });
@@ -122,6 +137,7 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
       test_phase = p["name"].get<std::string>();  // the last phase: usually the test
     }
     table_html = markdown_table_to_html(md.str());
+    graph(dir);
     attempt("trajectories", [&] { return figures_trajectories(dir, test_phase, out); });
     attempt("weights", [&] { return figures_weights(dir, out); });
     attempt("counters", [&] { return figures_counters(dir, out); });

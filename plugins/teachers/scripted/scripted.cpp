@@ -97,7 +97,7 @@ class Scripted : public Plugin {
     }
     ctx.publishes(signal_, params.where("signal"), command_);
     ctx.publishes("teacher.phase");
-    ctx.reads(goal_, params.where("goal"), Need::Optional);
+    ctx.reads(goal_, params.where("goal"));
     auto positive = [&](const char* name) {
       double v = params.get_double(name);
       if (!(v > 0)) params.fail(name, "must be > 0");

@@ -1,0 +1,150 @@
+#include "inspect/graph.hpp"
+
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace hebbsim {
+
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return out + "\"";
+}
+
+std::string node_id(const std::string& kind, const std::string& name) { return quoted(kind + ":" + name); }
+
+const char* kPhaseColour[kKinds] = {"#fde2c8", "#d8ecd3", "#dbe6f6", "#efdcf2", "#f6e9c4", "#e3e3e3"};
+
+}  // namespace
+
+std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
+  std::ostringstream dot;
+  dot << "digraph " << quoted(spec.name) << " {\n"
+      << "  rankdir=LR; newrank=true; nodesep=0.25; ranksep=0.6;\n"
+      << "  node [fontname=\"Helvetica\", fontsize=10];\n"
+      << "  edge [fontname=\"Helvetica\", fontsize=8, color=\"#555555\"];\n"
+      << "  label=" << quoted(fmt::format("{}: physics {} Hz, control {} Hz", spec.name,
+                                          spec.physics_hz, spec.control_hz))
+      << "; labelloc=t; fontname=\"Helvetica\";\n";
+  const auto& wiring = session.wiring();
+  bool any_world = false;
+  // Columns in the order the phases run in a tick; the world (physics) after the actuators.
+  std::vector<std::vector<std::string>> columns;
+  std::map<std::string, int> column_of;  // node -> column
+  for (int k = 0; k < kKinds; ++k) {
+    std::ostringstream body;
+    std::vector<std::string> nodes;
+    for (const PluginWiring& w : wiring) {
+      if (static_cast<int>(w.instance->type.kind) != k) continue;
+      const std::string id = node_id("plugin", w.instance->name);
+      body << "    " << id << " [shape=box, style=\"rounded,filled\", fillcolor=\"white\", label="
+           << quoted(fmt::format("{}\n{} · {} Hz", w.instance->name, w.instance->type.name,
+                                 w.instance->rate_hz))
+           << "];\n";
+      nodes.push_back(id);
+      any_world = any_world || w.uses_world || k == static_cast<int>(Kind::Actuator);
+    }
+    if (k == static_cast<int>(Kind::Sensor) && any_world) {
+      columns.push_back({node_id("world", "")});
+      column_of[columns.back().front()] = static_cast<int>(columns.size()) - 1;
+    }
+    if (nodes.empty()) continue;
+    dot << "  subgraph cluster_" << k << " {\n    label=" << quoted(phase_of(static_cast<Kind>(k)))
+        << "; style=filled; color=\"" << kPhaseColour[k] << "\";\n"
+        << body.str() << "  }\n";
+    for (const std::string& n : nodes) column_of[n] = static_cast<int>(columns.size());
+    columns.push_back(nodes);
+  }
+  // Invisible edges hold the columns in order.
+  for (size_t c = 0; c + 1 < columns.size(); ++c)
+    for (const std::string& a : columns[c])
+      for (const std::string& b : columns[c + 1])
+        dot << "  " << a << " -> " << b << " [style=invis, weight=10];\n";
+  if (session.bus().names().empty() && !any_world) {
+    dot << "}\n";
+    return dot.str();
+  }
+  if (any_world)
+    dot << "  " << node_id("world", "") << " [shape=box3d, label="
+        << quoted(fmt::format("world\nphysics · {} Hz", spec.physics_hz)) << "];\n";
+
+  // Signals: who publishes (or shares), who reads.
+  std::set<std::string> signals;
+  for (const PluginWiring& w : wiring) {
+    for (const auto& p : w.publishes) signals.insert(p.signal);
+    for (const auto& p : w.reads)
+      if (session.bus().find(p.signal)) signals.insert(p.signal);
+    for (const auto& [own, shared] : w.shares) signals.insert(shared);
+  }
+  for (const std::string& s : signals) {
+    const Signal* sig = session.bus().find(s);
+    const size_t channels = sig ? sig->channels.size() : 0;
+    const bool shared = s.rfind("task.", 0) == 0;
+    dot << "  " << node_id("signal", s) << " [shape=ellipse, style=filled, fillcolor=\""
+        << (shared ? "#fff3b0" : "#f4f4f4") << "\", label="
+        << quoted(fmt::format("{}\n{} channel{}", s, channels, channels == 1 ? "" : "s")) << "];\n";
+  }
+  // A signal sits in its publisher's column; a read from the same or a later column is the
+  // value of the tick before: drawn grey, without pulling the layout backwards.
+  std::map<std::string, int> signal_column;
+  for (const PluginWiring& w : wiring) {
+    const int c = column_of[node_id("plugin", w.instance->name)];
+    for (const auto& p : w.publishes) signal_column[p.signal] = c;
+    for (const auto& [own, shared] : w.shares) signal_column[shared] = c;
+  }
+  for (const PluginWiring& w : wiring) {
+    const std::string me = node_id("plugin", w.instance->name);
+    for (const auto& p : w.publishes) dot << "  " << me << " -> " << node_id("signal", p.signal) << ";\n";
+    for (const auto& p : w.reads) {
+      if (!signals.count(p.signal)) continue;
+      const bool feedback = signal_column[p.signal] >= column_of[me];
+      dot << "  " << node_id("signal", p.signal) << " -> " << me << " ["
+          << (p.need == Need::Optional ? "style=dashed" : "style=solid")
+          << (feedback ? ", constraint=false, color=\"#aaaaaa\"" : "") << "];\n";
+    }
+    for (const auto& [own, shared] : w.shares)
+      dot << "  " << node_id("signal", own) << " -> " << node_id("signal", shared)
+          << " [style=dotted, label=\"if active\"];\n";
+    if (w.instance->type.kind == Kind::Actuator)
+      dot << "  " << me << " -> " << node_id("world", "") << " [color=\"#c0392b\", label=\"commands\"];\n";
+    else if (w.uses_world)
+      dot << "  " << node_id("world", "") << " -> " << me << " [style=dotted, arrowhead=open];\n";
+  }
+  dot << "}\n";
+  return dot.str();
+}
+
+void write_graph(const std::string& path, const std::string& dot) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".dot" || ext == ".gv") {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (!f || std::fputs(dot.c_str(), f) < 0 || std::fclose(f) != 0)
+      throw std::runtime_error("cannot write " + path);
+    return;
+  }
+  if (ext != ".svg" && ext != ".png")
+    throw std::runtime_error("a graph is written as .dot, .svg or .png, not '" + path + "'");
+  std::string shell_path = "'";
+  for (char c : path) shell_path += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  const std::string command = "dot -T" + ext.substr(1) + " -o " + shell_path + "' 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "w");
+  if (!pipe) throw std::runtime_error("cannot run Graphviz's dot");
+  std::fputs(dot.c_str(), pipe);
+  const int status = pclose(pipe);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(
+        WIFEXITED(status) && WEXITSTATUS(status) == 127
+            ? "drawing " + path + " needs Graphviz's dot (apt-get install graphviz), or write .dot"
+            : "Graphviz's dot failed to draw " + path);
+}
+
+}  // namespace hebbsim

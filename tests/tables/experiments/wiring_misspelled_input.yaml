@@ -1,0 +1,5 @@
+# A misspelled network input.
+extends: ../../../configs/condition1.yaml
+experiment: wiring_misspelled_input
+plugins:
+  network: {params: {inputs: [encoders, pixls]}}
