@@ -21,7 +21,8 @@ endforeach()
 # Test-only plugins (bad ABI, missing symbol, ...) live in tests/plugins.
 add_subdirectory(plugins)
 
-# The SDK as a third party sees it: install, build a plugin out of tree, load it.
-add_test(NAME third_party_plugin
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/third_party_plugin.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(third_party_plugin PROPERTIES TIMEOUT 300)
+# The SDK as a third party sees it: install, build all of plugins/ and the example out of
+# tree against the install, run with those builds.
+add_test(NAME sdk_out_of_tree
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_out_of_tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 900)
