@@ -5,10 +5,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <hebbsim/pixel_counter.hpp>
 #include <memory>
 
 #include "bench/render_scene.hpp"
-#include <hebbsim/pixel_counter.hpp>
 #include "render/renderer.hpp"
 #include "sim_world.hpp"
 

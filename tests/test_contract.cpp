@@ -40,7 +40,7 @@ std::map<std::string, std::vector<std::string>> listed() {
 // The virtual functions (destructors aside) declared in `cls`'s body in `header`.
 std::vector<std::string> declared(const std::string& header, const std::string& cls) {
   std::string text = read(std::string(HEBBSIM_SOURCE_DIR) + "/core/include/hebbsim/" + header);
-  text = std::regex_replace(text, std::regex("//[^\n]*"), "");               // comments out
+  text = std::regex_replace(text, std::regex("//[^\n]*"), "");                   // comments out
   text = std::regex_replace(text, std::regex("virtual\\s+~\\w+\\s*\\("), "~(");  // destructors
   const std::regex head("class HEBBSIM_API " + cls + "\\b[^{;]*\\{");
   std::smatch m;

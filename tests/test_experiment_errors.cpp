@@ -48,7 +48,9 @@ TEST(Validate, UnknownPluginListsEveryPathSearched) {
                          kTestPlugins);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("searched:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(kTestPlugins + ": misbehaving, null_create, test_task"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(kTestPlugins + ": misbehaving, null_create, test_task"),
+            std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("refused: plugin library '" + kTestPlugins + "/libhebbsim_bad_abi.so'"),
             std::string::npos)
       << r.output;

@@ -11,14 +11,13 @@
 #include <filesystem>
 #include <fstream>
 #include <hebbsim/config.hpp>
+#include <hebbsim/signals.hpp>
+#include <hebbsim/testing.hpp>
 #include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <hebbsim/signals.hpp>
-#include <hebbsim/testing.hpp>
 
 #include "bench/network.hpp"
 #include "plugin_loader.hpp"

@@ -4,12 +4,11 @@
 
 #include <algorithm>
 #include <hebbsim/config.hpp>
+#include <hebbsim/pixel_counter.hpp>
+#include <hebbsim/testing.hpp>
 #include <numeric>
 #include <random>
 #include <set>
-
-#include <hebbsim/pixel_counter.hpp>
-#include <hebbsim/testing.hpp>
 
 #include "csv_table.hpp"
 #include "plugin_loader.hpp"
@@ -21,8 +20,8 @@ namespace {
 
 using testing::box_at;
 using testing::CsvRow;
-using testing::RenderedWorld;
 using testing::read_table;
+using testing::RenderedWorld;
 using testing::sphere_at;
 
 Rgba rgba_of(const std::string& colour) {
@@ -221,9 +220,7 @@ TEST(PixelCounters, RegionsCanBeChosenByParameters) {
 
 class PixelCountersPlugin : public ::testing::Test {
  protected:
-  void SetUp() override {
-    ctx_ = std::make_unique<testing::TestContext>(&world_, "pixels");
-  }
+  void SetUp() override { ctx_ = std::make_unique<testing::TestContext>(&world_, "pixels"); }
 
   std::shared_ptr<Plugin> configured(const std::string& yaml) {
     const PluginType library =

@@ -4,7 +4,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-
 #include <hebbsim/testing.hpp>
 
 #include "plugin_loader.hpp"

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "csv_table.hpp"
-#include "rendered_world.hpp"
 #include "render/renderer.hpp"
+#include "rendered_world.hpp"
 
 namespace hebbsim {
 namespace {

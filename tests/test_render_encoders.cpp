@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <hebbsim/config.hpp>
+#include <hebbsim/testing.hpp>
 
 #include "csv_table.hpp"
-#include "rendered_world.hpp"
 #include "plugin_loader.hpp"
-#include <hebbsim/testing.hpp>
+#include "rendered_world.hpp"
 
 namespace hebbsim {
 namespace {

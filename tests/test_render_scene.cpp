@@ -3,9 +3,9 @@
 // the eye camera follows the gaze.
 #include <gtest/gtest.h>
 
+#include <hebbsim/pixel_counter.hpp>
 #include <numeric>
 
-#include <hebbsim/pixel_counter.hpp>
 #include "sim_world.hpp"
 
 namespace hebbsim {

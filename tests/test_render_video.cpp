@@ -4,9 +4,8 @@
 
 #include <boost/filesystem.hpp>
 #include <cmath>
-#include <opencv2/videoio.hpp>
-
 #include <hebbsim/pixel_counter.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "render/video.hpp"
 #include "rendered_world.hpp"

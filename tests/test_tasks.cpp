@@ -3,12 +3,11 @@
 // balanced targets, hypotheses, determinism and parking when a phase does not run a task.
 #include <gtest/gtest.h>
 
+#include <hebbsim/signals.hpp>
+#include <hebbsim/testing.hpp>
 #include <map>
 #include <memory>
 #include <set>
-
-#include <hebbsim/signals.hpp>
-#include <hebbsim/testing.hpp>
 
 #include "csv_table.hpp"
 #include "kinematic_world.hpp"

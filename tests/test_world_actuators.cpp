@@ -4,10 +4,9 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <memory>
-
 #include <hebbsim/signals.hpp>
 #include <hebbsim/testing.hpp>
+#include <memory>
 
 #include "plugin_loader.hpp"
 #include "world/icub_world.hpp"

@@ -218,9 +218,9 @@ void add_counter_boxes(Overlay& overlay, const std::string& camera, const PixelC
   if (!counts.empty() && static_cast<int>(counts.size()) != counter.size())
     throw std::invalid_argument("add_counter_boxes: " + std::to_string(counts.size()) +
                                 " counts for " + std::to_string(counter.size()) + " counters");
-  const Rgba count_colour[kColours] = {
-      {1, 40 / 255.f, 40 / 255.f, 1}, {40 / 255.f, 230 / 255.f, 40 / 255.f, 1},
-      {70 / 255.f, 110 / 255.f, 1, 1}};
+  const Rgba count_colour[kColours] = {{1, 40 / 255.f, 40 / 255.f, 1},
+                                       {40 / 255.f, 230 / 255.f, 40 / 255.f, 1},
+                                       {70 / 255.f, 110 / 255.f, 1, 1}};
   const auto& regions = counter.regions();
   // Large regions first so that the small ones stay visible on top.
   for (bool small : {false, true}) {
@@ -235,8 +235,8 @@ void add_counter_boxes(Overlay& overlay, const std::string& camera, const PixelC
       // the image centre (top left in the top half, bottom left in the bottom half), which
       // keeps their labels off the small regions in the default layout.
       box.labels_at_top = small || r.y0 + r.y1 < counter.height();
-      box.labels.push_back({std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1),
-                            box.outline});
+      box.labels.push_back(
+          {std::string(small ? "s" : "L") + r.name.substr(r.name.find('_') + 1), box.outline});
       for (int c = 0; c < kColours; ++c) {
         const double n =
             counts.empty() ? 0 : counts[counter.index(static_cast<Colour>(c), static_cast<int>(i))];

@@ -59,7 +59,8 @@ Eigen::Vector2d StartSquare::sample(std::mt19937_64& rng) const {
 TargetAreas::TargetAreas(const Node& areas, const Eigen::Vector2d& half, const Table& table)
     : half_(half) {
   if (!areas.is_map() || areas.entries().empty())
-    throw ConfigError(areas.where(), "targets must be a map name -> [x, y] with at least one entry");
+    throw ConfigError(areas.where(),
+                      "targets must be a map name -> [x, y] with at least one entry");
   for (const auto& [name, value] : areas.entries()) {
     const Eigen::Vector2d t = read_xy(value, "target '" + name + "'");
     if (!table.contains(t, 0) || !table.contains(t + half_, 0) || !table.contains(t - half_, 0))

@@ -1,5 +1,5 @@
-#include <iostream>
 #include <hebbsim/testing.hpp>
+#include <iostream>
 #include <stdexcept>
 
 namespace hebbsim::testing {
@@ -54,7 +54,8 @@ int FakeWorld::add_object(const ObjectSpec& spec) {
 
 Eigen::MatrixXd FakeWorld::hand_jacobian(const std::vector<int>& joints) const {
   Eigen::MatrixXd j(6, static_cast<Eigen::Index>(joints.size()));
-  for (size_t i = 0; i < joints.size(); ++i) j.col(static_cast<Eigen::Index>(i)) = jacobian_.col(joints[i]);
+  for (size_t i = 0; i < joints.size(); ++i)
+    j.col(static_cast<Eigen::Index>(i)) = jacobian_.col(joints[i]);
   return j;
 }
 

@@ -62,7 +62,8 @@ std::shared_ptr<Plugin> PluginType::create() const {
   } catch (const std::exception& e) {
     throw PluginError("plugin '" + name + "' (" + path + ") failed to create: " + e.what());
   } catch (...) {
-    throw PluginError("plugin '" + name + "' (" + path + ") failed to create (a non-standard exception)");
+    throw PluginError("plugin '" + name + "' (" + path +
+                      ") failed to create (a non-standard exception)");
   }
   if (!raw) throw PluginError("plugin '" + name + "' (" + path + ") created no object");
   auto lib = library;

@@ -55,9 +55,9 @@ class PluginLoader {
   PluginType find(const std::string& name) const;
 
   struct Scan {
-    std::vector<PluginType> found;       // the first of each name, in search order
-    std::vector<std::string> refused;    // one message per library that failed the checks
-    std::vector<std::string> shadowed;   // a name found again further down the path
+    std::vector<PluginType> found;      // the first of each name, in search order
+    std::vector<std::string> refused;   // one message per library that failed the checks
+    std::vector<std::string> shadowed;  // a name found again further down the path
     std::vector<std::vector<std::string>> names_by_dir;  // search_path()[i]: plugins there
   };
   // Every plugin on the search path (scanned once, then remembered).

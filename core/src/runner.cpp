@@ -166,8 +166,8 @@ class PluginContext : public Context {
   void save_image(const std::string& file, const Image& image, const Overlay& overlay,
                   int scale) override {
     if (file.empty() || file.find('/') != std::string::npos || file[0] == '.')
-      throw std::invalid_argument(label() + ": save_image takes a plain file name, not '" +
-                                  file + "'");
+      throw std::invalid_argument(label() + ": save_image takes a plain file name, not '" + file +
+                                  "'");
     write_image((fs::path(run_.out_dir) / file).string(),
                 draw_overlay_boxes(image, overlay, "", scale));
   }
@@ -361,8 +361,7 @@ void Session::Impl::check_wiring() const {
   for (const auto& [name, tasks] : sharers) published.push_back(name);
   for (const PluginWiring& w : wiring)
     for (const auto& port : w.reads) {
-      if (port.need == Need::Optional || publisher.count(port.signal) ||
-          sharers.count(port.signal))
+      if (port.need == Need::Optional || publisher.count(port.signal) || sharers.count(port.signal))
         continue;
       std::string msg = "plugin instance '" + w.instance->name + "' reads '" + port.signal +
                         "', which no plugin publishes";
@@ -382,8 +381,8 @@ void Session::Impl::check_wiring() const {
           active.push_back(t);
       if (active.size() > 1)
         throw ConfigError(phase.where, "phase '" + phase.name + "' runs tasks '" + active[0] +
-                                           "' and '" + active[1] + "', which both share '" +
-                                           name + "': run them in different phases");
+                                           "' and '" + active[1] + "', which both share '" + name +
+                                           "': run them in different phases");
     }
 }
 
@@ -393,9 +392,8 @@ void Session::Impl::check_published() const {
     for (const auto& port : w.publishes) {
       const Signal* s = st.bus.find(port.signal);
       if (!s)
-        throw ConfigError(port.where, "plugin instance '" + w.instance->name +
-                                          "' declared '" + port.signal +
-                                          "' but did not publish it in start()");
+        throw ConfigError(port.where, "plugin instance '" + w.instance->name + "' declared '" +
+                                          port.signal + "' but did not publish it in start()");
       if (port.channels.empty()) continue;
       bool same = s->channels.size() == port.channels.size();
       for (size_t i = 0; same && i < port.channels.size(); ++i)
@@ -458,11 +456,12 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
     } catch (const PluginError& e) {
       throw ConfigError(p.where, e.what());
     }
-    im.live.push_back({&p, std::move(plugin),
-                       std::make_unique<PluginContext>(st, p, plugin_seed(spec.seed, p.name),
-                                                       im.wiring.back())});
+    im.live.push_back(
+        {&p, std::move(plugin),
+         std::make_unique<PluginContext>(st, p, plugin_seed(spec.seed, p.name), im.wiring.back())});
   }
-  for (Live& l : im.live) l.call(Stage::Configure, [&] { l.plugin->configure(l.spec->params, *l.ctx); });
+  for (Live& l : im.live)
+    l.call(Stage::Configure, [&] { l.plugin->configure(l.spec->params, *l.ctx); });
   im.check_wiring();
   for (const PluginWiring& w : im.wiring)
     for (const auto& [own, name] : w.shares) {
@@ -621,8 +620,7 @@ RunResult Session::run() {
 }
 
 // A fresh attempt: its description, the world's reset, every plugin's begin_attempt.
-void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int index,
-                                  int number) {
+void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number) {
   st.attempt = AttemptInfo{};
   st.attempt.phase = phase.name;
   st.attempt.phase_index = phase_index;

@@ -2,13 +2,12 @@
 // so every error can say FILE:LINE:COL.
 #pragma once
 
+#include <hebbsim/export.hpp>
 #include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <hebbsim/export.hpp>
 
 namespace hebbsim {
 
@@ -94,12 +93,14 @@ HEBBSIM_API Node parse_yaml_string(const std::string& text, const std::string& n
 
 // Load an experiment: follows `extends:` (a path or a list of paths, relative to the
 // file), detects cycles, merges base first, then applies `--set a.b.c=value` overrides.
-HEBBSIM_API Node load_experiment(const std::string& path, const std::vector<std::string>& overrides = {});
+HEBBSIM_API Node load_experiment(const std::string& path,
+                                 const std::vector<std::string>& overrides = {});
 
 // A path written in the config, made absolute relative to the file that wrote it.
 HEBBSIM_API std::string resolve_path(const Node& node);
 
 // "did you mean ..." helper: the closest candidate within a small edit distance, or "".
-HEBBSIM_API std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+HEBBSIM_API std::string closest_match(const std::string& word,
+                                      const std::vector<std::string>& candidates);
 
 }  // namespace hebbsim

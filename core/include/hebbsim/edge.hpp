@@ -23,49 +23,49 @@ inline constexpr int kApiVersion = 2;
 
 // Every virtual function of the interfaces, in declaration (= vtable) order, destructors
 // aside. An interface may not overload a virtual function.
-#define HEBBSIM_CONTRACT_VIRTUALS(X)                                                           \
-  X(Context, instance, const std::string&() const)                                             \
-  X(Context, rate_hz, double() const)                                                          \
-  X(Context, attempt, const AttemptInfo&() const)                                              \
-  X(Context, rng, std::mt19937_64&())                                                          \
-  X(Context, output_dir, const std::string&() const)                                           \
-  X(Context, log, void(const std::string&))                                                    \
+#define HEBBSIM_CONTRACT_VIRTUALS(X)                                                            \
+  X(Context, instance, const std::string&() const)                                              \
+  X(Context, rate_hz, double() const)                                                           \
+  X(Context, attempt, const AttemptInfo&() const)                                               \
+  X(Context, rng, std::mt19937_64&())                                                           \
+  X(Context, output_dir, const std::string&() const)                                            \
+  X(Context, log, void(const std::string&))                                                     \
   X(Context, publishes, void(const std::string&, const Location&, const std::vector<Channel>&)) \
-  X(Context, reads, void(const std::string&, const Location&, Need))                           \
-  X(Context, shares, void(const std::string&, const std::string&))                             \
-  X(Context, bus, Bus&())                                                                      \
-  X(Context, has_world, bool() const)                                                          \
-  X(Context, world, const World&() const)                                                      \
-  X(Context, edit_world, World&())                                                             \
-  X(Context, end_attempt, void(bool, const std::string&))                                      \
-  X(Context, annotate, void(const std::string&, const std::string&))                           \
-  X(Context, save_image, void(const std::string&, const Image&, const Overlay&, int))          \
-  X(Plugin, configure, void(const Params&, Context&))                                          \
-  X(Plugin, start, void(Context&))                                                             \
-  X(Plugin, begin_attempt, void(Context&))                                                     \
-  X(Plugin, step, void(Context&))                                                              \
-  X(Plugin, end_attempt, void(bool, Context&))                                                 \
-  X(Plugin, end_phase, void(Context&))                                                         \
-  X(Plugin, finish, void(Context&))                                                            \
-  X(Plugin, draw_overlay, void(Overlay&) const)                                                \
-  X(World, add_object, int(const ObjectSpec&))                                                 \
-  X(World, joint_names, const std::vector<std::string>&() const)                               \
-  X(World, joint_index, int(const std::string&) const)                                         \
-  X(World, joint_angle, double(int) const)                                                     \
-  X(World, joint_velocity, double(int) const)                                                  \
-  X(World, joint_limits, std::pair<double, double>(int) const)                                 \
-  X(World, command_velocity, void(int, double))                                                \
-  X(World, joint_axis, std::pair<Eigen::Vector3d, Eigen::Vector3d>(int) const)                 \
-  X(World, hand_pose, Eigen::Isometry3d() const)                                               \
-  X(World, hand_jacobian, Eigen::MatrixXd(const std::vector<int>&) const)                      \
-  X(World, cameras, const std::vector<CameraSpec>&() const)                                    \
-  X(World, camera_pose, Eigen::Isometry3d(const std::string&) const)                           \
-  X(World, object_names, std::vector<std::string>() const)                                     \
-  X(World, object_pose, Eigen::Isometry3d(int) const)                                          \
-  X(World, set_object_pose, void(int, const Eigen::Isometry3d&))                               \
-  X(World, contacts, std::vector<Contact>() const)                                             \
-  X(World, visuals, std::vector<Visual>() const)                                               \
-  X(World, render, const Image&(const std::string&) const)                                     \
+  X(Context, reads, void(const std::string&, const Location&, Need))                            \
+  X(Context, shares, void(const std::string&, const std::string&))                              \
+  X(Context, bus, Bus&())                                                                       \
+  X(Context, has_world, bool() const)                                                           \
+  X(Context, world, const World&() const)                                                       \
+  X(Context, edit_world, World&())                                                              \
+  X(Context, end_attempt, void(bool, const std::string&))                                       \
+  X(Context, annotate, void(const std::string&, const std::string&))                            \
+  X(Context, save_image, void(const std::string&, const Image&, const Overlay&, int))           \
+  X(Plugin, configure, void(const Params&, Context&))                                           \
+  X(Plugin, start, void(Context&))                                                              \
+  X(Plugin, begin_attempt, void(Context&))                                                      \
+  X(Plugin, step, void(Context&))                                                               \
+  X(Plugin, end_attempt, void(bool, Context&))                                                  \
+  X(Plugin, end_phase, void(Context&))                                                          \
+  X(Plugin, finish, void(Context&))                                                             \
+  X(Plugin, draw_overlay, void(Overlay&) const)                                                 \
+  X(World, add_object, int(const ObjectSpec&))                                                  \
+  X(World, joint_names, const std::vector<std::string>&() const)                                \
+  X(World, joint_index, int(const std::string&) const)                                          \
+  X(World, joint_angle, double(int) const)                                                      \
+  X(World, joint_velocity, double(int) const)                                                   \
+  X(World, joint_limits, std::pair<double, double>(int) const)                                  \
+  X(World, command_velocity, void(int, double))                                                 \
+  X(World, joint_axis, std::pair<Eigen::Vector3d, Eigen::Vector3d>(int) const)                  \
+  X(World, hand_pose, Eigen::Isometry3d() const)                                                \
+  X(World, hand_jacobian, Eigen::MatrixXd(const std::vector<int>&) const)                       \
+  X(World, cameras, const std::vector<CameraSpec>&() const)                                     \
+  X(World, camera_pose, Eigen::Isometry3d(const std::string&) const)                            \
+  X(World, object_names, std::vector<std::string>() const)                                      \
+  X(World, object_pose, Eigen::Isometry3d(int) const)                                           \
+  X(World, set_object_pose, void(int, const Eigen::Isometry3d&))                                \
+  X(World, contacts, std::vector<Contact>() const)                                              \
+  X(World, visuals, std::vector<Visual>() const)                                                \
+  X(World, render, const Image&(const std::string&) const)                                      \
   X(World, time, double() const)
 
 // SDK classes a plugin may derive from (checked where they are declared).
@@ -74,77 +74,77 @@ inline constexpr int kApiVersion = 2;
     std::optional<tasks::PushingTask::Verdict>(const Eigen::Vector3d&, int) const)
 
 // The structs that cross the edge by value or reference, field by field in order.
-#define HEBBSIM_CONTRACT_FIELDS(X)                                                         \
-  X(Location, file, std::string)                                                           \
-  X(Location, line, int)                                                                   \
-  X(Location, column, int)                                                                 \
-  X(ParamSpec, name, std::string)                                                          \
-  X(ParamSpec, type, ParamType)                                                            \
-  X(ParamSpec, default_yaml, std::string)                                                  \
-  X(ParamSpec, doc, std::string)                                                           \
-  X(Channel, name, std::string)                                                            \
-  X(Channel, min, double)                                                                  \
-  X(Channel, max, double)                                                                  \
-  X(Channel, neurons, int)                                                                 \
-  X(Channel, unit, std::string)                                                            \
-  X(Signal, channels, std::vector<Channel>)                                                \
-  X(Signal, values, std::vector<double>)                                                   \
-  X(BusPorts, client, std::string)                                                         \
-  X(BusPorts, publishes, std::set<std::string>)                                            \
-  X(BusPorts, reads, std::set<std::string>)                                                \
-  X(AttemptInfo, phase, std::string)                                                       \
-  X(AttemptInfo, phase_index, int)                                                         \
-  X(AttemptInfo, index, int)                                                               \
-  X(AttemptInfo, number, int)                                                              \
-  X(AttemptInfo, learn, bool)                                                              \
-  X(AttemptInfo, takeover_s, double)                                                       \
-  X(AttemptInfo, hypothesis, bool)                                                         \
-  X(AttemptInfo, time_limit_s, double)                                                     \
-  X(AttemptInfo, tasks, std::vector<std::string>)                                          \
-  X(AttemptInfo, time_s, double)                                                           \
-  X(Visual, shape, Shape)                                                                  \
-  X(Visual, size, Eigen::Vector3d)                                                         \
-  X(Visual, rgba, Rgba)                                                                    \
-  X(Visual, pose, Eigen::Isometry3d)                                                       \
-  X(ObjectSpec, name, std::string)                                                         \
-  X(ObjectSpec, shape, Shape)                                                              \
-  X(ObjectSpec, size, Eigen::Vector3d)                                                     \
-  X(ObjectSpec, rgba, Rgba)                                                                \
-  X(ObjectSpec, mass, double)                                                              \
-  X(ObjectSpec, fixed, bool)                                                               \
-  X(ObjectSpec, collides, bool)                                                            \
-  X(ObjectSpec, friction, double)                                                          \
-  X(ObjectSpec, pose, Eigen::Isometry3d)                                                   \
-  X(CameraSpec, name, std::string)                                                         \
-  X(CameraSpec, width, int)                                                                \
-  X(CameraSpec, height, int)                                                               \
-  X(CameraSpec, fx, double)                                                                \
-  X(CameraSpec, fy, double)                                                                \
-  X(CameraSpec, cx, double)                                                                \
-  X(CameraSpec, cy, double)                                                                \
-  X(Image, width, int)                                                                     \
-  X(Image, height, int)                                                                    \
-  X(Image, rgb, std::vector<std::uint8_t>)                                                 \
-  X(Contact, object, int)                                                                  \
-  X(Contact, link, std::string)                                                            \
-  X(Contact, force, double)                                                                \
-  X(Overlay::Line, text, std::string)                                                      \
-  X(Overlay::Line, colour, Rgba)                                                           \
-  X(Overlay::Box, camera, std::string)                                                     \
-  X(Overlay::Box, x0, int)                                                                 \
-  X(Overlay::Box, y0, int)                                                                 \
-  X(Overlay::Box, x1, int)                                                                 \
-  X(Overlay::Box, y1, int)                                                                 \
-  X(Overlay::Box, outline, Rgba)                                                           \
-  X(Overlay::Box, labels, std::vector<Overlay::Line>)                                      \
-  X(Overlay::Box, labels_at_top, bool)                                                     \
-  X(Overlay::Badge, text, std::string)                                                     \
-  X(Overlay::Badge, colour, Rgba)                                                          \
-  X(Overlay::Gauge, text, std::string)                                                     \
-  X(Overlay::Gauge, fraction, double)                                                      \
-  X(Overlay::Gauge, colour, Rgba)                                                          \
-  X(Overlay, boxes, std::vector<Overlay::Box>)                                             \
-  X(Overlay, badges, std::vector<Overlay::Badge>)                                          \
+#define HEBBSIM_CONTRACT_FIELDS(X)                    \
+  X(Location, file, std::string)                      \
+  X(Location, line, int)                              \
+  X(Location, column, int)                            \
+  X(ParamSpec, name, std::string)                     \
+  X(ParamSpec, type, ParamType)                       \
+  X(ParamSpec, default_yaml, std::string)             \
+  X(ParamSpec, doc, std::string)                      \
+  X(Channel, name, std::string)                       \
+  X(Channel, min, double)                             \
+  X(Channel, max, double)                             \
+  X(Channel, neurons, int)                            \
+  X(Channel, unit, std::string)                       \
+  X(Signal, channels, std::vector<Channel>)           \
+  X(Signal, values, std::vector<double>)              \
+  X(BusPorts, client, std::string)                    \
+  X(BusPorts, publishes, std::set<std::string>)       \
+  X(BusPorts, reads, std::set<std::string>)           \
+  X(AttemptInfo, phase, std::string)                  \
+  X(AttemptInfo, phase_index, int)                    \
+  X(AttemptInfo, index, int)                          \
+  X(AttemptInfo, number, int)                         \
+  X(AttemptInfo, learn, bool)                         \
+  X(AttemptInfo, takeover_s, double)                  \
+  X(AttemptInfo, hypothesis, bool)                    \
+  X(AttemptInfo, time_limit_s, double)                \
+  X(AttemptInfo, tasks, std::vector<std::string>)     \
+  X(AttemptInfo, time_s, double)                      \
+  X(Visual, shape, Shape)                             \
+  X(Visual, size, Eigen::Vector3d)                    \
+  X(Visual, rgba, Rgba)                               \
+  X(Visual, pose, Eigen::Isometry3d)                  \
+  X(ObjectSpec, name, std::string)                    \
+  X(ObjectSpec, shape, Shape)                         \
+  X(ObjectSpec, size, Eigen::Vector3d)                \
+  X(ObjectSpec, rgba, Rgba)                           \
+  X(ObjectSpec, mass, double)                         \
+  X(ObjectSpec, fixed, bool)                          \
+  X(ObjectSpec, collides, bool)                       \
+  X(ObjectSpec, friction, double)                     \
+  X(ObjectSpec, pose, Eigen::Isometry3d)              \
+  X(CameraSpec, name, std::string)                    \
+  X(CameraSpec, width, int)                           \
+  X(CameraSpec, height, int)                          \
+  X(CameraSpec, fx, double)                           \
+  X(CameraSpec, fy, double)                           \
+  X(CameraSpec, cx, double)                           \
+  X(CameraSpec, cy, double)                           \
+  X(Image, width, int)                                \
+  X(Image, height, int)                               \
+  X(Image, rgb, std::vector<std::uint8_t>)            \
+  X(Contact, object, int)                             \
+  X(Contact, link, std::string)                       \
+  X(Contact, force, double)                           \
+  X(Overlay::Line, text, std::string)                 \
+  X(Overlay::Line, colour, Rgba)                      \
+  X(Overlay::Box, camera, std::string)                \
+  X(Overlay::Box, x0, int)                            \
+  X(Overlay::Box, y0, int)                            \
+  X(Overlay::Box, x1, int)                            \
+  X(Overlay::Box, y1, int)                            \
+  X(Overlay::Box, outline, Rgba)                      \
+  X(Overlay::Box, labels, std::vector<Overlay::Line>) \
+  X(Overlay::Box, labels_at_top, bool)                \
+  X(Overlay::Badge, text, std::string)                \
+  X(Overlay::Badge, colour, Rgba)                     \
+  X(Overlay::Gauge, text, std::string)                \
+  X(Overlay::Gauge, fraction, double)                 \
+  X(Overlay::Gauge, colour, Rgba)                     \
+  X(Overlay, boxes, std::vector<Overlay::Box>)        \
+  X(Overlay, badges, std::vector<Overlay::Badge>)     \
   X(Overlay, gauges, std::vector<Overlay::Gauge>)
 
 // Classes a plugin holds or copies whose members are private: their size must not change.
@@ -167,12 +167,12 @@ constexpr std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
 // The entries' types may hold commas: they are the variadic part.
 #define HEBBSIM_CONTRACT_SIGNATURE(C, name, ...)                                      \
   static_assert(std::is_same_v<decltype(&C::name), contract::Member<C, __VA_ARGS__>>, \
-                "hebbsim/edge.hpp: the type of " #C "::" #name                         \
+                "hebbsim/edge.hpp: the type of " #C "::" #name                        \
                 " changed: update HEBBSIM_CONTRACT_VIRTUALS and bump kApiVersion");
 #define HEBBSIM_CONTRACT_TEXT(C, name, ...) #C "::" #name " " #__VA_ARGS__ "\n"
-#define HEBBSIM_CONTRACT_FIELD_TYPE(C, name, ...)                          \
-  static_assert(std::is_same_v<decltype(C::name), __VA_ARGS__>,            \
-                "hebbsim/edge.hpp: the type of " #C "::" #name             \
+#define HEBBSIM_CONTRACT_FIELD_TYPE(C, name, ...)               \
+  static_assert(std::is_same_v<decltype(C::name), __VA_ARGS__>, \
+                "hebbsim/edge.hpp: the type of " #C "::" #name  \
                 " changed: update HEBBSIM_CONTRACT_FIELDS and bump kApiVersion");
 #define HEBBSIM_CONTRACT_LAYOUT(C, name, ...) h = mix(mix(h, sizeof(C)), offsetof(C, name));
 #define HEBBSIM_CONTRACT_SIZE(C) h = mix(mix(h, sizeof(C)), alignof(C));
@@ -247,8 +247,7 @@ namespace hebbsim::detail {
 
 // Adds one plugin to this library's list (hebbsim::plugin, hidden in each library).
 __attribute__((visibility("hidden"))) bool add_plugin(const PluginInfo& info, int api_version,
-                                                      std::uint64_t contract,
-                                                      const char* compiler);
+                                                      std::uint64_t contract, const char* compiler);
 
 template <class T>
 bool register_plugin(Kind kind, const char* name, const char* description) {
@@ -270,6 +269,6 @@ bool register_plugin(Kind kind, const char* name, const char* description) {
 // Register `Class` (with a static `std::vector<hebbsim::ParamSpec> parameters()`) as a
 // plugin of this library. KIND is a hebbsim::Kind enumerator name, e.g. Sensor. A library
 // may register any number of plugins, in any of its files.
-#define HEBBSIM_PLUGIN(Class, KIND, NAME, DESCRIPTION)                            \
+#define HEBBSIM_PLUGIN(Class, KIND, NAME, DESCRIPTION)                                  \
   [[maybe_unused]] static const bool HEBBSIM_CONCAT(hebbsim_registered_, __COUNTER__) = \
       ::hebbsim::detail::register_plugin<Class>(::hebbsim::Kind::KIND, NAME, DESCRIPTION)

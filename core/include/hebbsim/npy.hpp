@@ -3,10 +3,9 @@
 #pragma once
 
 #include <cstddef>
+#include <hebbsim/export.hpp>
 #include <string>
 #include <vector>
-
-#include <hebbsim/export.hpp>
 
 namespace hebbsim {
 
@@ -16,7 +15,8 @@ struct NpyMatrix {
   float at(std::size_t r, std::size_t c) const { return data[r * cols + c]; }
 };
 
-HEBBSIM_API void write_npy(const std::string& path, std::size_t rows, std::size_t cols, const float* data);
+HEBBSIM_API void write_npy(const std::string& path, std::size_t rows, std::size_t cols,
+                           const float* data);
 // Throws std::runtime_error naming the file when it is not a 2-D '<f4' C-order array.
 HEBBSIM_API NpyMatrix read_npy(const std::string& path);
 

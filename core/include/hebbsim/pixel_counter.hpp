@@ -40,8 +40,8 @@ HEBBSIM_API RegionGrid default_small_grid();
 HEBBSIM_API RegionGrid default_large_grid();
 
 // The small grid's regions, then the large grid's, in pixels of a width x height image.
-HEBBSIM_API std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& large, int width,
-                                 int height);
+HEBBSIM_API std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& large,
+                                             int width, int height);
 
 // A pixel is of colour c when its channel c is at least min_value and exceeds each other
 // channel more than `dominance` times (dominance is applied in steps of 1/64, so that the

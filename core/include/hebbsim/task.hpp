@@ -44,8 +44,8 @@ struct StartSquare {
 
   HEBBSIM_API Eigen::Vector2d sample(std::mt19937_64& rng) const;
   bool overlaps(const Eigen::Vector2d& area_center, const Eigen::Vector2d& half) const {
-    return ((area_center - center).cwiseAbs() - half -
-            Eigen::Vector2d::Constant(side / 2)).maxCoeff() < 0;
+    return ((area_center - center).cwiseAbs() - half - Eigen::Vector2d::Constant(side / 2))
+               .maxCoeff() < 0;
   }
 };
 

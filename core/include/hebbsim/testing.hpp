@@ -85,8 +85,7 @@ class HEBBSIM_API FakeWorld : public World {
 class HEBBSIM_API TestContext : public Context {
  public:
   explicit TestContext(World* world = nullptr, std::string instance = "plugin",
-                       std::uint64_t seed = 1, double rate_hz = 20.0,
-                       std::string output_dir = ".");
+                       std::uint64_t seed = 1, double rate_hz = 20.0, std::string output_dir = ".");
   // Another plugin's context on the same signals, world, attempt and verdict (several
   // plugins in one test); its own instance name, stream, rate and declarations.
   TestContext(TestContext& share_with, std::string instance, std::uint64_t seed = 1,

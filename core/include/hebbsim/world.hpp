@@ -7,12 +7,11 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <hebbsim/export.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <hebbsim/export.hpp>
 
 namespace hebbsim {
 

@@ -1,10 +1,10 @@
 #include "bench/bench.hpp"
 
 #include <chrono>
-#include <stdexcept>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <stdexcept>
 
 namespace hebbsim {
 
@@ -18,8 +18,10 @@ Figures bench_closed_loop();
 std::vector<Benchmark> builtin_benchmarks() {
   return {
       {"config", "load and merge a two-file experiment with an override (loads/s)", bench_config},
-      {"physics", "simulated s per CPU s: 10 s of the arm pushing the cube, 20 Hz control", bench_physics},
-      {"network", "predictive Hebbian network at the paper's size: steps/s, sparse vs dense", bench_network},
+      {"physics", "simulated s per CPU s: 10 s of the arm pushing the cube, 20 Hz control",
+       bench_physics},
+      {"network", "predictive Hebbian network at the paper's size: steps/s, sparse vs dense",
+       bench_network},
       {"render", "render the left eye (320x240) and count its pixels (frames/s, one core)",
        bench_render},
       {"closed-loop", "condition 1 shortened to 10 attempts: simulated s per CPU s, everything on",
@@ -42,7 +44,8 @@ std::string data_file(const std::string& relative) {
     const std::filesystem::path p = std::filesystem::path(root) / relative;
     if (std::filesystem::exists(p)) return p.string();
   }
-  throw std::runtime_error("cannot find " + relative + " under $HEBBSIM_DATA_DIR, " HEBBSIM_SOURCE_DIR
+  throw std::runtime_error("cannot find " + relative +
+                           " under $HEBBSIM_DATA_DIR, " HEBBSIM_SOURCE_DIR
                            " or " HEBBSIM_INSTALL_DATA_DIR);
 }
 

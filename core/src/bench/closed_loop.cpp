@@ -1,8 +1,8 @@
+#include <filesystem>
+
 #include "bench/bench.hpp"
 #include "experiment.hpp"
 #include "runner.hpp"
-
-#include <filesystem>
 
 namespace hebbsim {
 
@@ -10,7 +10,8 @@ namespace hebbsim {
 // both networks), shortened to 6 training and 4 test attempts: simulated seconds per CPU
 // second of this thread, and per wall-clock second.
 Figures bench_closed_loop() {
-  const std::string out = (std::filesystem::temp_directory_path() / "hebbsim_bench_closed_loop").string();
+  const std::string out =
+      (std::filesystem::temp_directory_path() / "hebbsim_bench_closed_loop").string();
   std::filesystem::create_directories(out);
   LoadOptions load;
   load.overrides = {"phases.train.attempts=6", "phases.test.attempts=4"};

@@ -51,7 +51,8 @@ NetworkBench::NetworkBench(const NetworkBenchOptions& o)
   Signal teacher = coded_signal("joint", 6, -15, 15, 45, "deg/s");
   for (int j = 3; j < 6; ++j) teacher.channels[j].neurons = 33;  // Table II: 3x45 + 3x33
   bus.publish("teacher.command", teacher);
-  bus.publish(signals::kActor, {{{"actor", 0, 1, 0, ""}}, {o.learn ? signals::kTeacher : signals::kRobot}});
+  bus.publish(signals::kActor,
+              {{{"actor", 0, 1, 0, ""}}, {o.learn ? signals::kTeacher : signals::kRobot}});
   bus.commit();
   AttemptInfo& a = ctx_.attempt_info();
   a.phase = "bench";

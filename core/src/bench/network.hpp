@@ -4,11 +4,10 @@
 // stepped on pre-drawn pseudo-random inputs.
 #pragma once
 
+#include <hebbsim/testing.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <hebbsim/testing.hpp>
 
 namespace hebbsim {
 

@@ -7,11 +7,11 @@
 #include <ctime>
 #include <filesystem>
 #include <functional>
+#include <hebbsim/pixel_counter.hpp>
 #include <memory>
 
 #include "bench/bench.hpp"
 #include "bench/render_scene.hpp"
-#include <hebbsim/pixel_counter.hpp>
 #include "render/renderer.hpp"
 #include "sim_world.hpp"
 

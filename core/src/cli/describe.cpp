@@ -1,8 +1,9 @@
+#include "inspect/describe.hpp"
+
 #include <filesystem>
 #include <iostream>
 
 #include "cli/common.hpp"
-#include "inspect/describe.hpp"
 #include "runner.hpp"
 
 namespace hebbsim::cli {

@@ -15,8 +15,9 @@ Action add_validate(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   args->add_to(*cmd);
-  cmd->add_option("--graph", args->graph,
-                  "also draw the data flow (plugins, signals, phases, rates) as .dot, .svg or .png");
+  cmd->add_option(
+      "--graph", args->graph,
+      "also draw the data flow (plugins, signals, phases, rates) as .dot, .svg or .png");
   return [args]() {
     auto spec = args->load();
     if (!spec) return kExitBadInput;

@@ -113,17 +113,20 @@ std::string describe_text(const nlohmann::ordered_json& d) {
                          o["spawn"][1].get<double>(), o["spawn"][2].get<double>());
     out << "\ncameras:\n";
     for (const auto& c : w["cameras"])
-      out << fmt::format("  {:<10} {}x{}  fx {:.6g} fy {:.6g} cx {:.6g} cy {:.6g}\n", c["name"].get<std::string>(),
-                         c["width"].get<int>(), c["height"].get<int>(), c["fx"].get<double>(),
-                         c["fy"].get<double>(), c["cx"].get<double>(), c["cy"].get<double>());
+      out << fmt::format("  {:<10} {}x{}  fx {:.6g} fy {:.6g} cx {:.6g} cy {:.6g}\n",
+                         c["name"].get<std::string>(), c["width"].get<int>(),
+                         c["height"].get<int>(), c["fx"].get<double>(), c["fy"].get<double>(),
+                         c["cx"].get<double>(), c["cy"].get<double>());
   }
   out << "\nsignals:\n";
   for (const auto& s : d["signals"]) {
     std::string readers;
-    for (const auto& r : s["readers"]) readers += (readers.empty() ? "" : ", ") + r.get<std::string>();
+    for (const auto& r : s["readers"])
+      readers += (readers.empty() ? "" : ", ") + r.get<std::string>();
     out << fmt::format("  {}  published by {}; read by {}\n", s["name"].get<std::string>(),
-                       s["publisher"].get<std::string>().empty() ? std::string("(nobody)")
-                                                                 : s["publisher"].get<std::string>(),
+                       s["publisher"].get<std::string>().empty()
+                           ? std::string("(nobody)")
+                           : s["publisher"].get<std::string>(),
                        readers.empty() ? std::string("nobody") : readers);
     if (s.contains("shared_by"))
       for (const auto& c : s["shared_by"]) out << "      from " << c.get<std::string>() << "\n";
@@ -131,11 +134,11 @@ std::string describe_text(const nlohmann::ordered_json& d) {
     const size_t shown = channels.size() > 12 ? 6 : channels.size();
     for (size_t i = 0; i < shown; ++i) {
       const auto& c = channels[i];
-      out << fmt::format("    {:>3} {:<16} [{}, {}] {}{}\n", i, c["name"].get<std::string>(),
-                         c["min"].get<double>(), c["max"].get<double>(), c["unit"].get<std::string>(),
-                         c["neurons"].get<int>() > 0
-                             ? fmt::format("  {} neurons", c["neurons"].get<int>())
-                             : std::string());
+      out << fmt::format(
+          "    {:>3} {:<16} [{}, {}] {}{}\n", i, c["name"].get<std::string>(),
+          c["min"].get<double>(), c["max"].get<double>(), c["unit"].get<std::string>(),
+          c["neurons"].get<int>() > 0 ? fmt::format("  {} neurons", c["neurons"].get<int>())
+                                      : std::string());
     }
     if (shown < channels.size())
       out << fmt::format("    ... {} channels in all (--json lists every one)\n", channels.size());

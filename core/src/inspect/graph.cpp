@@ -20,9 +20,12 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-std::string node_id(const std::string& kind, const std::string& name) { return quoted(kind + ":" + name); }
+std::string node_id(const std::string& kind, const std::string& name) {
+  return quoted(kind + ":" + name);
+}
 
-const char* kPhaseColour[kKinds] = {"#fde2c8", "#d8ecd3", "#dbe6f6", "#efdcf2", "#f6e9c4", "#e3e3e3"};
+const char* kPhaseColour[kKinds] = {"#fde2c8", "#d8ecd3", "#dbe6f6",
+                                    "#efdcf2", "#f6e9c4", "#e3e3e3"};
 
 }  // namespace
 
@@ -32,8 +35,9 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
       << "  rankdir=LR; newrank=true; nodesep=0.25; ranksep=0.6;\n"
       << "  node [fontname=\"Helvetica\", fontsize=10];\n"
       << "  edge [fontname=\"Helvetica\", fontsize=8, color=\"#555555\"];\n"
-      << "  label=" << quoted(fmt::format("{}: physics {} Hz, control {} Hz", spec.name,
-                                          spec.physics_hz, spec.control_hz))
+      << "  label="
+      << quoted(fmt::format("{}: physics {} Hz, control {} Hz", spec.name, spec.physics_hz,
+                            spec.control_hz))
       << "; labelloc=t; fontname=\"Helvetica\";\n";
   const auto& wiring = session.wiring();
   bool any_world = false;
@@ -74,8 +78,9 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
     return dot.str();
   }
   if (any_world)
-    dot << "  " << node_id("world", "") << " [shape=box3d, label="
-        << quoted(fmt::format("world\nphysics · {} Hz", spec.physics_hz)) << "];\n";
+    dot << "  " << node_id("world", "")
+        << " [shape=box3d, label=" << quoted(fmt::format("world\nphysics · {} Hz", spec.physics_hz))
+        << "];\n";
 
   // Signals: who publishes (or shares), who reads.
   std::set<std::string> signals;
@@ -103,7 +108,8 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
   }
   for (const PluginWiring& w : wiring) {
     const std::string me = node_id("plugin", w.instance->name);
-    for (const auto& p : w.publishes) dot << "  " << me << " -> " << node_id("signal", p.signal) << ";\n";
+    for (const auto& p : w.publishes)
+      dot << "  " << me << " -> " << node_id("signal", p.signal) << ";\n";
     for (const auto& p : w.reads) {
       if (!signals.count(p.signal)) continue;
       const bool feedback = signal_column[p.signal] >= column_of[me];
@@ -115,7 +121,8 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
       dot << "  " << node_id("signal", own) << " -> " << node_id("signal", shared)
           << " [style=dotted, label=\"if active\"];\n";
     if (w.instance->type.kind == Kind::Actuator)
-      dot << "  " << me << " -> " << node_id("world", "") << " [color=\"#c0392b\", label=\"commands\"];\n";
+      dot << "  " << me << " -> " << node_id("world", "")
+          << " [color=\"#c0392b\", label=\"commands\"];\n";
     else if (w.uses_world)
       dot << "  " << node_id("world", "") << " -> " << me << " [style=dotted, arrowhead=open];\n";
   }

@@ -1,10 +1,9 @@
 #include "render/video.hpp"
 
-#include <opencv2/core.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -91,10 +90,10 @@ void draw_hud(cv::Mat& strip, const Hud& hud) {
     const int gauge_w = right - size.width - 16 - bar_x;
     if (g.fraction >= 0 && gauge_w > 20) {
       cv::rectangle(strip, cv::Rect(bar_x, y - 14, gauge_w, 14), kDim, 1);
-      cv::rectangle(strip,
-                    cv::Rect(bar_x, y - 14,
-                             static_cast<int>(gauge_w * std::clamp(g.fraction, 0.0, 1.0)), 14),
-                    colour_of(g.colour), cv::FILLED);
+      cv::rectangle(
+          strip,
+          cv::Rect(bar_x, y - 14, static_cast<int>(gauge_w * std::clamp(g.fraction, 0.0, 1.0)), 14),
+          colour_of(g.colour), cv::FILLED);
     }
     y -= 22;  // further gauges stack upwards, between the timer and the first
   }

@@ -15,13 +15,13 @@
 namespace hebbsim {
 
 struct Hud {
-  double time_s = 0;        // since the attempt began
-  double time_limit_s = 0;  // > 0: drawn as a progress bar
-  double takeover_s = -1;   // >= 0: marked on the bar
-  int attempt = 0;          // over the whole run, from 0 (drawn as in attempts.csv)
-  std::string phase;        // "train", "test_4s", ...
-  int phase_attempt = 0;    // inside the phase, from 0
-  std::optional<bool> success;  // unknown while the attempt runs
+  double time_s = 0;                   // since the attempt began
+  double time_limit_s = 0;             // > 0: drawn as a progress bar
+  double takeover_s = -1;              // >= 0: marked on the bar
+  int attempt = 0;                     // over the whole run, from 0 (drawn as in attempts.csv)
+  std::string phase;                   // "train", "test_4s", ...
+  int phase_attempt = 0;               // inside the phase, from 0
+  std::optional<bool> success;         // unknown while the attempt runs
   std::vector<Overlay::Badge> badges;  // from the plugins (who acts, ...)
   std::vector<Overlay::Gauge> gauges;  // from the plugins (the prediction error, ...)
 };

@@ -94,8 +94,10 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
       write_graph(out + "/graph.svg", dot);
       write_graph(out + "/graph.png", dot);
       return std::vector<ReportFigure>{
-          {"graph", "How the plugins are wired: each phase's plugins (plugin, rate), the signals "
-                    "they publish and read, the shared task signals, the world", true}};
+          {"graph",
+           "How the plugins are wired: each phase's plugins (plugin, rate), the signals "
+           "they publish and read, the shared task signals, the world",
+           true}};
     });
   };
 

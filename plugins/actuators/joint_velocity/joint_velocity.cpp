@@ -65,11 +65,10 @@ class JointVelocity : public hebbsim::Plugin {
     checked_ = true;
     const hebbsim::Signal& command = ctx.bus().get(signal_);
     if (command.channels.size() != joints_.size())
-      throw hebbsim::ConfigError(signal_where_, "signal '" + signal_ + "' has " +
-                                                    std::to_string(command.channels.size()) +
-                                                    " channels, but " +
-                                                    std::to_string(joints_.size()) +
-                                                    " joints are to be driven");
+      throw hebbsim::ConfigError(
+          signal_where_, "signal '" + signal_ + "' has " + std::to_string(command.channels.size()) +
+                             " channels, but " + std::to_string(joints_.size()) +
+                             " joints are to be driven");
   }
 
   void step(hebbsim::Context& ctx) override {

@@ -44,7 +44,8 @@ class TakeoverRule : public Rule {
 // An acting robot is stopped when its stop signal is above 0.5, or it has no command.
 class StopRule : public Rule {
  public:
-  StopRule(std::string robot, std::string stop) : robot_(std::move(robot)), stop_(std::move(stop)) {}
+  StopRule(std::string robot, std::string stop)
+      : robot_(std::move(robot)), stop_(std::move(stop)) {}
   void apply(Context& ctx, Control& control) override {
     if (!control.robot || control.stopped) return;
     const Signal* command = robot_.empty() ? nullptr : ctx.bus().find(robot_);

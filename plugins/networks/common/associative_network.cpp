@@ -5,14 +5,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <hebbsim/npy.hpp>
+#include <hebbsim/signals.hpp>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-
-#include <hebbsim/signals.hpp>
 
 #include "kernels.hpp"
 
@@ -573,8 +572,7 @@ void AssociativeNetwork::step(Context& ctx) {
 
   const Signal* teacher = bus.find(teacher_signal_);
   const Signal* actor = bus.find(actor_signal_);
-  const bool teacher_acts =
-      teacher != nullptr && (!actor || actor->values[0] == signals::kTeacher);
+  const bool teacher_acts = teacher != nullptr && (!actor || actor->values[0] == signals::kTeacher);
   rmse_ = std::nan("");
   if (teacher_acts) {
     teacher_values_ = teacher->values;

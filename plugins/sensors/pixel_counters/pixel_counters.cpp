@@ -75,7 +75,8 @@ class PixelCounters : public hebbsim::Plugin {
     for (int i = 0; i < counter_->size(); ++i) {
       const bool small = regions[i % regions.size()].small;
       const std::vector<double> range = params.get_doubles(small ? "small_range" : "large_range");
-      const int neurons = static_cast<int>(params.get_int(small ? "small_neurons" : "large_neurons"));
+      const int neurons =
+          static_cast<int>(params.get_int(small ? "small_neurons" : "large_neurons"));
       channels_.push_back({names[i], range[0], range[1], neurons, "px"});
     }
     ctx.publishes(signal_, params.where("signal"), channels_);

@@ -92,8 +92,8 @@ class Scripted : public Plugin {
       }
       limits_[i] = ctx.world().joint_limits(joints_[i]);
       max_deg_s_[i] = max_speed[i];
-      command_.push_back({joints[i], -max_speed[i], max_speed[i], static_cast<int>(neurons[i]),
-                          "deg/s"});
+      command_.push_back(
+          {joints[i], -max_speed[i], max_speed[i], static_cast<int>(neurons[i]), "deg/s"});
     }
     ctx.publishes(signal_, params.where("signal"), command_);
     ctx.publishes("teacher.phase");
@@ -191,7 +191,8 @@ class Scripted : public Plugin {
 
     // Holding still is exactly still (no orientation hold creeping into the command).
     const bool still = wanted.isZero() && v.norm() < 1e-4;
-    ctx.bus().set(signal_, still ? std::vector<double>(kJoints, 0.0) : joint_command(ctx.world(), v));
+    ctx.bus().set(signal_,
+                  still ? std::vector<double>(kJoints, 0.0) : joint_command(ctx.world(), v));
     ctx.bus().set("teacher.phase", {static_cast<double>(phase_)});
   }
 
