@@ -81,3 +81,24 @@ TEST(PluginLoader, MissingPluginNamesEveryDirectorySearched) {
     EXPECT_NE(what.find("/nonexistent/dir: (no such directory)"), std::string::npos) << what;
   }
 }
+
+TEST(PluginLoader, AShadowedPluginIsReportedNotHidden) {
+  const std::string dir = ::testing::TempDir() + "/shadow";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(kTestPlugins + "/libhebbsim_test_task.so",
+                             dir + "/libhebbsim_test_task.so",
+                             std::filesystem::copy_options::overwrite_existing);
+  PluginLoader loader({dir, kTestPlugins}, {});
+  EXPECT_EQ(loader.find("test_task").path, dir + "/libhebbsim_test_task.so") << "the first wins";
+  const auto& shadowed = loader.scan().shadowed;
+  ASSERT_EQ(shadowed.size(), 1u);
+  EXPECT_NE(shadowed[0].find("plugin 'test_task' of " + kTestPlugins), std::string::npos)
+      << shadowed[0];
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PluginLoader, OneLibraryRegistersSeveralPlugins) {
+  PluginLoader loader({}, {});
+  EXPECT_EQ(loader.find("predictive_hebbian").path, loader.find("hebbian").path);
+  EXPECT_EQ(loader.find("hebbian").kind, Kind::Network);
+}
