@@ -23,9 +23,20 @@ target_link_libraries(hebbsim_core
 
 # The command line tool.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+# MPI (optional, on when found): `mpirun -n N hebbsim sweep` shares a sweep between ranks.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API; not the deprecated C++ bindings
+find_package(MPI COMPONENTS CXX QUIET)
+option(HEBBSIM_WITH_MPI "sweeps over MPI ranks" ${MPI_CXX_FOUND})
+if(NOT HEBBSIM_WITH_MPI)
+  list(FILTER cli_sources EXCLUDE REGEX "_mpi\\.cpp$")
+endif()
 add_executable(hebbsim_cli ${cli_sources})
 set_target_properties(hebbsim_cli PROPERTIES OUTPUT_NAME hebbsim)
 target_include_directories(hebbsim_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(hebbsim_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(hebbsim_cli PRIVATE HEBBSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hebbsim_cli PRIVATE hebbsim_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+if(HEBBSIM_WITH_MPI)
+  target_compile_definitions(hebbsim_cli PRIVATE HEBBSIM_WITH_MPI)
+  target_link_libraries(hebbsim_cli PRIVATE MPI::MPI_CXX)
+endif()

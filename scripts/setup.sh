@@ -6,7 +6,7 @@ packages=(
   libsimbody-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev
   libboost-dev libboost-filesystem-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libplplot-dev plplot-driver-cairo
-  ffmpeg
+  ffmpeg libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,25 +1,19 @@
+// The sweep file (studies, grid, report) and the plan of runs it makes.
 #include "sweep.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cstring>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
-#include "bench/bench.hpp"
-#include "runner.hpp"
-#include "stats.hpp"
-
-extern char** environ;
+#include "experiment.hpp"
 
 namespace fs = std::filesystem;
 
@@ -38,57 +32,148 @@ void check_keys(const Node& map, const std::vector<std::string>& allowed, const 
   }
 }
 
-std::string run_dir(const std::string& out, const std::string& study, std::uint64_t seed) {
-  return out + "/runs/" + study + "/seed" + std::to_string(seed);
+void emit_flow(YAML::Emitter& out, const Node& n) {
+  switch (n.type()) {
+    case Node::Type::Null:
+      out << YAML::Null;
+      break;
+    case Node::Type::Scalar:
+      out << n.text();
+      break;
+    case Node::Type::Sequence:
+      out << YAML::BeginSeq;
+      for (const Node& i : n.items()) emit_flow(out, i);
+      out << YAML::EndSeq;
+      break;
+    case Node::Type::Map:
+      out << YAML::BeginMap;
+      for (const auto& [k, v] : n.entries())
+        out << YAML::Key << k << YAML::Value, emit_flow(out, v);
+      out << YAML::EndMap;
+      break;
+  }
 }
+
+// A grid value as --set takes it: one line of YAML (a value may be a list, e.g. delays).
+std::string flow_yaml(const Node& n) {
+  YAML::Emitter out;
+  out << YAML::Flow;
+  emit_flow(out, n);
+  return out.c_str();
+}
+
+// A value in a directory name: letters, digits and ._- kept, separators as '_'.
+std::string dir_part(const std::string& value) {
+  std::string out;
+  for (char c : value) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-')
+      out += c;
+    else if (c == ',' || c == ':')
+      out += '_';
+  }
+  return out;
+}
+
+// Where each --set of the checks came from, to report its errors in the sweep file.
+struct SetOrigin {
+  std::string assignment;
+  Location where;
+};
+
+// The grid: axes in file order, cells with the first axis slowest.
+void load_grid(const Node& grid, SweepSpec& spec, std::vector<std::vector<SetOrigin>>& origins) {
+  if (!grid.is_map() || grid.entries().empty())
+    throw ConfigError(grid.where(), "grid must be a map of --set path to a list of values");
+  std::vector<std::vector<SetOrigin>> axis_sets;
+  for (const auto& [path, values] : grid.entries()) {
+    if (!values.is_sequence() || values.items().empty())
+      throw ConfigError(values.where(), "grid '" + path + "' must be a non-empty list of values");
+    GridAxis axis;
+    axis.path = path;
+    axis.name = path.substr(path.rfind('.') + 1);
+    std::vector<SetOrigin> sets;
+    for (const Node& v : values.items()) {
+      axis.values.push_back(flow_yaml(v));
+      // A wrong path fails on the first value already: report it at the path.
+      sets.push_back(
+          {path + "=" + axis.values.back(), sets.empty() ? grid.key_where(path) : v.where()});
+    }
+    spec.grid.push_back(axis);
+    axis_sets.push_back(sets);
+  }
+  for (GridAxis& a : spec.grid)
+    if (std::count_if(spec.grid.begin(), spec.grid.end(),
+                      [&](const GridAxis& b) { return b.name == a.name; }) > 1)
+      a.name = a.path;
+  spec.cells = {GridCell{}};
+  origins = {{}};
+  for (size_t a = 0; a < spec.grid.size(); ++a) {
+    std::vector<GridCell> cells;
+    std::vector<std::vector<SetOrigin>> cell_origins;
+    for (size_t c = 0; c < spec.cells.size(); ++c)
+      for (size_t v = 0; v < spec.grid[a].values.size(); ++v) {
+        GridCell cell = spec.cells[c];
+        const std::string& value = spec.grid[a].values[v];
+        cell.values.push_back(value);
+        cell.sets.push_back(axis_sets[a][v].assignment);
+        cell.dir += (cell.dir.empty() ? "" : "+") + spec.grid[a].name + "=" + dir_part(value);
+        cells.push_back(cell);
+        cell_origins.push_back(origins[c]);
+        cell_origins.back().push_back(axis_sets[a][v]);
+      }
+    spec.cells = cells;
+    origins = cell_origins;
+  }
+  std::set<std::string> dirs;
+  for (const GridCell& c : spec.cells)
+    if (!dirs.insert(c.dir).second)
+      throw ConfigError(grid.where(), "two grid points share the directory name '" + c.dir + "'");
+}
+
+// Loads every study with every grid cell as `hebbsim run` will: a bad path or value is an
+// error in the sweep file; the phases give each run's expected cost.
+void check_studies(SweepSpec& spec, const std::vector<std::vector<SetOrigin>>& cell_origins,
+                   const std::vector<std::vector<SetOrigin>>& study_origins,
+                   const std::vector<std::string>& plugin_paths) {
+  for (size_t s = 0; s < spec.studies.size(); ++s) {
+    StudySpec& st = spec.studies[s];
+    for (size_t c = 0; c < spec.cells.size(); ++c) {
+      LoadOptions load;
+      load.plugin_paths = plugin_paths;
+      std::vector<SetOrigin> origins = study_origins[s];
+      origins.insert(origins.end(), cell_origins[c].begin(), cell_origins[c].end());
+      for (const SetOrigin& o : origins) load.overrides.push_back(o.assignment);
+      try {
+        const ExperimentSpec e = load_experiment_spec(st.experiment, load);
+        double cost = 0;
+        for (const PhaseSpec& p : e.phases) cost += p.attempts * p.time_limit_s;
+        st.cost.push_back(cost);
+      } catch (const ConfigError& e) {
+        for (const SetOrigin& o : origins)
+          if (e.where().file == "<command line: --set " + o.assignment + ">")
+            throw ConfigError(o.where,
+                              e.message() + " (study '" + st.name + "', " + o.assignment + ")");
+        throw;
+      }
+    }
+  }
+}
+
+}  // namespace
 
 bool run_done(const std::string& dir) { return fs::exists(dir + "/summary.json"); }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Successes and attempts of one phase of a finished run.
 std::pair<int, int> phase_counts(const std::string& dir, const std::string& phase) {
-  auto summary = nlohmann::json::parse(read_text(dir + "/summary.json"));
+  std::ifstream in(dir + "/summary.json");
+  const auto summary = nlohmann::json::parse(in);
   for (const auto& p : summary["phases"])
     if (p["name"] == phase) return {p["successes"].get<int>(), p["attempts"].get<int>()};
   throw std::runtime_error(dir + "/summary.json has no phase '" + phase + "'");
 }
 
-struct Job {
-  const StudySpec* study;
-  std::uint64_t seed;
-  std::string dir;
-  enum State { Pending, Running, Done, Failed } state = Pending;
-  pid_t pid = 0;
-  double started = 0;
-};
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  int rc = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-  return pid;
-}
-
-}  // namespace
-
-SweepSpec load_sweep(const std::string& path) {
+SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& plugin_paths) {
   Node root = load_experiment(path);
-  check_keys(root, {"sweep", "description", "seeds", "first_seed", "studies", "report"},
+  check_keys(root, {"sweep", "description", "seeds", "first_seed", "studies", "grid", "report"},
              "the sweep");
   SweepSpec spec;
   spec.name = root.at("sweep").text();
@@ -98,6 +183,7 @@ SweepSpec load_sweep(const std::string& path) {
   const Node& studies = root.at("studies");
   if (!studies.is_map())
     throw ConfigError(studies.where(), "studies must be a map of study name to {experiment: ...}");
+  std::vector<std::vector<SetOrigin>> study_origins;
   for (const auto& [name, s] : studies.entries()) {
     check_keys(s, {"experiment", "set", "weights_from", "weights_file", "conditions"},
                "study '" + name + "'");
@@ -106,8 +192,12 @@ SweepSpec load_sweep(const std::string& path) {
     st.experiment = resolve_path(s.at("experiment"));
     if (!fs::is_regular_file(st.experiment))
       throw ConfigError(s.at("experiment").where(), "no experiment file '" + st.experiment + "'");
+    study_origins.emplace_back();
     if (const Node* set = s.find("set"))
-      for (const Node& i : set->items()) st.sets.push_back(i.text());
+      for (const Node& i : set->items()) {
+        st.sets.push_back(i.text());
+        study_origins.back().push_back({i.text(), i.where()});
+      }
     if (const Node* w = s.find("weights_from")) {
       st.weights_from = w->text();
       bool earlier = std::any_of(spec.studies.begin(), spec.studies.end(),
@@ -133,6 +223,9 @@ SweepSpec load_sweep(const std::string& path) {
     }
     spec.studies.push_back(st);
   }
+  std::vector<std::vector<SetOrigin>> cell_origins = {{}};
+  spec.cells = {GridCell{}};
+  if (const Node* g = root.find("grid")) load_grid(*g, spec, cell_origins);
   if (const Node* r = root.find("report")) {
     check_keys(*r, {"trajectories", "pixel_weights", "baseline"}, "report");
     auto study = [&](const Node& n) {
@@ -151,162 +244,62 @@ SweepSpec load_sweep(const std::string& path) {
     if (const Node* p = r->find("pixel_weights")) spec.pixel_weight_study = study(*p);
     if (const Node* b = r->find("baseline")) spec.baseline_study = study(*b);
   }
+  check_studies(spec, cell_origins, study_origins, plugin_paths);
   return spec;
 }
 
-void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds) {
-  std::ostringstream csv, md;
-  nlohmann::ordered_json summary{
-      {"sweep", spec.name},
-      {"seeds", seeds},
-      {"first_seed", spec.first_seed},
-      {"trajectories", {{"study", spec.trajectory_study}, {"phase", spec.trajectory_phase}}},
-      {"pixel_weights", spec.pixel_weight_study},
-      {"baseline", spec.baseline_study},
-      {"conditions", nlohmann::ordered_json::array()}};
-  csv << "study,condition,phase,seed,attempts,successes,success_rate\n";
-  md << "| condition | what | k/n | success | Wilson 95 % | paper |\n|---|---|---|---|---|---|\n";
-  for (const StudySpec& st : spec.studies) {
-    for (const ConditionSpec& c : st.conditions) {
-      int k = 0, n = 0, runs = 0;
-      for (int i = 0; i < seeds; ++i) {
-        const std::uint64_t seed = spec.first_seed + static_cast<std::uint64_t>(i);
-        const std::string dir = run_dir(out, st.name, seed);
-        if (!run_done(dir)) continue;
-        auto [ks, ns] = phase_counts(dir, c.phase);
-        csv << st.name << "," << c.name << "," << c.phase << "," << seed << "," << ns << "," << ks
-            << "," << fmt::format("{:.4f}", ns ? double(ks) / ns : 0.0) << "\n";
-        k += ks;
-        n += ns;
-        ++runs;
-      }
-      auto [lo, hi] = wilson_interval(k, n);
-      summary["conditions"].push_back(
-          {{"study", st.name},
-           {"condition", c.name},
-           {"phase", c.phase},
-           {"label", c.label},
-           {"successes", k},
-           {"attempts", n},
-           {"runs", runs},
-           {"wilson95", {lo, hi}},
-           {"paper", c.paper >= 0 ? nlohmann::ordered_json(c.paper) : nlohmann::ordered_json()},
-           {"paper_note", c.paper_note}});
-      std::string paper = c.paper >= 0 ? fmt::format("{:.1f} %", 100 * c.paper) : std::string("—");
-      if (!c.paper_note.empty())
-        paper = c.paper >= 0 ? paper + " (" + c.paper_note + ")" : c.paper_note;
-      std::string kn = fmt::format("{}/{}", k, n);
-      if (runs < seeds) kn += fmt::format(" ({} of {} seeds)", runs, seeds);
-      md << "| " << c.name << " | " << c.label << " | " << kn << " | "
-         << (n ? fmt::format("{:.1f} %", 100.0 * k / n) : std::string("—")) << " | "
-         << (n ? fmt::format("{:.1f}–{:.1f} %", 100 * lo, 100 * hi) : std::string("—")) << " | "
-         << paper << " |\n";
-    }
-  }
-  md << "\nPooled over " << seeds << " seeds per study (" << spec.first_seed << " to "
-     << spec.first_seed + static_cast<std::uint64_t>(seeds) - 1 << ").\n";
-  write_file_atomically(out + "/results.csv", csv.str());
-  write_file_atomically(out + "/table.md", md.str());
-  write_file_atomically(out + "/sweep.json", summary.dump(2) + "\n");
+std::string PlannedRun::name(const SweepSpec& spec) const {
+  const std::string& cell_dir = spec.cells[cell].dir;
+  return study->name + (cell_dir.empty() ? "" : " " + cell_dir) + " seed " + std::to_string(seed);
 }
 
-int run_sweep(const SweepSpec& spec, const SweepOptions& options) {
-  const int seeds = options.seeds > 0 ? options.seeds : spec.seeds;
-  const std::string& out = options.out_dir;
-  fs::create_directories(out + "/runs");
-  std::vector<Job> jobs;
-  for (int i = 0; i < seeds; ++i)
-    for (const StudySpec& st : spec.studies) {
-      Job j{&st, spec.first_seed + static_cast<std::uint64_t>(i), ""};
-      j.dir = run_dir(out, st.name, j.seed);
-      if (run_done(j.dir)) j.state = Job::Done;
-      jobs.push_back(j);
-    }
-  const size_t total = jobs.size();
-  size_t finished =
-      std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.state == Job::Done; });
-  if (options.progress && finished)
-    std::cerr << fmt::format("resuming: {} of {} runs already done\n", finished, total);
-
-  auto find = [&](const std::string& study, std::uint64_t seed) -> Job* {
-    for (Job& j : jobs)
-      if (j.study->name == study && j.seed == seed) return &j;
-    return nullptr;
+std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out, int seeds) {
+  std::vector<PlannedRun> runs;
+  std::map<std::string, size_t> index;  // "study/cell/seed"
+  auto key = [](const std::string& study, size_t cell, std::uint64_t seed) {
+    return fmt::format("{}/{}/{}", study, cell, seed);
   };
-  int running = 0, failed = 0;
-  const double t0 = seconds_now();
-  double busy_s = 0;
-  size_t timed = 0;
-  while (true) {
-    // Start what is ready.
-    for (Job& j : jobs) {
-      if (running >= options.jobs) break;
-      if (j.state != Job::Pending) continue;
-      std::string weights;
-      if (!j.study->weights_from.empty()) {
-        Job* dep = find(j.study->weights_from, j.seed);
-        if (dep->state == Job::Failed) {
-          j.state = Job::Failed;
-          ++failed;
-          ++finished;
-          std::cerr << fmt::format("{} seed {}: skipped, {} failed\n", j.study->name, j.seed,
-                                   dep->study->name);
-          continue;
+  for (const StudySpec& st : spec.studies)
+    for (size_t c = 0; c < spec.cells.size(); ++c)
+      for (int i = 0; i < seeds; ++i) {
+        PlannedRun r;
+        r.study = &st;
+        r.cell = c;
+        r.seed = spec.first_seed + static_cast<std::uint64_t>(i);
+        const std::string& cell_dir = spec.cells[c].dir;
+        r.dir = out + "/runs/" + st.name + (cell_dir.empty() ? "" : "/" + cell_dir) + "/seed" +
+                std::to_string(r.seed);
+        r.sets = st.sets;
+        r.sets.insert(r.sets.end(), spec.cells[c].sets.begin(), spec.cells[c].sets.end());
+        r.cost = st.cost.at(c);
+        if (!st.weights_from.empty()) {
+          r.needs = static_cast<int>(index.at(key(st.weights_from, c, r.seed)));
+          r.level = runs[static_cast<size_t>(r.needs)].level + 1;
         }
-        if (dep->state != Job::Done) continue;
-        weights = dep->dir + "/" + j.study->weights_file;
+        index[key(st.name, c, r.seed)] = runs.size();
+        runs.push_back(r);
       }
-      fs::remove_all(j.dir);  // a half-finished run from a killed sweep starts over
-      fs::create_directories(j.dir);
-      std::vector<std::string> args = {options.hebbsim_exe,
-                                       "run",
-                                       j.study->experiment,
-                                       "--quiet",
-                                       "--seed",
-                                       std::to_string(j.seed),
-                                       "--out",
-                                       j.dir};
-      for (const auto& s : j.study->sets) args.insert(args.end(), {"--set", s});
-      for (const auto& p : options.plugin_paths) args.insert(args.end(), {"--plugin-path", p});
-      if (!weights.empty()) args.insert(args.end(), {"--load-weights", weights});
-      j.pid = spawn(args, j.dir + "/log.txt");
-      j.state = Job::Running;
-      j.started = seconds_now();
-      ++running;
-    }
-    if (running == 0) break;
-    int status = 0;
-    pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) break;
-    for (Job& j : jobs) {
-      if (j.state != Job::Running || j.pid != pid) continue;
-      --running;
-      ++finished;
-      const double took = seconds_now() - j.started;
-      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && run_done(j.dir);
-      j.state = ok ? Job::Done : Job::Failed;
-      if (!ok) ++failed;
-      busy_s += took;
-      ++timed;
-      std::string counts;
-      if (ok)
-        for (const ConditionSpec& c : j.study->conditions) {
-          auto [k, n] = phase_counts(j.dir, c.phase);
-          counts += fmt::format(" {} {}/{}", c.name, k, n);
-        }
-      if (options.progress) {
-        const double elapsed = seconds_now() - t0;
-        const double eta =
-            timed ? busy_s / timed * static_cast<double>(total - finished) / options.jobs : 0;
-        std::cerr << fmt::format(
-            "[{}/{}] {} seed {} {} in {:.0f} s{}  (elapsed {:.0f} s, about {:.0f} s left)\n",
-            finished, total, j.study->name, j.seed, ok ? "done" : "FAILED (see log.txt)", took,
-            counts, elapsed, eta);
-      }
+  // A run's cost counts the longest chain waiting on it: it should start first. Runs come
+  // after what they need, so one pass from the end sees every chain whole.
+  std::vector<double> longest_after(runs.size(), 0);
+  for (size_t i = runs.size(); i-- > 0;) {
+    runs[i].cost += longest_after[i];
+    if (runs[i].needs >= 0) {
+      double& l = longest_after[static_cast<size_t>(runs[i].needs)];
+      l = std::max(l, runs[i].cost);
     }
   }
-  write_sweep_tables(spec, out, seeds);
-  return failed;
+  // Level by level, keeping study order within one; `needs` follows the new positions.
+  std::vector<size_t> order(runs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return runs[a].level < runs[b].level; });
+  std::vector<int> position(runs.size());
+  std::vector<PlannedRun> sorted;
+  for (size_t i : order) position[i] = static_cast<int>(sorted.size()), sorted.push_back(runs[i]);
+  for (PlannedRun& r : sorted)
+    if (r.needs >= 0) r.needs = position[static_cast<size_t>(r.needs)];
+  return sorted;
 }
 
 }  // namespace hebbsim

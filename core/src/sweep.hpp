@@ -1,9 +1,9 @@
-// A sweep: several studies (experiments) over several seeds, run as parallel processes,
-// resumable, pooled into results.csv and table.md.
+// A sweep: studies x grid cells x seeds, each run a `hebbsim run` child process, run on
+// this machine (--jobs), over MPI ranks, or one at a time (--only, for job arrays);
+// resumable; pooled into results.csv and table.md.
 #pragma once
 
 #include <hebbsim/config.hpp>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +25,21 @@ struct StudySpec {
   std::string weights_from;       // study whose final weights (same seed) this one starts from
   std::string weights_file;       // file name inside that study's run directory
   std::vector<ConditionSpec> conditions;
+  std::vector<double> cost;  // per grid cell: attempts x time limit (s), for longest-first
+};
+
+// One axis of a parameter grid: a --set path and the values it takes.
+struct GridAxis {
+  std::string path;                 // e.g. "plugins.net.params.eta"
+  std::string name;                 // short: the path's last part, unless two axes share it
+  std::vector<std::string> values;  // YAML, flow style: what --set gets
+};
+
+// One point of the grid: a value of every axis.
+struct GridCell {
+  std::vector<std::string> values;  // one per axis
+  std::vector<std::string> sets;    // path=value, one per axis
+  std::string dir;                  // "eta=0.01+delays_s=..."; "" without a grid
 };
 
 struct SweepSpec {
@@ -35,24 +50,47 @@ struct SweepSpec {
   int seeds = 5;
   std::uint64_t first_seed = 1000;  // seeds are first_seed, first_seed + 1, ...
   std::vector<StudySpec> studies;   // in an order where weights_from comes first
+  std::vector<GridAxis> grid;       // empty: no grid
+  std::vector<GridCell> cells;      // the grid's points, first axis slowest; one empty cell
 };
 
-SweepSpec load_sweep(const std::string& path);
+// Reads and checks a sweep file: every study with every grid cell is loaded as an
+// experiment (plugins from `plugin_paths` first), so that a bad grid path or value is a
+// FILE:LINE:COL error before anything runs.
+SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& plugin_paths);
+
+// One run of a sweep. Its index in the plan is what `--only INDEX` takes.
+struct PlannedRun {
+  const StudySpec* study = nullptr;
+  size_t cell = 0;
+  std::uint64_t seed = 0;
+  std::string dir;                // OUT/runs/STUDY[/CELL]/seedN
+  std::vector<std::string> sets;  // the study's and the grid cell's --set overrides
+  int needs = -1;                 // the run whose weights this one starts from, or -1
+  int level = 0;                  // 0 without `needs`, else 1 + its level
+  double cost = 0;  // expected: the study's cost plus the longest chain of runs waiting on it
+  std::string name(const SweepSpec& spec) const;  // "two_button eta=0.01 seed 1000"
+};
+
+// Every run, ordered by level, then study, cell and seed: a job array can run level 0,
+// then level 1, ...; the order depends only on the sweep file and --seeds.
+std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out_dir, int seeds);
+
+bool run_done(const std::string& dir);  // summary.json exists
+// Successes and attempts of one phase of a finished run.
+std::pair<int, int> phase_counts(const std::string& dir, const std::string& phase);
 
 struct SweepOptions {
   std::string out_dir;
-  int seeds = 0;  // 0: the sweep file's
-  int jobs = 1;
+  int seeds = 0;            // seeds per study (the sweep file's unless --seeds)
+  int jobs = 1;             // children at once on this machine (with MPI: per rank)
   std::string hebbsim_exe;  // the executable that runs one experiment
   std::vector<std::string> plugin_paths;
   bool progress = true;
 };
 
-// Runs what is not done yet (a run is done when its summary.json exists), then writes
-// results.csv and table.md. Returns the number of failed runs.
-int run_sweep(const SweepSpec& spec, const SweepOptions& options);
-
-// Pools the finished runs into results.csv and table.md (also used by `hebbsim report`).
+// Pools the finished runs into results.csv, table.md and sweep.json (also used by
+// `hebbsim report`). Only finished runs count; rows depend on nothing but their outputs.
 void write_sweep_tables(const SweepSpec& spec, const std::string& out_dir, int seeds);
 
 }  // namespace hebbsim

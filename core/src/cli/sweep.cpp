@@ -1,22 +1,93 @@
 #include "sweep.hpp"
 
+#include <fmt/format.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "sweep_run.hpp"
+#ifdef HEBBSIM_WITH_MPI
+#include "cli/sweep_mpi.hpp"
+#endif
+
+namespace fs = std::filesystem;
 
 namespace hebbsim::cli {
 
+namespace {
+
+// Started by mpirun or srun --mpi=... (OpenMPI, MPICH/PMI, PMIx): then ranks share the sweep.
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+// srun without an MPI plugin starts independent tasks: each would run the whole sweep.
+int srun_tasks() {
+  const char* tasks = std::getenv("SLURM_NTASKS");
+  return std::getenv("SLURM_STEP_ID") && tasks ? std::atoi(tasks) : 0;
+}
+
+// Prints what is not finished; 1 when something is.
+int report_missing(const std::vector<std::string>& missing, const std::string& out) {
+  for (const auto& m : missing) std::cerr << "not finished: " << m << "\n";
+  if (missing.empty()) return 0;
+  std::cerr << missing.size() << " runs not finished (logs under " << out
+            << "/runs); run the same command again to finish them\n";
+  return kExitFailure;
+}
+
+std::vector<std::string> not_done(const SweepSpec& spec, const std::vector<PlannedRun>& plan) {
+  std::vector<std::string> missing;
+  for (const PlannedRun& r : plan)
+    if (!run_done(r.dir)) missing.push_back(r.name(spec));
+  return missing;
+}
+
+// --only INDEX: one run, for a job array task. Its input run must be finished already.
+int run_only(const SweepSpec& spec, const std::vector<PlannedRun>& plan, long index,
+             const SweepOptions& options) {
+  if (index < 0 || static_cast<size_t>(index) >= plan.size())
+    throw ConfigError({"<command line: --only>", 0, 0},
+                      fmt::format("--only {}: the sweep has runs 0 to {}", index, plan.size() - 1));
+  const PlannedRun& r = plan[static_cast<size_t>(index)];
+  if (run_done(r.dir)) {
+    std::cerr << r.name(spec) << ": already done\n";
+    return 0;
+  }
+  if (r.needs >= 0 && !run_done(plan[static_cast<size_t>(r.needs)].dir)) {
+    std::cerr << fmt::format("{} needs {} (run {}) finished first\n", r.name(spec),
+                             plan[static_cast<size_t>(r.needs)].name(spec), r.needs);
+    return kExitFailure;
+  }
+  catch_stop_signals();
+  LocalRunner runner(plan, options);
+  runner.start(static_cast<size_t>(index));
+  auto e = runner.reap(true);
+  const bool ok = e && e->outcome == Outcome::Done;
+  std::cerr << fmt::format("{}: {}\n", r.name(spec), ok ? "done" : "FAILED");
+  return ok ? 0 : kExitFailure;
+}
+
+}  // namespace
+
 Action add_sweep(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep",
-                                 "run every study of a sweep file over N seeds in parallel, "
-                                 "resumably; write results.csv and table.md");
+  auto* cmd = app.add_subcommand(
+      "sweep",
+      "run every study of a sweep file (x its grid) over N seeds: as parallel processes, over "
+      "MPI ranks (mpirun -n N hebbsim sweep ...) or one run at a time (--only); resumably; "
+      "write results.csv and table.md");
   struct Args {
     std::string file, out;
     int seeds = 0, jobs = 1;
     std::vector<std::string> plugin_paths;
-    bool quiet = false;
+    bool quiet = false, list = false, gather = false;
+    std::optional<long> only;
+    double heartbeat_s = 2, rank_timeout_s = 60;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("sweep", args->file, "sweep YAML file (e.g. configs/paper.yaml)")
@@ -26,27 +97,74 @@ Action add_sweep(CLI::App& app) {
       ->required();
   cmd->add_option("--seeds", args->seeds, "seeds per study (default: the sweep file's)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--jobs,-j", args->jobs, "runs in parallel (processes)")
+  cmd->add_option("--jobs,-j", args->jobs, "runs in parallel (processes; under MPI, per rank)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--plugin-path", args->plugin_paths,
                   "directory searched first for plugins, repeatable");
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  auto* list = cmd->add_flag("--list", args->list,
+                             "print the runs (index, level, study, grid cell, seed, directory)");
+  auto* only = cmd->add_option("--only", args->only,
+                               "run only the run with this index (a job array's task id); "
+                               "write no tables")
+                   ->excludes(list);
+  cmd->add_flag("--gather", args->gather,
+                "write the tables from the finished runs and name the missing ones; run nothing")
+      ->excludes(list)
+      ->excludes(only);
+  cmd->add_option("--heartbeat", args->heartbeat_s, "MPI: seconds between heartbeats")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--rank-timeout", args->rank_timeout_s,
+                  "MPI: a rank silent this many seconds is given up, its runs queued again")
+      ->check(CLI::PositiveNumber);
   return [args]() {
-    SweepSpec spec = load_sweep(args->file);
+    SweepSpec spec = load_sweep(args->file, args->plugin_paths);
     SweepOptions options;
     options.out_dir = args->out;
-    options.seeds = args->seeds;
+    options.seeds = args->seeds > 0 ? args->seeds : spec.seeds;
     options.jobs = args->jobs;
     options.plugin_paths = args->plugin_paths;
     options.progress = !args->quiet;
-    options.hebbsim_exe = std::filesystem::read_symlink("/proc/self/exe").string();
-    int failed = run_sweep(spec, options);
-    std::cout << std::ifstream(args->out + "/table.md").rdbuf();
-    if (failed) {
-      std::cerr << failed << " runs failed; see their log.txt under " << args->out << "/runs\n";
-      return kExitFailure;
+    options.hebbsim_exe = fs::read_symlink("/proc/self/exe").string();
+    const std::vector<PlannedRun> plan = plan_sweep(spec, options.out_dir, options.seeds);
+    if (args->list) {
+      std::cout << "index\tlevel\tstudy\tcell\tseed\tdir\n";
+      for (size_t i = 0; i < plan.size(); ++i)
+        std::cout << fmt::format("{}\t{}\t{}\t{}\t{}\t{}\n", i, plan[i].level, plan[i].study->name,
+                                 spec.cells[plan[i].cell].dir, plan[i].seed, plan[i].dir);
+      return 0;
     }
-    return 0;
+    fs::create_directories(options.out_dir + "/runs");
+    if (args->only) return run_only(spec, plan, *args->only, options);
+    if (args->gather) {
+      write_sweep_tables(spec, options.out_dir, options.seeds);
+      std::cout << std::ifstream(options.out_dir + "/table.md").rdbuf();
+      return report_missing(not_done(spec, plan), options.out_dir);
+    }
+    std::vector<std::string> missing;
+    if (launched_by_mpi()) {
+#ifdef HEBBSIM_WITH_MPI
+      auto m = run_sweep_mpi(spec, plan, options, {args->heartbeat_s, args->rank_timeout_s});
+      if (!m) return 0;  // not rank 0
+      missing = *m;
+#else
+      throw ConfigError({"<environment>", 0, 0},
+                        "started by an MPI launcher, but this hebbsim was built without MPI "
+                        "(install libopenmpi-dev and configure again): every rank would run "
+                        "the whole sweep");
+#endif
+    } else if (srun_tasks() > 1) {
+      throw ConfigError({"<environment>", 0, 0},
+                        fmt::format("srun started {} tasks without MPI: use `srun --mpi=pmix` "
+                                    "(each task would run the whole sweep)",
+                                    srun_tasks()));
+    } else {
+      catch_stop_signals();
+      LocalPool pool(plan, options);
+      missing = coordinate(spec, plan, pool, options);
+    }
+    std::cout << std::ifstream(options.out_dir + "/table.md").rdbuf();
+    return report_missing(missing, options.out_dir);
   };
 }
 

@@ -1,0 +1,267 @@
+#include "sweep_run.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "bench/bench.hpp"
+#include "runner.hpp"
+
+namespace fs = std::filesystem;
+
+namespace hebbsim {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int) { g_stop = true; }
+extern "C" void on_child_signal(int) {}
+
+// fork + exec rather than posix_spawn: the child must ask for PR_SET_PDEATHSIG itself.
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("cannot fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    // Only async-signal-safe calls from here on.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);  // the parent died before prctl
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int in = open("/dev/null", O_RDONLY);
+    if (out < 0 || in < 0) _exit(127);
+    dup2(in, 0), dup2(out, 1), dup2(out, 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+double cpu_seconds_of_this_process() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+}  // namespace
+
+void catch_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a blocking waitpid returns EINTR and sees the flag
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  sa.sa_handler = on_child_signal;
+  sigaction(SIGCHLD, &sa, nullptr);
+}
+
+bool stop_requested() { return g_stop; }
+
+std::string staging_dir(const PlannedRun& run, const std::string& tag) {
+  return run.dir + ".partial" + tag;
+}
+
+void LocalRunner::start(size_t run) {
+  const PlannedRun& r = plan_[run];
+  const std::string staging = staging_dir(r, tag_);
+  fs::remove_all(staging);
+  fs::create_directories(staging);
+  std::vector<std::string> args = {options_.hebbsim_exe,
+                                   "run",
+                                   r.study->experiment,
+                                   "--quiet",
+                                   "--seed",
+                                   std::to_string(r.seed),
+                                   "--out",
+                                   staging};
+  for (const auto& s : r.sets) args.insert(args.end(), {"--set", s});
+  for (const auto& p : options_.plugin_paths) args.insert(args.end(), {"--plugin-path", p});
+  if (r.needs >= 0)
+    args.insert(args.end(), {"--load-weights", plan_[static_cast<size_t>(r.needs)].dir + "/" +
+                                                   r.study->weights_file});
+  children_[spawn(args, staging + "/log.txt")] = {run, seconds_now()};
+}
+
+std::optional<Ended> LocalRunner::reap(bool wait) {
+  while (!children_.empty()) {
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, wait ? 0 : WNOHANG);
+    if (pid == 0) return std::nullopt;
+    if (pid < 0) {
+      if (errno == EINTR && !g_stop) continue;
+      return std::nullopt;
+    }
+    auto it = children_.find(pid);
+    if (it == children_.end()) continue;
+    Ended e{it->second.run, Outcome::Failed, seconds_now() - it->second.started};
+    children_.erase(it);
+    const PlannedRun& r = plan_[e.run];
+    if (WIFSIGNALED(status)) {
+      e.outcome = Outcome::Killed;
+    } else if (WEXITSTATUS(status) == 0 && run_done(staging_dir(r, tag_))) {
+      publish(r);
+      e.outcome = Outcome::Done;
+    }
+    return e;
+  }
+  return std::nullopt;
+}
+
+void LocalRunner::publish(const PlannedRun& r) {
+  if (run_done(r.dir)) {  // a copy given up on another rank finished first: the same bytes
+    fs::remove_all(staging_dir(r, tag_));
+    return;
+  }
+  fs::remove_all(r.dir);                    // a run without summary.json: redone
+  fs::rename(staging_dir(r, tag_), r.dir);  // atomic: the run directory appears whole
+}
+
+void LocalRunner::stop_all() {
+  for (const auto& [pid, child] : children_) kill(pid, SIGTERM);
+  for (const auto& [pid, child] : children_) waitpid(pid, nullptr, 0);
+  children_.clear();
+}
+
+void LocalPool::start(int slot, size_t run) {
+  runner_.start(run);
+  slot_of_[run] = slot;
+}
+
+std::optional<std::pair<int, Ended>> LocalPool::wait() {
+  auto e = runner_.reap(true);
+  if (!e) return std::nullopt;
+  const int slot = slot_of_.at(e->run);
+  slot_of_.erase(e->run);
+  return std::pair{slot, *e};
+}
+
+std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
+                                    Pool& pool, const SweepOptions& options) {
+  enum State { Pending, Running, Done, Failed };
+  const size_t total = plan.size();
+  std::vector<State> state(total, Pending);
+  std::vector<int> tries(total, 0), avoid(total, -1);  // avoid: the slot a run was killed on
+  size_t finished = 0;
+  for (size_t i = 0; i < total; ++i)
+    if (run_done(plan[i].dir)) state[i] = Done, ++finished;
+  if (options.progress && finished)
+    std::cerr << fmt::format("resuming: {} of {} runs already done\n", finished, total);
+
+  // Longest expected first (the cost includes the runs waiting on it); ties in plan order.
+  std::vector<size_t> order(total);
+  for (size_t i = 0; i < total; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return plan[a].cost > plan[b].cost; });
+
+  std::vector<int> free_slots;
+  for (int s = pool.slots() - 1; s >= 0; --s) free_slots.push_back(s);
+  const double t0 = seconds_now(), cpu0 = cpu_seconds_of_this_process();
+  double busy_s = 0, done_cost = 0;
+  size_t running = 0, started = 0;
+  auto left_cost = [&] {
+    double c = 0;
+    for (size_t i = 0; i < total; ++i)
+      if (state[i] == Pending || state[i] == Running) c += plan[i].cost;
+    return c;
+  };
+  bool interrupted = false;
+  while (true) {
+    // Hand every free slot the longest ready run.
+    for (size_t f = free_slots.size(); f-- > 0;) {
+      const int slot = free_slots[f];
+      if (!pool.alive(slot)) {
+        free_slots.erase(free_slots.begin() + static_cast<long>(f));
+        continue;
+      }
+      for (size_t i : order) {
+        if (state[i] != Pending || (avoid[i] == slot && pool.slots() > 1)) continue;
+        const int need = plan[i].needs;
+        if (need >= 0 && state[static_cast<size_t>(need)] == Failed) {
+          state[i] = Failed, ++finished;
+          std::cerr << fmt::format("{}: skipped, {} did not finish\n", plan[i].name(spec),
+                                   plan[static_cast<size_t>(need)].name(spec));
+          continue;
+        }
+        if (need >= 0 && state[static_cast<size_t>(need)] != Done) continue;
+        pool.start(slot, i);
+        state[i] = Running, ++running, ++started, ++tries[i];
+        free_slots.erase(free_slots.begin() + static_cast<long>(f));
+        break;
+      }
+    }
+    if (running == 0) break;
+    auto ended = pool.wait();
+    if (!ended) {
+      interrupted = true;
+      break;
+    }
+    auto [slot, e] = *ended;
+    if (e.outcome != Outcome::Lost) free_slots.push_back(slot);
+    --running;
+    busy_s += e.seconds;
+    const PlannedRun& r = plan[e.run];
+    std::string what, counts;
+    if (e.outcome == Outcome::Done) {
+      state[e.run] = Done, ++finished;
+      done_cost += r.cost;
+      what = "done";
+    } else if (e.outcome != Outcome::Failed && tries[e.run] < 2) {
+      state[e.run] = Pending, avoid[e.run] = slot;
+      what = e.outcome == Outcome::Lost ? "lost with its rank, queued again"
+                                        : "killed by a signal, queued again";
+    } else {
+      state[e.run] = Failed, ++finished;
+      what = "FAILED (log: " + r.dir + ".partial*/log.txt)";
+    }
+    if (!options.progress) continue;
+    if (e.outcome == Outcome::Done)
+      for (const ConditionSpec& c : r.study->conditions) {
+        auto [k, n] = phase_counts(r.dir, c.phase);
+        counts += fmt::format(" {} {}/{}", c.name, k, n);
+      }
+    // Left: the expected cost still to run, at the seconds per unit of cost seen so far.
+    const double rate = done_cost > 0 ? busy_s / done_cost : 0;
+    const double eta = rate * left_cost() / pool.slots();
+    std::cerr << fmt::format(
+        "[{}/{}] {} {}{} in {:.0f} s{}  ({} running, {} left; elapsed {:.0f} s, about {:.0f} s "
+        "left)\n",
+        finished, total, r.name(spec), what, pool.where(slot), e.seconds, counts, running,
+        total - finished - running, seconds_now() - t0, eta);
+  }
+  const double wall = seconds_now() - t0, cpu = cpu_seconds_of_this_process() - cpu0;
+  write_sweep_tables(spec, options.out_dir, options.seeds);
+  nlohmann::ordered_json timing{{"slots", pool.slots()},
+                                {"runs_started", started},
+                                {"wall_s", wall},
+                                {"busy_s", busy_s},
+                                {"coordinator_cpu_s", cpu},
+                                {"coordinator_cpu_ms_per_run", started ? 1e3 * cpu / started : 0}};
+  write_file_atomically(options.out_dir + "/sweep_timing.json", timing.dump(2) + "\n");
+  std::vector<std::string> missing;
+  for (size_t i = 0; i < total; ++i)
+    if (!run_done(plan[i].dir))
+      missing.push_back(plan[i].name(spec) +
+                        (interrupted && state[i] == Running ? " (stopped by a signal)" : ""));
+  return missing;
+}
+
+}  // namespace hebbsim
