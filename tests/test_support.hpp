@@ -28,9 +28,10 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-// Run `hebbsim ARGS` (a shell fragment) and capture what it prints.
-inline Result run_hebbsim(const std::string& args) {
-  std::string cmd = std::string(HEBBSIM_EXE) + " " + args + " 2>&1";
+// Run `PREFIX hebbsim ARGS` (shell fragments; PREFIX e.g. a launcher) and capture what it
+// prints.
+inline Result run_hebbsim_with(const std::string& prefix, const std::string& args) {
+  std::string cmd = prefix + " " + std::string(HEBBSIM_EXE) + " " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -41,6 +42,8 @@ inline Result run_hebbsim(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+inline Result run_hebbsim(const std::string& args) { return run_hebbsim_with("", args); }
 
 inline const std::string kTables = HEBBSIM_TEST_TABLES;
 inline const std::string kTestPlugins = std::string(HEBBSIM_BINARY_DIR) + "/test_plugins";

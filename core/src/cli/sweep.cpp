@@ -112,11 +112,13 @@ Action add_sweep(CLI::App& app) {
                 "write the tables from the finished runs and name the missing ones; run nothing")
       ->excludes(list)
       ->excludes(only);
+#ifdef HEBBSIM_WITH_MPI
   cmd->add_option("--heartbeat", args->heartbeat_s, "MPI: seconds between heartbeats")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--rank-timeout", args->rank_timeout_s,
                   "MPI: a rank silent this many seconds is given up, its runs queued again")
       ->check(CLI::PositiveNumber);
+#endif
   return [args]() {
     SweepSpec spec = load_sweep(args->file, args->plugin_paths);
     SweepOptions options;

@@ -59,9 +59,16 @@ class MpiPool : public Pool {
         jobs_(options.jobs),
         ranks_(ranks),
         heard_(static_cast<size_t>(ranks), seconds_now()) {}
+  // Stop carries whether a rank was lost: then nobody finalizes (it would wait for that rank).
   ~MpiPool() override {
+    const std::int64_t lost_any = this->lost_any();
     for (int r = 1; r < ranks_; ++r)
-      if (!lost(r)) send_empty(r, kStop);
+      if (!lost(r)) MPI_Send(&lost_any, 1, MPI_INT64_T, r, kStop, MPI_COMM_WORLD);
+  }
+  bool lost_any() const {
+    for (int r = 1; r < ranks_; ++r)
+      if (lost(r)) return true;
+    return false;
   }
   int slots() const override { return ranks_ * jobs_; }
   bool alive(int slot) const override { return !lost(slot / jobs_); }
@@ -143,7 +150,8 @@ class MpiPool : public Pool {
 };
 
 // Every other rank: run what rank 0 hands out, up to --jobs at once, until it says stop.
-void serve(const std::vector<PlannedRun>& plan, const SweepOptions& options,
+// Returns whether to finalize MPI (not when a rank was lost, nor after a signal).
+bool serve(const std::vector<PlannedRun>& plan, const SweepOptions& options,
            const MpiSettings& settings, int rank) {
   LocalRunner runner(plan, options, fmt::format("-r{}", rank));
   Backoff backoff(0.02);
@@ -162,7 +170,7 @@ void serve(const std::vector<PlannedRun>& plan, const SweepOptions& options,
       heard = seconds_now();
       std::int64_t run = -1;
       MPI_Recv(&run, 1, MPI_INT64_T, 0, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (status.MPI_TAG == kStop) return;
+      if (status.MPI_TAG == kStop) return run == 0;
       if (status.MPI_TAG == kRun) runner.start(static_cast<size_t>(run)), backoff.reset();
       continue;
     }
@@ -170,11 +178,12 @@ void serve(const std::vector<PlannedRun>& plan, const SweepOptions& options,
     if (now - heard > settings.timeout_s) {
       std::cerr << fmt::format("rank {}: rank 0 has not answered for {:.0f} s; stopping\n", rank,
                                now - heard);
-      return;
+      return false;
     }
     if (now - last_beat >= settings.heartbeat_s) send_empty(0, kBeat), last_beat = now;
     backoff.sleep();
   }
+  return false;
 }
 
 }  // namespace
@@ -189,20 +198,21 @@ std::optional<std::vector<std::string>> run_sweep_mpi(const SweepSpec& spec,
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   catch_stop_signals();
   if (rank != 0) {
-    serve(plan, options, settings, rank);
-    if (!stop_requested()) MPI_Finalize();
+    if (serve(plan, options, settings, rank)) MPI_Finalize();
     return std::nullopt;
   }
   if (options.progress)
     std::cerr << fmt::format("{} runs over {} ranks, {} at a time on each\n", plan.size(), size,
                              options.jobs);
   std::vector<std::string> missing;
+  bool finalize = false;
   {
     MpiPool pool(plan, options, settings, size);
     missing = coordinate(spec, plan, pool, options);
+    // After a stop signal or a lost rank, a finalize would wait for ranks that are gone.
+    finalize = !stop_requested() && !pool.lost_any();
   }
-  // After a stop signal the job is going down: a finalize could wait on ranks already gone.
-  if (!stop_requested()) MPI_Finalize();
+  if (finalize) MPI_Finalize();
   return missing;
 }
 

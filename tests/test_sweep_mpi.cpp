@@ -1,0 +1,133 @@
+// hebbsim sweep over MPI ranks: the same bytes as one job; a killed rank loses only what it
+// was running. Skipped where mpirun is missing or hebbsim was built without MPI.
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace hebbsim::test;
+
+extern char** environ;
+
+namespace {
+
+const std::string kMpirun = "mpirun --oversubscribe --allow-run-as-root";
+
+std::string sweep_args(const std::string& file, const std::string& out) {
+  return "sweep " + kTables + "/sweep/" + file + " --quiet --out " + out + " --plugin-path " +
+         kTestPlugins;
+}
+
+Result run_mpi(int ranks, const std::string& args) {
+  return run_hebbsim_with(kMpirun + " -n " + std::to_string(ranks), args);
+}
+
+// Built with MPI (the MPI options exist) and mpirun installed.
+bool have_mpi() {
+  return run_hebbsim("sweep --help").output.find("--rank-timeout") != std::string::npos &&
+         std::system("command -v mpirun > /dev/null") == 0;
+}
+
+// The processes whose parent is `pid`.
+std::vector<pid_t> children_of(pid_t pid) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::istringstream stat(read_file(e.path().string() + "/stat"));
+    std::string pid_s, comm, state;
+    pid_t ppid = 0;
+    stat >> pid_s >> comm >> state >> ppid;
+    if (ppid == pid) out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
+bool has_env(pid_t pid, const std::string& entry) {
+  const std::string env = read_file("/proc/" + std::to_string(pid) + "/environ");
+  return env.find(std::string(1, '\0') + entry + std::string(1, '\0')) != std::string::npos;
+}
+
+// Starts mpirun, waits until rank 1 has a run going, kills rank 1; returns mpirun's output.
+Result kill_rank_one_mid_run(const std::string& mpirun_args, const std::string& log) {
+  const std::string cmd = "exec " + kMpirun + " " + mpirun_args + " > " + log + " 2>&1";
+  std::vector<char*> argv = {const_cast<char*>("sh"), const_cast<char*>("-c"),
+                             const_cast<char*>(cmd.c_str()), nullptr};
+  pid_t mpirun = 0;
+  EXPECT_EQ(posix_spawn(&mpirun, "/bin/sh", nullptr, nullptr, argv.data(), environ), 0);
+  bool killed = false;
+  for (int i = 0; i < 1000 && !killed; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (pid_t rank : children_of(mpirun))
+      if (has_env(rank, "OMPI_COMM_WORLD_RANK=1") && !children_of(rank).empty()) {
+        kill(rank, SIGKILL);
+        killed = true;
+      }
+  }
+  EXPECT_TRUE(killed) << "rank 1 never ran anything";
+  int status = 0;
+  waitpid(mpirun, &status, 0);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(log)};
+}
+
+}  // namespace
+
+TEST(MpiSweep, ThreeRanksWriteTheBytesOfOneJob) {
+  const std::string one = ::testing::TempDir() + "/mpi_one",
+                    three = ::testing::TempDir() + "/mpi_three";
+  fs::remove_all(one), fs::remove_all(three);
+  if (!have_mpi()) GTEST_SKIP() << "no MPI";
+  Result mpi = run_mpi(3, sweep_args("sweep.yaml", three));
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  Result local = run_hebbsim(sweep_args("sweep.yaml", one) + " --jobs 1");
+  ASSERT_EQ(local.exit_code, 0) << local.output;
+  for (const char* f : {"/results.csv", "/table.md", "/sweep.json"})
+    EXPECT_EQ(read_file(three + f), read_file(one + f)) << f;
+}
+
+TEST(MpiSweep, AKilledRankLosesOnlyItsRunsAndARerunFinishes) {
+  const std::string ref = ::testing::TempDir() + "/mpi_ref",
+                    out = ::testing::TempDir() + "/mpi_kill";
+  fs::remove_all(ref), fs::remove_all(out);
+  if (!have_mpi()) GTEST_SKIP() << "no MPI";
+  ASSERT_EQ(run_hebbsim(sweep_args("slow.yaml", ref) + " --jobs 2").exit_code, 0);
+
+  // Plain mpirun ends the job when a rank dies: rank 0 writes what finished and names the rest.
+  Result killed = kill_rank_one_mid_run(
+      "-n 3 " + std::string(HEBBSIM_EXE) + " " + sweep_args("slow.yaml", out), out + ".log");
+  EXPECT_NE(killed.exit_code, 0) << killed.output;
+  const std::string partial = read_file(out + "/table.md");
+  EXPECT_NE(partial, read_file(ref + "/table.md")) << killed.output;
+  EXPECT_NE(partial.find("of 3 seeds"), std::string::npos) << partial;  // no half-written run
+  EXPECT_NE(killed.output.find("not finished: slow seed"), std::string::npos) << killed.output;
+
+  Result rerun = run_mpi(3, sweep_args("slow.yaml", out));
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_EQ(read_file(out + "/table.md"), read_file(ref + "/table.md"));
+  EXPECT_EQ(read_file(out + "/results.csv"), read_file(ref + "/results.csv"));
+}
+
+TEST(MpiSweep, WithRecoveryTheLostRunIsQueuedAgainOnAnotherRank) {
+  const std::string ref = ::testing::TempDir() + "/mpi_ref2",
+                    out = ::testing::TempDir() + "/mpi_recover";
+  fs::remove_all(ref), fs::remove_all(out);
+  if (!have_mpi()) GTEST_SKIP() << "no MPI";
+  ASSERT_EQ(run_hebbsim(sweep_args("slow.yaml", ref) + " --jobs 2").exit_code, 0);
+  Result r = kill_rank_one_mid_run("--mca orte_enable_recovery 1 -n 3 " + std::string(HEBBSIM_EXE) +
+                                       " " + sweep_args("slow.yaml", out) +
+                                       " --heartbeat 0.2 --rank-timeout 1.5",
+                                   out + ".log");
+  EXPECT_NE(r.output.find("rank 1 has not answered"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("not finished"), std::string::npos) << r.output;
+  EXPECT_EQ(read_file(out + "/table.md"), read_file(ref + "/table.md")) << r.output;
+  EXPECT_EQ(read_file(out + "/results.csv"), read_file(ref + "/results.csv"));
+}
