@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include "report/csv.hpp"
 #include "test_support.hpp"
@@ -46,12 +47,103 @@ TEST(Sweep, PoolsSeedsAndResumesWithoutRedoingFinishedRuns) {
   EXPECT_EQ(read_file(out + "/table.md"), table);
 }
 
-TEST(Sweep, BadSweepFileIsReportedWithItsLocation) {
-  const std::string dir = ::testing::TempDir() + "/badsweep";
-  fs::create_directories(dir);
-  std::ofstream(dir + "/s.yaml") << "sweep: x\nstudies:\n  a:\n    experimnt: y.yaml\n";
-  Result r = run_hebbsim("sweep " + dir + "/s.yaml --out " + dir + "/out");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find(dir + "/s.yaml:4:5: error: unknown key 'experimnt'"), std::string::npos)
-      << r.output;
+namespace {
+
+std::string sweep_cmd(const std::string& file, const std::string& out) {
+  return "sweep " + kTables + "/sweep/" + file + " --quiet --out " + out + " --plugin-path " +
+         kTestPlugins;
 }
+
+}  // namespace
+
+// A job array's tasks (--only INDEX, in any order) and a gather give the bytes of one sweep.
+TEST(Sweep, GridRunsOneByOneAndGatheredEqualOneSweep) {
+  const std::string whole = ::testing::TempDir() + "/grid_whole";
+  const std::string parts = ::testing::TempDir() + "/grid_parts";
+  fs::remove_all(whole), fs::remove_all(parts);
+  Result r = run_hebbsim(sweep_cmd("grid.yaml", whole) + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const hebbsim::CsvTable results = hebbsim::CsvTable::read(whole + "/results.csv");
+  EXPECT_EQ(results.rows(), 16u);  // 2 studies x 4 cells x 2 seeds
+  EXPECT_TRUE(results.has("plugins.task.params.p_success"));
+  EXPECT_TRUE(results.has("plugins.task.params.max_s"));
+  EXPECT_TRUE(fs::exists(whole + "/runs/longer/p_success=0.8+max_s=1.5/seed61/summary.json"));
+  EXPECT_NE(read_file(whole + "/table.md").find("| condition | p_success | max_s | what |"),
+            std::string::npos);
+
+  Result missing = run_hebbsim(sweep_cmd("grid.yaml", parts) + " --gather");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("not finished: base p_success=0.2+max_s=0.5 seed 60"),
+            std::string::npos)
+      << missing.output;
+  for (int i = 15; i >= 0; --i) {
+    Result one = run_hebbsim(sweep_cmd("grid.yaml", parts) + " --only " + std::to_string(i));
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+  }
+  Result gathered = run_hebbsim(sweep_cmd("grid.yaml", parts) + " --gather");
+  ASSERT_EQ(gathered.exit_code, 0) << gathered.output;
+  for (const char* f : {"/results.csv", "/table.md", "/sweep.json"})
+    EXPECT_EQ(read_file(parts + f), read_file(whole + f)) << f;
+
+  // The report draws success over the first two axes, with the Wilson intervals beside it.
+  Result report = run_hebbsim("report " + whole);
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  EXPECT_TRUE(fs::exists(whole + "/report/grid_success.png"));
+  const std::string html = read_file(whole + "/report/index.html");
+  EXPECT_NE(html.find("Wilson 95 %"), std::string::npos);
+  EXPECT_NE(html.find("p_success"), std::string::npos);
+}
+
+TEST(Sweep, ListGivesEachIndexItsRunLevelByLevel) {
+  const std::string out = ::testing::TempDir() + "/chain";
+  Result r = run_hebbsim(sweep_cmd("chain.yaml", out) + " --list");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "index\tlevel\tstudy\tcell\tseed\tdir");
+  for (const CsvRow& row : read_table(kTables + "/sweep_plan.csv")) {
+    ASSERT_TRUE(std::getline(lines, line)) << "table line " << row.line();
+    const std::string dir =
+        out + "/runs/" + row.str("study") + "/" + row.str("cell") + "/seed" + row.str("seed");
+    EXPECT_EQ(line, row.str("index") + "\t" + row.str("level") + "\t" + row.str("study") + "\t" +
+                        row.str("cell") + "\t" + row.str("seed") + "\t" + dir)
+        << "table line " << row.line();
+  }
+  EXPECT_FALSE(std::getline(lines, line)) << line;
+
+  // A level-1 run before its level-0 run: refused, naming what it needs.
+  Result early = run_hebbsim(sweep_cmd("chain.yaml", out) + " --only 5");
+  EXPECT_EQ(early.exit_code, 1);
+  EXPECT_NE(
+      early.output.find("second p_success=0.3 seed 2 needs first p_success=0.3 seed 2 (run 1)"),
+      std::string::npos)
+      << early.output;
+  Result beyond = run_hebbsim(sweep_cmd("chain.yaml", out) + " --only 8");
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_NE(beyond.output.find("--only 8: the sweep has runs 0 to 7"), std::string::npos)
+      << beyond.output;
+}
+
+class BadSweep : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(BadSweep, ReportsWhereAndWhat) {
+  static const std::vector<CsvRow> table = read_table(kTables + "/bad_sweeps.csv");
+  const CsvRow& row = table.at(GetParam());
+  const std::string file = kTables + "/sweep/bad/" + row.str("file");
+  const std::string out = ::testing::TempDir() + "/bad_sweep";
+  fs::remove_all(out);
+  Result r = run_hebbsim("sweep " + file + " --out " + out + " --plugin-path " + kTestPlugins);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const std::string where = file + ":" + row.str("line") + ":" + row.str("column") + ": error: ";
+  EXPECT_NE(r.output.find(where), std::string::npos) << "expected '" << where << "' in:\n"
+                                                     << r.output;
+  EXPECT_NE(r.output.find(row.text("fragment")), std::string::npos)
+      << "expected '" << row.text("fragment") << "' in:\n"
+      << r.output;
+  EXPECT_FALSE(fs::exists(out + "/runs"));  // bad input runs nothing
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadSweep,
+                         ::testing::Range<size_t>(0,
+                                                  read_table(kTables + "/bad_sweeps.csv").size()));

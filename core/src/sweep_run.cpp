@@ -230,7 +230,8 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
                                         : "killed by a signal, queued again";
     } else {
       state[e.run] = Failed, ++finished;
-      what = "FAILED (log: " + r.dir + ".partial*/log.txt)";
+      what = "FAILED";
+      counts = ", log: " + r.dir + ".partial*/log.txt";
     }
     if (!options.progress) continue;
     if (e.outcome == Outcome::Done)
@@ -242,9 +243,9 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
     const double rate = done_cost > 0 ? busy_s / done_cost : 0;
     const double eta = rate * left_cost() / pool.slots();
     std::cerr << fmt::format(
-        "[{}/{}] {} {}{} in {:.0f} s{}  ({} running, {} left; elapsed {:.0f} s, about {:.0f} s "
+        "[{}/{}] {} {} in {:.0f} s{}{}  ({} running, {} left; elapsed {:.0f} s, about {:.0f} s "
         "left)\n",
-        finished, total, r.name(spec), what, pool.where(slot), e.seconds, counts, running,
+        finished, total, r.name(spec), what, e.seconds, pool.where(slot), counts, running,
         total - finished - running, seconds_now() - t0, eta);
   }
   const double wall = seconds_now() - t0, cpu = cpu_seconds_of_this_process() - cpu0;

@@ -145,6 +145,8 @@ ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out)
     std::string name = c["condition"].get<std::string>();
     if (name.rfind("condition", 0) == 0) name = name.substr(9);
     std::replace(name.begin(), name.end(), '_', ' ');
+    if (c.contains("cell"))  // a grid sweep: which point
+      for (const auto& v : c["cell"]) name += " " + v.get<std::string>();
     p.xticks.push_back(name);
     ++x;
   }

@@ -24,6 +24,10 @@ ReportFigure figure_weight_growth(const std::string& predictive_run, const std::
                                   const std::string& out);
 // Fig. 15: weights from the two strongest red pixel counters to the shoulder-roll velocity.
 std::vector<ReportFigure> figures_pixel_weights(const std::string& run, const std::string& out);
+// A parameter grid: success per cell over the first two axes (pooled over seeds and any
+// further axes), one panel per condition; with one axis, conditions along y. The Wilson
+// interval of every cell is in a table beside it.
+ReportFigure figure_grid(const nlohmann::json& sweep, const std::string& out);
 // Fig. 16: the counters' views a run wrote (pixels_attempt*.png: eye image, regions, counts).
 std::vector<ReportFigure> figures_counters(const std::string& dir, const std::string& out);
 

@@ -18,10 +18,19 @@ void set_palette(plstream& pls) {
                         {40, 80, 200},   {210, 210, 210}};
   pls.scmap0n(16);
   for (int i = 0; i < 10; ++i) pls.scol0(i, rgb[i][0], rgb[i][1], rgb[i][2]);
-  // Colour map 1 for heat maps: blue (negative) - white - red (positive).
+  pls.scmap1n(256);
+}
+
+// Colour map 1 for heat maps: blue (negative) - white - red (positive), or for rates
+// white (low) - blue (high).
+void set_heat_colours(plstream& pls, bool sequential) {
+  if (sequential) {
+    PLFLT pos[] = {0.0, 1.0}, r[] = {1.0, 0.1}, g[] = {1.0, 0.25}, b[] = {1.0, 0.6};
+    pls.scmap1l(true, 2, pos, r, g, b, nullptr);
+    return;
+  }
   PLFLT pos[] = {0.0, 0.5, 1.0}, r[] = {0.15, 1.0, 0.75}, g[] = {0.3, 1.0, 0.1},
         b[] = {0.75, 1.0, 0.1};
-  pls.scmap1n(256);
   pls.scmap1l(true, 3, pos, r, g, b, nullptr);
 }
 
@@ -76,9 +85,21 @@ void draw_panel(plstream& pls, const Panel& p) {
         data[c][r] = std::clamp(p.heat.z[r][c], zmin, zmax);  // saturate
     std::vector<const PLFLT*> ptrs;
     for (const auto& col : data) ptrs.push_back(col.data());
-    // imagefr, not image: image rescales colours to each panel's own data range.
-    pls.imagefr(ptrs.data(), static_cast<PLINT>(cols), static_cast<PLINT>(rows), p.heat.xmin,
-                p.heat.xmax, p.heat.ymin, p.heat.ymax, zmin, zmax, zmin, zmax, nullptr, nullptr);
+    set_heat_colours(pls, p.heat.sequential);
+    if (p.heat.sequential) {  // few cells: each a filled box (imagefr samples at corners)
+      const double dx = (p.heat.xmax - p.heat.xmin) / cols, dy = (p.heat.ymax - p.heat.ymin) / rows;
+      for (size_t r = 0; r < rows; ++r)
+        for (size_t c = 0; c < cols; ++c) {
+          const double x0 = p.heat.xmin + dx * c, y0 = p.heat.ymin + dy * r;
+          PLFLT bx[] = {x0, x0, x0 + dx, x0 + dx}, by[] = {y0, y0 + dy, y0 + dy, y0};
+          pls.col1((data[c][r] - zmin) / (zmax - zmin));
+          pls.fill(4, bx, by);
+        }
+    } else {
+      // imagefr, not image: image rescales colours to each panel's own data range.
+      pls.imagefr(ptrs.data(), static_cast<PLINT>(cols), static_cast<PLINT>(rows), p.heat.xmin,
+                  p.heat.xmax, p.heat.ymin, p.heat.ymax, zmin, zmax, zmin, zmax, nullptr, nullptr);
+    }
   }
   for (const Bar& b : p.bars) {
     PLFLT bx[] = {b.x - p.bar_width / 2, b.x - p.bar_width / 2, b.x + p.bar_width / 2,
@@ -116,9 +137,21 @@ void draw_panel(plstream& pls, const Panel& p) {
     pls.string(1, &mx, &my, "◆");
     pls.schr(0, 1.0);
   }
+  for (const Text& t : p.texts) {
+    pls.col0(t.colour);
+    pls.schr(0, t.scale);
+    pls.ptex(t.x, t.y, 1, 0, 0.5, t.text.c_str());
+  }
+  pls.schr(0, 1.0);
   pls.col0(Black);
+  if (!p.yticks.empty()) {
+    pls.box(p.xticks.empty() ? "bcnst" : "bc", 0, 0, "bc", 0, 0);
+    for (size_t i = 0; i < p.yticks.size(); ++i)
+      pls.mtex("lv", 0.8, (static_cast<double>(i + 1) - y.lo) / (y.hi - y.lo), 1.0,
+               p.yticks[i].c_str());
+  }
   if (!p.xticks.empty()) {
-    pls.box("bc", 0, 0, "bcnstgv", 0, 0);
+    pls.box("bc", 0, 0, p.yticks.empty() ? "bcnstgv" : "bc", 0, 0);
     const bool stagger = std::any_of(p.xticks.begin(), p.xticks.end(),
                                      [](const std::string& t) { return t.size() > 3; });
     for (size_t i = 0; i < p.xticks.size(); ++i) {
@@ -128,7 +161,7 @@ void draw_panel(plstream& pls, const Panel& p) {
                p.xticks[i].c_str());
     }
     pls.schr(0, 1.0);
-  } else {
+  } else if (p.yticks.empty()) {
     pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
   }
   pls.lab(p.xlabel.c_str(), p.ylabel.c_str(), "");

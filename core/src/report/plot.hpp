@@ -35,6 +35,14 @@ struct Heatmap {
   std::vector<std::vector<double>> z;  // z[row][col]: row along y, col along x
   double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
   double zmin = 0, zmax = 0;  // equal: from the data
+  bool sequential = false;    // white (zmin) to blue (zmax), for rates; else blue-white-red
+};
+
+struct Text {
+  double x = 0, y = 0;  // centre, in data coordinates
+  std::string text;
+  int colour = Black;
+  double scale = 1.0;
 };
 
 struct Panel {
@@ -44,10 +52,12 @@ struct Panel {
   std::vector<Line> lines;
   std::vector<Bar> bars;
   double bar_width = 0.6;
-  std::vector<std::string> xticks;  // labels at x = 1, 2, ... (bar charts)
+  std::vector<std::string> xticks;  // labels at x = 1, 2, ... (bar charts, categories)
+  std::vector<std::string> yticks;  // labels at y = 1, 2, ... (heat maps of categories)
   std::vector<Marker> markers;
   std::vector<double> vlines;  // grey vertical lines, e.g. the takeover time
   Heatmap heat;
+  std::vector<Text> texts;  // drawn last, e.g. the value in each cell of a heat map
   bool legend = false;
 };
 

@@ -89,6 +89,8 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     auto sweep = nlohmann::json::parse(read_text(dir + "/sweep.json"));
     table_html = markdown_table_to_html(read_text(dir + "/table.md"));
     attempt("Fig. 5", [&] { return std::vector<ReportFigure>{figure_success(sweep, out)}; });
+    if (sweep.contains("grid"))
+      attempt("grid", [&] { return std::vector<ReportFigure>{figure_grid(sweep, out)}; });
     const std::string first_seed = "seed" + std::to_string(sweep["first_seed"].get<long long>());
     const std::string tstudy = sweep["trajectories"]["study"].get<std::string>();
     if (!tstudy.empty()) {
@@ -134,12 +136,15 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
        << "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}img{max-width:100%;"
        << "border:1px solid #ddd}table{border-collapse:collapse}td,th{border:1px solid "
           "#bbb;padding:4px 8px}"
-       << "figure{margin:2em 0}</style></head><body>\n<h1>hebbsim report</h1>\n<p>"
+       << "figure{margin:2em "
+          "0}.beside{display:flex;gap:1em;align-items:flex-start}</style></"
+          "head><body>\n<h1>hebbsim report</h1>\n<p>"
        << html_escape(dir) << "</p>\n<h2>Results</h2>\n"
        << table_html << "\n";
   for (const ReportFigure& f : figures)
-    html << "<figure><img src=\"" << f.file << ".png\" alt=\"" << html_escape(f.caption)
-         << "\"><figcaption>" << html_escape(f.caption)
+    html << "<figure><div class=\"beside\"><img src=\"" << f.file << ".png\" alt=\""
+         << html_escape(f.caption) << "\">" << f.beside << "</div><figcaption>"
+         << html_escape(f.caption)
          << (f.has_svg ? " (<a href=\"" + f.file + ".svg\">SVG</a>)" : std::string())
          << "</figcaption></figure>\n";
   if (!notes.empty()) {

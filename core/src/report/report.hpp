@@ -11,6 +11,7 @@ struct ReportFigure {
   std::string file;  // path relative to the report directory, without extension
   std::string caption;
   bool has_svg = true;  // false for copied raster images (eye-view visualisations)
+  std::string beside{};  // HTML shown beside the figure (e.g. its numbers as a table)
 };
 
 // Writes DIR/report/*.png, *.svg and DIR/report/index.html; returns what it drew.

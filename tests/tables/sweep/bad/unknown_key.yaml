@@ -1,0 +1,4 @@
+sweep: x
+studies:
+  a:
+    experimnt: y.yaml
