@@ -25,3 +25,8 @@ add_subdirectory(plugins)
 add_test(NAME third_party_plugin
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/third_party_plugin.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(third_party_plugin PROPERTIES TIMEOUT 300)
+
+# scripts/slurm/ on a stand-in sbatch and srun: job arrays + gather, and srun over MPI ranks.
+add_test(NAME slurm_scripts
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(slurm_scripts PROPERTIES TIMEOUT 120)
