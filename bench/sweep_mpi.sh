@@ -33,8 +33,8 @@ print(json.dumps({
     "serial_wall_s": round(serial, 2),
     "mpi1_wall_s": round(one, 2),
     "mpi2_wall_s": round(two, 2),
-    "efficiency_1_rank": round(serial / one, 3),
-    "efficiency_2_ranks": round(serial / (2 * two), 3),
+    "efficiency_1_rank": round(serial / one, 3),   # against --jobs 1 without MPI
+    "efficiency_2_ranks": round(one / (2 * two), 3),  # T1 / (2 T2), both over MPI
     "overhead_ranks": o["slots"],
     "overhead_runs": o["runs_started"],
     "overhead_wall_s": round(o["wall_s"], 2),

@@ -79,6 +79,14 @@ Result kill_rank_one_mid_run(const std::string& mpirun_args, const std::string& 
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(log)};
 }
 
+// The slow sweep with --jobs 2 into OUT_ref: what a sweep that lost a rank must end up with.
+std::string slow_reference(const std::string& out) {
+  const std::string dir = out + "_ref";
+  fs::remove_all(dir);
+  EXPECT_EQ(run_hebbsim(sweep_args("slow.yaml", dir) + " --jobs 2").exit_code, 0);
+  return dir;
+}
+
 }  // namespace
 
 TEST(MpiSweep, ThreeRanksWriteTheBytesOfOneJob) {
@@ -95,11 +103,9 @@ TEST(MpiSweep, ThreeRanksWriteTheBytesOfOneJob) {
 }
 
 TEST(MpiSweep, AKilledRankLosesOnlyItsRunsAndARerunFinishes) {
-  const std::string ref = ::testing::TempDir() + "/mpi_ref",
-                    out = ::testing::TempDir() + "/mpi_kill";
-  fs::remove_all(ref), fs::remove_all(out);
   if (!have_mpi()) GTEST_SKIP() << "no MPI";
-  ASSERT_EQ(run_hebbsim(sweep_args("slow.yaml", ref) + " --jobs 2").exit_code, 0);
+  const std::string out = ::testing::TempDir() + "/mpi_kill", ref = slow_reference(out);
+  fs::remove_all(out);
 
   // Plain mpirun ends the job when a rank dies: rank 0 writes what finished and names the rest.
   Result killed = kill_rank_one_mid_run(
@@ -117,11 +123,9 @@ TEST(MpiSweep, AKilledRankLosesOnlyItsRunsAndARerunFinishes) {
 }
 
 TEST(MpiSweep, WithRecoveryTheLostRunIsQueuedAgainOnAnotherRank) {
-  const std::string ref = ::testing::TempDir() + "/mpi_ref2",
-                    out = ::testing::TempDir() + "/mpi_recover";
-  fs::remove_all(ref), fs::remove_all(out);
   if (!have_mpi()) GTEST_SKIP() << "no MPI";
-  ASSERT_EQ(run_hebbsim(sweep_args("slow.yaml", ref) + " --jobs 2").exit_code, 0);
+  const std::string out = ::testing::TempDir() + "/mpi_recover", ref = slow_reference(out);
+  fs::remove_all(out);
   Result r = kill_rank_one_mid_run("--mca orte_enable_recovery 1 -n 3 " + std::string(HEBBSIM_EXE) +
                                        " " + sweep_args("slow.yaml", out) +
                                        " --heartbeat 0.2 --rank-timeout 1.5",

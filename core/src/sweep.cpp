@@ -2,7 +2,6 @@
 #include "sweep.hpp"
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
@@ -32,34 +31,13 @@ void check_keys(const Node& map, const std::vector<std::string>& allowed, const 
   }
 }
 
-void emit_flow(YAML::Emitter& out, const Node& n) {
-  switch (n.type()) {
-    case Node::Type::Null:
-      out << YAML::Null;
-      break;
-    case Node::Type::Scalar:
-      out << n.text();
-      break;
-    case Node::Type::Sequence:
-      out << YAML::BeginSeq;
-      for (const Node& i : n.items()) emit_flow(out, i);
-      out << YAML::EndSeq;
-      break;
-    case Node::Type::Map:
-      out << YAML::BeginMap;
-      for (const auto& [k, v] : n.entries())
-        out << YAML::Key << k << YAML::Value, emit_flow(out, v);
-      out << YAML::EndMap;
-      break;
-  }
-}
-
-// A grid value as --set takes it: one line of YAML (a value may be a list, e.g. delays).
-std::string flow_yaml(const Node& n) {
-  YAML::Emitter out;
-  out << YAML::Flow;
-  emit_flow(out, n);
-  return out.c_str();
+// A grid value as --set takes it and the tables show it: one line of YAML.
+std::string one_line_yaml(const Node& value) {
+  std::string yaml = value.to_yaml();
+  while (!yaml.empty() && yaml.back() == '\n') yaml.pop_back();
+  if (yaml.find('\n') != std::string::npos)
+    throw ConfigError(value.where(), "a grid value must be a scalar or a list of scalars");
+  return yaml;
 }
 
 // A value in a directory name: letters, digits and ._- kept, separators as '_'.
@@ -93,7 +71,7 @@ void load_grid(const Node& grid, SweepSpec& spec, std::vector<std::vector<SetOri
     axis.name = path.substr(path.rfind('.') + 1);
     std::vector<SetOrigin> sets;
     for (const Node& v : values.items()) {
-      axis.values.push_back(flow_yaml(v));
+      axis.values.push_back(one_line_yaml(v));
       // A wrong path fails on the first value already: report it at the path.
       sets.push_back(
           {path + "=" + axis.values.back(), sets.empty() ? grid.key_where(path) : v.where()});

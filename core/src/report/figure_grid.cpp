@@ -85,9 +85,10 @@ ReportFigure figure_grid(const nlohmann::json& sweep, const std::string& out) {
     for (const std::string& c : conditions)
       f.panels.push_back(panel(c, rows, [&](size_t y, size_t x) { return counts[{c, y, x}]; }));
   } else {
-    f.panels.push_back(panel("success per condition", conditions, [&](size_t y, size_t x) {
-      return counts[{conditions[y], 0, x}];
-    }));
+    f.panels.push_back(panel("success over " + xaxis.at("name").get<std::string>(), conditions,
+                             [&](size_t y, size_t x) {
+                               return counts[{conditions[y], 0, x}];
+                             }));
   }
   f.columns = static_cast<int>(std::min<size_t>(f.panels.size(), 3));
   f.rows = static_cast<int>((f.panels.size() + 2) / 3);

@@ -51,7 +51,10 @@ struct Range {
 
 void draw_panel(plstream& pls, const Panel& p) {
   pls.adv(0);
-  pls.vsta();
+  if (p.yticks.empty())
+    pls.vsta();
+  else
+    pls.vpor(0.2, 0.95, 0.18, 0.85);  // room for category names on the left
   Range x, y;
   for (const Line& l : p.lines) {
     for (double v : l.x) x.add(v);
@@ -152,8 +155,9 @@ void draw_panel(plstream& pls, const Panel& p) {
   }
   if (!p.xticks.empty()) {
     pls.box("bc", 0, 0, p.yticks.empty() ? "bcnstgv" : "bc", 0, 0);
-    const bool stagger = std::any_of(p.xticks.begin(), p.xticks.end(),
-                                     [](const std::string& t) { return t.size() > 3; });
+    const bool stagger =
+        p.xticks.size() > 6 && std::any_of(p.xticks.begin(), p.xticks.end(),
+                                           [](const std::string& t) { return t.size() > 3; });
     for (size_t i = 0; i < p.xticks.size(); ++i) {
       const double disp = stagger && i % 2 ? 2.6 : 1.2;  // long labels on two rows, smaller
       pls.schr(0, stagger ? 0.75 : 1.0);
