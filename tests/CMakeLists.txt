@@ -26,3 +26,8 @@ add_subdirectory(plugins)
 add_test(NAME sdk_out_of_tree
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_out_of_tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 900)
+
+# scripts/slurm/ on a stand-in sbatch and srun: job arrays + gather, and srun over MPI ranks.
+add_test(NAME slurm_scripts
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(slurm_scripts PROPERTIES TIMEOUT 120)

@@ -91,11 +91,4 @@ void Bus::commit() {
   s.pending_values.clear();
 }
 
-void Bus::clear() {
-  if (ports_) throw std::logic_error(ports_->client + " may not clear the bus");
-  store_->current.clear();
-  store_->pending.clear();
-  store_->pending_values.clear();
-}
-
 }  // namespace hebbsim

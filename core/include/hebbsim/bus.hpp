@@ -59,7 +59,6 @@ class HEBBSIM_API Bus {
   // Make everything published since the last commit visible (end of a phase). Only an
   // unrestricted bus commits: the host decides when a phase ends.
   void commit();
-  void clear();
 
  private:
   struct Store;
