@@ -6,10 +6,8 @@ namespace hebbsim::networks {
 
 class Hebbian : public AssociativeNetwork {
  public:
-  Hebbian() : AssociativeNetwork(Rule::Hebbian) {}
-  static std::vector<ParamSpec> parameters() {
-    return AssociativeNetwork::parameters(Rule::Hebbian);
-  }
+  Hebbian() : AssociativeNetwork("hebbian") {}
+  static std::vector<ParamSpec> parameters() { return AssociativeNetwork::parameters("hebbian"); }
 };
 
 }  // namespace hebbsim::networks

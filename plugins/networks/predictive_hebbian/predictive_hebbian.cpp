@@ -5,9 +5,9 @@ namespace hebbsim::networks {
 
 class PredictiveHebbian : public AssociativeNetwork {
  public:
-  PredictiveHebbian() : AssociativeNetwork(Rule::PredictiveHebbian) {}
+  PredictiveHebbian() : AssociativeNetwork("predictive_hebbian") {}
   static std::vector<ParamSpec> parameters() {
-    return AssociativeNetwork::parameters(Rule::PredictiveHebbian);
+    return AssociativeNetwork::parameters("predictive_hebbian");
   }
 };
 
