@@ -1,3 +1,4 @@
+// The kernels of Eq. 2 and 3, built per instruction set: see kernels.hpp.
 #include "kernels.hpp"
 
 namespace hebbsim::networks {

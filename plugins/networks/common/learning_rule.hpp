@@ -11,9 +11,9 @@
 // Why this shape: the sparse kernel touches only the rows of active afferent neurons, and
 // applies each step's update row by row, deferred and fused into the next prediction's pass
 // over the same rows; rows nobody touched are never read. So the interface cannot express
-// rules that depend on w itself (Oja's dw = eta*y*(u - y*w), weight decay: every row changes
-// every step), per-synapse state (eligibility traces) or an error term that differs per
-// afferent row; those need their own kernel, not a new class here.
+// rules that depend on w itself (Oja's dw_ij = eta*y_i*(u_j - y_i*w_ij), weight decay: they
+// change inactive rows too and read w in the update), per-synapse state (eligibility traces)
+// or an error term that differs per afferent row; those need their own kernel.
 #pragma once
 
 #include <memory>

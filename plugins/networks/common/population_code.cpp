@@ -1,3 +1,4 @@
+// Eq. 1, dense and sparse, by the ratio recurrence: see population_code.hpp.
 #include "population_code.hpp"
 
 #include <algorithm>
