@@ -1,0 +1,187 @@
+// The Context the scheduler gives each plugin instance: its declarations (the wiring), a
+// bus handle limited to them, the world as its kind and hook may see it, the protocol's
+// attempt and verdict. And Live, one instance with its hooks called under one error rule.
+#pragma once
+
+#include <filesystem>
+#include <hebbsim/plugin.hpp>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/video.hpp"
+#include "runner.hpp"
+
+namespace hebbsim {
+
+// Which hook a plugin is in: what it may change depends on it.
+enum class Stage { Configure, Start, BeginAttempt, Step, EndAttempt, EndPhase, Finish };
+inline const char* to_string(Stage s) {
+  switch (s) {
+    case Stage::Configure:
+      return "configure";
+    case Stage::Start:
+      return "start";
+    case Stage::BeginAttempt:
+      return "begin_attempt";
+    case Stage::Step:
+      return "step";
+    case Stage::EndAttempt:
+      return "end_attempt";
+    case Stage::EndPhase:
+      return "end_phase";
+    case Stage::Finish:
+      return "finish";
+  }
+  return "?";
+}
+
+// What every plugin context of one run shares.
+struct RunState {
+  Bus bus;  // unrestricted: the host's
+  SimWorld* world = nullptr;
+  AttemptInfo attempt;
+  bool ended = false;
+  bool success = false;
+  std::string reason;
+  std::vector<std::pair<std::string, std::string>> annotations;
+  std::string out_dir;
+  bool quiet = false;
+};
+
+class PluginContext : public Context {
+ public:
+  PluginContext(RunState& run, const PluginInstance& instance, std::uint64_t seed,
+                PluginWiring& wiring)
+      : run_(run),
+        instance_(instance),
+        rng_(seed),
+        wiring_(wiring),
+        ports_{label(), {}, {}},
+        bus_(run.bus.client(&ports_)) {}
+
+  std::string label() const {
+    return "plugin instance '" + instance_.name + "' (" + instance_.type.name + ")";
+  }
+  Stage stage = Stage::Configure;
+
+  const std::string& instance() const override { return instance_.name; }
+  double rate_hz() const override { return instance_.rate_hz; }
+  const AttemptInfo& attempt() const override { return run_.attempt; }
+  std::mt19937_64& rng() override { return rng_; }
+  const std::string& output_dir() const override { return run_.out_dir; }
+  void log(const std::string& message) override {
+    if (!run_.quiet) std::cerr << "  " << instance_.name << ": " << message << "\n";
+  }
+
+  void publishes(const std::string& signal, const Location& where,
+                 const std::vector<Channel>& channels) override {
+    declaring("publishes");
+    wiring_.publishes.push_back({signal, located(where), Need::Required, channels});
+    ports_.publishes.insert(signal);
+  }
+  void reads(const std::string& signal, const Location& where, Need need) override {
+    declaring("reads");
+    wiring_.reads.push_back({signal, located(where), need, {}});
+    ports_.reads.insert(signal);
+  }
+  void shares(const std::string& signal, const std::string& shared) override {
+    declaring("shares");
+    if (instance_.type.kind != Kind::Task)
+      throw std::logic_error(label() + " shares '" + signal + "': only tasks share signals");
+    if (!ports_.publishes.count(signal))
+      throw std::logic_error(label() + " shares '" + signal + "', which it does not publish");
+    wiring_.shares.emplace_back(signal, shared);
+  }
+  Bus& bus() override { return bus_; }
+
+  bool has_world() const override { return run_.world != nullptr; }
+  const World& world() const override {
+    if (!run_.world)
+      throw std::runtime_error(instance_.name + " needs a world, but the experiment has no scene");
+    if (stage == Stage::Configure || stage == Stage::Start) wiring_.uses_world = true;
+    return *run_.world;
+  }
+  World& edit_world() override {
+    const Kind kind = instance_.type.kind;
+    const bool allowed = stage == Stage::Configure ||
+                         (stage == Stage::BeginAttempt && kind == Kind::Task) ||
+                         (stage == Stage::Step && kind == Kind::Actuator);
+    if (!allowed)
+      throw std::logic_error(label() + " may not change the world in " + to_string(stage) +
+                             "(): objects are added in configure(), placed by tasks in "
+                             "begin_attempt(), and joints commanded by actuators in step()");
+    static_cast<const PluginContext*>(this)->world();
+    return *run_.world;
+  }
+
+  void end_attempt(bool success, const std::string& reason) override {
+    const Kind kind = instance_.type.kind;
+    if (kind != Kind::Task && kind != Kind::Arbiter)
+      throw std::logic_error(label() + " may not end an attempt: only tasks and arbiters do");
+    if (run_.ended) return;  // the first verdict stands
+    run_.ended = true;
+    run_.success = success;
+    run_.reason = reason;
+  }
+  void annotate(const std::string& column, const std::string& value) override {
+    for (auto& [c, v] : run_.annotations)
+      if (c == column) {
+        v = value;
+        return;
+      }
+    run_.annotations.emplace_back(column, value);
+  }
+  void save_image(const std::string& file, const Image& image, const Overlay& overlay,
+                  int scale) override {
+    if (file.empty() || file.find('/') != std::string::npos || file[0] == '.')
+      throw std::invalid_argument(label() + ": save_image takes a plain file name, not '" + file +
+                                  "'");
+    write_image((std::filesystem::path(run_.out_dir) / file).string(),
+                draw_overlay_boxes(image, overlay, "", scale));
+  }
+
+ private:
+  void declaring(const char* what) const {
+    if (stage != Stage::Configure)
+      throw std::logic_error(label() + " " + what + " a signal in " + to_string(stage) +
+                             "(): signals are declared in configure()");
+  }
+  Location located(const Location& where) const {
+    return where.file.empty() ? instance_.where : where;
+  }
+
+  RunState& run_;
+  const PluginInstance& instance_;
+  std::mt19937_64 rng_;
+  PluginWiring& wiring_;
+  BusPorts ports_;
+  Bus bus_;
+};
+
+struct Live {
+  const PluginInstance* spec;
+  std::shared_ptr<Plugin> plugin;
+  std::unique_ptr<PluginContext> ctx;
+  Kind kind() const { return spec->type.kind; }
+
+  // Calls a hook: errors name the plugin and the hook (configuration errors pass as they are).
+  template <class F>
+  void call(Stage stage, F&& hook) {
+    ctx->stage = stage;
+    try {
+      hook();
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(ctx->label() + " in " + to_string(stage) + "(): " + e.what());
+    } catch (...) {
+      throw std::runtime_error(ctx->label() + " threw a non-standard exception in " +
+                               to_string(stage) + "()");
+    }
+  }
+};
+
+}  // namespace hebbsim
