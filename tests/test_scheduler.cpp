@@ -83,6 +83,10 @@ TEST(Scheduler, PluginStreamsDependOnSeedAndName) {
   EXPECT_EQ(plugin_seed(1, "task"), plugin_seed(1, "task"));
   EXPECT_NE(plugin_seed(1, "task"), plugin_seed(2, "task"));
   EXPECT_NE(plugin_seed(1, "task"), plugin_seed(1, "teacher"));
+  // Each attempt its own stream, none the run's first.
+  EXPECT_NE(plugin_seed(1, "task", 0), plugin_seed(1, "task"));
+  EXPECT_NE(plugin_seed(1, "task", 0), plugin_seed(1, "task", 1));
+  EXPECT_EQ(plugin_seed(1, "task", 3), plugin_seed(1, "task", 3));
 }
 
 TEST(Bus, PublishedValuesAppearOnlyAfterCommit) {

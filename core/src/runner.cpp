@@ -22,14 +22,22 @@ namespace fs = std::filesystem;
 
 namespace hebbsim {
 
-std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the name
-  for (unsigned char c : instance) h = (h ^ c) * 1099511628211ull;
-  std::uint64_t z = master ^ h;  // then one SplitMix64 round
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t z) {
   z += 0x9e3779b97f4a7c15ull;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
+}
+
+}  // namespace
+
+std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance, int attempt) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the name
+  for (unsigned char c : instance) h = (h ^ c) * 1099511628211ull;
+  const std::uint64_t stream = splitmix64(master ^ h);
+  return attempt < 0 ? stream : splitmix64(stream ^ splitmix64(static_cast<std::uint64_t>(attempt)));
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
@@ -390,6 +398,7 @@ void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int i
   st.reason.clear();
   st.annotations.clear();
   if (world) world->reset();
+  for (Live& l : live) l.ctx->rng().seed(plugin_seed(spec.seed, l.spec->name, number));
   for (int k = 0; k < kKinds; ++k) {
     for (Live& l : live)
       if (static_cast<int>(l.kind()) == k)

@@ -99,8 +99,11 @@ inline RunResult run_experiment(const ExperimentSpec& spec, const RunOptions& op
   return Session(spec, options).run();
 }
 
-// The seed of one plugin's stream: the master seed mixed with the instance name.
-std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance);
+// The seed of one plugin's stream: the master seed mixed with the instance name and the
+// attempt number over the run (-1: before the first attempt, configure and start). Every
+// attempt restarts each plugin's stream, so what an attempt draws does not depend on how much
+// earlier attempts drew (a replayed training phase leaves the test phase as it was).
+std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance, int attempt = -1);
 
 // Write a file so that it is either complete or absent (write to a temporary, rename).
 void write_file_atomically(const std::string& path, const std::string& text);

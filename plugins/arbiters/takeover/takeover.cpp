@@ -107,8 +107,10 @@ class Takeover : public Plugin {
     ctx.bus().publish(signals::kStopped, {{kStoppedChannel}, {0.0}});
   }
 
+  // Every attempt starts with the arm still: nothing of the last attempt's command survives.
   void begin_attempt(Context& ctx) override {
     control_ = Control{};
+    ctx.bus().set(output_, std::vector<double>(ctx.bus().get(output_).values.size(), 0.0));
     publish_control(ctx);
   }
 
