@@ -37,7 +37,8 @@ std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance, int
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the name
   for (unsigned char c : instance) h = (h ^ c) * 1099511628211ull;
   const std::uint64_t stream = splitmix64(master ^ h);
-  return attempt < 0 ? stream : splitmix64(stream ^ splitmix64(static_cast<std::uint64_t>(attempt)));
+  return attempt < 0 ? stream
+                     : splitmix64(stream ^ splitmix64(static_cast<std::uint64_t>(attempt)));
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
@@ -78,6 +79,11 @@ struct Session::Impl {
   void check_published() const;
   void publish_shared(bool declare);
   void begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number);
+  struct Outcome;
+  Outcome simulate(const PhaseSpec& phase, TrajectoryLog* trajectories);
+  Outcome replay(const ReplayDemo& demo);
+  bool stop_requested() const { return options.stop && options.stop->load(); }
+  static constexpr const char* kEndedByUser = "ended by the user";
   void commit_kind(int kind) {
     st.bus.commit();
     if (kind == static_cast<int>(Kind::Task) && !shared.empty()) publish_shared(false);
@@ -248,107 +254,169 @@ SimWorld* Session::world() { return impl_->world.get(); }
 const Bus& Session::bus() const { return impl_->st.bus; }
 const std::vector<PluginWiring>& Session::wiring() const { return impl_->wiring; }
 
+// How an attempt went, beyond its verdict (in RunState).
+struct Session::Impl::Outcome {
+  double duration_s = 0, robot_from_s = -1, stopped_at_s = -1;
+};
+
+// One attempt tick by tick (the attempt has begun): until a verdict, the time limit, a
+// physics failure or the user's stop.
+Session::Impl::Outcome Session::Impl::simulate(const PhaseSpec& phase,
+                                               TrajectoryLog* trajectories) {
+  const double dt = 1.0 / spec.physics_hz;
+  const long long control_period = std::llround(spec.physics_hz / spec.control_hz);
+  const long long record_period = std::llround(spec.physics_hz / spec.record_hz);
+  const auto& observers = options.observers;
+  long long tick = 0, world_tick = 0;
+  Outcome out;
+  auto flush = [&] {
+    if (!world || world_tick == tick) return;
+    world->step(static_cast<double>(tick - world_tick) * dt);
+    world_tick = tick;
+    std::string bad = world->health();
+    if (!bad.empty() && !st.ended) {
+      st.ended = true;
+      st.success = false;
+      st.reason = "physics: " + bad;
+    }
+  };
+  // Step every plugin of `kind` due at `at`; true when one ran.
+  auto run_kind = [&](Kind kind, long long at) {
+    bool any = false;
+    for (Live& l : live) {
+      if (l.kind() != kind || at % l.spec->period_ticks != 0) continue;
+      if (kind == Kind::Task && !st.attempt.task_active(l.spec->name)) continue;
+      if (!any) flush();
+      any = true;
+      l.call(Stage::Step, [&] { l.plugin->step(*l.ctx); });
+    }
+    if (any) commit_kind(static_cast<int>(kind));
+    return any;
+  };
+  const long long limit_ticks = std::llround(phase.time_limit_s * spec.physics_hz);
+  while (!st.ended) {
+    st.attempt.time_s = static_cast<double>(tick) * dt;
+    run_kind(Kind::Actuator, tick);
+    ++tick;  // physics: advanced lazily by flush()
+    st.attempt.time_s = static_cast<double>(tick) * dt;
+    run_kind(Kind::Sensor, tick);
+    run_kind(Kind::Task, tick);
+    run_kind(Kind::Teacher, tick);
+    const bool control_tick = tick % control_period == 0;
+    if (!observers.empty() && control_tick) {
+      const Overlay none;
+      TickView view{st.attempt, st.bus, world.get(), none};
+      for (RunObserver* o : observers) o->on_network_inputs(view);
+    }
+    run_kind(Kind::Network, tick);
+    if (run_kind(Kind::Arbiter, tick)) {
+      // The control state as the arbiter left it, for attempts.csv.
+      if (out.robot_from_s < 0 && control(signals::kActor)) out.robot_from_s = st.attempt.time_s;
+      if (out.stopped_at_s < 0 && control(signals::kStopped)) out.stopped_at_s = st.attempt.time_s;
+    }
+    if (!observers.empty() && control_tick) {
+      flush();
+      const Overlay now = overlay();
+      TickView view{st.attempt, st.bus, world.get(), now};
+      for (RunObserver* o : observers) o->on_control_tick(view);
+    }
+    if (trajectories && tick % record_period == 0) {
+      flush();
+      trajectories->write(st.attempt, control(signals::kActor), *world);
+    }
+    if (!st.ended && tick >= limit_ticks) {
+      st.ended = true;
+      st.reason = "time limit";
+    }
+    if (!st.ended && stop_requested()) {
+      st.ended = true;
+      st.reason = kEndedByUser;
+    }
+  }
+  flush();
+  out.duration_s = st.attempt.time_s;
+  return out;
+}
+
+// One attempt from a recorded demonstration (the attempt has begun: every plugin's
+// begin_attempt ran, so their streams and choices stay those of the recorded run): the
+// networks step on the inputs they read then, nothing else does.
+Session::Impl::Outcome Session::Impl::replay(const ReplayDemo& demo) {
+  for (size_t i = 0; i < demo.times.size(); ++i) {
+    st.attempt.time_s = demo.times[i];
+    for (const auto& [name, rows] : demo.signals)
+      if (const Signal* s = st.bus.find(name); s && s->values.size() == rows[i].size())
+        st.bus.set(name, rows[i]);
+    st.bus.commit();
+    const long long tick = std::llround(demo.times[i] * spec.physics_hz);
+    for (Live& l : live)
+      if (l.kind() == Kind::Network && tick % l.spec->period_ticks == 0)
+        l.call(Stage::Step, [&] { l.plugin->step(*l.ctx); });
+    st.bus.commit();
+  }
+  st.ended = true;
+  st.success = demo.success;
+  st.reason = "replayed: " + demo.reason;
+  return {demo.times.empty() ? 0.0 : demo.times.back(), demo.robot_from_s, demo.stopped_at_s};
+}
+
 RunResult Session::run() {
   Impl& im = *impl_;
   const ExperimentSpec& spec = im.spec;
   const RunOptions& options = im.options;
   RunState& st = im.st;
-  auto& world = im.world;
   auto& live = im.live;
-  const double dt = 1.0 / spec.physics_hz;
-  const long long control_period = std::llround(spec.physics_hz / spec.control_hz);
-  const long long record_period = std::llround(spec.physics_hz / spec.record_hz);
 
   AttemptLog attempts(options.out_dir + "/attempts.csv");
   std::unique_ptr<TrajectoryLog> trajectories;
-  if (world)
-    trajectories = std::make_unique<TrajectoryLog>(options.out_dir + "/trajectories.csv", *world);
+  if (im.world)
+    trajectories =
+        std::make_unique<TrajectoryLog>(options.out_dir + "/trajectories.csv", *im.world);
 
   RunResult result;
   int number = 0;
-  for (size_t pi = 0; pi < spec.phases.size(); ++pi) {
+  for (size_t pi = 0; pi < spec.phases.size() && !im.stop_requested(); ++pi) {
     const PhaseSpec& phase = spec.phases[pi];
+    const std::vector<ReplayDemo>* demos =
+        phase.learn && options.replay ? options.replay->demos(phase.name) : nullptr;
+    if (demos && static_cast<int>(demos->size()) != phase.attempts)
+      throw ConfigError(phase.where,
+                        fmt::format("the demonstrations hold {} attempts of phase "
+                                    "'{}', the phase has {} (set phases.{}.attempts)",
+                                    demos->size(), phase.name, phase.attempts, phase.name));
     PhaseResult pr{phase.name, 0, 0};
     for (int i = 0; i < phase.attempts; ++i) {
+      if (demos && (*demos)[i].number != number)
+        throw ConfigError(phase.where, fmt::format("demonstration {} of phase '{}' was attempt {} "
+                                                   "of its run, here it is attempt {}",
+                                                   i, phase.name, (*demos)[i].number, number));
       im.begin_attempt(phase, static_cast<int>(pi), i, number++);
-
-      long long tick = 0, world_tick = 0;
-      double robot_from = -1, stopped_at = -1;
-      auto flush = [&] {
-        if (!world || world_tick == tick) return;
-        world->step(static_cast<double>(tick - world_tick) * dt);
-        world_tick = tick;
-        std::string bad = world->health();
-        if (!bad.empty() && !st.ended) {
-          st.ended = true;
-          st.success = false;
-          st.reason = "physics: " + bad;
-        }
-      };
-      // Step every plugin of `kind` due at `at`; true when one ran.
-      auto run_kind = [&](Kind kind, long long at) {
-        bool any = false;
-        for (Live& l : live) {
-          if (l.kind() != kind || at % l.spec->period_ticks != 0) continue;
-          if (kind == Kind::Task && !st.attempt.task_active(l.spec->name)) continue;
-          if (!any) flush();
-          any = true;
-          l.call(Stage::Step, [&] { l.plugin->step(*l.ctx); });
-        }
-        if (any) im.commit_kind(static_cast<int>(kind));
-        return any;
-      };
-      const long long limit_ticks = std::llround(phase.time_limit_s * spec.physics_hz);
-      while (!st.ended) {
-        st.attempt.time_s = static_cast<double>(tick) * dt;
-        run_kind(Kind::Actuator, tick);
-        ++tick;  // physics: advanced lazily by flush()
-        st.attempt.time_s = static_cast<double>(tick) * dt;
-        run_kind(Kind::Sensor, tick);
-        run_kind(Kind::Task, tick);
-        run_kind(Kind::Teacher, tick);
-        run_kind(Kind::Network, tick);
-        if (run_kind(Kind::Arbiter, tick)) {
-          // The control state as the arbiter left it, for attempts.csv.
-          if (robot_from < 0 && im.control(signals::kActor)) robot_from = st.attempt.time_s;
-          if (stopped_at < 0 && im.control(signals::kStopped)) stopped_at = st.attempt.time_s;
-        }
-        if (!options.observers.empty() && tick % control_period == 0) {
-          flush();
-          const Overlay overlay = im.overlay();
-          TickView view{st.attempt, st.bus, world.get(), overlay};
-          for (RunObserver* o : options.observers) o->on_control_tick(view);
-        }
-        if (trajectories && tick % record_period == 0) {
-          flush();
-          trajectories->write(st.attempt, im.control(signals::kActor), *world);
-        }
-        if (!st.ended && tick >= limit_ticks) {
-          st.ended = true;
-          st.reason = "time limit";
-        }
-      }
-      flush();
-      const double duration = st.attempt.time_s;
+      const Impl::Outcome out =
+          demos ? im.replay((*demos)[i]) : im.simulate(phase, trajectories.get());
+      const bool cut_short = st.reason == Impl::kEndedByUser;
       for (Live& l : live)
         if (l.kind() != Kind::Task || st.attempt.task_active(l.spec->name))
           l.call(Stage::EndAttempt, [&] { l.plugin->end_attempt(st.success, *l.ctx); });
       st.bus.commit();
-      attempts.write(st.attempt, st.success, st.reason, duration, robot_from, stopped_at,
-                     st.annotations);
+      if (cut_short) {  // not an outcome: neither counted nor logged (a network dropped it)
+        result.stopped_early = fmt::format("ended by the user in attempt {}", st.attempt.number);
+        break;
+      }
+      attempts.write(st.attempt, st.success, st.reason, out.duration_s, out.robot_from_s,
+                     out.stopped_at_s, st.annotations);
       if (trajectories) trajectories->flush();
       if (!options.observers.empty()) {
         const Overlay overlay = im.overlay();
-        AttemptResult ar{st.attempt, st.success, st.reason, duration, overlay};
-        for (RunObserver* o : options.observers) o->on_attempt_end(ar, world.get());
+        AttemptResult ar{st.attempt, st.success, st.reason, out.duration_s, overlay};
+        for (RunObserver* o : options.observers) o->on_attempt_end(ar, im.world.get());
       }
-      result.simulated_s += duration;
+      result.simulated_s += demos ? 0.0 : out.duration_s;
       ++pr.attempts;
       pr.successes += st.success ? 1 : 0;
       if (options.progress)
         std::cerr << fmt::format("[{} {}/{}] {} ({}, {:.1f} s)  {}/{} so far\n", phase.name, i + 1,
                                  phase.attempts, st.success ? "success" : "failure", st.reason,
-                                 duration, pr.successes, pr.attempts);
+                                 out.duration_s, pr.successes, pr.attempts);
     }
     for (Live& l : live) l.call(Stage::EndPhase, [&] { l.plugin->end_phase(*l.ctx); });
     result.phases.push_back(pr);
@@ -369,6 +437,7 @@ RunResult Session::run() {
          {"wilson95", {lo, hi}}});
   }
   summary["simulated_s"] = result.simulated_s;
+  if (!result.stopped_early.empty()) summary["stopped_early"] = result.stopped_early;
   result.wall_s = seconds_now() - im.start_wall;
   // Wall-clock figures vary run to run: they go to timing.json, so that every other output
   // of a run is byte-identical for the same seed.

@@ -8,6 +8,7 @@
 // (control.actor, control.stopped), what a task shares (task.*) is the active task's.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <hebbsim/overlay.hpp>
 #include <string>
@@ -43,20 +44,47 @@ struct AttemptResult {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
+  // At every control tick, before the networks step: the bus as they read it (what a
+  // demonstration dataset records; the view's overlay is empty).
+  virtual void on_network_inputs(const TickView&) {}
+  // At every control tick, after arbitration.
   virtual void on_control_tick(const TickView&) {}
   virtual void on_attempt_end(const AttemptResult&, SimWorld*) {}
+};
+
+// One recorded attempt (hebbsim replay): the bus as the networks read it, sample by sample.
+struct ReplayDemo {
+  int number = 0;  // the attempt number over the recorded run
+  bool success = false;
+  std::string reason;
+  double robot_from_s = -1, stopped_at_s = -1;
+  std::vector<double> times;  // seconds into the attempt, one per sample
+  std::vector<std::pair<std::string, std::vector<std::vector<double>>>>
+      signals;  // samples x channels
+};
+
+// Demonstrations to learn from: a learning phase with demos here is replayed, not simulated.
+class ReplaySource {
+ public:
+  virtual ~ReplaySource() = default;
+  virtual const std::vector<ReplayDemo>* demos(const std::string& phase) const = 0;
 };
 
 struct RunOptions {
   std::string out_dir;
   bool progress = true;  // one line per attempt on stderr
   std::vector<RunObserver*> observers;
+  const ReplaySource* replay = nullptr;
+  // Set by another thread or an observer: the current attempt ends (not counted) and the
+  // run finishes, writing its outputs.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunResult {
   std::vector<PhaseResult> phases;
   double simulated_s = 0;
   double wall_s = 0;
+  std::string stopped_early;  // why the run ended before its phases did, if it did
 };
 
 // How the plugins of an experiment are wired, as they declared it in configure().

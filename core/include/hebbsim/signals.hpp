@@ -17,6 +17,9 @@ inline constexpr const char* kActor = "control.actor";      // 0 the teacher act
 inline constexpr const char* kStopped = "control.stopped";  // 1 once the robot was told to stop
 inline constexpr double kTeacher = 0, kRobot = 1;
 
+// A person's input device (hebbsim/device.hpp), published by the device plugin.
+inline constexpr const char* kDevice = "device";
+
 // Shared task signals: every task publishes its own (e.g. pushing.goal) and declares it
 // shared (Context::shares); the protocol publishes the active task's under this name.
 inline constexpr const char* kHypotheses = "task.hypotheses";  // 0/1 per target

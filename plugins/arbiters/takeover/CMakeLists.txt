@@ -1,1 +1,1 @@
-hebbsim_add_plugin(takeover SOURCES takeover.cpp)
+hebbsim_add_plugin(takeover SOURCES takeover.cpp rules.cpp)

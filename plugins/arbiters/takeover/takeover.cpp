@@ -1,64 +1,18 @@
-// The arbiter of the paper's protocol: who moves the arm. The teacher acts until the
-// phase's takeover time; then the robot (the network's command) until it signals stop or
-// has no command, after which the arm holds still; a robot stopped for stop_grace_s
-// without the task deciding ends the attempt as a failure. It publishes what the actuators
-// execute (arm.command) and the control state (control.actor, control.stopped).
-//
-// The rules run in order each control tick, each changing the control state; more rules
-// (handing control back, a person's button) slot into the same list.
-#include <cmath>
+// The arbiter: who moves the arm. It publishes what the actuators execute (arm.command —
+// the teacher's command, the robot's, or stillness) and the control state (control.actor,
+// control.stopped), from a list of rules applied in order at every control tick (rules.hpp).
+// The default list is the paper's protocol: the teacher acts until the phase's takeover
+// time, then the robot until it signals stop; a robot stopped for stop_grace_s without the
+// task deciding ends the attempt as a failure.
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/signals.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "rules.hpp"
+
 namespace hebbsim::arbiters {
-
-// Who acts now, and since when.
-struct Control {
-  bool robot = false;
-  bool stopped = false;
-  double robot_from_s = -1, stopped_at_s = -1;
-};
-
-// One rule of the arbiter: it looks at the attempt and the bus, and changes the control.
-class Rule {
- public:
-  virtual ~Rule() = default;
-  virtual void apply(Context& ctx, Control& control) = 0;
-};
-
-// The robot acts from the phase's takeover time on (AttemptInfo::takeover_s).
-class TakeoverRule : public Rule {
- public:
-  void apply(Context& ctx, Control& control) override {
-    const AttemptInfo& a = ctx.attempt();
-    if (!control.robot && a.takeover_s >= 0 && a.time_s + 1e-12 >= a.takeover_s) {
-      control.robot = true;
-      control.robot_from_s = a.time_s;
-    }
-  }
-};
-
-// An acting robot is stopped when its stop signal is above 0.5, or it has no command.
-class StopRule : public Rule {
- public:
-  StopRule(std::string robot, std::string stop)
-      : robot_(std::move(robot)), stop_(std::move(stop)) {}
-  void apply(Context& ctx, Control& control) override {
-    if (!control.robot || control.stopped) return;
-    const Signal* command = robot_.empty() ? nullptr : ctx.bus().find(robot_);
-    const Signal* stop = stop_.empty() ? nullptr : ctx.bus().find(stop_);
-    if (!command || (stop && !stop->values.empty() && stop->values[0] > 0.5)) {
-      control.stopped = true;
-      control.stopped_at_s = ctx.attempt().time_s;
-    }
-  }
-
- private:
-  std::string robot_, stop_;
-};
 
 class Takeover : public Plugin {
  public:
@@ -73,13 +27,20 @@ class Takeover : public Plugin {
         {"output", ParamType::String, signals::kArmCommand, "what the actuators execute"},
         {"stop_grace_s", ParamType::Double, "5",
          "a robot stopped this long without the task deciding fails the attempt (s)"},
+        {"rules", ParamType::Any, "[takeover, stop]",
+         "who acts when, applied in this order every control tick: takeover (the robot from "
+         "the phase's takeover_s), stop (an acting robot stops on its stop signal), "
+         "share_control (a device button hands control to the robot and back: "
+         "{rule: share_control, signal: device}), take_back (in learning phases the robot acts "
+         "from takeover_s and the teacher takes control back when it stops or drifts: "
+         "{rule: take_back, takeover_s: 4, drift_deg_s: 5, drift_s: 0.5})"},
     };
   }
 
   void configure(const Params& params, Context& ctx) override {
-    teacher_ = params.get_string("teacher");
-    robot_ = params.get_string("robot");
-    stop_ = params.get_string("stop");
+    signals_.teacher = params.get_string("teacher");
+    signals_.robot = params.get_string("robot");
+    signals_.stop = params.get_string("stop");
     output_ = params.get_string("output");
     grace_s_ = params.get_double("stop_grace_s");
     if (!(grace_s_ >= 0)) params.fail("stop_grace_s", "must be >= 0");
@@ -88,18 +49,17 @@ class Takeover : public Plugin {
     ctx.publishes(output_, params.where("output"));
     ctx.publishes(signals::kActor, {}, {kActorChannel});
     ctx.publishes(signals::kStopped, {}, {kStoppedChannel});
-    rules_.push_back(std::make_unique<TakeoverRule>());
-    rules_.push_back(std::make_unique<StopRule>(robot_, stop_));
+    rules_ = make_rules(params.node("rules"), signals_, ctx);
   }
 
   void start(Context& ctx) override {
     // The command's layout is the teacher's (or the robot's, which has the same).
-    const std::string& source = !teacher_.empty() ? teacher_ : robot_;
+    const std::string& source = !signals_.teacher.empty() ? signals_.teacher : signals_.robot;
     Signal command;
     if (!source.empty()) command.channels = ctx.bus().get(source).channels;
-    if (!teacher_.empty() && !robot_.empty() &&
-        ctx.bus().get(robot_).channels.size() != command.channels.size())
-      throw std::runtime_error("arbiter: '" + robot_ + "' and '" + teacher_ +
+    if (!signals_.teacher.empty() && !signals_.robot.empty() &&
+        ctx.bus().get(signals_.robot).channels.size() != command.channels.size())
+      throw std::runtime_error("arbiter: '" + signals_.robot + "' and '" + signals_.teacher +
                                "' have different numbers of channels");
     command.values.assign(command.channels.size(), 0.0);
     ctx.bus().publish(output_, command);
@@ -110,26 +70,27 @@ class Takeover : public Plugin {
   // Every attempt starts with the arm still: nothing of the last attempt's command survives.
   void begin_attempt(Context& ctx) override {
     control_ = Control{};
+    for (const auto& rule : rules_) rule->begin(ctx);
     ctx.bus().set(output_, std::vector<double>(ctx.bus().get(output_).values.size(), 0.0));
     publish_control(ctx);
   }
 
   void step(Context& ctx) override {
     for (const auto& rule : rules_) rule->apply(ctx, control_);
-    std::vector<double> command;
     const Signal* source = nullptr;
     if (!control_.robot)
-      source = teacher_.empty() ? nullptr : ctx.bus().find(teacher_);
+      source = signals_.teacher.empty() ? nullptr : ctx.bus().find(signals_.teacher);
     else if (!control_.stopped)
-      source = ctx.bus().find(robot_);
-    if (source)
-      command = source->values;
-    else
-      command.assign(ctx.bus().get(output_).values.size(), 0.0);
-    ctx.bus().set(output_, command);
+      source = ctx.bus().find(signals_.robot);
+    ctx.bus().set(output_, source ? source->values
+                                  : std::vector<double>(ctx.bus().get(output_).values.size(), 0.0));
     publish_control(ctx);
     if (control_.stopped && ctx.attempt().time_s - control_.stopped_at_s > grace_s_)
       ctx.end_attempt(false, "robot stopped; the task did not succeed");
+  }
+
+  void end_attempt(bool, Context& ctx) override {
+    for (const auto& rule : rules_) rule->end(ctx, control_);
   }
 
   void draw_overlay(Overlay& overlay) const override {
@@ -149,7 +110,8 @@ class Takeover : public Plugin {
   inline static const Channel kActorChannel{"actor", 0, 1, 0, ""};      // 0 teacher, 1 robot
   inline static const Channel kStoppedChannel{"stopped", 0, 1, 0, ""};  // 1 once stopped
 
-  std::string teacher_, robot_, stop_, output_;
+  Sources signals_;
+  std::string output_;
   double grace_s_ = 5;
   std::vector<std::unique_ptr<Rule>> rules_;
   Control control_;
@@ -158,5 +120,5 @@ class Takeover : public Plugin {
 }  // namespace hebbsim::arbiters
 
 HEBBSIM_PLUGIN(hebbsim::arbiters::Takeover, Arbiter, "takeover",
-               "the paper's protocol: the teacher acts until takeover, then the robot until it "
-               "stops; publishes arm.command and the control state");
+               "who moves the arm: the teacher until takeover, then the robot until it stops, "
+               "with rules for shared control; publishes arm.command and the control state");

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <hebbsim/arm_solver.hpp>
 #include <hebbsim/goal.hpp>
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/random.hpp>
@@ -21,17 +22,10 @@ namespace hebbsim::teachers {
 class Scripted : public Plugin {
  public:
   static std::vector<ParamSpec> parameters() {
-    return {
+    std::vector<ParamSpec> specs = {
         {"signal", ParamType::String, signals::kTeacherCommand,
          "bus signal of the command: joint velocities (deg/s), one channel per joint"},
         {"goal", ParamType::String, signals::kGoal, "bus signal of the goal (hebbsim/goal.hpp)"},
-        {"joints", ParamType::Strings,
-         "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
-         "the arm joints the teacher moves, in channel order (paper Table II)"},
-        {"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
-         "deg/s per joint: the command's range; the hand slows down so that none is exceeded"},
-        {"neurons", ParamType::Doubles, "[45, 45, 45, 33, 33, 33]",
-         "population size per joint, for networks that code the command (Table II)"},
         {"speed", ParamType::Double, "0.04", "typical hand speed when moving freely (m/s)"},
         {"push_speed", ParamType::Double, "0.015", "typical hand speed while pushing (m/s)"},
         {"press_speed", ParamType::Double, "0.02", "typical speed coming down on a sphere (m/s)"},
@@ -63,39 +57,16 @@ class Scripted : public Plugin {
         {"smoothing_s", ParamType::Double, "0.3",
          "time constant of the hand's velocity response, a person's smoothness (s)"},
         {"position_gain", ParamType::Double, "2.0", "1/s, towards a point"},
-        {"orientation_gain", ParamType::Double, "1.0", "1/s, holding the initial palm orientation"},
-        {"orientation_weight", ParamType::Double, "1.0",
-         "how much of the orientation correction to apply in the position's null space (0..1)"},
-        {"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"},
     };
+    for (ParamSpec& spec : ArmSolver::parameters()) specs.push_back(spec);
+    return specs;
   }
 
   void configure(const Params& params, Context& ctx) override {
     signal_ = params.get_string("signal");
     goal_ = params.get_string("goal");
-    const std::vector<std::string> joints = params.get_strings("joints");
-    if (joints.size() != kJoints)
-      params.fail("joints", "the teacher moves exactly " + std::to_string(kJoints) + " joints");
-    const std::vector<double> max_speed = params.get_doubles("max_speed");
-    const std::vector<double> neurons = params.get_doubles("neurons");
-    if (max_speed.size() != kJoints) params.fail("max_speed", "needs one value per joint");
-    if (neurons.size() != kJoints) params.fail("neurons", "needs one value per joint");
-    command_.clear();
-    for (size_t i = 0; i < kJoints; ++i) {
-      if (!(max_speed[i] > 0)) params.fail("max_speed", "speeds must be positive");
-      if (!(neurons[i] >= 1) || neurons[i] != std::floor(neurons[i]))
-        params.fail("neurons", "population sizes are whole numbers from 1");
-      try {
-        joints_[i] = ctx.world().joint_index(joints[i]);
-      } catch (const std::exception& e) {
-        params.fail("joints", e.what());
-      }
-      limits_[i] = ctx.world().joint_limits(joints_[i]);
-      max_deg_s_[i] = max_speed[i];
-      command_.push_back(
-          {joints[i], -max_speed[i], max_speed[i], static_cast<int>(neurons[i]), "deg/s"});
-    }
-    ctx.publishes(signal_, params.where("signal"), command_);
+    solver_.configure(params, ctx.world());
+    ctx.publishes(signal_, params.where("signal"), solver_.channels());
     ctx.publishes("teacher.phase");
     ctx.reads(goal_, params.where("goal"));
     auto positive = [&](const char* name) {
@@ -138,14 +109,10 @@ class Scripted : public Plugin {
     };
     push_point_ = point("push_point");
     press_point_ = point("press_point");
-    orientation_gain_ = non_negative("orientation_gain");
-    orientation_weight_ = non_negative("orientation_weight");
-    if (orientation_weight_ > 1) params.fail("orientation_weight", "must be in 0..1");
-    damping_ = non_negative("damping");
   }
 
   void start(Context& ctx) override {
-    ctx.bus().publish(signal_, {command_, std::vector<double>(kJoints, 0.0)});
+    ctx.bus().publish(signal_, {solver_.channels(), std::vector<double>(solver_.joints(), 0.0)});
     Signal phase;
     phase.channels.push_back({"phase", 0, 4, 0, ""});
     phase.values = {0};
@@ -191,15 +158,13 @@ class Scripted : public Plugin {
 
     // Holding still is exactly still (no orientation hold creeping into the command).
     const bool still = wanted.isZero() && v.norm() < 1e-4;
-    ctx.bus().set(signal_,
-                  still ? std::vector<double>(kJoints, 0.0) : joint_command(ctx.world(), v));
+    ctx.bus().set(signal_, still ? std::vector<double>(solver_.joints(), 0.0)
+                                 : solver_.solve(ctx.world(), v, tool_, orientation_));
     ctx.bus().set("teacher.phase", {static_cast<double>(phase_)});
   }
 
  private:
   enum class Phase { Wait = 0, Approach = 1, Align = 2, Push = 3, Done = 4 };
-
-  static constexpr size_t kJoints = 6;  // the solver below is for a 6-joint arm
 
   void enter(Phase p, double t) {
     phase_ = p;
@@ -303,77 +268,16 @@ class Scripted : public Plugin {
     return towards(hand, pressed, press_speed_now_);
   }
 
-  // Cartesian palm velocity (and holding the initial orientation) to joint velocities, in
-  // deg/s, within Table II. Joints at a limit that the solution would push further are
-  // taken out and the rest solved again.
-  std::vector<double> joint_command(const World& world, const Eigen::Vector3d& v) {
-    const std::vector<int> joints(joints_.begin(), joints_.end());
-    Eigen::MatrixXd jacobian = world.hand_jacobian(joints);
-    const Eigen::Matrix3d r = world.hand_pose().linear();
-    // The steered point sits at offset R * tool from the palm origin: v = v_o - (R tool) x w.
-    const Eigen::Vector3d offset = r * tool_;
-    Eigen::Matrix3d cross;
-    cross << 0, -offset.z(), offset.y(), offset.z(), 0, -offset.x(), -offset.y(), offset.x(), 0;
-    jacobian.topRows(3) -= cross * jacobian.bottomRows(3);
-    Eigen::AngleAxisd error(orientation_ * r.transpose());
-    const Eigen::Vector3d omega = orientation_gain_ * error.angle() * error.axis();
-
-    // Position first; the orientation hold only in what the position leaves free, so a
-    // joint at its limit costs orientation, never the hand's path.
-    std::array<bool, 6> free;
-    free.fill(true);
-    Eigen::VectorXd qdot = Eigen::VectorXd::Zero(6);
-    for (int pass = 0; pass < 3; ++pass) {
-      Eigen::MatrixXd jp = jacobian.topRows(3), jo = jacobian.bottomRows(3);
-      for (int i = 0; i < 6; ++i)
-        if (!free[i]) jp.col(i).setZero(), jo.col(i).setZero();
-      const Eigen::MatrixXd jp_pinv = damped_pinv(jp);
-      const Eigen::VectorXd primary = jp_pinv * v;
-      const Eigen::MatrixXd null = Eigen::MatrixXd::Identity(6, 6) - jp_pinv * jp;
-      const Eigen::MatrixXd jo_null = jo * null;
-      qdot = primary + null * (orientation_weight_ * damped_pinv(jo_null) * (omega - jo * primary));
-      bool changed = false;
-      for (int i = 0; i < 6; ++i) {
-        const double q = world.joint_angle(joints_[i]);
-        const double margin = 2.0 * M_PI / 180;
-        if (free[i] && ((q <= limits_[i].first + margin && qdot[i] < 0) ||
-                        (q >= limits_[i].second - margin && qdot[i] > 0))) {
-          free[i] = false;
-          changed = true;
-        }
-      }
-      if (!changed) break;
-    }
-    std::vector<double> deg(6);
-    double scale = 1;
-    for (int i = 0; i < 6; ++i) {
-      deg[i] = qdot[i] * 180 / M_PI;
-      scale = std::max(scale, std::abs(deg[i]) / max_deg_s_[i]);
-    }
-    for (double& d : deg) d /= scale;  // keeps the direction of the hand's motion
-    return deg;
-  }
-
-  // Damped least-squares inverse: J^T (J J^T + lambda^2 I)^-1.
-  Eigen::MatrixXd damped_pinv(const Eigen::MatrixXd& j) const {
-    Eigen::MatrixXd jjt = j * j.transpose();
-    jjt.diagonal().array() += damping_ * damping_;
-    return j.transpose() * jjt.ldlt().solve(Eigen::MatrixXd::Identity(j.rows(), j.rows()));
-  }
-
   double speed_ = 0, push_speed_ = 0, press_speed_ = 0, variation_ = 0;
   std::array<double, 2> reaction_{}, pause_{};
   double noise_ = 0, noise_tau_ = 1, path_spread_ = 0, push_height_ = 0, clearance_ = 0;
   double contact_offset_ = 0, lift_ = 0, press_depth_ = 0, smoothing_ = 0;
-  double position_gain_ = 1, orientation_gain_ = 0, orientation_weight_ = 0, damping_ = 0;
+  double position_gain_ = 1;
   Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero(), press_point_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tool_ = Eigen::Vector3d::Zero();  // the point steered this tick (palm frame)
 
   std::string signal_, goal_;
-  std::vector<Channel> command_;
-  std::array<int, kJoints> joints_{};
-  std::array<std::pair<double, double>, kJoints> limits_{};
-  std::array<double, kJoints> max_deg_s_{};
+  ArmSolver solver_;
 
   double speed_now_ = 0, push_speed_now_ = 0, press_speed_now_ = 0;
   double reaction_now_ = 0, pause_now_ = 0, side_offset_ = 0, height_offset_ = 0;

@@ -1,0 +1,47 @@
+// From a Cartesian velocity of a point of the hand to the arm's joint velocities, as a
+// person steering the palm with a 6-DOF device does (the paper's teacher): through the hand
+// Jacobian, position first (damped least squares), the palm's orientation held only in
+// what the position leaves free, joints at their limits taken out and the rest solved
+// again, then scaled uniformly into the joints' speed limits (the direction is kept). The
+// scripted and the manual teachers share it.
+#pragma once
+
+#include <Eigen/Core>
+#include <hebbsim/bus.hpp>
+#include <hebbsim/export.hpp>
+#include <hebbsim/params.hpp>
+#include <hebbsim/world.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hebbsim {
+
+class HEBBSIM_API ArmSolver {
+ public:
+  // joints, max_speed, neurons (paper Table II by default), orientation_gain,
+  // orientation_weight, damping.
+  static std::vector<ParamSpec> parameters();
+  // Reads those parameters (errors at the offending one) and the joints' limits.
+  void configure(const Params& params, const World& world);
+
+  // The command's channels: one per joint, +-max_speed deg/s, the neurons to code it.
+  const std::vector<Channel>& channels() const { return channels_; }
+  std::size_t joints() const { return joints_.size(); }
+
+  // Joint velocities (deg/s) that move `tool` (a point in the palm frame) at `v` (m/s, world
+  // frame) while turning the palm towards the orientation `hold` (world frame).
+  std::vector<double> solve(const World& world, const Eigen::Vector3d& v,
+                            const Eigen::Vector3d& tool, const Eigen::Matrix3d& hold) const;
+
+ private:
+  Eigen::MatrixXd damped_pinv(const Eigen::MatrixXd& j) const;
+
+  std::vector<int> joints_;
+  std::vector<std::pair<double, double>> limits_;  // rad
+  std::vector<double> max_deg_s_;
+  std::vector<Channel> channels_;
+  double orientation_gain_ = 1, orientation_weight_ = 1, damping_ = 0.01;
+};
+
+}  // namespace hebbsim

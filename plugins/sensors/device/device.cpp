@@ -1,0 +1,99 @@
+// The person's input device (hebbsim/device.hpp) as a sensor: at every step it publishes
+// the velocity the person asks of the palm and the buttons held, and writes them to
+// device_trace.csv, which `device: trace` plays back exactly.
+#include <cstdio>
+#include <hebbsim/plugin.hpp>
+#include <hebbsim/signals.hpp>
+
+#include "backend.hpp"
+
+namespace hebbsim::devices {
+
+class Device : public Plugin {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    return {
+        {"device", ParamType::String, "keyboard",
+         "keyboard (the teach window), gamepad (SDL2), spacenav (spacenavd) or trace (a "
+         "recorded device_trace.csv)"},
+        {"signal", ParamType::String, signals::kDevice, "bus signal to publish on"},
+        {"speed", ParamType::Double, "0.04", "palm speed at full deflection or a held key (m/s)"},
+        {"angular_speed", ParamType::Double, "0.5", "rotation at full deflection (rad/s)"},
+        {"trace", ParamType::Path, "''", "the trace a `trace` device plays back"},
+        {"gamepad", ParamType::Int, "0", "which game controller, from 0"},
+        {"dead_zone", ParamType::Double, "0.15", "stick deflections below this are 0 (0..1)"},
+        {"record", ParamType::Bool, "true", "write device_trace.csv"},
+    };
+  }
+
+  void configure(const Params& params, Context& ctx) override {
+    signal_ = params.get_string("signal");
+    speed_ = params.get_double("speed");
+    angular_speed_ = params.get_double("angular_speed");
+    if (!(speed_ > 0)) params.fail("speed", "must be > 0");
+    if (!(angular_speed_ >= 0)) params.fail("angular_speed", "must be >= 0");
+    const double dead_zone = params.get_double("dead_zone");
+    if (!(dead_zone >= 0 && dead_zone < 1)) params.fail("dead_zone", "must be in [0, 1)");
+    const std::string& kind = params.get_string("device");
+    if (kind == "keyboard")
+      backend_ = make_keyboard(params);
+    else if (kind == "gamepad")
+      backend_ = make_gamepad(params);
+    else if (kind == "spacenav")
+      backend_ = make_spacenav(params);
+    else if (kind == "trace")
+      backend_ = make_trace(params);
+    else
+      params.fail("device", "'" + kind + "' is not one of keyboard, gamepad, spacenav, trace");
+    record_ = params.get_bool("record");
+    ctx.publishes(signal_, params.where("signal"), DeviceInput::channels());
+  }
+
+  void start(Context& ctx) override {
+    ctx.bus().publish(signal_, {DeviceInput::channels(), DeviceInput{}.values()});
+    if (record_) {
+      trace_ = std::fopen((ctx.output_dir() + "/device_trace.csv").c_str(), "w");
+      if (!trace_)
+        throw std::runtime_error("cannot write " + ctx.output_dir() + "/device_trace.csv");
+      std::fputs("attempt,t,vx,vy,vz,wx,wy,wz,buttons\n", trace_);
+    }
+  }
+
+  void step(Context& ctx) override {
+    DeviceInput in = backend_->read(ctx.attempt());
+    if (backend_->scaled()) {
+      in.linear *= speed_;
+      in.angular *= angular_speed_;
+    }
+    const std::vector<double> v = in.values();
+    ctx.bus().set(signal_, v);
+    if (trace_)
+      std::fprintf(trace_, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%u\n",
+                   ctx.attempt().number, ctx.attempt().time_s, v[0], v[1], v[2], v[3], v[4], v[5],
+                   in.buttons);
+  }
+
+  void end_attempt(bool, Context&) override {
+    if (trace_) std::fflush(trace_);
+  }
+  void finish(Context&) override { close(); }
+  ~Device() override { close(); }
+
+ private:
+  void close() {
+    if (trace_) std::fclose(trace_);
+    trace_ = nullptr;
+  }
+
+  std::unique_ptr<Backend> backend_;
+  std::string signal_;
+  double speed_ = 0.04, angular_speed_ = 0.5;
+  bool record_ = true;
+  std::FILE* trace_ = nullptr;
+};
+
+}  // namespace hebbsim::devices
+
+HEBBSIM_PLUGIN(hebbsim::devices::Device, Sensor, "device",
+               "a person's input device (keyboard, gamepad, SpaceNavigator, or a recorded trace): "
+               "the palm velocity asked and the buttons held");

@@ -1,0 +1,37 @@
+// The keyboard of the teach window (SDL2): the arrows (or W A S D) move the palm forward,
+// back, to the robot's left and right; Page Up / Page Down (or R / F) up and down; the
+// space bar is the share-control button. Directions are the robot's own, as in its eye view.
+#include <SDL.h>
+
+#include "backend.hpp"
+
+namespace hebbsim::devices {
+namespace {
+
+class Keyboard : public Backend {
+ public:
+  DeviceInput read(const AttemptInfo&) override {
+    const Uint8* key = SDL_GetKeyboardState(nullptr);
+    auto held = [&](SDL_Scancode a, SDL_Scancode b) { return key[a] || key[b] ? 1.0 : 0.0; };
+    DeviceInput in;
+    in.linear.x() = held(SDL_SCANCODE_DOWN, SDL_SCANCODE_S) - held(SDL_SCANCODE_UP, SDL_SCANCODE_W);
+    in.linear.y() =
+        held(SDL_SCANCODE_RIGHT, SDL_SCANCODE_D) - held(SDL_SCANCODE_LEFT, SDL_SCANCODE_A);
+    in.linear.z() =
+        held(SDL_SCANCODE_PAGEUP, SDL_SCANCODE_R) - held(SDL_SCANCODE_PAGEDOWN, SDL_SCANCODE_F);
+    if (key[SDL_SCANCODE_SPACE]) in.buttons |= DeviceInput::kShareControl;
+    return in;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_keyboard(const Params& params) {
+  if (!SDL_WasInit(SDL_INIT_VIDEO))
+    params.fail("device",
+                "the keyboard device reads the keys of the teach window, and there is none: "
+                "run `hebbsim teach`, or use device gamepad, spacenav or trace");
+  return std::make_unique<Keyboard>();
+}
+
+}  // namespace hebbsim::devices

@@ -1,0 +1,1 @@
+hebbsim_add_plugin(manual SOURCES manual.cpp)
