@@ -32,6 +32,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PLplot REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # demonstration datasets
+find_package(SDL2 REQUIRED)                            # hebbsim teach: the live window
 find_package(Threads REQUIRED)
 
 include(cmake/hebbsimPlugin.cmake)

@@ -40,7 +40,7 @@ target_compile_definitions(hebbsim_runtime PRIVATE
 target_link_libraries(hebbsim_runtime
   PUBLIC hebbsim_sdk Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
   PRIVATE yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json ${Simbody_LIBRARIES}
-          ${OpenCV_LIBS} PkgConfig::OSMesa PkgConfig::PLplot Threads::Threads)
+          ${OpenCV_LIBS} PkgConfig::OSMesa PkgConfig::PLplot PkgConfig::HDF5 SDL2::SDL2 Threads::Threads)
 
 # The command line tool.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)

@@ -27,6 +27,11 @@ add_test(NAME sdk_out_of_tree
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_out_of_tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 900)
 
+# A person at the keyboard of `hebbsim teach`, under Xvfb with xdotool (skipped without them).
+add_test(NAME teach_keyboard
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/teach_keyboard.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(teach_keyboard PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
 # scripts/slurm/ on a stand-in sbatch and srun: job arrays + gather, and srun over MPI ranks.
 add_test(NAME slurm_scripts
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

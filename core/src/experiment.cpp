@@ -51,8 +51,12 @@ long long period_of(double rate_hz, double physics_hz, const Node& at, const std
 }  // namespace
 
 ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& options) {
+  return experiment_spec(load_experiment(path, options.overrides), options);
+}
+
+ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
   ExperimentSpec spec;
-  spec.config = load_experiment(path, options.overrides);
+  spec.config = std::move(config);
   const Node& c = spec.config;
   check_keys(c,
              {"experiment", "description", "seed", "scene", "physics_hz", "control_hz", "record_hz",

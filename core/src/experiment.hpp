@@ -55,5 +55,8 @@ struct LoadOptions {
 // spec.config (scene, plugin_paths, Path parameters) are made absolute, so that
 // config.resolved.yaml loads again from any directory.
 ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& options);
+// The same from an experiment already merged (`extends:` and `--set` applied), e.g. one a
+// command adapted (`hebbsim teach` puts a person in the teacher's place).
+ExperimentSpec experiment_spec(Node config, const LoadOptions& options);
 
 }  // namespace hebbsim

@@ -407,7 +407,8 @@ RunResult Session::run() {
       if (trajectories) trajectories->flush();
       if (!options.observers.empty()) {
         const Overlay overlay = im.overlay();
-        AttemptResult ar{st.attempt, st.success, st.reason, out.duration_s, overlay};
+        AttemptResult ar{st.attempt,       st.success,       st.reason, out.duration_s,
+                         out.robot_from_s, out.stopped_at_s, overlay};
         for (RunObserver* o : options.observers) o->on_attempt_end(ar, im.world.get());
       }
       result.simulated_s += demos ? 0.0 : out.duration_s;

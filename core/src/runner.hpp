@@ -38,6 +38,7 @@ struct AttemptResult {
   bool success;
   std::string reason;
   double duration_s;
+  double robot_from_s, stopped_at_s;  // < 0: never
   const Overlay& overlay;
 };
 

@@ -14,6 +14,7 @@ Figures bench_physics();
 Figures bench_network();
 Figures bench_render();
 Figures bench_closed_loop();
+Figures bench_teach();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
@@ -26,6 +27,8 @@ std::vector<Benchmark> builtin_benchmarks() {
        bench_render},
       {"closed-loop", "condition 1 shortened to 10 attempts: simulated s per CPU s, everything on",
        bench_closed_loop},
+      {"teach", "hebbsim teach's live loop (window, both networks learning): control-tick ms",
+       bench_teach},
   };
 }
 

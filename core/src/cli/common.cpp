@@ -1,5 +1,9 @@
 #include "cli/common.hpp"
 
+#include <fmt/format.h>
+
+#include "inspect/graph.hpp"
+
 #include <filesystem>
 #include <iostream>
 
@@ -14,13 +18,19 @@ void ExperimentArgs::add_to(CLI::App& cmd, bool with_seed) {
                  "start every network plugin from these weights (.npy)");
 }
 
-std::optional<ExperimentSpec> ExperimentArgs::load() const {
+std::optional<ExperimentSpec> ExperimentArgs::load(
+    const std::function<void(Node&, const ExperimentSpec&)>& adapt) const {
   LoadOptions options;
   options.overrides = sets;
   options.plugin_paths = plugin_paths;
   if (seed) options.seed = static_cast<std::uint64_t>(*seed);
   try {
     ExperimentSpec spec = load_experiment_spec(file, options);
+    if (adapt) {
+      Node config = spec.config;
+      adapt(config, spec);
+      spec = experiment_spec(std::move(config), options);
+    }
     for (const std::string& w : spec.warnings) std::cerr << "warning: " << w << "\n";
     if (load_weights.empty()) return spec;
     // --load-weights is a parameter of every network instance.
@@ -42,6 +52,28 @@ std::optional<ExperimentSpec> ExperimentArgs::load() const {
     std::cerr << "error: " << e.what() << "\n";
   }
   return std::nullopt;
+}
+
+std::string output_dir(const std::string& out, const ExperimentSpec& spec) {
+  const std::string dir = out.empty() ? "out/" + spec.name : out;
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+RunResult run_and_print(const ExperimentSpec& spec, const RunOptions& options) {
+  Session session(spec, options);  // every check passed: now outputs may be written
+  const std::string& out = options.out_dir;
+  write_file_atomically(out + "/config.resolved.yaml", spec.config.to_yaml());
+  write_file_atomically(out + "/graph.dot", wiring_dot(spec, session));
+  RunResult result = session.run();
+  for (const auto& p : result.phases)
+    std::cout << fmt::format("{:<20} {:>3}/{:<3} {:6.1f} %\n", p.name, p.successes, p.attempts,
+                             p.attempts ? 100.0 * p.successes / p.attempts : 0.0);
+  if (!result.stopped_early.empty()) std::cout << "stopped early: " << result.stopped_early << "\n";
+  std::cout << fmt::format("simulated {:.1f} s in {:.1f} s ({:.1f}x real time); outputs in {}\n",
+                           result.simulated_s, result.wall_s,
+                           result.wall_s > 0 ? result.simulated_s / result.wall_s : 0.0, out);
+  return result;
 }
 
 }  // namespace hebbsim::cli

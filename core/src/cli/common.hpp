@@ -2,12 +2,14 @@
 // with errors printed the way editors jump to them (FILE:LINE:COL: error: ...).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "experiment.hpp"
+#include "runner.hpp"
 
 namespace hebbsim::cli {
 
@@ -19,8 +21,17 @@ struct ExperimentArgs {
   std::string load_weights;
 
   void add_to(CLI::App& cmd, bool with_seed = true);
-  // Load and check; prints the error and returns nullopt on bad input.
-  std::optional<ExperimentSpec> load() const;
+  // Load and check; prints the error and returns nullopt on bad input. `adapt`, when given,
+  // may change the merged experiment before it is checked.
+  std::optional<ExperimentSpec> load(
+      const std::function<void(Node& config, const ExperimentSpec& as_written)>& adapt = {}) const;
 };
+
+// The output directory: --out, or out/EXPERIMENT; created.
+std::string output_dir(const std::string& out, const ExperimentSpec& spec);
+
+// Sets the session up (every check runs), writes config.resolved.yaml and graph.dot into
+// options.out_dir, runs, and prints each phase's successes.
+RunResult run_and_print(const ExperimentSpec& spec, const RunOptions& options);
 
 }  // namespace hebbsim::cli

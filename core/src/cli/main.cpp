@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommands({})[before], std::move(action));
   };
   add(hebbsim::cli::add_run);
+  add(hebbsim::cli::add_teach);
+  add(hebbsim::cli::add_replay);
   add(hebbsim::cli::add_validate);
   add(hebbsim::cli::add_describe);
   add(hebbsim::cli::add_plugins);

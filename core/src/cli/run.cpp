@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
-#include "inspect/graph.hpp"
+#include "record/demos.hpp"
 #include "render/video_recorder.hpp"
 #include "runner.hpp"
 
@@ -18,7 +18,7 @@ Action add_run(CLI::App& app) {
   struct Args : ExperimentArgs {
     std::string out;
     bool quiet = false;
-    std::string video, video_attempts = "all";
+    std::string video, video_attempts = "all", record;
   };
   auto args = std::make_shared<Args>();
   args->add_to(*cmd);
@@ -29,11 +29,13 @@ Action add_run(CLI::App& app) {
   cmd->add_option("--video-attempts", args->video_attempts,
                   "which attempts the video shows: 'all' (default) or numbers and ranges over the "
                   "run, e.g. 40-43");
+  cmd->add_option("--record", args->record,
+                  "record every attempt as a demonstration dataset (HDF5, robomimic layout): what "
+                  "`hebbsim replay` trains from");
   return [args]() {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
-    const std::string out = args->out.empty() ? "out/" + spec->name : args->out;
-    fs::create_directories(out);
+    const std::string out = output_dir(args->out, *spec);
     RunOptions options;
     options.out_dir = out;
     options.progress = !args->quiet;
@@ -51,16 +53,12 @@ Action add_run(CLI::App& app) {
       video = std::make_unique<VideoRecorder>(vo, spec->control_hz);
       options.observers.push_back(video.get());
     }
-    Session session(*spec, options);  // every check passed: now outputs may be written
-    write_file_atomically(out + "/config.resolved.yaml", spec->config.to_yaml());
-    write_file_atomically(out + "/graph.dot", wiring_dot(*spec, session));
-    RunResult result = session.run();
-    for (const auto& p : result.phases)
-      std::cout << fmt::format("{:<20} {:>3}/{:<3} {:6.1f} %\n", p.name, p.successes, p.attempts,
-                               p.attempts ? 100.0 * p.successes / p.attempts : 0.0);
-    std::cout << fmt::format("simulated {:.1f} s in {:.1f} s ({:.1f}x real time); outputs in {}\n",
-                             result.simulated_s, result.wall_s,
-                             result.wall_s > 0 ? result.simulated_s / result.wall_s : 0.0, out);
+    std::unique_ptr<DemoRecorder> demos;
+    if (!args->record.empty()) {
+      demos = std::make_unique<DemoRecorder>(args->record, *spec);
+      options.observers.push_back(demos.get());
+    }
+    run_and_print(*spec, options);
     return 0;
   };
 }

@@ -8,8 +8,19 @@
 namespace hebbsim::devices {
 namespace {
 
+// A tap of the space bar shorter than a control period would fall between two readings of
+// the key state: presses are latched from SDL's event queue as they arrive.
+int latch_presses(void* pressed, SDL_Event* e) {
+  if (e->type == SDL_KEYDOWN && !e->key.repeat && e->key.keysym.scancode == SDL_SCANCODE_SPACE)
+    *static_cast<bool*>(pressed) = true;
+  return 0;
+}
+
 class Keyboard : public Backend {
  public:
+  Keyboard() { SDL_AddEventWatch(latch_presses, &pressed_); }
+  ~Keyboard() override { SDL_DelEventWatch(latch_presses, &pressed_); }
+
   DeviceInput read(const AttemptInfo&) override {
     const Uint8* key = SDL_GetKeyboardState(nullptr);
     auto held = [&](SDL_Scancode a, SDL_Scancode b) { return key[a] || key[b] ? 1.0 : 0.0; };
@@ -19,9 +30,13 @@ class Keyboard : public Backend {
         held(SDL_SCANCODE_RIGHT, SDL_SCANCODE_D) - held(SDL_SCANCODE_LEFT, SDL_SCANCODE_A);
     in.linear.z() =
         held(SDL_SCANCODE_PAGEUP, SDL_SCANCODE_R) - held(SDL_SCANCODE_PAGEDOWN, SDL_SCANCODE_F);
-    if (key[SDL_SCANCODE_SPACE]) in.buttons |= DeviceInput::kShareControl;
+    if (key[SDL_SCANCODE_SPACE] || pressed_) in.buttons |= DeviceInput::kShareControl;
+    pressed_ = false;
     return in;
   }
+
+ private:
+  bool pressed_ = false;  // set by SDL's event watch, on this thread (events are pumped here)
 };
 
 }  // namespace

@@ -1,0 +1,35 @@
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "record/demos.hpp"
+
+namespace hebbsim::cli {
+
+Action add_replay(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "replay",
+      "train an experiment's networks from recorded demonstrations (hebbsim run/teach "
+      "--record), then run its other phases: one dataset, many network variants");
+  struct Args : ExperimentArgs {
+    std::string demos, out;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("demos", args->demos, "the dataset (.h5)")->required()->check(CLI::ExistingFile);
+  args->add_to(*cmd);
+  cmd->add_option("--out", args->out, "output directory (default: out/EXPERIMENT)");
+  cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  return [args]() {
+    auto spec = args->load();
+    if (!spec) return kExitBadInput;
+    DemoFile demos(args->demos);
+    RunOptions options;
+    options.out_dir = output_dir(args->out, *spec);
+    options.progress = !args->quiet;
+    options.replay = &demos;
+    run_and_print(*spec, options);
+    return 0;
+  };
+}
+
+}  // namespace hebbsim::cli

@@ -1,0 +1,67 @@
+// `hebbsim teach EXPERIMENT`: a person teaches the robot live. The experiment's teacher is
+// replaced by the manual one reading an input device, the arbiter gains the share-control
+// button, and the run goes at real time in a window; the outputs are a run's, plus the
+// demonstrations (demos.h5) and the input trace (device_trace.csv).
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "record/demos.hpp"
+#include "report/report.hpp"
+#include "teach/live_window.hpp"
+#include "teach/person.hpp"
+
+namespace hebbsim::cli {
+
+Action add_teach(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "teach",
+      "teach the robot yourself: the experiment live in a window at real time, you steering the "
+      "palm on a device (arrow keys, PgUp/PgDn; space hands control to the robot and back)");
+  struct Args : ExperimentArgs {
+    std::string device = "keyboard", trace, out, record, screenshot;
+    double speed = 1.0;
+    bool quiet = false, report = true;
+  };
+  auto args = std::make_shared<Args>();
+  args->add_to(*cmd);
+  cmd->add_option("--device", args->device, "keyboard (default), gamepad, spacenav or trace")
+      ->check(CLI::IsMember({"keyboard", "gamepad", "spacenav", "trace"}));
+  cmd->add_option("--trace", args->trace,
+                  "with --device trace: the device_trace.csv of an earlier teaching run");
+  cmd->add_option("--speed", args->speed, "times real time (0: as fast as it goes)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", args->out, "output directory (default: out/EXPERIMENT)");
+  cmd->add_option("--record", args->record, "the demonstrations (default: OUT/demos.h5)");
+  cmd->add_option("--screenshot", args->screenshot,
+                  "a PNG of the window when the run ends (and on F12)");
+  cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  cmd->add_flag("!--no-report", args->report, "skip the report at the end");
+  return [args]() {
+    if (args->device == "trace" && args->trace.empty())
+      throw ConfigError({"<command line: --device>", 0, 0}, "--device trace needs --trace FILE");
+    auto spec = args->load([&](Node& config, const ExperimentSpec& written) {
+      put_a_person_in(config, written, args->device, args->trace);
+    });
+    if (!spec) return kExitBadInput;
+    if (spec->scene.empty())
+      throw ConfigError({args->file, 0, 0}, "hebbsim teach needs an experiment with a scene");
+    RunOptions options;
+    options.out_dir = output_dir(args->out, *spec);
+    options.progress = !args->quiet;
+    LiveWindow::Options live;
+    live.title = "hebbsim teach: " + spec->name;
+    live.speed = args->speed;
+    live.control_hz = spec->control_hz;
+    live.screenshot = args->screenshot;
+    LiveWindow window(live);  // before the plugins: the keyboard device reads its keys
+    DemoRecorder demos(args->record.empty() ? options.out_dir + "/demos.h5" : args->record, *spec);
+    options.observers = {&window, &demos};
+    options.stop = &window.quit();
+    run_and_print(*spec, options);
+    window.save_screenshot();
+    if (args->report) write_report(options.out_dir);
+    return 0;
+  };
+}
+
+}  // namespace hebbsim::cli

@@ -1,0 +1,110 @@
+// Teaching without a person: `hebbsim teach` on a recorded input trace (headless, SDL's
+// offscreen driver) reproduces a teaching run bit for bit; `hebbsim replay` trains from a
+// recorded dataset as the run that recorded it did; Python reads the dataset with h5py.
+// The live keyboard session under Xvfb is tests/teach_keyboard.sh.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "report/csv.hpp"
+#include "test_support.hpp"
+
+using namespace hebbsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = HEBBSIM_SOURCE_DIR;
+const std::string kShort =
+    " --quiet --set phases.train.attempts=3 --set phases.train.time_limit_s=6"
+    " --set phases.test.attempts=2";
+
+std::string dir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/teach_" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+Result teach(const std::string& trace, const std::string& out) {
+  setenv("SDL_VIDEODRIVER", "offscreen", 1);
+  return run_hebbsim("teach " + kSource + "/configs/condition1.yaml --device trace --trace " +
+                     trace + " --speed 0 --no-report" + kShort + " --out " + out);
+}
+
+TEST(Teach, ARecordedTraceReproducesTheRunBitForBit) {
+  const std::string a = dir("a"), b = dir("b");
+  Result first = teach(kTables + "/teach/reach.csv", a);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  Result again = teach(a + "/device_trace.csv", b);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  for (const char* f : {"attempts.csv", "trajectories.csv", "summary.json", "device_trace.csv",
+                        "weights_train.npy", "weights_test.npy", "prediction_rmse.csv"})
+    EXPECT_EQ(read_file(a + "/" + f), read_file(b + "/" + f)) << f;
+  // The person's input moved the palm forward, and control went to the robot and back.
+  const hebbsim::CsvTable t = hebbsim::CsvTable::read(a + "/trajectories.csv");
+  double x_start = 0, x_at_2s = 0;
+  bool robot = false, teacher_after_robot = false;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (t.at(i, "attempt") != "0") continue;
+    const double time = std::stod(t.at(i, "t"));
+    if (std::abs(time - 0.1) < 1e-9) x_start = std::stod(t.at(i, "hand_x"));
+    if (std::abs(time - 2.1) < 1e-9) x_at_2s = std::stod(t.at(i, "hand_x"));
+    if (t.at(i, "actor") == "robot") robot = true;
+    if (robot && t.at(i, "actor") == "teacher") teacher_after_robot = true;
+  }
+  EXPECT_LT(x_at_2s, x_start - 0.03) << "forward is -x";
+  EXPECT_TRUE(robot && teacher_after_robot);
+  const hebbsim::CsvTable attempts = hebbsim::CsvTable::read(a + "/attempts.csv");
+  EXPECT_EQ(attempts.at(0, "handovers"), "2");
+}
+
+TEST(Replay, TrainsFromADatasetAsTheRunThatRecordedIt) {
+  const std::string rec = dir("recorded"), rep = dir("replayed"), var = dir("variant");
+  const std::string exp = kSource + "/configs/condition1.yaml --seed 1" + kShort;
+  Result r = run_hebbsim("run " + exp + " --record " + rec + "/demos.h5 --out " + rec);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Result p = run_hebbsim("replay " + rec + "/demos.h5 " + exp + " --out " + rep);
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_EQ(read_file(rec + "/weights_train.npy"), read_file(rep + "/weights_train.npy"));
+  EXPECT_EQ(read_file(rec + "/weights_test.npy"), read_file(rep + "/weights_test.npy"));
+  const hebbsim::CsvTable a = hebbsim::CsvTable::read(rec + "/attempts.csv");
+  const hebbsim::CsvTable b = hebbsim::CsvTable::read(rep + "/attempts.csv");
+  ASSERT_EQ(a.rows(), b.rows());
+  for (size_t i = 0; i < a.rows(); ++i) {
+    EXPECT_EQ(a.at(i, "success"), b.at(i, "success")) << "row " << i;
+    if (a.at(i, "phase") == "test") {
+      EXPECT_EQ(a.at(i, "reason"), b.at(i, "reason")) << "row " << i;
+    }
+  }
+  // Another network from the same demonstrations: its own weights.
+  Result v = run_hebbsim("replay " + rec + "/demos.h5 " + exp +
+                         " --set plugins.network.params.eta=0.004 --out " + var);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(read_file(rec + "/weights_train.npy"), read_file(var + "/weights_train.npy"));
+  // A phase of another length than the recording is refused where it is written.
+  Result bad = run_hebbsim("replay " + rec + "/demos.h5 " + exp +
+                           " --set phases.train.attempts=5 --out " + dir("bad"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("the demonstrations hold 3 attempts of phase 'train'"),
+            std::string::npos)
+      << bad.output;
+}
+
+TEST(Demos, PythonReadsTheDatasetWithH5py) {
+  if (std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") != 0)
+    GTEST_SKIP() << "python3-h5py is not installed (scripts/setup.sh installs it)";
+  const std::string rec = dir("h5py");
+  Result r = run_hebbsim("run " + kSource + "/configs/condition1.yaml" + kShort + " --record " +
+                         rec + "/demos.h5 --out " + rec);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  FILE* pipe = popen(
+      ("/usr/bin/python3 " + kSource + "/tests/read_demos.py " + rec + "/demos.h5 5 2>&1").c_str(),
+      "r");
+  char line[512] = "";
+  std::string output;
+  while (fgets(line, sizeof line, pipe)) output += line;
+  EXPECT_EQ(pclose(pipe), 0) << output;
+}
+
+}  // namespace
