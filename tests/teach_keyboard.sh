@@ -31,7 +31,10 @@ sleep 0.5
 xdotool keydown Up; sleep 2; xdotool keyup Up
 sleep 0.5
 xdotool key space; sleep 1.5
-ffmpeg -loglevel error -y -f x11grab -video_size 1400x700 -i "$display" -frames:v 1 "$work/screen.png" || true
+# A screenshot of the window itself, as the screen shows it.
+eval "$(xdotool getwindowgeometry --shell "$window")"
+ffmpeg -loglevel error -y -f x11grab -video_size "${WIDTH}x${HEIGHT}" -i "$display+$X,$Y" \
+  -frames:v 1 "$work/screen.png" || true
 xdotool key space
 wait $teach || fail "hebbsim teach failed: $(cat "$work/live.log")"
 
