@@ -28,10 +28,9 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-// Run `PREFIX hebbsim ARGS` (shell fragments; PREFIX e.g. a launcher) and capture what it
-// prints.
-inline Result run_hebbsim_with(const std::string& prefix, const std::string& args) {
-  std::string cmd = prefix + " " + std::string(HEBBSIM_EXE) + " " + args + " 2>&1";
+// Run a shell command and capture what it prints (stdout and stderr).
+inline Result run_shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -41,6 +40,11 @@ inline Result run_hebbsim_with(const std::string& prefix, const std::string& arg
   int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Run `PREFIX hebbsim ARGS` (shell fragments; PREFIX e.g. a launcher).
+inline Result run_hebbsim_with(const std::string& prefix, const std::string& args) {
+  return run_shell(prefix + " " + std::string(HEBBSIM_EXE) + " " + args);
 }
 
 inline Result run_hebbsim(const std::string& args) { return run_hebbsim_with("", args); }

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <hebbsim/bus.hpp>
 #include <map>
 #include <stdexcept>
@@ -28,8 +29,23 @@ void Bus::check(const std::string& name, bool write) const {
                          (write ? "ctx.publishes" : "ctx.reads") + ")");
 }
 
+namespace {
+
+// NaN is a signal's "no value" (a goal not set, an RMSE while the robot acts); infinity is
+// never a value, and is refused where it is written, naming the signal.
+void check_finite(const std::string& name, const std::vector<double>& values) {
+  for (size_t i = 0; i < values.size(); ++i)
+    if (std::isinf(values[i]))
+      throw std::invalid_argument("signal '" + name + "': value " + std::to_string(i) + " is " +
+                                  (values[i] > 0 ? "inf" : "-inf") +
+                                  ", not a number (NaN would stand for no value)");
+}
+
+}  // namespace
+
 void Bus::publish(const std::string& name, Signal signal) {
   check(name, true);
+  check_finite(name, signal.values);
   if (signal.values.size() != signal.channels.size())
     throw std::invalid_argument("signal '" + name + "': " + std::to_string(signal.values.size()) +
                                 " values for " + std::to_string(signal.channels.size()) +
@@ -40,6 +56,7 @@ void Bus::publish(const std::string& name, Signal signal) {
 
 void Bus::set(const std::string& name, const std::vector<double>& values) {
   check(name, true);
+  check_finite(name, values);
   // Only the values travel: channel lists (names, ranges) are copied once, at publish.
   Store& s = *store_;
   size_t channels = 0;

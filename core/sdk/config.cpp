@@ -4,8 +4,9 @@
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <cmath>
 #include <hebbsim/config.hpp>
+#include <hebbsim/files.hpp>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -61,8 +62,8 @@ double Node::as_double() const {
   char* end = nullptr;
   errno = 0;
   double v = std::strtod(begin, &end);
-  if (s.empty() || end != begin + s.size() || errno == ERANGE)
-    throw ConfigError(where_, "expected a number, found '" + s + "'");
+  if (s.empty() || end != begin + s.size() || errno == ERANGE || !std::isfinite(v))
+    throw ConfigError(where_, "expected a finite number, found '" + s + "'");
   return v;
 }
 
@@ -74,6 +75,34 @@ long long Node::as_int() const {
   long long v = std::strtoll(begin, &end, 10);
   if (s.empty() || end != begin + s.size() || errno == ERANGE)
     throw ConfigError(where_, "expected an integer, found '" + s + "'");
+  return v;
+}
+
+long long Node::as_int(long long min, long long max) const {
+  long long v = 0;
+  try {
+    v = as_int();
+  } catch (const ConfigError&) {
+    // Out of 64 bits is out of range too: say the range, not only "not an integer".
+    throw ConfigError(where_, "expected an integer in [" + std::to_string(min) + ", " +
+                                  std::to_string(max) + "], found '" + text() + "'");
+  }
+  if (v < min || v > max)
+    throw ConfigError(where_, "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
+                                  "], not " + std::to_string(v));
+  return v;
+}
+
+std::uint64_t Node::as_uint64() const {
+  const std::string& s = text();
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+  // strtoull accepts "-1" (and wraps it): only digits are a seed.
+  if (s.empty() || !std::all_of(s.begin(), s.end(), ::isdigit) || end != s.c_str() + s.size() ||
+      errno == ERANGE)
+    throw ConfigError(where_, "expected a whole number in [0, 18446744073709551615], found '" +
+                                  s + "'");
   return v;
 }
 
@@ -190,25 +219,47 @@ void emit(YAML::Emitter& out, const Node& n) {
   }
 }
 
+// yaml-cpp's tree shares aliased nodes; ours copies them. The limits count what the copy
+// holds, so that an alias bomb stops at its first line instead of filling the memory.
 struct Converter {
   std::string file;
+  std::size_t values = 0;
   Location at(const YAML::Mark& m) const { return {file, m.line + 1, m.column + 1}; }
 
-  Node convert(const YAML::Node& y) const {
+  void count(const YAML::Node& y, int depth) {
+    if (++values > kMaxYamlValues)
+      throw ConfigError(at(y.Mark()), "more than " + std::to_string(kMaxYamlValues) +
+                                          " values (aliases expand to too much)");
+    if (depth > kMaxYamlDepth)
+      throw ConfigError(at(y.Mark()),
+                        "nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+  }
+  const std::string& scalar(const YAML::Node& y) const {
+    if (y.Scalar().size() > kMaxYamlScalar)
+      throw ConfigError(at(y.Mark()), "a scalar of " + std::to_string(y.Scalar().size()) +
+                                          " bytes (at most " + std::to_string(kMaxYamlScalar) +
+                                          ")");
+    return y.Scalar();
+  }
+
+  Node convert(const YAML::Node& y, int depth = 0) {
+    count(y, depth);
     switch (y.Type()) {
       case YAML::NodeType::Scalar:
-        return Node::scalar(y.Scalar(), at(y.Mark()));
+        return Node::scalar(scalar(y), at(y.Mark()));
       case YAML::NodeType::Sequence: {
         Node seq = Node::of_type(Node::Type::Sequence, at(y.Mark()));
-        for (const auto& item : y) seq.push_back(convert(item));
+        for (const auto& item : y) seq.push_back(convert(item, depth + 1));
         return seq;
       }
       case YAML::NodeType::Map: {
         Node map = Node::of_type(Node::Type::Map, at(y.Mark()));
         for (const auto& kv : y) {
-          const std::string& key = kv.first.Scalar();
+          if (!kv.first.IsScalar())
+            throw ConfigError(at(kv.first.Mark()), "a key must be a plain value, not a list or map");
+          const std::string& key = scalar(kv.first);
           if (map.has(key)) throw ConfigError(at(kv.first.Mark()), "duplicate key '" + key + "'");
-          map[key] = convert(kv.second);
+          map[key] = convert(kv.second, depth + 1);
           map.set_key_where(key, at(kv.first.Mark()));
         }
         return map;
@@ -223,6 +274,8 @@ struct Converter {
 };
 
 Node parse(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxYamlBytes)
+    throw ConfigError({name, 0, 0}, "more than " + std::to_string(kMaxYamlBytes) + " bytes");
   try {
     return Converter{name}.convert(YAML::Load(text));
   } catch (const YAML::Exception& e) {
@@ -333,11 +386,13 @@ Node parse_yaml_string(const std::string& text, const std::string& name) {
 }
 
 Node parse_yaml_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError({path, 0, 0}, "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path);
+  std::string text;
+  try {
+    text = read_file(path, kMaxYamlBytes);
+  } catch (const FileError& e) {
+    throw ConfigError({path, 0, 0}, std::string(e.what()).substr(path.size() + 2));
+  }
+  return parse(text, path);
 }
 
 Node load_experiment(const std::string& path, const std::vector<std::string>& overrides) {
@@ -345,6 +400,17 @@ Node load_experiment(const std::string& path, const std::vector<std::string>& ov
   Node root = load_with_extends(path, {path, 0, 0}, path, stack);
   for (const std::string& o : overrides) apply_override(root, o);
   return root;
+}
+
+Location location_of(const std::string& file, const std::string& text, std::size_t offset) {
+  Location at{file, 1, 1};
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n')
+      ++at.line, at.column = 1;
+    else
+      ++at.column;
+  }
+  return at;
 }
 
 std::string resolve_path(const Node& node) {

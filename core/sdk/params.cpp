@@ -1,5 +1,8 @@
 #include <algorithm>
+#include <climits>
+#include <cmath>
 #include <hebbsim/params.hpp>
+#include <sstream>
 
 namespace hebbsim {
 
@@ -27,6 +30,27 @@ const char* to_string(ParamType type) {
 
 namespace {
 
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// The range an Int is checked against: its own, within 32 bits.
+ParamSpec int_range(const ParamSpec& spec) {
+  ParamSpec s = spec;
+  if (!(s.min >= INT_MIN)) s.min = INT_MIN, s.min_open = false;
+  if (!(s.max <= INT_MAX)) s.max = INT_MAX, s.max_open = false;
+  return s;
+}
+
+void check_range(const ParamSpec& spec, const Node& value, double v, const std::string& what) {
+  const bool low = spec.min_open ? !(v > spec.min) : !(v >= spec.min);
+  const bool high = spec.max_open ? !(v < spec.max) : !(v <= spec.max);
+  if (low || high)
+    throw ConfigError(value.where(), what + " must be " + spec.range_text() + ", not " + value.text());
+}
+
 std::string describe(const Node& n) {
   if (n.is_scalar()) return "'" + n.text() + "'";
   return n.is_null() ? "nothing" : n.is_map() ? "a map" : "a list";
@@ -45,20 +69,26 @@ void check_type(const ParamSpec& spec, const Node& value, const std::string& own
         fail("true or false, not " + describe(value));
       }
       break;
-    case ParamType::Int:
+    case ParamType::Int: {
+      long long v = 0;
       try {
-        value.as_int();
+        v = value.as_int();
       } catch (const ConfigError&) {
         fail("an integer, not " + describe(value));
       }
+      check_range(int_range(spec), value, static_cast<double>(v), what);
       break;
-    case ParamType::Double:
+    }
+    case ParamType::Double: {
+      double v = 0;
       try {
-        value.as_double();
+        v = value.as_double();
       } catch (const ConfigError&) {
-        fail("a number, not " + describe(value));
+        fail("a finite number, not " + describe(value));
       }
+      check_range(spec, value, v, what);
       break;
+    }
     case ParamType::String:
       if (!value.is_scalar()) fail("a string");
       break;
@@ -67,7 +97,7 @@ void check_type(const ParamSpec& spec, const Node& value, const std::string& own
       break;
     case ParamType::Doubles:
       if (!value.is_sequence()) fail("a list of numbers");
-      value.as_doubles();
+      for (const Node& i : value.items()) check_range(spec, i, i.as_double(), what);
       break;
     case ParamType::Strings:
       if (!value.is_sequence()) fail("a list of strings");
@@ -80,6 +110,16 @@ void check_type(const ParamSpec& spec, const Node& value, const std::string& own
 }
 
 }  // namespace
+
+std::string ParamSpec::range_text() const {
+  const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
+  if (has_min && has_max)
+    return std::string("in ") + (min_open ? "(" : "[") + number_text(min) + ", " +
+           number_text(max) + (max_open ? ")" : "]");
+  if (has_min) return (min_open ? "> " : ">= ") + number_text(min);
+  if (has_max) return (max_open ? "< " : "<= ") + number_text(max);
+  return "";
+}
 
 Params::Params(const std::vector<ParamSpec>& specs, const Node& given, const std::string& owner) {
   if (!given.is_null() && !given.is_map())
@@ -116,6 +156,7 @@ Params::Params(const std::vector<ParamSpec>& specs, const Node& given, const std
     } else {
       values_[spec.name] =
           parse_yaml_string(spec.default_yaml, "<default of " + owner + "." + spec.name + ">");
+      check_type(spec, values_[spec.name], owner);
     }
   }
 }

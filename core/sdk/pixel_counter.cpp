@@ -165,15 +165,15 @@ void PixelCounter::count(const Image& image, std::vector<double>& counts) const 
 
 std::vector<ParamSpec> pixel_counter_parameters() {
   return {
-      {"small_grid", ParamType::Doubles, "[4, 2]", "columns and rows of small regions"},
-      {"small_area", ParamType::Doubles, "[0.25, 0.25, 0.75, 0.75]",
-       "part of the image the small grid covers: x0, y0, x1, y1 in fractions of its size"},
-      {"large_grid", ParamType::Doubles, "[5, 2]", "columns and rows of large regions"},
-      {"large_area", ParamType::Doubles, "[0, 0, 1, 1]", "part of the image the large grid covers"},
-      {"min_value", ParamType::Int, "50",
-       "a coloured pixel's dominant channel is at least this (0-255)"},
-      {"dominance", ParamType::Double, "2.0",
-       "a coloured pixel's dominant channel exceeds each other channel this many times"},
+      ParamSpec{"small_grid", ParamType::Doubles, "[4, 2]", "columns and rows of small regions"}.in(1, 1000),
+      ParamSpec{"small_area", ParamType::Doubles, "[0.25, 0.25, 0.75, 0.75]",
+       "part of the image the small grid covers: x0, y0, x1, y1 in fractions of its size"}.in(0, 1),
+      ParamSpec{"large_grid", ParamType::Doubles, "[5, 2]", "columns and rows of large regions"}.in(1, 1000),
+      ParamSpec{"large_area", ParamType::Doubles, "[0, 0, 1, 1]", "part of the image the large grid covers"}.in(0, 1),
+      ParamSpec{"min_value", ParamType::Int, "50",
+       "a coloured pixel's dominant channel is at least this (0-255)"}.in(1, 255),
+      ParamSpec{"dominance", ParamType::Double, "2.0",
+       "a coloured pixel's dominant channel exceeds each other channel this many times"}.in(1, 255),
   };
 }
 
@@ -182,8 +182,7 @@ namespace {
 RegionGrid grid_param(const Params& params, const std::string& grid_key,
                       const std::string& area_key) {
   const std::vector<double> grid = params.get_doubles(grid_key);
-  if (grid.size() != 2 || grid[0] < 1 || grid[1] < 1 || grid[0] != std::floor(grid[0]) ||
-      grid[1] != std::floor(grid[1]))
+  if (grid.size() != 2 || grid[0] != std::floor(grid[0]) || grid[1] != std::floor(grid[1]))
     params.fail(grid_key, "expected [columns, rows], two positive whole numbers");
   const std::vector<double> area = params.get_doubles(area_key);
   if (area.size() != 4 || !(0 <= area[0] && area[0] < area[2] && area[2] <= 1 && 0 <= area[1] &&
@@ -199,11 +198,8 @@ PixelCounter make_pixel_counter(const Params& params, int width, int height) {
   const RegionGrid large = grid_param(params, "large_grid", "large_area");
   ColourRule rule;
   const long long min_value = params.get_int("min_value");
-  if (min_value < 1 || min_value > 255) params.fail("min_value", "must be in [1, 255]");
   rule.min_value = static_cast<int>(min_value);
   rule.dominance = params.get_double("dominance");
-  if (!(rule.dominance >= 1.0 && rule.dominance <= 255))
-    params.fail("dominance", "must be in [1, 255]");
   std::vector<Region> regions;
   try {
     regions = grid_regions(small, large, width, height);

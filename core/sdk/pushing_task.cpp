@@ -33,24 +33,24 @@ int PushingTask::target() const { return s_->target; }
 
 std::vector<ParamSpec> PushingTask::parameters() {
   std::vector<ParamSpec> specs = {
-      {"d", ParamType::Double, "0.04",
-       "side of the square the cube's centre starts in (m); the paper uses 0.04 and 0.02"},
+      ParamSpec{"d", ParamType::Double, "0.04",
+       "side of the square the cube's centre starts in (m); the paper uses 0.04 and 0.02"}.above(0),
       {"start_center", ParamType::Doubles, "[-0.33, -0.20]", "centre [x, y] of that square (m)"},
-      {"cube_size", ParamType::Double, "0.04", "edge of the red cube (m)"},
-      {"cube_mass", ParamType::Double, "0.1", "kg"},
-      {"cube_friction", ParamType::Double, "0.5", "friction coefficient of the cube"},
+      ParamSpec{"cube_size", ParamType::Double, "0.04", "edge of the red cube (m)"}.above(0),
+      ParamSpec{"cube_mass", ParamType::Double, "0.1", "kg"}.above(0),
+      ParamSpec{"cube_friction", ParamType::Double, "0.5", "friction coefficient of the cube"}.at_least(0),
       {"targets", ParamType::Any, "{left: [-0.38, -0.28], right: [-0.40, -0.195]}",
        "map name -> [x, y] centre of each target (m), in the order of the hypotheses channels"},
-      {"target_size", ParamType::Doubles, "[0.07, 0.07]",
+      ParamSpec{"target_size", ParamType::Doubles, "[0.07, 0.07]",
        "extent [along x, along y] of each target area (m): success when the cube's centre "
-       "is inside it; the green marker shows exactly this area"},
+       "is inside it; the green marker shows exactly this area"}.above(0),
       {"choice", ParamType::String, "balanced",
        "which target each attempt: balanced (each once per block, shuffled), random, cycle"},
-      {"time_limit_s", ParamType::Double, "30",
-       "fail after this long, unless the protocol gives the attempt its own limit"},
-      {"rest_speed", ParamType::Double, "0.005",
-       "after a stop, the cube is at rest below this speed (m/s) ..."},
-      {"rest_time_s", ParamType::Double, "0.3", "... held this long (s)"},
+      ParamSpec{"time_limit_s", ParamType::Double, "30",
+       "fail after this long, unless the protocol gives the attempt its own limit"}.above(0),
+      ParamSpec{"rest_speed", ParamType::Double, "0.005",
+       "after a stop, the cube is at rest below this speed (m/s) ..."}.at_least(0),
+      ParamSpec{"rest_time_s", ParamType::Double, "0.3", "... held this long (s)"}.at_least(0),
       {"park_at", ParamType::Doubles, "[0.6, -0.3, -0.58]",
        "where the cube rests in phases that do not run this task: on the floor behind the "
        "robot, out of sight (m; z = the floor's height + half the cube)"},
@@ -63,9 +63,7 @@ void PushingTask::configure(const Params& params, Context& ctx) {
   State& s = *s_;
   s.table = Table::read(params);
   const double d = params.get_double("d");
-  if (!(d > 0)) params.fail("d", "must be > 0 (the side of the start square, m)");
   s.cube_size = params.get_double("cube_size");
-  if (!(s.cube_size > 0)) params.fail("cube_size", "must be > 0");
   s.start_square = {read_xy(params.node("start_center"), "start_center"), d};
   const Eigen::Vector2d& c = s.start_square.center;
   if (!s.table.contains(c, d / 2 + s.cube_size / 2))  // blame what was written
@@ -73,9 +71,7 @@ void PushingTask::configure(const Params& params, Context& ctx) {
                 "the start square (d = " + metres(d) + " m around " + metres(c.x()) + ", " +
                     metres(c.y()) + ") with the cube must lie on the table");
   const Eigen::Vector2d half = read_xy(params.node("target_size"), "target_size") / 2;
-  if (half.minCoeff() <= 0) params.fail("target_size", "both extents must be > 0");
   s.time_limit_s = params.get_double("time_limit_s");
-  if (!(s.time_limit_s > 0)) params.fail("time_limit_s", "must be > 0");
   s.rest = RestDetector(params.get_double("rest_speed"), params.get_double("rest_time_s"));
   const std::vector<double> park = params.get_doubles("park_at");
   if (park.size() != 3) params.fail("park_at", "must be [x, y, z] (m)");

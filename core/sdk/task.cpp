@@ -25,8 +25,8 @@ std::vector<ParamSpec> Table::parameters() {
   return {
       {"table_center", ParamType::Doubles, "[-0.30, 0.0]",
        "centre [x, y] of the table top in the root frame (m); must match the scene"},
-      {"table_size", ParamType::Doubles, "[0.40, 0.70]",
-       "extent [along x, along y] of the table top (m); must match the scene"},
+      ParamSpec{"table_size", ParamType::Doubles, "[0.40, 0.70]",
+       "extent [along x, along y] of the table top (m); must match the scene"}.above(0),
       {"table_top_z", ParamType::Double, "-0.05",
        "height of the table top (m); must match the scene"},
   };
@@ -36,8 +36,6 @@ Table Table::read(const Params& params) {
   Table table;
   table.center = read_xy(params.node("table_center"), "table_center");
   table.size = read_xy(params.node("table_size"), "table_size");
-  if (table.size.x() <= 0 || table.size.y() <= 0)
-    params.fail("table_size", "both extents must be > 0");
   table.top_z = params.get_double("table_top_z");
   return table;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <hebbsim/files.hpp>
 
 namespace hebbsim {
 
@@ -28,11 +29,33 @@ void check_keys(const Node& map, const std::vector<std::string>& allowed,
   }
 }
 
-double positive(const Node& n, const std::string& what) {
+// The largest rate and duration: ticks (rate x duration) stay far inside 64 bits.
+constexpr double kMaxHz = 1e6, kMaxSeconds = 1e6;
+constexpr long long kMaxAttempts = 10000000;
+
+double positive(const Node& n, const std::string& what, double max) {
   double v = n.as_double();
-  if (!(v > 0) || !std::isfinite(v))
-    throw ConfigError(n.where(), what + " must be a positive number");
+  if (!(v > 0) || !(v <= max))
+    throw ConfigError(n.where(), what + " must be a positive number, at most " +
+                                     fmt::format("{:g}", max) + ", not " + n.text());
   return v;
+}
+
+// A name that becomes part of a file or directory name.
+std::string safe_name(const std::string& name, const Location& where, const std::string& what) {
+  if (!is_safe_name(name))
+    throw ConfigError(where, what + " '" + name + "' is not a safe file name (" + kSafeNameRule +
+                                 "): it names files in the output directory");
+  return name;
+}
+
+// `seconds` as a whole number of periods of `hz`; refuses what would be rounded.
+void whole_periods(const Node& n, double seconds, double hz, const std::string& what) {
+  const double periods = seconds * hz;
+  if (std::abs(periods - std::round(periods)) > 1e-9 * std::max(1.0, periods))
+    throw ConfigError(n.where(), fmt::format("{} {} s is not a whole number of periods of {} Hz "
+                                             "({} s): it would be rounded",
+                                             what, n.text(), hz, 1 / hz));
 }
 
 // Ticks between two steps at `rate_hz`; the rate must divide the physics rate exactly.
@@ -59,8 +82,8 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
               "plugin_paths", "plugins", "phases"},
              "the experiment");
 
-  spec.name = c.at("experiment").text();
-  if (const Node* s = c.find("seed")) spec.seed = static_cast<std::uint64_t>(s->as_int());
+  spec.name = safe_name(c.at("experiment").text(), c.at("experiment").where(), "experiment");
+  if (const Node* s = c.find("seed")) spec.seed = s->as_uint64();
   if (options.seed) {
     spec.seed = *options.seed;
     spec.config["seed"] =
@@ -70,9 +93,9 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
     spec.scene = resolve_path(*s);
     spec.config["scene"] = Node::scalar(spec.scene, s->where());
   }
-  if (const Node* p = c.find("physics_hz")) spec.physics_hz = positive(*p, "physics_hz");
-  if (const Node* p = c.find("control_hz")) spec.control_hz = positive(*p, "control_hz");
-  if (const Node* p = c.find("record_hz")) spec.record_hz = positive(*p, "record_hz");
+  if (const Node* p = c.find("physics_hz")) spec.physics_hz = positive(*p, "physics_hz", kMaxHz);
+  if (const Node* p = c.find("control_hz")) spec.control_hz = positive(*p, "control_hz", kMaxHz);
+  if (const Node* p = c.find("record_hz")) spec.record_hz = positive(*p, "record_hz", kMaxHz);
   if (const Node* p = c.find("control_hz"))
     period_of(spec.control_hz, spec.physics_hz, *p, "control_hz");
   if (const Node* p = c.find("record_hz"))
@@ -99,7 +122,7 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
     check_keys(entry, {"plugin", "rate_hz", "params"}, owner);
     const Node& type = entry.at("plugin");
     PluginInstance inst;
-    inst.name = name;
+    inst.name = safe_name(name, plugins.key_where(name), "plugin instance");
     inst.where = plugins.key_where(name);
     try {
       inst.type = loader.find(type.text());
@@ -120,7 +143,7 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
             Node::scalar(inst.params.get_path(ps.name), inst.params.where(ps.name));
     inst.rate_hz = spec.control_hz;
     if (const Node* r = entry.find("rate_hz")) {
-      inst.rate_hz = positive(*r, "rate_hz");
+      inst.rate_hz = positive(*r, "rate_hz", kMaxHz);
       inst.period_ticks = period_of(inst.rate_hz, spec.physics_hz, *r, "rate_hz");
     } else {
       inst.period_ticks = std::llround(spec.physics_hz / spec.control_hz);
@@ -145,20 +168,22 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
     check_keys(p, {"attempts", "learn", "takeover_s", "hypothesis", "time_limit_s", "tasks"},
                owner);
     PhaseSpec ph;
-    ph.name = name;
+    ph.name = safe_name(name, phases.key_where(name), "phase");
     ph.where = phases.key_where(name);
-    const Node& attempts = p.at("attempts");
-    long long n = attempts.as_int();
-    if (n < 0) throw ConfigError(attempts.where(), "attempts must be 0 or more");
-    ph.attempts = static_cast<int>(n);
+    ph.attempts = static_cast<int>(p.at("attempts").as_int(0, kMaxAttempts));
     if (const Node* v = p.find("learn")) ph.learn = v->as_bool();
     if (const Node* v = p.find("hypothesis")) ph.hypothesis = v->as_bool();
     if (const Node* v = p.find("takeover_s"); v && !v->is_null()) {
       ph.takeover_s = v->as_double();
-      if (ph.takeover_s < 0)
-        throw ConfigError(v->where(), "takeover_s must be 0 or more (or null: teacher only)");
+      if (ph.takeover_s < 0 || ph.takeover_s > kMaxSeconds)
+        throw ConfigError(v->where(), "takeover_s must be in [0, 1e6] s (or null: teacher only)");
+      // The arbiter decides at control ticks: a time between two is a time it never sees.
+      whole_periods(*v, ph.takeover_s, spec.control_hz, "takeover_s");
     }
-    if (const Node* v = p.find("time_limit_s")) ph.time_limit_s = positive(*v, "time_limit_s");
+    if (const Node* v = p.find("time_limit_s")) {
+      ph.time_limit_s = positive(*v, "time_limit_s", kMaxSeconds);
+      whole_periods(*v, ph.time_limit_s, spec.physics_hz, "time_limit_s");
+    }
     if (const Node* v = p.find("tasks")) {
       if (!v->is_sequence())
         throw ConfigError(v->where(), "tasks must be a list of task instance names");
@@ -175,6 +200,10 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
     } else {
       ph.tasks = task_names;
     }
+    if (ph.learn && ph.tasks.empty() && ph.attempts > 0)
+      throw ConfigError(p.find("learn")->where(),
+                        "phase '" + name + "' learns, but runs no task: nothing judges its "
+                        "attempts, so nothing learnt is ever committed (add a task instance)");
     spec.phases.push_back(std::move(ph));
   }
   return spec;

@@ -17,7 +17,7 @@
 namespace hebbsim {
 
 // Which hook a plugin is in: what it may change depends on it.
-enum class Stage { Configure, Start, BeginAttempt, Step, EndAttempt, EndPhase, Finish };
+enum class Stage { Configure, Start, BeginAttempt, Step, EndAttempt, EndPhase, Finish, DrawOverlay };
 inline const char* to_string(Stage s) {
   switch (s) {
     case Stage::Configure:
@@ -34,6 +34,8 @@ inline const char* to_string(Stage s) {
       return "end_phase";
     case Stage::Finish:
       return "finish";
+    case Stage::DrawOverlay:
+      return "draw_overlay";
   }
   return "?";
 }
@@ -43,6 +45,7 @@ struct RunState {
   Bus bus;  // unrestricted: the host's
   SimWorld* world = nullptr;
   AttemptInfo attempt;
+  long long tick = 0;  // physics ticks into the attempt
   bool ended = false;
   bool success = false;
   std::string reason;
@@ -64,6 +67,18 @@ class PluginContext : public Context {
 
   std::string label() const {
     return "plugin instance '" + instance_.name + "' (" + instance_.type.name + ")";
+  }
+  // Where the run is, for errors: the hook, and in an attempt its phase, number and tick.
+  std::string when() const {
+    std::string w = "in " + std::string(to_string(stage)) + "()";
+    const AttemptInfo& a = run_.attempt;
+    if (stage == Stage::BeginAttempt || stage == Stage::Step || stage == Stage::EndAttempt ||
+        stage == Stage::DrawOverlay)
+      w += " (phase '" + a.phase + "', attempt " + std::to_string(a.index) + ", run attempt " +
+           std::to_string(a.number) + ", tick " + std::to_string(run_.tick) + ")";
+    else if (stage == Stage::EndPhase)
+      w += " (phase '" + a.phase + "')";
+    return w;
   }
   Stage stage = Stage::Configure;
 
@@ -167,7 +182,8 @@ struct Live {
   std::unique_ptr<PluginContext> ctx;
   Kind kind() const { return spec->type.kind; }
 
-  // Calls a hook: errors name the plugin and the hook (configuration errors pass as they are).
+  // Calls a hook: errors name the plugin, the hook and where the run is (configuration
+  // errors pass as they are). Whatever a plugin throws stops the run, never the process.
   template <class F>
   void call(Stage stage, F&& hook) {
     ctx->stage = stage;
@@ -176,10 +192,9 @@ struct Live {
     } catch (const ConfigError&) {
       throw;
     } catch (const std::exception& e) {
-      throw std::runtime_error(ctx->label() + " in " + to_string(stage) + "(): " + e.what());
+      throw std::runtime_error(ctx->label() + " " + ctx->when() + ": " + e.what());
     } catch (...) {
-      throw std::runtime_error(ctx->label() + " threw a non-standard exception in " +
-                               to_string(stage) + "()");
+      throw std::runtime_error(ctx->label() + " threw a non-standard exception " + ctx->when());
     }
   }
 };

@@ -1,11 +1,13 @@
-// attempts.csv and trajectories.csv, written as the run goes.
+// attempts.csv and trajectories.csv, written as the run goes, by whole rows (AppendFile):
+// a full disk stops the run naming the file, and no row is ever cut.
 #pragma once
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <hebbsim/files.hpp>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,19 +29,20 @@ inline std::string num(double v) { return fmt::format("{:.6g}", v); }
 // An annotation first seen after the header was written goes into `extra` as key=value.
 class AttemptLog {
  public:
-  explicit AttemptLog(const std::string& path) : out_(path, std::ios::trunc) {}
+  explicit AttemptLog(const std::string& path) : file_(path) {}
 
   void write(const AttemptInfo& a, bool success, const std::string& reason, double duration,
              double robot_from, double stopped_at,
              const std::vector<std::pair<std::string, std::string>>& annotations) {
+    std::ostringstream out;
     if (!header_written_) {
       for (const auto& [c, v] : annotations) columns_.push_back(c);
-      out_ << "attempt,phase,index,success,reason,duration_s,takeover_s,robot_from_s,stopped_at_s";
-      for (const auto& c : columns_) out_ << "," << csv_escape(c);
-      out_ << ",extra\n";
+      out << "attempt,phase,index,success,reason,duration_s,takeover_s,robot_from_s,stopped_at_s";
+      for (const auto& c : columns_) out << "," << csv_escape(c);
+      out << ",extra\n";
       header_written_ = true;
     }
-    out_ << a.number << "," << csv_escape(a.phase) << "," << a.index << "," << (success ? 1 : 0)
+    out << a.number << "," << csv_escape(a.phase) << "," << a.index << "," << (success ? 1 : 0)
          << "," << csv_escape(reason) << "," << num(duration) << ","
          << (a.takeover_s < 0 ? "" : num(a.takeover_s)) << ","
          << (robot_from < 0 ? "" : num(robot_from)) << ","
@@ -49,17 +52,18 @@ class AttemptLog {
       std::string v;
       for (const auto& [k, val] : annotations)
         if (k == c) v = val;
-      out_ << "," << csv_escape(v);
+      out << "," << csv_escape(v);
     }
     for (const auto& [k, v] : annotations)
       if (std::find(columns_.begin(), columns_.end(), k) == columns_.end())
         extra += (extra.empty() ? "" : ";") + k + "=" + v;
-    out_ << "," << csv_escape(extra) << "\n";
-    out_.flush();
+    out << "," << csv_escape(extra) << "\n";
+    file_.add(out.str());
+    file_.flush();
   }
 
  private:
-  std::ofstream out_;
+  AppendFile file_;
   bool header_written_ = false;
   std::vector<std::string> columns_;
 };
@@ -67,33 +71,34 @@ class AttemptLog {
 // trajectories.csv: joint angles (deg), palm position and object positions over time.
 class TrajectoryLog {
  public:
-  TrajectoryLog(const std::string& path, const SimWorld& world) : out_(path, std::ios::trunc) {
-    out_ << "attempt,phase,t,actor";
-    for (const auto& j : world.joint_names()) out_ << "," << j;
-    out_ << ",hand_x,hand_y,hand_z";
-    for (const auto& o : world.object_names()) out_ << "," << o << "_x," << o << "_y," << o << "_z";
-    out_ << "\n";
+  TrajectoryLog(const std::string& path, const SimWorld& world) : file_(path) {
+    std::ostringstream out;
+    out << "attempt,phase,t,actor";
+    for (const auto& j : world.joint_names()) out << "," << j;
+    out << ",hand_x,hand_y,hand_z";
+    for (const auto& o : world.object_names()) out << "," << o << "_x," << o << "_y," << o << "_z";
+    out << "\n";
+    file_.add(out.str());
   }
   void write(const AttemptInfo& a, bool robot, const SimWorld& world) {
-    out_ << a.number << "," << csv_escape(a.phase) << "," << num(a.time_s) << ","
+    std::ostringstream out;
+    out << a.number << "," << csv_escape(a.phase) << "," << num(a.time_s) << ","
          << (robot ? "robot" : "teacher");
     for (size_t j = 0; j < world.joint_names().size(); ++j)
-      out_ << "," << num(world.joint_angle(static_cast<int>(j)) * 180.0 / M_PI);
+      out << "," << num(world.joint_angle(static_cast<int>(j)) * 180.0 / M_PI);
     Eigen::Vector3d h = world.hand_pose().translation();
-    out_ << "," << num(h.x()) << "," << num(h.y()) << "," << num(h.z());
+    out << "," << num(h.x()) << "," << num(h.y()) << "," << num(h.z());
     for (size_t o = 0; o < world.object_names().size(); ++o) {
       Eigen::Vector3d p = world.object_pose(static_cast<int>(o)).translation();
-      out_ << "," << num(p.x()) << "," << num(p.y()) << "," << num(p.z());
+      out << "," << num(p.x()) << "," << num(p.y()) << "," << num(p.z());
     }
-    out_ << "\n";
+    out << "\n";
+    file_.add(out.str());
   }
-  void flush() { out_.flush(); }
+  void flush() { file_.flush(); }  // at the end of every attempt
 
  private:
-  std::ofstream out_;
+  AppendFile file_;
 };
-
-// A signal the protocol publishes for the phase's active task (task.goal, ...): a copy of
-// the contributing task's own signal.
 
 }  // namespace hebbsim

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <hebbsim/signals.hpp>
 #include <iostream>
 #include <map>
@@ -18,8 +16,6 @@
 #include "run_logs.hpp"
 #include "stats.hpp"
 
-namespace fs = std::filesystem;
-
 namespace hebbsim {
 
 std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance) {
@@ -30,18 +26,6 @@ std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
-}
-
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  fs::rename(tmp, path);
 }
 
 namespace {
@@ -74,9 +58,9 @@ struct Session::Impl {
     st.bus.commit();
     if (kind == static_cast<int>(Kind::Task) && !shared.empty()) publish_shared(false);
   }
-  Overlay overlay() const {
+  Overlay overlay() {
     Overlay o;
-    for (const Live& l : live) l.plugin->draw_overlay(o);
+    for (Live& l : live) l.call(Stage::DrawOverlay, [&] { l.plugin->draw_overlay(o); });
     return o;
   }
   bool control(const char* signal) const {
@@ -224,6 +208,7 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
       if (it == im.shared.end()) it = im.shared.insert(im.shared.end(), SharedSignal{name, {}, {}});
       it->contributors.emplace_back(w.instance->name, own);
     }
+  if (im.options.prepare_output) im.options.prepare_output();
   if (st.world) im.world->build();
   for (int k = 0; k < kKinds; ++k) {
     for (Live& l : im.live)
@@ -292,9 +277,10 @@ RunResult Session::run() {
       };
       const long long limit_ticks = std::llround(phase.time_limit_s * spec.physics_hz);
       while (!st.ended) {
+        st.tick = tick;
         st.attempt.time_s = static_cast<double>(tick) * dt;
         run_kind(Kind::Actuator, tick);
-        ++tick;  // physics: advanced lazily by flush()
+        st.tick = ++tick;  // physics: advanced lazily by flush()
         st.attempt.time_s = static_cast<double>(tick) * dt;
         run_kind(Kind::Sensor, tick);
         run_kind(Kind::Task, tick);
@@ -389,6 +375,7 @@ void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int i
   st.success = false;
   st.reason.clear();
   st.annotations.clear();
+  st.tick = 0;
   if (world) world->reset();
   for (int k = 0; k < kKinds; ++k) {
     for (Live& l : live)

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <functional>
+#include <hebbsim/files.hpp>
 #include <hebbsim/overlay.hpp>
 #include <string>
 #include <vector>
@@ -51,6 +52,9 @@ struct RunOptions {
   std::string out_dir;
   bool progress = true;  // one line per attempt on stderr
   std::vector<RunObserver*> observers;
+  // Called once every plugin is configured and the wiring checked, before anything may be
+  // written (plugins open their files in start()): where the output directory is taken.
+  std::function<void()> prepare_output;
 };
 
 struct RunResult {
@@ -101,8 +105,5 @@ inline RunResult run_experiment(const ExperimentSpec& spec, const RunOptions& op
 
 // The seed of one plugin's stream: the master seed mixed with the instance name.
 std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance);
-
-// Write a file so that it is either complete or absent (write to a temporary, rename).
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace hebbsim

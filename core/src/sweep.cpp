@@ -6,13 +6,14 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
+#include <hebbsim/files.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "experiment.hpp"
+#include "run_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -126,6 +127,9 @@ void check_studies(SweepSpec& spec, const std::vector<std::vector<SetOrigin>>& c
         double cost = 0;
         for (const PhaseSpec& p : e.phases) cost += p.attempts * p.time_limit_s;
         st.cost.push_back(cost);
+        Node config = e.config;
+        config.erase("seed");  // every run sets its own
+        st.configs.push_back(config.to_yaml());
       } catch (const ConfigError& e) {
         for (const SetOrigin& o : origins)
           if (e.where().file == "<command line: --set " + o.assignment + ">")
@@ -139,14 +143,106 @@ void check_studies(SweepSpec& spec, const std::vector<std::vector<SetOrigin>>& c
 
 }  // namespace
 
-bool run_done(const std::string& dir) { return fs::exists(dir + "/summary.json"); }
+bool run_done(const std::string& dir) {
+  try {
+    const nlohmann::json status = read_json_file(dir + "/status.json");
+    return status.is_object() && status.value("status", "") == "complete";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
 
 std::pair<int, int> phase_counts(const std::string& dir, const std::string& phase) {
-  std::ifstream in(dir + "/summary.json");
-  const auto summary = nlohmann::json::parse(in);
-  for (const auto& p : summary["phases"])
-    if (p["name"] == phase) return {p["successes"].get<int>(), p["attempts"].get<int>()};
+  for (const auto& [name, counts] : checked_phase_counts(dir))
+    if (name == phase) return counts;
   throw std::runtime_error(dir + "/summary.json has no phase '" + phase + "'");
+}
+
+namespace {
+
+// The first place where two configurations differ ("plugins.task.params.p_success: 0.5 ->
+// 0.7"), or "".
+std::string first_difference(const Node& was, const Node& now, const std::string& path) {
+  auto show = [](const Node& n) { return n.is_scalar() ? n.text() : n.is_null() ? "nothing" : "..."; };
+  const std::string at = path.empty() ? "the top" : path;
+  if (was.type() != now.type() || (was.is_scalar() && was.text() != now.text()))
+    return at + ": " + show(was) + " -> " + show(now);
+  if (was.is_sequence()) {
+    if (was.items().size() != now.items().size()) return at + ": a list of another length";
+    for (size_t i = 0; i < was.items().size(); ++i) {
+      std::string d = first_difference(was.items()[i], now.items()[i], path + "[" + std::to_string(i) + "]");
+      if (!d.empty()) return d;
+    }
+  }
+  if (was.is_map()) {
+    const std::string prefix = path.empty() ? "" : path + ".";
+    for (const auto& [k, v] : now.entries()) {
+      const Node* w = was.find(k);
+      if (!w) return prefix + k + ": new";
+      std::string d = first_difference(*w, v, prefix + k);
+      if (!d.empty()) return d;
+    }
+    for (const auto& [k, v] : was.entries())
+      if (!now.has(k)) return prefix + k + ": removed";
+  }
+  return "";
+}
+
+// Why the finished run `r` may not be counted, or "".
+std::string unusable(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
+                     const PlannedRun& r) {
+  if (!fs::exists(r.dir)) return "";
+  const std::string stored = r.dir + "/sweep_run.json";
+  if (!fs::exists(stored))
+    return "it has no sweep_run.json, so the settings it ran with are unknown";
+  try {
+    const nlohmann::json was = read_json_file(stored);
+    if (was.value("fingerprint", "") != r.fingerprint) {
+      const std::string diff =
+          first_difference(parse_yaml_string(was.value("config", ""), "sweep_run.json"),
+                           parse_yaml_string(r.study->configs[r.cell], "the sweep file"), "");
+      if (!diff.empty()) return "its study changed since it ran (" + diff + ")";
+      if (r.needs >= 0) return "the run it starts from (" + plan[static_cast<size_t>(r.needs)].name(spec) + ") changed since";
+      return "it ran with other settings (fingerprint " + was.value("fingerprint", "?") + ", now " + r.fingerprint + ")";
+    }
+    for (const ConditionSpec& c : r.study->conditions) phase_counts(r.dir, c.phase);
+  } catch (const std::exception& e) {
+    return std::string("it is not a whole run: ") + e.what();
+  }
+  return "";
+}
+
+std::string fingerprint_of(const std::string& config, std::uint64_t seed, const std::string& from) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (unsigned char c : config + "\nseed " + std::to_string(seed) + "\nfrom " + from)
+    h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
+
+}  // namespace
+
+void refuse_unusable_runs(const SweepSpec& spec, const std::vector<PlannedRun>& plan) {
+  std::string list;
+  size_t count = 0;
+  for (const PlannedRun& r : plan) {
+    const std::string why = unusable(spec, plan, r);
+    if (why.empty()) continue;
+    if (++count <= 10) list += "\n  " + r.dir + ": " + why;
+  }
+  if (count == 0) return;
+  if (count > 10) list += fmt::format("\n  ... and {} more", count - 10);
+  throw ConfigError({"<command line: --out>", 0, 0},
+                    fmt::format("{} finished runs cannot be counted in this sweep:{}\nremove them "
+                                "to run them again, or use another --out",
+                                count, list));
+}
+
+std::string sweep_run_json(const PlannedRun& run) {
+  nlohmann::ordered_json j{{"study", run.study->name},
+                           {"seed", run.seed},
+                           {"fingerprint", run.fingerprint},
+                           {"config", run.study->configs[run.cell]}};
+  return j.dump(2) + "\n";
 }
 
 SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& plugin_paths) {
@@ -155,9 +251,11 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
              "the sweep");
   SweepSpec spec;
   spec.name = root.at("sweep").text();
-  if (const Node* n = root.find("seeds")) spec.seeds = static_cast<int>(n->as_int());
-  if (const Node* n = root.find("first_seed"))
-    spec.first_seed = static_cast<std::uint64_t>(n->as_int());
+  if (!is_safe_name(spec.name))
+    throw ConfigError(root.at("sweep").where(),
+                      "sweep '" + spec.name + "' is not a safe file name (" + kSafeNameRule + ")");
+  if (const Node* n = root.find("seeds")) spec.seeds = static_cast<int>(n->as_int(1, 1000000));
+  if (const Node* n = root.find("first_seed")) spec.first_seed = n->as_uint64();
   const Node& studies = root.at("studies");
   if (!studies.is_map())
     throw ConfigError(studies.where(), "studies must be a map of study name to {experiment: ...}");
@@ -167,6 +265,10 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
                "study '" + name + "'");
     StudySpec st;
     st.name = name;
+    if (!is_safe_name(name))
+      throw ConfigError(studies.key_where(name), "study '" + name +
+                                                     "' is not a safe file name (" +
+                                                     kSafeNameRule + "): it names run directories");
     st.experiment = resolve_path(s.at("experiment"));
     if (!fs::is_regular_file(st.experiment))
       throw ConfigError(s.at("experiment").where(), "no experiment file '" + st.experiment + "'");
@@ -232,6 +334,10 @@ std::string PlannedRun::name(const SweepSpec& spec) const {
 }
 
 std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out, int seeds) {
+  if (seeds < 1 || spec.first_seed > UINT64_MAX - static_cast<std::uint64_t>(seeds - 1))
+    throw ConfigError({"<command line: --seeds>", 0, 0},
+                      fmt::format("{} seeds from first_seed {} go past the largest seed, 2^64 - 1",
+                                  seeds, spec.first_seed));
   std::vector<PlannedRun> runs;
   std::map<std::string, size_t> index;  // "study/cell/seed"
   auto key = [](const std::string& study, size_t cell, std::uint64_t seed) {
@@ -254,6 +360,8 @@ std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out
           r.needs = static_cast<int>(index.at(key(st.weights_from, c, r.seed)));
           r.level = runs[static_cast<size_t>(r.needs)].level + 1;
         }
+        r.fingerprint = fingerprint_of(
+            st.configs.at(c), r.seed, r.needs < 0 ? "" : runs[static_cast<size_t>(r.needs)].fingerprint);
         index[key(st.name, c, r.seed)] = runs.size();
         runs.push_back(r);
       }

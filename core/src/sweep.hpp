@@ -26,6 +26,9 @@ struct StudySpec {
   std::string weights_file;       // file name inside that study's run directory
   std::vector<ConditionSpec> conditions;
   std::vector<double> cost;  // per grid cell: attempts x time limit (s), for longest-first
+  // Per grid cell: the experiment as every run of it resolves it (extends:, --set, absolute
+  // paths; its seed: aside), YAML. What a finished run is compared against.
+  std::vector<std::string> configs;
 };
 
 // One axis of a parameter grid: a --set path and the values it takes.
@@ -69,6 +72,9 @@ struct PlannedRun {
   int needs = -1;                 // the run whose weights this one starts from, or -1
   int level = 0;                  // 0 without `needs`, else 1 + its level
   double cost = 0;  // expected: the study's cost plus the longest chain of runs waiting on it
+  // Of the resolved configuration, the seed and the fingerprint of the run it starts from:
+  // a finished run with another one was run with other settings.
+  std::string fingerprint;
   std::string name(const SweepSpec& spec) const;  // "two_button eta=0.01 seed 1000"
 };
 
@@ -76,9 +82,16 @@ struct PlannedRun {
 // then level 1, ...; the order depends only on the sweep file and --seeds.
 std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out_dir, int seeds);
 
-bool run_done(const std::string& dir);  // summary.json exists
-// Successes and attempts of one phase of a finished run.
+bool run_done(const std::string& dir);  // status.json says complete
+// Successes and attempts of one phase of a finished run, checked (run_dir.hpp).
 std::pair<int, int> phase_counts(const std::string& dir, const std::string& phase);
+
+// A run directory that may not be counted: run with other settings than the sweep file's
+// now, or not what a complete run writes. Throws ConfigError naming every such run of
+// `plan` and what differs; they are neither counted nor redone silently.
+void refuse_unusable_runs(const SweepSpec& spec, const std::vector<PlannedRun>& plan);
+// What a finished run of `run` stores beside its outputs (sweep_run.json).
+std::string sweep_run_json(const PlannedRun& run);
 
 struct SweepOptions {
   std::string out_dir;

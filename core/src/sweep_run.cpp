@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.hpp"
+#include "run_dir.hpp"
 #include "runner.hpp"
 
 namespace fs = std::filesystem;
@@ -98,7 +99,7 @@ void LocalRunner::start(size_t run) {
   if (r.needs >= 0)
     args.insert(args.end(), {"--load-weights", plan_[static_cast<size_t>(r.needs)].dir + "/" +
                                                    r.study->weights_file});
-  children_[spawn(args, staging + "/log.txt")] = {run, seconds_now()};
+  children_[spawn(args, staging + ".log")] = {run, seconds_now()};
 }
 
 std::optional<Ended> LocalRunner::reap(bool wait) {
@@ -117,27 +118,54 @@ std::optional<Ended> LocalRunner::reap(bool wait) {
     const PlannedRun& r = plan_[e.run];
     if (WIFSIGNALED(status)) {
       e.outcome = Outcome::Killed;
+      e.why = fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
     } else if (WEXITSTATUS(status) == 0 && run_done(staging_dir(r, tag_))) {
       publish(r);
       e.outcome = Outcome::Done;
+    } else {
+      e.why = fmt::format("exit code {}", WEXITSTATUS(status));
     }
+    if (e.outcome != Outcome::Done) mark_failed(r, e.why);
     return e;
   }
   return std::nullopt;
 }
 
 void LocalRunner::publish(const PlannedRun& r) {
+  const std::string staging = staging_dir(r, tag_);
   if (run_done(r.dir)) {  // a copy given up on another rank finished first: the same bytes
-    fs::remove_all(staging_dir(r, tag_));
+    fs::remove_all(staging);
+    fs::remove(staging + ".log");
     return;
   }
-  fs::remove_all(r.dir);                    // a run without summary.json: redone
-  fs::rename(staging_dir(r, tag_), r.dir);  // atomic: the run directory appears whole
+  write_file_atomically(staging + "/sweep_run.json", sweep_run_json(r));
+  fs::rename(staging + ".log", staging + "/log.txt");
+  fs::remove_all(r.dir);          // not a complete run (refuse_unusable_runs let it through)
+  fs::rename(staging, r.dir);     // atomic: the run directory appears whole
+}
+
+void LocalRunner::mark_failed(const PlannedRun& r, const std::string& why) const {
+  const std::string staging = staging_dir(r, tag_);
+  try {
+    const nlohmann::json status = read_json_file(staging + "/status.json");
+    if (status.value("status", "") == "failed") return;  // the run's own error says more
+  } catch (const std::exception&) {
+    // None, or cut: the run ended before it could say anything.
+  }
+  try {
+    write_file_atomically(staging + "/status.json",
+                          nlohmann::ordered_json{{"status", "failed"}, {"error", why}}.dump(2) + "\n");
+  } catch (const std::exception&) {
+    // The staging directory is never counted, marked or not.
+  }
 }
 
 void LocalRunner::stop_all() {
   for (const auto& [pid, child] : children_) kill(pid, SIGTERM);
-  for (const auto& [pid, child] : children_) waitpid(pid, nullptr, 0);
+  for (const auto& [pid, child] : children_) {
+    waitpid(pid, nullptr, 0);
+    mark_failed(plan_[child.run], "stopped: the sweep was interrupted (SIGINT or SIGTERM)");
+  }
   children_.clear();
 }
 
@@ -227,11 +255,12 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
     } else if (e.outcome != Outcome::Failed && tries[e.run] < 2) {
       state[e.run] = Pending, avoid[e.run] = slot;
       what = e.outcome == Outcome::Lost ? "lost with its rank, queued again"
-                                        : "killed by a signal, queued again";
+                                        : (e.why.empty() ? "killed by a signal" : e.why) +
+                                              ", queued again";
     } else {
       state[e.run] = Failed, ++finished;
-      what = "FAILED";
-      counts = ", log: " + r.dir + ".partial*/log.txt";
+      what = "FAILED" + (e.why.empty() ? std::string() : " (" + e.why + ")");
+      counts = ", log: " + r.dir + ".partial*.log";
     }
     if (!options.progress) continue;
     if (e.outcome == Outcome::Done)

@@ -22,11 +22,14 @@ struct Ended {
   size_t run = 0;
   Outcome outcome = Outcome::Failed;
   double seconds = 0;
+  std::string why;  // how a run that did not finish ended: "killed by signal 11 (...)"
 };
 
 // Where a run writes until it has succeeded: renamed to its run directory then, so that a
-// run directory is always whole (a killed run leaves only this behind). `tag` tells ranks
-// apart: a run given up on one rank and queued again never shares a directory with itself.
+// run directory is always whole (a killed run leaves only this behind, its status.json
+// saying how it ended). `tag` tells ranks apart: a run given up on one rank and queued again
+// never shares a directory with itself. The child's output goes to STAGING.log beside it,
+// and into the run directory as log.txt.
 std::string staging_dir(const PlannedRun& run, const std::string& tag);
 
 // `hebbsim run` children on this machine. Children die with the process that started them
@@ -49,6 +52,8 @@ class LocalRunner {
 
  private:
   void publish(const PlannedRun& run);
+  // Marks a staged run that ended without finishing (unless the run said why itself).
+  void mark_failed(const PlannedRun& run, const std::string& why) const;
   struct Child {
     size_t run;
     double started;

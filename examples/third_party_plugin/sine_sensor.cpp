@@ -10,13 +10,14 @@ namespace {
 class SineSensor : public hebbsim::Plugin {
  public:
   static std::vector<hebbsim::ParamSpec> parameters() {
-    return {{"frequency_hz", hebbsim::ParamType::Double, "0.5", "frequency of the wave"},
-            {"neurons", hebbsim::ParamType::Int, "21", "population size suggested to networks"},
-            {"signal", hebbsim::ParamType::String, "sine", "bus signal to publish on"}};
+    using hebbsim::ParamSpec, hebbsim::ParamType;
+    return {ParamSpec{"frequency_hz", ParamType::Double, "0.5", "frequency of the wave"}.above(0),
+            ParamSpec{"neurons", ParamType::Int, "21", "population size suggested to networks"}
+                .in(1, 10000),
+            {"signal", ParamType::String, "sine", "bus signal to publish on"}};
   }
   void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
     frequency_ = params.get_double("frequency_hz");
-    if (frequency_ <= 0) params.fail("frequency_hz", "must be positive");
     channel_ = {"sine", -1.0, 1.0, static_cast<int>(params.get_int("neurons")), ""};
     signal_ = params.get_string("signal");
     ctx.publishes(signal_, params.where("signal"), {channel_});  // what it publishes, declared

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <hebbsim/export.hpp>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -50,10 +51,13 @@ class HEBBSIM_API Node {
   const Location& where() const { return where_; }
   void set_where(Location where) { where_ = std::move(where); }
 
-  // Scalars. Throw ConfigError (at this node) when the text is not of that type.
+  // Scalars. Throw ConfigError (at this node) when the text is not of that type. Numbers are
+  // finite; integers are read at 64 bits, and narrowed only through a range.
   const std::string& text() const;
   double as_double() const;
   long long as_int() const;
+  long long as_int(long long min, long long max) const;  // "must be in [min, max]" otherwise
+  std::uint64_t as_uint64() const;                       // 0 to 2^64 - 1, no sign
   bool as_bool() const;
   std::vector<double> as_doubles() const;  // a sequence of numbers (or one number)
 
@@ -87,6 +91,13 @@ class HEBBSIM_API Node {
   std::vector<Location> key_wheres_;
 };
 
+// What a YAML text may hold: parsing refuses more, at the place it is exceeded (an alias
+// bomb, a file that never ends, nesting that would exhaust the stack).
+inline constexpr std::size_t kMaxYamlBytes = 4 << 20;
+inline constexpr std::size_t kMaxYamlScalar = 64 << 10;  // bytes of one scalar
+inline constexpr int kMaxYamlDepth = 64;
+inline constexpr std::size_t kMaxYamlValues = 200000;  // values after expanding aliases
+
 // Parse one YAML file (no `extends:` handling). Syntax errors become ConfigError.
 HEBBSIM_API Node parse_yaml_file(const std::string& path);
 HEBBSIM_API Node parse_yaml_string(const std::string& text, const std::string& name);
@@ -95,6 +106,11 @@ HEBBSIM_API Node parse_yaml_string(const std::string& text, const std::string& n
 // file), detects cycles, merges base first, then applies `--set a.b.c=value` overrides.
 HEBBSIM_API Node load_experiment(const std::string& path,
                                  const std::vector<std::string>& overrides = {});
+
+// Where byte `offset` of `text` (the contents of `file`) is: for parsers that report an
+// offset (JSON), so that their errors read FILE:LINE:COL too.
+HEBBSIM_API Location location_of(const std::string& file, const std::string& text,
+                                 std::size_t offset);
 
 // A path written in the config, made absolute relative to the file that wrote it.
 HEBBSIM_API std::string resolve_path(const Node& node);

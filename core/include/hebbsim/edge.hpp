@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <hebbsim/files.hpp>
 #include <hebbsim/plugin.hpp>
 #include <set>
 #include <type_traits>
@@ -19,7 +20,7 @@
 
 namespace hebbsim {
 
-inline constexpr int kApiVersion = 2;
+inline constexpr int kApiVersion = 3;
 
 // Every virtual function of the interfaces, in declaration (= vtable) order, destructors
 // aside. An interface may not overload a virtual function.
@@ -82,6 +83,10 @@ inline constexpr int kApiVersion = 2;
   X(ParamSpec, type, ParamType)                       \
   X(ParamSpec, default_yaml, std::string)             \
   X(ParamSpec, doc, std::string)                      \
+  X(ParamSpec, min, double)                       \
+  X(ParamSpec, max, double)                       \
+  X(ParamSpec, min_open, bool)                    \
+  X(ParamSpec, max_open, bool)                    \
   X(Channel, name, std::string)                       \
   X(Channel, min, double)                             \
   X(Channel, max, double)                             \
@@ -148,7 +153,7 @@ inline constexpr int kApiVersion = 2;
   X(Overlay, gauges, std::vector<Overlay::Gauge>)
 
 // Classes a plugin holds or copies whose members are private: their size must not change.
-#define HEBBSIM_CONTRACT_OPAQUE(X) X(Node) X(Params) X(Bus)
+#define HEBBSIM_CONTRACT_OPAQUE(X) X(Node) X(Params) X(Bus) X(AppendFile)
 
 namespace contract {
 

@@ -5,6 +5,7 @@
 
 #include <hebbsim/config.hpp>
 #include <hebbsim/export.hpp>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,28 @@ struct ParamSpec {
   ParamType type = ParamType::Double;
   std::string default_yaml;  // YAML text of the default; empty means required
   std::string doc;
+  // The numbers allowed (Int, Double, every item of Doubles), checked by the loader at the
+  // value's FILE:LINE:COL; an open end excludes the bound itself. An Int without a range is
+  // any 32-bit int, so that a plugin's int never truncates it.
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false, max_open = false;
+
   bool required() const { return default_yaml.empty(); }
+  // Ranges, chained onto a spec: {"gain", ParamType::Double, "2", "..."}.above(0)
+  ParamSpec in(double lo, double hi) const { return bounded(lo, false, hi, false); }  // [lo, hi]
+  ParamSpec at_least(double lo) const { return bounded(lo, false, max, max_open); }
+  ParamSpec above(double lo) const { return bounded(lo, true, max, max_open); }
+  ParamSpec at_most(double hi) const { return bounded(min, min_open, hi, false); }
+  ParamSpec below(double hi) const { return bounded(min, min_open, hi, true); }
+  HEBBSIM_API std::string range_text() const;  // "> 0", "in [0, 1)", ... ("" without a range)
+
+ private:
+  ParamSpec bounded(double lo, bool lo_open, double hi, bool hi_open) const {
+    ParamSpec s = *this;
+    s.min = lo, s.min_open = lo_open, s.max = hi, s.max_open = hi_open;
+    return s;
+  }
 };
 
 // A plugin's validated parameters: every declared key has a value (given or default).

@@ -18,8 +18,8 @@ std::optional<ExperimentSpec> ExperimentArgs::load() const {
   LoadOptions options;
   options.overrides = sets;
   options.plugin_paths = plugin_paths;
-  if (seed) options.seed = static_cast<std::uint64_t>(*seed);
   try {
+    if (seed) options.seed = Node::scalar(*seed, {"<command line: --seed>", 0, 0}).as_uint64();
     ExperimentSpec spec = load_experiment_spec(file, options);
     for (const std::string& w : spec.warnings) std::cerr << "warning: " << w << "\n";
     if (load_weights.empty()) return spec;

@@ -15,7 +15,7 @@ struct ExperimentArgs {
   std::string file;
   std::vector<std::string> sets;
   std::vector<std::string> plugin_paths;
-  std::optional<long long> seed;
+  std::optional<std::string> seed;  // parsed as a 64-bit unsigned number, like seed:
   std::string load_weights;
 
   void add_to(CLI::App& cmd, bool with_seed = true);

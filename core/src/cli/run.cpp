@@ -1,14 +1,13 @@
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <iostream>
 
 #include "cli/common.hpp"
 #include "inspect/graph.hpp"
 #include "render/video_recorder.hpp"
+#include "run_dir.hpp"
 #include "runner.hpp"
 
-namespace fs = std::filesystem;
 
 namespace hebbsim::cli {
 
@@ -33,7 +32,6 @@ Action add_run(CLI::App& app) {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
     const std::string out = args->out.empty() ? "out/" + spec->name : args->out;
-    fs::create_directories(out);
     RunOptions options;
     options.out_dir = out;
     options.progress = !args->quiet;
@@ -44,17 +42,30 @@ Action add_run(CLI::App& app) {
       VideoOptions vo;
       vo.path = args->video;
       try {
-        vo.attempts = parse_attempt_list(args->video_attempts);
+        int attempts = 0;
+        for (const PhaseSpec& p : spec->phases) attempts += p.attempts;
+        vo.attempts = parse_attempt_list(args->video_attempts, attempts);
       } catch (const std::invalid_argument& e) {
         throw ConfigError({"<command line: --video-attempts>", 0, 0}, e.what());
       }
       video = std::make_unique<VideoRecorder>(vo, spec->control_hz);
       options.observers.push_back(video.get());
     }
-    Session session(*spec, options);  // every check passed: now outputs may be written
-    write_file_atomically(out + "/config.resolved.yaml", spec->config.to_yaml());
-    write_file_atomically(out + "/graph.dot", wiring_dot(*spec, session));
-    RunResult result = session.run();
+    // The output directory is taken once every check passed: a bad experiment leaves an
+    // earlier run's outputs as they were.
+    std::unique_ptr<RunDir> dir;
+    options.prepare_output = [&] { dir = std::make_unique<RunDir>(out); };
+    RunResult result;
+    try {
+      Session session(*spec, options);
+      write_file_atomically(out + "/config.resolved.yaml", spec->config.to_yaml());
+      write_file_atomically(out + "/graph.dot", wiring_dot(*spec, session));
+      result = session.run();
+      dir->complete();
+    } catch (const std::exception& e) {
+      if (dir) dir->fail(e.what());
+      throw;
+    }
     for (const auto& p : result.phases)
       std::cout << fmt::format("{:<20} {:>3}/{:<3} {:6.1f} %\n", p.name, p.successes, p.attempts,
                                p.attempts ? 100.0 * p.successes / p.attempts : 0.0);

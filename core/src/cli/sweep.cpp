@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "run_dir.hpp"
 #include "sweep_run.hpp"
 #ifdef HEBBSIM_WITH_MPI
 #include "cli/sweep_mpi.hpp"
@@ -30,6 +31,13 @@ bool launched_by_mpi() {
 int srun_tasks() {
   const char* tasks = std::getenv("SLURM_NTASKS");
   return std::getenv("SLURM_STEP_ID") && tasks ? std::atoi(tasks) : 0;
+}
+
+// The rank an MPI launcher gave this process (0 without one).
+int rank_from_environment() {
+  for (const char* v : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"})
+    if (const char* r = std::getenv(v)) return std::atoi(r);
+  return 0;
 }
 
 // Prints what is not finished; 1 when something is.
@@ -64,6 +72,9 @@ int run_only(const SweepSpec& spec, const std::vector<PlannedRun>& plan, long in
                              plan[static_cast<size_t>(r.needs)].name(spec), r.needs);
     return kExitFailure;
   }
+  // Job array tasks share the sweep (a shared lock) but not a run (its own).
+  FileLock sweep(options.out_dir + "/sweep.lock", false, "sweep directory " + options.out_dir);
+  FileLock run(r.dir + ".lock", true, "run " + r.dir);
   catch_stop_signals();
   LocalRunner runner(plan, options);
   runner.start(static_cast<size_t>(index));
@@ -96,9 +107,9 @@ Action add_sweep(CLI::App& app) {
   cmd->add_option("--out", args->out, "output directory; re-running with the same one resumes")
       ->required();
   cmd->add_option("--seeds", args->seeds, "seeds per study (default: the sweep file's)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, 1000000));
   cmd->add_option("--jobs,-j", args->jobs, "runs in parallel (processes; under MPI, per rank)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, 4096));
   cmd->add_option("--plugin-path", args->plugin_paths,
                   "directory searched first for plugins, repeatable");
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
@@ -137,7 +148,15 @@ Action add_sweep(CLI::App& app) {
       return 0;
     }
     fs::create_directories(options.out_dir + "/runs");
+    // A run stored with other settings than the file's now is never counted, nor redone
+    // silently: the user decides.
+    refuse_unusable_runs(spec, plan);
     if (args->only) return run_only(spec, plan, *args->only, options);
+    // One sweep at a time owns the directory (on a cluster: rank 0).
+    std::unique_ptr<FileLock> lock;
+    if (rank_from_environment() == 0)
+      lock = std::make_unique<FileLock>(options.out_dir + "/sweep.lock", true,
+                                        "sweep directory " + options.out_dir);
     if (args->gather) {
       write_sweep_tables(spec, options.out_dir, options.seeds);
       std::cout << std::ifstream(options.out_dir + "/table.md").rdbuf();

@@ -6,27 +6,34 @@
 
 namespace hebbsim {
 
-std::set<int> parse_attempt_list(const std::string& text) {
+std::set<int> parse_attempt_list(const std::string& text, int attempts) {
   std::set<int> out;
   if (text.empty() || text == "all") return out;
   std::stringstream ss(text);
   std::string part;
+  auto number = [&](const std::string& s) {
+    size_t used = 0;
+    const int v = std::stoi(s, &used);
+    if (used != s.size() || v < 0) throw std::invalid_argument(s);
+    return v;
+  };
   while (std::getline(ss, part, ',')) {
+    int a = 0, b = 0;
     try {
-      size_t dash = part.find('-');
-      size_t used = 0;
-      if (dash == std::string::npos) {
-        out.insert(std::stoi(part, &used));
-        if (used != part.size()) throw std::invalid_argument(part);
-      } else {
-        int a = std::stoi(part.substr(0, dash)), b = std::stoi(part.substr(dash + 1));
-        if (a < 0 || b < a) throw std::invalid_argument(part);
-        for (int i = a; i <= b; ++i) out.insert(i);
-      }
+      const size_t dash = part.find('-');
+      a = number(part.substr(0, dash));
+      b = dash == std::string::npos ? a : number(part.substr(dash + 1));
+      if (b < a) throw std::invalid_argument(part);
     } catch (const std::exception&) {
       throw std::invalid_argument(
           "expected 'all' or attempt numbers and ranges like 0,3,40-43, not '" + text + "'");
     }
+    // A number past the run is a mistake, not a wish for no video.
+    if (b >= attempts)
+      throw std::invalid_argument("attempt " + std::to_string(b) + " is not in the run (its " +
+                                  std::to_string(attempts) + " attempts are 0 to " +
+                                  std::to_string(attempts - 1) + ")");
+    for (int i = a; i <= b; ++i) out.insert(i);
   }
   return out;
 }

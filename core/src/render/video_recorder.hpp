@@ -20,8 +20,9 @@ struct VideoOptions {
   double hold_s = 1.0;  // the last frame, with the outcome, is held this long
 };
 
-// "all", or a list of numbers and ranges: "0,3,40-43". Throws std::invalid_argument.
-std::set<int> parse_attempt_list(const std::string& text);
+// "all", or a list of numbers and ranges: "0,3,40-43", each below `attempts` (the run's).
+// Throws std::invalid_argument.
+std::set<int> parse_attempt_list(const std::string& text, int attempts);
 
 class VideoRecorder : public RunObserver {
  public:

@@ -1,7 +1,8 @@
 #include "report/csv.hpp"
 
 #include <cmath>
-#include <fstream>
+#include <hebbsim/files.hpp>
+#include <sstream>
 #include <stdexcept>
 
 namespace hebbsim {
@@ -35,8 +36,7 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 CsvTable CsvTable::read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
+  std::istringstream in(read_file(path, std::size_t(1) << 30));
   CsvTable t;
   std::string line;
   if (std::getline(in, line)) t.header_ = split(line);

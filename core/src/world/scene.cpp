@@ -212,10 +212,9 @@ Camera parse_camera(const Node& n, const std::set<std::string>& links) {
       {"name", "width", "height"});
   Camera c;
   c.spec.name = n.at("name").text();
-  c.spec.width = static_cast<int>(n.at("width").as_int());
-  c.spec.height = static_cast<int>(n.at("height").as_int());
-  if (c.spec.width <= 0 || c.spec.height <= 0)
-    throw ConfigError(n.where(), "camera size must be positive");
+  // Pixels: an image the renderer can allocate.
+  c.spec.width = static_cast<int>(n.at("width").as_int(1, 8192));
+  c.spec.height = static_cast<int>(n.at("height").as_int(1, 8192));
   if (const Node* l = n.find("link")) {
     c.link = l->text();
     if (!links.count(c.link) || c.link == "ground")

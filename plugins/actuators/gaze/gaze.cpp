@@ -21,9 +21,13 @@ class Gaze : public hebbsim::Plugin {
         {"camera", ParamType::String, "left_eye", "the camera that fixates the hand"},
         {"joints", ParamType::Strings, "[neck_pitch, neck_yaw, eyes_tilt, eyes_pan]",
          "head joints the controller turns (it shares the rotation among them, least norm)"},
-        {"gain", ParamType::Double, "3", "1/s: angular rate per radian of gaze error"},
-        {"max_speed", ParamType::Double, "30", "deg/s, the fastest any gaze joint turns"},
-        {"dead_zone", ParamType::Double, "0.5", "deg: gaze errors below this are left alone"},
+        hebbsim::ParamSpec{"gain", ParamType::Double, "3", "1/s: angular rate per radian of gaze error"}
+            .above(0),
+        hebbsim::ParamSpec{"max_speed", ParamType::Double, "30", "deg/s, the fastest any gaze joint turns"}
+            .above(0),
+        hebbsim::ParamSpec{"dead_zone", ParamType::Double, "0.5",
+                           "deg: gaze errors below this are left alone"}
+            .at_least(0),
         {"offset", ParamType::Doubles, "[0, 0, 0]",
          "m, fixation point relative to the palm, palm frame"},
     };
@@ -34,9 +38,6 @@ class Gaze : public hebbsim::Plugin {
     gain_ = params.get_double("gain");
     max_speed_ = params.get_double("max_speed") * kDeg;
     dead_zone_ = params.get_double("dead_zone") * kDeg;
-    if (!(gain_ > 0)) params.fail("gain", "must be positive");
-    if (!(max_speed_ > 0)) params.fail("max_speed", "must be positive");
-    if (!(dead_zone_ >= 0)) params.fail("dead_zone", "must not be negative");
     std::vector<double> offset = params.get_doubles("offset");
     if (offset.size() != 3) params.fail("offset", "needs 3 numbers");
     offset_ = Eigen::Vector3d(offset[0], offset[1], offset[2]);

@@ -22,12 +22,14 @@ class JointVelocity : public hebbsim::Plugin {
         {"joints", ParamType::Strings,
          "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
          "the world joints the channels drive, in channel order"},
-        {"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
-         "deg/s per joint: commands are clamped to +-max_speed (paper Table II)"},
+        hebbsim::ParamSpec{"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
+                           "deg/s per joint: commands are clamped to +-max_speed (paper Table II)"}
+            .above(0),
         {"hold", ParamType::Strings, "[shoulder_yaw]", "joints held at hold_angles"},
         {"hold_angles", ParamType::Doubles, "[7]", "deg, one per held joint"},
-        {"hold_speed", ParamType::Double, "15",
-         "deg/s, the fastest a held joint moves back to its angle"},
+        hebbsim::ParamSpec{"hold_speed", ParamType::Double, "15",
+                           "deg/s, the fastest a held joint moves back to its angle"}
+            .above(0),
     };
   }
 
@@ -39,14 +41,11 @@ class JointVelocity : public hebbsim::Plugin {
     max_speed_ = params.get_doubles("max_speed");
     if (max_speed_.size() != names_.size())
       params.fail("max_speed", "needs one value per joint (" + std::to_string(names_.size()) + ")");
-    for (double v : max_speed_)
-      if (!(v > 0)) params.fail("max_speed", "speeds must be positive");
     hold_names_ = params.get_strings("hold");
     hold_angles_ = params.get_doubles("hold_angles");
     if (hold_angles_.size() != hold_names_.size())
       params.fail("hold_angles", "needs one angle per held joint");
     hold_speed_ = params.get_double("hold_speed") * kDeg;
-    if (!(hold_speed_ > 0)) params.fail("hold_speed", "must be positive");
     const hebbsim::World& world = ctx.world();
     auto lookup = [&](const std::string& key, const std::string& name) {
       try {

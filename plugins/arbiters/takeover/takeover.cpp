@@ -71,8 +71,9 @@ class Takeover : public Plugin {
         {"stop", ParamType::String, signals::kNetworkStop,
          "the robot's stop signal: it stops once this is above 0.5; '' for none"},
         {"output", ParamType::String, signals::kArmCommand, "what the actuators execute"},
-        {"stop_grace_s", ParamType::Double, "5",
-         "a robot stopped this long without the task deciding fails the attempt (s)"},
+        ParamSpec{"stop_grace_s", ParamType::Double, "5",
+                  "a robot stopped this long without the task deciding fails the attempt (s)"}
+            .at_least(0),
     };
   }
 
@@ -82,7 +83,6 @@ class Takeover : public Plugin {
     stop_ = params.get_string("stop");
     output_ = params.get_string("output");
     grace_s_ = params.get_double("stop_grace_s");
-    if (!(grace_s_ >= 0)) params.fail("stop_grace_s", "must be >= 0");
     for (const char* key : {"teacher", "robot", "stop"})
       if (!params.get_string(key).empty()) ctx.reads(params.get_string(key), params.where(key));
     ctx.publishes(output_, params.where("output"));

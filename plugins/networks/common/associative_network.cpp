@@ -13,6 +13,11 @@
 
 namespace hebbsim::networks {
 
+namespace {
+constexpr const char* kDiverged =
+    ": the learning rule diverged (lower eta, or set normalized: true)";
+}  // namespace
+
 void AssociativeNetwork::configure(const Params& params, Context& ctx) {
   params_ = read_network_params(params, ctx);
 }
@@ -106,6 +111,12 @@ void AssociativeNetwork::step(Context& ctx) {
     weights_.predict(pred_, input_.dense());
   else
     weights_.predict(pred_, input_.active());
+  // A diverged rule gives NaN or inf predictions, which every decoder would turn into
+  // some finite command: stop here instead of acting on them.
+  for (int i = 0; i < layout_.n_eff; ++i)
+    if (!std::isfinite(pred_[i]))
+      throw std::runtime_error("the prediction of efferent neuron " + std::to_string(i) + " is " +
+                               number(pred_[i]) + kDiverged);
   stop_ = decoder_.decode(pred_.data(), command_);
 
   const Signal* teacher = bus.find(params_.teacher_signal);
@@ -148,6 +159,8 @@ void AssociativeNetwork::step(Context& ctx) {
 void AssociativeNetwork::end_attempt(bool success, Context& ctx) {
   const AttemptInfo& attempt = ctx.attempt();
   const bool learned = weights_.end_attempt(success);
+  for (const Weight w : weights_.committed())
+    if (!std::isfinite(w)) throw std::runtime_error(std::string("a weight is not finite") + kDiverged);
   if (learned && success) ++attempts_committed_;
   if (!success) learn_steps_total_ -= learn_steps_attempt_;  // time of kept learning only
   const double rmse = teacher_steps_ > 0

@@ -17,7 +17,7 @@ std::optional<PopulationCode> code_for(const Node& codes, const std::string& sig
   auto apply = [&](const Node& spec) {
     for (const auto& [key, value] : spec.entries()) {
       if (key == "neurons")
-        neurons = static_cast<int>(value.as_int());
+        neurons = static_cast<int>(value.as_int(0, 10000));
       else if (key == "min")
         min = value.as_double();
       else if (key == "max")

@@ -3,12 +3,52 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <hebbsim/files.hpp>
 #include <hebbsim/npy.hpp>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace hebbsim::networks {
+
+namespace {
+
+// Everything of a sidecar that describes the layout must be this network's (what was
+// learnt, and by which rule, may differ).
+void check_sidecar(const std::string& path, const std::string& ours_text) {
+  const std::string text = read_file(path, std::size_t(256) << 20);
+  nlohmann::json theirs;
+  try {
+    theirs = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(location_of(path, text, e.byte > 0 ? e.byte - 1 : 0),
+                      std::string("load_weights: not valid JSON: ") + e.what());
+  }
+  if (!theirs.is_object())
+    throw std::runtime_error("load_weights: " + path + " is not a weights sidecar");
+  const nlohmann::json ours = nlohmann::json::parse(ours_text);
+  for (const char* key : {"format", "dtype", "shape", "layout", "delays_s", "rate_hz", "codes",
+                          "rows", "columns"}) {
+    const auto it = theirs.find(key);
+    if (it == theirs.end())
+      throw std::runtime_error("load_weights: " + path + " has no '" + key + "'");
+    const nlohmann::json& a = *it;
+    const nlohmann::json& b = ours.at(key);
+    if (a == b) continue;
+    std::string what = std::string(key) + " is " + a.dump() + ", this network's " + b.dump();
+    if (a.is_array() && b.is_array()) {  // name the first element that differs
+      std::size_t r = 0;
+      while (r < a.size() && r < b.size() && a[r] == b[r]) ++r;
+      what = r < a.size() && r < b.size()
+                 ? std::string(key) + "[" + std::to_string(r) + "] is " + a[r].dump() +
+                       ", this network has " + b[r].dump()
+                 : std::string(key) + " has " + std::to_string(a.size()) +
+                       " entries, this network " + std::to_string(b.size());
+    }
+    throw std::runtime_error("load_weights: " + path + ": " + what);
+  }
+}
+
+}  // namespace
 
 std::string WeightFiles::sidecar_json(const std::string& phase, long attempts_committed,
                                       double learn_time_s) const {
@@ -67,9 +107,7 @@ void WeightFiles::save(const std::string& path, const WeightStore& store, const 
                 unpadded.begin() + j * n_eff);
   write_npy(path, n_aff, n_eff, unpadded.data());
   const std::string sidecar = std::filesystem::path(path).replace_extension(".json").string();
-  std::ofstream out(sidecar);
-  out << sidecar_json(phase, attempts_committed, learn_time_s) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + sidecar);
+  write_file_atomically(sidecar, sidecar_json(phase, attempts_committed, learn_time_s) + "\n");
 }
 
 void WeightFiles::load(const std::string& path, WeightStore& store) const {
@@ -80,20 +118,7 @@ void WeightFiles::load(const std::string& path, WeightStore& store) const {
                              std::to_string(m.cols) + ", the network is " + std::to_string(n_aff) +
                              " x " + std::to_string(n_eff) + " (afferent x efferent)");
   const std::string sidecar = std::filesystem::path(path).replace_extension(".json").string();
-  if (std::filesystem::exists(sidecar)) {
-    std::ifstream in(sidecar);
-    const nlohmann::json theirs = nlohmann::json::parse(in);
-    const nlohmann::json ours = nlohmann::json::parse(sidecar_json("", 0, 0));
-    for (const char* key : {"rows", "columns"}) {
-      const auto& a = theirs.at(key);
-      const auto& b = ours.at(key);
-      for (std::size_t r = 0; r < a.size(); ++r)
-        if (a[r] != b[r])
-          throw std::runtime_error("load_weights: " + sidecar + ": " + key + "[" +
-                                   std::to_string(r) + "] is " + a[r].dump() +
-                                   ", this network has " + b[r].dump());
-    }
-  }
+  if (std::filesystem::exists(sidecar)) check_sidecar(sidecar, sidecar_json("", 0, 0));
   for (std::size_t j = 0; j < m.rows; ++j)
     std::copy_n(m.data.begin() + j * m.cols, m.cols, store.learning_row(static_cast<int>(j)));
 }

@@ -24,14 +24,20 @@ class PixelCounters : public hebbsim::Plugin {
         {"camera", ParamType::String, "left_eye", "the scene camera whose image is counted"},
         {"signal", ParamType::String, "pixels", "bus signal to publish on"},
         {"small_range", ParamType::Doubles, "[120, 1600]", "min and max of a small counter (px)"},
-        {"small_neurons", ParamType::Int, "20", "population size of a small counter"},
+        ParamSpec{"small_neurons", ParamType::Int, "20", "population size of a small counter"}.in(
+            1, 10000),
         {"large_range", ParamType::Doubles, "[400, 3200]", "min and max of a large counter (px)"},
-        {"large_neurons", ParamType::Int, "20", "population size of a large counter"},
-        {"snapshot_attempts", ParamType::Doubles, "[0]",
-         "attempt numbers (over the run, from 0) at which to write counter views; [] for none"},
-        {"snapshot_times", ParamType::Doubles, "[0, 2, 4]",
-         "seconds into those attempts at which a view is written"},
-        {"snapshot_scale", ParamType::Int, "2", "enlargement of the eye image in the views"},
+        ParamSpec{"large_neurons", ParamType::Int, "20", "population size of a large counter"}.in(
+            1, 10000),
+        ParamSpec{"snapshot_attempts", ParamType::Doubles, "[0]",
+                  "attempt numbers (over the run, from 0) at which to write counter views; [] for "
+                  "none"}
+            .in(0, 1e9),
+        ParamSpec{"snapshot_times", ParamType::Doubles, "[0, 2, 4]",
+                  "seconds into those attempts at which a view is written"}
+            .at_least(0),
+        ParamSpec{"snapshot_scale", ParamType::Int, "2", "enlargement of the eye image in the views"}
+            .in(1, 8),
     };
     for (ParamSpec& spec : hebbsim::pixel_counter_parameters()) specs.push_back(spec);
     return specs;
@@ -45,20 +51,16 @@ class PixelCounters : public hebbsim::Plugin {
       if (range.size() != 2 || !(range[0] < range[1]))
         params.fail(key, "expected [min, max], min < max");
     }
-    for (const char* key : {"small_neurons", "large_neurons"})
-      if (params.get_int(key) < 1) params.fail(key, "must be at least 1");
     for (double a : params.get_doubles("snapshot_attempts")) {
-      if (a < 0 || a != std::floor(a))
+      if (a != std::floor(a))
         params.fail("snapshot_attempts", "attempt numbers are whole numbers from 0");
       snapshot_attempts_.insert(static_cast<int>(a));
     }
     snapshot_times_ = params.get_doubles("snapshot_times");
     for (size_t i = 0; i < snapshot_times_.size(); ++i)
-      if (snapshot_times_[i] < 0 || (i > 0 && snapshot_times_[i] <= snapshot_times_[i - 1]))
+      if (i > 0 && snapshot_times_[i] <= snapshot_times_[i - 1])
         params.fail("snapshot_times", "expected increasing times from 0");
     snapshot_scale_ = static_cast<int>(params.get_int("snapshot_scale"));
-    if (snapshot_scale_ < 1 || snapshot_scale_ > 8)
-      params.fail("snapshot_scale", "must be in [1, 8]");
 
     const hebbsim::CameraSpec* spec = nullptr;
     std::string there;

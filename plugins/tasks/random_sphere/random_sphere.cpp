@@ -17,24 +17,21 @@ class RandomSphere : public Plugin {
     return {
         {"square_center", ParamType::Doubles, "[-1.30, -0.15]",
          "centre [x, y] of the square on the floor (m)"},
-        {"square_size", ParamType::Double, "0.4", "side of the square (m)"},
+        ParamSpec{"square_size", ParamType::Double, "0.4", "side of the square (m)"}.above(0),
         {"floor_z", ParamType::Double, "-0.60", "height of the floor (m); must match the scene"},
-        {"radius", ParamType::Double, "0.06", "sphere radius (m)"},
-        {"rgba", ParamType::Doubles, "[1, 0, 0, 1]", "colour"},
+        ParamSpec{"radius", ParamType::Double, "0.06", "sphere radius (m)"}.above(0),
+        ParamSpec{"rgba", ParamType::Doubles, "[1, 0, 0, 1]", "colour [r, g, b, a], each in 0..1"}
+            .in(0, 1),
     };
   }
 
   void configure(const Params& params, Context& ctx) override {
     square_.center = read_xy(params.node("square_center"), "square_center");
     square_.side = params.get_double("square_size");
-    if (!(square_.side > 0)) params.fail("square_size", "must be > 0");
     floor_z_ = params.get_double("floor_z");
     radius_ = params.get_double("radius");
-    if (!(radius_ > 0)) params.fail("radius", "must be > 0");
     std::vector<double> rgba = params.get_doubles("rgba");
     if (rgba.size() != 4) params.fail("rgba", "must be [r, g, b, a] in 0..1");
-    for (double c : rgba)
-      if (!(c >= 0 && c <= 1)) params.fail("rgba", "must be [r, g, b, a] in 0..1");
     ObjectSpec sphere;
     sphere.name = ctx.instance() + ".sphere";
     sphere.shape = Shape::Sphere;

@@ -20,14 +20,17 @@ class TwoButton : public Plugin {
         {"places", ParamType::Any, "{left: [-0.30, -0.25], right: [-0.30, -0.09]}",
          "map name -> [x, y] of the two places the spheres rest at (m); the hypotheses "
          "channel of a place is 1 when the green sphere is there"},
-        {"radius", ParamType::Double, "0.03", "sphere radius (m)"},
+        ParamSpec{"radius", ParamType::Double, "0.03", "sphere radius (m)"}.above(0),
         {"press_links", ParamType::Strings, "[palm]",
          "robot links whose contact with the green sphere counts as a press"},
-        {"min_force", ParamType::Double, "0.0", "a press needs at least this normal force (N)"},
+        ParamSpec{"min_force", ParamType::Double, "0.0",
+                  "a press needs at least this normal force (N)"}
+            .at_least(0),
         {"choice", ParamType::String, "balanced",
          "where the green sphere goes each attempt: balanced, random, cycle"},
-        {"time_limit_s", ParamType::Double, "20",
-         "fail after this long, unless the protocol gives the attempt its own limit"},
+        ParamSpec{"time_limit_s", ParamType::Double, "20",
+                  "fail after this long, unless the protocol gives the attempt its own limit"}
+            .above(0),
     };
     for (ParamSpec& s : Table::parameters()) specs.push_back(s);
     return specs;
@@ -36,13 +39,10 @@ class TwoButton : public Plugin {
   void configure(const Params& params, Context& ctx) override {
     table_ = Table::read(params);
     radius_ = params.get_double("radius");
-    if (!(radius_ > 0)) params.fail("radius", "must be > 0");
     press_links_ = params.get_strings("press_links");
     if (press_links_.empty()) params.fail("press_links", "name at least one link (e.g. palm)");
     min_force_ = params.get_double("min_force");
-    if (!(min_force_ >= 0)) params.fail("min_force", "must be >= 0");
     time_limit_s_ = params.get_double("time_limit_s");
-    if (!(time_limit_s_ > 0)) params.fail("time_limit_s", "must be > 0");
 
     const Node& places = params.node("places");
     if (!places.is_map() || places.entries().size() != 2)

@@ -28,45 +28,45 @@ class Scripted : public Plugin {
         {"joints", ParamType::Strings,
          "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
          "the arm joints the teacher moves, in channel order (paper Table II)"},
-        {"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
-         "deg/s per joint: the command's range; the hand slows down so that none is exceeded"},
-        {"neurons", ParamType::Doubles, "[45, 45, 45, 33, 33, 33]",
-         "population size per joint, for networks that code the command (Table II)"},
-        {"speed", ParamType::Double, "0.04", "typical hand speed when moving freely (m/s)"},
-        {"push_speed", ParamType::Double, "0.015", "typical hand speed while pushing (m/s)"},
-        {"press_speed", ParamType::Double, "0.02", "typical speed coming down on a sphere (m/s)"},
-        {"variation", ParamType::Double, "0.2",
-         "per-attempt spread of those speeds: a factor drawn from [1 - v, 1 + v]"},
-        {"reaction_s", ParamType::Doubles, "[0.2, 0.6]",
-         "[min, max] delay before the first movement (s)"},
-        {"pause_s", ParamType::Doubles, "[0.0, 0.4]",
-         "[min, max] pause behind the cube before pushing (s)"},
-        {"noise", ParamType::Double, "0.004",
-         "standard deviation of the smooth (Ornstein-Uhlenbeck) velocity noise (m/s)"},
-        {"noise_tau_s", ParamType::Double, "0.5", "correlation time of that noise (s)"},
-        {"path_spread", ParamType::Double, "0.01",
-         "per-attempt random sideways offset of the approach path (m)"},
+        ParamSpec{"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
+         "deg/s per joint: the command's range; the hand slows down so that none is exceeded"}.above(0),
+        ParamSpec{"neurons", ParamType::Doubles, "[45, 45, 45, 33, 33, 33]",
+         "population size per joint, for networks that code the command (Table II)"}.in(1, 10000),
+        ParamSpec{"speed", ParamType::Double, "0.04", "typical hand speed when moving freely (m/s)"}.above(0),
+        ParamSpec{"push_speed", ParamType::Double, "0.015", "typical hand speed while pushing (m/s)"}.above(0),
+        ParamSpec{"press_speed", ParamType::Double, "0.02", "typical speed coming down on a sphere (m/s)"}.above(0),
+        ParamSpec{"variation", ParamType::Double, "0.2",
+         "per-attempt spread of those speeds: a factor drawn from [1 - v, 1 + v]"}.at_least(0).below(1),
+        ParamSpec{"reaction_s", ParamType::Doubles, "[0.2, 0.6]",
+         "[min, max] delay before the first movement (s)"}.at_least(0),
+        ParamSpec{"pause_s", ParamType::Doubles, "[0.0, 0.4]",
+         "[min, max] pause behind the cube before pushing (s)"}.at_least(0),
+        ParamSpec{"noise", ParamType::Double, "0.004",
+         "standard deviation of the smooth (Ornstein-Uhlenbeck) velocity noise (m/s)"}.at_least(0),
+        ParamSpec{"noise_tau_s", ParamType::Double, "0.5", "correlation time of that noise (s)"}.above(0),
+        ParamSpec{"path_spread", ParamType::Double, "0.01",
+         "per-attempt random sideways offset of the approach path (m)"}.at_least(0),
         {"push_point", ParamType::Doubles, "[0.07, 0, 0.010]",
          "the point of the hand (palm frame, m) steered while pushing: the fingertips"},
         {"press_point", ParamType::Doubles, "[-0.021, 0.028, 0.014]",
          "the point of the hand (palm frame, m) brought onto a sphere: the palm's lower edge"},
         {"push_height", ParamType::Double, "0.015",
          "height of the push point above the cube's centre while pushing (m)"},
-        {"clearance", ParamType::Double, "0.01",
-         "gap kept behind the cube before the push begins (m)"},
-        {"contact_offset", ParamType::Double, "0.012",
-         "distance from the push point to the hand's surface that meets the cube (m)"},
-        {"lift", ParamType::Double, "0.06",
-         "height above the object at which the hand travels over it (m)"},
-        {"press_depth", ParamType::Double, "0.015",
-         "how far below the sphere's top the palm aims when pressing (m)"},
-        {"smoothing_s", ParamType::Double, "0.3",
-         "time constant of the hand's velocity response, a person's smoothness (s)"},
-        {"position_gain", ParamType::Double, "2.0", "1/s, towards a point"},
-        {"orientation_gain", ParamType::Double, "1.0", "1/s, holding the initial palm orientation"},
-        {"orientation_weight", ParamType::Double, "1.0",
-         "how much of the orientation correction to apply in the position's null space (0..1)"},
-        {"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"},
+        ParamSpec{"clearance", ParamType::Double, "0.01",
+         "gap kept behind the cube before the push begins (m)"}.at_least(0),
+        ParamSpec{"contact_offset", ParamType::Double, "0.012",
+         "distance from the push point to the hand's surface that meets the cube (m)"}.at_least(0),
+        ParamSpec{"lift", ParamType::Double, "0.06",
+         "height above the object at which the hand travels over it (m)"}.at_least(0),
+        ParamSpec{"press_depth", ParamType::Double, "0.015",
+         "how far below the sphere's top the palm aims when pressing (m)"}.at_least(0),
+        ParamSpec{"smoothing_s", ParamType::Double, "0.3",
+         "time constant of the hand's velocity response, a person's smoothness (s)"}.at_least(0),
+        ParamSpec{"position_gain", ParamType::Double, "2.0", "1/s, towards a point"}.above(0),
+        ParamSpec{"orientation_gain", ParamType::Double, "1.0", "1/s, holding the initial palm orientation"}.at_least(0),
+        ParamSpec{"orientation_weight", ParamType::Double, "1.0",
+         "how much of the orientation correction to apply in the position's null space (0..1)"}.in(0, 1),
+        ParamSpec{"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"}.at_least(0),
     };
   }
 
@@ -82,9 +82,8 @@ class Scripted : public Plugin {
     if (neurons.size() != kJoints) params.fail("neurons", "needs one value per joint");
     command_.clear();
     for (size_t i = 0; i < kJoints; ++i) {
-      if (!(max_speed[i] > 0)) params.fail("max_speed", "speeds must be positive");
-      if (!(neurons[i] >= 1) || neurons[i] != std::floor(neurons[i]))
-        params.fail("neurons", "population sizes are whole numbers from 1");
+      if (neurons[i] != std::floor(neurons[i]))
+        params.fail("neurons", "population sizes are whole numbers");
       try {
         joints_[i] = ctx.world().joint_index(joints[i]);
       } catch (const std::exception& e) {
@@ -98,39 +97,28 @@ class Scripted : public Plugin {
     ctx.publishes(signal_, params.where("signal"), command_);
     ctx.publishes("teacher.phase");
     ctx.reads(goal_, params.where("goal"));
-    auto positive = [&](const char* name) {
-      double v = params.get_double(name);
-      if (!(v > 0)) params.fail(name, "must be > 0");
-      return v;
-    };
-    auto non_negative = [&](const char* name) {
-      double v = params.get_double(name);
-      if (!(v >= 0)) params.fail(name, "must be >= 0");
-      return v;
-    };
     auto range = [&](const char* name) {
       std::vector<double> v = params.get_doubles(name);
-      if (v.size() != 2 || !(v[0] >= 0) || !(v[1] >= v[0]))
+      if (v.size() != 2 || !(v[1] >= v[0]))
         params.fail(name, "must be [min, max] with 0 <= min <= max");
       return std::array<double, 2>{v[0], v[1]};
     };
-    speed_ = positive("speed");
-    push_speed_ = positive("push_speed");
-    press_speed_ = positive("press_speed");
-    variation_ = non_negative("variation");
-    if (variation_ >= 1) params.fail("variation", "must be < 1");
+    speed_ = params.get_double("speed");
+    push_speed_ = params.get_double("push_speed");
+    press_speed_ = params.get_double("press_speed");
+    variation_ = params.get_double("variation");
     reaction_ = range("reaction_s");
     pause_ = range("pause_s");
-    noise_ = non_negative("noise");
-    noise_tau_ = positive("noise_tau_s");
-    path_spread_ = non_negative("path_spread");
+    noise_ = params.get_double("noise");
+    noise_tau_ = params.get_double("noise_tau_s");
+    path_spread_ = params.get_double("path_spread");
     push_height_ = params.get_double("push_height");
-    clearance_ = non_negative("clearance");
-    contact_offset_ = non_negative("contact_offset");
-    lift_ = non_negative("lift");
-    press_depth_ = non_negative("press_depth");
-    smoothing_ = non_negative("smoothing_s");
-    position_gain_ = positive("position_gain");
+    clearance_ = params.get_double("clearance");
+    contact_offset_ = params.get_double("contact_offset");
+    lift_ = params.get_double("lift");
+    press_depth_ = params.get_double("press_depth");
+    smoothing_ = params.get_double("smoothing_s");
+    position_gain_ = params.get_double("position_gain");
     auto point = [&](const char* name) {
       std::vector<double> v = params.get_doubles(name);
       if (v.size() != 3) params.fail(name, "must be [x, y, z] in the palm frame (m)");
@@ -138,10 +126,9 @@ class Scripted : public Plugin {
     };
     push_point_ = point("push_point");
     press_point_ = point("press_point");
-    orientation_gain_ = non_negative("orientation_gain");
-    orientation_weight_ = non_negative("orientation_weight");
-    if (orientation_weight_ > 1) params.fail("orientation_weight", "must be in 0..1");
-    damping_ = non_negative("damping");
+    orientation_gain_ = params.get_double("orientation_gain");
+    orientation_weight_ = params.get_double("orientation_weight");
+    damping_ = params.get_double("damping");
   }
 
   void start(Context& ctx) override {

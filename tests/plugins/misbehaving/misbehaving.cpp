@@ -1,5 +1,7 @@
 // A world-free task that breaks the rules on purpose, chosen by `fault`: the scheduler must
 // stop it with a message that names the plugin, never crash or carry on silently.
+#include <cmath>
+#include <csignal>
 #include <hebbsim/plugin.hpp>
 #include <stdexcept>
 
@@ -10,7 +12,8 @@ class Misbehaving : public hebbsim::Plugin {
   static std::vector<hebbsim::ParamSpec> parameters() {
     return {{"fault", hebbsim::ParamType::String, "none",
              "none, throw_int (in step), throw_std (in step), undeclared_publish, "
-             "undeclared_read, declare_late (in start), end_attempt_late"},
+             "undeclared_read, declare_late (in start), end_attempt_late, inf_signal (in "
+             "step), segfault (in step: a crash)"},
             {"signal", hebbsim::ParamType::String, "misbehaving.out", "what it publishes"}};
   }
   void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
@@ -27,6 +30,8 @@ class Misbehaving : public hebbsim::Plugin {
     if (fault_ == "throw_std") throw std::runtime_error("misbehaving on purpose");
     if (fault_ == "undeclared_publish") ctx.bus().publish("elsewhere", {{{"x", 0, 1, 0, ""}}, {1.0}});
     if (fault_ == "undeclared_read") ctx.bus().find("encoders");
+    if (fault_ == "inf_signal") ctx.bus().set(signal_, {HUGE_VAL});
+    if (fault_ == "segfault") std::raise(SIGSEGV);
     if (ctx.attempt().time_s >= 0.5) ctx.end_attempt(true, "done");
   }
   void end_attempt(bool, hebbsim::Context& ctx) override {

@@ -10,13 +10,16 @@ class TestTask : public hebbsim::Plugin {
  public:
   static std::vector<hebbsim::ParamSpec> parameters() {
     return {
-        {"p_success", hebbsim::ParamType::Double, "0.5", "probability that an attempt succeeds"},
-        {"max_s", hebbsim::ParamType::Double, "2.0", "attempts end at a random time up to this"},
+        hebbsim::ParamSpec{"p_success", hebbsim::ParamType::Double, "0.5",
+                           "probability that an attempt succeeds"}
+            .in(0, 1),
+        hebbsim::ParamSpec{"max_s", hebbsim::ParamType::Double, "2.0",
+                           "attempts end at a random time up to this"}
+            .in(0, 1e6),
         {"label", hebbsim::ParamType::String, "", "required: a word written into attempts.csv"}};
   }
   void configure(const hebbsim::Params& params, hebbsim::Context&) override {
     p_ = params.get_double("p_success");
-    if (p_ < 0 || p_ > 1) params.fail("p_success", "must be in [0, 1]");
     max_s_ = params.get_double("max_s");
     label_ = params.get_string("label");
   }

@@ -1,0 +1,131 @@
+#include "run_dir.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <hebbsim/config.hpp>
+#include <hebbsim/files.hpp>
+#include <map>
+
+#include "report/csv.hpp"
+
+namespace fs = std::filesystem;
+
+namespace hebbsim {
+
+namespace {
+
+constexpr const char* kLock = ".lock";
+constexpr const char* kStatus = "status.json";
+
+void write_status(const std::string& dir, const nlohmann::ordered_json& status) {
+  write_file_atomically(dir + "/" + kStatus, status.dump(2) + "\n");
+}
+
+}  // namespace
+
+FileLock::FileLock(const std::string& path, bool exclusive, const std::string& what)
+    : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+  if (fd_ < 0) throw FileError(path, std::string("cannot open the lock: ") + std::strerror(errno));
+  if (::flock(fd_, (exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
+    ::close(fd_);
+    throw ConfigError({"<command line: --out>", 0, 0},
+                      what + " is in use by another hebbsim process (" + path +
+                          " is locked): wait for it to end, or choose another --out");
+  }
+}
+
+FileLock::~FileLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+}
+
+RunDir::RunDir(const std::string& dir) : dir_(dir) {
+  fs::create_directories(dir);
+  lock_ = std::make_unique<FileLock>(dir + "/" + kLock, true, "output directory " + dir);
+  // Only what an earlier run left is removed: a directory of other files is someone's.
+  const bool earlier_run = fs::exists(dir + "/" + kStatus) || fs::exists(dir + "/config.resolved.yaml");
+  std::vector<fs::path> old;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != kLock) old.push_back(e.path());
+  if (!old.empty() && !earlier_run)
+    throw ConfigError({"<command line: --out>", 0, 0},
+                      dir + " holds files that no hebbsim run wrote (" +
+                          old.front().filename().string() +
+                          ", ...): give --out an empty or new directory");
+  write_status(dir, {{"status", "running"}});
+  for (const fs::path& p : old)
+    if (p.filename() != kStatus) fs::remove_all(p);
+}
+
+void RunDir::complete() {
+  nlohmann::ordered_json files = nlohmann::ordered_json::object();
+  std::vector<fs::path> paths;
+  for (const auto& e : fs::recursive_directory_iterator(dir_))
+    if (e.is_regular_file() && e.path().filename() != kLock && e.path().filename() != kStatus)
+      paths.push_back(e.path());
+  std::sort(paths.begin(), paths.end());
+  for (const fs::path& p : paths)
+    files[fs::relative(p, dir_).string()] = static_cast<std::uint64_t>(fs::file_size(p));
+  write_status(dir_, {{"status", "complete"}, {"files", files}});
+}
+
+void RunDir::fail(const std::string& error) {
+  try {
+    write_status(dir_, {{"status", "failed"}, {"error", error}});
+  } catch (const std::exception&) {
+    // A full disk may refuse this too: status.json then still says "running", which is
+    // as true (the run did not complete).
+  }
+}
+
+nlohmann::json read_json_file(const std::string& path, std::size_t max_bytes) {
+  const std::string text = read_file(path, max_bytes);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(location_of(path, text, e.byte > 0 ? e.byte - 1 : 0),
+                      std::string("not valid JSON: ") + e.what());
+  }
+}
+
+std::vector<std::pair<std::string, std::pair<int, int>>> checked_phase_counts(
+    const std::string& dir) {
+  auto fail = [&](const std::string& why) { throw std::runtime_error(dir + ": " + why); };
+  if (!fs::exists(dir + "/" + kStatus)) fail("no status.json: not a complete hebbsim run");
+  const nlohmann::json status = read_json_file(dir + "/" + kStatus);
+  if (!status.is_object() || status.value("status", "") != "complete")
+    fail("status.json says '" + (status.is_object() ? status.value("status", "?") : "?") +
+         "': the run did not complete");
+  const nlohmann::json summary = read_json_file(dir + "/summary.json");
+  std::map<std::string, std::pair<int, int>> rows;  // phase -> successes, attempts (the CSV)
+  const CsvTable csv = CsvTable::read(dir + "/attempts.csv");
+  for (size_t i = 0; i < csv.rows(); ++i) {
+    auto& [k, n] = rows[csv.at(i, "phase")];
+    ++n;
+    k += csv.at(i, "success") == "1";
+  }
+  std::vector<std::pair<std::string, std::pair<int, int>>> out;
+  try {
+    for (const auto& p : summary.at("phases")) {
+      const std::string name = p.at("name").get<std::string>();
+      const long long k = p.at("successes").get<long long>(), n = p.at("attempts").get<long long>();
+      if (k < 0 || n < 0 || k > n)
+        fail("summary.json: phase '" + name + "' has " + std::to_string(k) + " successes of " +
+             std::to_string(n) + " attempts");
+      const auto [ck, cn] = rows[name];
+      if (ck != k || cn != n)
+        fail("summary.json says " + std::to_string(k) + "/" + std::to_string(n) + " in phase '" +
+             name + "', attempts.csv " + std::to_string(ck) + "/" + std::to_string(cn));
+      out.push_back({name, {static_cast<int>(k), static_cast<int>(n)}});
+    }
+  } catch (const nlohmann::json::exception& e) {
+    fail(std::string("summary.json is not a hebbsim summary: ") + e.what());
+  }
+  return out;
+}
+
+}  // namespace hebbsim
