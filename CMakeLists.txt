@@ -13,6 +13,17 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
+# ASan + UBSan over everything built here, plugins included (`make test` runs the whole
+# ctest once more in such a tree): memory errors and undefined behaviour fail the tests.
+option(HEBBSIM_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(HEBBSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer harnesses (fuzz/, clang only): scripts/fuzz.sh builds and runs them.
+option(HEBBSIM_FUZZ "build the libFuzzer harnesses (needs clang)" OFF)
+
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
@@ -45,8 +56,11 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND NOT HEBBSIM_SANITIZE)
   add_subdirectory(bench)
+endif()
+if(HEBBSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- install: the SDK (headers, libhebbsim, hebbsim::plugin, CMake package), the

@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all setup configure build demo test bench format clean
+.PHONY: all setup configure build demo test test-sanitize fuzz-smoke bench format clean
 
 all: build
 
@@ -19,8 +19,22 @@ build: configure
 demo: build
 	@bash scripts/demo.sh $(BUILD)
 
+# The tests, then the same tests under ASan + UBSan (a tree of its own, no benchmarks),
+# then a few seconds of each fuzzing harness.
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@$(MAKE) --no-print-directory test-sanitize fuzz-smoke
+
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0
+test-sanitize: setup
+	@[ -f $(BUILD)-asan/build.ninja ] || cmake -S . -B $(BUILD)-asan -G Ninja -DHEBBSIM_SANITIZE=ON \
+		-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG"
+	@cmake --build $(BUILD)-asan -j $(JOBS)
+	@cd $(BUILD)-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
+
+fuzz-smoke: setup
+	@bash scripts/fuzz.sh smoke
 
 bench: build
 	@$(BUILD)/bin/hebbsim bench
@@ -29,4 +43,4 @@ format:
 	@find core plugins tests bench examples -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
 
 clean:
-	@rm -rf $(BUILD)
+	@rm -rf $(BUILD) $(BUILD)-asan build-fuzz

@@ -7,6 +7,7 @@ packages=(
   libboost-dev libboost-filesystem-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libplplot-dev plplot-driver-cairo
   ffmpeg graphviz libopenmpi-dev openmpi-bin
+  clang libclang-rt-14-dev  # the fuzzing harnesses (libFuzzer)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -58,10 +58,11 @@ TEST_P(Hostile, RefusedClearlyNothingLost) {
     const size_t tilde = f.find('~');
     const std::string path = dir + "/out/" + f.substr(1, tilde == std::string::npos ? tilde : tilde - 1);
     EXPECT_EQ(fs::exists(path), present) << path;
-    if (present && tilde != std::string::npos)
+    if (present && tilde != std::string::npos) {
       EXPECT_NE(read_file(path).find(f.substr(tilde + 1)), std::string::npos)
           << path << " should hold '" << f.substr(tilde + 1) << "':\n"
           << read_file(path);
+    }
   }
 }
 

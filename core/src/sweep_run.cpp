@@ -113,7 +113,7 @@ std::optional<Ended> LocalRunner::reap(bool wait) {
     }
     auto it = children_.find(pid);
     if (it == children_.end()) continue;
-    Ended e{it->second.run, Outcome::Failed, seconds_now() - it->second.started};
+    Ended e{it->second.run, Outcome::Failed, seconds_now() - it->second.started, ""};
     children_.erase(it);
     const PlannedRun& r = plan_[e.run];
     if (WIFSIGNALED(status)) {

@@ -100,7 +100,7 @@ class MpiPool : public Pool {
         if (lost(rank)) continue;  // it was given up: its runs are queued elsewhere
         heard_[static_cast<size_t>(rank)] = seconds_now();
         if (status.MPI_TAG == kEnded)
-          return take({static_cast<size_t>(m.run), static_cast<Outcome>(m.outcome), m.seconds});
+          return take({static_cast<size_t>(m.run), static_cast<Outcome>(m.outcome), m.seconds, ""});
         continue;
       }
       keep_in_touch();
@@ -133,7 +133,7 @@ class MpiPool : public Pool {
       heard_[static_cast<size_t>(r)] = -1;
       for (auto it = slot_of_.begin(); it != slot_of_.end();) {
         if (it->second / jobs_ == r)
-          events_.push_back({it->second, {it->first, Outcome::Lost, 0}}), it = slot_of_.erase(it);
+          events_.push_back({it->second, {it->first, Outcome::Lost, 0, ""}}), it = slot_of_.erase(it);
         else
           ++it;
       }

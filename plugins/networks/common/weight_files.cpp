@@ -1,6 +1,8 @@
 // Saves and loads the weights files: see weight_files.hpp.
 #include "weight_files.hpp"
 
+#include "sidecar.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <hebbsim/files.hpp>
@@ -10,45 +12,6 @@
 
 namespace hebbsim::networks {
 
-namespace {
-
-// Everything of a sidecar that describes the layout must be this network's (what was
-// learnt, and by which rule, may differ).
-void check_sidecar(const std::string& path, const std::string& ours_text) {
-  const std::string text = read_file(path, std::size_t(256) << 20);
-  nlohmann::json theirs;
-  try {
-    theirs = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(location_of(path, text, e.byte > 0 ? e.byte - 1 : 0),
-                      std::string("load_weights: not valid JSON: ") + e.what());
-  }
-  if (!theirs.is_object())
-    throw std::runtime_error("load_weights: " + path + " is not a weights sidecar");
-  const nlohmann::json ours = nlohmann::json::parse(ours_text);
-  for (const char* key : {"format", "dtype", "shape", "layout", "delays_s", "rate_hz", "codes",
-                          "rows", "columns"}) {
-    const auto it = theirs.find(key);
-    if (it == theirs.end())
-      throw std::runtime_error("load_weights: " + path + " has no '" + key + "'");
-    const nlohmann::json& a = *it;
-    const nlohmann::json& b = ours.at(key);
-    if (a == b) continue;
-    std::string what = std::string(key) + " is " + a.dump() + ", this network's " + b.dump();
-    if (a.is_array() && b.is_array()) {  // name the first element that differs
-      std::size_t r = 0;
-      while (r < a.size() && r < b.size() && a[r] == b[r]) ++r;
-      what = r < a.size() && r < b.size()
-                 ? std::string(key) + "[" + std::to_string(r) + "] is " + a[r].dump() +
-                       ", this network has " + b[r].dump()
-                 : std::string(key) + " has " + std::to_string(a.size()) +
-                       " entries, this network " + std::to_string(b.size());
-    }
-    throw std::runtime_error("load_weights: " + path + ": " + what);
-  }
-}
-
-}  // namespace
 
 std::string WeightFiles::sidecar_json(const std::string& phase, long attempts_committed,
                                       double learn_time_s) const {
@@ -118,7 +81,8 @@ void WeightFiles::load(const std::string& path, WeightStore& store) const {
                              std::to_string(m.cols) + ", the network is " + std::to_string(n_aff) +
                              " x " + std::to_string(n_eff) + " (afferent x efferent)");
   const std::string sidecar = std::filesystem::path(path).replace_extension(".json").string();
-  if (std::filesystem::exists(sidecar)) check_sidecar(sidecar, sidecar_json("", 0, 0));
+  if (std::filesystem::exists(sidecar))
+    check_sidecar(sidecar, read_file(sidecar, std::size_t(256) << 20), sidecar_json("", 0, 0));
   for (std::size_t j = 0; j < m.rows; ++j)
     std::copy_n(m.data.begin() + j * m.cols, m.cols, store.learning_row(static_cast<int>(j)));
 }

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (fuzz/, clang) into build-fuzz/ and runs each one.
+#   scripts/fuzz.sh smoke            a few seconds each (CI)
+#   scripts/fuzz.sh RUNS [HARNESS]   RUNS executions each (e.g. 1000000), or of one harness
+# New inputs found go to build-fuzz/corpus/HARNESS (the seed corpus, fuzz/corpus/, stays as
+# committed); a crash, a leak or a hang (over 10 s) stops the run and leaves its input in
+# build-fuzz/crash-*, and the script fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-smoke}
+build=${FUZZ_BUILD:-build-fuzz}
+harnesses=(${2:-fuzz_experiment fuzz_scene fuzz_weights fuzz_run_outputs})
+[ -f "$build/build.ninja" ] ||
+  CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEBBSIM_FUZZ=ON \
+    -DBUILD_TESTING=OFF >/dev/null
+cmake --build "$build" --target "${harnesses[@]}"
+if [ "$mode" = smoke ]; then limit=(-max_total_time=5); else limit=(-runs="$mode"); fi
+for h in "${harnesses[@]}"; do
+  corpus=$build/corpus/${h#fuzz_}
+  mkdir -p "$corpus"
+  echo "== $h"
+  # -rss_limit_mb: an input may not make a reader allocate without bound.
+  "$build/$h" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+    -artifact_prefix="$build/crash-$h-" -print_final_stats=1 "$corpus" "fuzz/corpus/${h#fuzz_}" 2>&1 |
+    grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::new_units_added|Done|==[0-9]+==ERROR|SUMMARY)|cov:" |
+    tail -4
+  [ "${PIPESTATUS[0]}" -eq 0 ] || { echo "fuzz: $h failed (input in $build/crash-$h-*)" >&2; exit 1; }
+done

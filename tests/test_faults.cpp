@@ -1,0 +1,172 @@
+// Kills and full disks: what a run or a sweep leaves behind, and that resuming gives the
+// bytes of an uninterrupted run.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <thread>
+
+#include "test_support.hpp"
+
+using namespace hebbsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// `hebbsim ARGS` as a child process (its output to `log`), so that it can be killed.
+pid_t start_hebbsim(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv{const_cast<char*>(HEBBSIM_EXE)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    freopen(log.c_str(), "w", stdout);
+    dup2(fileno(stdout), 2);
+    execv(HEBBSIM_EXE, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// No file of a finished run is cut: every file its status.json lists has its size.
+void expect_whole_runs(const std::string& out) {
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    if (e.path().filename() != "status.json") continue;
+    const std::string dir = e.path().parent_path().string();
+    if (dir.find(".partial") != std::string::npos) continue;  // staged: never counted
+    const auto status = nlohmann::json::parse(read_file(e.path().string()));
+    ASSERT_EQ(status["status"], "complete") << dir;
+    for (const auto& [file, size] : status["files"].items())
+      EXPECT_EQ(fs::file_size(dir + "/" + file), size.get<std::uintmax_t>()) << dir << "/" << file;
+  }
+}
+
+// Processes still writing into `out` (their command line names it).
+int writers_into(const std::string& out) {
+  int n = 0;
+  for (const auto& p : fs::directory_iterator("/proc")) {
+    const std::string cmdline = read_file(p.path().string() + "/cmdline");
+    if (cmdline.find(out) != std::string::npos) ++n;
+  }
+  return n;
+}
+
+const std::vector<std::string> kSweep = {"sweep", kTables + "/hostile/kill_sweep.yaml", "--jobs",
+                                         "2", "--quiet", "--plugin-path", kTestPlugins, "--out"};
+
+}  // namespace
+
+// kill -9 of a sweep at a seeded schedule of moments, each time resumed: the tables are
+// the uninterrupted sweep's bytes, no finished run is cut, no child outlives the sweep.
+TEST(Kill, SweepKilledAndResumedEqualsUninterrupted) {
+  const std::string base = ::testing::TempDir() + "/kill_sweep";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const std::string ref = base + "/ref", out = base + "/out";
+  auto args = [](const std::string& dir) {
+    std::vector<std::string> a = kSweep;
+    a.push_back(dir);
+    return a;
+  };
+  int status = 0;
+  waitpid(start_hebbsim(args(ref), base + "/ref.log"), &status, 0);
+  ASSERT_EQ(WEXITSTATUS(status), 0) << read_file(base + "/ref.log");
+
+  std::mt19937 schedule(14);
+  std::uniform_int_distribution<int> ms(150, 1500);
+  for (int k = 0; k < 4; ++k) {
+    const pid_t sweep = start_hebbsim(args(out), base + "/killed.log");
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms(schedule)));
+    kill(sweep, SIGKILL);
+    waitpid(sweep, &status, 0);
+    // Its children die with it (PR_SET_PDEATHSIG): nothing goes on writing.
+    for (int i = 0; i < 50 && writers_into(out) > 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    EXPECT_EQ(writers_into(out), 0) << "after kill " << k;
+    expect_whole_runs(out);
+  }
+  waitpid(start_hebbsim(args(out), base + "/resumed.log"), &status, 0);
+  ASSERT_EQ(WEXITSTATUS(status), 0) << read_file(base + "/resumed.log");
+  for (const char* f : {"results.csv", "table.md", "sweep.json"})
+    EXPECT_EQ(read_file(out + "/" + f), read_file(ref + "/" + f)) << f;
+  expect_whole_runs(out);
+}
+
+// kill -9 of one run: status.json still says "running"; the same command again writes the
+// bytes of a run never killed (timing.json aside).
+TEST(Kill, RunKilledThenRedone) {
+  const std::string base = ::testing::TempDir() + "/kill_run";
+  fs::remove_all(base);
+  const std::vector<std::string> run = {"run", kTables + "/experiments/good.yaml", "--quiet",
+                                        "--plugin-path", kTestPlugins, "--set",
+                                        "physics_hz=200000", "--set", "control_hz=200000",
+                                        "--out"};
+  auto with_out = [&](const std::string& dir) {
+    std::vector<std::string> a = run;
+    a.push_back(dir);
+    return a;
+  };
+  int status = 0;
+  waitpid(start_hebbsim(with_out(base + "/ref"), base + ".ref.log"), &status, 0);
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  const pid_t pid = start_hebbsim(with_out(base + "/out"), base + ".log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed: make it longer";
+  EXPECT_NE(read_file(base + "/out/status.json").find("running"), std::string::npos);
+  EXPECT_FALSE(fs::exists(base + "/out/summary.json"));
+  waitpid(start_hebbsim(with_out(base + "/out"), base + ".log"), &status, 0);
+  ASSERT_EQ(WEXITSTATUS(status), 0) << read_file(base + ".log");
+  for (const auto& e : fs::directory_iterator(base + "/ref")) {
+    if (e.path().filename() == "timing.json") continue;
+    EXPECT_EQ(read_file(base + "/out/" + e.path().filename().string()), read_file(e.path().string()))
+        << e.path().filename();
+  }
+}
+
+namespace {
+
+// A run that writes far more than `prefix` lets it (a full disk, or a file size limit).
+void expect_stopped_at_once(const std::string& prefix, const std::string& out,
+                            const std::string& reason) {
+  const Result r = run_hebbsim_with(prefix, "run " + kTables + "/experiments/good.yaml --quiet --out " +
+                                                out + " --plugin-path " + kTestPlugins +
+                                                " --set phases.train.attempts=1000000");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("attempts.csv: cannot write: " + reason), std::string::npos) << r.output;
+  const std::string csv = read_file(out + "/attempts.csv");
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back(), '\n') << "a row was cut";
+  // Stopped at the first refused row, not after a million attempts.
+  EXPECT_LT(std::count(csv.begin(), csv.end(), '\n'), 100000);
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
+}
+
+}  // namespace
+
+TEST(FullDisk, SmallTmpfs) {
+  const std::string mnt = ::testing::TempDir() + "/full_disk";
+  fs::create_directories(mnt);
+  umount(mnt.c_str());
+  if (mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0)
+    GTEST_SKIP() << "cannot mount a 64 KiB tmpfs at " << mnt << " (" << std::strerror(errno)
+                 << "; needs root with CAP_SYS_ADMIN): the file size limit test covers the same";
+  expect_stopped_at_once("", mnt + "/out", "No space left on device");
+  // What the disk refused is reported; what the run said is still there to read.
+  EXPECT_TRUE(fs::exists(mnt + "/out/status.json"));
+  umount(mnt.c_str());
+}
+
+TEST(FullDisk, FileSizeLimit) {
+  // SIGXFSZ ignored (as the shell passes it on), writes past 64 KiB fail with EFBIG.
+  const std::string out = ::testing::TempDir() + "/fsize";
+  fs::remove_all(out);
+  expect_stopped_at_once("trap '' XFSZ; ulimit -f 64;", out, "File too large");
+}
