@@ -27,7 +27,7 @@ std::string expand(std::string s, const std::map<std::string, std::string>& vars
 Result shell(const std::string& cmd) {
   std::string quoted = "'";
   for (char c : cmd) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return run_shell("timeout 60 bash -c " + quoted);
+  return run_shell("timeout 60 bash -c " + quoted + "'");
 }
 
 }  // namespace

@@ -710,8 +710,13 @@ TEST(Network, SparseKernelMatchesDenseReferenceAtPaperSize) {
 
 TEST(Network, RejectsBadParameters) {
   const fs::path dir = fresh_dir("bad");
+  // Out of their declared range: refused with the parameters, before the plugin sees them.
+  for (const char* params : {"{cutoff: 1}", "{eta: -1}", "{delays: [0, 1e308]}"}) {
+    SCOPED_TRACE(params);
+    EXPECT_THROW(Net("predictive_hebbian", params, dir), ConfigError);
+  }
   const char* cases[] = {"{delays: [0, 1.525]}", "{sync_period: 0.01}", "{decoder: median}",
-                         "{kernel: gpu}",        "{cutoff: 1}",         "{eta: -1}"};
+                         "{kernel: gpu}"};
   for (const char* params : cases) {
     SCOPED_TRACE(params);
     Net net("predictive_hebbian", params, dir);

@@ -210,9 +210,11 @@ TEST(PixelCounters, RegionsCanBeChosenByParameters) {
   for (const char* bad : {"small_grid: [4]", "small_area: [0.5, 0.2, 0.4, 0.8]", "min_value: 0",
                           "dominance: 0.5", "large_grid: [2.5, 1]"}) {
     SCOPED_TRACE(bad);
-    const Params params(pixel_counter_parameters(), parse_yaml_string(bad, "test"),
-                        "pixel_counters");
-    EXPECT_THROW(make_pixel_counter(params, 320, 240), ConfigError);
+    // Ranges are checked with the parameters, the rest by make_pixel_counter.
+    EXPECT_THROW(make_pixel_counter(Params(pixel_counter_parameters(),
+                                           parse_yaml_string(bad, "test"), "pixel_counters"),
+                                    320, 240),
+                 ConfigError);
   }
 }
 

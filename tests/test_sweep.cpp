@@ -33,12 +33,12 @@ TEST(Sweep, PoolsSeedsAndResumesWithoutRedoingFinishedRuns) {
       << table;
   EXPECT_NE(table.find("60.0 %"), std::string::npos) << table;
 
-  // A killed sweep leaves a run without summary.json: only that one is redone.
+  // A killed sweep leaves a run unpublished (only its .partial): only that one is redone.
   const std::string killed = out + "/runs/easier/seed51";
   const std::string kept = out + "/runs/base/seed50/attempts.csv";
   const auto kept_time = fs::last_write_time(kept);
   const std::string before = read_file(killed + "/attempts.csv");
-  fs::remove(killed + "/summary.json");
+  fs::remove_all(killed);
   Result second = run_hebbsim(cmd);
   ASSERT_EQ(second.exit_code, 0) << second.output;
   EXPECT_TRUE(fs::exists(killed + "/summary.json"));

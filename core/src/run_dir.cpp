@@ -65,7 +65,9 @@ void RunDir::complete() {
   nlohmann::ordered_json files = nlohmann::ordered_json::object();
   std::vector<fs::path> paths;
   for (const auto& e : fs::recursive_directory_iterator(dir_))
-    if (e.is_regular_file() && e.path().filename() != kLock && e.path().filename() != kStatus)
+    // timing.json aside: its wall-clock figures are the one output two runs of a seed differ in.
+    if (e.is_regular_file() && e.path().filename() != kLock && e.path().filename() != kStatus &&
+        e.path().filename() != "timing.json")
       paths.push_back(e.path());
   std::sort(paths.begin(), paths.end());
   for (const fs::path& p : paths)

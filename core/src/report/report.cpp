@@ -10,6 +10,7 @@
 #include "inspect/graph.hpp"
 #include "report/csv.hpp"
 #include "report/figures.hpp"
+#include "run_dir.hpp"
 #include "runner.hpp"
 
 namespace fs = std::filesystem;
@@ -102,7 +103,7 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
   };
 
   if (fs::exists(dir + "/sweep.json")) {
-    auto sweep = nlohmann::json::parse(read_text(dir + "/sweep.json"));
+    auto sweep = read_json_file(dir + "/sweep.json");
     table_html = markdown_table_to_html(read_text(dir + "/table.md"));
     attempt("Fig. 5", [&] { return std::vector<ReportFigure>{figure_success(sweep, out)}; });
     if (sweep.contains("grid"))
@@ -129,7 +130,8 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
         return figures_pixel_weights(dir + "/runs/" + pstudy + "/" + first_seed, out);
       });
   } else if (fs::exists(dir + "/summary.json")) {
-    auto summary = nlohmann::json::parse(read_text(dir + "/summary.json"));
+    checked_phase_counts(dir);  // a run that did not complete, or disagrees with itself, is not drawn
+    auto summary = read_json_file(dir + "/summary.json");
     std::ostringstream md;
     md << "| phase | k/n | success | Wilson 95 % |\n|---|---|---|---|\n";
     std::string test_phase;
