@@ -57,8 +57,10 @@ int writers_into(const std::string& out) {
   return n;
 }
 
-const std::vector<std::string> kSweep = {"sweep", kTables + "/hostile/kill_sweep.yaml", "--jobs",
-                                         "2", "--quiet", "--plugin-path", kTestPlugins, "--out"};
+const std::vector<std::string> kSweep = {"sweep",      kTables + "/hostile/kill_sweep.yaml",
+                                         "--jobs",     "2",
+                                         "--quiet",    "--plugin-path",
+                                         kTestPlugins, "--out"};
 
 }  // namespace
 
@@ -103,9 +105,15 @@ TEST(Kill, SweepKilledAndResumedEqualsUninterrupted) {
 TEST(Kill, RunKilledThenRedone) {
   const std::string base = ::testing::TempDir() + "/kill_run";
   fs::remove_all(base);
-  const std::vector<std::string> run = {"run", kTables + "/experiments/good.yaml", "--quiet",
-                                        "--plugin-path", kTestPlugins, "--set",
-                                        "physics_hz=200000", "--set", "control_hz=200000",
+  const std::vector<std::string> run = {"run",
+                                        kTables + "/experiments/good.yaml",
+                                        "--quiet",
+                                        "--plugin-path",
+                                        kTestPlugins,
+                                        "--set",
+                                        "physics_hz=200000",
+                                        "--set",
+                                        "control_hz=200000",
                                         "--out"};
   auto with_out = [&](const std::string& dir) {
     std::vector<std::string> a = run;
@@ -126,7 +134,8 @@ TEST(Kill, RunKilledThenRedone) {
   ASSERT_EQ(WEXITSTATUS(status), 0) << read_file(base + ".log");
   for (const auto& e : fs::directory_iterator(base + "/ref")) {
     if (e.path().filename() == "timing.json") continue;
-    EXPECT_EQ(read_file(base + "/out/" + e.path().filename().string()), read_file(e.path().string()))
+    EXPECT_EQ(read_file(base + "/out/" + e.path().filename().string()),
+              read_file(e.path().string()))
         << e.path().filename();
   }
 }
@@ -136,9 +145,9 @@ namespace {
 // A run that writes far more than `prefix` lets it (a full disk, or a file size limit).
 void expect_stopped_at_once(const std::string& prefix, const std::string& out,
                             const std::string& reason) {
-  const Result r = run_hebbsim_with(prefix, "run " + kTables + "/experiments/good.yaml --quiet --out " +
-                                                out + " --plugin-path " + kTestPlugins +
-                                                " --set phases.train.attempts=1000000");
+  const Result r = run_hebbsim_with(
+      prefix, "run " + kTables + "/experiments/good.yaml --quiet --out " + out + " --plugin-path " +
+                  kTestPlugins + " --set phases.train.attempts=1000000");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("attempts.csv: cannot write: " + reason), std::string::npos) << r.output;
   const std::string csv = read_file(out + "/attempts.csv");

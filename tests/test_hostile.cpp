@@ -39,9 +39,12 @@ TEST_P(Hostile, RefusedClearlyNothingLost) {
   const std::string dir = ::testing::TempDir() + "/hostile/" + row.str("class");
   fs::remove_all(dir);
   const std::map<std::string, std::string> vars = {
-      {"{hebbsim}", HEBBSIM_EXE},          {"{out}", dir + "/out"},
-      {"{tmp}", dir + "/tmp"},             {"{exp}", kTables + "/experiments"},
-      {"{hostile}", kTables + "/hostile"}, {"{plugins}", kTestPlugins},
+      {"{hebbsim}", HEBBSIM_EXE},
+      {"{out}", dir + "/out"},
+      {"{tmp}", dir + "/tmp"},
+      {"{exp}", kTables + "/experiments"},
+      {"{hostile}", kTables + "/hostile"},
+      {"{plugins}", kTestPlugins},
       {"{configs}", std::string(HEBBSIM_SOURCE_DIR) + "/configs"}};
   if (!row.str("setup").empty()) {
     const Result setup = shell(expand(row.str("setup"), vars));
@@ -56,7 +59,8 @@ TEST_P(Hostile, RefusedClearlyNothingLost) {
   for (std::string f; std::getline(files, f, '|');) {
     const bool present = f[0] == '+';
     const size_t tilde = f.find('~');
-    const std::string path = dir + "/out/" + f.substr(1, tilde == std::string::npos ? tilde : tilde - 1);
+    const std::string path =
+        dir + "/out/" + f.substr(1, tilde == std::string::npos ? tilde : tilde - 1);
     EXPECT_EQ(fs::exists(path), present) << path;
     if (present && tilde != std::string::npos) {
       EXPECT_NE(read_file(path).find(f.substr(tilde + 1)), std::string::npos)

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <cmath>
 #include <hebbsim/config.hpp>
 #include <hebbsim/files.hpp>
 #include <sstream>
@@ -101,8 +101,8 @@ std::uint64_t Node::as_uint64() const {
   // strtoull accepts "-1" (and wraps it): only digits are a seed.
   if (s.empty() || !std::all_of(s.begin(), s.end(), ::isdigit) || end != s.c_str() + s.size() ||
       errno == ERANGE)
-    throw ConfigError(where_, "expected a whole number in [0, 18446744073709551615], found '" +
-                                  s + "'");
+    throw ConfigError(where_,
+                      "expected a whole number in [0, 18446744073709551615], found '" + s + "'");
   return v;
 }
 
@@ -256,7 +256,8 @@ struct Converter {
         Node map = Node::of_type(Node::Type::Map, at(y.Mark()));
         for (const auto& kv : y) {
           if (!kv.first.IsScalar())
-            throw ConfigError(at(kv.first.Mark()), "a key must be a plain value, not a list or map");
+            throw ConfigError(at(kv.first.Mark()),
+                              "a key must be a plain value, not a list or map");
           const std::string& key = scalar(kv.first);
           if (map.has(key)) throw ConfigError(at(kv.first.Mark()), "duplicate key '" + key + "'");
           map[key] = convert(kv.second, depth + 1);

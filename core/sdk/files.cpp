@@ -66,8 +66,8 @@ std::string read_file(const std::string& path, std::size_t max_bytes) {
     out.append(buf, static_cast<std::size_t>(n));
     if (out.size() > max_bytes) {
       ::close(fd);
-      throw FileError(path, "is longer than the " + std::to_string(max_bytes) +
-                                " bytes this file may have");
+      throw FileError(
+          path, "is longer than the " + std::to_string(max_bytes) + " bytes this file may have");
     }
   }
   ::close(fd);

@@ -46,8 +46,10 @@ NpyMatrix parse_npy(const std::string& bytes, const std::string& name) {
   const std::string header = bytes.substr(kPreamble, len);
   // Exactly the header write_npy writes, up to spacing: nothing else is guessed at.
   std::smatch m;
-  if (!std::regex_match(header, m,
-                        std::regex(R"(\{'descr': '<f4', 'fortran_order': False, 'shape': \((\d{1,9}), (\d{1,9})\), \} *\n)")))
+  if (!std::regex_match(
+          header, m,
+          std::regex(
+              R"(\{'descr': '<f4', 'fortran_order': False, 'shape': \((\d{1,9}), (\d{1,9})\), \} *\n)")))
     fail("expected a 2-D little-endian float32 C-order array, header " + header);
   NpyMatrix out;
   out.rows = std::stoul(m[1]);
@@ -62,8 +64,8 @@ NpyMatrix parse_npy(const std::string& bytes, const std::string& name) {
   std::memcpy(out.data.data(), bytes.data() + kPreamble + len, want);
   for (std::size_t i = 0; i < out.data.size(); ++i)
     if (!std::isfinite(out.data[i]))
-      fail("element " + std::to_string(i) + " (row " + std::to_string(i / out.cols) +
-           ", column " + std::to_string(i % out.cols) + ") is not a finite number");
+      fail("element " + std::to_string(i) + " (row " + std::to_string(i / out.cols) + ", column " +
+           std::to_string(i % out.cols) + ") is not a finite number");
   return out;
 }
 

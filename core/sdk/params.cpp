@@ -48,7 +48,8 @@ void check_range(const ParamSpec& spec, const Node& value, double v, const std::
   const bool low = spec.min_open ? !(v > spec.min) : !(v >= spec.min);
   const bool high = spec.max_open ? !(v < spec.max) : !(v <= spec.max);
   if (low || high)
-    throw ConfigError(value.where(), what + " must be " + spec.range_text() + ", not " + value.text());
+    throw ConfigError(value.where(),
+                      what + " must be " + spec.range_text() + ", not " + value.text());
 }
 
 std::string describe(const Node& n) {

@@ -165,15 +165,22 @@ void PixelCounter::count(const Image& image, std::vector<double>& counts) const 
 
 std::vector<ParamSpec> pixel_counter_parameters() {
   return {
-      ParamSpec{"small_grid", ParamType::Doubles, "[4, 2]", "columns and rows of small regions"}.in(1, 1000),
+      ParamSpec{"small_grid", ParamType::Doubles, "[4, 2]", "columns and rows of small regions"}.in(
+          1, 1000),
       ParamSpec{"small_area", ParamType::Doubles, "[0.25, 0.25, 0.75, 0.75]",
-       "part of the image the small grid covers: x0, y0, x1, y1 in fractions of its size"}.in(0, 1),
-      ParamSpec{"large_grid", ParamType::Doubles, "[5, 2]", "columns and rows of large regions"}.in(1, 1000),
-      ParamSpec{"large_area", ParamType::Doubles, "[0, 0, 1, 1]", "part of the image the large grid covers"}.in(0, 1),
+                "part of the image the small grid covers: x0, y0, x1, y1 in fractions of its size"}
+          .in(0, 1),
+      ParamSpec{"large_grid", ParamType::Doubles, "[5, 2]", "columns and rows of large regions"}.in(
+          1, 1000),
+      ParamSpec{"large_area", ParamType::Doubles, "[0, 0, 1, 1]",
+                "part of the image the large grid covers"}
+          .in(0, 1),
       ParamSpec{"min_value", ParamType::Int, "50",
-       "a coloured pixel's dominant channel is at least this (0-255)"}.in(1, 255),
+                "a coloured pixel's dominant channel is at least this (0-255)"}
+          .in(1, 255),
       ParamSpec{"dominance", ParamType::Double, "2.0",
-       "a coloured pixel's dominant channel exceeds each other channel this many times"}.in(1, 255),
+                "a coloured pixel's dominant channel exceeds each other channel this many times"}
+          .in(1, 255),
   };
 }
 

@@ -34,22 +34,27 @@ int PushingTask::target() const { return s_->target; }
 std::vector<ParamSpec> PushingTask::parameters() {
   std::vector<ParamSpec> specs = {
       ParamSpec{"d", ParamType::Double, "0.04",
-       "side of the square the cube's centre starts in (m); the paper uses 0.04 and 0.02"}.above(0),
+                "side of the square the cube's centre starts in (m); the paper uses 0.04 and 0.02"}
+          .above(0),
       {"start_center", ParamType::Doubles, "[-0.33, -0.20]", "centre [x, y] of that square (m)"},
       ParamSpec{"cube_size", ParamType::Double, "0.04", "edge of the red cube (m)"}.above(0),
       ParamSpec{"cube_mass", ParamType::Double, "0.1", "kg"}.above(0),
-      ParamSpec{"cube_friction", ParamType::Double, "0.5", "friction coefficient of the cube"}.at_least(0),
+      ParamSpec{"cube_friction", ParamType::Double, "0.5", "friction coefficient of the cube"}
+          .at_least(0),
       {"targets", ParamType::Any, "{left: [-0.38, -0.28], right: [-0.40, -0.195]}",
        "map name -> [x, y] centre of each target (m), in the order of the hypotheses channels"},
       ParamSpec{"target_size", ParamType::Doubles, "[0.07, 0.07]",
-       "extent [along x, along y] of each target area (m): success when the cube's centre "
-       "is inside it; the green marker shows exactly this area"}.above(0),
+                "extent [along x, along y] of each target area (m): success when the cube's centre "
+                "is inside it; the green marker shows exactly this area"}
+          .above(0),
       {"choice", ParamType::String, "balanced",
        "which target each attempt: balanced (each once per block, shuffled), random, cycle"},
       ParamSpec{"time_limit_s", ParamType::Double, "30",
-       "fail after this long, unless the protocol gives the attempt its own limit"}.above(0),
+                "fail after this long, unless the protocol gives the attempt its own limit"}
+          .above(0),
       ParamSpec{"rest_speed", ParamType::Double, "0.005",
-       "after a stop, the cube is at rest below this speed (m/s) ..."}.at_least(0),
+                "after a stop, the cube is at rest below this speed (m/s) ..."}
+          .at_least(0),
       ParamSpec{"rest_time_s", ParamType::Double, "0.3", "... held this long (s)"}.at_least(0),
       {"park_at", ParamType::Doubles, "[0.6, -0.3, -0.58]",
        "where the cube rests in phases that do not run this task: on the floor behind the "

@@ -26,7 +26,8 @@ std::vector<ParamSpec> Table::parameters() {
       {"table_center", ParamType::Doubles, "[-0.30, 0.0]",
        "centre [x, y] of the table top in the root frame (m); must match the scene"},
       ParamSpec{"table_size", ParamType::Doubles, "[0.40, 0.70]",
-       "extent [along x, along y] of the table top (m); must match the scene"}.above(0),
+                "extent [along x, along y] of the table top (m); must match the scene"}
+          .above(0),
       {"table_top_z", ParamType::Double, "-0.05",
        "height of the table top (m); must match the scene"},
   };

@@ -202,8 +202,9 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
     }
     if (ph.learn && ph.tasks.empty() && ph.attempts > 0)
       throw ConfigError(p.find("learn")->where(),
-                        "phase '" + name + "' learns, but runs no task: nothing judges its "
-                        "attempts, so nothing learnt is ever committed (add a task instance)");
+                        "phase '" + name +
+                            "' learns, but runs no task: nothing judges its "
+                            "attempts, so nothing learnt is ever committed (add a task instance)");
     spec.phases.push_back(std::move(ph));
   }
   return spec;

@@ -17,7 +17,16 @@
 namespace hebbsim {
 
 // Which hook a plugin is in: what it may change depends on it.
-enum class Stage { Configure, Start, BeginAttempt, Step, EndAttempt, EndPhase, Finish, DrawOverlay };
+enum class Stage {
+  Configure,
+  Start,
+  BeginAttempt,
+  Step,
+  EndAttempt,
+  EndPhase,
+  Finish,
+  DrawOverlay
+};
 inline const char* to_string(Stage s) {
   switch (s) {
     case Stage::Configure:

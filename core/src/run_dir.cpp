@@ -47,7 +47,8 @@ RunDir::RunDir(const std::string& dir) : dir_(dir) {
   fs::create_directories(dir);
   lock_ = std::make_unique<FileLock>(dir + "/" + kLock, true, "output directory " + dir);
   // Only what an earlier run left is removed: a directory of other files is someone's.
-  const bool earlier_run = fs::exists(dir + "/" + kStatus) || fs::exists(dir + "/config.resolved.yaml");
+  const bool earlier_run =
+      fs::exists(dir + "/" + kStatus) || fs::exists(dir + "/config.resolved.yaml");
   std::vector<fs::path> old;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().filename() != kLock) old.push_back(e.path());

@@ -31,8 +31,8 @@ class RunDir {
   // and one holding files that no hebbsim run wrote; removes an earlier run's files; writes
   // status.json "running".
   explicit RunDir(const std::string& dir);
-  void complete();                       // status.json "complete", with every file's size
-  void fail(const std::string& error);   // status.json "failed" (as far as the disk allows)
+  void complete();                      // status.json "complete", with every file's size
+  void fail(const std::string& error);  // status.json "failed" (as far as the disk allows)
 
  private:
   std::string dir_;

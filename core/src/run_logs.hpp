@@ -43,10 +43,10 @@ class AttemptLog {
       header_written_ = true;
     }
     out << a.number << "," << csv_escape(a.phase) << "," << a.index << "," << (success ? 1 : 0)
-         << "," << csv_escape(reason) << "," << num(duration) << ","
-         << (a.takeover_s < 0 ? "" : num(a.takeover_s)) << ","
-         << (robot_from < 0 ? "" : num(robot_from)) << ","
-         << (stopped_at < 0 ? "" : num(stopped_at));
+        << "," << csv_escape(reason) << "," << num(duration) << ","
+        << (a.takeover_s < 0 ? "" : num(a.takeover_s)) << ","
+        << (robot_from < 0 ? "" : num(robot_from)) << ","
+        << (stopped_at < 0 ? "" : num(stopped_at));
     std::string extra;
     for (const auto& c : columns_) {
       std::string v;
@@ -83,7 +83,7 @@ class TrajectoryLog {
   void write(const AttemptInfo& a, bool robot, const SimWorld& world) {
     std::ostringstream out;
     out << a.number << "," << csv_escape(a.phase) << "," << num(a.time_s) << ","
-         << (robot ? "robot" : "teacher");
+        << (robot ? "robot" : "teacher");
     for (size_t j = 0; j < world.joint_names().size(); ++j)
       out << "," << num(world.joint_angle(static_cast<int>(j)) * 180.0 / M_PI);
     Eigen::Vector3d h = world.hand_pose().translation();

@@ -163,14 +163,17 @@ namespace {
 // The first place where two configurations differ ("plugins.task.params.p_success: 0.5 ->
 // 0.7"), or "".
 std::string first_difference(const Node& was, const Node& now, const std::string& path) {
-  auto show = [](const Node& n) { return n.is_scalar() ? n.text() : n.is_null() ? "nothing" : "..."; };
+  auto show = [](const Node& n) {
+    return n.is_scalar() ? n.text() : n.is_null() ? "nothing" : "...";
+  };
   const std::string at = path.empty() ? "the top" : path;
   if (was.type() != now.type() || (was.is_scalar() && was.text() != now.text()))
     return at + ": " + show(was) + " -> " + show(now);
   if (was.is_sequence()) {
     if (was.items().size() != now.items().size()) return at + ": a list of another length";
     for (size_t i = 0; i < was.items().size(); ++i) {
-      std::string d = first_difference(was.items()[i], now.items()[i], path + "[" + std::to_string(i) + "]");
+      std::string d =
+          first_difference(was.items()[i], now.items()[i], path + "[" + std::to_string(i) + "]");
       if (!d.empty()) return d;
     }
   }
@@ -202,8 +205,11 @@ std::string unusable(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
           first_difference(parse_yaml_string(was.value("config", ""), "sweep_run.json"),
                            parse_yaml_string(r.study->configs[r.cell], "the sweep file"), "");
       if (!diff.empty()) return "its study changed since it ran (" + diff + ")";
-      if (r.needs >= 0) return "the run it starts from (" + plan[static_cast<size_t>(r.needs)].name(spec) + ") changed since";
-      return "it ran with other settings (fingerprint " + was.value("fingerprint", "?") + ", now " + r.fingerprint + ")";
+      if (r.needs >= 0)
+        return "the run it starts from (" + plan[static_cast<size_t>(r.needs)].name(spec) +
+               ") changed since";
+      return "it ran with other settings (fingerprint " + was.value("fingerprint", "?") + ", now " +
+             r.fingerprint + ")";
     }
     for (const ConditionSpec& c : r.study->conditions) phase_counts(r.dir, c.phase);
   } catch (const std::exception& e) {
@@ -266,8 +272,7 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
     StudySpec st;
     st.name = name;
     if (!is_safe_name(name))
-      throw ConfigError(studies.key_where(name), "study '" + name +
-                                                     "' is not a safe file name (" +
+      throw ConfigError(studies.key_where(name), "study '" + name + "' is not a safe file name (" +
                                                      kSafeNameRule + "): it names run directories");
     st.experiment = resolve_path(s.at("experiment"));
     if (!fs::is_regular_file(st.experiment))
@@ -360,8 +365,9 @@ std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out
           r.needs = static_cast<int>(index.at(key(st.weights_from, c, r.seed)));
           r.level = runs[static_cast<size_t>(r.needs)].level + 1;
         }
-        r.fingerprint = fingerprint_of(
-            st.configs.at(c), r.seed, r.needs < 0 ? "" : runs[static_cast<size_t>(r.needs)].fingerprint);
+        r.fingerprint =
+            fingerprint_of(st.configs.at(c), r.seed,
+                           r.needs < 0 ? "" : runs[static_cast<size_t>(r.needs)].fingerprint);
         index[key(st.name, c, r.seed)] = runs.size();
         runs.push_back(r);
       }

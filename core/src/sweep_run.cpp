@@ -118,7 +118,8 @@ std::optional<Ended> LocalRunner::reap(bool wait) {
     const PlannedRun& r = plan_[e.run];
     if (WIFSIGNALED(status)) {
       e.outcome = Outcome::Killed;
-      e.why = fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+      e.why =
+          fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
     } else if (WEXITSTATUS(status) == 0 && run_done(staging_dir(r, tag_))) {
       publish(r);
       e.outcome = Outcome::Done;
@@ -140,8 +141,8 @@ void LocalRunner::publish(const PlannedRun& r) {
   }
   write_file_atomically(staging + "/sweep_run.json", sweep_run_json(r));
   fs::rename(staging + ".log", staging + "/log.txt");
-  fs::remove_all(r.dir);          // not a complete run (refuse_unusable_runs let it through)
-  fs::rename(staging, r.dir);     // atomic: the run directory appears whole
+  fs::remove_all(r.dir);       // not a complete run (refuse_unusable_runs let it through)
+  fs::rename(staging, r.dir);  // atomic: the run directory appears whole
 }
 
 void LocalRunner::mark_failed(const PlannedRun& r, const std::string& why) const {
@@ -153,8 +154,9 @@ void LocalRunner::mark_failed(const PlannedRun& r, const std::string& why) const
     // None, or cut: the run ended before it could say anything.
   }
   try {
-    write_file_atomically(staging + "/status.json",
-                          nlohmann::ordered_json{{"status", "failed"}, {"error", why}}.dump(2) + "\n");
+    write_file_atomically(
+        staging + "/status.json",
+        nlohmann::ordered_json{{"status", "failed"}, {"error", why}}.dump(2) + "\n");
   } catch (const std::exception&) {
     // The staging directory is never counted, marked or not.
   }
@@ -254,9 +256,9 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
       what = "done";
     } else if (e.outcome != Outcome::Failed && tries[e.run] < 2) {
       state[e.run] = Pending, avoid[e.run] = slot;
-      what = e.outcome == Outcome::Lost ? "lost with its rank, queued again"
-                                        : (e.why.empty() ? "killed by a signal" : e.why) +
-                                              ", queued again";
+      what = e.outcome == Outcome::Lost
+                 ? "lost with its rank, queued again"
+                 : (e.why.empty() ? "killed by a signal" : e.why) + ", queued again";
     } else {
       state[e.run] = Failed, ++finished;
       what = "FAILED" + (e.why.empty() ? std::string() : " (" + e.why + ")");

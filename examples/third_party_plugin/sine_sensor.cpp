@@ -12,8 +12,8 @@ class SineSensor : public hebbsim::Plugin {
   static std::vector<hebbsim::ParamSpec> parameters() {
     using hebbsim::ParamSpec, hebbsim::ParamType;
     return {ParamSpec{"frequency_hz", ParamType::Double, "0.5", "frequency of the wave"}.above(0),
-            ParamSpec{"neurons", ParamType::Int, "21", "population size suggested to networks"}
-                .in(1, 10000),
+            ParamSpec{"neurons", ParamType::Int, "21", "population size suggested to networks"}.in(
+                1, 10000),
             {"signal", ParamType::String, "sine", "bus signal to publish on"}};
   }
   void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {

@@ -2,8 +2,8 @@
 // so every error can say FILE:LINE:COL.
 #pragma once
 
-#include <hebbsim/export.hpp>
 #include <cstdint>
+#include <hebbsim/export.hpp>
 #include <map>
 #include <memory>
 #include <stdexcept>

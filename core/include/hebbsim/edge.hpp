@@ -83,10 +83,10 @@ inline constexpr int kApiVersion = 3;
   X(ParamSpec, type, ParamType)                       \
   X(ParamSpec, default_yaml, std::string)             \
   X(ParamSpec, doc, std::string)                      \
-  X(ParamSpec, min, double)                       \
-  X(ParamSpec, max, double)                       \
-  X(ParamSpec, min_open, bool)                    \
-  X(ParamSpec, max_open, bool)                    \
+  X(ParamSpec, min, double)                           \
+  X(ParamSpec, max, double)                           \
+  X(ParamSpec, min_open, bool)                        \
+  X(ParamSpec, max_open, bool)                        \
   X(Channel, name, std::string)                       \
   X(Channel, min, double)                             \
   X(Channel, max, double)                             \

@@ -25,8 +25,8 @@ inline CLI::Validator whole_number(long long lo, long long hi) {
           used = 0;
         }
         if (used == 0 || used != text.size() || v < lo || v > hi)
-          return "must be a whole number from " + std::to_string(lo) + " to " +
-                 std::to_string(hi) + ", not '" + text + "'";
+          return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                 ", not '" + text + "'";
         return "";
       },
       "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");

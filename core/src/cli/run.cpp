@@ -8,7 +8,6 @@
 #include "run_dir.hpp"
 #include "runner.hpp"
 
-
 namespace hebbsim::cli {
 
 Action add_run(CLI::App& app) {

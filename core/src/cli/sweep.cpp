@@ -74,6 +74,7 @@ int run_only(const SweepSpec& spec, const std::vector<PlannedRun>& plan, long in
   }
   // Job array tasks share the sweep (a shared lock) but not a run (its own).
   FileLock sweep(options.out_dir + "/sweep.lock", false, "sweep directory " + options.out_dir);
+  fs::create_directories(fs::path(r.dir).parent_path());
   FileLock run(r.dir + ".lock", true, "run " + r.dir);
   catch_stop_signals();
   LocalRunner runner(plan, options);

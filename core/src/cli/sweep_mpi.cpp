@@ -133,7 +133,8 @@ class MpiPool : public Pool {
       heard_[static_cast<size_t>(r)] = -1;
       for (auto it = slot_of_.begin(); it != slot_of_.end();) {
         if (it->second / jobs_ == r)
-          events_.push_back({it->second, {it->first, Outcome::Lost, 0, ""}}), it = slot_of_.erase(it);
+          events_.push_back({it->second, {it->first, Outcome::Lost, 0, ""}}),
+              it = slot_of_.erase(it);
         else
           ++it;
       }

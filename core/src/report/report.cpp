@@ -130,7 +130,8 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
         return figures_pixel_weights(dir + "/runs/" + pstudy + "/" + first_seed, out);
       });
   } else if (fs::exists(dir + "/summary.json")) {
-    checked_phase_counts(dir);  // a run that did not complete, or disagrees with itself, is not drawn
+    checked_phase_counts(
+        dir);  // a run that did not complete, or disagrees with itself, is not drawn
     auto summary = read_json_file(dir + "/summary.json");
     std::ostringstream md;
     md << "| phase | k/n | success | Wilson 95 % |\n|---|---|---|---|\n";

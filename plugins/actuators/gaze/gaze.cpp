@@ -21,9 +21,11 @@ class Gaze : public hebbsim::Plugin {
         {"camera", ParamType::String, "left_eye", "the camera that fixates the hand"},
         {"joints", ParamType::Strings, "[neck_pitch, neck_yaw, eyes_tilt, eyes_pan]",
          "head joints the controller turns (it shares the rotation among them, least norm)"},
-        hebbsim::ParamSpec{"gain", ParamType::Double, "3", "1/s: angular rate per radian of gaze error"}
+        hebbsim::ParamSpec{"gain", ParamType::Double, "3",
+                           "1/s: angular rate per radian of gaze error"}
             .above(0),
-        hebbsim::ParamSpec{"max_speed", ParamType::Double, "30", "deg/s, the fastest any gaze joint turns"}
+        hebbsim::ParamSpec{"max_speed", ParamType::Double, "30",
+                           "deg/s, the fastest any gaze joint turns"}
             .above(0),
         hebbsim::ParamSpec{"dead_zone", ParamType::Double, "0.5",
                            "deg: gaze errors below this are left alone"}

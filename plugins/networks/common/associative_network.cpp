@@ -160,7 +160,8 @@ void AssociativeNetwork::end_attempt(bool success, Context& ctx) {
   const AttemptInfo& attempt = ctx.attempt();
   const bool learned = weights_.end_attempt(success);
   for (const Weight w : weights_.committed())
-    if (!std::isfinite(w)) throw std::runtime_error(std::string("a weight is not finite") + kDiverged);
+    if (!std::isfinite(w))
+      throw std::runtime_error(std::string("a weight is not finite") + kDiverged);
   if (learned && success) ++attempts_committed_;
   if (!success) learn_steps_total_ -= learn_steps_attempt_;  // time of kept learning only
   const double rmse = teacher_steps_ > 0

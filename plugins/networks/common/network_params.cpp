@@ -20,8 +20,8 @@ int whole_steps(const Params& params, const std::string& param, double seconds, 
     params.fail(param, number(seconds) + " s is not a non-negative multiple of the step period " +
                            number(dt) + " s (rate " + number(1 / dt) + " Hz)");
   if (rounded > std::numeric_limits<int>::max())
-    params.fail(param, number(seconds) + " s is more steps than an int holds at " +
-                           number(1 / dt) + " Hz");
+    params.fail(
+        param, number(seconds) + " s is more steps than an int holds at " + number(1 / dt) + " Hz");
   return static_cast<int>(rounded);
 }
 
@@ -36,53 +36,69 @@ std::vector<ParamSpec> network_parameters(const LearningRule& rule) {
        "overrides of population size/range: {SIGNAL: {neurons: N, min: A, max: B}} for every "
        "channel of SIGNAL, or {SIGNAL: {CHANNEL: {neurons, min, max}}} per channel; SIGNAL is "
        "an input or the teacher signal"},
-      ParamSpec{"delays", ParamType::Doubles, "[0, 1.5, 3]",
-       "delays (s) at which every sensor feeds the network; each a multiple of the step "
-       "period 1/rate. Until a delay has elapsed in an attempt, the attempt's first sample "
-       "is used"}.in(0, 600),
+      ParamSpec{
+          "delays", ParamType::Doubles, "[0, 1.5, 3]",
+          "delays (s) at which every sensor feeds the network; each a multiple of the step "
+          "period 1/rate. Until a delay has elapsed in an attempt, the attempt's first sample "
+          "is used"}
+          .in(0, 600),
       {"teacher", ParamType::String, "teacher.command",
        "bus signal with the teacher's joint velocities: its channels (range, neurons) define "
        "the efferent populations (Table II) and the layout of <signals>.command"},
       {"hypotheses", ParamType::String, "task.hypotheses",
        "bus signal of 0/1 hypothesis labels (one population per channel, Eq. 4); '' or a "
        "signal absent at start: no hypothesis neurons"},
-      ParamSpec{"hypothesis_neurons", ParamType::Int, "35", "neurons per hypothesis population"}.in(1, 10000),
-      ParamSpec{"hypothesis_tau", ParamType::Double, "60",
-       "period tau (s) of the hypothesis pattern mu = lambda*cos(2*pi*t/tau), t = time in the "
-       "attempt"}.above(0),
+      ParamSpec{"hypothesis_neurons", ParamType::Int, "35", "neurons per hypothesis population"}.in(
+          1, 10000),
+      ParamSpec{
+          "hypothesis_tau", ParamType::Double, "60",
+          "period tau (s) of the hypothesis pattern mu = lambda*cos(2*pi*t/tau), t = time in the "
+          "attempt"}
+          .above(0),
       ParamSpec{"eta", ParamType::Double, rule.default_eta(), rule.eta_doc()}.at_least(0),
       {"normalized", ParamType::Bool, "false",
        "divide eta by |u|^2 at every step (normalised LMS: stable for 0 < eta < 2 whatever "
        "the input size)"},
-      ParamSpec{"sync_period", ParamType::Double, "0",
-       "seconds of learning between copies of the learning weights to the prediction network "
-       "(a multiple of the step period); 0 = every step (exact LMS). The copy also happens "
-       "at the end of every attempt"}.in(0, 1e5),
+      ParamSpec{
+          "sync_period", ParamType::Double, "0",
+          "seconds of learning between copies of the learning weights to the prediction network "
+          "(a multiple of the step period); 0 = every step (exact LMS). The copy also happens "
+          "at the end of every attempt"}
+          .in(0, 1e5),
       {"decoder", ParamType::String, "wta",
        "command from the efferent activations per joint: wta = centre of the most active "
        "neuron (paper); centroid = centre of mass of the positive activations within "
        "decoder_window neurons of the peak; gaussian = peak of the Gaussian through the peak "
        "and its two neighbours (exact for a clean code; wta where it does not apply)"},
-      ParamSpec{"decoder_window", ParamType::Int, "2", "half-width (neurons) of the centroid decoder"}.in(0, 1000),
+      ParamSpec{"decoder_window", ParamType::Int, "2",
+                "half-width (neurons) of the centroid decoder"}
+          .in(0, 1000),
       {"stop_threshold", ParamType::Double, "0.1",
        "<signals>.stop is 1 when the mean over joints of the per-joint maximum efferent "
        "activation is below this"},
-      ParamSpec{"cutoff", ParamType::Double, "1e-6",
-       "afferent activations below this are dropped (the sparse code); 0 keeps every neuron "
-       "(exact, slower)"}.at_least(0).below(1),
+      ParamSpec{
+          "cutoff", ParamType::Double, "1e-6",
+          "afferent activations below this are dropped (the sparse code); 0 keeps every neuron "
+          "(exact, slower)"}
+          .at_least(0)
+          .below(1),
       {"kernel", ParamType::String, "sparse",
        "sparse (active neurons only) or dense (reference: every afferent neuron, no cutoff)"},
       {"load_weights", ParamType::Path, "''",
        "a weights .npy (float32, afferent x efferent) to start from; its .json sidecar, if "
        "present, must describe the same layout"},
-      ParamSpec{"init_sd", ParamType::Double, "0",
-       "standard deviation of Gaussian initial weights (0: all zero), drawn from the plugin's "
-       "seeded stream"}.at_least(0),
+      ParamSpec{
+          "init_sd", ParamType::Double, "0",
+          "standard deviation of Gaussian initial weights (0: all zero), drawn from the plugin's "
+          "seeded stream"}
+          .at_least(0),
       {"save_weights", ParamType::Bool, "true",
        "write weights_<phase>.npy and .json to the output directory at the end of each phase"},
-      ParamSpec{"log_period", ParamType::Double, "1",
-       "seconds between rows of weight_means.csv (a multiple of the step period; 0 = every "
-       "step); a row is also written at the end of every attempt"}.in(0, 1e5),
+      ParamSpec{
+          "log_period", ParamType::Double, "1",
+          "seconds between rows of weight_means.csv (a multiple of the step period; 0 = every "
+          "step); a row is also written at the end of every attempt"}
+          .in(0, 1e5),
       {"publish_activation", ParamType::Bool, "false",
        "also publish <signals>.activation: the prediction network's activation of every "
        "efferent neuron (Eq. 2), channels jJnK = joint J, neuron K (off by default: it costs "

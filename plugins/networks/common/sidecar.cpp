@@ -18,8 +18,8 @@ void check_sidecar(const std::string& path, const std::string& text, const std::
   if (!theirs.is_object())
     throw std::runtime_error("load_weights: " + path + " is not a weights sidecar");
   const nlohmann::json ours = nlohmann::json::parse(ours_text);
-  for (const char* key : {"format", "dtype", "shape", "layout", "delays_s", "rate_hz", "codes",
-                          "rows", "columns"}) {
+  for (const char* key :
+       {"format", "dtype", "shape", "layout", "delays_s", "rate_hz", "codes", "rows", "columns"}) {
     const auto it = theirs.find(key);
     if (it == theirs.end())
       throw std::runtime_error("load_weights: " + path + " has no '" + key + "'");
@@ -39,6 +39,5 @@ void check_sidecar(const std::string& path, const std::string& text, const std::
     throw std::runtime_error("load_weights: " + path + ": " + what);
   }
 }
-
 
 }  // namespace hebbsim::networks

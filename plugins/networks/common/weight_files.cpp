@@ -1,8 +1,6 @@
 // Saves and loads the weights files: see weight_files.hpp.
 #include "weight_files.hpp"
 
-#include "sidecar.hpp"
-
 #include <algorithm>
 #include <filesystem>
 #include <hebbsim/files.hpp>
@@ -10,8 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-namespace hebbsim::networks {
+#include "sidecar.hpp"
 
+namespace hebbsim::networks {
 
 std::string WeightFiles::sidecar_json(const std::string& phase, long attempts_committed,
                                       double learn_time_s) const {

@@ -36,7 +36,8 @@ class PixelCounters : public hebbsim::Plugin {
         ParamSpec{"snapshot_times", ParamType::Doubles, "[0, 2, 4]",
                   "seconds into those attempts at which a view is written"}
             .at_least(0),
-        ParamSpec{"snapshot_scale", ParamType::Int, "2", "enlargement of the eye image in the views"}
+        ParamSpec{"snapshot_scale", ParamType::Int, "2",
+                  "enlargement of the eye image in the views"}
             .in(1, 8),
     };
     for (ParamSpec& spec : hebbsim::pixel_counter_parameters()) specs.push_back(spec);

@@ -28,24 +28,39 @@ class Scripted : public Plugin {
         {"joints", ParamType::Strings,
          "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
          "the arm joints the teacher moves, in channel order (paper Table II)"},
-        ParamSpec{"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
-         "deg/s per joint: the command's range; the hand slows down so that none is exceeded"}.above(0),
+        ParamSpec{
+            "max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
+            "deg/s per joint: the command's range; the hand slows down so that none is exceeded"}
+            .above(0),
         ParamSpec{"neurons", ParamType::Doubles, "[45, 45, 45, 33, 33, 33]",
-         "population size per joint, for networks that code the command (Table II)"}.in(1, 10000),
-        ParamSpec{"speed", ParamType::Double, "0.04", "typical hand speed when moving freely (m/s)"}.above(0),
-        ParamSpec{"push_speed", ParamType::Double, "0.015", "typical hand speed while pushing (m/s)"}.above(0),
-        ParamSpec{"press_speed", ParamType::Double, "0.02", "typical speed coming down on a sphere (m/s)"}.above(0),
+                  "population size per joint, for networks that code the command (Table II)"}
+            .in(1, 10000),
+        ParamSpec{"speed", ParamType::Double, "0.04", "typical hand speed when moving freely (m/s)"}
+            .above(0),
+        ParamSpec{"push_speed", ParamType::Double, "0.015",
+                  "typical hand speed while pushing (m/s)"}
+            .above(0),
+        ParamSpec{"press_speed", ParamType::Double, "0.02",
+                  "typical speed coming down on a sphere (m/s)"}
+            .above(0),
         ParamSpec{"variation", ParamType::Double, "0.2",
-         "per-attempt spread of those speeds: a factor drawn from [1 - v, 1 + v]"}.at_least(0).below(1),
+                  "per-attempt spread of those speeds: a factor drawn from [1 - v, 1 + v]"}
+            .at_least(0)
+            .below(1),
         ParamSpec{"reaction_s", ParamType::Doubles, "[0.2, 0.6]",
-         "[min, max] delay before the first movement (s)"}.at_least(0),
+                  "[min, max] delay before the first movement (s)"}
+            .at_least(0),
         ParamSpec{"pause_s", ParamType::Doubles, "[0.0, 0.4]",
-         "[min, max] pause behind the cube before pushing (s)"}.at_least(0),
+                  "[min, max] pause behind the cube before pushing (s)"}
+            .at_least(0),
         ParamSpec{"noise", ParamType::Double, "0.004",
-         "standard deviation of the smooth (Ornstein-Uhlenbeck) velocity noise (m/s)"}.at_least(0),
-        ParamSpec{"noise_tau_s", ParamType::Double, "0.5", "correlation time of that noise (s)"}.above(0),
+                  "standard deviation of the smooth (Ornstein-Uhlenbeck) velocity noise (m/s)"}
+            .at_least(0),
+        ParamSpec{"noise_tau_s", ParamType::Double, "0.5", "correlation time of that noise (s)"}
+            .above(0),
         ParamSpec{"path_spread", ParamType::Double, "0.01",
-         "per-attempt random sideways offset of the approach path (m)"}.at_least(0),
+                  "per-attempt random sideways offset of the approach path (m)"}
+            .at_least(0),
         {"push_point", ParamType::Doubles, "[0.07, 0, 0.010]",
          "the point of the hand (palm frame, m) steered while pushing: the fingertips"},
         {"press_point", ParamType::Doubles, "[-0.021, 0.028, 0.014]",
@@ -53,20 +68,30 @@ class Scripted : public Plugin {
         {"push_height", ParamType::Double, "0.015",
          "height of the push point above the cube's centre while pushing (m)"},
         ParamSpec{"clearance", ParamType::Double, "0.01",
-         "gap kept behind the cube before the push begins (m)"}.at_least(0),
+                  "gap kept behind the cube before the push begins (m)"}
+            .at_least(0),
         ParamSpec{"contact_offset", ParamType::Double, "0.012",
-         "distance from the push point to the hand's surface that meets the cube (m)"}.at_least(0),
+                  "distance from the push point to the hand's surface that meets the cube (m)"}
+            .at_least(0),
         ParamSpec{"lift", ParamType::Double, "0.06",
-         "height above the object at which the hand travels over it (m)"}.at_least(0),
+                  "height above the object at which the hand travels over it (m)"}
+            .at_least(0),
         ParamSpec{"press_depth", ParamType::Double, "0.015",
-         "how far below the sphere's top the palm aims when pressing (m)"}.at_least(0),
+                  "how far below the sphere's top the palm aims when pressing (m)"}
+            .at_least(0),
         ParamSpec{"smoothing_s", ParamType::Double, "0.3",
-         "time constant of the hand's velocity response, a person's smoothness (s)"}.at_least(0),
+                  "time constant of the hand's velocity response, a person's smoothness (s)"}
+            .at_least(0),
         ParamSpec{"position_gain", ParamType::Double, "2.0", "1/s, towards a point"}.above(0),
-        ParamSpec{"orientation_gain", ParamType::Double, "1.0", "1/s, holding the initial palm orientation"}.at_least(0),
-        ParamSpec{"orientation_weight", ParamType::Double, "1.0",
-         "how much of the orientation correction to apply in the position's null space (0..1)"}.in(0, 1),
-        ParamSpec{"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"}.at_least(0),
+        ParamSpec{"orientation_gain", ParamType::Double, "1.0",
+                  "1/s, holding the initial palm orientation"}
+            .at_least(0),
+        ParamSpec{
+            "orientation_weight", ParamType::Double, "1.0",
+            "how much of the orientation correction to apply in the position's null space (0..1)"}
+            .in(0, 1),
+        ParamSpec{"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"}
+            .at_least(0),
     };
   }
 

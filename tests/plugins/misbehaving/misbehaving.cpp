@@ -28,7 +28,8 @@ class Misbehaving : public hebbsim::Plugin {
   void step(hebbsim::Context& ctx) override {
     if (fault_ == "throw_int") throw 42;
     if (fault_ == "throw_std") throw std::runtime_error("misbehaving on purpose");
-    if (fault_ == "undeclared_publish") ctx.bus().publish("elsewhere", {{{"x", 0, 1, 0, ""}}, {1.0}});
+    if (fault_ == "undeclared_publish")
+      ctx.bus().publish("elsewhere", {{{"x", 0, 1, 0, ""}}, {1.0}});
     if (fault_ == "undeclared_read") ctx.bus().find("encoders");
     if (fault_ == "inf_signal") ctx.bus().set(signal_, {HUGE_VAL});
     if (fault_ == "segfault") std::raise(SIGSEGV);
