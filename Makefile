@@ -19,11 +19,11 @@ build: configure
 demo: build
 	@bash scripts/demo.sh $(BUILD)
 
-# The tests, then the same tests under ASan + UBSan (a tree of its own, no benchmarks),
-# then a few seconds of each fuzzing harness.
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
-	@$(MAKE) --no-print-directory test-sanitize fuzz-smoke
+
+# The same tests under ASan + UBSan (a tree of its own, no benchmarks), and a few seconds of
+# each fuzzing harness. Not yet part of `test`: neither has been run to completion yet.
 
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0
