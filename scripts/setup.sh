@@ -8,6 +8,7 @@ packages=(
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libplplot-dev plplot-driver-cairo
   ffmpeg graphviz libopenmpi-dev openmpi-bin
   libsdl2-dev libspnav-dev libhdf5-dev python3-h5py xvfb xdotool
+  clang libclang-rt-14-dev  # the fuzzing harnesses (libFuzzer)
 )
 missing=()
 for p in "${packages[@]}"; do

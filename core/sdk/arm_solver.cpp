@@ -9,14 +9,20 @@ std::vector<ParamSpec> ArmSolver::parameters() {
       {"joints", ParamType::Strings,
        "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
        "the arm joints moved, in channel order (paper Table II)"},
-      {"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
-       "deg/s per joint: the command's range; the hand slows down so that none is exceeded"},
-      {"neurons", ParamType::Doubles, "[45, 45, 45, 33, 33, 33]",
-       "population size per joint, for networks that code the command (Table II)"},
-      {"orientation_gain", ParamType::Double, "1.0", "1/s, holding the palm's orientation"},
-      {"orientation_weight", ParamType::Double, "1.0",
-       "how much of the orientation correction to apply in the position's null space (0..1)"},
-      {"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"},
+      ParamSpec{"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
+                "deg/s per joint: the command's range; the hand slows down so that none is "
+                "exceeded"}
+          .above(0),
+      ParamSpec{"neurons", ParamType::Doubles, "[45, 45, 45, 33, 33, 33]",
+                "population size per joint, for networks that code the command (Table II)"}
+          .in(1, 10000),
+      ParamSpec{"orientation_gain", ParamType::Double, "1.0", "1/s, holding the palm's orientation"}
+          .at_least(0),
+      ParamSpec{"orientation_weight", ParamType::Double, "1.0",
+                "how much of the orientation correction to apply in the position's null space"}
+          .in(0, 1),
+      ParamSpec{"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"}
+          .at_least(0),
   };
 }
 
@@ -29,9 +35,8 @@ void ArmSolver::configure(const Params& params, const World& world) {
   if (neurons.size() != names.size()) params.fail("neurons", "needs one value per joint");
   joints_.clear(), limits_.clear(), max_deg_s_.clear(), channels_.clear();
   for (size_t i = 0; i < names.size(); ++i) {
-    if (!(max_speed[i] > 0)) params.fail("max_speed", "speeds must be positive");
-    if (!(neurons[i] >= 1) || neurons[i] != std::floor(neurons[i]))
-      params.fail("neurons", "population sizes are whole numbers from 1");
+    if (neurons[i] != std::floor(neurons[i]))
+      params.fail("neurons", "population sizes are whole numbers");
     try {
       joints_.push_back(world.joint_index(names[i]));
     } catch (const std::exception& e) {
@@ -42,15 +47,9 @@ void ArmSolver::configure(const Params& params, const World& world) {
     channels_.push_back(
         {names[i], -max_speed[i], max_speed[i], static_cast<int>(neurons[i]), "deg/s"});
   }
-  auto non_negative = [&](const char* name) {
-    const double v = params.get_double(name);
-    if (!(v >= 0)) params.fail(name, "must be >= 0");
-    return v;
-  };
-  orientation_gain_ = non_negative("orientation_gain");
-  orientation_weight_ = non_negative("orientation_weight");
-  if (orientation_weight_ > 1) params.fail("orientation_weight", "must be in 0..1");
-  damping_ = non_negative("damping");
+  orientation_gain_ = params.get_double("orientation_gain");
+  orientation_weight_ = params.get_double("orientation_weight");
+  damping_ = params.get_double("damping");
 }
 
 std::vector<double> ArmSolver::solve(const World& world, const Eigen::Vector3d& v,

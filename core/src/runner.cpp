@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <hebbsim/signals.hpp>
 #include <iostream>
 #include <map>
@@ -17,8 +15,6 @@
 #include "plugin_context.hpp"
 #include "run_logs.hpp"
 #include "stats.hpp"
-
-namespace fs = std::filesystem;
 
 namespace hebbsim {
 
@@ -41,17 +37,6 @@ std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance, int
                      : splitmix64(stream ^ splitmix64(static_cast<std::uint64_t>(attempt)));
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  fs::rename(tmp, path);
-}
 
 namespace {
 
@@ -88,9 +73,9 @@ struct Session::Impl {
     st.bus.commit();
     if (kind == static_cast<int>(Kind::Task) && !shared.empty()) publish_shared(false);
   }
-  Overlay overlay() const {
+  Overlay overlay() {
     Overlay o;
-    for (const Live& l : live) l.plugin->draw_overlay(o);
+    for (Live& l : live) l.call(Stage::DrawOverlay, [&] { l.plugin->draw_overlay(o); });
     return o;
   }
   bool control(const char* signal) const {
@@ -238,6 +223,7 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
       if (it == im.shared.end()) it = im.shared.insert(im.shared.end(), SharedSignal{name, {}, {}});
       it->contributors.emplace_back(w.instance->name, own);
     }
+  if (im.options.prepare_output) im.options.prepare_output();
   if (st.world) im.world->build();
   for (int k = 0; k < kKinds; ++k) {
     for (Live& l : im.live)
@@ -295,9 +281,10 @@ Session::Impl::Outcome Session::Impl::simulate(const PhaseSpec& phase,
   };
   const long long limit_ticks = std::llround(phase.time_limit_s * spec.physics_hz);
   while (!st.ended) {
+    st.tick = tick;
     st.attempt.time_s = static_cast<double>(tick) * dt;
     run_kind(Kind::Actuator, tick);
-    ++tick;  // physics: advanced lazily by flush()
+    st.tick = ++tick;  // physics: advanced lazily by flush()
     st.attempt.time_s = static_cast<double>(tick) * dt;
     run_kind(Kind::Sensor, tick);
     run_kind(Kind::Task, tick);
@@ -344,11 +331,12 @@ Session::Impl::Outcome Session::Impl::simulate(const PhaseSpec& phase,
 Session::Impl::Outcome Session::Impl::replay(const ReplayDemo& demo) {
   for (size_t i = 0; i < demo.times.size(); ++i) {
     st.attempt.time_s = demo.times[i];
+    const long long tick = std::llround(demo.times[i] * spec.physics_hz);
+    st.tick = tick;
     for (const auto& [name, rows] : demo.signals)
       if (const Signal* s = st.bus.find(name); s && s->values.size() == rows[i].size())
         st.bus.set(name, rows[i]);
     st.bus.commit();
-    const long long tick = std::llround(demo.times[i] * spec.physics_hz);
     for (Live& l : live)
       if (l.kind() == Kind::Network && tick % l.spec->period_ticks == 0)
         l.call(Stage::Step, [&] { l.plugin->step(*l.ctx); });
@@ -467,6 +455,7 @@ void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int i
   st.success = false;
   st.reason.clear();
   st.annotations.clear();
+  st.tick = 0;
   if (world) world->reset();
   for (Live& l : live) l.ctx->rng().seed(plugin_seed(spec.seed, l.spec->name, number));
   for (int k = 0; k < kKinds; ++k) {

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <functional>
+#include <hebbsim/files.hpp>
 #include <hebbsim/overlay.hpp>
 #include <string>
 #include <vector>
@@ -79,6 +80,9 @@ struct RunOptions {
   // Set by another thread or an observer: the current attempt ends (not counted) and the
   // run finishes, writing its outputs.
   const std::atomic<bool>* stop = nullptr;
+  // Called once every plugin is configured and the wiring checked, before anything may be
+  // written (plugins open their files in start()): where the output directory is taken.
+  std::function<void()> prepare_output;
 };
 
 struct RunResult {
@@ -133,8 +137,5 @@ inline RunResult run_experiment(const ExperimentSpec& spec, const RunOptions& op
 // attempt restarts each plugin's stream, so what an attempt draws does not depend on how much
 // earlier attempts drew (a replayed training phase leaves the test phase as it was).
 std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance, int attempt = -1);
-
-// Write a file so that it is either complete or absent (write to a temporary, rename).
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace hebbsim

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "inspect/graph.hpp"
+#include "run_dir.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -23,8 +24,8 @@ std::optional<ExperimentSpec> ExperimentArgs::load(
   LoadOptions options;
   options.overrides = sets;
   options.plugin_paths = plugin_paths;
-  if (seed) options.seed = static_cast<std::uint64_t>(*seed);
   try {
+    if (seed) options.seed = Node::scalar(*seed, {"<command line: --seed>", 0, 0}).as_uint64();
     ExperimentSpec spec = load_experiment_spec(file, options);
     if (adapt) {
       Node config = spec.config;
@@ -55,17 +56,26 @@ std::optional<ExperimentSpec> ExperimentArgs::load(
 }
 
 std::string output_dir(const std::string& out, const ExperimentSpec& spec) {
-  const std::string dir = out.empty() ? "out/" + spec.name : out;
-  std::filesystem::create_directories(dir);
-  return dir;
+  return out.empty() ? "out/" + spec.name : out;
 }
 
-RunResult run_and_print(const ExperimentSpec& spec, const RunOptions& options) {
-  Session session(spec, options);  // every check passed: now outputs may be written
-  const std::string& out = options.out_dir;
-  write_file_atomically(out + "/config.resolved.yaml", spec.config.to_yaml());
-  write_file_atomically(out + "/graph.dot", wiring_dot(spec, session));
-  RunResult result = session.run();
+RunResult run_and_print(const ExperimentSpec& spec, RunOptions options) {
+  const std::string out = options.out_dir;
+  // The output directory is taken once every check passed: a bad experiment leaves an
+  // earlier run's outputs as they were.
+  std::unique_ptr<RunDir> dir;
+  options.prepare_output = [&] { dir = std::make_unique<RunDir>(out); };
+  RunResult result;
+  try {
+    Session session(spec, options);
+    write_file_atomically(out + "/config.resolved.yaml", spec.config.to_yaml());
+    write_file_atomically(out + "/graph.dot", wiring_dot(spec, session));
+    result = session.run();
+    dir->complete();
+  } catch (const std::exception& e) {
+    if (dir) dir->fail(e.what());
+    throw;
+  }
   for (const auto& p : result.phases)
     std::cout << fmt::format("{:<20} {:>3}/{:<3} {:6.1f} %\n", p.name, p.successes, p.attempts,
                              p.attempts ? 100.0 * p.successes / p.attempts : 0.0);

@@ -17,7 +17,7 @@ struct ExperimentArgs {
   std::string file;
   std::vector<std::string> sets;
   std::vector<std::string> plugin_paths;
-  std::optional<long long> seed;
+  std::optional<std::string> seed;  // parsed as a 64-bit unsigned number, like seed:
   std::string load_weights;
 
   void add_to(CLI::App& cmd, bool with_seed = true);
@@ -27,11 +27,12 @@ struct ExperimentArgs {
       const std::function<void(Node& config, const ExperimentSpec& as_written)>& adapt = {}) const;
 };
 
-// The output directory: --out, or out/EXPERIMENT; created.
+// The output directory: --out, or out/EXPERIMENT.
 std::string output_dir(const std::string& out, const ExperimentSpec& spec);
 
-// Sets the session up (every check runs), writes config.resolved.yaml and graph.dot into
-// options.out_dir, runs, and prints each phase's successes.
-RunResult run_and_print(const ExperimentSpec& spec, const RunOptions& options);
+// Sets the session up (every check runs), takes options.out_dir as a run directory
+// (run_dir.hpp: a lock, status.json), writes config.resolved.yaml and graph.dot, runs,
+// marks the directory complete (or failed), and prints each phase's successes.
+RunResult run_and_print(const ExperimentSpec& spec, RunOptions options);
 
 }  // namespace hebbsim::cli

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/common.hpp"
@@ -22,9 +24,16 @@ Action add_replay(CLI::App& app) {
   return [args]() {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
-    DemoFile demos(args->demos);
     RunOptions options;
     options.out_dir = output_dir(args->out, *spec);
+    // The run directory is emptied before the run: it must not hold the dataset.
+    const auto dataset = std::filesystem::weakly_canonical(args->demos);
+    const auto out = std::filesystem::weakly_canonical(options.out_dir);
+    if (std::mismatch(out.begin(), out.end(), dataset.begin(), dataset.end()).first == out.end())
+      throw ConfigError({"<command line: --out>", 0, 0},
+                        "the dataset " + args->demos + " is inside the output directory " +
+                            options.out_dir + ", which the run replaces: give --out another one");
+    DemoFile demos(args->demos);
     options.progress = !args->quiet;
     options.replay = &demos;
     run_and_print(*spec, options);

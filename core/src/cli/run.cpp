@@ -1,14 +1,11 @@
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <iostream>
 
 #include "cli/common.hpp"
 #include "record/demos.hpp"
 #include "render/video_recorder.hpp"
 #include "runner.hpp"
-
-namespace fs = std::filesystem;
 
 namespace hebbsim::cli {
 
@@ -46,7 +43,9 @@ Action add_run(CLI::App& app) {
       VideoOptions vo;
       vo.path = args->video;
       try {
-        vo.attempts = parse_attempt_list(args->video_attempts);
+        int attempts = 0;
+        for (const PhaseSpec& p : spec->phases) attempts += p.attempts;
+        vo.attempts = parse_attempt_list(args->video_attempts, attempts);
       } catch (const std::invalid_argument& e) {
         throw ConfigError({"<command line: --video-attempts>", 0, 0}, e.what());
       }

@@ -137,10 +137,7 @@ DemoRecorder::DemoRecorder(const std::string& path, const ExperimentSpec& spec)
 }
 
 DemoRecorder::~DemoRecorder() {
-  if (file_->data >= 0) {
-    write_attr(file_->data, "total", static_cast<long long>(demos_));
-    H5Gclose(file_->data);
-  }
+  if (file_->data >= 0) H5Gclose(file_->data);
   if (file_->file >= 0) H5Fclose(file_->file);
 }
 
@@ -210,7 +207,10 @@ void DemoRecorder::on_attempt_end(const AttemptResult& result, SimWorld*) {
   write_dataset(demo, "rewards", H5T_NATIVE_DOUBLE, rewards, t, 0);
   write_dataset(demo, "dones", H5T_NATIVE_UCHAR, dones, t, 0);
   ++demos_;
-  H5Fflush(file_->file, H5F_SCOPE_GLOBAL);  // a killed run keeps the demos it finished
+  // The file is whole after every demonstration: a killed run keeps the ones it finished.
+  if (H5Aexists(file_->data, "total") > 0) H5Adelete(file_->data, "total");
+  write_attr(file_->data, "total", static_cast<long long>(demos_));
+  H5Fflush(file_->file, H5F_SCOPE_GLOBAL);
   times_.clear();
 }
 

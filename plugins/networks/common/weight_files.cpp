@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <hebbsim/files.hpp>
 #include <hebbsim/npy.hpp>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "sidecar.hpp"
 
 namespace hebbsim::networks {
 
@@ -67,9 +69,7 @@ void WeightFiles::save(const std::string& path, const WeightStore& store, const 
                 unpadded.begin() + j * n_eff);
   write_npy(path, n_aff, n_eff, unpadded.data());
   const std::string sidecar = std::filesystem::path(path).replace_extension(".json").string();
-  std::ofstream out(sidecar);
-  out << sidecar_json(phase, attempts_committed, learn_time_s) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + sidecar);
+  write_file_atomically(sidecar, sidecar_json(phase, attempts_committed, learn_time_s) + "\n");
 }
 
 void WeightFiles::load(const std::string& path, WeightStore& store) const {
@@ -80,20 +80,8 @@ void WeightFiles::load(const std::string& path, WeightStore& store) const {
                              std::to_string(m.cols) + ", the network is " + std::to_string(n_aff) +
                              " x " + std::to_string(n_eff) + " (afferent x efferent)");
   const std::string sidecar = std::filesystem::path(path).replace_extension(".json").string();
-  if (std::filesystem::exists(sidecar)) {
-    std::ifstream in(sidecar);
-    const nlohmann::json theirs = nlohmann::json::parse(in);
-    const nlohmann::json ours = nlohmann::json::parse(sidecar_json("", 0, 0));
-    for (const char* key : {"rows", "columns"}) {
-      const auto& a = theirs.at(key);
-      const auto& b = ours.at(key);
-      for (std::size_t r = 0; r < a.size(); ++r)
-        if (a[r] != b[r])
-          throw std::runtime_error("load_weights: " + sidecar + ": " + key + "[" +
-                                   std::to_string(r) + "] is " + a[r].dump() +
-                                   ", this network has " + b[r].dump());
-    }
-  }
+  if (std::filesystem::exists(sidecar))
+    check_sidecar(sidecar, read_file(sidecar, std::size_t(256) << 20), sidecar_json("", 0, 0));
   for (std::size_t j = 0; j < m.rows; ++j)
     std::copy_n(m.data.begin() + j * m.cols, m.cols, store.learning_row(static_cast<int>(j)));
 }

@@ -17,11 +17,16 @@ class Device : public Plugin {
          "keyboard (the teach window), gamepad (SDL2), spacenav (spacenavd) or trace (a "
          "recorded device_trace.csv)"},
         {"signal", ParamType::String, signals::kDevice, "bus signal to publish on"},
-        {"speed", ParamType::Double, "0.04", "palm speed at full deflection or a held key (m/s)"},
-        {"angular_speed", ParamType::Double, "0.5", "rotation at full deflection (rad/s)"},
+        ParamSpec{"speed", ParamType::Double, "0.04",
+                  "palm speed at full deflection or a held key (m/s)"}
+            .above(0),
+        ParamSpec{"angular_speed", ParamType::Double, "0.5", "rotation at full deflection (rad/s)"}
+            .at_least(0),
         {"trace", ParamType::Path, "''", "the trace a `trace` device plays back"},
-        {"gamepad", ParamType::Int, "0", "which game controller, from 0"},
-        {"dead_zone", ParamType::Double, "0.15", "stick deflections below this are 0 (0..1)"},
+        ParamSpec{"gamepad", ParamType::Int, "0", "which game controller, from 0"}.at_least(0),
+        ParamSpec{"dead_zone", ParamType::Double, "0.15", "stick deflections below this are 0"}
+            .at_least(0)
+            .below(1),
         {"record", ParamType::Bool, "true", "write device_trace.csv"},
     };
   }
@@ -30,10 +35,6 @@ class Device : public Plugin {
     signal_ = params.get_string("signal");
     speed_ = params.get_double("speed");
     angular_speed_ = params.get_double("angular_speed");
-    if (!(speed_ > 0)) params.fail("speed", "must be > 0");
-    if (!(angular_speed_ >= 0)) params.fail("angular_speed", "must be >= 0");
-    const double dead_zone = params.get_double("dead_zone");
-    if (!(dead_zone >= 0 && dead_zone < 1)) params.fail("dead_zone", "must be in [0, 1)");
     const std::string& kind = params.get_string("device");
     if (kind == "keyboard")
       backend_ = make_keyboard(params);

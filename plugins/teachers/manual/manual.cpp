@@ -20,8 +20,9 @@ class Manual : public Plugin {
          "bus signal of the command: joint velocities (deg/s), one channel per joint"},
         {"tool_point", ParamType::Doubles, "[0.07, 0, 0.010]",
          "the point of the hand (palm frame, m) the device steers: the fingertips"},
-        {"smoothing_s", ParamType::Double, "0.15",
-         "time constant of the hand's response to the device (s); 0: none"},
+        ParamSpec{"smoothing_s", ParamType::Double, "0.15",
+                  "time constant of the hand's response to the device (s); 0: none"}
+            .at_least(0),
     };
     for (ParamSpec& spec : ArmSolver::parameters()) specs.push_back(spec);
     return specs;
@@ -34,7 +35,6 @@ class Manual : public Plugin {
     if (tool.size() != 3) params.fail("tool_point", "must be [x, y, z] in the palm frame (m)");
     tool_ = {tool[0], tool[1], tool[2]};
     smoothing_s_ = params.get_double("smoothing_s");
-    if (!(smoothing_s_ >= 0)) params.fail("smoothing_s", "must be >= 0");
     solver_.configure(params, ctx.world());
     ctx.reads(device_, params.where("device"));
     ctx.publishes(signal_, params.where("signal"), solver_.channels());
