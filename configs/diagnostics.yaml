@@ -1,30 +1,145 @@
-# Why condition 1 falls short of the paper: condition 1 and 2 (shared training) under single
-# changes, on tuning seeds (1, 2, ...), never the reported ones. docs/reproduction.md reads it.
+# Diagnostic experiments (issue 15): each a single change that brings the simulated system
+# closer to the paper's described one, run on tuning seeds (1 to 3) only, never on the
+# reported ones (1000 and up). Conditions 1 and 2 (d = 40 mm) and 5 and 6 (d = 20 mm) each;
+# the random sphere where the change bears on vision. docs/reproduction.md reads its table:
 #   hebbsim sweep configs/diagnostics.yaml --jobs 2 --out out/diagnostics
 sweep: diagnostics
-seeds: 2
+seeds: 3
 first_seed: 1
 studies:
-  baseline:
+  baseline_d40:
     experiment: pairs/d40_nohyp.yaml
     conditions:
-      c1: {phase: test, label: "as reported"}
-      c2: {phase: test_2s, label: "as reported, 2 s"}
-  centroid:
-    experiment: pairs/d40_nohyp.yaml
-    set: ["plugins.network.params.decoder=centroid"]
+      baseline_c1: {phase: test, label: "as configs/paper.yaml; condition 1"}
+      baseline_c2: {phase: test_2s, label: "as configs/paper.yaml; condition 2"}
+  baseline_d20:
+    experiment: pairs/d20_nohyp.yaml
     conditions:
-      c1_centroid: {phase: test, label: "centre-of-mass decoder"}
-      c2_centroid: {phase: test_2s, label: "centre-of-mass decoder, 2 s"}
-  more_training:
+      baseline_c5: {phase: test, label: "as configs/paper.yaml; condition 5"}
+      baseline_c6: {phase: test_2s, label: "as configs/paper.yaml; condition 6"}
+  demo_done_d40:
     experiment: pairs/d40_nohyp.yaml
-    set: ["phases.train.attempts=80"]
+    set: ["plugins.pushing.params.demo_depth=0.6"]
     conditions:
-      c1_80: {phase: test, label: "80 training attempts"}
-      c2_80: {phase: test_2s, label: "80 training attempts, 2 s"}
-  encoders_only:
+      demo_done_c1: {phase: test, label: "demonstrations go on to the teacher's done; condition 1"}
+      demo_done_c2: {phase: test_2s, label: "demonstrations go on to the teacher's done; condition 2"}
+  demo_done_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.pushing.params.demo_depth=0.6"]
+    conditions:
+      demo_done_c5: {phase: test, label: "demonstrations go on to the teacher's done; condition 5"}
+      demo_done_c6: {phase: test_2s, label: "demonstrations go on to the teacher's done; condition 6"}
+  shared_d40:
     experiment: pairs/d40_nohyp.yaml
-    set: ["plugins.network.params.inputs=[encoders]"]
+    set: ["plugins.arbiter.params.rules=[takeover, {rule: take_back, takeover_s: 4, drift_deg_s: 5, drift_s: 0.5}, stop]"]
     conditions:
-      c1_enc: {phase: test, label: "encoders only"}
-      c2_enc: {phase: test_2s, label: "encoders only, 2 s"}
+      shared_c1: {phase: test, label: "shared control in training (take_back); condition 1"}
+      shared_c2: {phase: test_2s, label: "shared control in training (take_back); condition 2"}
+  shared_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.arbiter.params.rules=[takeover, {rule: take_back, takeover_s: 4, drift_deg_s: 5, drift_s: 0.5}, stop]"]
+    conditions:
+      shared_c5: {phase: test, label: "shared control in training (take_back); condition 5"}
+      shared_c6: {phase: test_2s, label: "shared control in training (take_back); condition 6"}
+  direct_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.teacher.params.approach=direct"]
+    conditions:
+      direct_c1: {phase: test, label: "teacher: direct approach, no pause; condition 1"}
+      direct_c2: {phase: test_2s, label: "teacher: direct approach, no pause; condition 2"}
+  direct_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.teacher.params.approach=direct"]
+    conditions:
+      direct_c5: {phase: test, label: "teacher: direct approach, no pause; condition 5"}
+      direct_c6: {phase: test_2s, label: "teacher: direct approach, no pause; condition 6"}
+  neck65_d40:
+    experiment: diagnostics/neck65_d40.yaml
+    conditions:
+      neck65_c1: {phase: test, label: "neck pitch down to -65 deg (Table I); condition 1"}
+      neck65_c2: {phase: test_2s, label: "neck pitch down to -65 deg (Table I); condition 2"}
+  neck65_d20:
+    experiment: diagnostics/neck65_d20.yaml
+    conditions:
+      neck65_c5: {phase: test, label: "neck pitch down to -65 deg (Table I); condition 5"}
+      neck65_c6: {phase: test_2s, label: "neck pitch down to -65 deg (Table I); condition 6"}
+  sync_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.network.params.sync_period=1"]
+    conditions:
+      sync_c1: {phase: test, label: "weights copied to prediction every 1 s; condition 1"}
+      sync_c2: {phase: test_2s, label: "weights copied to prediction every 1 s; condition 2"}
+  sync_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.network.params.sync_period=1"]
+    conditions:
+      sync_c5: {phase: test, label: "weights copied to prediction every 1 s; condition 5"}
+      sync_c6: {phase: test_2s, label: "weights copied to prediction every 1 s; condition 6"}
+  clamp_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.network.params.clamp_codes=true"]
+    conditions:
+      clamp_c1: {phase: test, label: "codes clamped into their range; condition 1"}
+      clamp_c2: {phase: test_2s, label: "codes clamped into their range; condition 2"}
+  clamp_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.network.params.clamp_codes=true"]
+    conditions:
+      clamp_c5: {phase: test, label: "codes clamped into their range; condition 5"}
+      clamp_c6: {phase: test_2s, label: "codes clamped into their range; condition 6"}
+  slow_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.teacher.params.speed=0.03", "plugins.teacher.params.push_speed=0.01125"]
+    conditions:
+      slow_c1: {phase: test, label: "slower demonstrations (x0.75 speeds); condition 1"}
+      slow_c2: {phase: test_2s, label: "slower demonstrations (x0.75 speeds); condition 2"}
+  slow_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.teacher.params.speed=0.03", "plugins.teacher.params.push_speed=0.01125"]
+    conditions:
+      slow_c5: {phase: test, label: "slower demonstrations (x0.75 speeds); condition 5"}
+      slow_c6: {phase: test_2s, label: "slower demonstrations (x0.75 speeds); condition 6"}
+  baseline_sphere:
+    experiment: random_sphere.yaml
+    conditions:
+      baseline_sphere: {phase: test, label: "as configs/paper.yaml; random sphere"}
+  neck65_sphere:
+    experiment: diagnostics/neck65_sphere.yaml
+    conditions:
+      neck65_sphere: {phase: test, label: "neck pitch down to -65 deg (Table I); random sphere"}
+  clamp_sphere:
+    experiment: random_sphere.yaml
+    set: ["plugins.network.params.clamp_codes=true"]
+    conditions:
+      clamp_sphere: {phase: test, label: "codes clamped into their range; random sphere"}
+comparisons:
+  - [baseline_c1, demo_done_c1]
+  - [baseline_c2, demo_done_c2]
+  - [baseline_c5, demo_done_c5]
+  - [baseline_c6, demo_done_c6]
+  - [baseline_c1, shared_c1]
+  - [baseline_c2, shared_c2]
+  - [baseline_c5, shared_c5]
+  - [baseline_c6, shared_c6]
+  - [baseline_c1, direct_c1]
+  - [baseline_c2, direct_c2]
+  - [baseline_c5, direct_c5]
+  - [baseline_c6, direct_c6]
+  - [baseline_c1, neck65_c1]
+  - [baseline_c2, neck65_c2]
+  - [baseline_c5, neck65_c5]
+  - [baseline_c6, neck65_c6]
+  - [baseline_c1, sync_c1]
+  - [baseline_c2, sync_c2]
+  - [baseline_c5, sync_c5]
+  - [baseline_c6, sync_c6]
+  - [baseline_c1, clamp_c1]
+  - [baseline_c2, clamp_c2]
+  - [baseline_c5, clamp_c5]
+  - [baseline_c6, clamp_c6]
+  - [baseline_c1, slow_c1]
+  - [baseline_c2, slow_c2]
+  - [baseline_c5, slow_c5]
+  - [baseline_c6, slow_c6]
+  - [baseline_sphere, clamp_sphere]
+  - [baseline_sphere, neck65_sphere]

@@ -9,12 +9,17 @@ studies:
     experiment: pairs/d40_nohyp.yaml
     conditions:
       condition1: {phase: test, label: "d=40 mm, no hypothesis, 4 s", paper: 0.925}
-      condition2: {phase: test_2s, label: "d=40 mm, no hypothesis, 2 s", paper_note: "sharp drop"}
+      # The paper prints no rate for conditions 2 and 4, only "a sharp drop" and that hypotheses
+      # raise condition 2 by 29.2 % (relative, as its 92.5 -> 82.1 % is "a reduction of 11.2 %").
+      # 24/40 -> 31/40 is the only pair of rates out of 40 that gives +29.2 %: inferred values.
+      condition2: {phase: test_2s, label: "d=40 mm, no hypothesis, 2 s", paper: 0.60, paper_inferred: true,
+                   paper_note: "24/40; the paper: a sharp drop"}
   d40_hyp:
     experiment: pairs/d40_hyp.yaml
     conditions:
       condition3: {phase: test, label: "d=40 mm, hypothesis, 4 s"}
-      condition4: {phase: test_2s, label: "d=40 mm, hypothesis, 2 s", paper_note: "condition 2 + 29.2 points"}
+      condition4: {phase: test_2s, label: "d=40 mm, hypothesis, 2 s", paper: 0.775, paper_inferred: true,
+                   paper_note: "31/40; the paper: condition 2 + 29.2 % (relative)"}
   d20_nohyp:
     experiment: pairs/d20_nohyp.yaml
     conditions:
@@ -46,6 +51,15 @@ studies:
     experiment: hebbian.yaml
     set: ["phases.test.attempts=0"]
     conditions: {}
+# The differences the paper states, each with its interval (and a paired test where both
+# conditions ran the same seeds from the same start positions).
+comparisons:
+  - [condition1, condition2]
+  - [condition2, condition4]
+  - [condition1, after_two_button]
+  - [condition1, random_sphere]
+  - [condition1, vision_only]
+  - [condition6, condition2]    # the drop at 2 s needs the wide start square (d = 40 mm)
 report:
   trajectories: {study: d40_nohyp, phase: test}
   pixel_weights: random_sphere

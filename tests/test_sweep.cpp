@@ -10,6 +10,16 @@
 namespace fs = std::filesystem;
 using namespace hebbsim::test;
 
+namespace {
+
+std::string fmt_points(double d) {  // as the table writes a difference: "+12.5"
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.1f", 100 * d);
+  return buf;
+}
+
+}  // namespace
+
 TEST(Sweep, PoolsSeedsAndResumesWithoutRedoingFinishedRuns) {
   const std::string out = ::testing::TempDir() + "/sweep";
   fs::remove_all(out);
@@ -32,6 +42,23 @@ TEST(Sweep, PoolsSeedsAndResumesWithoutRedoingFinishedRuns) {
             std::string::npos)
       << table;
   EXPECT_NE(table.find("60.0 %"), std::string::npos) << table;
+  // The differences asked for: to minus from, the mean of the per-seed differences; two
+  // studies with no start positions are never taken as paired.
+  double sum = 0;
+  for (const std::string& seed : {"50", "51", "52"}) {
+    double trained = 0, tested = 0;
+    for (size_t i = 0; i < results.rows(); ++i) {
+      if (results.at(i, "seed") != seed) continue;
+      if (results.at(i, "condition") == "trained") trained = results.number(i, "success_rate");
+      if (results.at(i, "condition") == "tested") tested = results.number(i, "success_rate");
+    }
+    sum += tested - trained;
+  }
+  const std::string row = "| trained → tested | " + fmt_points(sum / 3) + " | ";
+  EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  EXPECT_NE(table.find("| tested → easy_test | "), std::string::npos) << table;
+  EXPECT_NE(table.find("not paired"), std::string::npos) << table;
+  EXPECT_NE(table.find("95 % over seeds"), std::string::npos) << table;
 
   // A killed sweep leaves a run unpublished (only its .partial): only that one is redone.
   const std::string killed = out + "/runs/easier/seed51";

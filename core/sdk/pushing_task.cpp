@@ -19,6 +19,8 @@ struct PushingTask::State {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   int target = 0;
   bool ended = false;
+  double demo_depth = 0;
+  std::string entered;  // a demonstration going on after first entry: the verdict
 
   Eigen::Vector3d on_table(const Eigen::Vector2d& xy) const {
     return {xy.x(), xy.y(), table.top_z + cube_size / 2};
@@ -56,6 +58,13 @@ std::vector<ParamSpec> PushingTask::parameters() {
                 "after a stop, the cube is at rest below this speed (m/s) ..."}
           .at_least(0),
       ParamSpec{"rest_time_s", ParamType::Double, "0.3", "... held this long (s)"}.at_least(0),
+      ParamSpec{"demo_depth", ParamType::Double, "0",
+                "0: every attempt ends when the cube first enters a target. Above 0, an attempt "
+                "the teacher acts throughout (a demonstration) goes on after the cube entered "
+                "its target until the cube's centre is within this fraction of the area's half "
+                "size (the scripted teacher stops at 0.6); success is still judged at first "
+                "entry"}
+          .in(0, 1),
       {"park_at", ParamType::Doubles, "[0.6, -0.3, -0.58]",
        "where the cube rests in phases that do not run this task: on the floor behind the "
        "robot, out of sight (m; z = the floor's height + half the cube)"},
@@ -78,6 +87,7 @@ void PushingTask::configure(const Params& params, Context& ctx) {
   const Eigen::Vector2d half = read_xy(params.node("target_size"), "target_size") / 2;
   s.time_limit_s = params.get_double("time_limit_s");
   s.rest = RestDetector(params.get_double("rest_speed"), params.get_double("rest_time_s"));
+  s.demo_depth = params.get_double("demo_depth");
   const std::vector<double> park = params.get_doubles("park_at");
   if (park.size() != 3) params.fail("park_at", "must be [x, y, z] (m)");
   s.park = translation({park[0], park[1], park[2]});
@@ -154,6 +164,7 @@ void annotate_end(Context& ctx, const Eigen::Vector3d& p, const Eigen::Vector2d&
 void PushingTask::begin_attempt(Context& ctx) {
   State& s = *s_;
   s.ended = false;
+  s.entered.clear();
   World& world = ctx.edit_world();
   if (!ctx.attempt().task_active(ctx.instance())) {  // another task's phase: out of sight
     s.ended = true;
@@ -193,6 +204,9 @@ void PushingTask::step(Context& ctx) {
                 goal_values(s.targets, s.target, s.cube, p, s.cube_size, s.table.top_z));
   const AttemptInfo& attempt = ctx.attempt();
   const bool at_rest = s.rest.update(p, 1.0 / ctx.rate_hz());
+  auto attempt_limit = [&](const AttemptInfo& a) {
+    return a.time_limit_s > 0 ? a.time_limit_s : s.time_limit_s;
+  };
   auto finish = [&](bool success, const std::string& reason) {
     annotate_end(ctx, p, s.targets.center(s.target));
     s.ended = true;
@@ -203,14 +217,21 @@ void PushingTask::step(Context& ctx) {
     return finish(false, "cube off the table");
   // Upright on the table (not lifted, not balanced on the hand): judged where it is.
   if (std::abs(p.z() - s.on_table(p.head<2>()).z()) < s.cube_size / 2) {
-    if (const std::optional<Verdict> v = judge(p, s.targets.area_of(p.head<2>())))
-      return finish(v->success, v->reason);
+    if (const std::optional<Verdict> v = judge(p, s.targets.area_of(p.head<2>()))) {
+      const bool demonstration = s.demo_depth > 0 && attempt.takeover_s < 0;
+      if (!(demonstration && v->success)) return finish(v->success, v->reason);
+      s.entered = v->reason;
+      const Eigen::Vector2d off = p.head<2>() - s.targets.center(s.target);
+      if ((off.cwiseAbs() - s.demo_depth * s.targets.half()).maxCoeff() <= 0)
+        return finish(true, v->reason);
+    }
   }
+  if (!s.entered.empty() && attempt.time_s >= attempt_limit(attempt) - 1e-9)
+    return finish(true, s.entered + ", not yet as deep as demo_depth");
   const Signal* stopped = ctx.bus().find(signals::kStopped);
   if (stopped && stopped->values[0] > 0.5 && at_rest)
     return finish(false, "robot stopped, cube at rest outside the target");
-  const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : s.time_limit_s;
-  if (attempt.time_s >= limit - 1e-9) return finish(false, "time limit");
+  if (attempt.time_s >= attempt_limit(attempt) - 1e-9) return finish(false, "time limit");
 }
 
 void PushingTask::end_attempt(bool /*success*/, Context& ctx) {

@@ -253,8 +253,10 @@ std::string sweep_run_json(const PlannedRun& run) {
 
 SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& plugin_paths) {
   Node root = load_experiment(path);
-  check_keys(root, {"sweep", "description", "seeds", "first_seed", "studies", "grid", "report"},
-             "the sweep");
+  check_keys(
+      root,
+      {"sweep", "description", "seeds", "first_seed", "studies", "grid", "comparisons", "report"},
+      "the sweep");
   SweepSpec spec;
   spec.name = root.at("sweep").text();
   if (!is_safe_name(spec.name))
@@ -297,12 +299,18 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
       throw ConfigError(conditions.where(),
                         "conditions must be a map of condition name to {phase: ...}");
     for (const auto& [cname, c] : conditions.entries()) {
-      check_keys(c, {"phase", "label", "paper", "paper_note"}, "condition '" + cname + "'");
+      check_keys(c, {"phase", "label", "paper", "paper_inferred", "paper_note"},
+                 "condition '" + cname + "'");
       ConditionSpec cs;
       cs.name = cname;
       cs.phase = c.at("phase").text();
       if (const Node* l = c.find("label")) cs.label = l->text();
-      if (const Node* p = c.find("paper")) cs.paper = p->as_double();
+      if (const Node* p = c.find("paper")) {
+        cs.paper = p->as_double();
+        if (!(cs.paper >= 0 && cs.paper <= 1))
+          throw ConfigError(p->where(), "paper: a success rate from 0 to 1");
+      }
+      if (const Node* p = c.find("paper_inferred")) cs.paper_inferred = p->as_bool();
       if (const Node* p = c.find("paper_note")) cs.paper_note = p->text();
       st.conditions.push_back(cs);
     }
@@ -311,6 +319,26 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
   std::vector<std::vector<SetOrigin>> cell_origins = {{}};
   spec.cells = {GridCell{}};
   if (const Node* g = root.find("grid")) load_grid(*g, spec, cell_origins);
+  if (const Node* list = root.find("comparisons")) {
+    // [[from, to], ...]: condition names of this sweep
+    if (!list->is_sequence())
+      throw ConfigError(list->where(), "comparisons must be a list of [from, to] conditions");
+    for (const Node& pair : list->items()) {
+      if (!pair.is_sequence() || pair.items().size() != 2)
+        throw ConfigError(pair.where(), "a comparison is [from, to]: two condition names");
+      Comparison cmp;
+      for (size_t i = 0; i < 2; ++i) {
+        const std::string name = pair.items()[i].text();
+        bool known = false;
+        for (const StudySpec& st : spec.studies)
+          for (const ConditionSpec& c : st.conditions) known |= c.name == name;
+        if (!known)
+          throw ConfigError(pair.items()[i].where(), "no condition '" + name + "' in this sweep");
+        (i ? cmp.to : cmp.from) = name;
+      }
+      spec.comparisons.push_back(cmp);
+    }
+  }
   if (const Node* r = root.find("report")) {
     check_keys(*r, {"trajectories", "pixel_weights", "baseline"}, "report");
     auto study = [&](const Node& n) {

@@ -11,11 +11,17 @@ namespace hebbsim {
 
 // One condition of a study: the phase of its experiment whose attempts count.
 struct ConditionSpec {
-  std::string name;   // e.g. "condition1"
-  std::string phase;  // e.g. "test_4s"
-  std::string label;  // what it is, for the table
-  double paper = -1;  // the paper's success rate in [0, 1]; < 0 when it gives none
+  std::string name;             // e.g. "condition1"
+  std::string phase;            // e.g. "test_4s"
+  std::string label;            // what it is, for the table
+  double paper = -1;            // the paper's success rate in [0, 1]; < 0 when it gives none
+  bool paper_inferred = false;  // not printed in the paper: inferred from what it says
   std::string paper_note;
+};
+
+// A difference the table states with its interval: from one condition to another.
+struct Comparison {
+  std::string from, to;  // condition names
 };
 
 struct StudySpec {
@@ -55,6 +61,7 @@ struct SweepSpec {
   std::vector<StudySpec> studies;   // in an order where weights_from comes first
   std::vector<GridAxis> grid;       // empty: no grid
   std::vector<GridCell> cells;      // the grid's points, first axis slowest; one empty cell
+  std::vector<Comparison> comparisons;
 };
 
 // Reads and checks a sweep file: every study with every grid cell is loaded as an

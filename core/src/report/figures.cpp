@@ -127,21 +127,40 @@ ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out)
   plot::Figure f;
   f.width = 1500, f.height = 620;
   plot::Panel p;
-  p.title = "Success per condition: hebbsim (bars, Wilson 95 %) and the paper (diamonds)";
+  p.title =
+      "Success per condition: hebbsim (bars; black: Wilson 95 %, grey: 95 % over seeds; dots: "
+      "each seed) and the paper (diamonds; open: inferred)";
   p.ylabel = "success (%)";
   p.ymin = 0, p.ymax = 105;
   p.legend = true;
   int x = 1;
+  auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : -1.0; };
   for (const auto& c : sweep["conditions"]) {
     const int n = c["attempts"].get<int>(), k = c["successes"].get<int>();
     plot::Bar b;
     b.x = x;
     b.height = n ? 100.0 * k / n : 0;
     b.lo = 100 * c["wilson95"][0].get<double>(), b.hi = 100 * c["wilson95"][1].get<double>();
+    if (c.contains("over_seeds95") && number(c["over_seeds95"][0]) >= 0)
+      b.lo2 = 100 * number(c["over_seeds95"][0]), b.hi2 = 100 * number(c["over_seeds95"][1]);
     b.colour = plot::Cyan;
     p.bars.push_back(b);
-    if (!c["paper"].is_null())
-      p.markers.push_back({double(x), 100 * c["paper"].get<double>(), plot::Red, "paper"});
+    if (c.contains("per_seed")) {
+      const auto& seeds = c["per_seed"];
+      for (size_t i = 0; i < seeds.size(); ++i) {
+        const int sn = seeds[i]["attempts"].get<int>();
+        if (sn == 0) continue;
+        // Spread across the bar's left half, so that equal rates stay visible.
+        const double dx = seeds.size() > 1 ? 0.16 * double(i) / double(seeds.size() - 1) : 0;
+        p.markers.push_back({x - 0.24 + dx, 100.0 * seeds[i]["successes"].get<int>() / sn,
+                             plot::Black, "each seed", "●", 0.6});
+      }
+    }
+    if (!c["paper"].is_null()) {
+      const bool inferred = c.value("paper_inferred", false);
+      p.markers.push_back({double(x), 100 * c["paper"].get<double>(), plot::Red,
+                           inferred ? "paper, inferred" : "paper", inferred ? "◇" : "◆", 1.6});
+    }
     std::string name = c["condition"].get<std::string>();
     if (name.rfind("condition", 0) == 0) name = name.substr(9);
     std::replace(name.begin(), name.end(), '_', ' ');
@@ -154,8 +173,10 @@ ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out)
   f.panels.push_back(p);
   plot::save_figure(f, out + "/fig05_success");
   return {"fig05_success",
-          "Fig. 5: success rate per condition, pooled over seeds, with Wilson 95 % intervals; the "
-          "paper's figures as diamonds where it gives them"};
+          "Fig. 5: success rate per condition, pooled over seeds; black: Wilson 95 % (attempts as "
+          "independent), grey: 95 % over seeds (each seed's trained network one replicate), dots: "
+          "each seed's rate; the paper's figures as diamonds where it gives them, open where "
+          "inferred from its text (conditions 2 and 4)"};
 }
 
 std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,

@@ -117,6 +117,14 @@ void draw_panel(plstream& pls, const Panel& p) {
       pls.join(b.x - 0.1, b.lo, b.x + 0.1, b.lo);
       pls.join(b.x - 0.1, b.hi, b.x + 0.1, b.hi);
     }
+    if (b.lo2 <= b.hi2) {
+      const double x2 = b.x + 0.18;
+      pls.col0(Grey);
+      pls.width(2.5);
+      pls.join(x2, b.lo2, x2, b.hi2);
+      pls.join(x2 - 0.06, b.lo2, x2 + 0.06, b.lo2);
+      pls.join(x2 - 0.06, b.hi2, x2 + 0.06, b.hi2);
+    }
   }
   for (double v : p.vlines) {
     pls.col0(Grey);
@@ -136,8 +144,8 @@ void draw_panel(plstream& pls, const Panel& p) {
   for (const Marker& m : p.markers) {
     pls.col0(m.colour);
     PLFLT mx = m.x, my = m.y;
-    pls.schr(0, 1.6);
-    pls.string(1, &mx, &my, "◆");
+    pls.schr(0, m.scale);
+    pls.string(1, &mx, &my, m.symbol);
     pls.schr(0, 1.0);
   }
   for (const Text& t : p.texts) {
@@ -191,8 +199,9 @@ void draw_panel(plstream& pls, const Panel& p) {
       texts.push_back(m.label);
       opts.push_back(PL_LEGEND_SYMBOL);
       colours.push_back(0), styles.push_back(1), widths.push_back(1);
-      symbol_colours.push_back(m.colour), symbol_numbers.push_back(1), scales.push_back(1.2);
-      symbols.push_back("◆");
+      symbol_colours.push_back(m.colour), symbol_numbers.push_back(1),
+          scales.push_back(0.75 * m.scale);
+      symbols.push_back(m.symbol);
     }
     if (!texts.empty()) {
       std::vector<const char*> ctexts;

@@ -21,7 +21,8 @@ struct Line {
 
 struct Bar {
   double x = 0, height = 0;
-  double lo = -1, hi = -1;  // interval; drawn when lo <= hi
+  double lo = -1, hi = -1;    // interval; drawn when lo <= hi
+  double lo2 = -1, hi2 = -1;  // a second interval, drawn beside the first (grey, dashed)
   int colour = Blue;
 };
 
@@ -29,6 +30,8 @@ struct Marker {
   double x = 0, y = 0;
   int colour = Red;
   std::string label;  // legend entry (the first marker with a label names them all)
+  const char* symbol = "◆";
+  double scale = 1.6;
 };
 
 struct Heatmap {

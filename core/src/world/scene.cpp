@@ -257,7 +257,7 @@ const std::vector<std::string>& joint_order() {
 }
 
 Scene load(const std::string& path) {
-  Node root = parse_yaml_file(path);
+  Node root = load_experiment(path, {});  // a scene may extend another (`extends:`)
   check_keys(root, "the scene",
              {"physics", "colors", "robot", "posture", "table", "floor", "cameras"},
              {"robot", "posture", "table", "cameras"});

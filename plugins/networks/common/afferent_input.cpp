@@ -44,7 +44,8 @@ void AfferentInput::encode(const Bus& bus, const AttemptInfo& attempt) {
     const Signal& s = *input_signals_[pop.input];
     if (static_cast<std::size_t>(pop.channel_index) >= s.values.size())
       throw std::runtime_error("network: signal '" + pop.signal + "' lost channel " + pop.channel);
-    return s.values[pop.channel_index];
+    const double v = s.values[pop.channel_index];
+    return p.clamp_codes && std::isfinite(v) ? std::clamp(v, pop.code.min(), pop.code.max()) : v;
   };
 
   // Hypotheses (Eq. 4) only when the protocol gives them; otherwise silent (zero).

@@ -65,6 +65,10 @@ std::vector<ParamSpec> network_parameters(const LearningRule& rule) {
           "(a multiple of the step period); 0 = every step (exact LMS). The copy also happens "
           "at the end of every attempt"}
           .in(0, 1e5),
+      {"clamp_codes", ParamType::Bool, "false",
+       "code a value outside its population's range as the nearest end of the range (an "
+       "empty pixel counter activates its lowest neuron); false: such a value fades into "
+       "silence, as far outside as it lies"},
       {"decoder", ParamType::String, "wta",
        "command from the efferent activations per joint: wta = centre of the most active "
        "neuron (paper); centroid = centre of mass of the positive activations within "
@@ -128,6 +132,7 @@ NetworkParams read_network_params(const Params& params, Context& ctx) {
   for (double d : p.delays_s) p.delay_steps.push_back(whole_steps(params, "delays", d, p.dt));
   p.eta = params.get_double("eta");
   p.normalized = params.get_bool("normalized");
+  p.clamp_codes = params.get_bool("clamp_codes");
   if (p.normalized && p.eta >= 2) params.fail("eta", "normalised LMS needs 0 <= eta < 2");
   p.sync_steps =
       std::max(1, whole_steps(params, "sync_period", params.get_double("sync_period"), p.dt));

@@ -74,6 +74,10 @@ class Scripted : public Plugin {
                   "time constant of the hand's velocity response, a person's smoothness (s)"}
             .at_least(0),
         ParamSpec{"position_gain", ParamType::Double, "2.0", "1/s, towards a point"}.above(0),
+        {"approach", ParamType::String, "corner",
+         "how the hand gets behind the cube: corner = across at its height, then down, then a "
+         "pause (pause_s) lining up; direct = one descending path to the push start, no "
+         "pause"},
     };
     for (ParamSpec& spec : ArmSolver::parameters()) specs.push_back(spec);
     return specs;
@@ -108,6 +112,10 @@ class Scripted : public Plugin {
     press_depth_ = params.get_double("press_depth");
     smoothing_ = params.get_double("smoothing_s");
     position_gain_ = params.get_double("position_gain");
+    const std::string approach = params.get_string("approach");
+    if (approach != "corner" && approach != "direct")
+      params.fail("approach", "must be corner or direct, not '" + approach + "'");
+    direct_ = approach == "direct";
     auto point = [&](const char* name) {
       std::vector<double> v = params.get_doubles(name);
       if (v.size() != 3) params.fail(name, "must be [x, y, z] in the palm frame (m)");
@@ -133,6 +141,7 @@ class Scripted : public Plugin {
     press_speed_now_ = press_speed_ * factor();
     reaction_now_ = uniform(rng, reaction_[0], reaction_[1]);
     pause_now_ = uniform(rng, pause_[0], pause_[1]);
+    if (direct_) pause_now_ = 0;  // drawn all the same: the other draws stay as they were
     side_offset_ = uniform(rng, -path_spread_, path_spread_);
     height_offset_ = uniform(rng, -0.3, 0.3) * path_spread_;
     phase_ = Phase::Wait;
@@ -164,15 +173,13 @@ class Scripted : public Plugin {
 
     // Holding still is exactly still (no orientation hold creeping into the command).
     const bool still = wanted.isZero() && v.norm() < 1e-4;
-    ctx.bus().set(signal_,
-                  still ? std::vector<double>(solver_.joints(), 0.0)
-                        : solver_.solve(ctx.world(), v, tool_, orientation_));
+    ctx.bus().set(signal_, still ? std::vector<double>(solver_.joints(), 0.0)
+                                 : solver_.solve(ctx.world(), v, tool_, orientation_));
     ctx.bus().set("teacher.phase", {static_cast<double>(phase_)});
   }
 
  private:
   enum class Phase { Wait = 0, Approach = 1, Align = 2, Push = 3, Done = 4 };
-
 
   void enter(Phase p, double t) {
     phase_ = p;
@@ -235,6 +242,9 @@ class Scripted : public Plugin {
         // Not behind the cube and low: up first, so as not to knock it on the way.
         if (!behind && hand.z() < over - 0.4 * lift_)
           return towards(hand, {hand.x(), hand.y(), over}, speed_now_);
+        // Direct: once on the pushing side of the cube, descend while travelling.
+        if (direct_ && along < -(contact - 0.003))
+          return towards(hand, {pre.x(), pre.y(), z_push}, speed_now_);
         return towards(hand, {pre.x(), pre.y(), std::max(z_push, hand.z())}, speed_now_);
       }
       const Eigen::Vector3d down(pre.x(), pre.y(), z_push);
@@ -281,6 +291,7 @@ class Scripted : public Plugin {
   double noise_ = 0, noise_tau_ = 1, path_spread_ = 0, push_height_ = 0, clearance_ = 0;
   double contact_offset_ = 0, lift_ = 0, press_depth_ = 0, smoothing_ = 0;
   double position_gain_ = 1;
+  bool direct_ = false;
   Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero(), press_point_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tool_ = Eigen::Vector3d::Zero();  // the point steered this tick (palm frame)
 

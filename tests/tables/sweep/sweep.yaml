@@ -12,3 +12,6 @@ studies:
     set: ["plugins.task.params.p_success=0.95"]
     conditions:
       easy_test: {phase: test, label: "easy test"}
+comparisons:
+  - [trained, tested]
+  - [tested, easy_test]

@@ -1,0 +1,9 @@
+sweep: bad
+seeds: 1
+studies:
+  base:
+    experiment: ../../experiments/good.yaml
+    conditions:
+      trained: {phase: train}
+comparisons:
+  - [trained, tested]
