@@ -86,6 +86,36 @@ TEST(ObjectPushing, JudgesHandPlacedCubes) {
   }
 }
 
+// demo_depth: a demonstration (the teacher acts throughout) goes on after the cube entered its
+// target until it is that deep inside; an attempt with a takeover (a test) still ends at first
+// entry. Left target (-0.38, -0.28), half size 35 mm: 0.6 deep is within 21 mm of its centre.
+TEST(ObjectPushing, DemonstrationsGoOnToDemoDepth) {
+  for (const double takeover : {-1.0, 4.0}) {
+    SCOPED_TRACE(takeover);
+    TaskUnderTest t("object_pushing", "{choice: cycle, demo_depth: 0.6}");
+    t.begin();
+    t.ctx.attempt_info().takeover_s = takeover;
+    ASSERT_EQ(t.annotation("target"), "left");
+    auto put = [&](double x) {
+      t.world.set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(x, -0.28, -0.03)));
+      t.step(2);
+    };
+    put(-0.38 + 0.030);  // inside, 30 mm from the centre
+    EXPECT_EQ(t.ctx.ended(), takeover >= 0) << t.ctx.reason();
+    put(-0.38 + 0.010);
+    EXPECT_TRUE(t.ctx.ended());
+    EXPECT_TRUE(t.ctx.success()) << t.ctx.reason();
+  }
+  // Entered but never as deep: the time limit ends it, a success (judged at first entry).
+  TaskUnderTest t("object_pushing", "{choice: cycle, demo_depth: 0.6, time_limit_s: 2}");
+  t.begin();
+  t.world.set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(-0.35, -0.28, -0.03)));
+  t.step(100);
+  EXPECT_TRUE(t.ctx.ended());
+  EXPECT_TRUE(t.ctx.success());
+  EXPECT_NE(t.ctx.reason().find("not yet as deep"), std::string::npos) << t.ctx.reason();
+}
+
 TEST(Tasks, BadParametersFailAtTheKey) {
   for (const CsvRow& row : read_table(HEBBSIM_TEST_TABLES "/tasks_bad_params.csv")) {
     SCOPED_TRACE(row.str("name"));

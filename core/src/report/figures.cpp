@@ -127,11 +127,9 @@ ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out)
   plot::Figure f;
   f.width = 1500, f.height = 620;
   plot::Panel p;
-  p.title =
-      "Success per condition: hebbsim (bars; black: Wilson 95 %, grey: 95 % over seeds; dots: "
-      "each seed) and the paper (diamonds; open: inferred)";
+  p.title = "Success per condition, with Wilson (black) and over-seed (grey) 95 % intervals";
   p.ylabel = "success (%)";
-  p.ymin = 0, p.ymax = 105;
+  p.ymin = 0, p.ymax = 135;  // room above 100 % for the legend
   p.legend = true;
   int x = 1;
   auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : -1.0; };
