@@ -50,6 +50,11 @@ find_package(Threads REQUIRED)
 include(cmake/hebbsimPlugin.cmake)
 
 add_subdirectory(core)
+if(HEBBSIM_SANITIZE)
+  # An instrumented libhebbsim needs the sanitizer runtime in whatever links it, out of tree
+  # too (the installed package says so; build with the same compiler).
+  target_link_options(hebbsim_sdk INTERFACE -fsanitize=address,undefined)
+endif()
 add_subdirectory(plugins)
 
 include(CTest)

@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all setup configure build demo test test-sanitize fuzz-smoke bench format clean
+.PHONY: all setup configure build demo test test-release test-sanitize fuzz-smoke bench format clean
 
 all: build
 
@@ -19,17 +19,21 @@ build: configure
 demo: build
 	@bash scripts/demo.sh $(BUILD)
 
-test: build
+# What CI runs (.ci/run): the tests of the Release build, the same tests under ASan + UBSan,
+# and a few seconds of each fuzzing harness.
+test: test-release test-sanitize fuzz-smoke
+
+test-release: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The same tests under ASan + UBSan (a tree of its own, no benchmarks), and a few seconds of
-# each fuzzing harness. Not yet part of `test`: neither has been run to completion yet.
-
+# The whole ctest under ASan + UBSan, in a tree of its own (clang, no benchmarks, -O1 and
+# line tables only: it builds in about half the time of -O1 -g with gcc, docs/reliability.md).
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0
 test-sanitize: setup
-	@[ -f $(BUILD)-asan/build.ninja ] || cmake -S . -B $(BUILD)-asan -G Ninja -DHEBBSIM_SANITIZE=ON \
-		-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG"
+	@[ -f $(BUILD)-asan/build.ninja ] || CXX=clang++ cmake -S . -B $(BUILD)-asan -G Ninja \
+		-DHEBBSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+		-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG"
 	@cmake --build $(BUILD)-asan -j $(JOBS)
 	@cd $(BUILD)-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
 

@@ -24,9 +24,12 @@ libs=$(ldd "$prefix/lib/hebbsim/plugins/libhebbsim_networks.so")
 grep -q "libhebbsim.so.* => $prefix/lib/" <<<"$libs" ||
   fail "an installed plugin does not find the installed libhebbsim: $(ldd "$prefix/lib/hebbsim/plugins/libhebbsim_networks.so" | grep hebbsim)"
 
+# Out-of-tree builds use the tree's compiler: a sanitizer build's libhebbsim needs that
+# compiler's sanitizer runtime (`make test-sanitize` builds with clang).
+cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
 # All of plugins/ as a project of its own against the install.
 cmake -S "$src/plugins" -B "$work/plugins" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$work/plugins" >/dev/null
 oot=$work/plugins/plugins
 listing=$("$hebbsim" plugins --plugin-path "$oot" --json 2>/dev/null)
@@ -48,7 +51,7 @@ done
 
 # The example plugins: built against the install, unit-tested with hebbsim/testing.hpp, run.
 cmake -S "$src/examples/third_party_plugin" -B "$work/example" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$work/example" >/dev/null
 ctest --test-dir "$work/example" --output-on-failure >/dev/null || fail "the example's unit test failed"
 "$hebbsim" run examples/third_party_plugin/experiment.yaml --quiet --plugin-path "$work/example" \

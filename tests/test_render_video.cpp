@@ -4,7 +4,10 @@
 
 #include <boost/filesystem.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <hebbsim/pixel_counter.hpp>
+#include <iterator>
 #include <opencv2/videoio.hpp>
 
 #include "render/video.hpp"
@@ -128,6 +131,9 @@ TEST_F(Video, WrittenVideoDecodesWithTheExpectedFramesAndShowsTheCube) {
       writer.write(f);
     }
     EXPECT_EQ(writer.frames(), frames);
+    EXPECT_FALSE(std::filesystem::exists(path));  // until close(), only the partial file
+    writer.close();
+    EXPECT_FALSE(std::filesystem::exists(writer.partial_path()));
   }
   cv::VideoCapture capture(path);
   ASSERT_TRUE(capture.isOpened());
@@ -154,6 +160,21 @@ TEST_F(Video, WrittenVideoDecodesWithTheExpectedFramesAndShowsTheCube) {
     EXPECT_GT(overview_red, 10);
   }
   EXPECT_EQ(decoded, frames);
+}
+
+TEST_F(Video, NotClosedLeavesThePathAsItWas) {
+  const std::string path = dir_ + "/kept.mp4";
+  std::ofstream(path) << "an earlier video";
+  std::string partial;
+  {
+    VideoWriter writer(path, 20);
+    writer.write(frame(0, 2, Hud{}));
+    partial = writer.partial_path();
+  }  // destroyed without close(): as in a run that failed
+  EXPECT_EQ(partial, dir_ + "/kept.partial.mp4");
+  EXPECT_TRUE(std::filesystem::exists(partial));
+  std::ifstream in(path);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "an earlier video");
 }
 
 TEST_F(Video, RejectsFramesOfAnotherSize) {

@@ -128,8 +128,9 @@ Params::Params(const std::vector<ParamSpec>& specs, const Node& given, const std
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
   for (const auto& [key, value] : given.entries()) {
-    auto spec =
-        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    const std::string& name = key;  // a structured binding cannot be captured before C++20
+    auto spec = std::find_if(specs.begin(), specs.end(),
+                             [&](const ParamSpec& s) { return s.name == name; });
     if (spec == specs.end()) {
       std::string msg = "unknown parameter '" + key + "' for " + owner;
       std::string near = closest_match(key, names);

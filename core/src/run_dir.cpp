@@ -92,6 +92,9 @@ nlohmann::json read_json_file(const std::string& path, std::size_t max_bytes) {
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(location_of(path, text, e.byte > 0 ? e.byte - 1 : 0),
                       std::string("not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double ("1e999") is out_of_range, and carries no offset.
+    throw ConfigError({path, 0, 0}, std::string("not valid JSON: ") + e.what());
   }
 }
 
@@ -100,9 +103,10 @@ std::vector<std::pair<std::string, std::pair<int, int>>> checked_phase_counts(
   auto fail = [&](const std::string& why) { throw std::runtime_error(dir + ": " + why); };
   if (!fs::exists(dir + "/" + kStatus)) fail("no status.json: not a complete hebbsim run");
   const nlohmann::json status = read_json_file(dir + "/" + kStatus);
-  if (!status.is_object() || status.value("status", "") != "complete")
-    fail("status.json says '" + (status.is_object() ? status.value("status", "?") : "?") +
-         "': the run did not complete");
+  const auto said = status.is_object() ? status.find("status") : status.end();
+  const std::string state =
+      said != status.end() && said->is_string() ? said->get<std::string>() : "?";
+  if (state != "complete") fail("status.json says '" + state + "': the run did not complete");
   const nlohmann::json summary = read_json_file(dir + "/summary.json");
   std::map<std::string, std::pair<int, int>> rows;  // phase -> successes, attempts (the CSV)
   const CsvTable csv = CsvTable::read(dir + "/attempts.csv");
@@ -112,10 +116,17 @@ std::vector<std::pair<std::string, std::pair<int, int>>> checked_phase_counts(
     k += csv.at(i, "success") == "1";
   }
   std::vector<std::pair<std::string, std::pair<int, int>>> out;
+  // A count is a JSON integer: a float such as 1e300 would not convert to one.
+  auto count = [&](const nlohmann::json& p, const char* key, const std::string& name) {
+    const nlohmann::json& v = p.at(key);
+    if (!v.is_number_integer())
+      fail("summary.json: phase '" + name + "': " + key + " is " + v.dump() + ", not a count");
+    return v.get<long long>();
+  };
   try {
     for (const auto& p : summary.at("phases")) {
       const std::string name = p.at("name").get<std::string>();
-      const long long k = p.at("successes").get<long long>(), n = p.at("attempts").get<long long>();
+      const long long k = count(p, "successes", name), n = count(p, "attempts", name);
       if (k < 0 || n < 0 || k > n)
         fail("summary.json: phase '" + name + "' has " + std::to_string(k) + " successes of " +
              std::to_string(n) + " attempts");

@@ -58,6 +58,7 @@ Action add_run(CLI::App& app) {
       options.observers.push_back(demos.get());
     }
     run_and_print(*spec, options);
+    if (video) video->finish();
     return 0;
   };
 }

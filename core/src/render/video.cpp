@@ -1,8 +1,15 @@
 #include "render/video.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <hebbsim/files.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -188,9 +195,14 @@ struct VideoWriter::Impl {
 VideoWriter::VideoWriter(std::string path, double fps)
     : impl_(std::make_unique<Impl>()), path_(std::move(path)), fps_(fps) {
   if (!(fps > 0)) throw std::invalid_argument("video frame rate must be positive");
+  const std::filesystem::path p(path_);
+  partial_ = (p.parent_path() / (p.stem().string() + ".partial" + p.extension().string())).string();
 }
 
-VideoWriter::~VideoWriter() { close(); }
+VideoWriter::~VideoWriter() {
+  // Not renamed: without close() the video is not known to be whole.
+  if (impl_ && impl_->writer.isOpened()) impl_->writer.release();
+}
 
 void VideoWriter::write(const Image& frame) {
   const cv::Size size(frame.width, frame.height);
@@ -199,8 +211,8 @@ void VideoWriter::write(const Image& frame) {
     const std::string ext = path_.substr(path_.find_last_of('.') + 1);
     const int fourcc = ext == "avi" ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
                                     : cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-    if (!impl_->writer.open(path_, cv::CAP_FFMPEG, fourcc, fps_, size, true))
-      throw std::runtime_error("cannot open video " + path_ + " for writing");
+    if (!impl_->writer.open(partial_, cv::CAP_FFMPEG, fourcc, fps_, size, true))
+      throw std::runtime_error("cannot open video " + partial_ + " for writing");
     impl_->size = size;
   } else if (size != impl_->size) {
     throw std::invalid_argument("video " + path_ + ": frame " + std::to_string(frame.width) + "x" +
@@ -214,7 +226,22 @@ void VideoWriter::write(const Image& frame) {
 }
 
 void VideoWriter::close() {
-  if (impl_ && impl_->writer.isOpened()) impl_->writer.release();
+  if (!impl_ || !impl_->writer.isOpened()) return;
+  impl_->writer.release();
+  // As write_file_atomically: the data on the disk before the name, the name with the directory.
+  const int fd = ::open(partial_.c_str(), O_RDONLY | O_CLOEXEC);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  const std::string why = std::strerror(errno);
+  if (fd >= 0) ::close(fd);
+  if (!synced) throw FileError(path_, "cannot write (" + partial_ + "): " + why);
+  if (::rename(partial_.c_str(), path_.c_str()) != 0)
+    throw FileError(path_, "cannot write (rename from " + partial_ + "): " + std::strerror(errno));
+  const std::string dir = std::filesystem::path(path_).parent_path().string();
+  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
 }
 
 void write_image(const std::string& path, const Image& image) {

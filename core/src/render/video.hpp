@@ -41,7 +41,11 @@ void compose_frame(const Image& third_person, const Image& eye, const std::strin
                    const Overlay& overlay, const Hud& hud, Image& frame);
 
 // Appends frames to a video file: mp4v for .mp4/.m4v/.mov, MJPG for .avi. The size is the
-// first frame's; later frames must match.
+// first frame's; later frames must match. Frames go to NAME.partial.EXT (the encoder picks
+// the container from the extension); close() flushes it to the disk and renames it to the
+// path, so the path only ever holds a whole video. Destroyed without close() (a run that
+// failed), the partial file stays under its temporary name for a look and the path keeps
+// what it had.
 class VideoWriter {
  public:
   VideoWriter(std::string path, double fps);
@@ -50,14 +54,15 @@ class VideoWriter {
   VideoWriter& operator=(const VideoWriter&) = delete;
 
   void write(const Image& frame);  // throws when the file cannot be opened or sizes differ
-  void close();                    // flush and close; also done by the destructor
+  void close();                    // flush, close, rename to path(); throws FileError
   int frames() const { return frames_; }
   const std::string& path() const { return path_; }
+  const std::string& partial_path() const { return partial_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  std::string path_;
+  std::string path_, partial_;
   double fps_;
   int frames_ = 0;
 };

@@ -30,6 +30,8 @@ class VideoRecorder : public RunObserver {
   void on_control_tick(const TickView& view) override;
   void on_attempt_end(const AttemptResult& result, SimWorld* world) override;
   int frames() const { return writer_.frames(); }
+  // The run completed: the video is renamed into place (until then it is NAME.partial.EXT).
+  void finish() { writer_.close(); }
 
  private:
   bool wanted(int attempt) const;

@@ -1,8 +1,10 @@
 // The network's CSV logs in the output directory: prediction_rmse.csv (one row per
 // attempt) and weight_means.csv (mean learning weight per delay block, paper Fig. 11-12).
+// Both grow by whole rows (AppendFile): a full disk stops the run naming the file, and
+// never leaves half a row.
 #pragma once
 
-#include <fstream>
+#include <hebbsim/files.hpp>
 #include <hebbsim/plugin.hpp>
 #include <string>
 #include <vector>
@@ -28,7 +30,7 @@ class NetworkLog {
  private:
   const NetworkLayout* layout_ = nullptr;
   std::size_t delays_ = 0;
-  std::ofstream rmse_csv_, means_csv_;
+  AppendFile rmse_csv_, means_csv_;
 };
 
 }  // namespace hebbsim::networks

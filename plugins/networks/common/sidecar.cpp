@@ -14,6 +14,9 @@ void check_sidecar(const std::string& path, const std::string& text, const std::
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(location_of(path, text, e.byte > 0 ? e.byte - 1 : 0),
                       std::string("load_weights: not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double ("1e999") is out_of_range, and carries no offset.
+    throw ConfigError({path, 0, 0}, std::string("load_weights: not valid JSON: ") + e.what());
   }
   if (!theirs.is_object())
     throw std::runtime_error("load_weights: " + path + " is not a weights sidecar");

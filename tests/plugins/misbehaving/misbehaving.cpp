@@ -32,7 +32,12 @@ class Misbehaving : public hebbsim::Plugin {
       ctx.bus().publish("elsewhere", {{{"x", 0, 1, 0, ""}}, {1.0}});
     if (fault_ == "undeclared_read") ctx.bus().find("encoders");
     if (fault_ == "inf_signal") ctx.bus().set(signal_, {HUGE_VAL});
-    if (fault_ == "segfault") std::raise(SIGSEGV);
+    if (fault_ == "segfault") {
+      // The default action, as a crash without handlers has: under ASan (which handles
+      // SIGSEGV itself and exits 1) the process still dies by the signal.
+      std::signal(SIGSEGV, SIG_DFL);
+      std::raise(SIGSEGV);
+    }
     if (ctx.attempt().time_s >= 0.5) ctx.end_attempt(true, "done");
   }
   void end_attempt(bool, hebbsim::Context& ctx) override {
