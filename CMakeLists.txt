@@ -14,12 +14,15 @@ set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
 # ASan + UBSan over everything built here, plugins included (`make test` runs the whole
-# ctest once more in such a tree): memory errors and undefined behaviour fail the tests.
+# ctest once more in such a tree, with clang): memory errors and undefined behaviour fail
+# the tests. Without UBSan's vptr check: it reports false downcasts of classes whose type
+# info is hidden in each library (plugins are built with hidden visibility), and it is the
+# costliest check to compile.
 option(HEBBSIM_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(HEBBSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 # libFuzzer harnesses (fuzz/, clang only): scripts/fuzz.sh builds and runs them.
 option(HEBBSIM_FUZZ "build the libFuzzer harnesses (needs clang)" OFF)

@@ -32,6 +32,6 @@ for h in "${harnesses[@]}"; do
     echo "fuzz: $h failed (input in $build/crash-$h-*, log $log)" >&2
     exit 1
   fi
-  grep -E "^#[0-9]+ +DONE|stat::number_of_executed_units|stat::new_units_added|stat::peak_rss_mb" "$log"
+  grep -E "^#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::new_units_added|stat::peak_rss_mb" "$log"
   echo "$h: $((SECONDS - start)) s"
 done

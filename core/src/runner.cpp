@@ -37,7 +37,6 @@ std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance, int
                      : splitmix64(stream ^ splitmix64(static_cast<std::uint64_t>(attempt)));
 }
 
-
 namespace {
 
 // A signal the protocol publishes for the phase's active task (task.goal, ...): a copy of
@@ -219,7 +218,7 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
   for (const PluginWiring& w : im.wiring)
     for (const auto& [own, name] : w.shares) {
       auto it = std::find_if(im.shared.begin(), im.shared.end(),
-                             [&](const SharedSignal& s) { return s.name == name; });
+                             [&n = name](const SharedSignal& s) { return s.name == n; });
       if (it == im.shared.end()) it = im.shared.insert(im.shared.end(), SharedSignal{name, {}, {}});
       it->contributors.emplace_back(w.instance->name, own);
     }

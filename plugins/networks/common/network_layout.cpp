@@ -57,7 +57,7 @@ NetworkLayout::NetworkLayout(const NetworkParams& p, Context& ctx)
       for (const auto& [key, value] : spec.entries()) {
         if (key == "neurons" || key == "min" || key == "max") continue;
         const bool channel = s && std::any_of(s->channels.begin(), s->channels.end(),
-                                              [&](const Channel& c) { return c.name == key; });
+                                              [&k = key](const Channel& c) { return c.name == k; });
         if (!channel || !value.is_map())
           throw ConfigError(spec.key_where(key), "codes." + signal + ": '" + key +
                                                      "' is neither neurons/min/max nor a "
