@@ -36,6 +36,7 @@ pid_t start_hebbsim(const std::vector<std::string>& args, const std::string& log
 
 // No file of a finished run is cut: every file its status.json lists has its size.
 void expect_whole_runs(const std::string& out) {
+  if (!fs::exists(out)) return;  // killed before it made its directory: nothing written
   for (const auto& e : fs::recursive_directory_iterator(out)) {
     if (e.path().filename() != "status.json") continue;
     const std::string dir = e.path().parent_path().string();
@@ -56,6 +57,18 @@ int writers_into(const std::string& out) {
   }
   return n;
 }
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSlowdown = 4;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr int kSlowdown = 4;
+#else
+constexpr int kSlowdown = 1;
+#endif
+#else
+constexpr int kSlowdown = 1;
+#endif
 
 const std::vector<std::string> kSweep = {"sweep",      kTables + "/hostile/kill_sweep.yaml",
                                          "--jobs",     "2",
@@ -81,7 +94,8 @@ TEST(Kill, SweepKilledAndResumedEqualsUninterrupted) {
   ASSERT_EQ(WEXITSTATUS(status), 0) << read_file(base + "/ref.log");
 
   std::mt19937 schedule(14);
-  std::uniform_int_distribution<int> ms(150, 1500);
+  // Under ASan a process takes seconds to start: the same moments, later by that much.
+  std::uniform_int_distribution<int> ms(150 * kSlowdown, 1500 * kSlowdown);
   for (int k = 0; k < 4; ++k) {
     const pid_t sweep = start_hebbsim(args(out), base + "/killed.log");
     std::this_thread::sleep_for(std::chrono::milliseconds(ms(schedule)));
