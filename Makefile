@@ -27,7 +27,7 @@ test-release: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # The whole ctest under ASan + UBSan, in a tree of its own (clang, no benchmarks, -O1 and
-# line tables only: it builds in about half the time of -O1 -g with gcc, docs/reliability.md).
+# line tables only: about half the compile time of gcc's ASan + UBSan, docs/reliability.md).
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	OMPI_MCA_mca_base_component_disable_dlclose=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0

@@ -15,7 +15,7 @@ harnesses=(${2:-fuzz_experiment fuzz_scene fuzz_weights fuzz_run_outputs})
   CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEBBSIM_FUZZ=ON \
     -DBUILD_TESTING=OFF >/dev/null
 [ -n "${FUZZ_NO_BUILD:-}" ] || cmake --build "$build" --target "${harnesses[@]}"
-# The harnesses write their inputs as files: in memory (tmpfs) they run several times faster.
+# The harnesses write their inputs as files: in memory (tmpfs), they run many times faster.
 if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 if [ "$mode" = smoke ]; then limit=(-max_total_time=5); else limit=(-runs="$mode"); fi
 for h in "${harnesses[@]}"; do
@@ -28,10 +28,10 @@ for h in "${harnesses[@]}"; do
   if ! "$build/bin/$h" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
     -artifact_prefix="$build/crash-$h-" -print_final_stats=1 "$corpus" "fuzz/corpus/${h#fuzz_}" \
     >"$log" 2>&1; then
-    grep -E -A30 "==[0-9]+==ERROR|ERROR: libFuzzer|runtime error" "$log" | head -60 >&2
+    grep -aE -A30 "==[0-9]+==ERROR|ERROR: libFuzzer|runtime error" "$log" | head -60 >&2
     echo "fuzz: $h failed (input in $build/crash-$h-*, log $log)" >&2
     exit 1
   fi
-  grep -E "^#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::new_units_added|stat::peak_rss_mb" "$log"
+  grep -aE "^#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::new_units_added|stat::peak_rss_mb" "$log"
   echo "$h: $((SECONDS - start)) s"
 done

@@ -20,7 +20,11 @@ extern char** environ;
 
 namespace {
 
-const std::string kMpirun = "mpirun --oversubscribe --allow-run-as-root";
+// Under ASan, no leak check in the ranks (their hebbsim children included): OpenMPI's
+// components leak at MPI_Finalize and are unloaded before LSan reports, so those stacks can
+// be neither named nor suppressed (scripts/lsan.supp). Memory errors and UB still fail.
+const std::string kMpirun =
+    "env ASAN_OPTIONS=detect_leaks=0 mpirun --oversubscribe --allow-run-as-root";
 
 std::string sweep_args(const std::string& file, const std::string& out) {
   return "sweep " + kTables + "/sweep/" + file + " --quiet --out " + out + " --plugin-path " +
