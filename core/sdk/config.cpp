@@ -334,7 +334,9 @@ Node load_with_extends(const std::string& path, const Location& asked_at,
     for (const auto& s : stack) chain += fs::path(s).filename().string() + " -> ";
     throw ConfigError(asked_at, "extends cycle: " + chain + fs::path(key).filename().string());
   }
-  if (!fs::is_regular_file(canonical))
+  // A missing file is named where it was asked for; anything else that is not a regular
+  // file (a device, a FIFO, a directory) is refused by parse_yaml_file, naming the path.
+  if (!fs::exists(canonical))
     throw ConfigError(asked_at, "cannot open file '" + path + "'" +
                                     (asked_at.line > 0 ? " (extends: " + asked_name + ")" : ""));
   Node file = parse_yaml_file(path);
