@@ -129,7 +129,7 @@ ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out)
   plot::Panel p;
   p.title = "Success per condition, with Wilson (black) and over-seed (grey) 95 % intervals";
   p.ylabel = "success (%)";
-  p.ymin = 0, p.ymax = 135;  // room above 100 % for the legend
+  p.ymin = 0, p.ymax = 150;  // room above 100 % for the legend
   p.legend = true;
   int x = 1;
   auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : -1.0; };
