@@ -36,9 +36,12 @@ test-sanitize: setup
 		-DHEBBSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 		-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG"
 	@cmake --build $(BUILD)-asan -j $(JOBS)
-	@cd $(BUILD)-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) -E '^sdk_out_of_tree$$'
-# (sdk_out_of_tree builds its own, uninstrumented plugins against an install: it tests the
-# SDK's packaging, which test-release covers, and is the slowest test under ASan.)
+	@cd $(BUILD)-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) \
+		-E '^(sdk_out_of_tree|MpiSweep\.(WithRecovery|AKilledRank).*)$$'
+# Left to test-release, to keep CI under 30 minutes: sdk_out_of_tree builds its own,
+# uninstrumented plugins against an install (it tests the SDK's packaging); the two MPI
+# recovery tests kill and replace mpirun ranks, where leak checking is off anyway
+# (docs/reliability.md), and take 2.5 min each under ASan.
 
 fuzz-smoke: setup
 	@bash scripts/fuzz.sh smoke

@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
-#include "inspect/graph.hpp"
-#include "run_dir.hpp"
-
 #include <filesystem>
 #include <iostream>
+
+#include "inspect/graph.hpp"
+#include "run_dir.hpp"
 
 namespace hebbsim::cli {
 
