@@ -17,3 +17,4 @@ robot:
       - {joint: eyes_tilt, a: 0, d: -0.034, alpha: -90, offset: 0, limits: [-35, 15],
          mass: 0.02, com: [-0.056, -0.034, 0.347], inertia: [2.0e-6, 2.0e-6, 2.0e-6]}
       - {joint: eyes_pan, a: 0, d: 0, alpha: 90, offset: -90, limits: [-50, 50],
+         mass: 0.02, com: [-0.056, -0.034, 0.347], inertia: [2.0e-6, 2.0e-6, 2.0e-6]}
