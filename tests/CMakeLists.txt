@@ -27,6 +27,10 @@ add_test(NAME sdk_out_of_tree
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_out_of_tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 900)
 
+# Every shipped experiment and sweep file loads.
+add_test(NAME shipped_configs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shipped_configs.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
 # A person at the keyboard of `hebbsim teach`, under Xvfb with xdotool (skipped without them).
 add_test(NAME teach_keyboard
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/teach_keyboard.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
