@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
@@ -45,12 +46,12 @@ struct ConditionResult {
   }
 };
 
-// The attempts of `phase` in a finished run, in order (counts checked by phase_counts).
-SeedOutcome read_outcome(const PlannedRun& r, const std::string& phase) {
+// The attempts of `phase` in a finished run (its attempts.csv: `t`), in order (counts checked
+// by phase_counts).
+SeedOutcome read_outcome(const PlannedRun& r, const std::string& phase, const CsvTable& t) {
   SeedOutcome o;
   o.seed = r.seed;
   std::tie(o.k, o.n) = phase_counts(r.dir, phase);
-  const CsvTable t = CsvTable::read(r.dir + "/attempts.csv");
   const bool has_starts = t.has("start_x") && t.has("start_y");  // else never paired
   for (size_t i = 0; i < t.rows(); ++i) {
     if (t.at(i, "phase") != phase) continue;
@@ -235,6 +236,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
      << axes_md_rule << "---|---|---|---|---|---|---|\n";
   const std::vector<PlannedRun> plan = plan_sweep(spec, out, seeds);
   std::vector<ConditionResult> results;
+  std::map<std::string, CsvTable> attempts;  // run directory -> its attempts.csv
   for (const StudySpec& st : spec.studies) {
     for (const ConditionSpec& c : st.conditions) {
       for (size_t cell = 0; cell < spec.cells.size(); ++cell) {
@@ -247,7 +249,10 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
         res.cell = cell;
         for (const PlannedRun& r : plan) {
           if (r.study != &st || r.cell != cell || !run_done(r.dir)) continue;
-          SeedOutcome o = read_outcome(r, c.phase);
+          auto csv_of = attempts.find(r.dir);  // a run's file, read once for all its conditions
+          if (csv_of == attempts.end())
+            csv_of = attempts.emplace(r.dir, CsvTable::read(r.dir + "/attempts.csv")).first;
+          SeedOutcome o = read_outcome(r, c.phase, csv_of->second);
           csv << st.name << "," << c.name << "," << values_csv << c.phase << "," << r.seed << ","
               << o.n << "," << o.k << "," << fmt::format("{:.4f}", o.rate()) << "\n";
           res.k += o.k;
