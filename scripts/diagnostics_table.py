@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""The diagnostics table of docs/reproduction.md, from a finished diagnostics sweep.
+
+    scripts/diagnostics_table.py out/diagnostics d40    # conditions 1 and 2 (+ random sphere)
+    scripts/diagnostics_table.py out/diagnostics d20    # conditions 5 and 6
+
+Beyond the sweep's own table.md: the per-seed counts side by side, the mean duration of a
+training attempt (the demonstrations' time scale) and the test failures by reason.
+"""
+import collections
+import csv
+import glob
+import math
+import sys
+
+ROWS = [
+    ("baseline", "as configs/paper.yaml"),
+    ("demo_done", "demonstrations go on to the teacher's done (demo_depth 0.6)"),
+    ("shared", "shared control in training (take_back)"),
+    ("direct", "teacher: direct approach, no pause"),
+    ("neck65", "neck pitch down to −65° (Table I)"),
+    ("sync", "weights copied to the prediction network every 1 s"),
+    ("clamp", "codes clamped into their range"),
+    ("slow", "slower demonstrations (speeds × 0.75)"),
+]
+SPHERE = ("baseline", "clamp", "neck65")  # the experiments run with the random sphere too
+
+
+def wilson(k, n, z=1.959963984540054):
+    p, z2 = k / n, z * z
+    centre = (p + z2 / (2 * n)) / (1 + z2 / n)
+    half = z * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def attempts(study_dir):
+    """Each complete run's attempts.csv rows, seed by seed."""
+    for run in sorted(glob.glob(study_dir + "/seed*")):
+        if glob.glob(run + "/summary.json"):
+            with open(run + "/attempts.csv") as f:
+                yield list(csv.DictReader(f))
+
+
+def reason(text):
+    for key, label in (("stopped", "stop"), ("time", "time"), ("off", "off")):
+        if key in text:
+            return label
+    return "wrong"
+
+
+def main(root, half):
+    conds = ("1", "2") if half == "d40" else ("5", "6")
+    head = f"| experiment | condition {conds[0]} (4 s) | condition {conds[1]} (2 s) |"
+    head += " random sphere |" if half == "d40" else ""
+    head += (f" per seed (c{conds[0]}; c{conds[1]}) | train s/attempt |"
+             f" test failures (c{conds[0]} + c{conds[1]}): stopped / time / off table / wrong target |")
+    print(head)
+    print("|---" * (head.count("|") - 1) + "|")
+    for name, label in ROWS:
+        runs = list(attempts(f"{root}/runs/{name}_{half}"))
+        cells, per, fails = [], [], collections.Counter()
+        train = [float(a["duration_s"]) for rows in runs for a in rows if a["phase"] == "train"]
+        for phase in ("test", "test_2s"):
+            ks = [sum(a["success"] == "1" for a in rows if a["phase"] == phase) for rows in runs]
+            n = sum(a["phase"] == phase for rows in runs for a in rows)
+            fails.update(reason(a["reason"]) for rows in runs for a in rows
+                         if a["phase"] == phase and a["success"] == "0")
+            k = sum(ks)
+            if n:
+                lo, hi = wilson(k, n)
+                cells.append(f"{k}/{n} = {100 * k / n:.1f} % ({100 * lo:.0f}–{100 * hi:.0f})")
+            else:
+                cells.append("not run")
+            per.append(" ".join(map(str, ks)))
+        row = f"| {label} | {cells[0]} | {cells[1]} |"
+        if half == "d40":
+            sphere = [a for rows in attempts(f"{root}/runs/{name}_sphere") for a in rows
+                      if a["phase"] == "test"]
+            k = sum(a["success"] == "1" for a in sphere)
+            row += (f" {k}/{len(sphere)} = {100 * k / len(sphere):.1f} % |" if sphere
+                    else (" not run |" if name in SPHERE else " — |"))
+        mean_train = f"{sum(train) / len(train):.1f}" if train else "—"
+        row += (f" {per[0]}; {per[1]} | {mean_train} |"
+                f" {fails['stop']} / {fails['time']} / {fails['off']} / {fails['wrong']} |")
+        print(row)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3 or sys.argv[2] not in ("d40", "d20"):
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2])
