@@ -26,6 +26,16 @@ void write_status(const std::string& dir, const nlohmann::ordered_json& status) 
   write_file_atomically(dir + "/" + kStatus, status.dump(2) + "\n");
 }
 
+// Whether a live process holds `path` (an flock is released when its holder dies, however
+// it dies): a dead run is told from a running one by this alone.
+bool lock_is_held(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);
+  return held;
+}
+
 }  // namespace
 
 FileLock::FileLock(const std::string& path, bool exclusive, const std::string& what)
@@ -106,7 +116,17 @@ std::vector<std::pair<std::string, std::pair<int, int>>> checked_phase_counts(
   const auto said = status.is_object() ? status.find("status") : status.end();
   const std::string state =
       said != status.end() && said->is_string() ? said->get<std::string>() : "?";
-  if (state != "complete") fail("status.json says '" + state + "': the run did not complete");
+  if (state == "running")
+    fail(lock_is_held(dir + "/" + kLock)
+             ? "still running (its .lock is held by a live hebbsim process)"
+             : "the run died before completing (status.json says 'running' and no process "
+               "holds its .lock: killed, crashed or out of memory); run it again");
+  if (state != "complete") {
+    const auto error = status.find("error");
+    fail("status.json says '" + state + "': the run did not complete" +
+         (error != status.end() && error->is_string() ? " (" + error->get<std::string>() + ")"
+                                                      : std::string()));
+  }
   const nlohmann::json summary = read_json_file(dir + "/summary.json");
   std::map<std::string, std::pair<int, int>> rows;  // phase -> successes, attempts (the CSV)
   const CsvTable csv = CsvTable::read(dir + "/attempts.csv");

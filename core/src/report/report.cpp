@@ -129,7 +129,7 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
       attempt("Fig. 15", [&] {
         return figures_pixel_weights(dir + "/runs/" + pstudy + "/" + first_seed, out);
       });
-  } else if (fs::exists(dir + "/summary.json")) {
+  } else if (fs::exists(dir + "/summary.json") || fs::exists(dir + "/status.json")) {
     checked_phase_counts(
         dir);  // a run that did not complete, or disagrees with itself, is not drawn
     auto summary = read_json_file(dir + "/summary.json");
