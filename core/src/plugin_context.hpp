@@ -53,6 +53,7 @@ inline const char* to_string(Stage s) {
 struct RunState {
   Bus bus;  // unrestricted: the host's
   SimWorld* world = nullptr;
+  World* view = nullptr;  // what plugins see: the world, or its profiled view
   AttemptInfo attempt;
   long long tick = 0;  // physics ticks into the attempt
   bool ended = false;
@@ -126,7 +127,7 @@ class PluginContext : public Context {
     if (!run_.world)
       throw std::runtime_error(instance_.name + " needs a world, but the experiment has no scene");
     if (stage == Stage::Configure || stage == Stage::Start) wiring_.uses_world = true;
-    return *run_.world;
+    return run_.view ? *run_.view : *run_.world;
   }
   World& edit_world() override {
     const Kind kind = instance_.type.kind;
@@ -138,7 +139,7 @@ class PluginContext : public Context {
                              "(): objects are added in configure(), placed by tasks in "
                              "begin_attempt(), and joints commanded by actuators in step()");
     static_cast<const PluginContext*>(this)->world();
-    return *run_.world;
+    return run_.view ? *run_.view : *run_.world;
   }
 
   void end_attempt(bool success, const std::string& reason) override {
@@ -189,6 +190,7 @@ struct Live {
   const PluginInstance* spec;
   std::shared_ptr<Plugin> plugin;
   std::unique_ptr<PluginContext> ctx;
+  int part = -1, learn_part = -1;  // its parts in a profile: stepping; a network learning
   Kind kind() const { return spec->type.kind; }
 
   // Calls a hook: errors name the plugin, the hook and where the run is (configuration

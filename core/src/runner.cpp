@@ -13,6 +13,7 @@
 
 #include "bench/bench.hpp"
 #include "plugin_context.hpp"
+#include "profile/profiled_world.hpp"
 #include "run_logs.hpp"
 #include "stats.hpp"
 
@@ -58,7 +59,11 @@ struct Session::Impl {
   std::vector<Live> live;
   std::vector<SharedSignal> shared;
   double start_wall = seconds_now();
+  Profile* profile = options.profile;  // parts: see set_up_profile()
+  std::unique_ptr<ProfiledWorld> profiled_world{};
+  int physics_part = -1, bus_part = -1, logging_part = -1, video_part = -1, scheduler_part = -1;
 
+  void set_up_profile();
   void check_wiring() const;
   void check_published() const;
   void publish_shared(bool declare);
@@ -69,6 +74,7 @@ struct Session::Impl {
   bool stop_requested() const { return options.stop && options.stop->load(); }
   static constexpr const char* kEndedByUser = "ended by the user";
   void commit_kind(int kind) {
+    ProfileScope scope(profile, bus_part);
     st.bus.commit();
     if (kind == static_cast<int>(Kind::Task) && !shared.empty()) publish_shared(false);
   }
@@ -82,6 +88,28 @@ struct Session::Impl {
     return s && !s->values.empty() && s->values[0] > 0.5;
   }
 };
+
+// The parts of a profiled run: the scheduler's own (physics, bus, logging, video), one per
+// plugin instance (a network's learning steps apart from its predicting ones), and the
+// world's queries and renders through the plugins' view of it.
+void Session::Impl::set_up_profile() {
+  st.view = world.get();
+  if (!profile) return;
+  scheduler_part = profile->part("scheduler");
+  physics_part = profile->part("physics");
+  bus_part = profile->part("bus");
+  logging_part = profile->part("logging");
+  video_part = profile->part("video");
+  for (Live& l : live) {
+    const bool network = l.kind() == Kind::Network;
+    l.part = profile->part("plugin " + l.spec->name + (network ? " predict" : ""));
+    l.learn_part = network ? profile->part("plugin " + l.spec->name + " learn") : l.part;
+  }
+  if (world) {
+    profiled_world = std::make_unique<ProfiledWorld>(*world, *profile);
+    st.view = profiled_world.get();
+  }
+}
 
 // Every signal has at most one publisher; every required read has one; shared signals
 // have tasks as their only source and one contributor per phase.
@@ -212,6 +240,7 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
         {&p, std::move(plugin),
          std::make_unique<PluginContext>(st, p, plugin_seed(spec.seed, p.name), im.wiring.back())});
   }
+  im.set_up_profile();
   for (Live& l : im.live)
     l.call(Stage::Configure, [&] { l.plugin->configure(l.spec->params, *l.ctx); });
   im.check_wiring();
@@ -256,6 +285,7 @@ Session::Impl::Outcome Session::Impl::simulate(const PhaseSpec& phase,
   Outcome out;
   auto flush = [&] {
     if (!world || world_tick == tick) return;
+    ProfileScope scope(profile, physics_part);
     world->step(static_cast<double>(tick - world_tick) * dt);
     world_tick = tick;
     std::string bad = world->health();
@@ -273,6 +303,8 @@ Session::Impl::Outcome Session::Impl::simulate(const PhaseSpec& phase,
       if (kind == Kind::Task && !st.attempt.task_active(l.spec->name)) continue;
       if (!any) flush();
       any = true;
+      const bool learning = profile && st.attempt.learn && !control(signals::kActor);
+      ProfileScope scope(profile, learning ? l.learn_part : l.part);
       l.call(Stage::Step, [&] { l.plugin->step(*l.ctx); });
     }
     if (any) commit_kind(static_cast<int>(kind));
@@ -302,12 +334,14 @@ Session::Impl::Outcome Session::Impl::simulate(const PhaseSpec& phase,
     }
     if (!observers.empty() && control_tick) {
       flush();
+      ProfileScope scope(profile, video_part);
       const Overlay now = overlay();
       TickView view{st.attempt, st.bus, world.get(), now};
       for (RunObserver* o : observers) o->on_control_tick(view);
     }
     if (trajectories && tick % record_period == 0) {
       flush();
+      ProfileScope scope(profile, logging_part);
       trajectories->write(st.attempt, control(signals::kActor), *world);
     }
     if (!st.ended && tick >= limit_ticks) {
@@ -353,6 +387,7 @@ RunResult Session::run() {
   const RunOptions& options = im.options;
   RunState& st = im.st;
   auto& live = im.live;
+  ProfileScope run_scope(im.profile, im.scheduler_part);
 
   AttemptLog attempts(options.out_dir + "/attempts.csv");
   std::unique_ptr<TrajectoryLog> trajectories;
@@ -382,17 +417,23 @@ RunResult Session::run() {
           demos ? im.replay((*demos)[i]) : im.simulate(phase, trajectories.get());
       const bool cut_short = st.reason == Impl::kEndedByUser;
       for (Live& l : live)
-        if (l.kind() != Kind::Task || st.attempt.task_active(l.spec->name))
+        if (l.kind() != Kind::Task || st.attempt.task_active(l.spec->name)) {
+          ProfileScope scope(im.profile, l.part);
           l.call(Stage::EndAttempt, [&] { l.plugin->end_attempt(st.success, *l.ctx); });
+        }
       st.bus.commit();
       if (cut_short) {  // not an outcome: neither counted nor logged (a network dropped it)
         result.stopped_early = fmt::format("ended by the user in attempt {}", st.attempt.number);
         break;
       }
-      attempts.write(st.attempt, st.success, st.reason, out.duration_s, out.robot_from_s,
-                     out.stopped_at_s, st.annotations);
-      if (trajectories) trajectories->flush();
+      {
+        ProfileScope scope(im.profile, im.logging_part);
+        attempts.write(st.attempt, st.success, st.reason, out.duration_s, out.robot_from_s,
+                       out.stopped_at_s, st.annotations);
+        if (trajectories) trajectories->flush();
+      }
       if (!options.observers.empty()) {
+        ProfileScope scope(im.profile, im.video_part);
         const Overlay overlay = im.overlay();
         AttemptResult ar{st.attempt,       st.success,       st.reason, out.duration_s,
                          out.robot_from_s, out.stopped_at_s, overlay};
@@ -455,12 +496,17 @@ void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int i
   st.reason.clear();
   st.annotations.clear();
   st.tick = 0;
-  if (world) world->reset();
+  if (world) {
+    ProfileScope scope(profile, physics_part);
+    world->reset();
+  }
   for (Live& l : live) l.ctx->rng().seed(plugin_seed(spec.seed, l.spec->name, number));
   for (int k = 0; k < kKinds; ++k) {
     for (Live& l : live)
-      if (static_cast<int>(l.kind()) == k)
+      if (static_cast<int>(l.kind()) == k) {
+        ProfileScope scope(profile, l.part);
         l.call(Stage::BeginAttempt, [&] { l.plugin->begin_attempt(*l.ctx); });
+      }
     commit_kind(k);
   }
 }

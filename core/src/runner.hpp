@@ -72,6 +72,8 @@ class ReplaySource {
   virtual const std::vector<ReplayDemo>* demos(const std::string& phase) const = 0;
 };
 
+class Profile;
+
 struct RunOptions {
   std::string out_dir;
   bool progress = true;  // one line per attempt on stderr
@@ -83,6 +85,7 @@ struct RunOptions {
   // Called once every plugin is configured and the wiring checked, before anything may be
   // written (plugins open their files in start()): where the output directory is taken.
   std::function<void()> prepare_output;
+  Profile* profile = nullptr;  // when set: the run's CPU time per part (profile/profile.hpp)
 };
 
 struct RunResult {
