@@ -23,7 +23,7 @@ target_link_libraries(hebbsim_plugin PUBLIC hebbsim_sdk)
 # renderer, videos, report, sweep, benchmarks). The executable and the tests link it;
 # plugins never do.
 file(GLOB_RECURSE runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER runtime_sources EXCLUDE REGEX "/src/cli/")
+list(FILTER runtime_sources EXCLUDE REGEX "/src/cli/|/src/render/(gl_renderer|codecs)\\.cpp$")
 add_library(hebbsim_runtime SHARED ${runtime_sources})
 set_target_properties(hebbsim_runtime PROPERTIES CXX_VISIBILITY_PRESET default
                                                  VISIBILITY_INLINES_HIDDEN OFF)
@@ -40,7 +40,19 @@ target_compile_definitions(hebbsim_runtime PRIVATE
 target_link_libraries(hebbsim_runtime
   PUBLIC hebbsim_sdk Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
   PRIVATE yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json ${Simbody_LIBRARIES}
-          ${OpenCV_LIBS} PkgConfig::OSMesa PkgConfig::PLplot PkgConfig::HDF5 SDL2::SDL2 Threads::Threads)
+          opencv_core opencv_imgproc PkgConfig::PLplot PkgConfig::HDF5 SDL2::SDL2 Threads::Threads)
+
+# Loaded by the runtime when first used (src/module.hpp), so that a process that does not
+# render does not load OSMesa and LLVM, and one that writes no image nor video no codecs.
+add_library(hebbsim_gl MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/render/gl_renderer.cpp)
+add_library(hebbsim_codecs MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/render/codecs.cpp)
+foreach(module hebbsim_gl hebbsim_codecs)
+  target_include_directories(${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(${module} PRIVATE -Wall -Wextra)
+  add_dependencies(hebbsim_runtime ${module})
+endforeach()
+target_link_libraries(hebbsim_gl PRIVATE hebbsim_sdk PkgConfig::OSMesa)
+target_link_libraries(hebbsim_codecs PRIVATE hebbsim_sdk ${OpenCV_LIBS})
 
 # The command line tool.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)

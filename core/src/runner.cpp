@@ -226,6 +226,7 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
   st.out_dir = im.options.out_dir;
   st.quiet = !im.options.progress;
   if (!spec.scene.empty()) im.world = make_world(spec.scene);
+  if (im.world && im.options.blank_images) im.world->blank_images();
   st.world = im.world.get();
   im.wiring.reserve(spec.plugins.size());
   for (const PluginInstance& p : spec.plugins) {

@@ -86,6 +86,7 @@ struct RunOptions {
   // written (plugins open their files in start()): where the output directory is taken.
   std::function<void()> prepare_output;
   Profile* profile = nullptr;  // when set: the run's CPU time per part (profile/profile.hpp)
+  bool blank_images = false;   // cameras see black: checking an experiment needs no GL
 };
 
 struct RunResult {

@@ -12,6 +12,11 @@ SimWorld::~SimWorld() = default;
 const Image& SimWorld::render(const std::string& camera) const {
   for (const CameraSpec& spec : cameras()) {
     if (spec.name != camera) continue;
+    if (blank_) {
+      blank_image_ = Image{spec.width, spec.height, {}};
+      blank_image_.rgb.assign(3 * static_cast<size_t>(spec.width) * spec.height, 0);
+      return blank_image_;
+    }
     if (!renderer_) renderer_ = std::make_unique<Renderer>();  // the GL context only when asked
     return renderer_->render(visuals(), spec, camera_pose(camera));
   }

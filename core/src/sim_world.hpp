@@ -27,9 +27,13 @@ class SimWorld : public World {
 
   // Drawn by the off-screen renderer from visuals(), camera_pose() and cameras().
   const Image& render(const std::string& camera) const override;
+  // From now on every camera sees black (what a check without a run needs: no GL).
+  void blank_images() { blank_ = true; }
 
  private:
   mutable std::unique_ptr<Renderer> renderer_;  // the GL context, made when first asked
+  bool blank_ = false;
+  mutable Image blank_image_;
 };
 
 // Build a world from a scene file (scenes/icub_table.yaml). Errors are ConfigErrors

@@ -11,9 +11,10 @@ namespace hebbsim {
 
 // Condition 1 as it runs in the sweep (physics, gaze, rendering and counting, teacher,
 // both networks), shortened to 6 training and 4 test attempts: simulated seconds per CPU
-// second of this thread, and per wall-clock second; then where that CPU time went, in ms
-// per simulated second (closed_loop_ms_per_sim_s_PART: the scheduler's parts, the world's
-// queries and renders, each plugin instance's own computation), and the process's peak RSS.
+// second of this thread, and per wall-clock second; then, from a second run, where that CPU
+// time went in ms per simulated second (closed_loop_ms_per_sim_s_PART: the scheduler's
+// parts, the world's queries and renders, each plugin instance's own computation), and the
+// process's peak RSS.
 Figures bench_closed_loop() {
   const std::string out =
       (std::filesystem::temp_directory_path() / "hebbsim_bench_closed_loop").string();
@@ -21,17 +22,22 @@ Figures bench_closed_loop() {
   LoadOptions load;
   load.overrides = {"phases.train.attempts=6", "phases.test.attempts=4"};
   const ExperimentSpec spec = load_experiment_spec(data_file("configs/condition1.yaml"), load);
-  Profile profile;
   RunOptions options;
   options.out_dir = out;
   options.progress = false;
-  options.profile = &profile;
   const double cpu0 = thread_cpu_seconds(), wall0 = seconds_now();
   const RunResult r = run_experiment(spec, options);
   const double cpu = thread_cpu_seconds() - cpu0, wall = seconds_now() - wall0;
   Figures f{{"closed_loop_rtf", r.simulated_s / cpu},
             {"closed_loop_rtf_wall", r.simulated_s / wall},
             {"closed_loop_simulated_s", r.simulated_s}};
+
+  // The same run again, timed part by part (the timing itself costs a few per cent).
+  Profile profile;
+  options.profile = &profile;
+  const double profiled0 = thread_cpu_seconds();
+  run_experiment(spec, options);
+  const double profiled = thread_cpu_seconds() - profiled0;
   double parts = 0;
   for (auto [name, seconds] : profile.seconds()) {
     for (char& c : name)
@@ -39,8 +45,9 @@ Figures bench_closed_loop() {
     f["closed_loop_ms_per_sim_s_" + name] = 1e3 * seconds / r.simulated_s;
     parts += seconds;
   }
-  // Outside the parts: setting up (loading plugins, building the world) and writing summaries.
-  f["closed_loop_ms_per_sim_s_setup"] = 1e3 * (cpu - parts) / r.simulated_s;
+  // Outside the parts: setting up (loading plugins, building the world) and the summaries.
+  f["closed_loop_ms_per_sim_s_setup"] = 1e3 * (profiled - parts) / r.simulated_s;
+  f["closed_loop_profile_overhead"] = profiled / cpu - 1;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   f["closed_loop_peak_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;

@@ -25,6 +25,7 @@ Action add_describe(CLI::App& app) {
     RunOptions options;
     options.out_dir = std::filesystem::temp_directory_path().string();
     options.progress = false;
+    options.blank_images = true;  // what it lists needs no picture
     Session session(*spec, options);
     const auto d = describe(*spec, session);
     std::cout << (args->json ? d.dump(2) + "\n" : describe_text(d));

@@ -26,6 +26,7 @@ Action add_validate(CLI::App& app) {
       RunOptions options;
       options.out_dir = std::filesystem::temp_directory_path().string();
       options.progress = false;
+      options.blank_images = true;
       Session session(*spec, options);
       if (!args->graph.empty()) write_graph(args->graph, wiring_dot(*spec, session));
     } catch (const ConfigError& e) {

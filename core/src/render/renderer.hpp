@@ -8,6 +8,14 @@
 
 namespace hebbsim {
 
+// What draws: OSMesa in libhebbsim_gl, loaded when the first renderer is made (module.hpp).
+class RendererBackend {
+ public:
+  virtual ~RendererBackend() = default;
+  virtual const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
+                              const Eigen::Isometry3d& camera_pose) = 0;
+};
+
 class Renderer {
  public:
   Renderer();
@@ -19,11 +27,12 @@ class Renderer {
   // next render of a camera of the same name (so an eye and an overview image can be held
   // at the same time).
   const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
-                      const Eigen::Isometry3d& camera_pose);
+                      const Eigen::Isometry3d& camera_pose) {
+    return backend_->render(scene, camera, camera_pose);
+  }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<RendererBackend> backend_;
 };
 
 }  // namespace hebbsim

@@ -11,11 +11,11 @@
 #include <filesystem>
 #include <hebbsim/files.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 
+#include "module.hpp"
+#include "render/codecs.hpp"
 #include "render/image_cv.hpp"
 
 namespace hebbsim {
@@ -186,10 +186,16 @@ void compose_frame(const Image& third_person, const Image& eye, const std::strin
   draw_hud(strip, hud);
 }
 
+const Codecs& codecs() {
+  using Get = const Codecs* (*)();
+  static const Codecs* loaded =
+      reinterpret_cast<Get>(module_symbol("libhebbsim_codecs.so", "hebbsim_codecs"))();
+  return *loaded;
+}
+
 struct VideoWriter::Impl {
-  cv::VideoWriter writer;
-  cv::Size size;
-  cv::Mat bgr;
+  std::unique_ptr<VideoSink> sink;
+  int width = 0, height = 0;
 };
 
 VideoWriter::VideoWriter(std::string path, double fps)
@@ -201,33 +207,27 @@ VideoWriter::VideoWriter(std::string path, double fps)
 
 VideoWriter::~VideoWriter() {
   // Not renamed: without close() the video is not known to be whole.
-  if (impl_ && impl_->writer.isOpened()) impl_->writer.release();
+  if (impl_) impl_->sink.reset();
 }
 
 void VideoWriter::write(const Image& frame) {
-  const cv::Size size(frame.width, frame.height);
-  if (!impl_->writer.isOpened()) {
+  if (!impl_->sink) {
     if (frames_ > 0) throw std::runtime_error("video " + path_ + " is closed");
-    const std::string ext = path_.substr(path_.find_last_of('.') + 1);
-    const int fourcc = ext == "avi" ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
-                                    : cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-    if (!impl_->writer.open(partial_, cv::CAP_FFMPEG, fourcc, fps_, size, true))
-      throw std::runtime_error("cannot open video " + partial_ + " for writing");
-    impl_->size = size;
-  } else if (size != impl_->size) {
+    impl_->sink.reset(codecs().open_video(partial_, fps_, frame.width, frame.height));
+    impl_->width = frame.width;
+    impl_->height = frame.height;
+  } else if (frame.width != impl_->width || frame.height != impl_->height) {
     throw std::invalid_argument("video " + path_ + ": frame " + std::to_string(frame.width) + "x" +
                                 std::to_string(frame.height) + " after " +
-                                std::to_string(impl_->size.width) + "x" +
-                                std::to_string(impl_->size.height));
+                                std::to_string(impl_->width) + "x" + std::to_string(impl_->height));
   }
-  cv::cvtColor(as_mat(frame), impl_->bgr, cv::COLOR_RGB2BGR);
-  impl_->writer.write(impl_->bgr);
+  impl_->sink->write(frame);
   ++frames_;
 }
 
 void VideoWriter::close() {
-  if (!impl_ || !impl_->writer.isOpened()) return;
-  impl_->writer.release();
+  if (!impl_ || !impl_->sink) return;
+  impl_->sink.reset();  // the codec finishes the file
   // As write_file_atomically: the data on the disk before the name, the name with the directory.
   const int fd = ::open(partial_.c_str(), O_RDONLY | O_CLOEXEC);
   const bool synced = fd >= 0 && ::fsync(fd) == 0;
@@ -244,24 +244,8 @@ void VideoWriter::close() {
   }
 }
 
-void write_image(const std::string& path, const Image& image) {
-  cv::Mat bgr;
-  cv::cvtColor(as_mat(image), bgr, cv::COLOR_RGB2BGR);
-  bool written = false;
-  try {
-    written = cv::imwrite(path, bgr);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot write image " + path + ": " + e.what());
-  }
-  if (!written) throw std::runtime_error("cannot write image " + path);
-}
+void write_image(const std::string& path, const Image& image) { codecs().write_image(path, image); }
 
-Image read_image(const std::string& path) {
-  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  if (bgr.empty()) throw std::runtime_error("cannot read image " + path);
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  return from_mat(rgb);
-}
+Image read_image(const std::string& path) { return codecs().read_image(path); }
 
 }  // namespace hebbsim

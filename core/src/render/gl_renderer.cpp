@@ -1,0 +1,468 @@
+// libhebbsim_gl: the renderer's backend (render/renderer.hpp), loaded on first use.
+//
+// Fixed-function OpenGL in one OSMesa context (gallium: llvmpipe, or softpipe without LLVM),
+// drawing into one framebuffer object per image size. The projection is built from the
+// pinhole intrinsics so that a camera point (X, Y, Z) lands on pixel
+// (fx X/Z + cx, fy Y/Z + cy), pixel centres at integer coordinates (the OpenCV convention),
+// and so that GL's first framebuffer row is the image's top row: glReadPixels then fills
+// hebbsim::Image in order, without a flip.
+//
+// Speed: llvmpipe pays a fixed cost per draw call and about 0.1 us per triangle, so the
+// whole scene is one draw, visuals outside the view are skipped, and round shapes get only
+// the slices their image size needs. Unit meshes are transformed into world coordinates on
+// the CPU, into buffers reused from frame to frame; GL lights them with the view as its
+// modelview.
+#include "render/renderer.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace hebbsim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kNear = 0.01;  // m
+constexpr double kFar = 50.0;   // m
+// cos of the angle past edge-on from which a triangle surely faces away from the camera.
+constexpr double kBackFaceMargin = 1e-3;
+// Round primitives come in levels of detail: slices around the axis (multiples of 4, so
+// that the outline reaches the extremes along both image axes), half as many stacks.
+constexpr int kLevels = 5;
+constexpr int kSlicesOfLevel[kLevels] = {8, 12, 16, 24, 32};
+// The largest image radius (px) each level draws with an outline error under 0.75 px:
+// r (1 - cos(pi / n)) < 0.75.
+constexpr double kMaxRadiusOfLevel[kLevels] = {9.8, 22, 39, 87};
+
+// Neutral grey: classified as no colour by any dominance rule.
+constexpr GLfloat kBackground[4] = {0.62f, 0.62f, 0.64f, 1.0f};
+// Ambient plus two diffuse lights (no specular, so colours stay flat and classifiable):
+// a world light from above and behind the robot, and a weak headlight so that any face the
+// camera sees is lit. Their sum saturates only on faces lit by both.
+constexpr GLfloat kAmbient[4] = {0.38f, 0.38f, 0.38f, 1.0f};
+constexpr GLfloat kSunDiffuse[4] = {0.50f, 0.50f, 0.50f, 1.0f};
+constexpr GLfloat kHeadDiffuse[4] = {0.22f, 0.22f, 0.22f, 1.0f};
+// World frame: x backward, y right, z up; w = 0: the direction towards the light.
+constexpr GLfloat kSunDirection[4] = {0.35f, -0.25f, 1.0f, 0.0f};
+// Camera frame: the camera looks along +z, so its light comes from -z.
+constexpr GLfloat kHeadDirection[4] = {0.0f, 0.0f, -1.0f, 0.0f};
+
+// A unit primitive: shared vertices and triangles, counter-clockwise seen from outside.
+struct Mesh {
+  std::vector<Eigen::Vector3d> positions, normals;
+  std::vector<GLuint> triangles;  // vertex indices, three per triangle
+  GLuint add(const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+    positions.push_back(p);
+    normals.push_back(n);
+    return static_cast<GLuint>(positions.size() - 1);
+  }
+  void quad(GLuint a, GLuint b, GLuint c, GLuint d) {  // a-b-c-d counter-clockwise
+    triangles.insert(triangles.end(), {a, b, c, a, c, d});
+  }
+};
+
+Mesh unit_cube() {  // [-0.5, 0.5]^3
+  // Corner index bits: 1 = +x, 2 = +y, 4 = +z.
+  static const int faces[6][4] = {{1, 3, 7, 5}, {0, 4, 6, 2}, {2, 6, 7, 3},
+                                  {0, 1, 5, 4}, {4, 5, 7, 6}, {0, 2, 3, 1}};
+  static const double normals[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                       {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+  Mesh mesh;
+  for (int f = 0; f < 6; ++f) {
+    GLuint v[4];
+    for (int i = 0; i < 4; ++i) {
+      const int c = faces[f][i];
+      v[i] = mesh.add({(c & 1) ? 0.5 : -0.5, (c & 2) ? 0.5 : -0.5, (c & 4) ? 0.5 : -0.5},
+                      {normals[f][0], normals[f][1], normals[f][2]});
+    }
+    mesh.quad(v[0], v[1], v[2], v[3]);
+  }
+  return mesh;
+}
+
+// The unit sphere between polar angles theta0 < theta1 (0 = +z), as a grid of
+// (stacks + 1) rings of slices + 1 vertices.
+Mesh unit_sphere_band(double theta0, double theta1, int slices, int stacks) {
+  Mesh mesh;
+  for (int i = 0; i <= stacks; ++i) {
+    const double theta = theta0 + (theta1 - theta0) * i / stacks;
+    for (int j = 0; j <= slices; ++j) {
+      const double phi = 2 * kPi * j / slices;
+      const Eigen::Vector3d p(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                              std::cos(theta));
+      mesh.add(p, p);
+    }
+  }
+  const GLuint ring = slices + 1;
+  for (GLuint i = 0; i < static_cast<GLuint>(stacks); ++i)
+    for (GLuint j = 0; j < static_cast<GLuint>(slices); ++j)
+      mesh.quad(i * ring + j, (i + 1) * ring + j, (i + 1) * ring + j + 1, i * ring + j + 1);
+  return mesh;
+}
+
+// Radius 1, z in [-0.5, 0.5]; with flat caps when `caps`.
+Mesh unit_cylinder(int slices, bool caps) {
+  Mesh mesh;
+  const Eigen::Vector3d up(0, 0, 0.5);
+  for (int j = 0; j <= slices; ++j) {  // side: pairs (top, bottom)
+    const double phi = 2 * kPi * j / slices;
+    const Eigen::Vector3d a(std::cos(phi), std::sin(phi), 0);
+    mesh.add(a + up, a);
+    mesh.add(a - up, a);
+  }
+  for (GLuint j = 0; j < static_cast<GLuint>(slices); ++j)
+    mesh.quad(2 * j, 2 * j + 1, 2 * j + 3, 2 * j + 2);
+  if (!caps) return mesh;
+  for (int side : {1, -1}) {
+    const Eigen::Vector3d normal(0, 0, side);
+    const GLuint centre = mesh.add(up * side, normal);
+    for (int j = 0; j <= slices; ++j) {
+      const double phi = 2 * kPi * j / slices;
+      mesh.add(Eigen::Vector3d(std::cos(phi), std::sin(phi), 0) + up * side, normal);
+    }
+    for (GLuint j = 0; j < static_cast<GLuint>(slices); ++j) {
+      if (side > 0)
+        mesh.triangles.insert(mesh.triangles.end(), {centre, centre + 1 + j, centre + 2 + j});
+      else
+        mesh.triangles.insert(mesh.triangles.end(), {centre, centre + 2 + j, centre + 1 + j});
+    }
+  }
+  return mesh;
+}
+
+// Column-major 4x4 of an isometry, for glLoadMatrixd.
+void load_isometry(const Eigen::Isometry3d& pose, GLdouble out[16]) {
+  const Eigen::Matrix4d m = pose.matrix();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) out[4 * c + r] = m(r, c);
+}
+
+struct RoundMeshes {
+  Mesh sphere, cylinder, tube, top_half, bottom_half;
+  explicit RoundMeshes(int slices)
+      : sphere(unit_sphere_band(0, kPi, slices, slices / 2)),
+        cylinder(unit_cylinder(slices, true)),
+        tube(unit_cylinder(slices, false)),
+        top_half(unit_sphere_band(0, kPi / 2, slices, slices / 4)),
+        bottom_half(unit_sphere_band(kPi / 2, kPi, slices, slices / 4)) {}
+};
+
+// Radius of a sphere around the visual's origin that holds it.
+double bounding_radius(const Visual& visual) {
+  const Eigen::Vector3d& s = visual.size;
+  switch (visual.shape) {
+    case Shape::Box:
+      return 0.5 * s.norm();
+    case Shape::Sphere:
+      return s.x();
+    case Shape::Cylinder:
+      return std::hypot(s.x(), 0.5 * s.z());
+    case Shape::Capsule:
+      return s.x() + 0.5 * s.z();
+  }
+  return s.norm();
+}
+
+// Whether a world point lies inside the (convex) visual. From inside, every face of a
+// convex shape faces away and is culled, so such a visual cannot be seen.
+bool contains(const Visual& visual, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d p = visual.pose.inverse() * point;
+  const Eigen::Vector3d& s = visual.size;
+  switch (visual.shape) {
+    case Shape::Box:
+      return (p.cwiseAbs().array() < 0.5 * s.array()).all();
+    case Shape::Sphere:
+      return p.norm() < s.x();
+    case Shape::Cylinder:
+      return std::abs(p.z()) < 0.5 * s.z() && std::hypot(p.x(), p.y()) < s.x();
+    case Shape::Capsule: {
+      const double along = std::clamp(p.z(), -0.5 * s.z(), 0.5 * s.z());
+      return (p - Eigen::Vector3d(0, 0, along)).norm() < s.x();
+    }
+  }
+  return false;
+}
+
+struct Target {
+  GLuint framebuffer = 0;
+  GLuint colour = 0;
+  GLuint depth = 0;
+};
+
+}  // namespace
+
+class GlRenderer : public RendererBackend {
+ public:
+  OSMesaContext context = nullptr;
+  unsigned char dummy[4 * 4 * 4] = {};  // the default framebuffer is never drawn into
+  const Mesh cube = unit_cube();
+  std::vector<RoundMeshes> levels;
+  // The frame's triangles in world coordinates (reused: no allocation once warm).
+  std::vector<GLfloat> positions, normals;
+  std::vector<GLubyte> colours;
+  std::vector<GLuint> triangles;
+  std::vector<Eigen::Vector3d> world;  // one mesh's vertices, world frame
+  Eigen::Vector3d eye;                 // the camera's position, world frame
+  std::map<std::pair<int, int>, Target> targets;
+  std::map<std::string, Image> images;  // per camera name
+  std::vector<std::uint8_t> rgba;       // read back as RGBA: Mesa's RGB path is far slower
+
+  GlRenderer() {
+    // llvmpipe rasterises in the calling thread unless the user chose otherwise: the eye
+    // image is small, so worker threads cost more in hand-offs than they gain, the
+    // simulation is meant to run on one core, and a fixed thread count keeps the pixels
+    // deterministic. Read once, when the first context is created in the process.
+    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+    for (int slices : kSlicesOfLevel) levels.emplace_back(slices);
+    // RGBA colour, a depth buffer, the compatibility profile for fixed-function GL.
+    // clang-format off
+    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
+                              OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
+                              OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+    // clang-format on
+    context = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (!context) throw std::runtime_error("OSMesa: could not create an off-screen GL context");
+    make_current();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glFrontFace(GL_CW);  // the projection flips y, which flips the winding on screen
+    glShadeModel(GL_SMOOTH);
+    glEnable(GL_LIGHTING);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, kAmbient);
+    const GLfloat black[4] = {0, 0, 0, 1};
+    for (GLenum light : {GL_LIGHT0, GL_LIGHT1}) {
+      glEnable(light);
+      glLightfv(light, GL_AMBIENT, black);
+      glLightfv(light, GL_SPECULAR, black);
+    }
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, kSunDiffuse);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, kHeadDiffuse);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, black);
+    glClearColor(kBackground[0], kBackground[1], kBackground[2], kBackground[3]);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    if (glGetError() != GL_NO_ERROR)
+      throw std::runtime_error("OpenGL: setting up the renderer failed");
+  }
+
+  ~GlRenderer() override {
+    if (!context) return;
+    make_current();
+    for (auto& [size, target] : targets) {
+      glDeleteFramebuffers(1, &target.framebuffer);
+      glDeleteRenderbuffers(1, &target.colour);
+      glDeleteRenderbuffers(1, &target.depth);
+    }
+    OSMesaDestroyContext(context);
+  }
+
+  void make_current() {
+    if (OSMesaGetCurrentContext() == context) return;
+    if (!OSMesaMakeCurrent(context, dummy, GL_UNSIGNED_BYTE, 4, 4))
+      throw std::runtime_error("OSMesa: could not make the context current");
+  }
+
+  void bind_target(int width, int height) {
+    auto [it, fresh] = targets.try_emplace({width, height});
+    Target& target = it->second;
+    if (fresh) {
+      glGenFramebuffers(1, &target.framebuffer);
+      glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+      glGenRenderbuffers(1, &target.colour);
+      glBindRenderbuffer(GL_RENDERBUFFER, target.colour);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                target.colour);
+      glGenRenderbuffers(1, &target.depth);
+      glBindRenderbuffer(GL_RENDERBUFFER, target.depth);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target.depth);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("OpenGL: incomplete framebuffer for " + std::to_string(width) +
+                                 "x" + std::to_string(height));
+    } else {
+      glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    }
+    glViewport(0, 0, width, height);
+  }
+
+  // Camera coordinates (x right, y down, z forward) to clip coordinates; see the top.
+  static void load_projection(const CameraSpec& camera) {
+    const double w = camera.width, h = camera.height;
+    GLdouble p[16] = {};  // column-major
+    p[0] = 2 * camera.fx / w;
+    p[8] = (2 * camera.cx + 1 - w) / w;
+    p[5] = 2 * camera.fy / h;
+    p[9] = (2 * camera.cy + 1 - h) / h;
+    p[10] = (kFar + kNear) / (kFar - kNear);
+    p[14] = -2 * kFar * kNear / (kFar - kNear);
+    p[11] = 1;
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(p);
+    glMatrixMode(GL_MODELVIEW);
+  }
+
+  // Appends `mesh` under x -> pose * (scale .* x + offset); normals by the inverse
+  // transpose, renormalised (scales may differ per axis). Triangles clearly facing away
+  // from the camera are left out: GL would cull them (the margin keeps the nearly edge-on
+  // ones, whose side float rounding decides, for GL), so the pixels are the same and GL
+  // shades fewer vertices.
+  void append(const Mesh& mesh, const Eigen::Isometry3d& pose, const Eigen::Vector3d& scale,
+              const Eigen::Vector3d& offset, const GLubyte (&rgba)[4]) {
+    const Eigen::Matrix3d linear = pose.linear() * scale.asDiagonal();
+    const Eigen::Vector3d translation = pose * offset;
+    // (A zero extent, a flat box, keeps finite normals.)
+    const Eigen::Matrix3d normal_map =
+        pose.linear() * scale.cwiseMax(1e-12).cwiseInverse().asDiagonal();
+    const size_t base = positions.size() / 3, n = mesh.positions.size();
+    world.resize(n);
+    positions.resize(3 * (base + n));
+    normals.resize(3 * (base + n));
+    colours.resize(4 * (base + n));
+    for (size_t i = 0; i < n; ++i) {
+      world[i] = linear * mesh.positions[i] + translation;
+      const Eigen::Vector3d normal = (normal_map * mesh.normals[i]).normalized();
+      for (int k = 0; k < 3; ++k) {
+        positions[3 * (base + i) + k] = static_cast<GLfloat>(world[i][k]);
+        normals[3 * (base + i) + k] = static_cast<GLfloat>(normal[k]);
+      }
+      std::copy(rgba, rgba + 4, &colours[4 * (base + i)]);
+    }
+    for (size_t t = 0; t < mesh.triangles.size(); t += 3) {
+      const Eigen::Vector3d& a = world[mesh.triangles[t]];
+      const Eigen::Vector3d to_eye = eye - a;
+      const Eigen::Vector3d face =
+          (world[mesh.triangles[t + 1]] - a).cross(world[mesh.triangles[t + 2]] - a);
+      if (face.dot(to_eye) < -kBackFaceMargin * face.norm() * to_eye.norm()) continue;
+      for (int k = 0; k < 3; ++k)
+        triangles.push_back(static_cast<GLuint>(base) + mesh.triangles[t + k]);
+    }
+  }
+
+  // Adds the visual unless it lies outside the camera's view or around the camera (an eye
+  // ball); round shapes with as many slices as their size in the image needs. `view` maps
+  // world to camera coordinates.
+  void add(const Visual& visual, const CameraSpec& camera, const Eigen::Isometry3d& view,
+           const Eigen::Vector3d& camera_position) {
+    const double radius = bounding_radius(visual);
+    const Eigen::Vector3d c = view * visual.pose.translation();
+    if (c.z() + radius < kNear) return;
+    if (c.norm() < radius && contains(visual, camera_position)) return;
+    // The four side planes through the outer pixel edges (u = -0.5, u = width - 0.5, ...).
+    const double left = (-0.5 - camera.cx) / camera.fx,
+                 right = (camera.width - 0.5 - camera.cx) / camera.fx;
+    const double top = (-0.5 - camera.cy) / camera.fy,
+                 bottom = (camera.height - 0.5 - camera.cy) / camera.fy;
+    if ((c.x() - left * c.z()) < -radius * std::hypot(1.0, left) ||
+        (right * c.z() - c.x()) < -radius * std::hypot(1.0, right) ||
+        (c.y() - top * c.z()) < -radius * std::hypot(1.0, top) ||
+        (bottom * c.z() - c.y()) < -radius * std::hypot(1.0, bottom))
+      return;
+    // The round cross-section's radius in the image, at the visual's nearest possible depth.
+    const double round_radius = visual.shape == Shape::Box ? 0 : visual.size.x();
+    const double image_radius =
+        std::max(camera.fx, camera.fy) * round_radius / std::max(c.z() - radius, kNear);
+    int level = 0;
+    while (level < kLevels - 1 && image_radius > kMaxRadiusOfLevel[level]) ++level;
+    const RoundMeshes& round = levels[level];
+
+    GLubyte rgba[4];
+    for (int i = 0; i < 4; ++i)
+      rgba[i] = static_cast<GLubyte>(std::lround(std::clamp(visual.rgba[i], 0.0f, 1.0f) * 255));
+    const Eigen::Vector3d& s = visual.size;
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    switch (visual.shape) {
+      case Shape::Box:
+        append(cube, visual.pose, s, zero, rgba);
+        break;
+      case Shape::Sphere:
+        append(round.sphere, visual.pose, Eigen::Vector3d::Constant(s.x()), zero, rgba);
+        break;
+      case Shape::Cylinder:
+        append(round.cylinder, visual.pose, {s.x(), s.x(), s.z()}, zero, rgba);
+        break;
+      case Shape::Capsule:
+        append(round.tube, visual.pose, {s.x(), s.x(), s.z()}, zero, rgba);
+        append(round.top_half, visual.pose, Eigen::Vector3d::Constant(s.x()), {0, 0, s.z() / 2},
+               rgba);
+        append(round.bottom_half, visual.pose, Eigen::Vector3d::Constant(s.x()), {0, 0, -s.z() / 2},
+               rgba);
+        break;
+    }
+  }
+  const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
+                      const Eigen::Isometry3d& camera_pose) override;
+};
+
+const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSpec& camera,
+                                const Eigen::Isometry3d& camera_pose) {
+  if (camera.width <= 0 || camera.height <= 0 || camera.fx <= 0 || camera.fy <= 0)
+    throw std::invalid_argument("camera '" + camera.name + "': bad size or focal length");
+  GlRenderer& r = *this;
+  r.make_current();
+  r.bind_target(camera.width, camera.height);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  load_projection(camera);
+
+  glLoadIdentity();
+  glLightfv(GL_LIGHT1, GL_POSITION, kHeadDirection);  // fixed in the camera frame
+  const Eigen::Isometry3d view = camera_pose.inverse();
+  GLdouble view_matrix[16];
+  load_isometry(view, view_matrix);
+  glLoadMatrixd(view_matrix);
+  glLightfv(GL_LIGHT0, GL_POSITION, kSunDirection);  // fixed in the world frame
+
+  r.positions.clear();
+  r.normals.clear();
+  r.colours.clear();
+  r.triangles.clear();
+  r.eye = camera_pose.translation();
+  for (const Visual& visual : scene) r.add(visual, camera, view, camera_pose.translation());
+  if (!r.triangles.empty()) {
+    glVertexPointer(3, GL_FLOAT, 0, r.positions.data());
+    glNormalPointer(GL_FLOAT, 0, r.normals.data());
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, r.colours.data());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.triangles.size()), GL_UNSIGNED_INT,
+                   r.triangles.data());
+  }
+
+  Image& image = r.images[camera.name];
+  image.width = camera.width;
+  image.height = camera.height;
+  const size_t pixels = static_cast<size_t>(camera.width) * camera.height;
+  image.rgb.resize(3 * pixels);
+  r.rgba.resize(4 * pixels);
+  glReadPixels(0, 0, camera.width, camera.height, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba.data());
+  const std::uint8_t* from = r.rgba.data();
+  std::uint8_t* to = image.rgb.data();
+  for (size_t i = 0; i < pixels; ++i, from += 4, to += 3) {
+    to[0] = from[0];
+    to[1] = from[1];
+    to[2] = from[2];
+  }
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR)
+    throw std::runtime_error("OpenGL error " + std::to_string(error) + " rendering camera '" +
+                             camera.name + "'");
+  return image;
+}
+
+}  // namespace hebbsim
+
+extern "C" __attribute__((visibility("default"))) hebbsim::RendererBackend*
+hebbsim_make_gl_renderer() {
+  return new hebbsim::GlRenderer();
+}
