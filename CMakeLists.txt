@@ -80,7 +80,7 @@ install(TARGETS hebbsim_sdk hebbsim_plugin EXPORT hebbsimTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS hebbsim_runtime hebbsim_gl hebbsim_codecs hebbsim_cli
+install(TARGETS hebbsim_runtime hebbsim_gl hebbsim_codecs hebbsim_plot hebbsim_demos hebbsim_teach hebbsim_cli
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT hebbsimTargets NAMESPACE hebbsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hebbsim)

@@ -23,7 +23,8 @@ target_link_libraries(hebbsim_plugin PUBLIC hebbsim_sdk)
 # renderer, videos, report, sweep, benchmarks). The executable and the tests link it;
 # plugins never do.
 file(GLOB_RECURSE runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER runtime_sources EXCLUDE REGEX "/src/cli/|/src/render/(gl_renderer|codecs)\\.cpp$")
+list(FILTER runtime_sources EXCLUDE REGEX
+     "/src/cli/|/src/render/(gl_renderer|codecs)\\.cpp$|/src/record/demos\\.cpp$|/src/teach/live_window\\.cpp$|/src/report/plot\\.cpp$")
 add_library(hebbsim_runtime SHARED ${runtime_sources})
 set_target_properties(hebbsim_runtime PROPERTIES CXX_VISIBILITY_PRESET default
                                                  VISIBILITY_INLINES_HIDDEN OFF)
@@ -40,19 +41,29 @@ target_compile_definitions(hebbsim_runtime PRIVATE
 target_link_libraries(hebbsim_runtime
   PUBLIC hebbsim_sdk Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
   PRIVATE yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json ${Simbody_LIBRARIES}
-          opencv_core opencv_imgproc PkgConfig::PLplot PkgConfig::HDF5 SDL2::SDL2 Threads::Threads)
+          opencv_core opencv_imgproc Threads::Threads)
 
-# Loaded by the runtime when first used (src/module.hpp), so that a process that does not
-# render does not load OSMesa and LLVM, and one that writes no image nor video no codecs.
+# Loaded by the runtime when first used (src/module.hpp), so that a process pays for a heavy
+# library only when it needs it: OSMesa and LLVM to render, OpenCV's codecs to write an image
+# or a video, PLplot to draw a figure, HDF5 to record or replay demonstrations, SDL2 for the
+# teaching window.
 add_library(hebbsim_gl MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/render/gl_renderer.cpp)
 add_library(hebbsim_codecs MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/render/codecs.cpp)
-foreach(module hebbsim_gl hebbsim_codecs)
+add_library(hebbsim_plot MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/report/plot.cpp)
+add_library(hebbsim_demos MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/record/demos.cpp)
+add_library(hebbsim_teach MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/teach/live_window.cpp)
+foreach(module hebbsim_gl hebbsim_codecs hebbsim_plot hebbsim_demos hebbsim_teach)
   target_include_directories(${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(${module} PRIVATE -Wall -Wextra)
-  add_dependencies(hebbsim_runtime ${module})
 endforeach()
+add_dependencies(hebbsim_runtime hebbsim_gl hebbsim_codecs hebbsim_plot)
 target_link_libraries(hebbsim_gl PRIVATE hebbsim_sdk PkgConfig::OSMesa)
 target_link_libraries(hebbsim_codecs PRIVATE hebbsim_sdk ${OpenCV_LIBS})
+target_link_libraries(hebbsim_plot PRIVATE PkgConfig::PLplot)
+# These two use the runtime (observers, frames, the HUD); the runtime loads them, never links.
+target_link_libraries(hebbsim_demos PRIVATE hebbsim_runtime nlohmann_json::nlohmann_json
+                                            PkgConfig::HDF5)
+target_link_libraries(hebbsim_teach PRIVATE hebbsim_runtime fmt::fmt SDL2::SDL2)
 
 # The command line tool.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
@@ -68,6 +79,7 @@ set_target_properties(hebbsim_cli PROPERTIES OUTPUT_NAME hebbsim)
 target_compile_options(hebbsim_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(hebbsim_cli PRIVATE HEBBSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hebbsim_cli PRIVATE hebbsim_runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+add_dependencies(hebbsim_cli hebbsim_demos hebbsim_teach)  # they link the runtime: not its dependencies
 if(HEBBSIM_WITH_MPI)
   target_compile_definitions(hebbsim_cli PRIVATE HEBBSIM_WITH_MPI)
   target_link_libraries(hebbsim_cli PRIVATE MPI::MPI_CXX)

@@ -58,13 +58,13 @@ Figures bench_teach() {
   LiveWindow::Options live;
   live.speed = 0;
   live.hold_s = 0;
-  LiveWindow window(live);
+  const std::unique_ptr<LiveWindow> window = open_live_window(live);
   RunOptions options;
   options.out_dir = dir;
   options.progress = false;
-  options.observers = {&window};
+  options.observers = {window.get()};
   run_experiment(spec, options);
-  const std::vector<double>& ms = window.tick_ms();
+  const std::vector<double>& ms = window->tick_ms();
   return {{"teach_tick_ms_p50", percentile(ms, 0.5)},
           {"teach_tick_ms_p99", percentile(ms, 0.99)},
           {"teach_tick_ms_max", percentile(ms, 1.0)},

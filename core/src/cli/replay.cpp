@@ -33,9 +33,9 @@ Action add_replay(CLI::App& app) {
       throw ConfigError({"<command line: --out>", 0, 0},
                         "the dataset " + args->demos + " is inside the output directory " +
                             options.out_dir + ", which the run replaces: give --out another one");
-    DemoFile demos(args->demos);
+    const std::unique_ptr<DemoFile> demos = open_demos(args->demos);
     options.progress = !args->quiet;
-    options.replay = &demos;
+    options.replay = demos.get();
     run_and_print(*spec, options);
     return 0;
   };

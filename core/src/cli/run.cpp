@@ -54,7 +54,7 @@ Action add_run(CLI::App& app) {
     }
     std::unique_ptr<DemoRecorder> demos;
     if (!args->record.empty()) {
-      demos = std::make_unique<DemoRecorder>(args->record, *spec);
+      demos = record_demos(args->record, *spec);
       options.observers.push_back(demos.get());
     }
     run_and_print(*spec, options);

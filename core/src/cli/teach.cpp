@@ -53,12 +53,14 @@ Action add_teach(CLI::App& app) {
     live.speed = args->speed;
     live.control_hz = spec->control_hz;
     live.screenshot = args->screenshot;
-    LiveWindow window(live);  // before the plugins: the keyboard device reads its keys
-    DemoRecorder demos(args->record.empty() ? options.out_dir + "/demos.h5" : args->record, *spec);
-    options.observers = {&window, &demos};
-    options.stop = &window.quit();
+    // Before the plugins: the keyboard device reads the window's keys.
+    const std::unique_ptr<LiveWindow> window = open_live_window(live);
+    const std::unique_ptr<DemoRecorder> demos =
+        record_demos(args->record.empty() ? options.out_dir + "/demos.h5" : args->record, *spec);
+    options.observers = {window.get(), demos.get()};
+    options.stop = &window->quit();
     run_and_print(*spec, options);
-    window.save_screenshot();
+    window->save_screenshot();
     if (args->report) write_report(options.out_dir);
     return 0;
   };

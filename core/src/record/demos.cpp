@@ -1,8 +1,10 @@
+// libhebbsim_demos: see record/demos.hpp.
 #include "record/demos.hpp"
 
 #include <hdf5.h>
 
 #include <algorithm>
+#include <map>
 #include <hebbsim/signals.hpp>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -109,10 +111,38 @@ std::vector<double> read_doubles(hid_t group, const std::string& name, hsize_t& 
   return v;
 }
 
-}  // namespace
+class Hdf5Recorder : public DemoRecorder {
+ public:
+  Hdf5Recorder(const std::string& path, const ExperimentSpec& spec);
+  ~Hdf5Recorder() override;
+  void on_network_inputs(const TickView& view) override;
+  void on_attempt_end(const AttemptResult& result, SimWorld* world) override;
+  int demos() const override { return demos_; }
+
+ private:
+  struct File;
+  std::unique_ptr<File> file_;
+  std::string teacher_signal_;
+  std::vector<double> times_;
+  std::vector<std::string> names_;  // the signals, fixed at the first sample
+  std::map<std::string, std::vector<Channel>> channels_;
+  std::map<std::string, std::vector<double>> rows_;  // signal -> samples x channels, flat
+  int demos_ = 0;
+};
+
+class Hdf5DemoFile : public DemoFile {
+ public:
+  explicit Hdf5DemoFile(const std::string& path);
+  const std::vector<ReplayDemo>* demos(const std::string& phase) const override;
+  int total() const override { return total_; }
+
+ private:
+  std::map<std::string, std::vector<ReplayDemo>> by_phase_;
+  int total_ = 0;
+};
 
 // Created at the first demonstration: a run refused at setup writes nothing.
-struct DemoRecorder::File {
+struct Hdf5Recorder::File {
   hid_t file = -1, data = -1;
   std::string path, env_args;
 
@@ -127,7 +157,7 @@ struct DemoRecorder::File {
   }
 };
 
-DemoRecorder::DemoRecorder(const std::string& path, const ExperimentSpec& spec)
+Hdf5Recorder::Hdf5Recorder(const std::string& path, const ExperimentSpec& spec)
     : file_(std::make_unique<File>()), teacher_signal_(signals::kTeacherCommand) {
   file_->path = path;
   file_->env_args =
@@ -136,12 +166,12 @@ DemoRecorder::DemoRecorder(const std::string& path, const ExperimentSpec& spec)
           .dump();
 }
 
-DemoRecorder::~DemoRecorder() {
+Hdf5Recorder::~Hdf5Recorder() {
   if (file_->data >= 0) H5Gclose(file_->data);
   if (file_->file >= 0) H5Fclose(file_->file);
 }
 
-void DemoRecorder::on_network_inputs(const TickView& view) {
+void Hdf5Recorder::on_network_inputs(const TickView& view) {
   if (times_.empty()) {  // the attempt's first sample fixes the signals and their layouts
     names_ = view.bus.names();
     channels_.clear();
@@ -159,7 +189,7 @@ void DemoRecorder::on_network_inputs(const TickView& view) {
   }
 }
 
-void DemoRecorder::on_attempt_end(const AttemptResult& result, SimWorld*) {
+void Hdf5Recorder::on_attempt_end(const AttemptResult& result, SimWorld*) {
   file_->open();
   const AttemptInfo& a = result.attempt;
   const std::string name = "demo_" + std::to_string(demos_);
@@ -214,7 +244,7 @@ void DemoRecorder::on_attempt_end(const AttemptResult& result, SimWorld*) {
   times_.clear();
 }
 
-DemoFile::DemoFile(const std::string& path) {
+Hdf5DemoFile::Hdf5DemoFile(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw std::runtime_error(path + " is not an HDF5 file (a dataset of `hebbsim run --record`)");
@@ -259,9 +289,20 @@ DemoFile::DemoFile(const std::string& path) {
   }
 }
 
-const std::vector<ReplayDemo>* DemoFile::demos(const std::string& phase) const {
+const std::vector<ReplayDemo>* Hdf5DemoFile::demos(const std::string& phase) const {
   auto it = by_phase_.find(phase);
   return it == by_phase_.end() ? nullptr : &it->second;
 }
 
+}  // namespace
 }  // namespace hebbsim
+
+extern "C" __attribute__((visibility("default"))) hebbsim::DemoRecorder* hebbsim_record_demos(
+    const std::string& path, const hebbsim::ExperimentSpec& spec) {
+  return new hebbsim::Hdf5Recorder(path, spec);
+}
+
+extern "C" __attribute__((visibility("default"))) hebbsim::DemoFile* hebbsim_open_demos(
+    const std::string& path) {
+  return new hebbsim::Hdf5DemoFile(path);
+}

@@ -18,7 +18,6 @@
 // experiment's networks from it (DemoFile) and runs its test phases.
 #pragma once
 
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,36 +26,23 @@
 
 namespace hebbsim {
 
+// Both are in libhebbsim_demos (HDF5 and what it pulls in), loaded on first use
+// (module.hpp): a process that records or replays nothing does not load HDF5.
 class DemoRecorder : public RunObserver {
  public:
-  // Creates `path` (replacing it); `config` is the resolved experiment, kept in env_args.
-  DemoRecorder(const std::string& path, const ExperimentSpec& spec);
-  ~DemoRecorder() override;
-  void on_network_inputs(const TickView& view) override;
-  void on_attempt_end(const AttemptResult& result, SimWorld* world) override;
-  int demos() const { return demos_; }
-
- private:
-  struct File;
-  std::unique_ptr<File> file_;
-  std::string teacher_signal_;
-  std::vector<double> times_;
-  std::vector<std::string> names_;  // the signals, fixed at the first sample
-  std::map<std::string, std::vector<Channel>> channels_;
-  std::map<std::string, std::vector<double>> rows_;  // signal -> samples x channels, flat
-  int demos_ = 0;
+  virtual int demos() const = 0;  // demonstrations written so far
 };
 
 // A dataset read back, for replay: its demonstrations by phase, in recorded order.
 class DemoFile : public ReplaySource {
  public:
-  explicit DemoFile(const std::string& path);  // throws std::runtime_error naming the file
-  const std::vector<ReplayDemo>* demos(const std::string& phase) const override;
-  int total() const { return total_; }
-
- private:
-  std::map<std::string, std::vector<ReplayDemo>> by_phase_;
-  int total_ = 0;
+  virtual int total() const = 0;
 };
+
+// Creates `path` (replacing it) at the first demonstration; `spec` is the resolved
+// experiment, kept in env_args.
+std::unique_ptr<DemoRecorder> record_demos(const std::string& path, const ExperimentSpec& spec);
+// Throws std::runtime_error naming the file when it is not a hebbsim.demos/1 dataset.
+std::unique_ptr<DemoFile> open_demos(const std::string& path);
 
 }  // namespace hebbsim

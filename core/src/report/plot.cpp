@@ -1,3 +1,4 @@
+// libhebbsim_plot: see report/plot.hpp.
 #include "report/plot.hpp"
 
 #include <plplot/plstream.h>
@@ -236,9 +237,11 @@ void render(const Figure& f, const std::string& device, const std::string& file)
 
 }  // namespace
 
-void save_figure(const Figure& figure, const std::string& path) {
+}  // namespace hebbsim::plot
+
+extern "C" __attribute__((visibility("default"))) void hebbsim_save_figure(
+    const hebbsim::plot::Figure& figure, const std::string& path) {
+  using namespace hebbsim::plot;
   render(figure, "pngcairo", path + ".png");
   render(figure, "svg", path + ".svg");
 }
-
-}  // namespace hebbsim::plot

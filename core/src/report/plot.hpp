@@ -70,7 +70,9 @@ struct Figure {
   std::vector<Panel> panels;  // row by row
 };
 
-// Writes PATH.png and PATH.svg. Throws when PLplot cannot write them.
+// Writes PATH.png and PATH.svg. Throws when PLplot cannot write them. PLplot (and the
+// fonts, shapes and triangulation libraries it pulls in) is in libhebbsim_plot, loaded on
+// the first figure (module.hpp).
 void save_figure(const Figure& figure, const std::string& path);
 
 }  // namespace hebbsim::plot

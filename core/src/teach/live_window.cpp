@@ -1,3 +1,4 @@
+// libhebbsim_teach: see teach/live_window.hpp.
 #include "teach/live_window.hpp"
 
 #include <SDL.h>
@@ -8,17 +9,45 @@
 #include <thread>
 
 #include "bench/bench.hpp"
+#include "render/video.hpp"
 
 namespace hebbsim {
+namespace {
+
+class SdlWindow : public LiveWindow {
+ public:
+  explicit SdlWindow(Options options);
+  ~SdlWindow() override;
+
+  void on_control_tick(const TickView& view) override;
+  void on_attempt_end(const AttemptResult& result, SimWorld* world) override;
+  const std::atomic<bool>& quit() const override { return quit_; }
+  const std::vector<double>& tick_ms() const override { return tick_ms_; }
+  void save_screenshot() override;
+
+ private:
+  void show(const Image& frame);
+  void pump_events();
+  void pace();  // sleep until the simulation is due, at real time x speed
+
+  struct Sdl;
+  std::unique_ptr<Sdl> sdl_;
+  Options options_;
+  std::atomic<bool> quit_{false};
+  Image eye_, frame_;
+  std::vector<double> tick_ms_;
+  double wall_start_ = 0, simulated_ = 0, tick_start_ = 0, last_ms_ = 0;
+  bool started_ = false;
+};
 
 // Frames are blitted to the window's surface in software: an SDL renderer would use GL,
 // and the GL of the window and the OSMesa renderer of the eye do not share one process.
-struct LiveWindow::Sdl {
+struct SdlWindow::Sdl {
   SDL_Window* window = nullptr;
   int width = 0, height = 0;
 };
 
-LiveWindow::LiveWindow(Options options)
+SdlWindow::SdlWindow(Options options)
     : sdl_(std::make_unique<Sdl>()), options_(std::move(options)) {
   SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");  // no GL: see Sdl
   SDL_SetHint(SDL_HINT_RENDER_DRIVER, "software");
@@ -31,12 +60,12 @@ LiveWindow::LiveWindow(Options options)
   wall_start_ = tick_start_ = seconds_now();
 }
 
-LiveWindow::~LiveWindow() {
+SdlWindow::~SdlWindow() {
   if (sdl_->window) SDL_DestroyWindow(sdl_->window);
   SDL_QuitSubSystem(SDL_INIT_VIDEO);
 }
 
-void LiveWindow::pump_events() {
+void SdlWindow::pump_events() {
   SDL_Event e;
   while (SDL_PollEvent(&e)) {
     if (e.type == SDL_QUIT || (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_ESCAPE))
@@ -45,7 +74,7 @@ void LiveWindow::pump_events() {
   }
 }
 
-void LiveWindow::show(const Image& frame) {
+void SdlWindow::show(const Image& frame) {
   if (sdl_->width != frame.width || sdl_->height != frame.height) {
     SDL_SetWindowSize(sdl_->window, frame.width, frame.height);
     sdl_->width = frame.width, sdl_->height = frame.height;
@@ -61,7 +90,7 @@ void LiveWindow::show(const Image& frame) {
   SDL_FreeSurface(image);
 }
 
-void LiveWindow::pace() {
+void SdlWindow::pace() {
   simulated_ += 1.0 / options_.control_hz;
   if (options_.speed <= 0) return;
   const double due = wall_start_ + simulated_ / options_.speed, now = seconds_now();
@@ -74,7 +103,7 @@ void LiveWindow::pace() {
 
 // A tick's time is from the end of the last one's pacing to this one's frame on screen:
 // simulation, plugins and drawing. The HUD shows the last tick's.
-void LiveWindow::on_control_tick(const TickView& view) {
+void SdlWindow::on_control_tick(const TickView& view) {
   pump_events();
   if (view.world) {
     Overlay overlay = view.overlay;
@@ -97,7 +126,7 @@ void LiveWindow::on_control_tick(const TickView& view) {
   tick_start_ = seconds_now();
 }
 
-void LiveWindow::on_attempt_end(const AttemptResult& result, SimWorld* world) {
+void SdlWindow::on_attempt_end(const AttemptResult& result, SimWorld* world) {
   if (world) {
     eye_ = world->render(options_.eye);
     compose_frame(world->render(options_.third_person), eye_, options_.eye, result.overlay,
@@ -113,8 +142,14 @@ void LiveWindow::on_attempt_end(const AttemptResult& result, SimWorld* world) {
   tick_start_ = seconds_now();
 }
 
-void LiveWindow::save_screenshot() {
+void SdlWindow::save_screenshot() {
   if (!options_.screenshot.empty() && !frame_.rgb.empty()) write_image(options_.screenshot, frame_);
 }
 
+}  // namespace
 }  // namespace hebbsim
+
+extern "C" __attribute__((visibility("default"))) hebbsim::LiveWindow* hebbsim_open_live_window(
+    const hebbsim::LiveWindow::Options& options) {
+  return new hebbsim::SdlWindow(options);
+}

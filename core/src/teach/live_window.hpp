@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "render/video.hpp"
 #include "runner.hpp"
 
 namespace hebbsim {
@@ -25,31 +24,16 @@ class LiveWindow : public RunObserver {
     std::string eye = "left_eye", third_person = "overview";
     std::string screenshot;  // written when the run ends (and on F12)
   };
-  // Opens the window; throws std::runtime_error when SDL finds no display.
-  explicit LiveWindow(Options options);
-  ~LiveWindow() override;
 
-  void on_control_tick(const TickView& view) override;
-  void on_attempt_end(const AttemptResult& result, SimWorld* world) override;
-
-  const std::atomic<bool>& quit() const { return quit_; }
+  // Closing the window or Esc sets it.
+  virtual const std::atomic<bool>& quit() const = 0;
   // The compute time of every control tick so far (ms): simulation, plugins, drawing.
-  const std::vector<double>& tick_ms() const { return tick_ms_; }
-  void save_screenshot();  // the last frame, to options.screenshot
-
- private:
-  void show(const Image& frame);
-  void pump_events();
-  void pace();  // sleep until the simulation is due, at real time x speed
-
-  struct Sdl;
-  std::unique_ptr<Sdl> sdl_;
-  Options options_;
-  std::atomic<bool> quit_{false};
-  Image eye_, frame_;
-  std::vector<double> tick_ms_;
-  double wall_start_ = 0, simulated_ = 0, tick_start_ = 0, last_ms_ = 0;
-  bool started_ = false;
+  virtual const std::vector<double>& tick_ms() const = 0;
+  virtual void save_screenshot() = 0;  // the last frame, to options.screenshot
 };
+
+// Opens the window, from libhebbsim_teach (SDL2 and what it pulls in: X11, Wayland, audio),
+// loaded on first use (module.hpp). Throws std::runtime_error when SDL finds no display.
+std::unique_ptr<LiveWindow> open_live_window(const LiveWindow::Options& options);
 
 }  // namespace hebbsim
