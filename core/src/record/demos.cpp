@@ -4,8 +4,8 @@
 #include <hdf5.h>
 
 #include <algorithm>
-#include <map>
 #include <hebbsim/signals.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 

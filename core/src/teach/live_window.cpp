@@ -108,10 +108,9 @@ void SdlWindow::on_control_tick(const TickView& view) {
   if (view.world) {
     Overlay overlay = view.overlay;
     const double budget_ms = 1000 / options_.control_hz;
-    overlay.gauges.push_back({fmt::format("tick {:.0f} ms", last_ms_),
-                              std::min(1.0, last_ms_ / budget_ms),
-                              last_ms_ <= budget_ms ? Rgba{0.5f, 0.5f, 0.55f, 1}
-                                                    : Rgba{0.9f, 0.25f, 0.25f, 1}});
+    overlay.gauges.push_back(
+        {fmt::format("tick {:.0f} ms", last_ms_), std::min(1.0, last_ms_ / budget_ms),
+         last_ms_ <= budget_ms ? Rgba{0.5f, 0.5f, 0.55f, 1} : Rgba{0.9f, 0.25f, 0.25f, 1}});
     overlay.badges.push_back({options_.speed > 0 ? fmt::format("{:g}x", options_.speed) : "max",
                               {0.75f, 0.75f, 0.75f, 1}});
     eye_ = view.world->render(options_.eye);  // copied: the overview reuses the buffer
