@@ -238,13 +238,16 @@ TEST(WorldJoints, CommandedVelocityIsTrackedOverTable) {
 
 TEST(WorldContact, ObjectsRestWithoutDriftingOrSinkingOverTable) {
   for (const Row& row : read_csv("world_rest.csv")) {
-    const double top = -0.05, size = std::stod(row.at("size"));
-    const bool sphere = row.at("shape") == "sphere";
-    const double half = sphere ? size : 0.5 * size;
+    const double top = -0.05, size = std::stod(row.at("size")),
+                 height = std::stod(row.at("height"));
+    const bool sphere = row.at("shape") == "sphere", cylinder = row.at("shape") == "cylinder";
+    const double half = sphere ? size : cylinder ? 0.5 * height : 0.5 * size;
     const Eigen::Vector3d start(std::stod(row.at("x")), std::stod(row.at("y")), top + half);
     ObjectSpec spec = cube_at(start);
-    spec.shape = sphere ? hebbsim::Shape::Sphere : hebbsim::Shape::Box;
-    spec.size = Eigen::Vector3d::Constant(size);
+    spec.shape = sphere     ? hebbsim::Shape::Sphere
+                 : cylinder ? hebbsim::Shape::Cylinder
+                            : hebbsim::Shape::Box;
+    spec.size = cylinder ? Eigen::Vector3d(size, size, height) : Eigen::Vector3d::Constant(size);
     spec.mass = std::stod(row.at("mass"));
     auto w = make([&](IcubWorld& world) { world.add_object(spec); });
     ASSERT_DOUBLE_EQ(w->table_top(), top);
@@ -271,6 +274,12 @@ TEST(WorldContact, HandPushesTheCubeWhereItMovesOverTable) {
         Eigen::Vector3d(std::stod(row.at("dx")), std::stod(row.at("dy")), 0).normalized();
     ObjectSpec cube = cube_at(Eigen::Vector3d(-0.45, 0.2, -0.03));
     cube.mass = std::stod(row.at("mass"));
+    const bool cup = row.at("shape") == "cup";
+    if (cup) {
+      cube.shape = hebbsim::Shape::Cylinder;
+      cube.size = {0.0375, 0.0375, 0.08};
+    }
+    const double half_width = cup ? 0.0375 : 0.02, centre_z = cup ? 0.04 : 0.02;
     auto w = make([&](IcubWorld& world) { world.add_object(cube); });
     // Lower the palm to cube height, then put the cube ahead of it.
     const double cube_z = w->table_top() + 0.02;
@@ -283,8 +292,9 @@ TEST(WorldContact, HandPushesTheCubeWhereItMovesOverTable) {
           (!lead || s.center.dot(dir) + s.radius > lead->center.dot(dir) + lead->radius))
         lead = &s;
     ASSERT_NE(lead, nullptr);
-    Eigen::Vector3d start = lead->center + (lead->radius + std::stod(row.at("gap")) + 0.02) * dir;
-    start.z() = cube_z;
+    Eigen::Vector3d start =
+        lead->center + (lead->radius + std::stod(row.at("gap")) + half_width) * dir;
+    start.z() = w->table_top() + centre_z;
     w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(start)));
     bool touched = false;
     move_hand(*w, 0.04 * dir, std::stod(row.at("seconds")), [&] {
@@ -296,7 +306,9 @@ TEST(WorldContact, HandPushesTheCubeWhereItMovesOverTable) {
     EXPECT_GT(moved.dot(dir), 0.02) << "dir " << dir.transpose() << " moved " << moved.transpose();
     EXPECT_GT(moved.dot(dir), 2 * std::abs(moved.dot(Eigen::Vector3d(-dir.y(), dir.x(), 0))))
         << "dir " << dir.transpose() << " moved " << moved.transpose();
-    EXPECT_GT(w->object_pose(0).translation().z(), cube_z - 0.001);
+    EXPECT_GT(w->object_pose(0).translation().z(), start.z() - 0.001);
+    if (cup)  // pushed below its middle it slides upright: its axis within 5 deg of vertical
+      EXPECT_GT(w->object_pose(0).linear().col(2).z(), std::cos(5 * M_PI / 180));
   }
 }
 

@@ -31,8 +31,8 @@ struct Visual {
 // An object a task adds before the world is built.
 struct ObjectSpec {
   std::string name;
-  Shape shape = Shape::Box;  // Box or Sphere
-  Eigen::Vector3d size{0.04, 0.04, 0.04};
+  Shape shape = Shape::Box;                // Box, Sphere or Cylinder (upright along its local z)
+  Eigen::Vector3d size{0.04, 0.04, 0.04};  // as Visual::size
   Rgba rgba{1, 0, 0, 1};
   double mass = 0.1;     // kg; ignored when fixed
   bool fixed = false;    // static: does not move, still collides

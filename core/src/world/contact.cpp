@@ -14,6 +14,51 @@ Vec3 corner(const Vec3& half, int i) {
   return {(i & 1) ? half[0] : -half[0], (i & 2) ? half[1] : -half[1], (i & 4) ? half[2] : -half[2]};
 }
 
+// A cylinder touches planes and boxes at points on its two rims, kRim per rim (30 degrees
+// apart: the rim polygon lies within 3.4 % of the radius of the circle).
+constexpr int kRim = 12;
+
+Vec3 rim_point(const Vec3& half, int i) {
+  const double a = 2 * M_PI * (i % kRim) / kRim;
+  return {half[0] * std::cos(a), half[0] * std::sin(a), i < kRim ? -half[2] : half[2]};
+}
+
+// The points of a box or cylinder that are tested against planes and other bodies.
+int hull_points(const Body& b) { return b.shape == Shape::Cylinder ? 2 * kRim : 8; }
+Vec3 hull_point(const Body& b, int i) {
+  return b.shape == Shape::Cylinder ? rim_point(b.half, i) : corner(b.half, i);
+}
+
+// Whether point `l` (body frame) is inside a box or cylinder: the depth to its nearest face
+// and that face's outward normal (body frame).
+bool inside(const Body& b, const Vec3& l, double& depth, Vec3& outward) {
+  const Vec3& h = b.half;
+  if (b.shape == Shape::Cylinder) {
+    const double rho = std::hypot(l[0], l[1]);
+    const double side = h[0] - rho, cap = h[2] - std::abs(l[2]);
+    if (side <= 0 || cap <= 0) return false;
+    if (side < cap && rho > 1e-12) {
+      depth = side;
+      outward = Vec3(l[0] / rho, l[1] / rho, 0);
+    } else {
+      depth = cap;
+      outward = Vec3(0, 0, l[2] >= 0 ? 1 : -1);
+    }
+    return true;
+  }
+  int axis = -1;
+  double least = SimTK::Infinity;
+  for (int j = 0; j < 3; ++j) {
+    const double room = h[j] - std::abs(l[j]);
+    if (room <= 0) return false;
+    if (room < least) least = room, axis = j;
+  }
+  outward = Vec3(0);
+  outward[axis] = l[axis] >= 0 ? 1 : -1;
+  depth = least;
+  return true;
+}
+
 }  // namespace
 
 ContactModel::ContactModel(const SimTK::SimbodyMatterSubsystem& matter, ContactParams params,
@@ -111,8 +156,8 @@ void ContactModel::planes(const SimTK::State& state, int index,
       touch(p, p[2] - b.half[0], kind);
     return;
   }
-  for (int i = 0; i < 8; ++i) {
-    const Vec3 p = k.X * corner(b.half, i);
+  for (int i = 0; i < hull_points(b); ++i) {
+    const Vec3 p = k.X * hull_point(b, i);
     for (auto kind : {ContactPoint::Other::Table, ContactPoint::Other::Floor}) touch(p, p[2], kind);
   }
 }
@@ -132,6 +177,27 @@ void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& 
     if (c.depth <= 0 || dist < 1e-12) return;
     c.normal = d / dist;
     c.point = kin.X.p() - b.half[0] * c.normal;
+  } else if (b.shape == Shape::Cylinder) {
+    const Vec3 l = ~kin.X * center;  // sphere centre in the cylinder frame
+    const double rho = std::hypot(l[0], l[1]);
+    const double scale = rho > b.half[0] ? b.half[0] / rho : 1.0;
+    const Vec3 q(l[0] * scale, l[1] * scale, std::clamp(l[2], -b.half[2], b.half[2]));
+    const Vec3 gap = l - q;
+    const double dist = gap.norm();
+    Vec3 outward, surface = q;  // cylinder frame
+    if (dist > 1e-12) {
+      c.depth = radius - dist;
+      if (c.depth <= 0) return;
+      outward = gap / dist;
+    } else {  // the centre is inside: leave through the nearest face
+      double least = 0;
+      inside(b, l, least, outward);
+      surface = outward[2] != 0 ? Vec3(l[0], l[1], outward[2] * b.half[2])
+                                : Vec3(outward[0] * b.half[0], outward[1] * b.half[0], l[2]);
+      c.depth = radius + least;
+    }
+    c.normal = -(kin.X.R() * outward);
+    c.point = kin.X * surface;
   } else {
     const Vec3 l = ~kin.X * center;  // sphere centre in the box frame
     Vec3 q;
@@ -162,33 +228,21 @@ void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& 
   out.push_back(c);
 }
 
-void ContactModel::box_against_box(int a, const Kin& ka, int b, const Kin& kb,
-                                   std::vector<ContactPoint>& out) const {
+void ContactModel::hull_against_hull(int a, const Kin& ka, int b, const Kin& kb,
+                                     std::vector<ContactPoint>& out) const {
   const double mu = std::sqrt(bodies_[a].friction * bodies_[b].friction);
-  for (int i = 0; i < 8; ++i) {
-    const Vec3 p = ka.X * corner(bodies_[a].half, i);
-    const Vec3 l = ~kb.X * p;
-    const Vec3& h = bodies_[b].half;
-    int axis = -1;
-    double least = SimTK::Infinity;
-    for (int j = 0; j < 3; ++j) {
-      const double room = h[j] - std::abs(l[j]);
-      if (room <= 0) {
-        axis = -1;
-        break;
-      }
-      if (room < least) least = room, axis = j;
-    }
-    if (axis < 0) continue;
-    Vec3 outward(0);
-    outward[axis] = l[axis] >= 0 ? 1 : -1;
+  for (int i = 0; i < hull_points(bodies_[a]); ++i) {
+    const Vec3 p = ka.X * hull_point(bodies_[a], i);
+    double depth = 0;
+    Vec3 outward;
+    if (!inside(bodies_[b], ~kb.X * p, depth, outward)) continue;
     ContactPoint c;
     c.object = a;
     c.other_kind = ContactPoint::Other::Object;
     c.other = b;
     c.point = p;
     c.normal = kb.X.R() * outward;
-    c.depth = least;
+    c.depth = depth;
     finish(c, velocity_at(ka, p) - velocity_at(kb, p), mu);
     out.push_back(c);
   }
@@ -226,8 +280,8 @@ void ContactModel::evaluate(const SimTK::State& state, std::vector<ContactPoint>
         sphere_against(kin[j].X.p(), bodies_[j].half[0], kin[j], i, kin[i],
                        ContactPoint::Other::Object, j, mu, out);
       } else {
-        box_against_box(i, kin[i], j, kin[j], out);
-        box_against_box(j, kin[j], i, kin[i], out);
+        hull_against_hull(i, kin[i], j, kin[j], out);
+        hull_against_hull(j, kin[j], i, kin[i], out);
       }
     }
   }

@@ -4,8 +4,9 @@
 // Why not Simbody's CompliantContactSubsystem: it has no sphere-box tracker, and a cube as
 // a triangle mesh goes through the elastic-foundation model, whose stiffness depends on the
 // tessellation and which costs far more per step. The shapes here are few and simple
-// (spheres, boxes, two planes), so exact closest-point tests are cheap: box corners against
-// the planes, sphere against box / sphere / plane, box corners inside another box.
+// (spheres, boxes, upright cylinders, two planes), so exact closest-point tests are cheap:
+// box corners and cylinder rim points against the planes, sphere against box / cylinder /
+// sphere / plane, corners and rim points inside another box or cylinder.
 //
 // Model per contact point: normal force f = max(0, k*depth + c*depth_rate), friction
 // -mu*f*v_t/max(|v_t|, v_eps) (Coulomb, viscous below v_eps), mu = sqrt(mu_a*mu_b).
@@ -40,7 +41,8 @@ struct RobotSphere {
 // An object as the contact model sees it.
 struct Body {
   Shape shape = Shape::Box;
-  SimTK::Vec3 half{0.02, 0.02, 0.02};  // box half extents; sphere: x = radius
+  SimTK::Vec3 half{0.02, 0.02, 0.02};  // box half extents; sphere: x = radius; cylinder:
+                                       // x = y = radius, z = half height (along local z)
   double friction = 0.5;
   bool dynamic = false;  // a free Simbody body; otherwise fixed at `pose`
   double mass = 0;       // kg, dynamic bodies
@@ -119,8 +121,9 @@ class ContactModel {
   void sphere_against(const SimTK::Vec3& center, double radius, const Kin& sphere_kin, int index,
                       const Kin& kin, ContactPoint::Other kind, int other, double mu,
                       std::vector<ContactPoint>& out) const;
-  void box_against_box(int a, const Kin& ka, int b, const Kin& kb,
-                       std::vector<ContactPoint>& out) const;
+  // Corners (rim points) of box (cylinder) a inside box or cylinder b.
+  void hull_against_hull(int a, const Kin& ka, int b, const Kin& kb,
+                         std::vector<ContactPoint>& out) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   ContactParams params_;

@@ -82,6 +82,10 @@ SimTK::MassProperties object_mass(const ObjectSpec& spec) {
     return SimTK::MassProperties(m, Vec3(0), SimTK::Inertia(0.4 * m * r * r));
   }
   const Eigen::Vector3d& s = spec.size;
+  if (spec.shape == Shape::Cylinder) {  // solid, radius s.x, height s.z
+    const double r2 = s.x() * s.x(), side = m / 12 * (3 * r2 + s.z() * s.z());
+    return SimTK::MassProperties(m, Vec3(0), SimTK::Inertia(side, side, m / 2 * r2));
+  }
   return SimTK::MassProperties(m, Vec3(0),
                                SimTK::Inertia(m / 12 * (s.y() * s.y() + s.z() * s.z()),
                                               m / 12 * (s.x() * s.x() + s.z() * s.z()),
@@ -159,10 +163,12 @@ const SimTK::State& IcubWorld::state() const {
 
 int IcubWorld::add_object(const ObjectSpec& spec) {
   if (built_) throw std::logic_error("add_object('" + spec.name + "') after the world was built");
-  if (spec.shape != Shape::Box && spec.shape != Shape::Sphere)
-    throw std::invalid_argument("object '" + spec.name + "': only boxes and spheres are supported");
-  const bool bad_size =
-      spec.shape == Shape::Box ? !(spec.size.minCoeff() > 0) : !(spec.size.x() > 0);
+  if (spec.shape == Shape::Capsule)
+    throw std::invalid_argument("object '" + spec.name +
+                                "': only boxes, spheres and cylinders are supported");
+  const bool bad_size = spec.shape == Shape::Box        ? !(spec.size.minCoeff() > 0)
+                        : spec.shape == Shape::Cylinder ? !(spec.size.x() > 0 && spec.size.z() > 0)
+                                                        : !(spec.size.x() > 0);
   if (bad_size) throw std::invalid_argument("object '" + spec.name + "': size must be positive");
   if (!spec.fixed && spec.collides && !(spec.mass > 0))
     throw std::invalid_argument("object '" + spec.name + "': a free object needs a positive mass");
@@ -260,8 +266,10 @@ void IcubWorld::build() {
     if (!o.spec.collides) continue;
     Body b;
     b.shape = o.spec.shape;
-    b.half = o.spec.shape == Shape::Sphere ? Vec3(o.spec.size.x())
-                                           : to_simtk(Eigen::Vector3d(0.5 * o.spec.size));
+    const Eigen::Vector3d& size = o.spec.size;
+    b.half = o.spec.shape == Shape::Sphere     ? Vec3(size.x())
+             : o.spec.shape == Shape::Cylinder ? Vec3(size.x(), size.x(), 0.5 * size.z())
+                                               : to_simtk(Eigen::Vector3d(0.5 * size));
     b.friction = o.spec.friction;
     b.dynamic = !o.spec.fixed;
     b.mass = o.spec.mass;
@@ -637,7 +645,10 @@ std::vector<Visual> IcubWorld::visuals() const {
     Visual v;
     v.shape = spec.shape;
     v.rgba = spec.rgba;
-    v.size = spec.shape == Shape::Sphere ? Eigen::Vector3d::Constant(spec.size.x()) : spec.size;
+    v.size = spec.shape == Shape::Sphere ? Eigen::Vector3d::Constant(spec.size.x())
+             : spec.shape == Shape::Cylinder
+                 ? Eigen::Vector3d(spec.size.x(), spec.size.x(), spec.size.z())
+                 : spec.size;
     v.pose = built_ ? object_pose(i) : spec.pose;
     out.push_back(v);
   }
