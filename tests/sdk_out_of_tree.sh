@@ -33,8 +33,8 @@ cmake -S "$src/plugins" -B "$work/plugins" -G Ninja -DCMAKE_BUILD_TYPE=Release \
 cmake --build "$work/plugins" >/dev/null
 oot=$work/plugins/plugins
 listing=$("$hebbsim" plugins --plugin-path "$oot" --json 2>/dev/null)
-for p in gaze joint_velocity takeover predictive_hebbian hebbian device joint_encoders \
-         pixel_counters object_pushing random_sphere two_button manual scripted; do
+for p in gaze color_gaze joint_velocity takeover predictive_hebbian hebbian device joint_encoders \
+         pixel_counters object_pushing cup_moving random_sphere two_button manual scripted; do
   grep -A3 "\"name\": \"$p\"" <<<"$listing" | grep -q "\"library\": \"$oot/" || fail "$p not loaded from $oot"
 done
 

@@ -3,15 +3,14 @@
 // as iCub's gaze controller does for a fixation point. Each tick: the rotation that would bring the
 // optical axis onto the palm, scaled by a gain, is mapped to joint rates through the
 // joints' axes (least squares, ignoring the roll about the optical axis).
-#include <Eigen/Dense>
-#include <algorithm>
 #include <cmath>
 #include <hebbsim/plugin.hpp>
+
+#include "head_turn.hpp"
 
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kAtLimit = 1e-6;  // rad
 
 class Gaze : public hebbsim::Plugin {
  public:
@@ -43,55 +42,17 @@ class Gaze : public hebbsim::Plugin {
     std::vector<double> offset = params.get_doubles("offset");
     if (offset.size() != 3) params.fail("offset", "needs 3 numbers");
     offset_ = Eigen::Vector3d(offset[0], offset[1], offset[2]);
-    const hebbsim::World& world = ctx.world();
-    bool found = false;
-    for (const hebbsim::CameraSpec& c : world.cameras()) found = found || c.name == camera_;
-    if (!found) params.fail("camera", "no camera '" + camera_ + "' in the scene");
-    for (const std::string& name : params.get_strings("joints")) {
-      try {
-        joints_.push_back(world.joint_index(name));
-      } catch (const std::exception& e) {
-        params.fail("joints", e.what());
-      }
-    }
-    if (joints_.empty()) params.fail("joints", "needs at least one joint");
+    hebbsim::gaze::find_camera(ctx.world(), params, "camera");
+    joints_ = hebbsim::gaze::head_joints(ctx.world(), params, "joints");
   }
 
   void step(hebbsim::Context& ctx) override {
     const hebbsim::World& world = ctx.world();
     const Eigen::Isometry3d eye = world.camera_pose(camera_);
     const Eigen::Vector3d target = world.hand_pose() * offset_;
-    const Eigen::Vector3d axis = eye.linear().col(2);
-    const Eigen::Vector3d to_target = (target - eye.translation()).normalized();
-    const Eigen::Vector3d turn = axis.cross(to_target);
-    const double error = std::atan2(turn.norm(), axis.dot(to_target));
-    Eigen::VectorXd rates = Eigen::VectorXd::Zero(static_cast<long>(joints_.size()));
-    if (error > dead_zone_) {
-      const Eigen::Vector3d omega = gain_ * error * turn.normalized();
-      // Only rotations that move the optical axis matter: project out the roll about it.
-      const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - axis * axis.transpose();
-      // A joint at a limit and asked to go further is left out, and the others take over
-      // (the eyes finish a turn the neck cannot).
-      std::vector<bool> free(joints_.size(), true);
-      for (int pass = 0; pass < static_cast<int>(joints_.size()); ++pass) {
-        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3, static_cast<long>(joints_.size()));
-        for (size_t j = 0; j < joints_.size(); ++j)
-          if (free[j]) A.col(static_cast<long>(j)) = across * world.joint_axis(joints_[j]).second;
-        rates = A.completeOrthogonalDecomposition().solve(across * omega);
-        bool blocked = false;
-        for (size_t j = 0; j < joints_.size(); ++j) {
-          const auto [lower, upper] = world.joint_limits(joints_[j]);
-          const double q = world.joint_angle(joints_[j]), r = rates[static_cast<long>(j)];
-          if (free[j] && ((q >= upper - kAtLimit && r > 0) || (q <= lower + kAtLimit && r < 0))) {
-            free[j] = false;
-            blocked = true;
-          }
-        }
-        if (!blocked) break;
-      }
-      const double fastest = rates.cwiseAbs().maxCoeff();
-      if (fastest > max_speed_) rates *= max_speed_ / fastest;  // keep the direction
-    }
+    const Eigen::VectorXd rates = hebbsim::gaze::head_rates(
+        world, joints_, eye.linear().col(2), (target - eye.translation()).normalized(), gain_,
+        dead_zone_, max_speed_);
     hebbsim::World& joints = ctx.edit_world();
     for (size_t j = 0; j < joints_.size(); ++j)
       joints.command_velocity(joints_[j], rates[static_cast<long>(j)]);
