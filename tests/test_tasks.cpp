@@ -3,6 +3,7 @@
 // balanced targets, hypotheses, determinism and parking when a phase does not run a task.
 #include <gtest/gtest.h>
 
+#include <hebbsim/goal.hpp>
 #include <hebbsim/signals.hpp>
 #include <hebbsim/testing.hpp>
 #include <map>
@@ -202,6 +203,88 @@ TEST(ObjectPushing, TimeLimitAndParkingWhenInactive) {
   t.begin();
   EXPECT_GT(t.world.object_pose(0).translation().x(), 0.3) << "cube behind the robot";
   EXPECT_NEAR(t.world.object_pose(0).translation().z(), -0.58, 1e-12) << "on the floor";
+  EXPECT_LT(t.world.object_pose(1).translation().z(), -5.0) << "marker out of sight";
+}
+
+TEST(CupMoving, JudgesHandPlacedCups) {
+  for (const CsvRow& row : read_table(HEBBSIM_TEST_TABLES "/tasks_cup_judgement.csv")) {
+    SCOPED_TRACE(row.str("name"));
+    TaskUnderTest t("cup_moving", "{choice: cycle}");
+    for (int i = 0; i <= row.integer("task"); ++i) t.begin();
+    const char* tasks[] = {"near_to_near", "near_to_far", "far_to_near", "far_to_far"};
+    ASSERT_EQ(t.annotation("cup_task"), tasks[row.integer("task")]);
+    Eigen::Isometry3d pose(Eigen::Translation3d(row.num("x"), row.num("y"), row.num("z")));
+    pose.rotate(Eigen::AngleAxisd(row.num("tilt") * M_PI / 180, Eigen::Vector3d::UnitX()));
+    t.world.set_object_pose(0, pose);
+    t.set_stopped(row.integer("stopped") != 0);
+    t.step(10);  // 0.5 s: long enough for a stopped, resting cup to count as at rest
+    const std::string outcome = row.str("outcome");
+    if (outcome == "none") {
+      EXPECT_FALSE(t.ctx.ended()) << "line " << row.line() << ": ended with " << t.ctx.reason();
+    } else {
+      EXPECT_TRUE(t.ctx.ended()) << "line " << row.line();
+      EXPECT_EQ(t.ctx.success(), outcome == "success")
+          << "line " << row.line() << ": " << t.ctx.reason();
+      EXPECT_NE(t.ctx.reason().find(row.str("reason")), std::string::npos) << t.ctx.reason();
+      EXPECT_FALSE(t.annotation("end_x").empty());
+    }
+  }
+}
+
+// Four tasks, each once per block of four, each with its own hypothesis channel; the cup
+// starts near its task's start point (d = 10 mm), upright on the table; same seed, same
+// attempts.
+TEST(CupMoving, FourTasksBalancedWithAHypothesisEachAndDeterministic) {
+  TaskUnderTest a("cup_moving", "{}"), b("cup_moving", "{}");
+  const ObjectSpec& cup = a.world.objects.at(0).spec;
+  EXPECT_EQ(cup.shape, Shape::Cylinder);
+  EXPECT_EQ(cup.size, Eigen::Vector3d(0.0375, 0.0375, 0.08));
+  EXPECT_GT(cup.rgba[0], 0.8f);
+  EXPECT_EQ(a.world.objects.size(), 3u) << "the cup and two target markers";
+  const std::vector<Channel>& channels = a.ctx.signals().get(signals::kHypotheses).channels;
+  ASSERT_EQ(channels.size(), 4u);
+  const std::vector<std::string> names = {"near_to_near", "near_to_far", "far_to_near",
+                                          "far_to_far"};
+  const std::map<std::string, Eigen::Vector2d> starts = {{"near", {-0.28, -0.10}},
+                                                         {"far", {-0.38, -0.10}}};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(channels[i].name, names[i]);
+  for (int block = 0; block < 10; ++block) {
+    std::set<std::string> seen;
+    for (int i = 0; i < 4; ++i) {
+      a.begin();
+      b.begin();
+      const std::string task = a.annotation("cup_task");
+      seen.insert(task);
+      EXPECT_EQ(task, b.annotation("cup_task"));
+      const Eigen::Vector3d p = a.world.object_pose(0).translation();
+      EXPECT_EQ(p, b.world.object_pose(0).translation()) << "same seed, same start";
+      EXPECT_NEAR(p.z(), -0.05 + 0.04, 1e-12) << "standing on the table";
+      const Eigen::Vector2d start = starts.at(a.annotation("start"));
+      EXPECT_LE((p.head<2>() - start).cwiseAbs().maxCoeff(), 0.005 + 1e-12);
+      EXPECT_EQ(task, a.annotation("start") + "_to_" + a.annotation("target"));
+      const std::vector<double>& h = a.ctx.signals().get(signals::kHypotheses).values;
+      for (int k = 0; k < 4; ++k) EXPECT_EQ(h[k], names[k] == task ? 1.0 : 0.0) << task;
+      const std::vector<double>& goal = a.ctx.signals().get(signals::kGoal).values;
+      EXPECT_EQ(goal[Goal::kAction], Goal::kPush);
+      EXPECT_EQ(goal[Goal::kObjectSize], 0.075);
+      EXPECT_NEAR(goal[Goal::kTargetY], -0.26, 1e-12);
+    }
+    EXPECT_EQ(seen.size(), 4u) << "block " << block;
+  }
+}
+
+TEST(CupMoving, TimeLimitAndParkingWhenInactive) {
+  TaskUnderTest t("cup_moving", "{time_limit_s: 2}");
+  t.begin();
+  t.step(39);
+  EXPECT_FALSE(t.ctx.ended());
+  t.step(1);
+  EXPECT_TRUE(t.ctx.ended());
+  EXPECT_EQ(t.ctx.reason(), "time limit");
+  t.ctx.attempt_info().tasks = {"other"};
+  t.begin();
+  EXPECT_GT(t.world.object_pose(0).translation().x(), 0.3) << "cup behind the robot";
+  EXPECT_NEAR(t.world.object_pose(0).translation().z(), -0.56, 1e-12) << "on the floor";
   EXPECT_LT(t.world.object_pose(1).translation().z(), -5.0) << "marker out of sight";
 }
 

@@ -1,0 +1,240 @@
+// The paper's cup task (§V): a red cup stands at one of two points on the table and must
+// be moved to one of two targets to the right (in the paper's photographs, which face the
+// robot: the robot's left, -y, where its left arm pushes well) — four tasks, each with its
+// own hypothesis channel, one of them per attempt. Built from the SDK's task pieces like
+// object pushing, and judged as it is: success when the cup's centre first enters this
+// attempt's target area, the cup upright on the table; failure in another target, off the
+// table, at rest after the robot stopped, or at the time limit. Its goal is a push of the
+// cup (hebbsim/goal.hpp), so the scripted teacher can show it.
+#include <cmath>
+#include <hebbsim/goal.hpp>
+#include <hebbsim/plugin.hpp>
+#include <hebbsim/signals.hpp>
+#include <hebbsim/task.hpp>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace hebbsim;
+using namespace hebbsim::tasks;
+
+class CupMoving : public Plugin {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    std::vector<ParamSpec> specs = {
+        {"starts", ParamType::Any, "{near: [-0.28, -0.10], far: [-0.38, -0.10]}",
+         "map name -> [x, y] of each point the cup starts at (m)"},
+        ParamSpec{"d", ParamType::Double, "0.01",
+                  "side of the square around a start point the cup's centre is placed in (m): "
+                  "a person never puts it down twice at the same place"}
+            .at_least(0),
+        {"targets", ParamType::Any, "{near: [-0.28, -0.26], far: [-0.38, -0.26]}",
+         "map name -> [x, y] centre of each target (m)"},
+        ParamSpec{"target_size", ParamType::Doubles, "[0.07, 0.07]",
+                  "extent [along x, along y] of each target area (m): success when the cup's "
+                  "centre is inside it"}
+            .above(0),
+        ParamSpec{"cup_radius", ParamType::Double, "0.0375", "m"}.in(0.01, 0.1),
+        ParamSpec{"cup_height", ParamType::Double, "0.08", "m"}.in(0.02, 0.3),
+        ParamSpec{"cup_mass", ParamType::Double, "0.15", "kg"}.in(0.01, 2),
+        ParamSpec{"cup_friction", ParamType::Double, "0.5", "friction coefficient"}.at_least(0),
+        {"choice", ParamType::String, "balanced",
+         "which task (start x target) each attempt: balanced (each once per block of four, "
+         "shuffled), random, cycle"},
+        ParamSpec{"time_limit_s", ParamType::Double, "30",
+                  "fail after this long, unless the protocol gives the attempt its own limit"}
+            .above(0),
+        ParamSpec{"rest_speed", ParamType::Double, "0.005",
+                  "after a stop, the cup is at rest below this speed (m/s) ..."}
+            .at_least(0),
+        ParamSpec{"rest_time_s", ParamType::Double, "0.3", "... held this long (s)"}.at_least(0),
+        {"park_at", ParamType::Doubles, "[0.6, 0.3, -0.56]",
+         "where the cup stands in phases that do not run this task: on the floor behind the "
+         "robot, away from the pushing cube (m; z = the floor's height + half the cup)"},
+    };
+    for (ParamSpec& s : Table::parameters()) specs.push_back(s);
+    return specs;
+  }
+
+  void configure(const Params& params, Context& ctx) override {
+    table_ = Table::read(params);
+    radius_ = params.get_double("cup_radius");
+    height_ = params.get_double("cup_height");
+    const double d = params.get_double("d");
+    const Node& starts = params.node("starts");
+    if (!starts.is_map() || starts.entries().empty())
+      params.fail("starts", "starts must be a map name -> [x, y] with at least one entry");
+    for (const auto& [name, value] : starts.entries()) {
+      const StartSquare square{read_xy(value, "start '" + name + "'"), d};
+      if (!table_.contains(square.center, d / 2 + radius_))
+        throw ConfigError(value.where(),
+                          "start '" + name + "' (with the cup and d) is not on the table");
+      for (size_t i = 0; i < starts_.size(); ++i)
+        if ((square.center - starts_[i].center).cwiseAbs().maxCoeff() < d + 2 * radius_)
+          throw ConfigError(value.where(), "start '" + name + "' is too close to start '" +
+                                               start_names_[i] + "': the cups would touch");
+      start_names_.push_back(name);
+      starts_.push_back(square);
+    }
+    const Eigen::Vector2d half = read_xy(params.node("target_size"), "target_size") / 2;
+    const Node& targets = params.node("targets");
+    targets_ = TargetAreas(targets, half, table_);
+    for (int t = 0; t < targets_.size(); ++t)
+      for (size_t s = 0; s < starts_.size(); ++s)
+        if (starts_[s].overlaps(targets_.center(t), half))
+          throw ConfigError(
+              targets.entries()[t].second.where(),
+              "target '" + targets_.name(t) + "' overlaps start '" + start_names_[s] + "'");
+    for (const std::string& s : start_names_)
+      for (const std::string& t : targets_.names()) tasks_.push_back(s + "_to_" + t);
+    chooser_ =
+        VariantChooser(VariantChooser::parse(params, "choice"), static_cast<int>(tasks_.size()));
+    time_limit_s_ = params.get_double("time_limit_s");
+    rest_ = RestDetector(params.get_double("rest_speed"), params.get_double("rest_time_s"));
+    const std::vector<double> park = params.get_doubles("park_at");
+    if (park.size() != 3) params.fail("park_at", "must be [x, y, z] (m)");
+    park_ = translation({park[0], park[1], park[2]});
+
+    goal_signal_ = ctx.instance() + ".goal";
+    hypotheses_signal_ = ctx.instance() + ".hypotheses";
+    ctx.publishes(goal_signal_, {}, Goal::signal().channels);
+    ctx.publishes(hypotheses_signal_, params.where("targets"), hypotheses(tasks_).channels);
+    ctx.shares(goal_signal_, signals::kGoal);
+    ctx.shares(hypotheses_signal_, signals::kHypotheses);
+    ctx.reads(signals::kStopped, {}, Need::Optional);
+
+    World& world = ctx.edit_world();
+    ObjectSpec cup;
+    cup.name = ctx.instance() + ".cup";
+    cup.shape = Shape::Cylinder;
+    cup.size = {radius_, radius_, height_};
+    cup.rgba = {0.85f, 0.05f, 0.05f, 1};
+    cup.mass = params.get_double("cup_mass");
+    cup.friction = params.get_double("cup_friction");
+    cup.pose = translation(on_table(starts_[0].center));
+    cup_ = world.add_object(cup);
+    markers_ = targets_.add_markers(world, ctx.instance() + ".target.", table_);
+  }
+
+  void start(Context& ctx) override {
+    ctx.bus().publish(hypotheses_signal_, hypotheses(tasks_));
+    ctx.bus().publish(goal_signal_, Goal::signal());
+  }
+
+  void begin_attempt(Context& ctx) override {
+    ended_ = false;
+    World& world = ctx.edit_world();
+    if (!ctx.attempt().task_active(ctx.instance())) {  // another task's phase: out of sight
+      ended_ = true;
+      world.set_object_pose(cup_, park_);  // it has mass: it must stand on something
+      park(world, markers_);
+      return;
+    }
+    task_ = chooser_.next(ctx.rng());
+    const int start = task_ / targets_.size();
+    target_ = task_ % targets_.size();
+    start_xy_ = starts_[start].sample(ctx.rng());
+    world.set_object_pose(cup_, translation(on_table(start_xy_)));
+    for (size_t i = 0; i < markers_.size(); ++i)
+      world.set_object_pose(markers_[i], targets_.marker_pose(static_cast<int>(i), table_));
+    rest_.reset(on_table(start_xy_));
+    ctx.bus().publish(hypotheses_signal_, hypotheses(tasks_, task_));
+    ctx.bus().publish(goal_signal_, Goal::signal());
+    ctx.bus().set(goal_signal_, goal(on_table(start_xy_)));
+    ctx.annotate("task", "cup_moving");
+    ctx.annotate("cup_task", tasks_[task_]);
+    ctx.annotate("start", start_names_[start]);
+    ctx.annotate("target", targets_.name(target_));
+    ctx.annotate("start_x", metres(start_xy_.x()));
+    ctx.annotate("start_y", metres(start_xy_.y()));
+  }
+
+  void step(Context& ctx) override {
+    if (ended_) return;
+    const Eigen::Isometry3d pose = ctx.world().object_pose(cup_);
+    const Eigen::Vector3d p = pose.translation();
+    ctx.bus().set(goal_signal_, goal(p));
+    const AttemptInfo& attempt = ctx.attempt();
+    const bool at_rest = rest_.update(p, 1.0 / ctx.rate_hz());
+    auto finish = [&](bool success, const std::string& reason) {
+      annotate_end(ctx, p);
+      ended_ = true;
+      ctx.end_attempt(success, reason);
+    };
+    if (p.z() < table_.top_z || !table_.contains(p.head<2>()))
+      return finish(false, "cup off the table");
+    // Standing on the table (its axis within 30 deg of vertical: not tipped over, which the
+    // height alone does not tell for a cup as wide as it is high; its centre within a
+    // quarter of its height of where it stands: not lifted): judged where it is.
+    const bool upright = pose.linear().col(2).z() > std::cos(M_PI / 6);
+    if (upright && std::abs(p.z() - on_table(p.head<2>()).z()) < height_ / 4) {
+      if (const int area = targets_.area_of(p.head<2>()); area >= 0)
+        return area == target_ ? finish(true, "cup in target " + targets_.name(area))
+                               : finish(false, "cup in wrong target " + targets_.name(area));
+    }
+    const Signal* stopped = ctx.bus().find(signals::kStopped);
+    if (stopped && stopped->values[0] > 0.5 && at_rest)
+      return finish(false, "robot stopped, cup at rest outside the target");
+    const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : time_limit_s_;
+    if (attempt.time_s >= limit - 1e-9) return finish(false, "time limit");
+  }
+
+  void end_attempt(bool /*success*/, Context& ctx) override {
+    // Ended by someone else (the protocol's limit, a stopped robot): still say where it was.
+    if (!ended_) annotate_end(ctx, ctx.world().object_pose(cup_).translation());
+  }
+
+ private:
+  Eigen::Vector3d on_table(const Eigen::Vector2d& xy) const {
+    return {xy.x(), xy.y(), table_.top_z + height_ / 2};
+  }
+
+  // The goal for the cup at `cup`: push it to this attempt's target, away from the other.
+  std::vector<double> goal(const Eigen::Vector3d& cup) const {
+    std::vector<double> g = Goal::none();
+    g[Goal::kAction] = Goal::kPush;
+    g[Goal::kObject] = cup_;
+    g[Goal::kObjectX] = cup.x();
+    g[Goal::kObjectY] = cup.y();
+    g[Goal::kObjectZ] = cup.z();
+    g[Goal::kObjectSize] = 2 * radius_;
+    g[Goal::kTargetX] = targets_.center(target_).x();
+    g[Goal::kTargetY] = targets_.center(target_).y();
+    g[Goal::kTargetZ] = table_.top_z + height_ / 2;
+    g[Goal::kTargetHalfX] = targets_.half().x();
+    g[Goal::kTargetHalfY] = targets_.half().y();
+    if (const int avoid = targets_.nearest_other(target_); avoid >= 0) {
+      g[Goal::kAvoidX] = targets_.center(avoid).x();
+      g[Goal::kAvoidY] = targets_.center(avoid).y();
+      g[Goal::kAvoidZ] = table_.top_z;
+    }
+    return g;
+  }
+
+  void annotate_end(Context& ctx, const Eigen::Vector3d& p) const {
+    ctx.annotate("end_x", metres(p.x()));
+    ctx.annotate("end_y", metres(p.y()));
+    ctx.annotate("target_error", metres((p.head<2>() - targets_.center(target_)).norm()));
+  }
+
+  Table table_;
+  double radius_ = 0, height_ = 0, time_limit_s_ = 0;
+  std::vector<std::string> start_names_, tasks_;
+  std::vector<StartSquare> starts_;
+  TargetAreas targets_;
+  VariantChooser chooser_;
+  RestDetector rest_;
+  Eigen::Isometry3d park_ = Eigen::Isometry3d::Identity();
+  std::string goal_signal_, hypotheses_signal_;
+  int cup_ = -1, task_ = 0, target_ = 0;
+  std::vector<int> markers_;
+  Eigen::Vector2d start_xy_ = Eigen::Vector2d::Zero();
+  bool ended_ = false;
+};
+
+}  // namespace
+
+HEBBSIM_PLUGIN(CupMoving, Task, "cup_moving",
+               "move a red cup from one of two points on the table to one of two targets: four "
+               "tasks, one hypothesis each");
