@@ -29,6 +29,16 @@ Vec3 hull_point(const Body& b, int i) {
   return b.shape == Shape::Cylinder ? rim_point(b.half, i) : corner(b.half, i);
 }
 
+// A rim point carries the share of a box corner that makes a cylinder standing on kRim
+// points as stiff as a box on 4: the same contact frequencies, stable at the step (on 12
+// full points a resting cup rocks itself over) and the same sink depth.
+constexpr double kRimShare = 4.0 / kRim;
+void share(ContactPoint& c) {
+  c.normal_force *= kRimShare;
+  c.stiffness *= kRimShare;
+  c.force *= kRimShare;
+}
+
 // Whether point `l` (body frame) is inside a box or cylinder: the depth to its nearest face
 // and that face's outward normal (body frame).
 bool inside(const Body& b, const Vec3& l, double& depth, Vec3& outward) {
@@ -148,6 +158,7 @@ void ContactModel::planes(const SimTK::State& state, int index,
     c.normal = Vec3(0, 0, 1);
     c.depth = depth;
     finish(c, velocity_at(k, c.point), table ? mu_table : mu_floor);
+    if (b.shape == Shape::Cylinder) share(c);
     out.push_back(c);
   };
   if (b.shape == Shape::Sphere) {
@@ -244,6 +255,7 @@ void ContactModel::hull_against_hull(int a, const Kin& ka, int b, const Kin& kb,
     c.normal = kb.X.R() * outward;
     c.depth = depth;
     finish(c, velocity_at(ka, p) - velocity_at(kb, p), mu);
+    if (bodies_[a].shape == Shape::Cylinder) share(c);
     out.push_back(c);
   }
 }
