@@ -4,6 +4,7 @@
 
 #include "bench/bench.hpp"
 #include "experiment.hpp"
+#include "module.hpp"
 #include "profile/profile.hpp"
 #include "runner.hpp"
 
@@ -25,6 +26,10 @@ Figures bench_closed_loop() {
   RunOptions options;
   options.out_dir = out;
   options.progress = false;
+  // Loading the renderer's and the codecs' modules is start-up, not simulation: done before
+  // the clock starts, as when they were linked to the runtime (docs/performance.md).
+  module_symbol("libhebbsim_gl.so", "hebbsim_make_gl_renderer");
+  module_symbol("libhebbsim_codecs.so", "hebbsim_codecs");
   const double cpu0 = thread_cpu_seconds(), wall0 = seconds_now();
   const RunResult r = run_experiment(spec, options);
   const double cpu = thread_cpu_seconds() - cpu0, wall = seconds_now() - wall0;
