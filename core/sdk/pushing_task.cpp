@@ -132,25 +132,7 @@ namespace {
 // The goal for the cube at `cube` and target `target`.
 std::vector<double> goal_values(const TargetAreas& targets, int target, int cube_id,
                                 const Eigen::Vector3d& cube, double cube_size, double top_z) {
-  std::vector<double> g = Goal::none();
-  g[Goal::kAction] = Goal::kPush;
-  g[Goal::kObject] = cube_id;
-  g[Goal::kObjectX] = cube.x();
-  g[Goal::kObjectY] = cube.y();
-  g[Goal::kObjectZ] = cube.z();
-  g[Goal::kObjectSize] = cube_size;
-  g[Goal::kTargetX] = targets.center(target).x();
-  g[Goal::kTargetY] = targets.center(target).y();
-  g[Goal::kTargetZ] = top_z + cube_size / 2;
-  g[Goal::kTargetHalfX] = targets.half().x();
-  g[Goal::kTargetHalfY] = targets.half().y();
-  // The nearest other target: where the cube must not go.
-  if (const int avoid = targets.nearest_other(target); avoid >= 0) {
-    g[Goal::kAvoidX] = targets.center(avoid).x();
-    g[Goal::kAvoidY] = targets.center(avoid).y();
-    g[Goal::kAvoidZ] = top_z;
-  }
-  return g;
+  return targets.push_goal(target, cube_id, cube, cube_size, top_z + cube_size / 2, top_z);
 }
 
 void annotate_end(Context& ctx, const Eigen::Vector3d& p, const Eigen::Vector2d& target) {

@@ -91,6 +91,28 @@ int TargetAreas::nearest_other(int i) const {
   return best;
 }
 
+std::vector<double> TargetAreas::push_goal(int target, int object, const Eigen::Vector3d& at,
+                                           double size, double target_z, double top_z) const {
+  std::vector<double> g = Goal::none();
+  g[Goal::kAction] = Goal::kPush;
+  g[Goal::kObject] = object;
+  g[Goal::kObjectX] = at.x();
+  g[Goal::kObjectY] = at.y();
+  g[Goal::kObjectZ] = at.z();
+  g[Goal::kObjectSize] = size;
+  g[Goal::kTargetX] = center(target).x();
+  g[Goal::kTargetY] = center(target).y();
+  g[Goal::kTargetZ] = target_z;
+  g[Goal::kTargetHalfX] = half_.x();
+  g[Goal::kTargetHalfY] = half_.y();
+  if (const int avoid = nearest_other(target); avoid >= 0) {
+    g[Goal::kAvoidX] = center(avoid).x();
+    g[Goal::kAvoidY] = center(avoid).y();
+    g[Goal::kAvoidZ] = top_z;
+  }
+  return g;
+}
+
 namespace {
 constexpr double kMarkerThickness = 0.002;
 }

@@ -69,6 +69,11 @@ class HEBBSIM_API TargetAreas {
   int area_of(const Eigen::Vector2d& p) const;  // the first area holding p, or -1
   // The area nearest to area i (where an object must not end up), or -1 with one area.
   int nearest_other(int i) const;
+  // task.goal values (hebbsim/goal.hpp) for pushing world object `object`, of size `size`,
+  // now centred at `at`, into area `target` (its centre then at height `target_z`), away
+  // from the nearest other area (at the table top `top_z`).
+  std::vector<double> push_goal(int target, int object, const Eigen::Vector3d& at, double size,
+                                double target_z, double top_z) const;
 
   // Thin green markers of the areas, just above the table: visual only.
   std::vector<int> add_markers(World& world, const std::string& prefix, const Table& table) const;

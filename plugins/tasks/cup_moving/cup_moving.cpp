@@ -192,24 +192,8 @@ class CupMoving : public Plugin {
 
   // The goal for the cup at `cup`: push it to this attempt's target, away from the other.
   std::vector<double> goal(const Eigen::Vector3d& cup) const {
-    std::vector<double> g = Goal::none();
-    g[Goal::kAction] = Goal::kPush;
-    g[Goal::kObject] = cup_;
-    g[Goal::kObjectX] = cup.x();
-    g[Goal::kObjectY] = cup.y();
-    g[Goal::kObjectZ] = cup.z();
-    g[Goal::kObjectSize] = 2 * radius_;
-    g[Goal::kTargetX] = targets_.center(target_).x();
-    g[Goal::kTargetY] = targets_.center(target_).y();
-    g[Goal::kTargetZ] = table_.top_z + height_ / 2;
-    g[Goal::kTargetHalfX] = targets_.half().x();
-    g[Goal::kTargetHalfY] = targets_.half().y();
-    if (const int avoid = targets_.nearest_other(target_); avoid >= 0) {
-      g[Goal::kAvoidX] = targets_.center(avoid).x();
-      g[Goal::kAvoidY] = targets_.center(avoid).y();
-      g[Goal::kAvoidZ] = table_.top_z;
-    }
-    return g;
+    return targets_.push_goal(target_, cup_, cup, 2 * radius_, table_.top_z + height_ / 2,
+                              table_.top_z);
   }
 
   void annotate_end(Context& ctx, const Eigen::Vector3d& p) const {
