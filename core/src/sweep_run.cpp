@@ -184,6 +184,10 @@ std::optional<std::pair<int, Ended>> LocalPool::wait() {
   return std::pair{slot, *e};
 }
 
+void print_not_finished(const std::vector<std::string>& names) {
+  for (const auto& n : names) std::cerr << "not finished: " << n << "\n";
+}
+
 std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
                                     Pool& pool, const SweepOptions& options) {
   enum State { Pending, Running, Done, Failed };
@@ -195,6 +199,16 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
     if (run_done(plan[i].dir)) state[i] = Done, ++finished;
   if (options.progress && finished)
     std::cerr << fmt::format("resuming: {} of {} runs already done\n", finished, total);
+  // The tables always hold the runs finished so far: a launcher that kills the sweep (mpirun
+  // does, tens of ms after its SIGTERM, when one rank dies) leaves them current. Rewritten
+  // when a run ends, unless the last rewrite took more than a tenth of the time since.
+  double tables_at = 0, tables_took = 0;
+  auto write_tables = [&] {
+    tables_at = seconds_now();
+    write_sweep_tables(spec, options.out_dir, options.seeds);
+    tables_took = seconds_now() - tables_at;
+  };
+  write_tables();
 
   // Longest expected first (the cost includes the runs waiting on it); ties in plan order.
   std::vector<size_t> order(total);
@@ -254,6 +268,7 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
       state[e.run] = Done, ++finished;
       done_cost += r.cost;
       what = "done";
+      if (seconds_now() - tables_at > 10 * tables_took) write_tables();
     } else if (e.outcome != Outcome::Failed && tries[e.run] < 2) {
       state[e.run] = Pending, avoid[e.run] = slot;
       what = e.outcome == Outcome::Lost
@@ -280,7 +295,14 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
         total - finished - running, seconds_now() - t0, eta);
   }
   const double wall = seconds_now() - t0, cpu = cpu_seconds_of_this_process() - cpu0;
-  write_sweep_tables(spec, options.out_dir, options.seeds);
+  // Named before anything slow: after a kill signal, the launcher's SIGKILL may be close.
+  std::vector<std::string> missing;
+  for (size_t i = 0; i < total; ++i)
+    if (!run_done(plan[i].dir))
+      missing.push_back(plan[i].name(spec) +
+                        (interrupted && state[i] == Running ? " (stopped by a signal)" : ""));
+  print_not_finished(missing);
+  write_tables();
   nlohmann::ordered_json timing{{"slots", pool.slots()},
                                 {"runs_started", started},
                                 {"wall_s", wall},
@@ -288,11 +310,6 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
                                 {"coordinator_cpu_s", cpu},
                                 {"coordinator_cpu_ms_per_run", started ? 1e3 * cpu / started : 0}};
   write_file_atomically(options.out_dir + "/sweep_timing.json", timing.dump(2) + "\n");
-  std::vector<std::string> missing;
-  for (size_t i = 0; i < total; ++i)
-    if (!run_done(plan[i].dir))
-      missing.push_back(plan[i].name(spec) +
-                        (interrupted && state[i] == Running ? " (stopped by a signal)" : ""));
   return missing;
 }
 

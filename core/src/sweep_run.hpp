@@ -91,9 +91,13 @@ class LocalPool : public Pool {
   std::map<size_t, int> slot_of_;
 };
 
+// Prints "not finished: NAME" for each name, to stderr.
+void print_not_finished(const std::vector<std::string>& names);
+
 // Runs every unfinished run of `plan` on `pool` (a run killed by a signal or lost with its
-// rank once more, on another slot), prints progress, writes the tables and OUT/sweep_timing.json.
-// Returns the names of the runs that are not finished (failed, skipped, or stopped by a signal).
+// rank once more, on another slot), prints progress, keeps the tables current (rewritten as
+// runs end), writes OUT/sweep_timing.json. Prints and returns the names of the runs that are
+// not finished (failed, skipped, or stopped by a signal).
 std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
                                     Pool& pool, const SweepOptions& options);
 

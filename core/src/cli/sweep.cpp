@@ -40,9 +40,8 @@ int rank_from_environment() {
   return 0;
 }
 
-// Prints what is not finished; 1 when something is.
+// Says what to do about the runs not finished (named already); 1 when there are some.
 int report_missing(const std::vector<std::string>& missing, const std::string& out) {
-  for (const auto& m : missing) std::cerr << "not finished: " << m << "\n";
   if (missing.empty()) return 0;
   std::cerr << missing.size() << " runs not finished (logs under " << out
             << "/runs); run the same command again to finish them\n";
@@ -158,35 +157,35 @@ Action add_sweep(CLI::App& app) {
     if (rank_from_environment() == 0)
       lock = std::make_unique<FileLock>(options.out_dir + "/sweep.lock", true,
                                         "sweep directory " + options.out_dir);
+    // The table, then what to do about runs not finished (flushed: under MPI a kill may follow).
+    auto report = [&](const std::vector<std::string>& missing) {
+      std::cout << std::ifstream(options.out_dir + "/table.md").rdbuf() << std::flush;
+      return report_missing(missing, options.out_dir);
+    };
     if (args->gather) {
       write_sweep_tables(spec, options.out_dir, options.seeds);
-      std::cout << std::ifstream(options.out_dir + "/table.md").rdbuf();
-      return report_missing(not_done(spec, plan), options.out_dir);
+      const std::vector<std::string> missing = not_done(spec, plan);
+      print_not_finished(missing);
+      return report(missing);
     }
-    std::vector<std::string> missing;
     if (launched_by_mpi()) {
 #ifdef HEBBSIM_WITH_MPI
-      auto m = run_sweep_mpi(spec, plan, options, {args->heartbeat_s, args->rank_timeout_s});
-      if (!m) return 0;  // not rank 0
-      missing = *m;
+      return run_sweep_mpi(spec, plan, options, {args->heartbeat_s, args->rank_timeout_s}, report);
 #else
       throw ConfigError({"<environment>", 0, 0},
                         "started by an MPI launcher, but this hebbsim was built without MPI "
                         "(install libopenmpi-dev and configure again): every rank would run "
                         "the whole sweep");
 #endif
-    } else if (srun_tasks() > 1) {
+    }
+    if (srun_tasks() > 1)
       throw ConfigError({"<environment>", 0, 0},
                         fmt::format("srun started {} tasks without MPI: use `srun --mpi=pmix` "
                                     "(each task would run the whole sweep)",
                                     srun_tasks()));
-    } else {
-      catch_stop_signals();
-      LocalPool pool(plan, options);
-      missing = coordinate(spec, plan, pool, options);
-    }
-    std::cout << std::ifstream(options.out_dir + "/table.md").rdbuf();
-    return report_missing(missing, options.out_dir);
+    catch_stop_signals();
+    LocalPool pool(plan, options);
+    return report(coordinate(spec, plan, pool, options));
   };
 }
 

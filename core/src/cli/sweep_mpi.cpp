@@ -60,7 +60,10 @@ class MpiPool : public Pool {
         ranks_(ranks),
         heard_(static_cast<size_t>(ranks), seconds_now()) {}
   // Stop carries whether a rank was lost: then nobody finalizes (it would wait for that rank).
+  // After a stop signal nothing is sent: the launcher signalled every rank (a send to one it
+  // has killed may block), and a rank it did not signal stops when rank 0 falls silent.
   ~MpiPool() override {
+    if (stop_requested()) return;
     const std::int64_t lost_any = this->lost_any();
     for (int r = 1; r < ranks_; ++r)
       if (!lost(r)) MPI_Send(&lost_any, 1, MPI_INT64_T, r, kStop, MPI_COMM_WORLD);
@@ -189,32 +192,33 @@ bool serve(const std::vector<PlannedRun>& plan, const SweepOptions& options,
 
 }  // namespace
 
-std::optional<std::vector<std::string>> run_sweep_mpi(const SweepSpec& spec,
-                                                      const std::vector<PlannedRun>& plan,
-                                                      const SweepOptions& options,
-                                                      const MpiSettings& settings) {
+int run_sweep_mpi(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
+                  const SweepOptions& options, const MpiSettings& settings,
+                  const std::function<int(const std::vector<std::string>& missing)>& report) {
   MPI_Init(nullptr, nullptr);
+  // A peer that died makes a call fail, not abort this rank before it has reported.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   catch_stop_signals();
   if (rank != 0) {
     if (serve(plan, options, settings, rank)) MPI_Finalize();
-    return std::nullopt;
+    return 0;
   }
   if (options.progress)
     std::cerr << fmt::format("{} runs over {} ranks, {} at a time on each\n", plan.size(), size,
                              options.jobs);
-  std::vector<std::string> missing;
+  int exit_code = 0;
   bool finalize = false;
   {
     MpiPool pool(plan, options, settings, size);
-    missing = coordinate(spec, plan, pool, options);
+    exit_code = report(coordinate(spec, plan, pool, options));
     // After a stop signal or a lost rank, a finalize would wait for ranks that are gone.
     finalize = !stop_requested() && !pool.lost_any();
   }
   if (finalize) MPI_Finalize();
-  return missing;
+  return exit_code;
 }
 
 }  // namespace hebbsim::cli

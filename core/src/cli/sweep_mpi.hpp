@@ -2,7 +2,7 @@
 // rank runs the children it is handed. Built only when MPI was found (HEBBSIM_WITH_MPI).
 #pragma once
 
-#include <optional>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,11 +15,11 @@ struct MpiSettings {
   double timeout_s = 60;   // a rank silent this long is given up, its runs queued again
 };
 
-// Runs the sweep over every rank. On rank 0 returns the runs not finished (as coordinate()
-// does); on the others nullopt.
-std::optional<std::vector<std::string>> run_sweep_mpi(const SweepSpec& spec,
-                                                      const std::vector<PlannedRun>& plan,
-                                                      const SweepOptions& options,
-                                                      const MpiSettings& settings);
+// Runs the sweep over every rank. Rank 0 hands the runs not finished (as coordinate() returns
+// them) to `report` before it talks to any rank again, and returns what `report` returns: when
+// a rank dies, the launcher kills the rest a second after its SIGTERM. Other ranks return 0.
+int run_sweep_mpi(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
+                  const SweepOptions& options, const MpiSettings& settings,
+                  const std::function<int(const std::vector<std::string>& missing)>& report);
 
 }  // namespace hebbsim::cli
