@@ -2,8 +2,11 @@
 # points on the table to one of two targets to its right — four tasks, a hypothesis for
 # each, one demonstration per task. The head tracks the cup by its colour (color_gaze), not
 # the hand; the network sees the arm and neck encoders only (the paper: 7 arm joints and the
-# neck yaw; joint_encoders gives Table I's 6 + 2). The teacher is the scripted one, which
-# pushes the cup like the cube: the paper's kinesthetic (joint-space) teacher is not built.
+# neck yaw; joint_encoders gives Table I's 6 + 2). The teacher moves the arm's joints
+# (kinesthetic): joint-space strokes between postures it finds by inverse kinematics.
+# The layout: "to the right" as the robot sees it (+y, towards its midline), the way its left
+# arm sweeps a cup with the palm; the cup a little smaller than cup_moving's default and the
+# starts outside the resting hand's reach (the default starts are under it: docs/tasks.md).
 experiment: cup_moving
 seed: 1
 scene: ../scenes/icub_table.yaml
@@ -14,12 +17,21 @@ plugins:
   arm: {plugin: joint_velocity}
   gaze: {plugin: color_gaze}             # red, hue 170-10: the cup
   encoders: {plugin: joint_encoders}
-  cup: {plugin: cup_moving}              # four tasks, balanced: each once per four attempts
-  teacher: {plugin: scripted}
+  cup:
+    plugin: cup_moving                   # four tasks, balanced: each once per four attempts
+    params:
+      starts: {near: [-0.215, -0.24], far: [-0.30, -0.24]}
+      targets: {near: [-0.215, -0.08], far: [-0.30, -0.08]}
+      cup_radius: 0.03
+      cup_height: 0.07
+  teacher: {plugin: kinesthetic}
   network:
     plugin: predictive_hebbian
     params: {inputs: [encoders], delays: [0, 1.5, 3]}
   arbiter: {plugin: takeover}
 phases:
   train: {attempts: 4, learn: true, hypothesis: true}
-  test: {attempts: 4, takeover_s: 4, hypothesis: true}
+  # The paper's test: "user starting task; robot completing task". The kinesthetic
+  # demonstration's approach takes 12-16 s (Table II's joint speeds), so the teacher hands
+  # over as the hand comes down beside the cup, not at the cube tasks' 4 s.
+  test: {attempts: 4, takeover_s: 12, hypothesis: true}

@@ -1,4 +1,4 @@
-// The scripted teacher alone succeeds at every task (tests/tables/tasks_closed_loop.csv),
+// Each teacher alone succeeds at every task (tests/tables/tasks_closed_loop.csv),
 // closed loop through the kinematic world or the Simbody world (column `world`).
 // HEBBSIM_ATTEMPTS=200 runs the full count; HEBBSIM_TRACE=1 prints every tick.
 #include <gtest/gtest.h>
@@ -36,10 +36,11 @@ Figures run_row(const CsvRow& row, int attempts) {
   Loop loop(*world, static_cast<std::uint64_t>(row.integer("seed")));
   loop.add(row.str("task"), "task", row.text("params"));
   if (row.integer("sphere")) loop.add("random_sphere", "sphere", "{}");
-  loop.add("scripted", "teacher", "{}");
+  loop.add(row.str("teacher"), "teacher", "{}");
   if (simbody) simbody->build();
   loop.start();
-  const int watch = row.str("task") == "object_pushing" ? 0 : -1;  // the cube is object 0
+  // The cube or the cup is object 0.
+  const int watch = row.str("task") == "object_pushing" || row.str("task") == "cup_moving" ? 0 : -1;
   if (std::getenv("HEBBSIM_TRACE")) {  // one line per tick: time, phase, palm, cube, command
     loop.on_tick = [&] {
       const AttemptInfo& a = loop.attempt_info();

@@ -160,6 +160,31 @@ TEST(WorldKinematics, MatchesIkinDhProductOverTable) {
   }
 }
 
+// hand_at: the palm pose and Jacobian at other angles are those the world would have there,
+// and asking moves nothing.
+TEST(WorldKinematics, HandAtOtherAnglesIsThePoseThereOverTable) {
+  auto w = make();
+  const std::vector<Row> rows = read_csv("world_fk.csv");
+  const std::vector<int> arm = {0, 1, 2, 3, 4, 5, 6};
+  const Eigen::Isometry3d rest = w->hand_pose();
+  for (const Row& row : rows) {
+    std::vector<double> q;
+    for (const std::string& name : w->joint_names()) q.push_back(std::stod(row.at(name)) * kDeg);
+    const hebbsim::World::HandAt at = w->hand_at(arm, {q.begin(), q.begin() + 7});
+    EXPECT_EQ(w->hand_pose().matrix(), rest.matrix()) << "hand_at moved the arm";
+    std::vector<double> posture(q.size());
+    for (size_t j = 0; j < q.size(); ++j)
+      posture[j] = j < 7 ? q[j] : w->joint_angle(static_cast<int>(j));
+    w->set_joint_angles(posture);
+    EXPECT_LT((at.pose.matrix() - w->hand_pose().matrix()).norm(), 1e-12)
+        << "row " << row.at("elbow");
+    EXPECT_LT((at.jacobian - w->hand_jacobian(arm)).norm(), 1e-12);
+    w = make();
+  }
+  EXPECT_THROW(w->hand_at(arm, {0, 0}), std::invalid_argument);
+  EXPECT_THROW(w->hand_at({0}, {std::nan("")}), std::invalid_argument);
+}
+
 TEST(WorldKinematics, CamerasLookWhereTheyShould) {
   auto w = make();
   std::vector<double> zero(w->joint_names().size(), 0.0);

@@ -28,6 +28,10 @@ class HEBBSIM_API ArmSolver {
   // The command's channels: one per joint, +-max_speed deg/s, the neurons to code it.
   const std::vector<Channel>& channels() const { return channels_; }
   std::size_t joints() const { return joints_.size(); }
+  // The joints' world indices, limits (rad) and speed limits (deg/s), in channel order.
+  const std::vector<int>& joint_ids() const { return joints_; }
+  const std::vector<std::pair<double, double>>& limits() const { return limits_; }
+  const std::vector<double>& max_speed() const { return max_deg_s_; }
 
   // Joint velocities (deg/s) that move `tool` (a point in the palm frame) at `v` (m/s, world
   // frame) while turning the palm towards the orientation `hold` (world frame).

@@ -20,7 +20,7 @@
 
 namespace hebbsim {
 
-inline constexpr int kApiVersion = 3;
+inline constexpr int kApiVersion = 4;
 
 // Every virtual function of the interfaces, in declaration (= vtable) order, destructors
 // aside. An interface may not overload a virtual function.
@@ -59,6 +59,7 @@ inline constexpr int kApiVersion = 3;
   X(World, joint_axis, std::pair<Eigen::Vector3d, Eigen::Vector3d>(int) const)                  \
   X(World, hand_pose, Eigen::Isometry3d() const)                                                \
   X(World, hand_jacobian, Eigen::MatrixXd(const std::vector<int>&) const)                       \
+  X(World, hand_at, World::HandAt(const std::vector<int>&, const std::vector<double>&) const)   \
   X(World, cameras, const std::vector<CameraSpec>&() const)                                     \
   X(World, camera_pose, Eigen::Isometry3d(const std::string&) const)                            \
   X(World, object_names, std::vector<std::string>() const)                                      \
@@ -133,6 +134,8 @@ inline constexpr int kApiVersion = 3;
   X(Contact, object, int)                             \
   X(Contact, link, std::string)                       \
   X(Contact, force, double)                           \
+  X(World::HandAt, pose, Eigen::Isometry3d)           \
+  X(World::HandAt, jacobian, Eigen::MatrixXd)         \
   X(Overlay::Line, text, std::string)                 \
   X(Overlay::Line, colour, Rgba)                      \
   X(Overlay::Box, camera, std::string)                \

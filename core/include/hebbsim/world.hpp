@@ -91,6 +91,17 @@ class HEBBSIM_API World {
   virtual Eigen::Isometry3d hand_pose() const = 0;  // palm frame in world
   // 6 x n geometric Jacobian of the palm (rows: linear, angular) for the given joints.
   virtual Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints) const = 0;
+  // The palm's pose and Jacobian (as hand_jacobian) were `joints` at `angles` (rad), every
+  // other joint as now; nothing moves. For planners that search joint space (inverse
+  // kinematics) before they command anything.
+  struct HandAt {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    Eigen::MatrixXd jacobian;
+  };
+  virtual HandAt hand_at(const std::vector<int>& /*joints*/,
+                         const std::vector<double>& /*angles*/) const {
+    throw std::logic_error("this world has no forward kinematics (hand_at)");
+  }
   virtual const std::vector<CameraSpec>& cameras() const = 0;
   virtual Eigen::Isometry3d camera_pose(const std::string& camera) const = 0;
 

@@ -35,6 +35,9 @@ class ProfiledWorld : public World {
   Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints) const override {
     return q(), w_.hand_jacobian(joints);
   }
+  HandAt hand_at(const std::vector<int>& joints, const std::vector<double>& angles) const override {
+    return q(), w_.hand_at(joints, angles);
+  }
   const std::vector<CameraSpec>& cameras() const override { return q(), w_.cameras(); }
   Eigen::Isometry3d camera_pose(const std::string& camera) const override {
     return q(), w_.camera_pose(camera);

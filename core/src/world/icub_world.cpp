@@ -484,10 +484,15 @@ void IcubWorld::command_velocity(int joint, double rad_per_s) {
 }
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint) const {
+  return joint_axis(joint, state());
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint,
+                                                                  const SimTK::State& s) const {
   check_joint(joint);
   const SimTK::MobilizedBody::Pin& m = joints_[joint].mobod;
   const Transform X_GF =
-      m.getParentMobilizedBody().getBodyTransform(state()) * m.getDefaultInboardFrame();
+      m.getParentMobilizedBody().getBodyTransform(s) * m.getDefaultInboardFrame();
   return {from_simtk(X_GF.p()), from_simtk(Vec3(X_GF.z()))};
 }
 
@@ -498,16 +503,37 @@ Eigen::Isometry3d IcubWorld::body_pose(MobilizedBodyIndex body) const {
 Eigen::Isometry3d IcubWorld::hand_pose() const { return body_pose(hand_body_); }
 
 Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints) const {
-  const Eigen::Vector3d p = hand_pose().translation();
+  return hand_jacobian(joints, state());
+}
+
+Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints,
+                                         const SimTK::State& s) const {
+  const Eigen::Vector3d p =
+      from_simtk(matter_.getMobilizedBody(hand_body_).getBodyTransform(s)).translation();
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, static_cast<long>(joints.size()));
   for (size_t k = 0; k < joints.size(); ++k) {
     check_joint(joints[k]);
     if (std::find(hand_chain_.begin(), hand_chain_.end(), joints[k]) == hand_chain_.end()) continue;
-    const auto [origin, axis] = joint_axis(joints[k]);
+    const auto [origin, axis] = joint_axis(joints[k], s);
     J.block<3, 1>(0, static_cast<long>(k)) = axis.cross(p - origin);
     J.block<3, 1>(3, static_cast<long>(k)) = axis;
   }
   return J;
+}
+
+World::HandAt IcubWorld::hand_at(const std::vector<int>& joints,
+                                 const std::vector<double>& angles) const {
+  if (joints.size() != angles.size()) throw std::invalid_argument("hand_at: one angle per joint");
+  scratch_ = state();
+  for (size_t k = 0; k < joints.size(); ++k) {
+    check_joint(joints[k]);
+    if (!std::isfinite(angles[k]))
+      throw std::invalid_argument("hand_at(" + joint_names_[joints[k]] + "): not a finite angle");
+    joints_[joints[k]].mobod.setOneQ(scratch_, 0, angles[k]);
+  }
+  system_.realize(scratch_, SimTK::Stage::Position);
+  return {from_simtk(matter_.getMobilizedBody(hand_body_).getBodyTransform(scratch_)),
+          hand_jacobian(joints, scratch_)};
 }
 
 Eigen::Isometry3d IcubWorld::camera_pose(const std::string& camera) const {

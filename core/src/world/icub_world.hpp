@@ -40,6 +40,7 @@ class IcubWorld : public SimWorld {
 
   Eigen::Isometry3d hand_pose() const override;
   Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints) const override;
+  HandAt hand_at(const std::vector<int>& joints, const std::vector<double>& angles) const override;
   const std::vector<CameraSpec>& cameras() const override { return camera_specs_; }
   Eigen::Isometry3d camera_pose(const std::string& camera) const override;
 
@@ -93,6 +94,8 @@ class IcubWorld : public SimWorld {
   void check_object(int object) const;
   const SimTK::State& state() const;
   Eigen::Isometry3d body_pose(SimTK::MobilizedBodyIndex body) const;
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> joint_axis(int joint, const SimTK::State& s) const;
+  Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints, const SimTK::State& s) const;
   // The velocities to prescribe over the next `h` seconds: commands, stopped at the joint
   // limits and by the arm's force limit.
   std::vector<double> guarded_rates(double h) const;
@@ -122,6 +125,7 @@ class IcubWorld : public SimWorld {
   std::vector<SimTK::MobilizedBodyIndex> camera_body_;  // invalid for fixed cameras
   std::unique_ptr<SimTK::SemiExplicitEulerIntegrator> integrator_;
   SimTK::State default_state_;
+  mutable SimTK::State scratch_;  // hand_at's: a copy of the state with other joint angles
 };
 
 }  // namespace hebbsim::world

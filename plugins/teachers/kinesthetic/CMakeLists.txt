@@ -1,0 +1,1 @@
+hebbsim_add_plugin(kinesthetic SOURCES kinesthetic.cpp)
