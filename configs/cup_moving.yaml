@@ -4,9 +4,8 @@
 # the hand; the network sees the arm and neck encoders only (the paper: 7 arm joints and the
 # neck yaw; joint_encoders gives Table I's 6 + 2). The teacher moves the arm's joints
 # (kinesthetic): joint-space strokes between postures it finds by inverse kinematics.
-# The layout: "to the right" as the robot sees it (+y, towards its midline), the way its left
-# arm sweeps a cup with the palm; the cup a little smaller than cup_moving's default and the
-# starts outside the resting hand's reach (the default starts are under it: docs/tasks.md).
+# The layout (cup_moving's defaults): "to the right" as the robot sees it (+y, towards its
+# midline), the way its left palm sweeps a cup; the starts clear of the resting hand.
 experiment: cup_moving
 seed: 1
 scene: ../scenes/icub_table.yaml
@@ -17,13 +16,7 @@ plugins:
   arm: {plugin: joint_velocity}
   gaze: {plugin: color_gaze}             # red, hue 170-10: the cup
   encoders: {plugin: joint_encoders}
-  cup:
-    plugin: cup_moving                   # four tasks, balanced: each once per four attempts
-    params:
-      starts: {near: [-0.215, -0.24], far: [-0.30, -0.24]}
-      targets: {near: [-0.215, -0.08], far: [-0.30, -0.08]}
-      cup_radius: 0.03
-      cup_height: 0.07
+  cup: {plugin: cup_moving}              # four tasks, balanced: each once per four attempts
   teacher: {plugin: kinesthetic}
   network:
     plugin: predictive_hebbian

@@ -238,15 +238,15 @@ TEST(CupMoving, FourTasksBalancedWithAHypothesisEachAndDeterministic) {
   TaskUnderTest a("cup_moving", "{}"), b("cup_moving", "{}");
   const ObjectSpec& cup = a.world.objects.at(0).spec;
   EXPECT_EQ(cup.shape, Shape::Cylinder);
-  EXPECT_EQ(cup.size, Eigen::Vector3d(0.0375, 0.0375, 0.08));
+  EXPECT_EQ(cup.size, Eigen::Vector3d(0.03, 0.03, 0.07));
   EXPECT_GT(cup.rgba[0], 0.8f);
   EXPECT_EQ(a.world.objects.size(), 3u) << "the cup and two target markers";
   const std::vector<Channel>& channels = a.ctx.signals().get(signals::kHypotheses).channels;
   ASSERT_EQ(channels.size(), 4u);
   const std::vector<std::string> names = {"near_to_near", "near_to_far", "far_to_near",
                                           "far_to_far"};
-  const std::map<std::string, Eigen::Vector2d> starts = {{"near", {-0.28, -0.10}},
-                                                         {"far", {-0.38, -0.10}}};
+  const std::map<std::string, Eigen::Vector2d> starts = {{"near", {-0.215, -0.24}},
+                                                         {"far", {-0.30, -0.24}}};
   for (int i = 0; i < 4; ++i) EXPECT_EQ(channels[i].name, names[i]);
   for (int block = 0; block < 10; ++block) {
     std::set<std::string> seen;
@@ -258,7 +258,7 @@ TEST(CupMoving, FourTasksBalancedWithAHypothesisEachAndDeterministic) {
       EXPECT_EQ(task, b.annotation("cup_task"));
       const Eigen::Vector3d p = a.world.object_pose(0).translation();
       EXPECT_EQ(p, b.world.object_pose(0).translation()) << "same seed, same start";
-      EXPECT_NEAR(p.z(), -0.05 + 0.04, 1e-12) << "standing on the table";
+      EXPECT_NEAR(p.z(), -0.05 + 0.035, 1e-12) << "standing on the table";
       const Eigen::Vector2d start = starts.at(a.annotation("start"));
       EXPECT_LE((p.head<2>() - start).cwiseAbs().maxCoeff(), 0.005 + 1e-12);
       EXPECT_EQ(task, a.annotation("start") + "_to_" + a.annotation("target"));
@@ -266,8 +266,8 @@ TEST(CupMoving, FourTasksBalancedWithAHypothesisEachAndDeterministic) {
       for (int k = 0; k < 4; ++k) EXPECT_EQ(h[k], names[k] == task ? 1.0 : 0.0) << task;
       const std::vector<double>& goal = a.ctx.signals().get(signals::kGoal).values;
       EXPECT_EQ(goal[Goal::kAction], Goal::kPush);
-      EXPECT_EQ(goal[Goal::kObjectSize], 0.075);
-      EXPECT_NEAR(goal[Goal::kTargetY], -0.26, 1e-12);
+      EXPECT_EQ(goal[Goal::kObjectSize], 0.06);
+      EXPECT_NEAR(goal[Goal::kTargetY], -0.08, 1e-12);
     }
     EXPECT_EQ(seen.size(), 4u) << "block " << block;
   }

@@ -1,7 +1,8 @@
 // The paper's cup task (§V): a red cup stands at one of two points on the table and must
-// be moved to one of two targets to the right (in the paper's photographs, which face the
-// robot: the robot's left, -y, where its left arm pushes well) — four tasks, each with its
-// own hypothesis channel, one of them per attempt. Built from the SDK's task pieces like
+// be moved to one of two targets to the right (as the robot sees it, +y: the left palm
+// sweeps it towards the midline; the starts clear of the resting hand, everything within
+// the left arm's reach at the cup's height) — four tasks, each with its own hypothesis
+// channel, one of them per attempt. Built from the SDK's task pieces like
 // object pushing, and judged as it is: success when the cup's centre first enters this
 // attempt's target area, the cup upright on the table; failure in another target, off the
 // table, at rest after the robot stopped, or at the time limit. Its goal is a push of the
@@ -23,20 +24,20 @@ class CupMoving : public Plugin {
  public:
   static std::vector<ParamSpec> parameters() {
     std::vector<ParamSpec> specs = {
-        {"starts", ParamType::Any, "{near: [-0.28, -0.10], far: [-0.38, -0.10]}",
+        {"starts", ParamType::Any, "{near: [-0.215, -0.24], far: [-0.30, -0.24]}",
          "map name -> [x, y] of each point the cup starts at (m)"},
         ParamSpec{"d", ParamType::Double, "0.01",
                   "side of the square around a start point the cup's centre is placed in (m): "
                   "a person never puts it down twice at the same place"}
             .at_least(0),
-        {"targets", ParamType::Any, "{near: [-0.28, -0.26], far: [-0.38, -0.26]}",
+        {"targets", ParamType::Any, "{near: [-0.215, -0.08], far: [-0.30, -0.08]}",
          "map name -> [x, y] centre of each target (m)"},
         ParamSpec{"target_size", ParamType::Doubles, "[0.07, 0.07]",
                   "extent [along x, along y] of each target area (m): success when the cup's "
                   "centre is inside it"}
             .above(0),
-        ParamSpec{"cup_radius", ParamType::Double, "0.0375", "m"}.in(0.01, 0.1),
-        ParamSpec{"cup_height", ParamType::Double, "0.08", "m"}.in(0.02, 0.3),
+        ParamSpec{"cup_radius", ParamType::Double, "0.03", "m"}.in(0.01, 0.1),
+        ParamSpec{"cup_height", ParamType::Double, "0.07", "m"}.in(0.02, 0.3),
         ParamSpec{"cup_mass", ParamType::Double, "0.15", "kg"}.in(0.01, 2),
         ParamSpec{"cup_friction", ParamType::Double, "0.5", "friction coefficient"}.at_least(0),
         {"choice", ParamType::String, "balanced",
