@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <hebbsim/arm_solver.hpp>
+#include <hebbsim/arm_teacher.hpp>
 #include <hebbsim/goal.hpp>
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/random.hpp>
@@ -40,10 +40,7 @@ double min_jerk_rate(double x) { return 30 * x * x * (1 - x) * (1 - x); }
 class Kinesthetic : public Plugin {
  public:
   static std::vector<ParamSpec> parameters() {
-    std::vector<ParamSpec> specs = {
-        {"signal", ParamType::String, signals::kTeacherCommand,
-         "bus signal of the command: joint velocities (deg/s), one channel per joint"},
-        {"goal", ParamType::String, signals::kGoal, "bus signal of the goal (hebbsim/goal.hpp)"},
+    return ArmTeacherSignals::parameters({
         ParamSpec{"speed", ParamType::Double, "0.05",
                   "typical speed of the hand between postures when not pushing (m/s)"}
             .above(0),
@@ -101,29 +98,16 @@ class Kinesthetic : public Plugin {
                   "weight of turning the hand's face towards the push in the inverse kinematics, "
                   "against placing the tool point (m per rad)"}
             .at_least(0),
-    };
-    for (ParamSpec& spec : ArmSolver::parameters()) specs.push_back(spec);
-    return specs;
+    });
   }
 
   void configure(const Params& params, Context& ctx) override {
-    signal_ = params.get_string("signal");
-    goal_ = params.get_string("goal");
-    solver_.configure(params, ctx.world());
-    ctx.publishes(signal_, params.where("signal"), solver_.channels());
-    ctx.publishes("teacher.phase");
-    ctx.reads(goal_, params.where("goal"));
-    auto range = [&](const char* name) {
-      std::vector<double> v = params.get_doubles(name);
-      if (v.size() != 2 || !(v[1] >= v[0]))
-        params.fail(name, "must be [min, max] with 0 <= min <= max");
-      return std::array<double, 2>{v[0], v[1]};
-    };
+    io_.configure(params, ctx);
     speed_ = params.get_double("speed");
     push_speed_ = params.get_double("push_speed");
     variation_ = params.get_double("variation");
-    reaction_ = range("reaction_s");
-    pause_ = range("pause_s");
+    reaction_ = read_range(params, "reaction_s");
+    pause_ = read_range(params, "pause_s");
     path_spread_ = params.get_double("path_spread");
     noise_ = params.get_double("noise");
     noise_tau_ = params.get_double("noise_tau_s");
@@ -145,13 +129,7 @@ class Kinesthetic : public Plugin {
     orientation_weight_ = params.get_double("orientation_weight");
   }
 
-  void start(Context& ctx) override {
-    ctx.bus().publish(signal_, {solver_.channels(), std::vector<double>(solver_.joints(), 0.0)});
-    Signal phase;
-    phase.channels.push_back({"phase", 0, 4, 0, ""});
-    phase.values = {0};
-    ctx.bus().publish("teacher.phase", phase);
-  }
+  void start(Context& ctx) override { io_.start(ctx); }
 
   void begin_attempt(Context& ctx) override {
     std::mt19937_64& rng = ctx.rng();
@@ -163,15 +141,15 @@ class Kinesthetic : public Plugin {
     stroke_ = 0;
     planned_ = 0;
     phase_ = Phase::Wait;
-    noise_state_.assign(solver_.joints(), 0.0);
+    noise_state_.assign(io_.solver().joints(), 0.0);
   }
 
   void step(Context& ctx) override {
     const double t = ctx.attempt().time_s, dt = 1.0 / ctx.rate_hz();
-    const Signal* g = ctx.bus().find(goal_);
+    const Signal* g = io_.goal(ctx);
     const bool have_goal =
         g && g->values[Goal::kAction] == Goal::kPush && std::isfinite(g->values[Goal::kObjectX]);
-    std::vector<double> command(solver_.joints(), 0.0);
+    std::vector<double> command(io_.solver().joints(), 0.0);
     if (have_goal && t >= reaction_now_) {
       if (in_target(g->values)) {
         phase_ = Phase::Done, strokes_.clear();
@@ -180,8 +158,7 @@ class Kinesthetic : public Plugin {
       }
       if (stroke_ < strokes_.size()) command = follow(ctx, t, dt);
     }
-    ctx.bus().set(signal_, command);
-    ctx.bus().set("teacher.phase", {static_cast<double>(phase_)});
+    io_.set(ctx, command, static_cast<int>(phase_));
   }
 
  private:
@@ -204,9 +181,9 @@ class Kinesthetic : public Plugin {
   }
 
   Eigen::VectorXd angles_now(const World& world) const {
-    Eigen::VectorXd q(static_cast<Eigen::Index>(solver_.joints()));
-    for (size_t k = 0; k < solver_.joints(); ++k)
-      q[static_cast<Eigen::Index>(k)] = world.joint_angle(solver_.joint_ids()[k]);
+    Eigen::VectorXd q(static_cast<Eigen::Index>(io_.solver().joints()));
+    for (size_t k = 0; k < io_.solver().joints(); ++k)
+      q[static_cast<Eigen::Index>(k)] = world.joint_angle(io_.solver().joint_ids()[k]);
     return q;
   }
 
@@ -220,7 +197,7 @@ class Kinesthetic : public Plugin {
     std::vector<double> angles(static_cast<size_t>(n));
     for (int iteration = 0; iteration < 100; ++iteration) {
       Eigen::VectorXd::Map(angles.data(), n) = q;
-      const World::HandAt hand = world.hand_at(solver_.joint_ids(), angles);
+      const World::HandAt hand = world.hand_at(io_.solver().joint_ids(), angles);
       const Eigen::Vector3d p = hand.pose * tool_;
       const Eigen::Vector3d error = target - p;
       const Eigen::Vector3d turn = (hand.pose.linear() * face_).cross(facing);
@@ -236,8 +213,8 @@ class Kinesthetic : public Plugin {
       if (dq.cwiseAbs().maxCoeff() > 0.2) dq *= 0.2 / dq.cwiseAbs().maxCoeff();
       q += dq;
       for (Eigen::Index k = 0; k < n; ++k)
-        q[k] = std::clamp(q[k], solver_.limits()[static_cast<size_t>(k)].first,
-                          solver_.limits()[static_cast<size_t>(k)].second);
+        q[k] = std::clamp(q[k], io_.solver().limits()[static_cast<size_t>(k)].first,
+                          io_.solver().limits()[static_cast<size_t>(k)].second);
     }
     return q;
   }
@@ -293,10 +270,10 @@ class Kinesthetic : public Plugin {
       // As long as the hand needs at this speed, and no joint over 90 % of its limit at the
       // profile's peak (1.875 x the mean rate).
       double duration = std::max(0.3, cartesian / speed);
-      for (size_t k = 0; k < solver_.joints(); ++k) {
+      for (size_t k = 0; k < io_.solver().joints(); ++k) {
         const auto kk = static_cast<Eigen::Index>(k);
         const double travel = std::abs(s.postures.back()[kk] - s.postures.front()[kk]) / kDeg;
-        duration = std::max(duration, 1.875 * travel / (0.9 * solver_.max_speed()[k]));
+        duration = std::max(duration, 1.875 * travel / (0.9 * io_.solver().max_speed()[k]));
       }
       s.end_s = clock + duration;
       clock = s.end_s + uniform(rng, pause_[0], pause_[1]);
@@ -323,7 +300,7 @@ class Kinesthetic : public Plugin {
   // The joint velocities (deg/s) that follow the current stroke at time t.
   std::vector<double> follow(Context& ctx, double t, double dt) {
     while (stroke_ < strokes_.size() && t > strokes_[stroke_].end_s) ++stroke_;
-    const size_t n = solver_.joints();
+    const size_t n = io_.solver().joints();
     std::vector<double> command(n, 0.0);
     if (stroke_ >= strokes_.size()) return command;
     const Stroke& s = strokes_[stroke_];
@@ -345,13 +322,13 @@ class Kinesthetic : public Plugin {
       noise_state_[k] =
           decay * noise_state_[k] + noise_ * std::sqrt(1 - decay * decay) * gaussian(ctx.rng());
       const double v = (velocity[kk] + hold_gain_ * (reference[kk] - q[kk])) / kDeg;
-      command[k] = std::clamp(v + noise_state_[k], -solver_.max_speed()[k], solver_.max_speed()[k]);
+      command[k] = std::clamp(v + noise_state_[k], -io_.solver().max_speed()[k],
+                              io_.solver().max_speed()[k]);
     }
     return command;
   }
 
-  std::string signal_, goal_;
-  ArmSolver solver_;
+  ArmTeacherSignals io_;
   double speed_ = 0, push_speed_ = 0, variation_ = 0;
   std::array<double, 2> reaction_{}, pause_{};
   double path_spread_ = 0, noise_ = 0, noise_tau_ = 1, hold_gain_ = 0;

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <hebbsim/arm_solver.hpp>
+#include <hebbsim/arm_teacher.hpp>
 #include <hebbsim/goal.hpp>
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/random.hpp>
@@ -22,10 +22,7 @@ namespace hebbsim::teachers {
 class Scripted : public Plugin {
  public:
   static std::vector<ParamSpec> parameters() {
-    std::vector<ParamSpec> specs = {
-        {"signal", ParamType::String, signals::kTeacherCommand,
-         "bus signal of the command: joint velocities (deg/s), one channel per joint"},
-        {"goal", ParamType::String, signals::kGoal, "bus signal of the goal (hebbsim/goal.hpp)"},
+    return ArmTeacherSignals::parameters({
         ParamSpec{"speed", ParamType::Double, "0.04", "typical hand speed when moving freely (m/s)"}
             .above(0),
         ParamSpec{"push_speed", ParamType::Double, "0.015",
@@ -78,30 +75,17 @@ class Scripted : public Plugin {
          "how the hand gets behind the cube: corner = across at its height, then down, then a "
          "pause (pause_s) lining up; direct = one descending path to the push start, no "
          "pause"},
-    };
-    for (ParamSpec& spec : ArmSolver::parameters()) specs.push_back(spec);
-    return specs;
+    });
   }
 
   void configure(const Params& params, Context& ctx) override {
-    signal_ = params.get_string("signal");
-    goal_ = params.get_string("goal");
-    solver_.configure(params, ctx.world());
-    ctx.publishes(signal_, params.where("signal"), solver_.channels());
-    ctx.publishes("teacher.phase");
-    ctx.reads(goal_, params.where("goal"));
-    auto range = [&](const char* name) {
-      std::vector<double> v = params.get_doubles(name);
-      if (v.size() != 2 || !(v[1] >= v[0]))
-        params.fail(name, "must be [min, max] with 0 <= min <= max");
-      return std::array<double, 2>{v[0], v[1]};
-    };
+    io_.configure(params, ctx);
     speed_ = params.get_double("speed");
     push_speed_ = params.get_double("push_speed");
     press_speed_ = params.get_double("press_speed");
     variation_ = params.get_double("variation");
-    reaction_ = range("reaction_s");
-    pause_ = range("pause_s");
+    reaction_ = read_range(params, "reaction_s");
+    pause_ = read_range(params, "pause_s");
     noise_ = params.get_double("noise");
     noise_tau_ = params.get_double("noise_tau_s");
     path_spread_ = params.get_double("path_spread");
@@ -125,13 +109,7 @@ class Scripted : public Plugin {
     press_point_ = point("press_point");
   }
 
-  void start(Context& ctx) override {
-    ctx.bus().publish(signal_, {solver_.channels(), std::vector<double>(solver_.joints(), 0.0)});
-    Signal phase;
-    phase.channels.push_back({"phase", 0, 4, 0, ""});
-    phase.values = {0};
-    ctx.bus().publish("teacher.phase", phase);
-  }
+  void start(Context& ctx) override { io_.start(ctx); }
 
   void begin_attempt(Context& ctx) override {
     std::mt19937_64& rng = ctx.rng();
@@ -154,7 +132,7 @@ class Scripted : public Plugin {
   void step(Context& ctx) override {
     const double dt = 1.0 / ctx.rate_hz();
     const double t = ctx.attempt().time_s;
-    const Signal* g = ctx.bus().find(goal_);
+    const Signal* g = io_.goal(ctx);
     Eigen::Vector3d wanted = Eigen::Vector3d::Zero();
     const bool pushing = g && g->values[Goal::kAction] == Goal::kPush;
     tool_ = pushing ? push_point_ : press_point_;
@@ -173,9 +151,11 @@ class Scripted : public Plugin {
 
     // Holding still is exactly still (no orientation hold creeping into the command).
     const bool still = wanted.isZero() && v.norm() < 1e-4;
-    ctx.bus().set(signal_, still ? std::vector<double>(solver_.joints(), 0.0)
-                                 : solver_.solve(ctx.world(), v, tool_, orientation_));
-    ctx.bus().set("teacher.phase", {static_cast<double>(phase_)});
+    const ArmSolver& solver = io_.solver();
+    io_.set(ctx,
+            still ? std::vector<double>(solver.joints(), 0.0)
+                  : solver.solve(ctx.world(), v, tool_, orientation_),
+            static_cast<int>(phase_));
   }
 
  private:
@@ -295,8 +275,7 @@ class Scripted : public Plugin {
   Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero(), press_point_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tool_ = Eigen::Vector3d::Zero();  // the point steered this tick (palm frame)
 
-  std::string signal_, goal_;
-  ArmSolver solver_;
+  ArmTeacherSignals io_;
 
   double speed_now_ = 0, push_speed_now_ = 0, press_speed_now_ = 0;
   double reaction_now_ = 0, pause_now_ = 0, side_offset_ = 0, height_offset_ = 0;
