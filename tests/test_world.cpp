@@ -242,6 +242,23 @@ TEST(WorldJoints, LimitsHoldOverTable) {
   }
 }
 
+// A joint a rounding error inside its limit, driven into it: the clamped rate overshoots
+// the limit by 1e-51 rad, which once made step() re-prescribe the same rates for ever.
+TEST(WorldJoints, AJointARoundingErrorFromItsLimitStillSteps) {
+  auto w = make();
+  const int j = w->joint_index("shoulder_roll");
+  ASSERT_EQ(w->joint_limits(j).first, 0.0);
+  std::vector<double> q;
+  for (int k = 0; k < static_cast<int>(w->joint_names().size()); ++k)
+    q.push_back(w->joint_angle(k));
+  q[j] = 9.4784994007251435e-36;  // seen in a cup run, where the hand pressed on the table
+  w->set_joint_angles(q);
+  w->command_velocity(j, -10 * kDeg);
+  w->step(0.05);
+  EXPECT_NEAR(w->time(), 0.05, 1e-12);
+  EXPECT_GE(w->joint_angle(j), -1e-12);
+}
+
 TEST(WorldJoints, CommandedVelocityIsTrackedOverTable) {
   for (const Row& row : read_csv("world_tracking.csv")) {
     auto w = make();

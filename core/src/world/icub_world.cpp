@@ -328,13 +328,17 @@ void IcubWorld::place_object(SimTK::State& s, int object, const Eigen::Isometry3
 void IcubWorld::prescribe(const std::vector<double>& rates, double h) {
   // Changing a Motion rate costs a re-realization, so rates that differ from the held ones
   // by less than kRateTolerance are not re-prescribed, as long as the held ones still stop
-  // at the joint limits and a joint that should stand still does.
+  // at the joint limits and a joint that should stand still does. Rates equal to the held
+  // ones never are: re-prescribing them changes nothing, and since the integrator does not
+  // advance on the step after a re-prescription, doing it again would loop for ever (a rate
+  // clamped to a limit can overshoot it by a rounding error: q + ((lower - q) / h) * h < lower).
   bool same = true;
   const SimTK::State& now = state();
   for (size_t j = 0; j < rates.size() && same; ++j) {
     const double q = joints_[j].mobod.getAngle(now), held = prescribed_[j];
-    same = std::abs(rates[j] - held) < kRateTolerance && (rates[j] == 0) == (held == 0) &&
-           q + held * h <= joints_[j].upper && q + held * h >= joints_[j].lower;
+    same = rates[j] == held ||
+           (std::abs(rates[j] - held) < kRateTolerance && (rates[j] == 0) == (held == 0) &&
+            q + held * h <= joints_[j].upper && q + held * h >= joints_[j].lower);
   }
   if (same) return;
   SimTK::State& s = integrator_->updAdvancedState();
