@@ -11,6 +11,7 @@ if(NOT TARGET hebbsim::sdk)
   set(HEBBSIM_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/plugins)
 endif()
 
+add_subdirectory(actuators/carry)
 add_subdirectory(actuators/color_gaze)
 add_subdirectory(actuators/gaze)
 add_subdirectory(actuators/joint_velocity)

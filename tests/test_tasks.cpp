@@ -231,6 +231,95 @@ TEST(CupMoving, JudgesHandPlacedCups) {
   }
 }
 
+// Cup following, judged without physics: the palm stands still at the kinematic world's
+// rest posture; the test carries the cup (as the carry actuator would) from 5 cm beside the
+// palm along y at 2 cm/s, 2 cm (the palm stays beside it: followed) or 10 cm (it is left
+// behind).
+TEST(CupMoving, JudgesFollowingByTheGapWhileCarriedAndAtTheEnd) {
+  const Eigen::Vector3d palm = KinematicWorld().hand_pose().translation();
+  for (const double path : {0.02, 0.10}) {
+    SCOPED_TRACE("path " + std::to_string(path));
+    auto xy = [](double x, double y) {
+      return "[" + std::to_string(x) + ", " + std::to_string(y) + "]";
+    };
+    TaskUnderTest t("cup_moving", "{judge: follow, d: 0, target_size: [0.01, 0.01], starts: {s: " +
+                                      xy(palm.x(), palm.y() - 0.05) + "}, targets: {t: " +
+                                      xy(palm.x(), palm.y() - 0.05 - path) + "}, time_limit_s: 8}");
+    t.ctx.attempt_info().takeover_s = 1;
+    t.ctx.attempt_info().learn = false;
+    t.begin();
+    Eigen::Isometry3d cup = t.world.object_pose(0);
+    const double z = cup.translation().z();
+    for (int tick = 0; tick < 200 && !t.ctx.ended(); ++tick) {
+      const double carried = std::clamp(0.02 * (t.ctx.attempt().time_s - 1), 0.0, path);
+      cup.translation() = Eigen::Vector3d(palm.x(), palm.y() - 0.05 - carried, z);
+      t.world.set_object_pose(0, cup);
+      t.step();
+    }
+    ASSERT_TRUE(t.ctx.ended());
+    EXPECT_NEAR(t.ctx.attempt().time_s, 8, 1e-9) << "judged at the time limit";
+    EXPECT_EQ(t.ctx.success(), path < 0.05) << t.ctx.reason();
+    EXPECT_NEAR(std::stod(t.annotation("follow_gap_end_m")), 0.02 + path, 1e-3);
+    EXPECT_NEAR(std::stod(t.annotation("follow_cup_moved_m")), path, 1e-3);
+    EXPECT_NEAR(std::stod(t.annotation("follow_palm_moved_m")), 0, 1e-9);
+    EXPECT_EQ(t.annotation("follow_lag_s"), "") << "a palm that never moved has no lag";
+    EXPECT_GT(std::stod(t.annotation("follow_gap_carried_m")), 0.02);
+  }
+  // In a phase that learns, cup following is not judged: the cup tasks' judgement is.
+  TaskUnderTest t("cup_moving", "{judge: follow}");
+  t.ctx.attempt_info().takeover_s = 1;
+  t.ctx.attempt_info().learn = true;
+  t.begin();
+  t.step(40);
+  EXPECT_EQ(t.annotation("follow_gap_end_m"), "");
+}
+
+// The carry actuator (a person's hand): from the takeover on, in a phase that does not
+// learn, it moves the goal's object at its speed straight to the goal's target, and holds it.
+TEST(Carry, MovesTheGoalsObjectToItsTargetAtItsSpeedOnlyInTests) {
+  for (const bool learn : {false, true}) {
+    SCOPED_TRACE(learn ? "a phase that learns" : "a test phase");
+    KinematicWorld world;
+    ObjectSpec cup;
+    cup.name = "cup";
+    cup.shape = Shape::Cylinder;
+    cup.size = {0.03, 0.03, 0.07};
+    cup.pose = Eigen::Isometry3d(Eigen::Translation3d(-0.2, -0.24, -0.015));
+    const int id = world.add_object(cup);
+    TestContext ctx(&world, "hand");
+    Signal goal = Goal::signal();
+    goal.values[Goal::kObject] = id;
+    goal.values[Goal::kTargetX] = -0.2;
+    goal.values[Goal::kTargetY] = -0.08;
+    goal.values[Goal::kTargetZ] = -0.015;
+    ctx.signals().publish(signals::kGoal, goal);
+    const PluginType& lib = library("carry");
+    std::shared_ptr<Plugin> carry = lib.create();
+    carry->configure(
+        Params(lib.parameters, parse_yaml_string("{speed: 0.02}", "carry.yaml"), "carry"), ctx);
+    carry->start(ctx);
+    ctx.commit();
+    ctx.attempt_info().takeover_s = 2;
+    ctx.attempt_info().learn = learn;
+    ctx.next_attempt();
+    carry->begin_attempt(ctx);
+    ctx.commit();
+    for (int tick = 1; tick <= 400; ++tick) {
+      ctx.attempt_info().time_s = tick * 0.05;
+      carry->step(ctx);
+      ctx.commit();
+      const double y = world.object_pose(id).translation().y();
+      if (tick == 80) {
+        EXPECT_NEAR(y, learn ? -0.24 : -0.24 + 0.02 * 2, 1e-9) << "at 4 s";
+      }
+    }
+    const Eigen::Vector3d end = world.object_pose(id).translation();
+    EXPECT_NEAR(end.x(), -0.2, 1e-9);
+    EXPECT_NEAR(end.y(), learn ? -0.24 : -0.08, 1e-9) << "held at the target";
+    EXPECT_NEAR(end.z(), -0.015, 1e-9);
+  }
+}
+
 // Four tasks, each once per block of four, each with its own hypothesis channel; the cup
 // starts near its task's start point (d = 10 mm), upright on the table; same seed, same
 // attempts.

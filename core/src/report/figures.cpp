@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <hebbsim/npy.hpp>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -404,6 +406,105 @@ std::vector<ReportFigure> figures_counters(const std::string& dir, const std::st
          false});
   }
   return made;
+}
+
+std::vector<std::pair<std::string, std::vector<std::string>>> following_runs(
+    const std::string& dir) {
+  auto follows = [](const std::string& run) {
+    return fs::exists(run + "/attempts.csv") &&
+           CsvTable::read(run + "/attempts.csv").has("follow_gap_end_m");
+  };
+  std::vector<std::pair<std::string, std::vector<std::string>>> found;
+  if (follows(dir)) found.push_back({fs::path(dir).filename().string(), {dir}});
+  if (!fs::is_directory(dir + "/runs")) return found;
+  std::vector<fs::path> studies;
+  for (const auto& e : fs::directory_iterator(dir + "/runs"))
+    if (e.is_directory()) studies.push_back(e.path());
+  std::sort(studies.begin(), studies.end());
+  for (const fs::path& study : studies) {
+    std::vector<std::string> runs;
+    for (const auto& e : fs::directory_iterator(study))
+      if (e.is_directory() && follows(e.path().string())) runs.push_back(e.path().string());
+    std::sort(runs.begin(), runs.end());
+    if (!runs.empty()) found.push_back({study.filename().string(), runs});
+  }
+  return found;
+}
+
+ReportFigure figure_following(
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& studies,
+    const std::string& out) {
+  if (studies.empty()) throw std::runtime_error("no run measured cup following");
+  const int colours[] = {plot::Blue,   plot::Red,  plot::Green, plot::Orange,
+                         plot::Purple, plot::Cyan, plot::Grey,  plot::LightGrey};
+  plot::Figure f;
+  f.columns = static_cast<int>(studies.size());
+  f.rows = 2;
+  f.width = 560 * f.columns, f.height = 900;
+  std::vector<plot::Panel> along(studies.size()), gap(studies.size());
+  for (size_t s = 0; s < studies.size(); ++s) {
+    const auto& [label, runs] = studies[s];
+    along[s].title = label + ": along the cup's path";
+    along[s].xlabel = gap[s].xlabel = "time since the carry began (s)";
+    along[s].ylabel = "m from where the cup was taken";
+    gap[s].title = label + ": palm to cup centre";
+    gap[s].ylabel = "distance (m, horizontal)";
+    gap[s].ymin = 0;
+    along[s].legend = gap[s].legend = s == 0;
+    bool cup_drawn = false;
+    for (size_t i = 0; i < runs.size(); ++i) {
+      require(runs[i] + "/trajectories.csv");
+      const CsvTable a = CsvTable::read(runs[i] + "/attempts.csv");
+      const CsvTable t = CsvTable::read(runs[i] + "/trajectories.csv");
+      std::string cup_x;
+      for (const std::string& c : t.header())
+        if (c.size() > 6 && c.compare(c.size() - 6, 6, ".cup_x") == 0) cup_x = c;
+      if (cup_x.empty()) throw std::runtime_error("no cup in " + runs[i] + "/trajectories.csv");
+      const std::string cup_y = cup_x.substr(0, cup_x.size() - 1) + "y";
+      bool labelled = false;
+      for (size_t r = 0; r < a.rows(); ++r) {
+        if (a.at(r, "follow_gap_end_m").empty()) continue;
+        const std::string attempt = a.at(r, "attempt");
+        const double from = a.number(r, "takeover_s");
+        std::vector<size_t> rows;
+        for (size_t k = 0; k < t.rows(); ++k)
+          if (t.at(k, "attempt") == attempt && t.number(k, "t") >= from) rows.push_back(k);
+        if (rows.size() < 2) continue;
+        auto xy = [&](size_t k, const std::string& x, const std::string& y) {
+          return Eigen::Vector2d(t.number(k, x), t.number(k, y));
+        };
+        const Eigen::Vector2d cup0 = xy(rows.front(), cup_x, cup_y);
+        Eigen::Vector2d dir = xy(rows.back(), cup_x, cup_y) - cup0;
+        if (dir.norm() > 0) dir.normalize();
+        plot::Line palm_along, cup_along, distance;
+        for (size_t k : rows) {
+          const double time = t.number(k, "t") - from;
+          const Eigen::Vector2d palm = xy(k, "hand_x", "hand_y"), cup = xy(k, cup_x, cup_y);
+          palm_along.x.push_back(time), palm_along.y.push_back((palm - cup0).dot(dir));
+          cup_along.x.push_back(time), cup_along.y.push_back((cup - cup0).dot(dir));
+          distance.x.push_back(time), distance.y.push_back((palm - cup).norm());
+        }
+        palm_along.colour = distance.colour = colours[i % std::size(colours)];
+        if (!labelled) palm_along.label = distance.label = fs::path(runs[i]).filename().string();
+        labelled = true;
+        if (!cup_drawn) {  // the carry is the same in every attempt of a study
+          cup_along.colour = plot::Black, cup_along.width = 3, cup_along.label = "cup";
+          along[s].lines.push_back(cup_along);
+          cup_drawn = true;
+        }
+        along[s].lines.push_back(palm_along);
+        gap[s].lines.push_back(distance);
+      }
+    }
+  }
+  for (const plot::Panel& p : along) f.panels.push_back(p);
+  for (const plot::Panel& p : gap) f.panels.push_back(p);
+  plot::save_figure(f, out + "/fig19_following");
+  return {"fig19_following",
+          "Cup following (Fig. 19), every test attempt, one colour per seed. Top: the palm's "
+          "position along the cup's path (the cup in black). Bottom: the palm's horizontal "
+          "distance to the cup's centre (about 0.04 m: touching its side)",
+          true};
 }
 
 }  // namespace hebbsim

@@ -28,6 +28,15 @@ std::vector<ReportFigure> figures_pixel_weights(const std::string& run, const st
 // further axes), one panel per condition; with one axis, conditions along y. The Wilson
 // interval of every cell is in a table beside it.
 ReportFigure figure_grid(const nlohmann::json& sweep, const std::string& out);
+// Fig. 19's measure (cup following): the palm's distance to the carried cup over the time
+// since the carry began, every followed test attempt of every run, one panel per study.
+// `studies`: label -> run directories (their attempts.csv have follow_* columns).
+ReportFigure figure_following(
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& studies,
+    const std::string& out);
+// The runs under `dir` (a run, or a sweep's runs/STUDY/seedN) that measured cup following.
+std::vector<std::pair<std::string, std::vector<std::string>>> following_runs(
+    const std::string& dir);
 // Fig. 16: the counters' views a run wrote (pixels_attempt*.png: eye image, regions, counts).
 std::vector<ReportFigure> figures_counters(const std::string& dir, const std::string& out);
 

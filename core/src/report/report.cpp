@@ -151,6 +151,9 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
   } else {
     throw std::runtime_error(dir + " holds neither a sweep (sweep.json) nor a run (summary.json)");
   }
+  if (const auto following = following_runs(dir); !following.empty())
+    attempt("following",
+            [&] { return std::vector<ReportFigure>{figure_following(following, out)}; });
 
   std::ostringstream html;
   html << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>hebbsim report</title>\n"

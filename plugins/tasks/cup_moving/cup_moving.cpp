@@ -7,6 +7,15 @@
 // attempt's target area, the cup upright on the table; failure in another target, off the
 // table, at rest after the robot stopped, or at the time limit. Its goal is a push of the
 // cup (hebbsim/goal.hpp), so the scripted teacher can show it.
+//
+// Cup following (§V's second test, Fig. 19), with judge: follow: in a phase that does not
+// learn, someone else moves the cup from follow_after_s on (the carry actuator: a person's
+// hand), and the result is how the palm follows, not where the cup ends: the palm's gap to
+// the cup's side while it is carried and at the end, its lag behind the cup along the path,
+// and success when both gaps (the mean while carried, the last) are at most follow_within.
+// A hand that replays its demonstration to the final point ends beside the cup too, but
+// runs ahead of it while it is carried: the gap while carried is what tells them apart.
+#include <algorithm>
 #include <cmath>
 #include <hebbsim/goal.hpp>
 #include <hebbsim/plugin.hpp>
@@ -50,6 +59,16 @@ class CupMoving : public Plugin {
                   "after a stop, the cup is at rest below this speed (m/s) ..."}
             .at_least(0),
         ParamSpec{"rest_time_s", ParamType::Double, "0.3", "... held this long (s)"}.at_least(0),
+        {"judge", ParamType::String, "place",
+         "place: success when the cup is in the target; follow (cup following): in phases "
+         "that do not learn, by how the palm follows the cup someone else moves"},
+        {"follow_after_s", ParamType::Double, "-1",
+         "follow: seconds into the attempt the measurement starts; < 0: at the phase's "
+         "takeover"},
+        ParamSpec{"follow_within", ParamType::Double, "0.05",
+                  "follow: success when the palm stays (on average, while the cup is carried) "
+                  "and ends at most this far from the cup's side (m, horizontal)"}
+            .above(0),
         {"park_at", ParamType::Doubles, "[0.6, 0.3, -0.56]",
          "where the cup stands in phases that do not run this task: on the floor behind the "
          "robot, away from the pushing cube (m; z = the floor's height + half the cup)"},
@@ -93,6 +112,13 @@ class CupMoving : public Plugin {
         VariantChooser(VariantChooser::parse(params, "choice"), static_cast<int>(tasks_.size()));
     time_limit_s_ = params.get_double("time_limit_s");
     rest_ = RestDetector(params.get_double("rest_speed"), params.get_double("rest_time_s"));
+    rest_time_s_ = params.get_double("rest_time_s");
+    const std::string judge = params.get_string("judge");
+    if (judge != "place" && judge != "follow")
+      params.fail("judge", "judge must be place or follow, not '" + judge + "'");
+    follow_ = judge == "follow";
+    follow_after_s_ = params.get_double("follow_after_s");
+    follow_within_ = params.get_double("follow_within");
     const std::vector<double> park = params.get_doubles("park_at");
     if (park.size() != 3) params.fail("park_at", "must be [x, y, z] (m)");
     park_ = translation({park[0], park[1], park[2]});
@@ -140,6 +166,15 @@ class CupMoving : public Plugin {
     for (size_t i = 0; i < markers_.size(); ++i)
       world.set_object_pose(markers_[i], targets_.marker_pose(static_cast<int>(i), table_));
     rest_.reset(on_table(start_xy_));
+    const AttemptInfo& attempt = ctx.attempt();
+    following_ = Following{};
+    following_.from_s = follow_after_s_ >= 0 ? follow_after_s_ : attempt.takeover_s;
+    following_.on = follow_ && !attempt.learn && following_.from_s >= 0;
+    if (follow_)  // the columns from the first attempt on (attempts.csv's header is fixed)
+      for (const char* column :
+           {"follow_gap_carried_m", "follow_gap_carried_max_m", "follow_gap_end_m", "follow_lag_s",
+            "follow_cup_moved_m", "follow_palm_moved_m"})
+        ctx.annotate(column, "");
     ctx.bus().publish(hypotheses_signal_, hypotheses(tasks_, task_));
     ctx.bus().publish(goal_signal_, Goal::signal());
     ctx.bus().set(goal_signal_, goal(on_table(start_xy_)));
@@ -153,6 +188,7 @@ class CupMoving : public Plugin {
 
   void step(Context& ctx) override {
     if (ended_) return;
+    if (following_.on) return follow(ctx);
     const Eigen::Isometry3d pose = ctx.world().object_pose(cup_);
     const Eigen::Vector3d p = pose.translation();
     ctx.bus().set(goal_signal_, goal(p));
@@ -183,10 +219,107 @@ class CupMoving : public Plugin {
 
   void end_attempt(bool /*success*/, Context& ctx) override {
     // Ended by someone else (the protocol's limit, a stopped robot): still say where it was.
-    if (!ended_) annotate_end(ctx, ctx.world().object_pose(cup_).translation());
+    if (ended_) return;
+    annotate_end(ctx, ctx.world().object_pose(cup_).translation());
+    if (following_.on) annotate_following(ctx);
   }
 
  private:
+  // What cup following measures, from follow_after_s on.
+  struct Following {
+    bool on = false, started = false;
+    double from_s = -1;
+    Eigen::Vector2d cup0 = Eigen::Vector2d::Zero(), palm0 = Eigen::Vector2d::Zero();
+    Eigen::Vector2d along = Eigen::Vector2d::Zero();  // unit vector, the cup to its target
+    std::vector<double> cup_along, palm_along;        // per step, from cup0 along the path
+    double gap = 0, carried_gap_sum = 0, carried_gap_max = 0;
+    int carried_steps = 0, still_steps = 0;  // still: since the cup last moved
+  };
+
+  void follow(Context& ctx) {
+    const AttemptInfo& attempt = ctx.attempt();
+    const Eigen::Vector3d p = ctx.world().object_pose(cup_).translation();
+    const Eigen::Vector2d cup = p.head<2>();
+    const Eigen::Vector2d palm = ctx.world().hand_pose().translation().head<2>();
+    Following& f = following_;
+    if (!f.started && (p.z() < table_.top_z || !table_.contains(cup))) {
+      annotate_end(ctx, p);
+      ended_ = true;
+      return ctx.end_attempt(false, "cup off the table before it was followed");
+    }
+    if (attempt.time_s >= f.from_s - 1e-9) {
+      if (!f.started) {
+        f.started = true;
+        f.cup0 = cup;
+        f.palm0 = palm;
+        const Eigen::Vector2d path = targets_.center(target_) - cup;
+        if (path.norm() > 0) f.along = path.normalized();
+      }
+      f.gap = (palm - cup).norm() - radius_;
+      const double along = (cup - f.cup0).dot(f.along);
+      if (!f.cup_along.empty() && along > f.cup_along.back() + 1e-5) {  // moved this step
+        f.carried_gap_sum += f.gap;
+        f.carried_gap_max = std::max(f.carried_gap_max, f.gap);
+        ++f.carried_steps;
+        f.still_steps = 0;
+      } else {
+        ++f.still_steps;
+      }
+      f.cup_along.push_back(along);
+      f.palm_along.push_back((palm - f.cup0).dot(f.along));
+    }
+    // Judged at the time limit, or once the robot stopped and the cup was put down (still
+    // for rest_time_s after it was carried).
+    const Signal* stopped = ctx.bus().find(signals::kStopped);
+    const bool put_down = f.carried_steps > 0 && f.still_steps >= rest_time_s_ * ctx.rate_hz();
+    const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : time_limit_s_;
+    if (attempt.time_s >= limit - 1e-9 || (put_down && stopped && stopped->values[0] > 0.5)) {
+      annotate_end(ctx, p);
+      annotate_following(ctx);
+      ended_ = true;
+      const double carried = f.carried_steps > 0 ? f.carried_gap_sum / f.carried_steps : INFINITY;
+      const bool followed = carried <= follow_within_ && f.gap <= follow_within_;
+      ctx.end_attempt(followed, std::string(followed ? "followed the cup" : "did not follow") +
+                                    ": palm " + metres(carried) + " m from it while carried, " +
+                                    metres(f.gap) + " m at the end");
+    }
+  }
+
+  // The lag: the delay (-10 to 10 s, in control steps; < 0: the palm ahead) that best lays
+  // the palm's motion along the cup's path over the cup's, both counted from where they end
+  // (the palm beside the cup is not at its centre): least squares over the steps both are
+  // known at. Empty when the palm never moved along the path.
+  std::string lag_s(const Following& f, double dt) const {
+    const std::vector<double>&c = f.cup_along, &h = f.palm_along;
+    const int n = static_cast<int>(c.size()), most = static_cast<int>(std::lround(10 / dt));
+    double best = 0, best_error = INFINITY;
+    for (int k = -std::min(n - 2, most); k <= std::min(n - 2, most); ++k) {
+      double error = 0;  // palm at i against the cup at i - k, the last of each as the origin
+      const int first = std::max(0, k), last = std::min(n - 1, n - 1 + k);
+      for (int i = first; i <= last; ++i) {
+        const double e = (h[i] - h[n - 1]) - (c[i - k] - c[n - 1]);
+        error += e * e;
+      }
+      error /= last - first + 1;
+      if (error < best_error) best_error = error, best = k * dt;
+    }
+    return n >= 2 && std::abs(h.back() - h.front()) > 1e-3 ? std::to_string(best) : "";
+  }
+
+  void annotate_following(Context& ctx) const {
+    const Following& f = following_;
+    if (!f.started) return;
+    const Eigen::Vector2d palm = ctx.world().hand_pose().translation().head<2>();
+    ctx.annotate("follow_gap_end_m", metres(f.gap));
+    if (f.carried_steps > 0) {
+      ctx.annotate("follow_gap_carried_m", metres(f.carried_gap_sum / f.carried_steps));
+      ctx.annotate("follow_gap_carried_max_m", metres(f.carried_gap_max));
+    }
+    ctx.annotate("follow_lag_s", lag_s(f, 1.0 / ctx.rate_hz()));
+    ctx.annotate("follow_cup_moved_m", metres(f.cup_along.back()));
+    ctx.annotate("follow_palm_moved_m", metres((palm - f.palm0).dot(f.along)));
+  }
+
   Eigen::Vector3d on_table(const Eigen::Vector2d& xy) const {
     return {xy.x(), xy.y(), table_.top_z + height_ / 2};
   }
@@ -205,6 +338,9 @@ class CupMoving : public Plugin {
 
   Table table_;
   double radius_ = 0, height_ = 0, time_limit_s_ = 0;
+  double follow_after_s_ = -1, follow_within_ = 0, rest_time_s_ = 0;
+  bool follow_ = false;
+  Following following_;
   std::vector<std::string> start_names_, tasks_;
   std::vector<StartSquare> starts_;
   TargetAreas targets_;

@@ -1,0 +1,1 @@
+hebbsim_add_plugin(carry SOURCES carry.cpp)
