@@ -89,5 +89,42 @@ TEST(JointEncoders, PublishesOnTheConfiguredSignal) {
   EXPECT_FALSE(ctx.signals().has("encoders"));
 }
 
+// `joints` picks encoders, in its order; a name not in Table I, or named twice, is refused
+// at the key.
+TEST(JointEncoders, PublishesTheChosenJointsAndRefusesOthersAtTheKey) {
+  testing::RenderedWorld world;
+  const PluginType library =
+      PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
+  auto configure = [&](testing::TestContext& ctx, const std::string& yaml) {
+    std::shared_ptr<Plugin> plugin = library.create();
+    plugin->configure(
+        Params(library.parameters, parse_yaml_string(yaml, "enc.yaml"), "joint_encoders"), ctx);
+    return plugin;
+  };
+  testing::TestContext ctx(&world, "encoders");
+  world.set_joint_angle("neck_yaw", 20 * kPi / 180);
+  configure(ctx, "joints: [neck_yaw, neck_pitch]")->start(ctx);
+  ctx.commit();
+  const Signal& encoders = ctx.signals().get("encoders");
+  ASSERT_EQ(encoders.channels.size(), 2u);
+  EXPECT_EQ(encoders.channels[0].name, "neck_yaw");
+  EXPECT_EQ(encoders.channels[1].name, "neck_pitch");
+  EXPECT_NEAR(encoders.values[0], 20, 1e-9);
+  for (const auto& [yaml, message] : std::vector<std::pair<std::string, std::string>>{
+           {"joints: [neck_roll]", "not one of Table I's encoders"},
+           {"joints: [elbow, elbow]", "named twice"},
+           {"joints: []", "at least one"}}) {
+    testing::TestContext bad(&world, "encoders");
+    try {
+      configure(bad, yaml);
+      ADD_FAILURE() << yaml << ": accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.where().line, 1) << yaml;
+      EXPECT_EQ(e.where().column, 9) << yaml;
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hebbsim

@@ -437,10 +437,12 @@ ReportFigure figure_following(
   if (studies.empty()) throw std::runtime_error("no run measured cup following");
   const int colours[] = {plot::Blue,   plot::Red,  plot::Green, plot::Orange,
                          plot::Purple, plot::Cyan, plot::Grey,  plot::LightGrey};
+  // Up to three studies side by side, each a column of two panels.
   plot::Figure f;
-  f.columns = static_cast<int>(studies.size());
-  f.rows = 2;
-  f.width = 560 * f.columns, f.height = 900;
+  const size_t n = studies.size(), blocks = (n + 2) / 3;
+  f.columns = static_cast<int>(std::min<size_t>(n, 3));
+  f.rows = static_cast<int>(2 * blocks);
+  f.width = 560 * f.columns, f.height = 430 * f.rows;
   std::vector<plot::Panel> along(studies.size()), gap(studies.size());
   for (size_t s = 0; s < studies.size(); ++s) {
     const auto& [label, runs] = studies[s];
@@ -497,8 +499,10 @@ ReportFigure figure_following(
       }
     }
   }
-  for (const plot::Panel& p : along) f.panels.push_back(p);
-  for (const plot::Panel& p : gap) f.panels.push_back(p);
+  for (size_t b = 0; b < blocks; ++b)
+    for (const auto* row : {&along, &gap})
+      for (size_t c = 0; c < static_cast<size_t>(f.columns); ++c)
+        f.panels.push_back(3 * b + c < n ? (*row)[3 * b + c] : plot::Panel{});
   plot::save_figure(f, out + "/fig19_following");
   return {"fig19_following",
           "Cup following (Fig. 19), every test attempt, one colour per seed. Top: the palm's "

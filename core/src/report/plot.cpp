@@ -52,6 +52,9 @@ struct Range {
 
 void draw_panel(plstream& pls, const Panel& p) {
   pls.adv(0);
+  const bool blank = p.title.empty() && p.lines.empty() && p.bars.empty() && p.markers.empty() &&
+                     p.heat.z.empty() && p.texts.empty();
+  if (blank) return;  // a cell left empty in a grid of panels
   if (p.yticks.empty())
     pls.vsta();
   else

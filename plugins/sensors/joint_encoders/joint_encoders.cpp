@@ -1,5 +1,6 @@
 // The arm and neck encoders of the paper (Table I): 6 arm joints and 2 neck joints, in
-// degrees, with the table's ranges and population sizes as channel metadata.
+// degrees, with the table's ranges and population sizes as channel metadata; `joints`
+// publishes only some of them (e.g. the neck alone: what the head's tracking tells).
 #include <cmath>
 #include <hebbsim/plugin.hpp>
 #include <string>
@@ -24,14 +25,29 @@ constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 class JointEncoders : public hebbsim::Plugin {
  public:
   static std::vector<hebbsim::ParamSpec> parameters() {
-    return {{"signal", hebbsim::ParamType::String, "encoders", "bus signal to publish on"}};
+    return {{"signal", hebbsim::ParamType::String, "encoders", "bus signal to publish on"},
+            {"joints", hebbsim::ParamType::Strings,
+             "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw, "
+             "neck_pitch, neck_yaw]",
+             "which of Table I's encoders to publish, in this order"}};
   }
 
   void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
     signal_ = params.get_string("signal");
-    for (const Encoder& e : kEncoders) {
-      joints_.push_back(ctx.world().joint_index(e.joint));
-      channels_.push_back({e.joint, e.min_deg, e.max_deg, kNeurons, "deg"});
+    const std::vector<std::string> names = params.get_strings("joints");
+    if (names.empty()) params.fail("joints", "joints must name at least one encoder");
+    for (const std::string& name : names) {
+      const Encoder* e = nullptr;
+      for (const Encoder& k : kEncoders)
+        if (name == k.joint) e = &k;
+      std::string known;
+      for (const Encoder& k : kEncoders) known += std::string(known.empty() ? "" : ", ") + k.joint;
+      if (!e)
+        params.fail("joints", "'" + name + "' is not one of Table I's encoders (" + known + ")");
+      for (const hebbsim::Channel& c : channels_)
+        if (c.name == name) params.fail("joints", "'" + name + "' is named twice");
+      joints_.push_back(ctx.world().joint_index(e->joint));
+      channels_.push_back({e->joint, e->min_deg, e->max_deg, kNeurons, "deg"});
     }
     ctx.publishes(signal_, params.where("signal"), channels_);
   }
