@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 
 #include "report/csv.hpp"
 #include "test_support.hpp"
@@ -57,6 +58,33 @@ TEST(Teach, ARecordedTraceReproducesTheRunBitForBit) {
   EXPECT_TRUE(robot && teacher_after_robot);
   const hebbsim::CsvTable attempts = hebbsim::CsvTable::read(a + "/attempts.csv");
   EXPECT_EQ(attempts.at(0, "handovers"), "2");
+}
+
+// `teach --joints`: the device's axes turn the joints (joint_drag). A trace holding the
+// first axis (vx, at -full deflection) for 1 s turns the shoulder pitch at up to -15 deg/s
+// and nothing else.
+TEST(Teach, JointsModeTurnsTheJointOfEachDeviceAxis) {
+  setenv("SDL_VIDEODRIVER", "offscreen", 1);
+  const std::string out = dir("joints");
+  Result r = run_hebbsim("teach " + kSource +
+                         "/configs/cup_moving.yaml --joints --device trace --trace " + kTables +
+                         "/teach/joint_drag.csv --speed 0 --no-report --quiet"
+                         " --set phases.train.attempts=1 --set phases.train.time_limit_s=3"
+                         " --set phases.test.attempts=0 --out " +
+                         out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const hebbsim::CsvTable t = hebbsim::CsvTable::read(out + "/trajectories.csv");
+  std::map<std::string, double> first, last;
+  for (size_t i = 0; i < t.rows(); ++i)
+    for (const char* j :
+         {"shoulder_pitch", "shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch", "wrist_yaw"}) {
+      if (!first.count(j)) first[j] = std::stod(t.at(i, j));
+      last[j] = std::stod(t.at(i, j));
+    }
+  EXPECT_LT(last["shoulder_pitch"] - first["shoulder_pitch"], -10);  // -vx: pitch down
+  EXPECT_GT(last["shoulder_pitch"] - first["shoulder_pitch"], -16);
+  for (const char* j : {"shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch", "wrist_yaw"})
+    EXPECT_NEAR(last[j], first[j], 0.5) << j;
 }
 
 TEST(Replay, TrainsFromADatasetAsTheRunThatRecordedIt) {

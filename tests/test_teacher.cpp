@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <hebbsim/device.hpp>
 #include <vector>
 
 #include "closed_loop.hpp"
+#include "csv_table.hpp"
 #include "kinematic_world.hpp"
 
 namespace hebbsim::testing {
@@ -90,6 +92,61 @@ TEST(Scripted, IdleWithoutATask) {
   };
   loop.attempt([&] { world.reset(); }, [&](double dt) { world.step(dt); }, [] {}, 10.0);
   EXPECT_EQ(ticks, 40);
+}
+
+// The joint_drag teacher: one device axis per joint (tests/tables/joint_drag.csv), and the
+// device input smoothed (the default 0.15 s): a held axis reaches its speed within 1 s,
+// and letting go stills the joint.
+TEST(JointDrag, TurnsOneJointPerDeviceAxis) {
+  const std::vector<std::string> joints = {"shoulder_pitch", "shoulder_roll", "elbow",
+                                           "wrist_prosup",   "wrist_pitch",   "wrist_yaw"};
+  for (const CsvRow& row : read_table(HEBBSIM_TEST_TABLES "/joint_drag.csv")) {
+    SCOPED_TRACE(row.str("name"));
+    KinematicWorld world;
+    Loop loop(world, 1);
+    const std::string axes = row.text("axes");
+    loop.add("joint_drag", "teacher",
+             "{smoothing_s: 0" + (axes.empty() ? "" : ", axes: " + axes) + "}");
+    DeviceInput in;
+    in.linear = {row.num("vx"), row.num("vy"), row.num("vz")};
+    in.angular = {row.num("wx"), row.num("wy"), row.num("wz")};
+    loop.bus().publish(signals::kDevice, {DeviceInput::channels(), in.values()});
+    loop.start();
+    std::vector<double> command;
+    loop.on_tick = [&] {
+      command = loop.bus().get(signals::kTeacherCommand).values;
+      loop.stop();
+    };
+    loop.attempt([] {}, [](double) {}, [] {}, 1.0);
+    ASSERT_EQ(command.size(), joints.size());
+    for (size_t j = 0; j < joints.size(); ++j)
+      EXPECT_NEAR(command[j], row.num(joints[j]), 1e-9) << joints[j];
+  }
+}
+
+TEST(JointDrag, SmoothsTheDeviceAndStillsWhenLetGo) {
+  KinematicWorld world;
+  Loop loop(world, 1);
+  loop.add("joint_drag", "teacher", "{}");
+  DeviceInput in;
+  in.linear.x() = 0.04;
+  loop.bus().publish(signals::kDevice, {DeviceInput::channels(), in.values()});
+  loop.start();
+  std::vector<double> pitch;
+  loop.on_tick = [&] {
+    pitch.push_back(loop.bus().get(signals::kTeacherCommand).values[0]);
+    if (pitch.size() == 20) {  // 1 s held, then let go
+      loop.bus().set(signals::kDevice, DeviceInput().values());
+      loop.bus().commit();
+    }
+    if (pitch.size() == 40) loop.stop();
+  };
+  loop.attempt([] {}, [](double) {}, [] {}, 5.0);
+  ASSERT_EQ(pitch.size(), 40u);
+  EXPECT_GT(pitch[0], 3) << "a first step towards the speed";
+  EXPECT_LT(pitch[0], 10);
+  EXPECT_NEAR(pitch[19], 15, 0.15) << "1 s held: at the speed";
+  EXPECT_EQ(pitch[39], 0) << "1 s after letting go: still";
 }
 
 }  // namespace

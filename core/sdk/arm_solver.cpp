@@ -4,7 +4,7 @@
 
 namespace hebbsim {
 
-std::vector<ParamSpec> ArmSolver::parameters() {
+std::vector<ParamSpec> ArmSolver::joint_parameters() {
   return {
       {"joints", ParamType::Strings,
        "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
@@ -16,17 +16,33 @@ std::vector<ParamSpec> ArmSolver::parameters() {
       ParamSpec{"neurons", ParamType::Doubles, "[45, 45, 45, 33, 33, 33]",
                 "population size per joint, for networks that code the command (Table II)"}
           .in(1, 10000),
-      ParamSpec{"orientation_gain", ParamType::Double, "1.0", "1/s, holding the palm's orientation"}
-          .at_least(0),
-      ParamSpec{"orientation_weight", ParamType::Double, "1.0",
-                "how much of the orientation correction to apply in the position's null space"}
-          .in(0, 1),
-      ParamSpec{"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"}
-          .at_least(0),
   };
 }
 
+std::vector<ParamSpec> ArmSolver::parameters() {
+  std::vector<ParamSpec> specs = joint_parameters();
+  for (ParamSpec& s : std::vector<ParamSpec>{
+           ParamSpec{"orientation_gain", ParamType::Double, "1.0",
+                     "1/s, holding the palm's orientation"}
+               .at_least(0),
+           ParamSpec{"orientation_weight", ParamType::Double, "1.0",
+                     "how much of the orientation correction to apply in the position's null space"}
+               .in(0, 1),
+           ParamSpec{"damping", ParamType::Double, "0.01", "damping of the least-squares inverse"}
+               .at_least(0),
+       })
+    specs.push_back(s);
+  return specs;
+}
+
 void ArmSolver::configure(const Params& params, const World& world) {
+  configure_joints(params, world);
+  orientation_gain_ = params.get_double("orientation_gain");
+  orientation_weight_ = params.get_double("orientation_weight");
+  damping_ = params.get_double("damping");
+}
+
+void ArmSolver::configure_joints(const Params& params, const World& world) {
   const std::vector<std::string> names = params.get_strings("joints");
   if (names.empty()) params.fail("joints", "name at least one joint");
   const std::vector<double> max_speed = params.get_doubles("max_speed");
@@ -47,9 +63,6 @@ void ArmSolver::configure(const Params& params, const World& world) {
     channels_.push_back(
         {names[i], -max_speed[i], max_speed[i], static_cast<int>(neurons[i]), "deg/s"});
   }
-  orientation_gain_ = params.get_double("orientation_gain");
-  orientation_weight_ = params.get_double("orientation_weight");
-  damping_ = params.get_double("damping");
 }
 
 std::vector<double> ArmSolver::solve(const World& world, const Eigen::Vector3d& v,

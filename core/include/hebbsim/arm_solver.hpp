@@ -24,6 +24,10 @@ class HEBBSIM_API ArmSolver {
   static std::vector<ParamSpec> parameters();
   // Reads those parameters (errors at the offending one) and the joints' limits.
   void configure(const Params& params, const World& world);
+  // Only the joints' part (joints, max_speed, neurons), for a teacher that commands joints
+  // without solving for the hand: then solve() is not to be called.
+  static std::vector<ParamSpec> joint_parameters();
+  void configure_joints(const Params& params, const World& world);
 
   // The command's channels: one per joint, +-max_speed deg/s, the neurons to code it.
   const std::vector<Channel>& channels() const { return channels_; }

@@ -20,7 +20,7 @@ Action add_teach(CLI::App& app) {
   struct Args : ExperimentArgs {
     std::string device = "keyboard", trace, out, record, screenshot;
     double speed = 1.0;
-    bool quiet = false, report = true;
+    bool quiet = false, report = true, joints = false;
   };
   auto args = std::make_shared<Args>();
   args->add_to(*cmd);
@@ -34,13 +34,17 @@ Action add_teach(CLI::App& app) {
   cmd->add_option("--record", args->record, "the demonstrations (default: OUT/demos.h5)");
   cmd->add_option("--screenshot", args->screenshot,
                   "a PNG of the window when the run ends (and on F12)");
+  cmd->add_flag("--joints", args->joints,
+                "turn the arm's joints, one device axis each (kinesthetic teaching), instead "
+                "of steering the palm");
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
   cmd->add_flag("!--no-report", args->report, "skip the report at the end");
   return [args]() {
     if (args->device == "trace" && args->trace.empty())
       throw ConfigError({"<command line: --device>", 0, 0}, "--device trace needs --trace FILE");
     auto spec = args->load([&](Node& config, const ExperimentSpec& written) {
-      put_a_person_in(config, written, args->device, args->trace);
+      put_a_person_in(config, written, args->device, args->trace,
+                      args->joints ? "joint_drag" : "manual");
     });
     if (!spec) return kExitBadInput;
     if (spec->scene.empty())

@@ -18,13 +18,13 @@ bool names_rule(const Node& entry, const std::string& rule) {
 }  // namespace
 
 void put_a_person_in(Node& config, const ExperimentSpec& written, const std::string& device,
-                     const std::string& trace) {
+                     const std::string& trace, const std::string& teacher) {
   Node& plugins = config["plugins"];
   std::string device_instance;
   for (const PluginInstance& p : written.plugins) {
-    if (p.type.kind == Kind::Teacher && p.type.name != "manual") {
+    if (p.type.kind == Kind::Teacher && p.type.name != teacher) {
       plugins.erase(p.name);
-      plugins[p.name]["plugin"] = text("manual");
+      plugins[p.name]["plugin"] = text(teacher);
     }
     if (p.type.name == "device") device_instance = p.name;
     if (p.type.name == "takeover") {

@@ -1,6 +1,8 @@
 // The keyboard of the teach window (SDL2): the arrows (or W A S D) move the palm forward,
 // back, to the robot's left and right; Page Up / Page Down (or R / F) up and down; the
 // space bar is the share-control button. Directions are the robot's own, as in its eye view.
+// I / K, J / L and U / O are the three rotation axes (wx, wy, wz): with the joint teacher
+// (`hebbsim teach --joints`) the six pairs of keys turn the six arm joints.
 #include <SDL.h>
 
 #include "backend.hpp"
@@ -30,6 +32,9 @@ class Keyboard : public Backend {
         held(SDL_SCANCODE_RIGHT, SDL_SCANCODE_D) - held(SDL_SCANCODE_LEFT, SDL_SCANCODE_A);
     in.linear.z() =
         held(SDL_SCANCODE_PAGEUP, SDL_SCANCODE_R) - held(SDL_SCANCODE_PAGEDOWN, SDL_SCANCODE_F);
+    in.angular.x() = held(SDL_SCANCODE_I, SDL_SCANCODE_I) - held(SDL_SCANCODE_K, SDL_SCANCODE_K);
+    in.angular.y() = held(SDL_SCANCODE_J, SDL_SCANCODE_J) - held(SDL_SCANCODE_L, SDL_SCANCODE_L);
+    in.angular.z() = held(SDL_SCANCODE_U, SDL_SCANCODE_U) - held(SDL_SCANCODE_O, SDL_SCANCODE_O);
     if (key[SDL_SCANCODE_SPACE] || pressed_) in.buttons |= DeviceInput::kShareControl;
     pressed_ = false;
     return in;
