@@ -15,6 +15,7 @@
 
 #include "report/csv.hpp"
 #include "report/plot.hpp"
+#include "run_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -417,10 +418,22 @@ std::vector<std::pair<std::string, std::vector<std::string>>> following_runs(
   std::vector<std::pair<std::string, std::vector<std::string>>> found;
   if (follows(dir)) found.push_back({fs::path(dir).filename().string(), {dir}});
   if (!fs::is_directory(dir + "/runs")) return found;
+  // In the sweep's order of its conditions (the order its file gives them); other folders
+  // after them, by name.
   std::vector<fs::path> studies;
   for (const auto& e : fs::directory_iterator(dir + "/runs"))
     if (e.is_directory()) studies.push_back(e.path());
   std::sort(studies.begin(), studies.end());
+  std::vector<std::string> order;
+  if (fs::exists(dir + "/sweep.json"))
+    for (const auto& c :
+         read_json_file(dir + "/sweep.json").value("conditions", nlohmann::json::array()))
+      if (c.contains("study")) order.push_back(c["study"].get<std::string>());
+  auto rank = [&](const fs::path& p) {
+    return std::find(order.begin(), order.end(), p.filename().string()) - order.begin();
+  };
+  std::stable_sort(studies.begin(), studies.end(),
+                   [&](const fs::path& a, const fs::path& b) { return rank(a) < rank(b); });
   for (const fs::path& study : studies) {
     std::vector<std::string> runs;
     for (const auto& e : fs::directory_iterator(study))

@@ -285,25 +285,25 @@ class CupMoving : public Plugin {
     }
   }
 
-  // The lag: the delay (-10 to 10 s, in control steps; < 0: the palm ahead) that best lays
-  // the palm's motion along the cup's path over the cup's, both counted from where they end
-  // (the palm beside the cup is not at its centre): least squares over the steps both are
-  // known at. Empty when the palm never moved along the path.
-  std::string lag_s(const Following& f, double dt) const {
+  // The lag: how long after the cup the palm gets as far along its own way. At each tenth
+  // p = 0.1 ... 0.9 of its travel along the path (from the start of the following to the
+  // end), the time the palm first got that far minus the time the cup did; the median
+  // (< 0: the palm ahead). Empty when either moved less than 1 mm.
+  static std::string lag_s(const Following& f, double dt) {
     const std::vector<double>&c = f.cup_along, &h = f.palm_along;
-    const int n = static_cast<int>(c.size()), most = static_cast<int>(std::lround(10 / dt));
-    double best = 0, best_error = INFINITY;
-    for (int k = -std::min(n - 2, most); k <= std::min(n - 2, most); ++k) {
-      double error = 0;  // palm at i against the cup at i - k, the last of each as the origin
-      const int first = std::max(0, k), last = std::min(n - 1, n - 1 + k);
-      for (int i = first; i <= last; ++i) {
-        const double e = (h[i] - h[n - 1]) - (c[i - k] - c[n - 1]);
-        error += e * e;
-      }
-      error /= last - first + 1;
-      if (error < best_error) best_error = error, best = k * dt;
-    }
-    return n >= 2 && std::abs(h.back() - h.front()) > 1e-3 ? std::to_string(best) : "";
+    if (c.size() < 2 || std::abs(c.back() - c.front()) < 1e-3 ||
+        std::abs(h.back() - h.front()) < 1e-3)
+      return "";
+    auto first_at = [](const std::vector<double>& x, double p) {
+      size_t i = 0;
+      while ((x[i] - x.front()) / (x.back() - x.front()) < p) ++i;  // ends at x.back(): p <= 1
+      return static_cast<double>(i);
+    };
+    std::vector<double> lags;
+    for (int k = 1; k <= 9; ++k)
+      lags.push_back((first_at(h, k / 10.0) - first_at(c, k / 10.0)) * dt);
+    std::nth_element(lags.begin(), lags.begin() + 4, lags.end());
+    return std::to_string(lags[4]);
   }
 
   void annotate_following(Context& ctx) const {
