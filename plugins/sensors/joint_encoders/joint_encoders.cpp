@@ -40,10 +40,12 @@ class JointEncoders : public hebbsim::Plugin {
       const Encoder* e = nullptr;
       for (const Encoder& k : kEncoders)
         if (name == k.joint) e = &k;
-      std::string known;
-      for (const Encoder& k : kEncoders) known += std::string(known.empty() ? "" : ", ") + k.joint;
-      if (!e)
+      if (!e) {
+        std::string known;
+        for (const Encoder& k : kEncoders)
+          known += std::string(known.empty() ? "" : ", ") + k.joint;
         params.fail("joints", "'" + name + "' is not one of Table I's encoders (" + known + ")");
+      }
       for (const hebbsim::Channel& c : channels_)
         if (c.name == name) params.fail("joints", "'" + name + "' is named twice");
       joints_.push_back(ctx.world().joint_index(e->joint));

@@ -194,37 +194,52 @@ class CupMoving : public Plugin {
     ctx.bus().set(goal_signal_, goal(p));
     const AttemptInfo& attempt = ctx.attempt();
     const bool at_rest = rest_.update(p, 1.0 / ctx.rate_hz());
-    auto finish = [&](bool success, const std::string& reason) {
-      annotate_end(ctx, p);
-      ended_ = true;
-      ctx.end_attempt(success, reason);
-    };
     if (p.z() < table_.top_z || !table_.contains(p.head<2>()))
-      return finish(false, "cup off the table");
+      return finish(ctx, p, false, "cup off the table");
     // Standing on the table (its axis within 30 deg of vertical: not tipped over, which the
     // height alone does not tell for a cup as wide as it is high; its centre within a
     // quarter of its height of where it stands: not lifted): judged where it is.
     const bool upright = pose.linear().col(2).z() > std::cos(M_PI / 6);
     if (upright && std::abs(p.z() - on_table(p.head<2>()).z()) < height_ / 4) {
       if (const int area = targets_.area_of(p.head<2>()); area >= 0)
-        return area == target_ ? finish(true, "cup in target " + targets_.name(area))
-                               : finish(false, "cup in wrong target " + targets_.name(area));
+        return area == target_
+                   ? finish(ctx, p, true, "cup in target " + targets_.name(area))
+                   : finish(ctx, p, false, "cup in wrong target " + targets_.name(area));
     }
-    const Signal* stopped = ctx.bus().find(signals::kStopped);
-    if (stopped && stopped->values[0] > 0.5 && at_rest)
-      return finish(false, "robot stopped, cup at rest outside the target");
-    const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : time_limit_s_;
-    if (attempt.time_s >= limit - 1e-9) return finish(false, "time limit");
+    if (robot_stopped(ctx) && at_rest)
+      return finish(ctx, p, false, "robot stopped, cup at rest outside the target");
+    if (out_of_time(attempt)) return finish(ctx, p, false, "time limit");
   }
 
   void end_attempt(bool /*success*/, Context& ctx) override {
     // Ended by someone else (the protocol's limit, a stopped robot): still say where it was.
     if (ended_) return;
-    annotate_end(ctx, ctx.world().object_pose(cup_).translation());
-    if (following_.on) annotate_following(ctx);
+    annotate(ctx, ctx.world().object_pose(cup_).translation());
   }
 
  private:
+  // Where the cup ended (and, when following, how the palm followed), then the verdict.
+  void finish(Context& ctx, const Eigen::Vector3d& p, bool success, const std::string& reason) {
+    annotate(ctx, p);
+    ended_ = true;
+    ctx.end_attempt(success, reason);
+  }
+  void annotate(Context& ctx, const Eigen::Vector3d& p) const {
+    annotate_end(ctx, p);
+    if (following_.on) annotate_following(ctx);
+  }
+
+  // The arbiter's control.stopped, when there is one.
+  static bool robot_stopped(Context& ctx) {
+    const Signal* stopped = ctx.bus().find(signals::kStopped);
+    return stopped && stopped->values[0] > 0.5;
+  }
+  // At the protocol's limit for this attempt, or else this task's own.
+  bool out_of_time(const AttemptInfo& attempt) const {
+    const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : time_limit_s_;
+    return attempt.time_s >= limit - 1e-9;
+  }
+
   // What cup following measures, from follow_after_s on.
   struct Following {
     bool on = false, started = false;
@@ -242,11 +257,8 @@ class CupMoving : public Plugin {
     const Eigen::Vector2d cup = p.head<2>();
     const Eigen::Vector2d palm = ctx.world().hand_pose().translation().head<2>();
     Following& f = following_;
-    if (!f.started && (p.z() < table_.top_z || !table_.contains(cup))) {
-      annotate_end(ctx, p);
-      ended_ = true;
-      return ctx.end_attempt(false, "cup off the table before it was followed");
-    }
+    if (!f.started && (p.z() < table_.top_z || !table_.contains(cup)))
+      return finish(ctx, p, false, "cup off the table before it was followed");
     if (attempt.time_s >= f.from_s - 1e-9) {
       if (!f.started) {
         f.started = true;
@@ -270,18 +282,13 @@ class CupMoving : public Plugin {
     }
     // Judged at the time limit, or once the robot stopped and the cup was put down (still
     // for rest_time_s after it was carried).
-    const Signal* stopped = ctx.bus().find(signals::kStopped);
     const bool put_down = f.carried_steps > 0 && f.still_steps >= rest_time_s_ * ctx.rate_hz();
-    const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : time_limit_s_;
-    if (attempt.time_s >= limit - 1e-9 || (put_down && stopped && stopped->values[0] > 0.5)) {
-      annotate_end(ctx, p);
-      annotate_following(ctx);
-      ended_ = true;
+    if (out_of_time(attempt) || (put_down && robot_stopped(ctx))) {
       const double carried = f.carried_steps > 0 ? f.carried_gap_sum / f.carried_steps : INFINITY;
       const bool followed = carried <= follow_within_ && f.gap <= follow_within_;
-      ctx.end_attempt(followed, std::string(followed ? "followed the cup" : "did not follow") +
-                                    ": palm " + metres(carried) + " m from it while carried, " +
-                                    metres(f.gap) + " m at the end");
+      finish(ctx, p, followed,
+             std::string(followed ? "followed the cup" : "did not follow") + ": palm " +
+                 metres(carried) + " m from it while carried, " + metres(f.gap) + " m at the end");
     }
   }
 
