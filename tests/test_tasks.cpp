@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include "csv_table.hpp"
 #include "kinematic_world.hpp"
@@ -171,6 +172,59 @@ TEST(ObjectPushing, StartsInsideTheSquareBalancedAndDeterministic) {
     EXPECT_EQ(targets["left"], 20);
     EXPECT_EQ(targets["right"], 20);
   }
+}
+
+TEST(Tasks, APhaseRestrictsTheChoiceToItsVariants) {
+  for (const CsvRow& row : read_table(HEBBSIM_TEST_TABLES "/tasks_variants.csv")) {
+    SCOPED_TRACE("tasks_variants.csv line " + std::to_string(row.line()));
+    TaskUnderTest task(row.str("plugin"), row.text("params"));
+    const std::vector<std::string>& offered = task.ctx.offered_variants();
+    std::istringstream allowed(row.str("allowed"));
+    for (std::string name; allowed >> name;) task.ctx.attempt_info().variants["task"].push_back(name);
+    std::map<std::string, int> counts;
+    std::string first;
+    for (int i = 0; i < row.integer("attempts"); ++i) {
+      task.begin();
+      const std::string chosen = task.annotation(row.str("column"));
+      ++counts[chosen];
+      if (i < 5) first += (first.empty() ? "" : " ") + chosen;
+      const Signal& h = task.ctx.signals().get(signals::kHypotheses);
+      ASSERT_EQ(h.channels.size(), offered.size());
+      for (size_t k = 0; k < offered.size(); ++k)
+        EXPECT_EQ(h.values[k], h.channels[k].name == chosen ? 1.0 : 0.0) << chosen;
+    }
+    std::istringstream expected(row.str("counts"));
+    std::map<std::string, int> want;
+    for (std::string cell; expected >> cell;) {
+      const std::string name = cell.substr(0, cell.find('='));
+      const std::string n = cell.substr(cell.find('=') + 1);
+      want[name] = 1;
+      if (n == "*") {
+        EXPECT_GT(counts[name], 0) << name;
+      } else {
+        EXPECT_EQ(counts[name], std::stoi(n)) << name;
+      }
+    }
+    for (const auto& [name, n] : counts) EXPECT_TRUE(want.count(name)) << name << " came up";
+    if (!row.str("first").empty()) EXPECT_EQ(first.substr(0, row.str("first").size()), row.str("first"));
+  }
+}
+
+// A phase that allows other variants than the last starts a fresh balanced block.
+TEST(Tasks, ANewSetOfVariantsStartsAFreshBlock) {
+  TaskUnderTest task("object_pushing",
+                     "{targets: {a: [-0.40, -0.10], b: [-0.40, -0.20], c: [-0.40, -0.30], "
+                     "d: [-0.25, -0.30]}}");
+  EXPECT_EQ(task.ctx.offered_variants(), (std::vector<std::string>{"a", "b", "c", "d"}));
+  task.ctx.attempt_info().variants["task"] = {"a", "b", "c"};
+  task.begin();  // one of a block of three
+  task.ctx.attempt_info().variants["task"] = {"a", "b", "c", "d"};
+  std::set<std::string> seen;
+  for (int i = 0; i < 4; ++i) {
+    task.begin();
+    seen.insert(task.annotation("target"));
+  }
+  EXPECT_EQ(seen.size(), 4u) << "each of the four once in the new phase's first block";
 }
 
 TEST(ObjectPushing, TargetsAreGreenFlatVisualOnlyMarkers) {

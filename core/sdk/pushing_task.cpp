@@ -99,6 +99,7 @@ void PushingTask::configure(const Params& params, Context& ctx) {
       throw ConfigError(targets.entries()[i].second.where(),
                         "target '" + s.targets.name(i) + "' overlaps the start square");
   s.chooser = VariantChooser(VariantChooser::parse(params, "choice"), s.targets.size());
+  ctx.offers_variants(s.targets.names());
 
   s.goal_signal = ctx.instance() + ".goal";
   s.hypotheses_signal = ctx.instance() + ".hypotheses";
@@ -154,7 +155,7 @@ void PushingTask::begin_attempt(Context& ctx) {
     park(world, s.markers);
     return;
   }
-  s.target = s.chooser.next(ctx.rng());
+  s.target = s.chooser.next(ctx.rng(), allowed_variants(ctx, s.targets.names()));
   s.start = s.start_square.sample(ctx.rng());
   world.set_object_pose(s.cube, translation(s.on_table(s.start)));
   for (size_t i = 0; i < s.markers.size(); ++i)

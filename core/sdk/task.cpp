@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <hebbsim/goal.hpp>
@@ -148,23 +149,47 @@ VariantChooser::Mode VariantChooser::parse(const Params& params, const std::stri
   params.fail(name, "'" + s + "' is not one of balanced, random, cycle");
 }
 
-int VariantChooser::next(std::mt19937_64& rng) {
+int VariantChooser::next(std::mt19937_64& rng, const std::vector<int>& allowed) {
+  std::vector<int> pool = allowed;
+  if (pool.empty()) {
+    pool.resize(n_);
+    std::iota(pool.begin(), pool.end(), 0);
+  }
+  if (pool != pool_) {
+    pool_ = std::move(pool);
+    count_ = 0;
+    block_.clear();
+  }
+  const int n = static_cast<int>(pool_.size());
   switch (mode_) {
     case Mode::Random:
-      return uniform_index(rng, n_);
+      return pool_[uniform_index(rng, n)];
     case Mode::Cycle:
-      return count_++ % n_;
+      return pool_[count_++ % n];
     case Mode::Balanced:
       break;
   }
   if (block_.empty()) {
-    block_.resize(n_);
-    std::iota(block_.begin(), block_.end(), 0);
-    for (int i = n_ - 1; i > 0; --i) std::swap(block_[i], block_[uniform_index(rng, i + 1)]);
+    block_ = pool_;
+    for (int i = n - 1; i > 0; --i) std::swap(block_[i], block_[uniform_index(rng, i + 1)]);
   }
   const int v = block_.back();
   block_.pop_back();
   return v;
+}
+
+std::vector<int> allowed_variants(const Context& ctx, const std::vector<std::string>& offered) {
+  std::vector<int> allowed;
+  const std::vector<std::string>* names = ctx.attempt().variants_of(ctx.instance());
+  if (!names) return allowed;
+  for (const std::string& name : *names) {
+    auto it = std::find(offered.begin(), offered.end(), name);
+    if (it == offered.end())
+      throw std::invalid_argument("the phase names variant '" + name + "', which task '" +
+                                  ctx.instance() + "' does not offer");
+    allowed.push_back(static_cast<int>(it - offered.begin()));
+  }
+  return allowed;
 }
 
 void park(World& world, const std::vector<int>& objects) {

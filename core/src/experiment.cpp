@@ -71,6 +71,36 @@ long long period_of(double rate_hz, double physics_hz, const Node& at, const std
   return ticks;
 }
 
+// A phase's `variants: {TASK: [names]}`: each TASK one the phase runs, each list non-empty
+// and without repeats. Whether the task offers the names is checked once it is configured.
+std::vector<PhaseSpec::Variants> phase_variants(const Node& v, const std::string& phase,
+                                                const std::vector<std::string>& tasks) {
+  if (!v.is_map())
+    throw ConfigError(v.where(), "variants must be a map of task instance to a list of variant "
+                                 "names, e.g. {pushing: [left]}");
+  std::vector<PhaseSpec::Variants> out;
+  for (const auto& [task, list] : v.entries()) {
+    if (std::find(tasks.begin(), tasks.end(), task) == tasks.end()) {
+      std::string msg = "phase '" + phase + "' chooses variants of '" + task +
+                        "', which is no task this phase runs";
+      std::string near = closest_match(task, tasks);
+      if (!near.empty()) msg += "; did you mean '" + near + "'?";
+      throw ConfigError(v.key_where(task), msg);
+    }
+    if (!list.is_sequence() || list.items().empty())
+      throw ConfigError(list.where(), "variants of '" + task + "' must be a non-empty list of names");
+    PhaseSpec::Variants choice{task, v.key_where(task), {}};
+    for (const Node& n : list.items()) {
+      for (const auto& [name, at] : choice.names)
+        if (name == n.text())
+          throw ConfigError(n.where(), "variant '" + name + "' of '" + task + "' is named twice");
+      choice.names.emplace_back(n.text(), n.where());
+    }
+    out.push_back(std::move(choice));
+  }
+  return out;
+}
+
 }  // namespace
 
 ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& options) {
@@ -169,7 +199,9 @@ ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
     throw ConfigError(phases.where(), "phases must be a map of phase name to {attempts: N, ...}");
   for (const auto& [name, p] : phases.entries()) {
     const std::string owner = "phase '" + name + "'";
-    check_keys(p, {"attempts", "learn", "takeover_s", "hypothesis", "time_limit_s", "tasks"},
+    check_keys(p,
+               {"attempts", "learn", "takeover_s", "hypothesis", "time_limit_s", "tasks",
+                "variants"},
                owner);
     PhaseSpec ph;
     ph.name = safe_name(name, phases.key_where(name), "phase");
@@ -204,6 +236,7 @@ ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
     } else {
       ph.tasks = task_names;
     }
+    if (const Node* v = p.find("variants")) ph.variants = phase_variants(*v, name, ph.tasks);
     if (ph.learn && ph.tasks.empty() && ph.attempts > 0)
       throw ConfigError(p.find("learn")->where(),
                         "phase '" + name +

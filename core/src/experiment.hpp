@@ -29,6 +29,14 @@ struct PhaseSpec {
   bool hypothesis = false;
   double time_limit_s = 30;
   std::vector<std::string> tasks;  // empty in the file: every task instance
+  // `variants: {TASK: [names]}`: the variants each named task chooses among in this phase
+  // (checked against the task's offer once plugins are configured).
+  struct Variants {
+    std::string task;
+    Location where;                                      // the task's key
+    std::vector<std::pair<std::string, Location>> names;  // each name and where it stands
+  };
+  std::vector<Variants> variants;
 };
 
 struct ExperimentSpec {

@@ -167,6 +167,12 @@ class PluginContext : public Context {
     write_image((std::filesystem::path(run_.out_dir) / file).string(),
                 draw_overlay_boxes(image, overlay, "", scale));
   }
+  void offers_variants(const std::vector<std::string>& names) override {
+    declaring("offers");
+    if (instance_.type.kind != Kind::Task)
+      throw std::logic_error(label() + " offers variants: only tasks choose among variants");
+    wiring_.variants = names;
+  }
 
  private:
   void declaring(const char* what) const {

@@ -65,6 +65,7 @@ struct Session::Impl {
 
   void set_up_profile();
   void check_wiring() const;
+  void check_variants() const;
   void check_published() const;
   void publish_shared(bool declare);
   void begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number);
@@ -166,6 +167,29 @@ void Session::Impl::check_wiring() const {
     }
 }
 
+// Every variant a phase names is one its task offers.
+void Session::Impl::check_variants() const {
+  for (const PhaseSpec& phase : spec.phases)
+    for (const PhaseSpec::Variants& v : phase.variants) {
+      const PluginWiring& w = *std::find_if(wiring.begin(), wiring.end(), [&](const auto& x) {
+        return x.instance->name == v.task;
+      });
+      if (w.variants.empty())
+        throw ConfigError(v.where, "phase '" + phase.name + "' chooses variants of '" + v.task +
+                                       "' (" + w.instance->type.name +
+                                       "), which offers none to choose among");
+      for (const auto& [name, where] : v.names) {
+        if (std::find(w.variants.begin(), w.variants.end(), name) != w.variants.end()) continue;
+        std::string msg = "task '" + v.task + "' has no variant '" + name + "'";
+        const std::string near = closest_match(name, w.variants);
+        if (!near.empty()) msg += "; did you mean '" + near + "'?";
+        std::string all;
+        for (const auto& n : w.variants) all += (all.empty() ? "" : ", ") + n;
+        throw ConfigError(where, msg + " (it offers: " + all + ")");
+      }
+    }
+}
+
 // After start: every declared signal is on the bus, with its declared channels.
 void Session::Impl::check_published() const {
   for (const PluginWiring& w : wiring)
@@ -230,7 +254,7 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
   st.world = im.world.get();
   im.wiring.reserve(spec.plugins.size());
   for (const PluginInstance& p : spec.plugins) {
-    im.wiring.push_back({&p, {}, {}, {}, false});
+    im.wiring.push_back({&p, {}, {}, {}, {}, false});
     std::shared_ptr<Plugin> plugin;
     try {
       plugin = p.type.create();
@@ -245,6 +269,7 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
   for (Live& l : im.live)
     l.call(Stage::Configure, [&] { l.plugin->configure(l.spec->params, *l.ctx); });
   im.check_wiring();
+  im.check_variants();
   for (const PluginWiring& w : im.wiring)
     for (const auto& [own, name] : w.shares) {
       auto it = std::find_if(im.shared.begin(), im.shared.end(),
@@ -492,6 +517,8 @@ void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int i
   st.attempt.hypothesis = phase.hypothesis;
   st.attempt.time_limit_s = phase.time_limit_s;
   st.attempt.tasks = phase.tasks;
+  for (const PhaseSpec::Variants& v : phase.variants)
+    for (const auto& [name, where] : v.names) st.attempt.variants[v.task].push_back(name);
   st.ended = false;
   st.success = false;
   st.reason.clear();

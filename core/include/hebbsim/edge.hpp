@@ -20,7 +20,7 @@
 
 namespace hebbsim {
 
-inline constexpr int kApiVersion = 4;
+inline constexpr int kApiVersion = 5;
 
 // Every virtual function of the interfaces, in declaration (= vtable) order, destructors
 // aside. An interface may not overload a virtual function.
@@ -41,6 +41,7 @@ inline constexpr int kApiVersion = 4;
   X(Context, end_attempt, void(bool, const std::string&))                                       \
   X(Context, annotate, void(const std::string&, const std::string&))                            \
   X(Context, save_image, void(const std::string&, const Image&, const Overlay&, int))           \
+  X(Context, offers_variants, void(const std::vector<std::string>&))                            \
   X(Plugin, configure, void(const Params&, Context&))                                           \
   X(Plugin, start, void(Context&))                                                              \
   X(Plugin, begin_attempt, void(Context&))                                                      \
@@ -108,6 +109,7 @@ inline constexpr int kApiVersion = 4;
   X(AttemptInfo, time_limit_s, double)                \
   X(AttemptInfo, tasks, std::vector<std::string>)     \
   X(AttemptInfo, time_s, double)                      \
+  X(AttemptInfo, variants, std::map<std::string, std::vector<std::string>>) \
   X(Visual, shape, Shape)                             \
   X(Visual, size, Eigen::Vector3d)                    \
   X(Visual, rgba, Rgba)                               \

@@ -9,6 +9,7 @@
 #include <hebbsim/overlay.hpp>
 #include <hebbsim/params.hpp>
 #include <hebbsim/world.hpp>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -43,6 +44,13 @@ struct AttemptInfo {
     return false;
   }
   double time_s = 0;  // seconds since the attempt began
+  // Per task instance, the variants (targets, tasks) this phase lets it choose among
+  // (`phases.P.variants`); a task not named here chooses among all it offers.
+  std::map<std::string, std::vector<std::string>> variants;
+  const std::vector<std::string>* variants_of(const std::string& instance) const {
+    auto it = variants.find(instance);
+    return it == variants.end() ? nullptr : &it->second;
+  }
 };
 
 enum class Need { Required, Optional };
@@ -89,6 +97,10 @@ class HEBBSIM_API Context {
   // Write `image` (PNG) as output_dir()/file with `overlay`'s boxes drawn, `scale` x larger.
   virtual void save_image(const std::string& file, const Image& image, const Overlay& overlay,
                           int scale) = 0;
+  // Tasks, in configure(): the variants chosen among per attempt, by name (its targets, its
+  // tasks). A phase may then restrict the choice to some of them (`variants: {INSTANCE:
+  // [names]}`, checked against these at load; hebbsim/task.hpp's allowed_variants()).
+  virtual void offers_variants(const std::vector<std::string>& names) = 0;
 };
 
 class HEBBSIM_API Plugin {

@@ -9,6 +9,7 @@
 #include <hebbsim/bus.hpp>
 #include <hebbsim/export.hpp>
 #include <hebbsim/params.hpp>
+#include <hebbsim/plugin.hpp>
 #include <hebbsim/world.hpp>
 #include <random>
 #include <string>
@@ -88,20 +89,28 @@ class HEBBSIM_API TargetAreas {
 // Picks one of n variants per attempt. "balanced": every block of n attempts holds each
 // variant once, in shuffled order (so 40 attempts give 20/20 with two targets);
 // "random": independent draws; "cycle": 0, 1, ..., n-1, 0, ...
+// With `allowed` (indices; empty: all n) it picks among those only, as if they were all;
+// a different set than the last starts a fresh block or cycle.
 class HEBBSIM_API VariantChooser {
  public:
   enum class Mode { Balanced, Random, Cycle };
   static Mode parse(const Params& params, const std::string& name);  // fails at the param
 
   VariantChooser(Mode mode = Mode::Balanced, int n = 1) : mode_(mode), n_(n) {}
-  int next(std::mt19937_64& rng);
+  int next(std::mt19937_64& rng, const std::vector<int>& allowed = {});
 
  private:
   Mode mode_;
   int n_;
   int count_ = 0;
+  std::vector<int> pool_;  // the variants of the current block or cycle
   std::vector<int> block_;
 };
+
+// The variants the attempt's phase lets this task choose among (`phases.P.variants`), as
+// indices into `offered` (what the task gave Context::offers_variants); empty: all of them.
+HEBBSIM_API std::vector<int> allowed_variants(const Context& ctx,
+                                              const std::vector<std::string>& offered);
 
 // Declares that an object has come to rest once its speed (from pose differences at the
 // task's rate) stayed below `speed` for `duration` seconds.

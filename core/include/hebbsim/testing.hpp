@@ -110,6 +110,7 @@ class HEBBSIM_API TestContext : public Context {
   std::string annotation(const std::string& column) const;  // "" when not annotated
   const std::vector<std::pair<std::string, std::string>>& annotations() const;
   const BusPorts& ports() const { return ports_; }  // its declared signals
+  const std::vector<std::string>& offered_variants() const { return offered_; }
   const std::vector<std::string>& log_lines() const { return log_; }
   struct SavedImage {
     std::string file;
@@ -139,6 +140,7 @@ class HEBBSIM_API TestContext : public Context {
   void annotate(const std::string& column, const std::string& value) override;
   void save_image(const std::string& file, const Image& image, const Overlay& overlay,
                   int scale) override;
+  void offers_variants(const std::vector<std::string>& names) override { offered_ = names; }
 
  private:
   struct Shared;
@@ -151,6 +153,7 @@ class HEBBSIM_API TestContext : public Context {
   std::vector<std::pair<std::string, std::string>> shares_;
   std::vector<std::string> log_;
   std::vector<SavedImage> saved_;
+  std::vector<std::string> offered_;
 };
 
 // Parameters for plugin class T from YAML text (a map), checked against T::parameters().

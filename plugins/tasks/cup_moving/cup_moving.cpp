@@ -110,6 +110,7 @@ class CupMoving : public Plugin {
       for (const std::string& t : targets_.names()) tasks_.push_back(s + "_to_" + t);
     chooser_ =
         VariantChooser(VariantChooser::parse(params, "choice"), static_cast<int>(tasks_.size()));
+    ctx.offers_variants(tasks_);
     time_limit_s_ = params.get_double("time_limit_s");
     rest_ = RestDetector(params.get_double("rest_speed"), params.get_double("rest_time_s"));
     rest_time_s_ = params.get_double("rest_time_s");
@@ -158,7 +159,7 @@ class CupMoving : public Plugin {
       park(world, markers_);
       return;
     }
-    task_ = chooser_.next(ctx.rng());
+    task_ = chooser_.next(ctx.rng(), allowed_variants(ctx, tasks_));
     const int start = task_ / targets_.size();
     target_ = task_ % targets_.size();
     start_xy_ = starts_[start].sample(ctx.rng());

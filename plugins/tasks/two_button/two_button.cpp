@@ -59,6 +59,7 @@ class TwoButton : public Plugin {
       places_.push_back(p);
     }
     chooser_ = VariantChooser(VariantChooser::parse(params, "choice"), 2);
+    ctx.offers_variants(place_names_);
 
     goal_signal_ = ctx.instance() + ".goal";
     hypotheses_signal_ = ctx.instance() + ".hypotheses";
@@ -94,7 +95,7 @@ class TwoButton : public Plugin {
       park(world, {sphere_[kGreen], sphere_[kRed]});
       return;
     }
-    green_place_ = chooser_.next(ctx.rng());
+    green_place_ = chooser_.next(ctx.rng(), allowed_variants(ctx, place_names_));
     world.set_object_pose(sphere_[kGreen], translation(on_table(places_[green_place_])));
     world.set_object_pose(sphere_[kRed], translation(on_table(places_[1 - green_place_])));
     ctx.bus().publish(hypotheses_signal_, hypotheses(place_names_, green_place_));
