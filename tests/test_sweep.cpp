@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "report/csv.hpp"
@@ -45,7 +46,7 @@ TEST(Sweep, PoolsSeedsAndResumesWithoutRedoingFinishedRuns) {
   // The differences asked for: to minus from, the mean of the per-seed differences; two
   // studies with no start positions are never taken as paired.
   double sum = 0;
-  for (const std::string& seed : {"50", "51", "52"}) {
+  for (const char* seed : {"50", "51", "52"}) {
     double trained = 0, tested = 0;
     for (size_t i = 0; i < results.rows(); ++i) {
       if (results.at(i, "seed") != seed) continue;
@@ -150,6 +151,44 @@ TEST(Sweep, ListGivesEachIndexItsRunLevelByLevel) {
   EXPECT_EQ(beyond.exit_code, 2);
   EXPECT_NE(beyond.output.find("--only 8: the sweep has runs 0 to 7"), std::string::npos)
       << beyond.output;
+}
+
+// `by: COLUMN`: each value's successes and attempts, recounted from the runs' attempts.csv.
+TEST(Sweep, BreaksAConditionDownByAColumn) {
+  const std::string out = ::testing::TempDir() + "/sweep_by";
+  fs::remove_all(out);
+  Result r = run_hebbsim(sweep_cmd("by.yaml", out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::map<std::string, std::pair<int, int>> expected;  // steps -> (successes, attempts)
+  for (const char* seed : {"seed60", "seed61"}) {
+    const hebbsim::CsvTable t = hebbsim::CsvTable::read(out + "/runs/base/" + seed + "/attempts.csv");
+    for (size_t i = 0; i < t.rows(); ++i) {
+      if (t.at(i, "phase") != "test") continue;
+      auto& [k, n] = expected[t.at(i, "steps")];
+      k += t.at(i, "success") == "1";
+      ++n;
+    }
+  }
+  ASSERT_GT(expected.size(), 2u) << "the column should take several values";
+  const std::string json = read_file(out + "/sweep.json");
+  const std::string table = read_file(out + "/table.md");
+  EXPECT_NE(table.find("| condition | steps | k/n | success | 95 % over seeds | per seed |"),
+            std::string::npos)
+      << table;
+  for (const auto& [value, kn] : expected) {
+    const std::string row = "| tested | " + value + " | " + std::to_string(kn.first) + "/" +
+                            std::to_string(kn.second) + " | ";
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  }
+  EXPECT_NE(json.find("\"column\": \"steps\""), std::string::npos);
+  EXPECT_EQ(table.find("| trained | 1"), std::string::npos) << "no breakdown without by";
+
+  Result missing = run_hebbsim(sweep_cmd("by_missing.yaml", out + "_missing"));
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.output.find("condition 'tested' is broken down by 'target', but"),
+            std::string::npos)
+      << missing.output;
+  EXPECT_NE(missing.output.find("has no such column"), std::string::npos) << missing.output;
 }
 
 class BadSweep : public ::testing::TestWithParam<size_t> {};

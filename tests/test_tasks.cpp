@@ -206,7 +206,9 @@ TEST(Tasks, APhaseRestrictsTheChoiceToItsVariants) {
       }
     }
     for (const auto& [name, n] : counts) EXPECT_TRUE(want.count(name)) << name << " came up";
-    if (!row.str("first").empty()) EXPECT_EQ(first.substr(0, row.str("first").size()), row.str("first"));
+    if (!row.str("first").empty()) {
+      EXPECT_EQ(first.substr(0, row.str("first").size()), row.str("first"));
+    }
   }
 }
 

@@ -299,7 +299,7 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
       throw ConfigError(conditions.where(),
                         "conditions must be a map of condition name to {phase: ...}");
     for (const auto& [cname, c] : conditions.entries()) {
-      check_keys(c, {"phase", "label", "paper", "paper_inferred", "paper_note"},
+      check_keys(c, {"phase", "label", "paper", "paper_inferred", "paper_note", "by"},
                  "condition '" + cname + "'");
       ConditionSpec cs;
       cs.name = cname;
@@ -312,6 +312,12 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
       }
       if (const Node* p = c.find("paper_inferred")) cs.paper_inferred = p->as_bool();
       if (const Node* p = c.find("paper_note")) cs.paper_note = p->text();
+      if (const Node* p = c.find("by")) {
+        cs.by = p->text();
+        if (cs.by.empty() || cs.by == "phase" || cs.by == "success")
+          throw ConfigError(p->where(), "by: a column of attempts.csv that the task writes "
+                                        "(e.g. target), not '" + cs.by + "'");
+      }
       st.conditions.push_back(cs);
     }
     spec.studies.push_back(st);

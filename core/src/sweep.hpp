@@ -17,6 +17,7 @@ struct ConditionSpec {
   double paper = -1;            // the paper's success rate in [0, 1]; < 0 when it gives none
   bool paper_inferred = false;  // not printed in the paper: inferred from what it says
   std::string paper_note;
+  std::string by;  // an attempts.csv column to break the result down by (e.g. target), or ""
 };
 
 // A difference the table states with its interval: from one condition to another.

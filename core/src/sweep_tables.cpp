@@ -31,6 +31,7 @@ struct SeedOutcome {
   int k = 0, n = 0;
   std::vector<std::string> starts;  // per attempt: the cube's start and the target
   std::vector<bool> success;
+  std::vector<std::string> by;  // per attempt: the condition's `by` column
   double rate() const { return n ? double(k) / n : 0.0; }
 };
 
@@ -48,9 +49,13 @@ struct ConditionResult {
 
 // The attempts of `phase` in a finished run (its attempts.csv: `t`), in order (counts checked
 // by phase_counts).
-SeedOutcome read_outcome(const PlannedRun& r, const std::string& phase, const CsvTable& t) {
+SeedOutcome read_outcome(const PlannedRun& r, const ConditionSpec& c, const CsvTable& t) {
+  const std::string& phase = c.phase;
   SeedOutcome o;
   o.seed = r.seed;
+  if (!c.by.empty() && !t.has(c.by))
+    throw std::runtime_error("condition '" + c.name + "' is broken down by '" + c.by + "', but " +
+                             r.dir + "/attempts.csv has no such column");
   std::tie(o.k, o.n) = phase_counts(r.dir, phase);
   const bool has_starts = t.has("start_x") && t.has("start_y");  // else never paired
   for (size_t i = 0; i < t.rows(); ++i) {
@@ -59,6 +64,7 @@ SeedOutcome read_outcome(const PlannedRun& r, const std::string& phase, const Cs
       o.starts.push_back(t.at(i, "start_x") + ";" + t.at(i, "start_y") + ";" +
                          (t.has("target") ? t.at(i, "target") : ""));
     o.success.push_back(t.at(i, "success") == "1");
+    if (!c.by.empty()) o.by.push_back(t.at(i, c.by));
   }
   return o;
 }
@@ -108,6 +114,40 @@ std::string paper_cell(const ConditionSpec& c) {
 }
 
 // The differences the sweep file asks for, and every paired comparison, as Markdown and JSON.
+// A condition broken down by its `by` column: per value, pooled and per seed.
+nlohmann::ordered_json breakdown(const ConditionResult& res, std::ostringstream& md) {
+  std::map<std::string, std::vector<std::pair<int, int>>> per_value;  // value -> (k, n) per seed
+  for (size_t s = 0; s < res.seeds.size(); ++s)
+    for (size_t i = 0; i < res.seeds[s].by.size(); ++i) {
+      auto& seeds = per_value[res.seeds[s].by[i]];
+      seeds.resize(res.seeds.size());
+      seeds[s].first += res.seeds[s].success[i];
+      ++seeds[s].second;
+    }
+  nlohmann::ordered_json groups = nlohmann::ordered_json::array();
+  for (auto& [value, seeds] : per_value) {
+    seeds.resize(res.seeds.size());
+    int k = 0, n = 0;
+    std::vector<double> rates;
+    std::string per_seed;
+    for (const auto& [sk, sn] : seeds) {
+      k += sk, n += sn;
+      if (sn) rates.push_back(double(sk) / sn);
+      per_seed += (per_seed.empty() ? "" : " ") + fmt::format("{}/{}", sk, sn);
+    }
+    const OverSeeds os = over_seeds(rates);
+    const double lo = std::max(0.0, os.lo), hi = std::min(1.0, os.hi);
+    md << "| " << res.condition->name << " | " << value << " | " << k << "/" << n << " | "
+       << percent(n ? double(k) / n : NAN) << " % | " << range(lo, hi) << " | " << per_seed
+       << " |\n";
+    groups.push_back({{"value", value},
+                      {"successes", k},
+                      {"attempts", n},
+                      {"over_seeds95", {number_or_null(lo), number_or_null(hi)}}});
+  }
+  return {{"column", res.condition->by}, {"groups", groups}};
+}
+
 void write_comparisons(const SweepSpec& spec, const std::vector<ConditionResult>& results,
                        std::ostringstream& md, nlohmann::ordered_json& summary) {
   auto find = [&](const std::string& name, size_t cell) -> const ConditionResult* {
@@ -236,6 +276,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
      << axes_md_rule << "---|---|---|---|---|---|---|\n";
   const std::vector<PlannedRun> plan = plan_sweep(spec, out, seeds);
   std::vector<ConditionResult> results;
+  std::ostringstream by_md;  // the breakdowns of conditions with `by`
   std::map<std::string, CsvTable> attempts;  // run directory -> its attempts.csv
   for (const StudySpec& st : spec.studies) {
     for (const ConditionSpec& c : st.conditions) {
@@ -252,7 +293,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
           auto csv_of = attempts.find(r.dir);  // a run's file, read once for all its conditions
           if (csv_of == attempts.end())
             csv_of = attempts.emplace(r.dir, CsvTable::read(r.dir + "/attempts.csv")).first;
-          SeedOutcome o = read_outcome(r, c.phase, csv_of->second);
+          SeedOutcome o = read_outcome(r, c, csv_of->second);
           csv << st.name << "," << c.name << "," << values_csv << c.phase << "," << r.seed << ","
               << o.n << "," << o.k << "," << fmt::format("{:.4f}", o.rate()) << "\n";
           res.k += o.k;
@@ -292,6 +333,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
             {"paper", c.paper >= 0 ? nlohmann::ordered_json(c.paper) : nlohmann::ordered_json()},
             {"paper_inferred", c.paper_inferred},
             {"paper_note", c.paper_note}});
+        if (!c.by.empty()) row["by"] = breakdown(res, by_md);
         summary["conditions"].push_back(row);
         std::string kn = fmt::format("{}/{}", k, n);
         if (runs < seeds) kn += fmt::format(" ({} of {} seeds)", runs, seeds);
@@ -307,6 +349,15 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
      << spec.first_seed + static_cast<std::uint64_t>(seeds) - 1
      << "). Wilson: the attempts taken as independent; over seeds: each seed (one trained "
         "network) one replicate, t interval.\n";
+  if (!by_md.str().empty()) {
+    std::string column;  // the header: the column, or "value" when conditions differ
+    for (const ConditionResult& r : results)
+      if (!r.condition->by.empty())
+        column = column.empty() || column == r.condition->by ? r.condition->by : "value";
+    md << "\n| condition | " << column << " | k/n | success | 95 % over seeds | per seed |\n"
+       << "|---|---|---|---|---|---|\n"
+       << by_md.str();
+  }
   write_comparisons(spec, results, md, summary);
   write_file_atomically(out + "/results.csv", csv.str());
   write_file_atomically(out + "/table.md", md.str());

@@ -10,6 +10,7 @@
 #include <hebbsim/npy.hpp>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -178,6 +179,98 @@ ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out)
           "independent), grey: 95 % over seeds (each seed's trained network one replicate), dots: "
           "each seed's rate; the paper's figures as diamonds where it gives them, open where "
           "inferred from its text (conditions 2 and 4)"};
+}
+
+std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const std::string& out) {
+  std::vector<std::string> studies;  // in the sweep's order
+  std::map<std::string, std::vector<const nlohmann::json*>> of_study;
+  std::string column;
+  for (const auto& c : sweep["conditions"]) {
+    if (!c.contains("by")) continue;
+    const std::string study = c["study"].get<std::string>();
+    if (!of_study.count(study)) studies.push_back(study);
+    of_study[study].push_back(&c);
+    column = c["by"]["column"].get<std::string>();
+  }
+  if (studies.empty()) return std::nullopt;
+  const int colours[] = {plot::Red, plot::Blue, plot::Green, plot::Orange, plot::Purple,
+                         plot::Cyan, plot::Grey};
+  std::map<std::string, int> colour_of;  // the same value in the same colour on every panel
+  auto colour = [&](const std::string& v) {
+    auto it = colour_of.emplace(v, colours[colour_of.size() % std::size(colours)]).first;
+    return it->second;
+  };
+  auto rate = [](const nlohmann::json& g) {
+    const int n = g["attempts"].get<int>();
+    return n ? 100.0 * g["successes"].get<int>() / n : NAN;
+  };
+  plot::Figure f;
+  f.columns = static_cast<int>(std::min<size_t>(2, studies.size()));
+  f.rows = static_cast<int>((studies.size() + f.columns - 1) / f.columns);
+  f.width = 900 * f.columns, f.height = 620 * f.rows;
+  for (const std::string& study : studies) {
+    const auto& conds = of_study[study];
+    plot::Panel p;
+    p.title = study;
+    p.ylabel = "success (%)";
+    p.ymin = 0, p.ymax = 105;
+    p.xmin = 0.5, p.xmax = conds.size() + 2.2;  // the legend stands right of the data
+    p.legend = true;
+    // The names without what they share (predictive_1, predictive_2: 1, 2).
+    std::string prefix = (*conds[0])["condition"].get<std::string>();
+    for (const auto* c : conds) {
+      const std::string name = (*c)["condition"].get<std::string>();
+      size_t i = 0;
+      while (i < prefix.size() && i < name.size() && prefix[i] == name[i]) ++i;
+      prefix.resize(i);
+    }
+    for (const auto* c : conds)
+      p.xticks.push_back((*c)["condition"].get<std::string>().substr(prefix.size()));
+    if (conds.size() == 1) {  // one condition: a bar per value
+      p.xticks.clear();
+      for (const auto& g : (*conds[0])["by"]["groups"]) {
+        plot::Bar b;
+        b.x = double(p.xticks.size() + 1);
+        b.height = rate(g);
+        const auto& ci = g["over_seeds95"];
+        if (ci[0].is_number()) b.lo = 100 * ci[0].get<double>(), b.hi = 100 * ci[1].get<double>();
+        b.colour = colour(g["value"].get<std::string>());
+        p.bars.push_back(b);
+        p.xticks.push_back(g["value"].get<std::string>());
+      }
+      p.xmax = p.xticks.size() + 0.5;
+      p.xlabel = column + ", over-seed 95 % intervals";
+      f.panels.push_back(p);
+      continue;
+    }
+    p.xlabel = "condition " + prefix + "…";
+    std::map<std::string, plot::Line> lines;
+    std::vector<std::string> order;
+    plot::Line all;
+    all.width = 3, all.label = "all " + column + "s";
+    for (size_t i = 0; i < conds.size(); ++i) {
+      const auto& c = *conds[i];
+      all.x.push_back(double(i + 1));
+      all.y.push_back(rate(c));
+      for (const auto& g : c["by"]["groups"]) {
+        const std::string v = g["value"].get<std::string>();
+        if (!lines.count(v)) order.push_back(v);
+        plot::Line& l = lines[v];
+        l.label = v, l.colour = colour(v);
+        l.x.push_back(double(i + 1));
+        l.y.push_back(rate(g));
+        p.markers.push_back({double(i + 1), rate(g), l.colour, "", "●", 0.8});
+      }
+    }
+    for (const std::string& v : order) p.lines.push_back(lines[v]);
+    p.lines.push_back(all);
+    f.panels.push_back(p);
+  }
+  plot::save_figure(f, out + "/breakdown_" + column);
+  return ReportFigure{"breakdown_" + column,
+                      "Success per " + column + " over each study's conditions in order (pooled "
+                      "over seeds; thick: all " + column + "s together), and bars with 95 % "
+                      "intervals over seeds for a study of one condition"};
 }
 
 std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,10 @@ namespace hebbsim {
 
 // Fig. 5: success per condition with Wilson intervals, beside the paper's figures.
 ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out);
+// Conditions broken down by a column (`by: target`): per study, the success of each value
+// over the study's conditions in order (e.g. forgetting curves), or bars for a study of one
+// condition. Null when no condition has a breakdown.
+std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const std::string& out);
 // Fig. 6-8: arm and neck joints of the successful attempts of `phase`, by target, with the
 // takeover marked; the hand's x-y paths, teacher (training) against robot (phase).
 std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,

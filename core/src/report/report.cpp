@@ -106,6 +106,11 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     auto sweep = read_json_file(dir + "/sweep.json");
     table_html = markdown_table_to_html(read_text(dir + "/table.md"));
     attempt("Fig. 5", [&] { return std::vector<ReportFigure>{figure_success(sweep, out)}; });
+    attempt("breakdown", [&] {
+      std::vector<ReportFigure> figs;
+      if (auto f = figure_breakdown(sweep, out)) figs.push_back(*f);
+      return figs;
+    });
     if (sweep.contains("grid"))
       attempt("grid", [&] { return std::vector<ReportFigure>{figure_grid(sweep, out)}; });
     const std::string first_seed = "seed" + std::to_string(sweep["first_seed"].get<long long>());
