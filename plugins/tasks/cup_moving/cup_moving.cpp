@@ -255,6 +255,7 @@ class CupMoving : public Plugin {
   void follow(Context& ctx) {
     const AttemptInfo& attempt = ctx.attempt();
     const Eigen::Vector3d p = ctx.world().object_pose(cup_).translation();
+    ctx.bus().set(goal_signal_, goal(p));  // the teacher and the carry go on seeing the cup
     const Eigen::Vector2d cup = p.head<2>();
     const Eigen::Vector2d palm = ctx.world().hand_pose().translation().head<2>();
     Following& f = following_;
