@@ -311,6 +311,8 @@ TEST(CupMoving, JudgesFollowingByTheGapWhileCarriedAndAtTheEnd) {
       cup.translation() = Eigen::Vector3d(palm.x(), palm.y() - 0.05 - carried, z);
       t.world.set_object_pose(0, cup);
       t.step();
+      const std::vector<double>& goal = t.ctx.signals().get(signals::kGoal).values;
+      ASSERT_NEAR(goal[Goal::kObjectY], cup.translation().y(), 1e-12) << "the goal sees the cup";
     }
     ASSERT_TRUE(t.ctx.ended());
     EXPECT_NEAR(t.ctx.attempt().time_s, 8, 1e-9) << "judged at the time limit";
