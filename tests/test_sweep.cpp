@@ -161,7 +161,8 @@ TEST(Sweep, BreaksAConditionDownByAColumn) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::map<std::string, std::pair<int, int>> expected;  // steps -> (successes, attempts)
   for (const char* seed : {"seed60", "seed61"}) {
-    const hebbsim::CsvTable t = hebbsim::CsvTable::read(out + "/runs/base/" + seed + "/attempts.csv");
+    const hebbsim::CsvTable t =
+        hebbsim::CsvTable::read(out + "/runs/base/" + seed + "/attempts.csv");
     for (size_t i = 0; i < t.rows(); ++i) {
       if (t.at(i, "phase") != "test") continue;
       auto& [k, n] = expected[t.at(i, "steps")];

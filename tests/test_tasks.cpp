@@ -180,7 +180,8 @@ TEST(Tasks, APhaseRestrictsTheChoiceToItsVariants) {
     TaskUnderTest task(row.str("plugin"), row.text("params"));
     const std::vector<std::string>& offered = task.ctx.offered_variants();
     std::istringstream allowed(row.str("allowed"));
-    for (std::string name; allowed >> name;) task.ctx.attempt_info().variants["task"].push_back(name);
+    for (std::string name; allowed >> name;)
+      task.ctx.attempt_info().variants["task"].push_back(name);
     std::map<std::string, int> counts;
     std::string first;
     for (int i = 0; i < row.integer("attempts"); ++i) {

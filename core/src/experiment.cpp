@@ -76,8 +76,9 @@ long long period_of(double rate_hz, double physics_hz, const Node& at, const std
 std::vector<PhaseSpec::Variants> phase_variants(const Node& v, const std::string& phase,
                                                 const std::vector<std::string>& tasks) {
   if (!v.is_map())
-    throw ConfigError(v.where(), "variants must be a map of task instance to a list of variant "
-                                 "names, e.g. {pushing: [left]}");
+    throw ConfigError(v.where(),
+                      "variants must be a map of task instance to a list of variant "
+                      "names, e.g. {pushing: [left]}");
   std::vector<PhaseSpec::Variants> out;
   for (const auto& [task, list] : v.entries()) {
     if (std::find(tasks.begin(), tasks.end(), task) == tasks.end()) {
@@ -88,7 +89,8 @@ std::vector<PhaseSpec::Variants> phase_variants(const Node& v, const std::string
       throw ConfigError(v.key_where(task), msg);
     }
     if (!list.is_sequence() || list.items().empty())
-      throw ConfigError(list.where(), "variants of '" + task + "' must be a non-empty list of names");
+      throw ConfigError(list.where(),
+                        "variants of '" + task + "' must be a non-empty list of names");
     PhaseSpec::Variants choice{task, v.key_where(task), {}};
     for (const Node& n : list.items()) {
       for (const auto& [name, at] : choice.names)
@@ -199,10 +201,9 @@ ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
     throw ConfigError(phases.where(), "phases must be a map of phase name to {attempts: N, ...}");
   for (const auto& [name, p] : phases.entries()) {
     const std::string owner = "phase '" + name + "'";
-    check_keys(p,
-               {"attempts", "learn", "takeover_s", "hypothesis", "time_limit_s", "tasks",
-                "variants"},
-               owner);
+    check_keys(
+        p, {"attempts", "learn", "takeover_s", "hypothesis", "time_limit_s", "tasks", "variants"},
+        owner);
     PhaseSpec ph;
     ph.name = safe_name(name, phases.key_where(name), "phase");
     ph.where = phases.key_where(name);

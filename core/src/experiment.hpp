@@ -33,7 +33,7 @@ struct PhaseSpec {
   // (checked against the task's offer once plugins are configured).
   struct Variants {
     std::string task;
-    Location where;                                      // the task's key
+    Location where;                                       // the task's key
     std::vector<std::pair<std::string, Location>> names;  // each name and where it stands
   };
   std::vector<Variants> variants;

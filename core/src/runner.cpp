@@ -171,9 +171,8 @@ void Session::Impl::check_wiring() const {
 void Session::Impl::check_variants() const {
   for (const PhaseSpec& phase : spec.phases)
     for (const PhaseSpec::Variants& v : phase.variants) {
-      const PluginWiring& w = *std::find_if(wiring.begin(), wiring.end(), [&](const auto& x) {
-        return x.instance->name == v.task;
-      });
+      const PluginWiring& w = *std::find_if(
+          wiring.begin(), wiring.end(), [&](const auto& x) { return x.instance->name == v.task; });
       if (w.variants.empty())
         throw ConfigError(v.where, "phase '" + phase.name + "' chooses variants of '" + v.task +
                                        "' (" + w.instance->type.name +

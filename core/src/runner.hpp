@@ -107,7 +107,7 @@ struct PluginWiring {
   };
   std::vector<Port> publishes, reads;
   std::vector<std::pair<std::string, std::string>> shares;  // own signal -> task.* signal
-  std::vector<std::string> variants;  // a task's, by name (offers_variants)
+  std::vector<std::string> variants;                        // a task's, by name (offers_variants)
   bool uses_world = false;  // looked at or changed the world while setting up
 };
 

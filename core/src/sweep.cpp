@@ -315,8 +315,10 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
       if (const Node* p = c.find("by")) {
         cs.by = p->text();
         if (cs.by.empty() || cs.by == "phase" || cs.by == "success")
-          throw ConfigError(p->where(), "by: a column of attempts.csv that the task writes "
-                                        "(e.g. target), not '" + cs.by + "'");
+          throw ConfigError(p->where(),
+                            "by: a column of attempts.csv that the task writes "
+                            "(e.g. target), not '" +
+                                cs.by + "'");
       }
       st.conditions.push_back(cs);
     }

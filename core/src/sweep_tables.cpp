@@ -276,7 +276,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
      << axes_md_rule << "---|---|---|---|---|---|---|\n";
   const std::vector<PlannedRun> plan = plan_sweep(spec, out, seeds);
   std::vector<ConditionResult> results;
-  std::ostringstream by_md;  // the breakdowns of conditions with `by`
+  std::ostringstream by_md;                  // the breakdowns of conditions with `by`
   std::map<std::string, CsvTable> attempts;  // run directory -> its attempts.csv
   for (const StudySpec& st : spec.studies) {
     for (const ConditionSpec& c : st.conditions) {

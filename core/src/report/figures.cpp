@@ -193,8 +193,8 @@ std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const 
     column = c["by"]["column"].get<std::string>();
   }
   if (studies.empty()) return std::nullopt;
-  const int colours[] = {plot::Red, plot::Blue, plot::Green, plot::Orange, plot::Purple,
-                         plot::Cyan, plot::Grey};
+  const int colours[] = {plot::Red,    plot::Blue, plot::Green, plot::Orange,
+                         plot::Purple, plot::Cyan, plot::Grey};
   std::map<std::string, int> colour_of;  // the same value in the same colour on every panel
   auto colour = [&](const std::string& v) {
     auto it = colour_of.emplace(v, colours[colour_of.size() % std::size(colours)]).first;
@@ -268,9 +268,12 @@ std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const 
   }
   plot::save_figure(f, out + "/breakdown_" + column);
   return ReportFigure{"breakdown_" + column,
-                      "Success per " + column + " over each study's conditions in order (pooled "
-                      "over seeds; thick: all " + column + "s together), and bars with 95 % "
-                      "intervals over seeds for a study of one condition"};
+                      "Success per " + column +
+                          " over each study's conditions in order (pooled "
+                          "over seeds; thick: all " +
+                          column +
+                          "s together), and bars with 95 % "
+                          "intervals over seeds for a study of one condition"};
 }
 
 std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,
