@@ -96,8 +96,12 @@ TEST(Sweep, GridRunsOneByOneAndGatheredEqualOneSweep) {
   EXPECT_TRUE(results.has("plugins.task.params.p_success"));
   EXPECT_TRUE(results.has("plugins.task.params.max_s"));
   EXPECT_TRUE(fs::exists(whole + "/runs/longer/p_success=0.8+max_s=1.5/seed61/summary.json"));
-  EXPECT_NE(read_file(whole + "/table.md").find("| condition | p_success | max_s | what |"),
-            std::string::npos);
+  const std::string table = read_file(whole + "/table.md");
+  EXPECT_NE(table.find("| condition | p_success | max_s | what |"), std::string::npos);
+  // A breakdown in a grid names each row's cell.
+  EXPECT_NE(table.find("| condition | p_success | max_s | label | k/n |"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| tested_long | 0.8 | 1.5 | hello | "), std::string::npos) << table;
 
   Result missing = run_hebbsim(sweep_cmd("grid.yaml", parts) + " --gather");
   EXPECT_EQ(missing.exit_code, 1);
@@ -117,6 +121,7 @@ TEST(Sweep, GridRunsOneByOneAndGatheredEqualOneSweep) {
   Result report = run_hebbsim("report " + whole);
   ASSERT_EQ(report.exit_code, 0) << report.output;
   EXPECT_TRUE(fs::exists(whole + "/report/grid_success.png"));
+  EXPECT_TRUE(fs::exists(whole + "/report/breakdown_label.png"));
   const std::string html = read_file(whole + "/report/index.html");
   EXPECT_NE(html.find("Wilson 95 %"), std::string::npos);
   EXPECT_NE(html.find("p_success"), std::string::npos);

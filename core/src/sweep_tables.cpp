@@ -113,9 +113,10 @@ std::string paper_cell(const ConditionSpec& c) {
   return paper;
 }
 
-// The differences the sweep file asks for, and every paired comparison, as Markdown and JSON.
-// A condition broken down by its `by` column: per value, pooled and per seed.
-nlohmann::ordered_json breakdown(const ConditionResult& res, std::ostringstream& md) {
+// A condition broken down by its `by` column: per value, pooled and per seed. `cells`: the
+// table row's first cells (the condition, its grid values), each ending in " | ".
+nlohmann::ordered_json breakdown(const ConditionResult& res, const std::string& cells,
+                                 std::ostringstream& md) {
   std::map<std::string, std::vector<std::pair<int, int>>> per_value;  // value -> (k, n) per seed
   for (size_t s = 0; s < res.seeds.size(); ++s)
     for (size_t i = 0; i < res.seeds[s].by.size(); ++i) {
@@ -137,7 +138,7 @@ nlohmann::ordered_json breakdown(const ConditionResult& res, std::ostringstream&
     }
     const OverSeeds os = over_seeds(rates);
     const double lo = std::max(0.0, os.lo), hi = std::min(1.0, os.hi);
-    md << "| " << res.condition->name << " | " << value << " | " << k << "/" << n << " | "
+    md << "| " << cells << value << " | " << k << "/" << n << " | "
        << percent(n ? double(k) / n : NAN) << " % | " << range(lo, hi) << " | " << per_seed
        << " |\n";
     groups.push_back({{"value", value},
@@ -148,6 +149,7 @@ nlohmann::ordered_json breakdown(const ConditionResult& res, std::ostringstream&
   return {{"column", res.condition->by}, {"groups", groups}};
 }
 
+// The differences the sweep file asks for, and every paired comparison, as Markdown and JSON.
 void write_comparisons(const SweepSpec& spec, const std::vector<ConditionResult>& results,
                        std::ostringstream& md, nlohmann::ordered_json& summary) {
   auto find = [&](const std::string& name, size_t cell) -> const ConditionResult* {
@@ -333,7 +335,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
             {"paper", c.paper >= 0 ? nlohmann::ordered_json(c.paper) : nlohmann::ordered_json()},
             {"paper_inferred", c.paper_inferred},
             {"paper_note", c.paper_note}});
-        if (!c.by.empty()) row["by"] = breakdown(res, by_md);
+        if (!c.by.empty()) row["by"] = breakdown(res, c.name + " | " + values_md, by_md);
         summary["conditions"].push_back(row);
         std::string kn = fmt::format("{}/{}", k, n);
         if (runs < seeds) kn += fmt::format(" ({} of {} seeds)", runs, seeds);
@@ -354,8 +356,9 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
     for (const ConditionResult& r : results)
       if (!r.condition->by.empty())
         column = column.empty() || column == r.condition->by ? r.condition->by : "value";
-    md << "\n| condition | " << column << " | k/n | success | 95 % over seeds | per seed |\n"
-       << "|---|---|---|---|---|---|\n"
+    md << "\n| condition | " << axes_md_head << column
+       << " | k/n | success | 95 % over seeds | per seed |\n|---|" << axes_md_rule
+       << "---|---|---|---|---|\n"
        << by_md.str();
   }
   write_comparisons(spec, results, md, summary);

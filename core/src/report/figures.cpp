@@ -187,7 +187,9 @@ std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const 
   std::string column;
   for (const auto& c : sweep["conditions"]) {
     if (!c.contains("by")) continue;
-    const std::string study = c["study"].get<std::string>();
+    std::string study = c["study"].get<std::string>();  // and its grid cell: one panel each
+    if (c.contains("cell"))
+      for (const auto& v : c["cell"]) study += " " + v.get<std::string>();
     if (!of_study.count(study)) studies.push_back(study);
     of_study[study].push_back(&c);
     column = c["by"]["column"].get<std::string>();

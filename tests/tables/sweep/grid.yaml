@@ -11,7 +11,7 @@ studies:
     experiment: ../experiments/good.yaml
     set: ["phases.test.attempts=6"]
     conditions:
-      tested_long: {phase: test, label: "longer test"}
+      tested_long: {phase: test, label: "longer test", by: label}
 grid:
   plugins.task.params.p_success: [0.2, 0.8]
   plugins.task.params.max_s: [0.5, 1.5]
