@@ -187,9 +187,6 @@ void PushingTask::step(Context& ctx) {
                 goal_values(s.targets, s.target, s.cube, p, s.cube_size, s.table.top_z));
   const AttemptInfo& attempt = ctx.attempt();
   const bool at_rest = s.rest.update(p, 1.0 / ctx.rate_hz());
-  auto attempt_limit = [&](const AttemptInfo& a) {
-    return a.time_limit_s > 0 ? a.time_limit_s : s.time_limit_s;
-  };
   auto finish = [&](bool success, const std::string& reason) {
     annotate_end(ctx, p, s.targets.center(s.target));
     s.ended = true;
@@ -209,12 +206,11 @@ void PushingTask::step(Context& ctx) {
         return finish(true, v->reason);
     }
   }
-  if (!s.entered.empty() && attempt.time_s >= attempt_limit(attempt) - 1e-9)
+  if (!s.entered.empty() && out_of_time(attempt, s.time_limit_s))
     return finish(true, s.entered + ", not yet as deep as demo_depth");
-  const Signal* stopped = ctx.bus().find(signals::kStopped);
-  if (stopped && stopped->values[0] > 0.5 && at_rest)
+  if (robot_stopped(ctx.bus()) && at_rest)
     return finish(false, "robot stopped, cube at rest outside the target");
-  if (attempt.time_s >= attempt_limit(attempt) - 1e-9) return finish(false, "time limit");
+  if (out_of_time(attempt, s.time_limit_s)) return finish(false, "time limit");
 }
 
 void PushingTask::end_attempt(bool /*success*/, Context& ctx) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <hebbsim/goal.hpp>
 #include <hebbsim/random.hpp>
+#include <hebbsim/signals.hpp>
 #include <hebbsim/task.hpp>
 #include <numeric>
 
@@ -190,6 +191,11 @@ std::vector<int> allowed_variants(const Context& ctx, const std::vector<std::str
     allowed.push_back(static_cast<int>(it - offered.begin()));
   }
   return allowed;
+}
+
+bool robot_stopped(const Bus& bus) {
+  const Signal* stopped = bus.find(signals::kStopped);
+  return stopped && stopped->values[0] > 0.5;
 }
 
 void park(World& world, const std::vector<int>& objects) {

@@ -120,14 +120,12 @@ nlohmann::ordered_json breakdown(const ConditionResult& res, const std::string& 
   std::map<std::string, std::vector<std::pair<int, int>>> per_value;  // value -> (k, n) per seed
   for (size_t s = 0; s < res.seeds.size(); ++s)
     for (size_t i = 0; i < res.seeds[s].by.size(); ++i) {
-      auto& seeds = per_value[res.seeds[s].by[i]];
-      seeds.resize(res.seeds.size());
+      auto& seeds = per_value.try_emplace(res.seeds[s].by[i], res.seeds.size()).first->second;
       seeds[s].first += res.seeds[s].success[i];
       ++seeds[s].second;
     }
   nlohmann::ordered_json groups = nlohmann::ordered_json::array();
-  for (auto& [value, seeds] : per_value) {
-    seeds.resize(res.seeds.size());
+  for (const auto& [value, seeds] : per_value) {
     int k = 0, n = 0;
     std::vector<double> rates;
     std::string per_seed;

@@ -155,6 +155,15 @@ HEBBSIM_API void park(World& world, const std::vector<int>& objects);  // each a
 // named after the targets; `active` is the one at 1, or -1 for none.
 HEBBSIM_API Signal hypotheses(const std::vector<std::string>& targets, int active = -1);
 
+// The arbiter's control.stopped (hebbsim/signals.hpp) is set; false when nothing publishes it.
+HEBBSIM_API bool robot_stopped(const Bus& bus);
+// The attempt has reached its time limit: the protocol's (AttemptInfo::time_limit_s), or
+// else the task's own `own_limit_s`.
+inline bool out_of_time(const AttemptInfo& attempt, double own_limit_s) {
+  const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : own_limit_s;
+  return attempt.time_s >= limit - 1e-9;
+}
+
 // Metres for attempts.csv, to 0.1 mm.
 HEBBSIM_API std::string metres(double v);
 

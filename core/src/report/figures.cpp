@@ -218,18 +218,7 @@ std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const 
     p.ymin = 0, p.ymax = 105;
     p.xmin = 0.5, p.xmax = conds.size() + 2.2;  // the legend stands right of the data
     p.legend = true;
-    // The names without what they share (predictive_1, predictive_2: 1, 2).
-    std::string prefix = (*conds[0])["condition"].get<std::string>();
-    for (const auto* c : conds) {
-      const std::string name = (*c)["condition"].get<std::string>();
-      size_t i = 0;
-      while (i < prefix.size() && i < name.size() && prefix[i] == name[i]) ++i;
-      prefix.resize(i);
-    }
-    for (const auto* c : conds)
-      p.xticks.push_back((*c)["condition"].get<std::string>().substr(prefix.size()));
     if (conds.size() == 1) {  // one condition: a bar per value
-      p.xticks.clear();
       for (const auto& g : (*conds[0])["by"]["groups"]) {
         plot::Bar b;
         b.x = double(p.xticks.size() + 1);
@@ -245,6 +234,16 @@ std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const 
       f.panels.push_back(p);
       continue;
     }
+    // The names without what they share (predictive_1, predictive_2: 1, 2).
+    std::string prefix = (*conds[0])["condition"].get<std::string>();
+    for (const auto* c : conds) {
+      const std::string name = (*c)["condition"].get<std::string>();
+      size_t i = 0;
+      while (i < prefix.size() && i < name.size() && prefix[i] == name[i]) ++i;
+      prefix.resize(i);
+    }
+    for (const auto* c : conds)
+      p.xticks.push_back((*c)["condition"].get<std::string>().substr(prefix.size()));
     p.xlabel = "condition " + prefix + "…";
     std::map<std::string, plot::Line> lines;
     std::vector<std::string> order;

@@ -207,9 +207,9 @@ class CupMoving : public Plugin {
                    ? finish(ctx, p, true, "cup in target " + targets_.name(area))
                    : finish(ctx, p, false, "cup in wrong target " + targets_.name(area));
     }
-    if (robot_stopped(ctx) && at_rest)
+    if (robot_stopped(ctx.bus()) && at_rest)
       return finish(ctx, p, false, "robot stopped, cup at rest outside the target");
-    if (out_of_time(attempt)) return finish(ctx, p, false, "time limit");
+    if (out_of_time(attempt, time_limit_s_)) return finish(ctx, p, false, "time limit");
   }
 
   void end_attempt(bool /*success*/, Context& ctx) override {
@@ -228,17 +228,6 @@ class CupMoving : public Plugin {
   void annotate(Context& ctx, const Eigen::Vector3d& p) const {
     annotate_end(ctx, p);
     if (following_.on) annotate_following(ctx);
-  }
-
-  // The arbiter's control.stopped, when there is one.
-  static bool robot_stopped(Context& ctx) {
-    const Signal* stopped = ctx.bus().find(signals::kStopped);
-    return stopped && stopped->values[0] > 0.5;
-  }
-  // At the protocol's limit for this attempt, or else this task's own.
-  bool out_of_time(const AttemptInfo& attempt) const {
-    const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : time_limit_s_;
-    return attempt.time_s >= limit - 1e-9;
   }
 
   // What cup following measures, from follow_after_s on.
@@ -285,7 +274,7 @@ class CupMoving : public Plugin {
     // Judged at the time limit, or once the robot stopped and the cup was put down (still
     // for rest_time_s after it was carried).
     const bool put_down = f.carried_steps > 0 && f.still_steps >= rest_time_s_ * ctx.rate_hz();
-    if (out_of_time(attempt) || (put_down && robot_stopped(ctx))) {
+    if (out_of_time(attempt, time_limit_s_) || (put_down && robot_stopped(ctx.bus()))) {
       const double carried = f.carried_steps > 0 ? f.carried_gap_sum / f.carried_steps : INFINITY;
       const bool followed = carried <= follow_within_ && f.gap <= follow_within_;
       finish(ctx, p, followed,

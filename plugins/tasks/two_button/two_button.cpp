@@ -136,12 +136,8 @@ class TwoButton : public Plugin {
     // Touching both in one tick: the red one counts; a press must be clean.
     if (touched_red) return finish(ctx, false, "touched the red sphere with " + red_link);
     if (pressed) return finish(ctx, true, "pressed the green sphere");
-    const Signal* stopped = ctx.bus().find(signals::kStopped);
-    if (stopped && stopped->values[0] > 0.5)
-      return finish(ctx, false, "robot stopped before pressing");
-    const AttemptInfo& attempt = ctx.attempt();
-    const double limit = attempt.time_limit_s > 0 ? attempt.time_limit_s : time_limit_s_;
-    if (attempt.time_s >= limit - 1e-9) return finish(ctx, false, "time limit");
+    if (robot_stopped(ctx.bus())) return finish(ctx, false, "robot stopped before pressing");
+    if (out_of_time(ctx.attempt(), time_limit_s_)) return finish(ctx, false, "time limit");
   }
 
  private:
