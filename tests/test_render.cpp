@@ -228,6 +228,72 @@ TEST(Render, AFlatBoxIsDrawnLit) {
   EXPECT_NEAR(image.pixel(160, 120)[0], 0.60 * 255, 2);  // as a face-on cube's front face
 }
 
+// A table on a floor as scenes/icub_table.yaml builds it (world z up), with a red cube on
+// the top, a green sphere under it and maybe a blue cube on the floor.
+std::vector<Visual> table_scene(const testing::CsvRow& row) {
+  const Rgba wood{0.55f, 0.4f, 0.25f, 1}, grey{0.45f, 0.45f, 0.47f, 1};
+  std::vector<Visual> scene{box_at({-0.30, 0, -0.065}, {0.40, 0.70, 0.03}, wood)};
+  for (double x : {-0.46, -0.14})
+    for (double y : {-0.31, 0.31}) {
+      Visual leg;
+      leg.shape = Shape::Cylinder;
+      leg.size = {0.02, 0.02, 0.52};
+      leg.rgba = wood;
+      leg.pose.translation() = Eigen::Vector3d(x, y, -0.34);
+      scene.push_back(leg);
+    }
+  scene.push_back(box_at({-0.30, 0, -0.605}, {3, 3, 0.01}, grey));
+  scene.push_back(box_at({-0.30, -0.10, -0.03}, {0.04, 0.04, 0.04}, kRed));
+  scene.push_back(sphere_at({-0.30, 0.10, -0.40}, 0.05, {0, 0.8f, 0, 1}));
+  if (!row.str("floor_cube_x").empty())
+    scene.push_back(box_at({row.num("floor_cube_x"), row.num("floor_cube_y"), -0.58},
+                           {0.04, 0.04, 0.04}, {0, 0, 1, 1}));
+  return scene;
+}
+
+// Camera frame from an eye looking at a point, world z up: x right, y down, z forward.
+Eigen::Isometry3d looking(const Eigen::Vector3d& eye, const Eigen::Vector3d& at) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d forward = (at - eye).normalized();
+  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  pose.linear().col(0) = right;
+  pose.linear().col(1) = forward.cross(right);
+  pose.linear().col(2) = forward;
+  pose.translation() = eye;
+  return pose;
+}
+
+TEST(Render, SkippingWhatATableTopHidesKeepsEveryPixel) {
+  Renderer skipping, drawing_all;
+  drawing_all.skip_hidden(false);
+  for (const auto& row : read_table(HEBBSIM_TEST_TABLES "/render_occlusion.csv")) {
+    SCOPED_TRACE("render_occlusion.csv line " + std::to_string(row.line()) + ": " + row.str("why"));
+    const std::vector<Visual> scene = table_scene(row);
+    const Eigen::Isometry3d pose = looking({row.num("eye_x"), row.num("eye_y"), row.num("eye_z")},
+                                           {row.num("at_x"), row.num("at_y"), row.num("at_z")});
+    for (const CameraSpec& camera : {testing::left_eye_spec(), [] {
+                                       CameraSpec wide = testing::left_eye_spec();
+                                       wide.name = "wide";
+                                       wide.width = 640, wide.height = 480;
+                                       wide.fx = wide.fy = 420, wide.cx = 320, wide.cy = 240;
+                                       return wide;
+                                     }()}) {
+      SCOPED_TRACE(camera.name);
+      const std::vector<std::uint8_t> all = drawing_all.render(scene, camera, pose).rgb;
+      const std::vector<std::uint8_t> skipped = skipping.render(scene, camera, pose).rgb;
+      size_t differing = 0;
+      for (size_t i = 0; i < all.size(); ++i) differing += all[i] != skipped[i];
+      EXPECT_EQ(differing, 0u);
+      const std::string skips = row.str("skips");
+      if (skips == "yes") {
+        EXPECT_LT(skipping.triangles_drawn(), drawing_all.triangles_drawn());
+      } else if (skips == "no") {
+        EXPECT_EQ(skipping.triangles_drawn(), drawing_all.triangles_drawn());
+      }
+    }
+  }
+}
+
 TEST(Render, RejectsBadCameras) {
   Renderer renderer;
   CameraSpec bad = testing::left_eye_spec();

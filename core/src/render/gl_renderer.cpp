@@ -8,20 +8,22 @@
 // hebbsim::Image in order, without a flip.
 //
 // Speed: llvmpipe pays a fixed cost per draw call and about 0.1 us per triangle, so the
-// whole scene is one draw, visuals outside the view are skipped, and round shapes get only
-// the slices their image size needs. Unit meshes are transformed into world coordinates on
-// the CPU, into buffers reused from frame to frame; GL lights them with the view as its
-// modelview.
+// whole scene is one draw, visuals outside the view or hidden under a box's top (the table's)
+// are skipped, and round shapes get only the slices their image size needs. Unit meshes are
+// transformed into world coordinates on the CPU, into buffers reused from frame to frame; GL lights
+// them with the view as its modelview.
 #include "render/renderer.hpp"
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
+#include <immintrin.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -35,6 +37,11 @@ constexpr double kNear = 0.01;  // m
 constexpr double kFar = 50.0;   // m
 // cos of the angle past edge-on from which a triangle surely faces away from the camera.
 constexpr double kBackFaceMargin = 1e-3;
+// Occlusion under a box's top face: how far (px) inside the face's image a hidden visual must
+// project, so that rasterisation rounding never lets it show; and how far (m) below the face
+// it must lie, so that the depth test never hesitates between the two.
+constexpr double kOcclusionMarginPx = 2.0;
+constexpr double kOcclusionGap = 0.01;
 // Round primitives come in levels of detail: slices around the axis (multiples of 4, so
 // that the outline reaches the extremes along both image axes), half as many stacks.
 constexpr int kLevels = 5;
@@ -192,6 +199,150 @@ bool contains(const Visual& visual, const Eigen::Vector3d& point) {
   return false;
 }
 
+// An axis-aligned rectangle in the world plane z = `z`.
+struct Rect {
+  double z = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  bool empty() const { return !(x0 < x1 && y0 < y1); }
+  double area() const { return empty() ? 0 : (x1 - x0) * (y1 - y0); }
+};
+
+bool upright_box(const Visual& visual) {
+  return visual.shape == Shape::Box && visual.pose.linear() == Eigen::Matrix3d::Identity();
+}
+
+Rect top_face(const Visual& box) {
+  const Eigen::Vector3d c = box.pose.translation(), h = 0.5 * box.size;
+  return {c.z() + h.z(), c.x() - h.x(), c.x() + h.x(), c.y() - h.y(), c.y() + h.y()};
+}
+
+// The top face of an upright box, seen from above, hides everything behind it: the part of
+// a lower plane inside the face's shadow cast from the eye, and any visual whose bounding
+// box lies wholly in that shadow. Returns the face shrunk so that what projects into it is
+// at least kOcclusionMarginPx inside the face's image (a horizontal step d moves the image
+// by at least f d h / r^2 px at height h and distance r), or an empty Rect when the face
+// hides nothing for sure (the eye not above it, or the face reaching the near plane).
+Rect occluder(const Visual& box, const CameraSpec& camera, const Eigen::Isometry3d& view,
+              const Eigen::Vector3d& eye, double near) {
+  const Rect face = top_face(box);
+  const double height = eye.z() - face.z;
+  if (!(height > kOcclusionGap)) return {};
+  double farthest = 0;
+  for (double x : {face.x0, face.x1})
+    for (double y : {face.y0, face.y1}) {
+      const Eigen::Vector3d corner(x, y, face.z);
+      if ((view * corner).z() < 2 * near) return {};
+      farthest = std::max(farthest, (corner - eye).norm());
+    }
+  const double margin =
+      kOcclusionMarginPx * farthest * farthest / (std::min(camera.fx, camera.fy) * height);
+  return {face.z, face.x0 + margin, face.x1 - margin, face.y0 + margin, face.y1 - margin};
+}
+
+// The shadow of `shade` (a face seen from `eye` above it) in the plane z.
+Rect shadow_at(const Rect& shade, const Eigen::Vector3d& eye, double z) {
+  const double k = (eye.z() - z) / (eye.z() - shade.z);
+  return {z, eye.x() + k * (shade.x0 - eye.x()), eye.x() + k * (shade.x1 - eye.x()),
+          eye.y() + k * (shade.y0 - eye.y()), eye.y() + k * (shade.y1 - eye.y())};
+}
+
+// Whether every corner of the box [lo, hi] lies below `shade` and inside its shadow.
+bool in_shadow(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Rect& shade,
+               const Eigen::Vector3d& eye) {
+  if (shade.empty() || !(hi.z() < shade.z - kOcclusionGap)) return false;
+  for (double z : {lo.z(), hi.z()}) {
+    const Rect s = shadow_at(shade, eye, z);
+    if (!(lo.x() > s.x0 && hi.x() < s.x1 && lo.y() > s.y0 && hi.y() < s.y1)) return false;
+  }
+  return true;
+}
+
+// The world-axis-aligned box around the visual: its lowest and highest corners.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> bounds(const Visual& visual) {
+  const Eigen::Vector3d c = visual.pose.translation(), &s = visual.size;
+  const Eigen::Vector3d axis = visual.pose.linear().col(2).cwiseAbs();  // round shapes' axis
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  switch (visual.shape) {
+    case Shape::Box:
+      half = 0.5 * (visual.pose.linear().cwiseAbs() * s);
+      break;
+    case Shape::Sphere:
+      half = Eigen::Vector3d::Constant(s.x());
+      break;
+    case Shape::Cylinder:  // the caps' discs, each across sqrt(1 - a_i^2) of the radius
+      half = 0.5 * s.z() * axis +
+             s.x() * (Eigen::Vector3d::Ones() - axis.cwiseAbs2()).cwiseMax(0).cwiseSqrt();
+      break;
+    case Shape::Capsule:
+      half = 0.5 * s.z() * axis + Eigen::Vector3d::Constant(s.x());
+      break;
+  }
+  return {c - half, c + half};
+}
+
+// The +z face of the unit cube with a hole (unit coordinates x0 < x1, y0 < y1, inside the
+// face): four trapezoids between the face's corners and the hole's. The face's own edges
+// stay whole, so it covers the same pixels as undivided, less the hole.
+Mesh unit_top_with_hole(double x0, double x1, double y0, double y1) {
+  Mesh mesh;
+  const Eigen::Vector3d up(0, 0, 1);
+  const double outer[4][2] = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+  const double inner[4][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  for (const auto& p : outer) mesh.add({p[0], p[1], 0.5}, up);
+  for (const auto& p : inner) mesh.add({p[0], p[1], 0.5}, up);
+  for (GLuint i = 0; i < 4; ++i) {
+    const GLuint next = (i + 1) % 4;
+    mesh.triangles.insert(mesh.triangles.end(), {i, next, 4 + next, i, 4 + next, 4 + i});
+  }
+  return mesh;
+}
+
+// Whether the box [lo, hi] (world) lies wholly outside the camera's view: all its corners
+// behind the near plane or beyond one side plane through the outer pixel edges.
+bool outside_view(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const CameraSpec& camera,
+                  const Eigen::Isometry3d& view) {
+  const double left = (-0.5 - camera.cx) / camera.fx,
+               right = (camera.width - 0.5 - camera.cx) / camera.fx;
+  const double top = (-0.5 - camera.cy) / camera.fy,
+               bottom = (camera.height - 0.5 - camera.cy) / camera.fy;
+  int outside[5] = {};  // corners beyond: near, left, right, top, bottom
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d c =
+        view *
+        Eigen::Vector3d(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+    outside[0] += c.z() < kNear;
+    outside[1] += c.x() < left * c.z();
+    outside[2] += c.x() > right * c.z();
+    outside[3] += c.y() < top * c.z();
+    outside[4] += c.y() > bottom * c.z();
+  }
+  return std::find(std::begin(outside), std::end(outside), 8) != std::end(outside);
+}
+
+// Drops the alpha bytes. SSSE3 shuffles four pixels at a time where the CPU has it (chosen at
+// run time, so one binary runs on any x86-64); else four-byte copies that overlap.
+#if defined(__GNUC__) && defined(__x86_64__)
+[[gnu::target("ssse3")]] void rgba_to_rgb_ssse3(const std::uint8_t* from, std::uint8_t* to,
+                                                size_t pixels) {
+  const __m128i pick = _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+  size_t i = 0;
+  for (; i + 6 <= pixels; i += 4)  // each store writes 16 bytes, 4 of them the next pixels'
+    _mm_storeu_si128(
+        reinterpret_cast<__m128i*>(to + 3 * i),
+        _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(from + 4 * i)), pick));
+  for (; i < pixels; ++i) std::memcpy(to + 3 * i, from + 4 * i, 3);
+}
+#endif
+
+void rgba_to_rgb(const std::uint8_t* from, std::uint8_t* to, size_t pixels) {
+#if defined(__GNUC__) && defined(__x86_64__)
+  static const bool ssse3 = __builtin_cpu_supports("ssse3");
+  if (ssse3) return rgba_to_rgb_ssse3(from, to, pixels);
+#endif
+  if (pixels == 0) return;
+  for (size_t i = 0; i + 1 < pixels; ++i) std::memcpy(to + 3 * i, from + 4 * i, 4);
+  std::memcpy(to + 3 * (pixels - 1), from + 4 * (pixels - 1), 3);
+}
+
 struct Target {
   GLuint framebuffer = 0;
   GLuint colour = 0;
@@ -212,6 +363,15 @@ class GlRenderer : public RendererBackend {
   std::vector<GLuint> triangles;
   std::vector<Eigen::Vector3d> world;  // one mesh's vertices, world frame
   Eigen::Vector3d eye;                 // the camera's position, world frame
+  std::vector<Rect> occluders;         // this frame's shrunk box tops (occluder())
+  // Per visual of the frame's scene: its bounds and whether an occluder hides it whole.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> bounds_of;
+  std::vector<char> hidden;
+  const Mesh cube_sides = [] {  // the unit cube without its +z face (face 4)
+    Mesh m = unit_cube();
+    m.triangles.erase(m.triangles.begin() + 4 * 6, m.triangles.begin() + 5 * 6);
+    return m;
+  }();
   std::map<std::pair<int, int>, Target> targets;
   std::map<std::string, Image> images;  // per camera name
   std::vector<std::uint8_t> rgba;       // read back as RGBA: Mesa's RGB path is far slower
@@ -346,7 +506,10 @@ class GlRenderer : public RendererBackend {
       const Eigen::Vector3d to_eye = eye - a;
       const Eigen::Vector3d face =
           (world[mesh.triangles[t + 1]] - a).cross(world[mesh.triangles[t + 2]] - a);
-      if (face.dot(to_eye) < -kBackFaceMargin * face.norm() * to_eye.norm()) continue;
+      const double facing = face.dot(to_eye);  // the test below, squared: no roots
+      if (facing < 0 && facing * facing > kBackFaceMargin * kBackFaceMargin * face.squaredNorm() *
+                                              to_eye.squaredNorm())
+        continue;
       for (int k = 0; k < 3; ++k)
         triangles.push_back(static_cast<GLuint>(base) + mesh.triangles[t + k]);
     }
@@ -355,8 +518,9 @@ class GlRenderer : public RendererBackend {
   // Adds the visual unless it lies outside the camera's view or around the camera (an eye
   // ball); round shapes with as many slices as their size in the image needs. `view` maps
   // world to camera coordinates.
-  void add(const Visual& visual, const CameraSpec& camera, const Eigen::Isometry3d& view,
-           const Eigen::Vector3d& camera_position) {
+  void add(const std::vector<Visual>& scene, size_t index, const CameraSpec& camera,
+           const Eigen::Isometry3d& view, const Eigen::Vector3d& camera_position) {
+    const Visual& visual = scene[index];
     const double radius = bounding_radius(visual);
     const Eigen::Vector3d c = view * visual.pose.translation();
     if (c.z() + radius < kNear) return;
@@ -371,6 +535,7 @@ class GlRenderer : public RendererBackend {
         (c.y() - top * c.z()) < -radius * std::hypot(1.0, top) ||
         (bottom * c.z() - c.y()) < -radius * std::hypot(1.0, bottom))
       return;
+    if (hidden[index]) return;
     // The round cross-section's radius in the image, at the visual's nearest possible depth.
     const double round_radius = visual.shape == Shape::Box ? 0 : visual.size.x();
     const double image_radius =
@@ -386,7 +551,10 @@ class GlRenderer : public RendererBackend {
     const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
     switch (visual.shape) {
       case Shape::Box:
-        append(cube, visual.pose, s, zero, rgba);
+        if (upright_box(visual))
+          append_upright_box(scene, index, camera, view, rgba);
+        else
+          append(cube, visual.pose, s, zero, rgba);
         break;
       case Shape::Sphere:
         append(round.sphere, visual.pose, Eigen::Vector3d::Constant(s.x()), zero, rgba);
@@ -403,8 +571,56 @@ class GlRenderer : public RendererBackend {
         break;
     }
   }
+
+  // An upright box, less the part of its top in the shadow of the occluder that hides most
+  // of it (a floor under a table: those pixels would only lose the depth test). Only when
+  // every other visual touching the top is hidden whole: the divided top's depths may differ
+  // from the undivided one's in the last bit, which would decide where something meets it.
+  void append_upright_box(const std::vector<Visual>& scene, size_t index, const CameraSpec& camera,
+                          const Eigen::Isometry3d& view, const GLubyte (&rgba)[4]) {
+    const Visual& box = scene[index];
+    const Rect face = top_face(box);
+    Rect hole;
+    for (const Rect& shade : occluders) {
+      if (!(face.z < shade.z - kOcclusionGap)) continue;
+      const Rect s = shadow_at(shade, eye, face.z);
+      const Rect cut{face.z, std::max(s.x0, face.x0), std::min(s.x1, face.x1),
+                     std::max(s.y0, face.y0), std::min(s.y1, face.y1)};
+      if (cut.area() > hole.area()) hole = cut;
+    }
+    for (size_t i = 0; i < scene.size() && !hole.empty(); ++i) {
+      if (i == index || hidden[i]) continue;
+      // Where the visual's bounds meet the top's plane, if they do.
+      const Eigen::Vector3d lo(std::max(bounds_of[i].first.x(), face.x0),
+                               std::max(bounds_of[i].first.y(), face.y0),
+                               std::max(bounds_of[i].first.z(), face.z - kOcclusionGap));
+      const Eigen::Vector3d hi(std::min(bounds_of[i].second.x(), face.x1),
+                               std::min(bounds_of[i].second.y(), face.y1),
+                               std::min(bounds_of[i].second.z(), face.z + kOcclusionGap));
+      if (!(lo.array() < hi.array()).all()) continue;
+      const bool in_hole =
+          lo.x() > hole.x0 && hi.x() < hole.x1 && lo.y() > hole.y0 && hi.y() < hole.y1;
+      if (!in_hole && !outside_view(lo, hi, camera, view)) hole = {};
+    }
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero(), c = box.pose.translation();
+    // The hole in unit coordinates, strictly inside the face.
+    constexpr double kInside = 0.5 - 1e-6;
+    const double x0 = std::max((hole.x0 - c.x()) / box.size.x(), -kInside),
+                 x1 = std::min((hole.x1 - c.x()) / box.size.x(), kInside),
+                 y0 = std::max((hole.y0 - c.y()) / box.size.y(), -kInside),
+                 y1 = std::min((hole.y1 - c.y()) / box.size.y(), kInside);
+    if (hole.empty() || !(x0 < x1 && y0 < y1)) {
+      append(cube, box.pose, box.size, zero, rgba);
+      return;
+    }
+    append(cube_sides, box.pose, box.size, zero, rgba);
+    append(unit_top_with_hole(x0, x1, y0, y1), box.pose, box.size, zero, rgba);
+  }
   const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
                       const Eigen::Isometry3d& camera_pose) override;
+  void skip_hidden(bool on) override { skipping_hidden = on; }
+  std::size_t triangles_drawn() const override { return triangles.size() / 3; }
+  bool skipping_hidden = true;
 };
 
 const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSpec& camera,
@@ -430,7 +646,21 @@ const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSp
   r.colours.clear();
   r.triangles.clear();
   r.eye = camera_pose.translation();
-  for (const Visual& visual : scene) r.add(visual, camera, view, camera_pose.translation());
+  r.occluders.clear();
+  for (const Visual& visual : scene) {
+    if (!r.skipping_hidden || !upright_box(visual)) continue;
+    const Rect shade = occluder(visual, camera, view, r.eye, kNear);
+    if (!shade.empty()) r.occluders.push_back(shade);
+  }
+  r.bounds_of.clear();
+  r.hidden.assign(scene.size(), 0);
+  for (size_t i = 0; i < scene.size(); ++i) {
+    r.bounds_of.push_back(bounds(scene[i]));
+    for (const Rect& shade : r.occluders)
+      if (in_shadow(r.bounds_of[i].first, r.bounds_of[i].second, shade, r.eye)) r.hidden[i] = 1;
+  }
+  for (size_t i = 0; i < scene.size(); ++i)
+    r.add(scene, i, camera, view, camera_pose.translation());
   if (!r.triangles.empty()) {
     glVertexPointer(3, GL_FLOAT, 0, r.positions.data());
     glNormalPointer(GL_FLOAT, 0, r.normals.data());
@@ -446,13 +676,7 @@ const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSp
   image.rgb.resize(3 * pixels);
   r.rgba.resize(4 * pixels);
   glReadPixels(0, 0, camera.width, camera.height, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba.data());
-  const std::uint8_t* from = r.rgba.data();
-  std::uint8_t* to = image.rgb.data();
-  for (size_t i = 0; i < pixels; ++i, from += 4, to += 3) {
-    to[0] = from[0];
-    to[1] = from[1];
-    to[2] = from[2];
-  }
+  rgba_to_rgb(r.rgba.data(), image.rgb.data(), pixels);
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(error) + " rendering camera '" +

@@ -14,6 +14,8 @@ class RendererBackend {
   virtual ~RendererBackend() = default;
   virtual const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
                               const Eigen::Isometry3d& camera_pose) = 0;
+  virtual void skip_hidden(bool on) = 0;
+  virtual std::size_t triangles_drawn() const = 0;
 };
 
 class Renderer {
@@ -30,6 +32,11 @@ class Renderer {
                       const Eigen::Isometry3d& camera_pose) {
     return backend_->render(scene, camera, camera_pose);
   }
+  // Whether to leave out what a box's top surely hides from the camera (on by default; the
+  // pixels are the same either way, which a test checks by turning it off).
+  void skip_hidden(bool on) { backend_->skip_hidden(on); }
+  // The triangles the last render gave GL, after every culling.
+  std::size_t triangles_drawn() const { return backend_->triangles_drawn(); }
 
  private:
   std::unique_ptr<RendererBackend> backend_;
