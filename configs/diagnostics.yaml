@@ -99,6 +99,41 @@ studies:
     conditions:
       slow_c5: {phase: test, label: "slower demonstrations (x0.75 speeds); condition 5"}
       slow_c6: {phase: test_2s, label: "slower demonstrations (x0.75 speeds); condition 6"}
+  train80_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["phases.train.attempts=80"]
+    conditions:
+      train80_c1: {phase: test, label: "80 demonstrations (Fig. 11b's 40 more); condition 1"}
+      train80_c2: {phase: test_2s, label: "80 demonstrations (Fig. 11b's 40 more); condition 2"}
+  train80_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["phases.train.attempts=80"]
+    conditions:
+      train80_c5: {phase: test, label: "80 demonstrations (Fig. 11b's 40 more); condition 5"}
+      train80_c6: {phase: test_2s, label: "80 demonstrations (Fig. 11b's 40 more); condition 6"}
+  rates_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["control_hz=40", "plugins.network.params.learn_period=0.075"]
+    conditions:
+      rates_c1: {phase: test, label: "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz; condition 1"}
+      rates_c2: {phase: test_2s, label: "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz; condition 2"}
+  rates_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["control_hz=40", "plugins.network.params.learn_period=0.075"]
+    conditions:
+      rates_c5: {phase: test, label: "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz; condition 5"}
+      rates_c6: {phase: test_2s, label: "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz; condition 6"}
+  baseline_hyp:
+    experiment: pairs/d40_hyp.yaml
+    conditions:
+      baseline_c3: {phase: test, label: "as configs/paper.yaml; condition 3"}
+      baseline_c4: {phase: test_2s, label: "as configs/paper.yaml; condition 4"}
+  train80_hyp:
+    experiment: pairs/d40_hyp.yaml
+    set: ["phases.train.attempts=80"]
+    conditions:
+      train80_c3: {phase: test, label: "80 demonstrations (Fig. 11b's 40 more); condition 3"}
+      train80_c4: {phase: test_2s, label: "80 demonstrations (Fig. 11b's 40 more); condition 4"}
   baseline_sphere:
     experiment: random_sphere.yaml
     conditions:
@@ -141,5 +176,17 @@ comparisons:
   - [baseline_c2, slow_c2]
   - [baseline_c5, slow_c5]
   - [baseline_c6, slow_c6]
+  - [baseline_c1, train80_c1]
+  - [baseline_c2, train80_c2]
+  - [baseline_c5, train80_c5]
+  - [baseline_c6, train80_c6]
+  - [baseline_c3, train80_c3]
+  - [baseline_c4, train80_c4]
+  - [baseline_c1, rates_c1]
+  - [baseline_c2, rates_c2]
+  - [baseline_c5, rates_c5]
+  - [baseline_c6, rates_c6]
+  - [baseline_c2, baseline_c4]
+  - [train80_c2, train80_c4]
   - [baseline_sphere, clamp_sphere]
   - [baseline_sphere, neck65_sphere]

@@ -3,6 +3,7 @@
 
     scripts/diagnostics_table.py out/diagnostics d40    # conditions 1 and 2 (+ random sphere)
     scripts/diagnostics_table.py out/diagnostics d20    # conditions 5 and 6
+    scripts/diagnostics_table.py out/diagnostics hyp    # conditions 3 and 4 (those run)
 
 Beyond the sweep's own table.md: the per-seed counts side by side, the mean duration of a
 training attempt (the demonstrations' time scale) and the test failures by reason.
@@ -22,6 +23,8 @@ ROWS = [
     ("sync", "weights copied to the prediction network every 1 s"),
     ("clamp", "codes clamped into their range"),
     ("slow", "slower demonstrations (speeds × 0.75)"),
+    ("train80", "80 demonstrations (Fig. 11b's 40 more)"),
+    ("rates", "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz"),
 ]
 SPHERE = ("baseline", "clamp", "neck65")  # the experiments run with the random sphere too
 
@@ -49,7 +52,7 @@ def reason(text):
 
 
 def main(root, half):
-    conds = ("1", "2") if half == "d40" else ("5", "6")
+    conds = {"d40": ("1", "2"), "d20": ("5", "6"), "hyp": ("3", "4")}[half]
     head = f"| experiment | condition {conds[0]} (4 s) | condition {conds[1]} (2 s) |"
     head += " random sphere |" if half == "d40" else ""
     head += (f" per seed (c{conds[0]}; c{conds[1]}) | train s/attempt |"
@@ -58,6 +61,8 @@ def main(root, half):
     print("|---" * (head.count("|") - 1) + "|")
     for name, label in ROWS:
         runs = list(attempts(f"{root}/runs/{name}_{half}"))
+        if half == "hyp" and not runs:
+            continue
         cells, per, fails = [], [], collections.Counter()
         train = [float(a["duration_s"]) for rows in runs for a in rows if a["phase"] == "train"]
         for phase in ("test", "test_2s"):
@@ -86,6 +91,6 @@ def main(root, half):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3 or sys.argv[2] not in ("d40", "d20"):
+    if len(sys.argv) != 3 or sys.argv[2] not in ("d40", "d20", "hyp"):
         sys.exit(__doc__)
     main(sys.argv[1], sys.argv[2])

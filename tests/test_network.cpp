@@ -430,6 +430,29 @@ std::vector<float> npy_data(const fs::path& path) {
   return w;
 }
 
+TEST(Network, LearnsEveryLearnPeriodAndPredictsEveryStep) {
+  // learn_period 0.15 s at 20 Hz: learning on steps 0, 3, 6, ...; each step predicts first.
+  const double eta = 0.01, x = 0;
+  Net net("predictive_hebbian",
+          "{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, learn_period: 0.15, eta: 0.01}",
+          fresh_dir("learn_period"));
+  net.bus().publish("s", coded_signal("c", 1, -50, 50, 35, "deg"));
+  net.bus().publish("teacher.command", table2_teacher());
+  net.start();
+  double norm2 = 0;
+  for (int k = 0; k < 35; ++k) norm2 += std::pow(gaussian(x, -50, 50, 35, k), 2);
+  const double gain = eta * norm2;  // one LMS step takes this share of the remaining error
+  net.begin(true);
+  net.bus().set("teacher.command", std::vector<double>(6, 0.0));
+  const std::size_t peak = 22;  // shoulder_pitch neuron at 0 deg/s (activation 1 in e)
+  const int updates_seen[] = {0, 1, 1, 1, 2, 2, 2, 3};
+  for (int step = 0; step < 8; ++step) {
+    net.step();
+    EXPECT_NEAR(net.out("activation").at(peak), 1 - std::pow(1 - gain, updates_seen[step]), 1e-5)
+        << "step " << step;
+  }
+}
+
 TEST(Network, LearnsOnlyWhileTheTeacherActsInALearningPhase) {
   const fs::path dir = fresh_dir("when");
   Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', eta: 0.05}", dir);
@@ -715,8 +738,8 @@ TEST(Network, RejectsBadParameters) {
     SCOPED_TRACE(params);
     EXPECT_THROW(Net("predictive_hebbian", params, dir), ConfigError);
   }
-  const char* cases[] = {"{delays: [0, 1.525]}", "{sync_period: 0.01}", "{decoder: median}",
-                         "{kernel: gpu}"};
+  const char* cases[] = {"{delays: [0, 1.525]}", "{sync_period: 0.01}", "{learn_period: 0.01}",
+                         "{decoder: median}", "{kernel: gpu}"};
   for (const char* params : cases) {
     SCOPED_TRACE(params);
     Net net("predictive_hebbian", params, dir);

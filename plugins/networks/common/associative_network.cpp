@@ -79,6 +79,7 @@ void AssociativeNetwork::begin_attempt(Context&) {
   sq_error_sum_ = 0;
   teacher_steps_ = 0;
   learn_steps_attempt_ = 0;
+  steps_attempt_ = 0;
 }
 
 // The learning rule on the learning weights; e_pred is the prediction network's output of
@@ -138,13 +139,14 @@ void AssociativeNetwork::step(Context& ctx) {
     ++teacher_steps_;
     rmse_ = std::sqrt(sq / static_cast<double>(joints));
   }
-  if (attempt.learn && teacher_acts) {
+  if (attempt.learn && teacher_acts && steps_attempt_ % params_.learn_steps == 0) {
     learn(ctx);
     ++learn_steps_attempt_;
     ++learn_steps_total_;
     weights_.end_learning_step();
   }
   ++steps_total_;
+  ++steps_attempt_;
 
   const std::string& prefix = params_.prefix;
   bus.set(prefix + ".command", command_);
@@ -177,8 +179,8 @@ void AssociativeNetwork::end_attempt(bool success, Context& ctx) {
 // the end of every attempt.
 void AssociativeNetwork::log_means(Context& ctx, bool force) {
   if (!force && steps_total_ % params_.log_steps != 0) return;
-  log_.means_row(steps_total_ * params_.dt, learn_steps_total_ * params_.dt, ctx.attempt(),
-                 weights_.block_sums(), force);
+  log_.means_row(steps_total_ * params_.dt, learn_seconds(), ctx.attempt(), weights_.block_sums(),
+                 force);
 }
 
 void AssociativeNetwork::end_phase(Context& ctx) {
@@ -188,7 +190,7 @@ void AssociativeNetwork::end_phase(Context& ctx) {
   const std::filesystem::path path =
       std::filesystem::path(ctx.output_dir()) /
       (params_.file_prefix() + "weights_" + file_safe(phase) + ".npy");
-  files_.save(path.string(), weights_, phase, attempts_committed_, learn_steps_total_ * params_.dt);
+  files_.save(path.string(), weights_, phase, attempts_committed_, learn_seconds());
 }
 
 void AssociativeNetwork::draw_overlay(Overlay& overlay) const {

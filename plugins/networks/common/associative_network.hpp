@@ -52,6 +52,10 @@ class AssociativeNetwork : public Plugin {
   void publish_signals(Context& ctx);
   void learn(Context& ctx);
   void log_means(Context& ctx, bool force);
+  // Seconds of teacher actuation learned from (each learning step stands for learn_period).
+  double learn_seconds() const {
+    return static_cast<double>(learn_steps_total_) * params_.learn_steps * params_.dt;
+  }
 
   std::unique_ptr<const LearningRule> rule_;
   NetworkParams params_;
@@ -70,7 +74,7 @@ class AssociativeNetwork : public Plugin {
 
   // Statistics.
   double sq_error_sum_ = 0;
-  long teacher_steps_ = 0, learn_steps_attempt_ = 0;
+  long teacher_steps_ = 0, learn_steps_attempt_ = 0, steps_attempt_ = 0;
   long steps_total_ = 0, learn_steps_total_ = 0, attempts_committed_ = 0;
 };
 

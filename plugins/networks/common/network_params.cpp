@@ -65,6 +65,11 @@ std::vector<ParamSpec> network_parameters(const LearningRule& rule) {
           "(a multiple of the step period); 0 = every step (exact LMS). The copy also happens "
           "at the end of every attempt"}
           .in(0, 1e5),
+      ParamSpec{"learn_period", ParamType::Double, "0",
+                "seconds between learning steps while the teacher acts (a multiple of the step "
+                "period); 0 = every step. The prediction still runs every step: the paper "
+                "learned at 10-15 Hz and predicted at 30-35 Hz"}
+          .in(0, 1e5),
       {"clamp_codes", ParamType::Bool, "false",
        "code a value outside its population's range as the nearest end of the range (an "
        "empty pixel counter activates its lowest neuron); false: such a value fades into "
@@ -136,6 +141,8 @@ NetworkParams read_network_params(const Params& params, Context& ctx) {
   if (p.normalized && p.eta >= 2) params.fail("eta", "normalised LMS needs 0 <= eta < 2");
   p.sync_steps =
       std::max(1, whole_steps(params, "sync_period", params.get_double("sync_period"), p.dt));
+  p.learn_steps =
+      std::max(1, whole_steps(params, "learn_period", params.get_double("learn_period"), p.dt));
   const std::string decoder = params.get_string("decoder");
   if (decoder == "wta")
     p.decoder = DecoderKind::WinnerTakeAll;

@@ -22,7 +22,7 @@ struct NetworkParams {
   double eta = 0, stop_threshold = 0.1, cutoff = 0, hyp_tau = 60, init_sd = 0;
   bool normalized = false, dense = false, save = true, publish_activation = false;
   bool clamp_codes = false;  // values outside a population's range code as its nearest end
-  int sync_steps = 1, hyp_neurons = 35, decoder_window = 2, log_steps = 1;
+  int sync_steps = 1, learn_steps = 1, hyp_neurons = 35, decoder_window = 2, log_steps = 1;
   DecoderKind decoder = DecoderKind::WinnerTakeAll;
   double dt = 0.05;  // the step period (s)
 
