@@ -134,6 +134,20 @@ studies:
     conditions:
       train80_c3: {phase: test, label: "80 demonstrations (Fig. 11b's 40 more); condition 3"}
       train80_c4: {phase: test_2s, label: "80 demonstrations (Fig. 11b's 40 more); condition 4"}
+  after_buttons_d40:
+    experiment: two_button.yaml
+    weights_from: baseline_d40       # condition 1's trained weights, same seed
+    weights_file: weights_train.npy
+    set: ["phases.train.attempts=0"]
+    conditions:
+      after_buttons_c1: {phase: test_pushing, label: "condition 1 after learning two-button (the paper's study)"}
+  after_buttons_unlearned_d40:
+    experiment: two_button.yaml
+    weights_from: baseline_d40
+    weights_file: weights_train.npy
+    set: ["phases.train.attempts=0", "phases.train_buttons.learn=false"]
+    conditions:
+      after_unlearned_c1: {phase: test_pushing, label: "condition 1 after the two-button demonstrations, not learned"}
   baseline_sphere:
     experiment: random_sphere.yaml
     conditions:
@@ -186,6 +200,8 @@ comparisons:
   - [baseline_c2, rates_c2]
   - [baseline_c5, rates_c5]
   - [baseline_c6, rates_c6]
+  - [baseline_c1, after_buttons_c1]
+  - [after_unlearned_c1, after_buttons_c1]
   - [baseline_c2, baseline_c4]
   - [train80_c2, train80_c4]
   - [baseline_sphere, clamp_sphere]

@@ -4,6 +4,7 @@
     scripts/diagnostics_table.py out/diagnostics d40    # conditions 1 and 2 (+ random sphere)
     scripts/diagnostics_table.py out/diagnostics d20    # conditions 5 and 6
     scripts/diagnostics_table.py out/diagnostics hyp    # conditions 3 and 4 (those run)
+    scripts/diagnostics_table.py out/diagnostics after  # condition 1 after two-button
 
 Beyond the sweep's own table.md: the per-seed counts side by side, the mean duration of a
 training attempt (the demonstrations' time scale) and the test failures by reason.
@@ -90,7 +91,33 @@ def main(root, half):
         print(row)
 
 
+AFTER = [
+    ("baseline_d40", "test", "condition 1 (as configs/paper.yaml)"),
+    ("after_buttons_d40", "test_pushing", "after learning two-button (the paper's study)"),
+    ("after_buttons_unlearned_d40", "test_pushing",
+     "after the two-button demonstrations, not learned"),
+]
+
+
+def after(root):
+    print("| condition 1 | success | per seed | failures: stopped / time / off table / wrong target |")
+    print("|---|---|---|---|")
+    for study, phase, label in AFTER:
+        runs = list(attempts(f"{root}/runs/{study}"))
+        ks = [sum(a["success"] == "1" for a in rows if a["phase"] == phase) for rows in runs]
+        n = sum(a["phase"] == phase for rows in runs for a in rows)
+        fails = collections.Counter(reason(a["reason"]) for rows in runs for a in rows
+                                    if a["phase"] == phase and a["success"] == "0")
+        k = sum(ks)
+        lo, hi = wilson(k, n) if n else (0, 0)
+        cell = f"{k}/{n} = {100 * k / n:.1f} % ({100 * lo:.0f}–{100 * hi:.0f})" if n else "not run"
+        print(f"| {label} | {cell} | {' '.join(map(str, ks))} |"
+              f" {fails['stop']} / {fails['time']} / {fails['off']} / {fails['wrong']} |")
+
+
 if __name__ == "__main__":
+    if len(sys.argv) == 3 and sys.argv[2] == "after":
+        sys.exit(after(sys.argv[1]))
     if len(sys.argv) != 3 or sys.argv[2] not in ("d40", "d20", "hyp"):
         sys.exit(__doc__)
     main(sys.argv[1], sys.argv[2])
