@@ -113,6 +113,11 @@ ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
   ExperimentSpec spec;
   spec.config = std::move(config);
   const Node& c = spec.config;
+  // A sweep file given where an experiment belongs: say so, not "did you mean 'seed'?".
+  if (c.is_map() && c.find("studies") && !c.find("experiment"))
+    throw ConfigError(c.key_where("studies"),
+                      "this is a sweep file, not an experiment: run it with 'hebbsim sweep FILE "
+                      "--out DIR' (--list shows its runs)");
   check_keys(c,
              {"experiment", "description", "seed", "scene", "physics_hz", "control_hz", "record_hz",
               "plugin_paths", "plugins", "phases"},

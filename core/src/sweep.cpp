@@ -253,6 +253,11 @@ std::string sweep_run_json(const PlannedRun& run) {
 
 SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& plugin_paths) {
   Node root = load_experiment(path);
+  // An experiment given where a sweep belongs: say so, not "unknown key 'experiment'".
+  if (root.is_map() && root.find("experiment") && !root.find("studies"))
+    throw ConfigError(root.key_where("experiment"),
+                      "this is an experiment, not a sweep file: run it with 'hebbsim run FILE "
+                      "--out DIR', or name it as a study's experiment in a sweep file");
   check_keys(
       root,
       {"sweep", "description", "seeds", "first_seed", "studies", "grid", "comparisons", "report"},
