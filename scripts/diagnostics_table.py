@@ -52,6 +52,22 @@ def reason(text):
     return "wrong"
 
 
+def phase_counts(runs, phase):
+    """Per-seed successes, the attempts and the failures by reason of one phase."""
+    ks = [sum(a["success"] == "1" for a in rows if a["phase"] == phase) for rows in runs]
+    n = sum(a["phase"] == phase for rows in runs for a in rows)
+    fails = collections.Counter(reason(a["reason"]) for rows in runs for a in rows
+                                if a["phase"] == phase and a["success"] == "0")
+    return ks, n, fails
+
+
+def rate_cell(k, n):
+    if not n:
+        return "not run"
+    lo, hi = wilson(k, n)
+    return f"{k}/{n} = {100 * k / n:.1f} % ({100 * lo:.0f}–{100 * hi:.0f})"
+
+
 def main(root, half):
     conds = {"d40": ("1", "2"), "d20": ("5", "6"), "hyp": ("3", "4")}[half]
     head = f"| experiment | condition {conds[0]} (4 s) | condition {conds[1]} (2 s) |"
@@ -67,16 +83,9 @@ def main(root, half):
         cells, per, fails = [], [], collections.Counter()
         train = [float(a["duration_s"]) for rows in runs for a in rows if a["phase"] == "train"]
         for phase in ("test", "test_2s"):
-            ks = [sum(a["success"] == "1" for a in rows if a["phase"] == phase) for rows in runs]
-            n = sum(a["phase"] == phase for rows in runs for a in rows)
-            fails.update(reason(a["reason"]) for rows in runs for a in rows
-                         if a["phase"] == phase and a["success"] == "0")
-            k = sum(ks)
-            if n:
-                lo, hi = wilson(k, n)
-                cells.append(f"{k}/{n} = {100 * k / n:.1f} % ({100 * lo:.0f}–{100 * hi:.0f})")
-            else:
-                cells.append("not run")
+            ks, n, phase_fails = phase_counts(runs, phase)
+            fails.update(phase_fails)
+            cells.append(rate_cell(sum(ks), n))
             per.append(" ".join(map(str, ks)))
         row = f"| {label} | {cells[0]} | {cells[1]} |"
         if half == "d40":
@@ -103,15 +112,8 @@ def after(root):
     print("| condition 1 | success | per seed | failures: stopped / time / off table / wrong target |")
     print("|---|---|---|---|")
     for study, phase, label in AFTER:
-        runs = list(attempts(f"{root}/runs/{study}"))
-        ks = [sum(a["success"] == "1" for a in rows if a["phase"] == phase) for rows in runs]
-        n = sum(a["phase"] == phase for rows in runs for a in rows)
-        fails = collections.Counter(reason(a["reason"]) for rows in runs for a in rows
-                                    if a["phase"] == phase and a["success"] == "0")
-        k = sum(ks)
-        lo, hi = wilson(k, n) if n else (0, 0)
-        cell = f"{k}/{n} = {100 * k / n:.1f} % ({100 * lo:.0f}–{100 * hi:.0f})" if n else "not run"
-        print(f"| {label} | {cell} | {' '.join(map(str, ks))} |"
+        ks, n, fails = phase_counts(list(attempts(f"{root}/runs/{study}")), phase)
+        print(f"| {label} | {rate_cell(sum(ks), n)} | {' '.join(map(str, ks))} |"
               f" {fails['stop']} / {fails['time']} / {fails['off']} / {fails['wrong']} |")
 
 

@@ -199,6 +199,16 @@ bool contains(const Visual& visual, const Eigen::Vector3d& point) {
   return false;
 }
 
+// The view's four side planes, through the outer pixel edges (u = -0.5, u = width - 0.5, ...),
+// as their slopes x/z (left, right) and y/z (top, bottom) in camera coordinates.
+struct SidePlanes {
+  double left, right, top, bottom;
+};
+SidePlanes side_planes(const CameraSpec& camera) {
+  return {(-0.5 - camera.cx) / camera.fx, (camera.width - 0.5 - camera.cx) / camera.fx,
+          (-0.5 - camera.cy) / camera.fy, (camera.height - 0.5 - camera.cy) / camera.fy};
+}
+
 // An axis-aligned rectangle in the world plane z = `z`.
 struct Rect {
   double z = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0;
@@ -222,7 +232,7 @@ Rect top_face(const Visual& box) {
 // by at least f d h / r^2 px at height h and distance r), or an empty Rect when the face
 // hides nothing for sure (the eye not above it, or the face reaching the near plane).
 Rect occluder(const Visual& box, const CameraSpec& camera, const Eigen::Isometry3d& view,
-              const Eigen::Vector3d& eye, double near) {
+              const Eigen::Vector3d& eye) {
   const Rect face = top_face(box);
   const double height = eye.z() - face.z;
   if (!(height > kOcclusionGap)) return {};
@@ -230,7 +240,7 @@ Rect occluder(const Visual& box, const CameraSpec& camera, const Eigen::Isometry
   for (double x : {face.x0, face.x1})
     for (double y : {face.y0, face.y1}) {
       const Eigen::Vector3d corner(x, y, face.z);
-      if ((view * corner).z() < 2 * near) return {};
+      if ((view * corner).z() < 2 * kNear) return {};
       farthest = std::max(farthest, (corner - eye).norm());
     }
   const double margin =
@@ -300,10 +310,7 @@ Mesh unit_top_with_hole(double x0, double x1, double y0, double y1) {
 // behind the near plane or beyond one side plane through the outer pixel edges.
 bool outside_view(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const CameraSpec& camera,
                   const Eigen::Isometry3d& view) {
-  const double left = (-0.5 - camera.cx) / camera.fx,
-               right = (camera.width - 0.5 - camera.cx) / camera.fx;
-  const double top = (-0.5 - camera.cy) / camera.fy,
-               bottom = (camera.height - 0.5 - camera.cy) / camera.fy;
+  const auto [left, right, top, bottom] = side_planes(camera);
   int outside[5] = {};  // corners beyond: near, left, right, top, bottom
   for (int k = 0; k < 8; ++k) {
     const Eigen::Vector3d c =
@@ -525,11 +532,7 @@ class GlRenderer : public RendererBackend {
     const Eigen::Vector3d c = view * visual.pose.translation();
     if (c.z() + radius < kNear) return;
     if (c.norm() < radius && contains(visual, camera_position)) return;
-    // The four side planes through the outer pixel edges (u = -0.5, u = width - 0.5, ...).
-    const double left = (-0.5 - camera.cx) / camera.fx,
-                 right = (camera.width - 0.5 - camera.cx) / camera.fx;
-    const double top = (-0.5 - camera.cy) / camera.fy,
-                 bottom = (camera.height - 0.5 - camera.cy) / camera.fy;
+    const auto [left, right, top, bottom] = side_planes(camera);
     if ((c.x() - left * c.z()) < -radius * std::hypot(1.0, left) ||
         (right * c.z() - c.x()) < -radius * std::hypot(1.0, right) ||
         (c.y() - top * c.z()) < -radius * std::hypot(1.0, top) ||
@@ -649,7 +652,7 @@ const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSp
   r.occluders.clear();
   for (const Visual& visual : scene) {
     if (!r.skipping_hidden || !upright_box(visual)) continue;
-    const Rect shade = occluder(visual, camera, view, r.eye, kNear);
+    const Rect shade = occluder(visual, camera, view, r.eye);
     if (!shade.empty()) r.occluders.push_back(shade);
   }
   r.bounds_of.clear();
