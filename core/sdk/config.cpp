@@ -354,8 +354,11 @@ Node load_with_extends(const std::string& path, const Location& asked_at,
     bases.push_back(ext);
   }
   Node merged = Node::of_type(Node::Type::Map, file.where());
-  for (const Node* base : bases)
+  for (const Node* base : bases) {
+    if (base->text().find('\0') != std::string::npos)
+      throw ConfigError(base->where(), "extends: a file name cannot contain a NUL byte");
     merged.merge(load_with_extends(resolve_path(*base), base->where(), base->text(), stack));
+  }
   stack.pop_back();
   Node own = file;
   own.erase("extends");
@@ -393,7 +396,11 @@ Node parse_yaml_file(const std::string& path) {
   try {
     text = read_file(path, kMaxYamlBytes);
   } catch (const FileError& e) {
-    throw ConfigError({path, 0, 0}, std::string(e.what()).substr(path.size() + 2));
+    // what() is "PATH: reason"; a path with a NUL byte cuts it short, so keep it whole then.
+    const std::string message = e.what(), prefix = path + ": ";
+    throw ConfigError({path, 0, 0}, message.compare(0, prefix.size(), prefix) == 0
+                                        ? message.substr(prefix.size())
+                                        : message);
   }
   return parse(text, path);
 }
