@@ -71,25 +71,27 @@ bool inside(const Body& b, const Vec3& l, double& depth, Vec3& outward) {
 
 }  // namespace
 
-ContactModel::ContactModel(const SimTK::SimbodyMatterSubsystem& matter, ContactParams params,
+ContactModel::ContactModel(const SimTK::SimbodyMatterSubsystem& robot,
+                           const SimTK::SimbodyMatterSubsystem& objects, ContactParams params,
                            TablePlane table, double floor_z, double floor_friction)
-    : matter_(matter),
+    : robot_matter_(robot),
+      object_matter_(objects),
       params_(params),
       table_(table),
       floor_z_(floor_z),
       floor_friction_(floor_friction) {}
 
-ContactModel::Kin ContactModel::kinematics_of_body(const SimTK::State& state, int index) const {
+ContactModel::Kin ContactModel::kinematics_of_body(const SimTK::State& objects, int index) const {
   const Body& b = bodies_[index];
   if (!b.dynamic) return {b.pose, SimTK::SpatialVec(Vec3(0), Vec3(0))};
-  const SimTK::MobilizedBody& m = matter_.getMobilizedBody(b.body);
-  return {m.getBodyTransform(state), m.getBodyVelocity(state)};
+  const SimTK::MobilizedBody& m = object_matter_.getMobilizedBody(b.body);
+  return {m.getBodyTransform(objects), m.getBodyVelocity(objects)};
 }
 
-ContactModel::Kin ContactModel::kinematics_of_mobod(const SimTK::State& state,
-                                                    SimTK::MobilizedBodyIndex body) const {
-  const SimTK::MobilizedBody& m = matter_.getMobilizedBody(body);
-  return {m.getBodyTransform(state), m.getBodyVelocity(state)};
+ContactModel::Kin ContactModel::kinematics_of_link(const SimTK::State& robot,
+                                                   SimTK::MobilizedBodyIndex body) const {
+  const SimTK::MobilizedBody& m = robot_matter_.getMobilizedBody(body);
+  return {m.getBodyTransform(robot), m.getBodyVelocity(robot)};
 }
 
 void ContactModel::set_robot(std::vector<RobotSphere> spheres) {
@@ -113,8 +115,8 @@ Vec3 ContactModel::velocity_at(const Kin& k, const Vec3& p) {
   return k.V[1] + k.V[0] % (p - k.X.p());
 }
 
-Vec3 ContactModel::sphere_center(const SimTK::State& state, int sphere) const {
-  return matter_.getMobilizedBody(robot_[sphere].body).getBodyTransform(state) *
+Vec3 ContactModel::sphere_center(const SimTK::State& robot, int sphere) const {
+  return robot_matter_.getMobilizedBody(robot_[sphere].body).getBodyTransform(robot) *
          robot_[sphere].center;
 }
 
@@ -136,10 +138,10 @@ void ContactModel::finish(ContactPoint& c, const Vec3& v_rel, double mu) const {
             (mu * c.normal_force / std::max(speed, params_.transition_velocity)) * vt;
 }
 
-void ContactModel::planes(const SimTK::State& state, int index,
+void ContactModel::planes(const SimTK::State& objects, int index,
                           std::vector<ContactPoint>& out) const {
   const Body& b = bodies_[index];
-  const Kin k = kinematics_of_body(state, index);
+  const Kin k = kinematics_of_body(objects, index);
   const double mu_table = std::sqrt(b.friction * table_.friction);
   const double mu_floor = std::sqrt(b.friction * floor_friction_);
   auto touch = [&](const Vec3& p, double bottom, ContactPoint::Other kind) {
@@ -260,17 +262,18 @@ void ContactModel::hull_against_hull(int a, const Kin& ka, int b, const Kin& kb,
   }
 }
 
-void ContactModel::evaluate(const SimTK::State& state, std::vector<ContactPoint>& out) const {
+void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objects,
+                            std::vector<ContactPoint>& out) const {
   out.clear();
   const int n = static_cast<int>(bodies_.size());
   std::vector<Kin> kin;
   kin.reserve(bodies_.size());
-  for (int i = 0; i < n; ++i) kin.push_back(kinematics_of_body(state, i));
+  for (int i = 0; i < n; ++i) kin.push_back(kinematics_of_body(objects, i));
   std::vector<Kin> robot_kin;
   if (n > 0)
-    for (const Group& g : groups_) robot_kin.push_back(kinematics_of_mobod(state, g.body));
+    for (const Group& g : groups_) robot_kin.push_back(kinematics_of_link(robot, g.body));
   for (int i = 0; i < n; ++i) {
-    if (bodies_[i].dynamic) planes(state, i, out);
+    if (bodies_[i].dynamic) planes(objects, i, out);
     const Body& b = bodies_[i];
     const double reach = b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
     for (size_t g = 0; g < groups_.size(); ++g) {
@@ -299,11 +302,11 @@ void ContactModel::evaluate(const SimTK::State& state, std::vector<ContactPoint>
   }
 }
 
-void ContactModel::robot_on_table(const SimTK::State& state, double margin,
+void ContactModel::robot_on_table(const SimTK::State& robot, double margin,
                                   std::vector<RobotTableContact>& out) const {
   out.clear();
   for (const Group& g : groups_) {
-    const Transform& X = matter_.getMobilizedBody(g.body).getBodyTransform(state);
+    const Transform& X = robot_matter_.getMobilizedBody(g.body).getBodyTransform(robot);
     if ((X * g.center)[2] - g.radius > table_.top + margin) continue;
     for (int s = g.first; s < g.first + g.count; ++s) {
       const Vec3 c = X * robot_[s].center;
@@ -316,14 +319,14 @@ void ContactModel::robot_on_table(const SimTK::State& state, double margin,
   }
 }
 
-void ContactModel::apply(const SimTK::State& state,
+void ContactModel::apply(const SimTK::State& robot, const SimTK::State& objects,
                          SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
   std::vector<ContactPoint> contacts;
-  evaluate(state, contacts);
+  evaluate(robot, objects, contacts);
   auto push = [&](int index, const Vec3& point, const Vec3& force) {
     const Body& b = bodies_[index];
     if (!b.dynamic) return;
-    const Vec3 origin = matter_.getMobilizedBody(b.body).getBodyTransform(state).p();
+    const Vec3 origin = object_matter_.getMobilizedBody(b.body).getBodyTransform(objects).p();
     body_forces[b.body] += SimTK::SpatialVec((point - origin) % force, force);
   };
   for (const ContactPoint& c : contacts) {

@@ -1,5 +1,6 @@
 // Penalty contact between the robot's collision spheres, the objects, the table top and
-// the floor, as one Simbody custom force.
+// the floor, as one Simbody custom force on the objects. The robot and the objects live in
+// two Simbody systems (world/icub_world.hpp): every query takes both states.
 //
 // Why not Simbody's CompliantContactSubsystem: it has no sphere-box tracker, and a cube as
 // a triangle mesh goes through the elastic-foundation model, whose stiffness depends on the
@@ -32,8 +33,8 @@ struct ContactParams {
 
 // A collision sphere on a robot link (kinematically driven: it pushes, it is not pushed).
 struct RobotSphere {
-  SimTK::MobilizedBodyIndex body;
-  SimTK::Vec3 center;  // in the body frame
+  SimTK::MobilizedBodyIndex body;  // in the robot system
+  SimTK::Vec3 center;              // in the body frame
   double radius = 0;
   std::string name;  // "palm", "finger", ...
 };
@@ -44,10 +45,10 @@ struct Body {
   SimTK::Vec3 half{0.02, 0.02, 0.02};  // box half extents; sphere: x = radius; cylinder:
                                        // x = y = radius, z = half height (along local z)
   double friction = 0.5;
-  bool dynamic = false;  // a free Simbody body; otherwise fixed at `pose`
-  double mass = 0;       // kg, dynamic bodies
-  SimTK::MobilizedBodyIndex body;
-  SimTK::Transform pose;  // fixed objects only
+  bool dynamic = false;            // a free Simbody body; otherwise fixed at `pose`
+  double mass = 0;                 // kg, dynamic bodies
+  SimTK::MobilizedBodyIndex body;  // dynamic bodies, in the objects system
+  SimTK::Transform pose;           // fixed objects only
 };
 
 // The table top: a plane at height `top` over a rectangle (x, y limits).
@@ -78,7 +79,8 @@ struct RobotTableContact {
 
 class ContactModel {
  public:
-  ContactModel(const SimTK::SimbodyMatterSubsystem& matter, ContactParams params, TablePlane table,
+  ContactModel(const SimTK::SimbodyMatterSubsystem& robot,
+               const SimTK::SimbodyMatterSubsystem& objects, ContactParams params, TablePlane table,
                double floor_z, double floor_friction);
 
   // Spheres of one body must be consecutive.
@@ -87,23 +89,25 @@ class ContactModel {
   const std::vector<Body>& bodies() const { return bodies_; }
   const std::vector<RobotSphere>& robot() const { return robot_; }
 
-  // Every touching pair in this state (realized to Velocity).
-  void evaluate(const SimTK::State& state, std::vector<ContactPoint>& out) const;
+  // Every touching pair (both states realized to Velocity).
+  void evaluate(const SimTK::State& robot, const SimTK::State& objects,
+                std::vector<ContactPoint>& out) const;
   // Robot spheres over the table top closer to it than `margin` (or in it).
-  void robot_on_table(const SimTK::State& state, double margin,
+  void robot_on_table(const SimTK::State& robot, double margin,
                       std::vector<RobotTableContact>& out) const;
   double stiffness() const { return params_.stiffness; }
-  // Add the contact forces to the dynamic bodies.
-  void apply(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
+  // Add the contact forces to the dynamic bodies (the objects system's body forces).
+  void apply(const SimTK::State& robot, const SimTK::State& objects,
+             SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
 
-  SimTK::Vec3 sphere_center(const SimTK::State& state, int sphere) const;
+  SimTK::Vec3 sphere_center(const SimTK::State& robot, int sphere) const;
 
  private:
   struct Kin {
     SimTK::Transform X;
     SimTK::SpatialVec V;  // angular, linear (of the body origin), ground frame
   };
-  Kin kinematics_of_body(const SimTK::State& state, int index) const;
+  Kin kinematics_of_body(const SimTK::State& objects, int index) const;
   // The robot's spheres grouped by body, with a bounding sphere to skip far-away bodies.
   struct Group {
     SimTK::MobilizedBodyIndex body;
@@ -111,13 +115,13 @@ class ContactModel {
     SimTK::Vec3 center;  // body frame
     double radius = 0;
   };
-  Kin kinematics_of_mobod(const SimTK::State& state, SimTK::MobilizedBodyIndex body) const;
+  Kin kinematics_of_link(const SimTK::State& robot, SimTK::MobilizedBodyIndex body) const;
   static SimTK::Vec3 velocity_at(const Kin& k, const SimTK::Vec3& p);
   // Fill depth_rate-dependent force fields of `c` from the relative velocity.
   void finish(ContactPoint& c, const SimTK::Vec3& v_rel, double mu) const;
   // Stiffness scale of a contact of body `a` with body `b` (-1: robot, table, floor).
   double scale(int a, int b) const;
-  void planes(const SimTK::State& state, int index, std::vector<ContactPoint>& out) const;
+  void planes(const SimTK::State& objects, int index, std::vector<ContactPoint>& out) const;
   void sphere_against(const SimTK::Vec3& center, double radius, const Kin& sphere_kin, int index,
                       const Kin& kin, ContactPoint::Other kind, int other, double mu,
                       std::vector<ContactPoint>& out) const;
@@ -125,7 +129,8 @@ class ContactModel {
   void hull_against_hull(int a, const Kin& ka, int b, const Kin& kb,
                          std::vector<ContactPoint>& out) const;
 
-  const SimTK::SimbodyMatterSubsystem& matter_;
+  const SimTK::SimbodyMatterSubsystem& robot_matter_;
+  const SimTK::SimbodyMatterSubsystem& object_matter_;
   ContactParams params_;
   TablePlane table_;
   double floor_z_;
@@ -135,18 +140,21 @@ class ContactModel {
   std::vector<Body> bodies_;
 };
 
-// The custom force handing the contact forces to Simbody.
+// The custom force handing the contact forces to the objects system. It reads the robot
+// where it is when the objects' forces are computed (the world keeps the two in step).
 class ContactForce : public SimTK::Force::Custom::Implementation {
  public:
-  explicit ContactForce(const ContactModel& model) : model_(model) {}
-  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+  ContactForce(const ContactModel& model, const SimTK::State& robot)
+      : model_(model), robot_(robot) {}
+  void calcForce(const SimTK::State& objects, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    model_.apply(state, body_forces);
+    model_.apply(robot_, objects, body_forces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
   const ContactModel& model_;
+  const SimTK::State& robot_;
 };
 
 }  // namespace hebbsim::world

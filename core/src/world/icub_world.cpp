@@ -131,8 +131,9 @@ std::vector<std::pair<Eigen::Vector3d, double>> cover_with_spheres(const scene::
 IcubWorld::IcubWorld(scene::Scene scene)
     : scene_(std::move(scene)),
       joint_names_(scene::joint_order()),
-      matter_(system_),
-      forces_(system_) {
+      robot_matter_(robot_system_),
+      object_matter_(object_system_),
+      forces_(object_system_) {
   commanded_.assign(joint_names_.size(), 0.0);
   for (const scene::Camera& c : scene_.cameras) camera_specs_.push_back(c.spec);
 }
@@ -156,7 +157,12 @@ void IcubWorld::check_object(int object) const {
                             std::to_string(objects_.size()) + ")");
 }
 
-const SimTK::State& IcubWorld::state() const {
+const SimTK::State& IcubWorld::robot_state() const {
+  require_built("state");
+  return robot_;
+}
+
+const SimTK::State& IcubWorld::object_state() const {
   require_built("state");
   return integrator_->getState();
 }
@@ -187,7 +193,7 @@ int IcubWorld::add_object(const ObjectSpec& spec) {
 void IcubWorld::build() {
   if (built_) throw std::logic_error("World::build called twice");
   const scene::Physics& ph = scene_.physics;
-  SimTK::Force::Gravity(forces_, matter_, to_simtk(ph.gravity));
+  SimTK::Force::Gravity(forces_, object_matter_, to_simtk(ph.gravity));
 
   // ---- Robot: one Pin per DH joint (rotation about the previous frame's z axis) ----
   const int n_joints = static_cast<int>(joint_names_.size());
@@ -200,7 +206,7 @@ void IcubWorld::build() {
   std::map<MobilizedBodyIndex, std::vector<int>> joints_moving;  // body -> joints, base first
   for (const scene::Chain& chain : scene_.chains) {
     Eigen::Isometry3d prefix(scene_.base);  // base and welded links, into the first joint's parent
-    SimTK::MobilizedBody* parent = &matter_.updGround();
+    SimTK::MobilizedBody* parent = &robot_matter_.updGround();
     Eigen::Isometry3d parent_ref = Eigen::Isometry3d::Identity();
     std::vector<int> upstream;
     for (const scene::DhLink& l : chain.links) {
@@ -219,7 +225,6 @@ void IcubWorld::build() {
       joint.upper = l.upper;
       joint.mobod =
           SimTK::MobilizedBody::Pin(*parent, to_simtk(X_PF), body, to_simtk(link.inverse()));
-      joint.motion = SimTK::Motion::Steady(joint.mobod, 0.0);
       joint_body_[j] = joint.mobod.getMobilizedBodyIndex();
       upstream.push_back(j);
       joints_moving[joint_body_[j]] = upstream;
@@ -244,8 +249,9 @@ void IcubWorld::build() {
   table.y_max = scene_.table.center.y() + 0.5 * scene_.table.size.y();
   table.friction = scene_.table.friction;
   contact_ = std::make_unique<ContactModel>(
-      matter_, ContactParams{ph.stiffness, ph.damping, ph.reference_mass, ph.transition_velocity},
-      table, scene_.floor.z, scene_.table.friction);
+      robot_matter_, object_matter_,
+      ContactParams{ph.stiffness, ph.damping, ph.reference_mass, ph.transition_velocity}, table,
+      scene_.floor.z, scene_.table.friction);
 
   std::vector<RobotSphere> spheres;
   for (const scene::Part& part : scene_.parts) {
@@ -274,7 +280,7 @@ void IcubWorld::build() {
     b.dynamic = !o.spec.fixed;
     b.mass = o.spec.mass;
     if (b.dynamic) {
-      o.mobod = SimTK::MobilizedBody::Free(matter_.updGround(), Transform(),
+      o.mobod = SimTK::MobilizedBody::Free(object_matter_.updGround(), Transform(),
                                            SimTK::Body::Rigid(object_mass(o.spec)), Transform());
       b.body = o.mobod.getMobilizedBodyIndex();
     } else {
@@ -283,14 +289,16 @@ void IcubWorld::build() {
     o.contact_index = static_cast<int>(contact_->bodies().size());
     contact_->bodies().push_back(b);
   }
-  SimTK::Force::Custom(forces_, new ContactForce(*contact_));
+  SimTK::Force::Custom(forces_, new ContactForce(*contact_, robot_));
 
   for (const scene::Camera& c : scene_.cameras)
     camera_body_.push_back(c.link.empty() ? MobilizedBodyIndex() : body_of.at(c.link));
 
-  system_.realizeTopology();
-  default_state_ = system_.getDefaultState();
-  integrator_ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(system_, ph.step);
+  robot_system_.realizeTopology();
+  default_robot_ = robot_system_.getDefaultState();
+  object_system_.realizeTopology();
+  default_objects_ = object_system_.getDefaultState();
+  integrator_ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(object_system_, ph.step);
   integrator_->setAllowInterpolation(false);
   built_ = true;
   reset();
@@ -298,9 +306,10 @@ void IcubWorld::build() {
 
 void IcubWorld::reset() {
   require_built("reset");
-  SimTK::State s = default_state_;  // nothing of the previous attempt survives
-  for (Joint& j : joints_) j.mobod.setAngle(s, scene_.posture.at(j.name));
-  system_.realize(s, SimTK::Stage::Position);
+  robot_ = default_robot_;  // nothing of the previous attempt survives
+  for (Joint& j : joints_) j.mobod.setAngle(robot_, scene_.posture.at(j.name));
+  robot_system_.realize(robot_, SimTK::Stage::Velocity);
+  SimTK::State s = default_objects_;
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
     objects_[i].static_pose = objects_[i].spec.pose;
     if (objects_[i].contact_index >= 0 && !contact_->bodies()[objects_[i].contact_index].dynamic)
@@ -308,9 +317,7 @@ void IcubWorld::reset() {
     place_object(s, i, objects_[i].spec.pose);
   }
   s.setTime(0);
-  system_.realize(s, SimTK::Stage::Position);
-  system_.prescribeU(s);
-  system_.realize(s, SimTK::Stage::Velocity);
+  object_system_.realize(s, SimTK::Stage::Velocity);
   integrator_->initialize(s);
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
   prescribed_.assign(joints_.size(), 0.0);
@@ -333,25 +340,27 @@ void IcubWorld::prescribe(const std::vector<double>& rates, double h) {
   // advance on the step after a re-prescription, doing it again would loop for ever (a rate
   // clamped to a limit can overshoot it by a rounding error: q + ((lower - q) / h) * h < lower).
   bool same = true;
-  const SimTK::State& now = state();
   for (size_t j = 0; j < rates.size() && same; ++j) {
-    const double q = joints_[j].mobod.getAngle(now), held = prescribed_[j];
+    const double q = joints_[j].mobod.getAngle(robot_), held = prescribed_[j];
     same = rates[j] == held ||
            (std::abs(rates[j] - held) < kRateTolerance && (rates[j] == 0) == (held == 0) &&
             q + held * h <= joints_[j].upper && q + held * h >= joints_[j].lower);
   }
   if (same) return;
-  SimTK::State& s = integrator_->updAdvancedState();
-  for (size_t j = 0; j < joints_.size(); ++j) joints_[j].motion.setRate(s, rates[j]);
-  system_.realize(s, SimTK::Stage::Position);
-  system_.prescribeU(s);
-  system_.realize(s, SimTK::Stage::Velocity);
-  integrator_->reinitialize(SimTK::Stage::Velocity, false);
+  for (size_t j = 0; j < joints_.size(); ++j) joints_[j].mobod.setRate(robot_, rates[j]);
+  robot_system_.realize(robot_, SimTK::Stage::Velocity);
   prescribed_ = rates;
+  robot_changed(SimTK::Stage::Velocity);
+}
+
+void IcubWorld::robot_changed(SimTK::Stage stage) {
+  const SimTK::State& s = integrator_->getAdvancedState();
+  s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the contact forces
+  integrator_->reinitialize(stage, false);
 }
 
 std::vector<double> IcubWorld::guarded_rates(double h) const {
-  const SimTK::State& s = state();
+  const SimTK::State& s = robot_;
   std::vector<double> rates = commanded_;
   auto clamp_to_limits = [&] {
     for (size_t j = 0; j < joints_.size(); ++j) {
@@ -382,7 +391,7 @@ std::vector<double> IcubWorld::guarded_rates(double h) const {
     if (g.squaredNorm() > 1e-12) limits.push_back({g, (max_depth - depth) / h});
   };
   std::vector<ContactPoint> points;
-  contact_->evaluate(s, points);
+  contact_->evaluate(robot_, object_state(), points);
   for (const ContactPoint& c : points)
     if (c.other_kind == ContactPoint::Other::Robot)
       add(c.other, c.point, c.normal, c.depth, limit / c.stiffness);
@@ -412,12 +421,14 @@ void IcubWorld::step(double dt) {
   if (!(dt >= 0) || !std::isfinite(dt)) throw std::invalid_argument("World::step: bad dt");
   if (!health_.empty()) return;  // a broken state stays put until the next reset
   const double guard = scene_.physics.guard_period;
-  const double end = state().getTime() + dt;
+  const double end = time() + dt;
   try {
-    while (state().getTime() < end - 1e-9) {
-      const double h = std::min(guard, end - state().getTime());
+    while (time() < end - 1e-9) {
+      const double t0 = time(), h = std::min(guard, end - t0);
       prescribe(guarded_rates(h), h);
-      integrator_->stepTo(state().getTime() + h);
+      // The objects first: their step starts from forces with the robot where it is now.
+      integrator_->stepTo(t0 + h);
+      advance_robot(time() - t0);
       health_ = check_health();
       if (!health_.empty()) return;
     }
@@ -426,14 +437,29 @@ void IcubWorld::step(double dt) {
   }
 }
 
+// The robot's angles after a step of h (0 when the integrator did not advance): q + h*u,
+// as the semi-explicit Euler step of a Pin with prescribed u computes it.
+void IcubWorld::advance_robot(double h) {
+  if (h == 0) return;
+  for (size_t j = 0; j < joints_.size(); ++j) {
+    SimTK::MobilizedBody::Pin& m = joints_[j].mobod;
+    m.setAngle(robot_, m.getAngle(robot_) + h * m.getRate(robot_));
+  }
+  robot_system_.realize(robot_, SimTK::Stage::Velocity);
+  // Forces computed during the step saw the robot where it was.
+  integrator_->getAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+}
+
 std::string IcubWorld::check_health() const {
-  const SimTK::State& s = state();
-  for (int i = 0; i < s.getNQ(); ++i)
-    if (!std::isfinite(s.getQ()[i]))
-      return "NaN in the joint/object positions at t=" + std::to_string(s.getTime());
-  for (int i = 0; i < s.getNU(); ++i)
-    if (!std::isfinite(s.getU()[i]))
-      return "NaN in the velocities at t=" + std::to_string(s.getTime());
+  const SimTK::State& s = object_state();
+  for (const SimTK::State* state : {&robot_, &s}) {
+    for (int i = 0; i < state->getNQ(); ++i)
+      if (!std::isfinite(state->getQ()[i]))
+        return "NaN in the joint/object positions at t=" + std::to_string(s.getTime());
+    for (int i = 0; i < state->getNU(); ++i)
+      if (!std::isfinite(state->getU()[i]))
+        return "NaN in the velocities at t=" + std::to_string(s.getTime());
+  }
   for (const Object& o : objects_) {
     if (o.mobod.isEmptyHandle()) continue;
     const double speed = o.mobod.getBodyOriginVelocity(s).norm();
@@ -449,7 +475,7 @@ std::string IcubWorld::check_health() const {
 
 std::string IcubWorld::health() const { return health_; }
 
-double IcubWorld::time() const { return state().getTime(); }
+double IcubWorld::time() const { return object_state().getTime(); }
 
 int IcubWorld::joint_index(const std::string& name) const {
   for (size_t i = 0; i < joint_names_.size(); ++i)
@@ -461,12 +487,12 @@ int IcubWorld::joint_index(const std::string& name) const {
 
 double IcubWorld::joint_angle(int joint) const {
   check_joint(joint);
-  return joints_[joint].mobod.getAngle(state());
+  return joints_[joint].mobod.getAngle(robot_state());
 }
 
 double IcubWorld::joint_velocity(int joint) const {
   check_joint(joint);
-  return joints_[joint].mobod.getRate(state());
+  return joints_[joint].mobod.getRate(robot_state());
 }
 
 std::pair<double, double> IcubWorld::joint_limits(int joint) const {
@@ -488,7 +514,7 @@ void IcubWorld::command_velocity(int joint, double rad_per_s) {
 }
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint) const {
-  return joint_axis(joint, state());
+  return joint_axis(joint, robot_state());
 }
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint,
@@ -501,19 +527,19 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint,
 }
 
 Eigen::Isometry3d IcubWorld::body_pose(MobilizedBodyIndex body) const {
-  return from_simtk(matter_.getMobilizedBody(body).getBodyTransform(state()));
+  return from_simtk(robot_matter_.getMobilizedBody(body).getBodyTransform(robot_state()));
 }
 
 Eigen::Isometry3d IcubWorld::hand_pose() const { return body_pose(hand_body_); }
 
 Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints) const {
-  return hand_jacobian(joints, state());
+  return hand_jacobian(joints, robot_state());
 }
 
 Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints,
                                          const SimTK::State& s) const {
   const Eigen::Vector3d p =
-      from_simtk(matter_.getMobilizedBody(hand_body_).getBodyTransform(s)).translation();
+      from_simtk(robot_matter_.getMobilizedBody(hand_body_).getBodyTransform(s)).translation();
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, static_cast<long>(joints.size()));
   for (size_t k = 0; k < joints.size(); ++k) {
     check_joint(joints[k]);
@@ -528,15 +554,15 @@ Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints,
 World::HandAt IcubWorld::hand_at(const std::vector<int>& joints,
                                  const std::vector<double>& angles) const {
   if (joints.size() != angles.size()) throw std::invalid_argument("hand_at: one angle per joint");
-  scratch_ = state();
+  scratch_ = robot_state();
   for (size_t k = 0; k < joints.size(); ++k) {
     check_joint(joints[k]);
     if (!std::isfinite(angles[k]))
       throw std::invalid_argument("hand_at(" + joint_names_[joints[k]] + "): not a finite angle");
     joints_[joints[k]].mobod.setOneQ(scratch_, 0, angles[k]);
   }
-  system_.realize(scratch_, SimTK::Stage::Position);
-  return {from_simtk(matter_.getMobilizedBody(hand_body_).getBodyTransform(scratch_)),
+  robot_system_.realize(scratch_, SimTK::Stage::Position);
+  return {from_simtk(robot_matter_.getMobilizedBody(hand_body_).getBodyTransform(scratch_)),
           hand_jacobian(joints, scratch_)};
 }
 
@@ -569,7 +595,7 @@ std::vector<std::string> IcubWorld::object_names() const {
 Eigen::Isometry3d IcubWorld::object_pose(int object) const {
   check_object(object);
   const Object& o = objects_[object];
-  if (!o.mobod.isEmptyHandle()) return from_simtk(o.mobod.getBodyTransform(state()));
+  if (!o.mobod.isEmptyHandle()) return from_simtk(o.mobod.getBodyTransform(object_state()));
   return o.static_pose;
 }
 
@@ -584,13 +610,13 @@ void IcubWorld::set_object_pose(int object, const Eigen::Isometry3d& pose) {
   }
   SimTK::State& s = integrator_->updAdvancedState();
   place_object(s, object, pose);
-  system_.realize(s, SimTK::Stage::Velocity);
+  object_system_.realize(s, SimTK::Stage::Velocity);
   integrator_->reinitialize(SimTK::Stage::Position, false);
 }
 
 std::vector<Contact> IcubWorld::contacts() const {
   std::vector<ContactPoint> points;
-  contact_->evaluate(state(), points);
+  contact_->evaluate(robot_state(), object_state(), points);
   std::vector<int> object_of(contact_->bodies().size(), -1);
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i)
     if (objects_[i].contact_index >= 0) object_of[objects_[i].contact_index] = i;
@@ -688,8 +714,8 @@ std::vector<Visual> IcubWorld::visuals() const {
 std::vector<IcubWorld::SphereNow> IcubWorld::robot_spheres() const {
   std::vector<SphereNow> out;
   for (int s = 0; s < static_cast<int>(contact_->robot().size()); ++s)
-    out.push_back({from_simtk(contact_->sphere_center(state(), s)), contact_->robot()[s].radius,
-                   contact_->robot()[s].name});
+    out.push_back({from_simtk(contact_->sphere_center(robot_state(), s)),
+                   contact_->robot()[s].radius, contact_->robot()[s].name});
   return out;
 }
 
@@ -697,17 +723,14 @@ void IcubWorld::set_joint_angles(const std::vector<double>& angles) {
   require_built("set_joint_angles");
   if (angles.size() != joints_.size())
     throw std::invalid_argument("set_joint_angles: one angle per joint");
-  SimTK::State& s = integrator_->updAdvancedState();
   for (size_t j = 0; j < joints_.size(); ++j) {
-    joints_[j].mobod.setAngle(s, std::clamp(angles[j], joints_[j].lower, joints_[j].upper));
-    joints_[j].motion.setRate(s, 0);
+    joints_[j].mobod.setAngle(robot_, std::clamp(angles[j], joints_[j].lower, joints_[j].upper));
+    joints_[j].mobod.setRate(robot_, 0);
   }
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
   prescribed_.assign(joints_.size(), 0.0);
-  system_.realize(s, SimTK::Stage::Position);
-  system_.prescribeU(s);
-  system_.realize(s, SimTK::Stage::Velocity);
-  integrator_->reinitialize(SimTK::Stage::Position, false);
+  robot_system_.realize(robot_, SimTK::Stage::Velocity);
+  robot_changed(SimTK::Stage::Position);
 }
 
 }  // namespace world

@@ -1,13 +1,19 @@
 // SimWorld on Simbody: the iCub upper body (left arm and head from the iKin DH tables,
 // torso welded), a table, the objects tasks add, cameras. See docs/world.md.
 //
-// Control: every joint is driven kinematically by a Motion::Steady whose rate is the
-// commanded velocity (the paper commands joint velocities, and the real iCub's velocity
-// loop tracks them closely). The arm is not pushed back by what it touches; instead it is
+// Control: every joint is driven kinematically at the commanded velocity (the paper
+// commands joint velocities, and the real iCub's velocity loop tracks them closely): its
+// angle advances by rate * step, exactly as a prescribed Motion::Steady would under the
+// semi-explicit Euler step. The arm is not pushed back by what it touches; instead it is
 // force-limited like a torque-limited servo: a link pressing on the table or an object with
 // more than physics.arm_force_limit stops moving further into it (it may still slide along
 // it). Joint limits stop a joint exactly at the limit. Objects are free bodies integrated
 // with fixed-step semi-explicit Euler under gravity and penalty contact (world/contact.hpp).
+//
+// Two Simbody systems: the robot (kinematics only: nothing in it is integrated, since its
+// motion is prescribed) and the free objects (integrated). The objects feel the robot only
+// through contact, so they move exactly as in one system holding both, and each step is
+// spared the robot's dynamics (articulated-body inertias and accelerations of every link).
 #pragma once
 
 #include <simbody/Simbody.h>
@@ -74,8 +80,7 @@ class IcubWorld : public SimWorld {
   struct Joint {
     std::string name;
     double lower = 0, upper = 0;
-    SimTK::MobilizedBody::Pin mobod;
-    SimTK::Motion::Steady motion;
+    SimTK::MobilizedBody::Pin mobod;  // in the robot system
   };
   struct PartOnBody {
     scene::Part part;
@@ -85,14 +90,15 @@ class IcubWorld : public SimWorld {
   struct Object {
     ObjectSpec spec;
     int contact_index = -1;            // in contact_->bodies(), -1 when it does not collide
-    SimTK::MobilizedBody::Free mobod;  // valid for free, colliding objects
+    SimTK::MobilizedBody::Free mobod;  // valid for free, colliding objects (objects system)
     Eigen::Isometry3d static_pose = Eigen::Isometry3d::Identity();  // for the others
   };
 
   void require_built(const char* what) const;
   void check_joint(int joint) const;
   void check_object(int object) const;
-  const SimTK::State& state() const;
+  const SimTK::State& robot_state() const;
+  const SimTK::State& object_state() const;
   Eigen::Isometry3d body_pose(SimTK::MobilizedBodyIndex body) const;
   std::pair<Eigen::Vector3d, Eigen::Vector3d> joint_axis(int joint, const SimTK::State& s) const;
   Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints, const SimTK::State& s) const;
@@ -100,6 +106,9 @@ class IcubWorld : public SimWorld {
   // limits and by the arm's force limit.
   std::vector<double> guarded_rates(double h) const;
   void prescribe(const std::vector<double>& rates, double h);
+  // The objects' derivatives depend on the robot through contact: recompute them.
+  void robot_changed(SimTK::Stage stage);
+  void advance_robot(double h);
   void place_object(SimTK::State& state, int object, const Eigen::Isometry3d& pose);
   std::string check_health() const;
 
@@ -110,22 +119,25 @@ class IcubWorld : public SimWorld {
   std::vector<double> commanded_;
   bool built_ = false;
 
-  SimTK::MultibodySystem system_;
-  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::MultibodySystem robot_system_;
+  SimTK::SimbodyMatterSubsystem robot_matter_;
+  SimTK::State robot_;  // realized to Velocity
+  SimTK::MultibodySystem object_system_;
+  SimTK::SimbodyMatterSubsystem object_matter_;
   SimTK::GeneralForceSubsystem forces_;
   std::unique_ptr<ContactModel> contact_;
   std::vector<Joint> joints_;
   std::vector<SimTK::MobilizedBodyIndex> joint_body_;  // per joint
   std::vector<int> hand_chain_;                        // joints moving the palm, base first
   std::map<SimTK::MobilizedBodyIndex, std::vector<int>> body_chain_;  // joints moving a body
-  std::vector<double> prescribed_;  // the rates the Motions hold now
+  std::vector<double> prescribed_;  // the rates the joints hold now (the robot's u)
   std::string health_;
   SimTK::MobilizedBodyIndex hand_body_;
   std::vector<PartOnBody> parts_;
   std::vector<SimTK::MobilizedBodyIndex> camera_body_;  // invalid for fixed cameras
   std::unique_ptr<SimTK::SemiExplicitEulerIntegrator> integrator_;
-  SimTK::State default_state_;
-  mutable SimTK::State scratch_;  // hand_at's: a copy of the state with other joint angles
+  SimTK::State default_robot_, default_objects_;
+  mutable SimTK::State scratch_;  // hand_at's: a copy of the robot with other joint angles
 };
 
 }  // namespace hebbsim::world
