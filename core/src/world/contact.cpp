@@ -88,10 +88,10 @@ ContactModel::Kin ContactModel::kinematics_of_body(const SimTK::State& objects, 
   return {m.getBodyTransform(objects), m.getBodyVelocity(objects)};
 }
 
-ContactModel::Kin ContactModel::kinematics_of_link(const SimTK::State& robot,
-                                                   SimTK::MobilizedBodyIndex body) const {
-  const SimTK::MobilizedBody& m = robot_matter_.getMobilizedBody(body);
-  return {m.getBodyTransform(robot), m.getBodyVelocity(robot)};
+SimTK::SpatialVec ContactModel::link_velocity(const SimTK::State& robot,
+                                              SimTK::MobilizedBodyIndex body) const {
+  robot_matter_.getSystem().realize(robot, SimTK::Stage::Velocity);  // once per state
+  return robot_matter_.getMobilizedBody(body).getBodyVelocity(robot);
 }
 
 void ContactModel::set_robot(std::vector<RobotSphere> spheres) {
@@ -269,16 +269,24 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
   std::vector<Kin> kin;
   kin.reserve(bodies_.size());
   for (int i = 0; i < n; ++i) kin.push_back(kinematics_of_body(objects, i));
+  // A link's pose always, its velocity only once one of its spheres may touch an object.
   std::vector<Kin> robot_kin;
+  std::vector<bool> moving_known(groups_.size(), false);
   if (n > 0)
-    for (const Group& g : groups_) robot_kin.push_back(kinematics_of_link(robot, g.body));
+    for (const Group& g : groups_)
+      robot_kin.push_back({robot_matter_.getMobilizedBody(g.body).getBodyTransform(robot),
+                           SimTK::SpatialVec(Vec3(0), Vec3(0))});
   for (int i = 0; i < n; ++i) {
     if (bodies_[i].dynamic) planes(objects, i, out);
     const Body& b = bodies_[i];
     const double reach = b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
     for (size_t g = 0; g < groups_.size(); ++g) {
-      const Kin& kg = robot_kin[g];
+      Kin& kg = robot_kin[g];
       if ((kg.X * groups_[g].center - kin[i].X.p()).norm() > groups_[g].radius + reach) continue;
+      if (!moving_known[g]) {
+        kg.V = link_velocity(robot, groups_[g].body);
+        moving_known[g] = true;
+      }
       for (int s = groups_[g].first; s < groups_[g].first + groups_[g].count; ++s)
         sphere_against(kg.X * robot_[s].center, robot_[s].radius, kg, i, kin[i],
                        ContactPoint::Other::Robot, s, b.friction, out);

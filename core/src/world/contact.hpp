@@ -89,7 +89,7 @@ class ContactModel {
   const std::vector<Body>& bodies() const { return bodies_; }
   const std::vector<RobotSphere>& robot() const { return robot_; }
 
-  // Every touching pair (both states realized to Velocity).
+  // Every touching pair (the objects realized to Velocity, the robot at least to Position).
   void evaluate(const SimTK::State& robot, const SimTK::State& objects,
                 std::vector<ContactPoint>& out) const;
   // Robot spheres over the table top closer to it than `margin` (or in it).
@@ -115,7 +115,8 @@ class ContactModel {
     SimTK::Vec3 center;  // body frame
     double radius = 0;
   };
-  Kin kinematics_of_link(const SimTK::State& robot, SimTK::MobilizedBodyIndex body) const;
+  // Realizes the robot to Velocity first if it is not yet.
+  SimTK::SpatialVec link_velocity(const SimTK::State& robot, SimTK::MobilizedBodyIndex body) const;
   static SimTK::Vec3 velocity_at(const Kin& k, const SimTK::Vec3& p);
   // Fill depth_rate-dependent force fields of `c` from the relative velocity.
   void finish(ContactPoint& c, const SimTK::Vec3& v_rel, double mu) const;

@@ -308,7 +308,7 @@ void IcubWorld::reset() {
   require_built("reset");
   robot_ = default_robot_;  // nothing of the previous attempt survives
   for (Joint& j : joints_) j.mobod.setAngle(robot_, scene_.posture.at(j.name));
-  robot_system_.realize(robot_, SimTK::Stage::Velocity);
+  robot_system_.realize(robot_, SimTK::Stage::Position);
   SimTK::State s = default_objects_;
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
     objects_[i].static_pose = objects_[i].spec.pose;
@@ -348,7 +348,6 @@ void IcubWorld::prescribe(const std::vector<double>& rates, double h) {
   }
   if (same) return;
   for (size_t j = 0; j < joints_.size(); ++j) joints_[j].mobod.setRate(robot_, rates[j]);
-  robot_system_.realize(robot_, SimTK::Stage::Velocity);
   prescribed_ = rates;
   robot_changed(SimTK::Stage::Velocity);
 }
@@ -427,7 +426,9 @@ void IcubWorld::step(double dt) {
       const double t0 = time(), h = std::min(guard, end - t0);
       prescribe(guarded_rates(h), h);
       // The objects first: their step starts from forces with the robot where it is now.
+      // An integrator restarted by prescribe() returns once without advancing.
       integrator_->stepTo(t0 + h);
+      if (time() == t0) integrator_->stepTo(t0 + h);
       advance_robot(time() - t0);
       health_ = check_health();
       if (!health_.empty()) return;
@@ -445,7 +446,7 @@ void IcubWorld::advance_robot(double h) {
     SimTK::MobilizedBody::Pin& m = joints_[j].mobod;
     m.setAngle(robot_, m.getAngle(robot_) + h * m.getRate(robot_));
   }
-  robot_system_.realize(robot_, SimTK::Stage::Velocity);
+  robot_system_.realize(robot_, SimTK::Stage::Position);
   // Forces computed during the step saw the robot where it was.
   integrator_->getAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
 }
@@ -729,7 +730,7 @@ void IcubWorld::set_joint_angles(const std::vector<double>& angles) {
   }
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
   prescribed_.assign(joints_.size(), 0.0);
-  robot_system_.realize(robot_, SimTK::Stage::Velocity);
+  robot_system_.realize(robot_, SimTK::Stage::Position);
   robot_changed(SimTK::Stage::Position);
 }
 

@@ -121,7 +121,7 @@ class IcubWorld : public SimWorld {
 
   SimTK::MultibodySystem robot_system_;
   SimTK::SimbodyMatterSubsystem robot_matter_;
-  SimTK::State robot_;  // realized to Velocity
+  SimTK::State robot_;  // realized to Position; to Velocity when contact needs it
   SimTK::MultibodySystem object_system_;
   SimTK::SimbodyMatterSubsystem object_matter_;
   SimTK::GeneralForceSubsystem forces_;
