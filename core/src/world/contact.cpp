@@ -175,19 +175,14 @@ void ContactModel::planes(const SimTK::State& objects, int index,
   }
 }
 
-void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& sphere_kin,
-                                  int index, const Kin& kin, ContactPoint::Other kind, int other,
-                                  double mu, std::vector<ContactPoint>& out) const {
+bool ContactModel::sphere_touches(const Vec3& center, double radius, int index, const Kin& kin,
+                                  ContactPoint& c) const {
   const Body& b = bodies_[index];
-  ContactPoint c;
-  c.object = index;
-  c.other_kind = kind;
-  c.other = other;
   if (b.shape == Shape::Sphere) {
     const Vec3 d = kin.X.p() - center;
     const double dist = d.norm();
     c.depth = radius + b.half[0] - dist;
-    if (c.depth <= 0 || dist < 1e-12) return;
+    if (c.depth <= 0 || dist < 1e-12) return false;
     c.normal = d / dist;
     c.point = kin.X.p() - b.half[0] * c.normal;
   } else if (b.shape == Shape::Cylinder) {
@@ -200,7 +195,7 @@ void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& 
     Vec3 outward, surface = q;  // cylinder frame
     if (dist > 1e-12) {
       c.depth = radius - dist;
-      if (c.depth <= 0) return;
+      if (c.depth <= 0) return false;
       outward = gap / dist;
     } else {  // the centre is inside: leave through the nearest face
       double least = 0;
@@ -220,7 +215,7 @@ void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& 
     Vec3 outward;  // box frame, out of the box towards the sphere
     if (dist > 1e-12) {
       c.depth = radius - dist;
-      if (c.depth <= 0) return;
+      if (c.depth <= 0) return false;
       outward = gap / dist;
     } else {  // the centre is inside: leave through the nearest face
       int axis = 0;
@@ -237,6 +232,17 @@ void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& 
     c.normal = -(kin.X.R() * outward);
     c.point = kin.X * q;
   }
+  return true;
+}
+
+void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& sphere_kin,
+                                  int index, const Kin& kin, ContactPoint::Other kind, int other,
+                                  double mu, std::vector<ContactPoint>& out) const {
+  ContactPoint c;
+  c.object = index;
+  c.other_kind = kind;
+  c.other = other;
+  if (!sphere_touches(center, radius, index, kin, c)) return;
   finish(c, velocity_at(kin, c.point) - velocity_at(sphere_kin, c.point), mu);
   out.push_back(c);
 }
@@ -305,6 +311,29 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
       } else {
         hull_against_hull(i, kin[i], j, kin[j], out);
         hull_against_hull(j, kin[j], i, kin[i], out);
+      }
+    }
+  }
+}
+
+void ContactModel::robot_touches(const SimTK::State& robot, const SimTK::State& objects,
+                                 std::vector<ContactPoint>& out) const {
+  out.clear();
+  for (int i = 0; i < static_cast<int>(bodies_.size()); ++i) {
+    const Body& b = bodies_[i];
+    const Kin kin = kinematics_of_body(objects, i);
+    const double reach = b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
+    for (const Group& g : groups_) {
+      const Transform& X = robot_matter_.getMobilizedBody(g.body).getBodyTransform(robot);
+      if ((X * g.center - kin.X.p()).norm() > g.radius + reach) continue;
+      for (int s = g.first; s < g.first + g.count; ++s) {
+        ContactPoint c;
+        c.object = i;
+        c.other_kind = ContactPoint::Other::Robot;
+        c.other = s;
+        if (!sphere_touches(X * robot_[s].center, robot_[s].radius, i, kin, c)) continue;
+        c.stiffness = scale(i, -1) * params_.stiffness;
+        out.push_back(c);
       }
     }
   }

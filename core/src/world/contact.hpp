@@ -92,6 +92,10 @@ class ContactModel {
   // Every touching pair (the objects realized to Velocity, the robot at least to Position).
   void evaluate(const SimTK::State& robot, const SimTK::State& objects,
                 std::vector<ContactPoint>& out) const;
+  // The robot's spheres in objects, as evaluate() finds them, but geometry only: depth,
+  // point, normal and stiffness, no forces (the robot need not be realized to Velocity).
+  void robot_touches(const SimTK::State& robot, const SimTK::State& objects,
+                     std::vector<ContactPoint>& out) const;
   // Robot spheres over the table top closer to it than `margin` (or in it).
   void robot_on_table(const SimTK::State& robot, double margin,
                       std::vector<RobotTableContact>& out) const;
@@ -123,6 +127,10 @@ class ContactModel {
   // Stiffness scale of a contact of body `a` with body `b` (-1: robot, table, floor).
   double scale(int a, int b) const;
   void planes(const SimTK::State& objects, int index, std::vector<ContactPoint>& out) const;
+  // Whether a sphere touches body `index`; if so, c's depth, normal (towards the body) and
+  // point.
+  bool sphere_touches(const SimTK::Vec3& center, double radius, int index, const Kin& kin,
+                      ContactPoint& c) const;
   void sphere_against(const SimTK::Vec3& center, double radius, const Kin& sphere_kin, int index,
                       const Kin& kin, ContactPoint::Other kind, int other, double mu,
                       std::vector<ContactPoint>& out) const;

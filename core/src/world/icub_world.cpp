@@ -390,10 +390,9 @@ std::vector<double> IcubWorld::guarded_rates(double h) const {
     if (g.squaredNorm() > 1e-12) limits.push_back({g, (max_depth - depth) / h});
   };
   std::vector<ContactPoint> points;
-  contact_->evaluate(robot_, object_state(), points);
+  contact_->robot_touches(robot_, object_state(), points);
   for (const ContactPoint& c : points)
-    if (c.other_kind == ContactPoint::Other::Robot)
-      add(c.other, c.point, c.normal, c.depth, limit / c.stiffness);
+    add(c.other, c.point, c.normal, c.depth, limit / c.stiffness);
   std::vector<RobotTableContact> table;
   contact_->robot_on_table(s, kGuardMargin, table);
   for (const RobotTableContact& c : table)
