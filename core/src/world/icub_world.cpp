@@ -300,6 +300,8 @@ void IcubWorld::build() {
   default_objects_ = object_system_.getDefaultState();
   integrator_ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(object_system_, ph.step);
   integrator_->setAllowInterpolation(false);
+  integrator_->setReturnEveryInternalStep(true);      // the robot advances between steps
+  free_objects_ = object_matter_.getNumBodies() > 1;  // more than Ground
   built_ = true;
   reset();
 }
@@ -319,6 +321,7 @@ void IcubWorld::reset() {
   s.setTime(0);
   object_system_.realize(s, SimTK::Stage::Velocity);
   integrator_->initialize(s);
+  time_ = 0;
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
   prescribed_.assign(joints_.size(), 0.0);
   health_.clear();
@@ -419,21 +422,31 @@ void IcubWorld::step(double dt) {
   if (!(dt >= 0) || !std::isfinite(dt)) throw std::invalid_argument("World::step: bad dt");
   if (!health_.empty()) return;  // a broken state stays put until the next reset
   const double guard = scene_.physics.guard_period;
-  const double end = time() + dt;
+  const double end = time_ + dt;
   try {
-    while (time() < end - 1e-9) {
-      const double t0 = time(), h = std::min(guard, end - t0);
+    while (time_ < end - 1e-9) {
+      const double h = std::min(guard, end - time_);
       prescribe(guarded_rates(h), h);
-      // The objects first: their step starts from forces with the robot where it is now.
-      // An integrator restarted by prescribe() returns once without advancing.
-      integrator_->stepTo(t0 + h);
-      if (time() == t0) integrator_->stepTo(t0 + h);
-      advance_robot(time() - t0);
+      advance(time_ + h);
       health_ = check_health();
       if (!health_.empty()) return;
     }
   } catch (const std::exception& e) {
     health_ = std::string("the physics failed: ") + e.what();
+  }
+}
+
+void IcubWorld::advance(double t) {
+  const double step = scene_.physics.step;
+  while (time_ < t) {
+    const double t0 = time_;
+    if (free_objects_) {
+      integrator_->stepTo(t);  // one step (a restarted integrator returns once at t0)
+      time_ = integrator_->getTime();
+    } else {  // nothing to integrate: time moves as the fixed-step integrator would move it
+      time_ = t <= t0 + 1.001 * step ? t : t0 + step;
+    }
+    advance_robot(time_ - t0);
   }
 }
 
@@ -455,10 +468,10 @@ std::string IcubWorld::check_health() const {
   for (const SimTK::State* state : {&robot_, &s}) {
     for (int i = 0; i < state->getNQ(); ++i)
       if (!std::isfinite(state->getQ()[i]))
-        return "NaN in the joint/object positions at t=" + std::to_string(s.getTime());
+        return "NaN in the joint/object positions at t=" + std::to_string(time_);
     for (int i = 0; i < state->getNU(); ++i)
       if (!std::isfinite(state->getU()[i]))
-        return "NaN in the velocities at t=" + std::to_string(s.getTime());
+        return "NaN in the velocities at t=" + std::to_string(time_);
   }
   for (const Object& o : objects_) {
     if (o.mobod.isEmptyHandle()) continue;
@@ -466,7 +479,7 @@ std::string IcubWorld::check_health() const {
     if (speed > scene_.physics.max_speed) {
       std::ostringstream msg;
       msg << "blow-up: object '" << o.spec.name << "' moves at " << speed << " m/s (limit "
-          << scene_.physics.max_speed << ") at t=" << s.getTime();
+          << scene_.physics.max_speed << ") at t=" << time_;
       return msg.str();
     }
   }
@@ -475,7 +488,10 @@ std::string IcubWorld::check_health() const {
 
 std::string IcubWorld::health() const { return health_; }
 
-double IcubWorld::time() const { return object_state().getTime(); }
+double IcubWorld::time() const {
+  require_built("time");
+  return time_;
+}
 
 int IcubWorld::joint_index(const std::string& name) const {
   for (size_t i = 0; i < joint_names_.size(); ++i)

@@ -108,6 +108,9 @@ class IcubWorld : public SimWorld {
   void prescribe(const std::vector<double>& rates, double h);
   // The objects' derivatives depend on the robot through contact: recompute them.
   void robot_changed(SimTK::Stage stage);
+  // The objects and the robot to time t, one integrator step at a time, so that each step
+  // of the objects starts from contact with the robot where it is then.
+  void advance(double t);
   void advance_robot(double h);
   void place_object(SimTK::State& state, int object, const Eigen::Isometry3d& pose);
   std::string check_health() const;
@@ -134,8 +137,10 @@ class IcubWorld : public SimWorld {
   std::string health_;
   SimTK::MobilizedBodyIndex hand_body_;
   std::vector<PartOnBody> parts_;
-  std::vector<SimTK::MobilizedBodyIndex> camera_body_;  // invalid for fixed cameras
-  std::unique_ptr<SimTK::SemiExplicitEulerIntegrator> integrator_;
+  std::vector<SimTK::MobilizedBodyIndex> camera_body_;              // invalid for fixed cameras
+  std::unique_ptr<SimTK::SemiExplicitEulerIntegrator> integrator_;  // the objects'
+  bool free_objects_ = false;  // if not, nothing is integrated (the integrator is not stepped)
+  double time_ = 0;
   SimTK::State default_robot_, default_objects_;
   mutable SimTK::State scratch_;  // hand_at's: a copy of the robot with other joint angles
 };
