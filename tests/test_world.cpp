@@ -259,6 +259,28 @@ TEST(WorldJoints, AJointARoundingErrorFromItsLimitStillSteps) {
   EXPECT_GE(w->joint_angle(j), -1e-12);
 }
 
+// With a guard period of two integrator steps, the joints still advance one step at a time
+// (q + h*u twice, not q + 2h*u), with or without a free object to integrate: the robot moves
+// between the objects' steps, as it would in one system holding both.
+TEST(WorldJoints, AnglesAdvanceOneIntegratorStepAtATime) {
+  for (const bool with_cube : {false, true}) {
+    hebbsim::scene::Scene scene = hebbsim::scene::load(kScene);
+    const double h = scene.physics.step;
+    scene.physics.guard_period = 2 * h;
+    IcubWorld w(scene);
+    if (with_cube) w.add_object(cube_at(Eigen::Vector3d(-0.3, -0.14, -0.03)));
+    w.build();
+    const int j = w.joint_index("elbow");
+    const double rate = 0.123456789, q0 = w.joint_angle(j);
+    const double stepwise = (q0 + h * rate) + h * rate, at_once = q0 + (2 * h) * rate;
+    ASSERT_NE(stepwise, at_once) << "the case must tell the two apart";
+    w.command_velocity(j, rate);
+    w.step(2 * h);
+    EXPECT_EQ(w.joint_angle(j), stepwise) << (with_cube ? "with a cube" : "no free object");
+    EXPECT_EQ(w.time(), 2 * h);
+  }
+}
+
 TEST(WorldJoints, CommandedVelocityIsTrackedOverTable) {
   for (const Row& row : read_csv("world_tracking.csv")) {
     auto w = make();
