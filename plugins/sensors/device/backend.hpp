@@ -19,10 +19,14 @@ class Backend {
 };
 
 // Each throws a ConfigError at `params.where(key)` when its device is not there, naming it
-// and what was found.
+// and what was found. The first three live in device_input.so (SDL2, libspnav).
 std::unique_ptr<Backend> make_keyboard(const Params& params);
 std::unique_ptr<Backend> make_gamepad(const Params& params);
 std::unique_ptr<Backend> make_spacenav(const Params& params);
 std::unique_ptr<Backend> make_trace(const Params& params);
+
+// keyboard, gamepad or spacenav, from device_input.so beside this plugin, which is loaded
+// on first use (a ConfigError at `device` if it cannot be).
+std::unique_ptr<Backend> open_input(const std::string& kind, const Params& params);
 
 }  // namespace hebbsim::devices

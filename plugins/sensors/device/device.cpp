@@ -36,12 +36,8 @@ class Device : public Plugin {
     speed_ = params.get_double("speed");
     angular_speed_ = params.get_double("angular_speed");
     const std::string& kind = params.get_string("device");
-    if (kind == "keyboard")
-      backend_ = make_keyboard(params);
-    else if (kind == "gamepad")
-      backend_ = make_gamepad(params);
-    else if (kind == "spacenav")
-      backend_ = make_spacenav(params);
+    if (kind == "keyboard" || kind == "gamepad" || kind == "spacenav")
+      backend_ = open_input(kind, params);
     else if (kind == "trace")
       backend_ = make_trace(params);
     else
