@@ -161,6 +161,21 @@ studies:
     set: ["plugins.network.params.clamp_codes=true"]
     conditions:
       clamp_sphere: {phase: test, label: "codes clamped into their range; random sphere"}
+  # A probe, not a step towards the paper: the stop threshold halved (the paper's is 0.1) at
+  # test time only (training never reads the stop, so the networks are the baseline's, and the
+  # attempts pair with it). Do condition 1's failures stop just short, below 0.1?
+  stop05_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.network.params.stop_threshold=0.05"]
+    conditions:
+      stop05_c1: {phase: test, label: "probe: stop threshold 0.05 at test (the paper: 0.1); condition 1"}
+      stop05_c2: {phase: test_2s, label: "probe: stop threshold 0.05 at test (the paper: 0.1); condition 2"}
+  stop05_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.network.params.stop_threshold=0.05"]
+    conditions:
+      stop05_c5: {phase: test, label: "probe: stop threshold 0.05 at test (the paper: 0.1); condition 5"}
+      stop05_c6: {phase: test_2s, label: "probe: stop threshold 0.05 at test (the paper: 0.1); condition 6"}
 comparisons:
   - [baseline_c1, demo_done_c1]
   - [baseline_c2, demo_done_c2]
@@ -206,3 +221,7 @@ comparisons:
   - [train80_c2, train80_c4]
   - [baseline_sphere, clamp_sphere]
   - [baseline_sphere, neck65_sphere]
+  - [baseline_c1, stop05_c1]
+  - [baseline_c2, stop05_c2]
+  - [baseline_c5, stop05_c5]
+  - [baseline_c6, stop05_c6]

@@ -26,6 +26,7 @@ ROWS = [
     ("slow", "slower demonstrations (speeds × 0.75)"),
     ("train80", "80 demonstrations (Fig. 11b's 40 more)"),
     ("rates", "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz"),
+    ("stop05", "probe (not the paper's): stop threshold 0.05 at test"),
 ]
 SPHERE = ("baseline", "clamp", "neck65")  # the experiments run with the random sphere too
 
