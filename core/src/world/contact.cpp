@@ -111,6 +111,12 @@ void ContactModel::set_robot(std::vector<RobotSphere> spheres) {
   }
 }
 
+bool ContactModel::may_touch(const Group& g, const Transform& X, int index, const Kin& kin) const {
+  const Body& b = bodies_[index];
+  const double reach = b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
+  return !((X * g.center - kin.X.p()).norm() > g.radius + reach);  // NaN: test the spheres
+}
+
 Vec3 ContactModel::velocity_at(const Kin& k, const Vec3& p) {
   return k.V[1] + k.V[0] % (p - k.X.p());
 }
@@ -285,10 +291,9 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
   for (int i = 0; i < n; ++i) {
     if (bodies_[i].dynamic) planes(objects, i, out);
     const Body& b = bodies_[i];
-    const double reach = b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
     for (size_t g = 0; g < groups_.size(); ++g) {
       Kin& kg = robot_kin[g];
-      if ((kg.X * groups_[g].center - kin[i].X.p()).norm() > groups_[g].radius + reach) continue;
+      if (!may_touch(groups_[g], kg.X, i, kin[i])) continue;
       if (!moving_known[g]) {
         kg.V = link_velocity(robot, groups_[g].body);
         moving_known[g] = true;
@@ -320,12 +325,10 @@ void ContactModel::robot_touches(const SimTK::State& robot, const SimTK::State& 
                                  std::vector<ContactPoint>& out) const {
   out.clear();
   for (int i = 0; i < static_cast<int>(bodies_.size()); ++i) {
-    const Body& b = bodies_[i];
     const Kin kin = kinematics_of_body(objects, i);
-    const double reach = b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
     for (const Group& g : groups_) {
       const Transform& X = robot_matter_.getMobilizedBody(g.body).getBodyTransform(robot);
-      if ((X * g.center - kin.X.p()).norm() > g.radius + reach) continue;
+      if (!may_touch(g, X, i, kin)) continue;
       for (int s = g.first; s < g.first + g.count; ++s) {
         ContactPoint c;
         c.object = i;

@@ -119,6 +119,8 @@ class ContactModel {
     SimTK::Vec3 center;  // body frame
     double radius = 0;
   };
+  // Whether a link's spheres (group g, its link at X) can reach body `index`: bounding spheres.
+  bool may_touch(const Group& g, const SimTK::Transform& X, int index, const Kin& kin) const;
   // Realizes the robot to Velocity first if it is not yet.
   SimTK::SpatialVec link_velocity(const SimTK::State& robot, SimTK::MobilizedBodyIndex body) const;
   static SimTK::Vec3 velocity_at(const Kin& k, const SimTK::Vec3& p);

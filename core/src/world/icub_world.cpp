@@ -323,7 +323,6 @@ void IcubWorld::reset() {
   integrator_->initialize(s);
   time_ = 0;
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
-  prescribed_.assign(joints_.size(), 0.0);
   health_.clear();
 }
 
@@ -336,22 +335,21 @@ void IcubWorld::place_object(SimTK::State& s, int object, const Eigen::Isometry3
 }
 
 void IcubWorld::prescribe(const std::vector<double>& rates, double h) {
-  // Changing a Motion rate costs a re-realization, so rates that differ from the held ones
-  // by less than kRateTolerance are not re-prescribed, as long as the held ones still stop
-  // at the joint limits and a joint that should stand still does. Rates equal to the held
-  // ones never are: re-prescribing them changes nothing, and since the integrator does not
-  // advance on the step after a re-prescription, doing it again would loop for ever (a rate
-  // clamped to a limit can overshoot it by a rounding error: q + ((lower - q) / h) * h < lower).
+  // Changing a rate restarts the objects' integrator (their forces are computed again), so
+  // rates that differ from the held ones (the robot's u) by less than kRateTolerance are not
+  // re-prescribed, as long as the held ones still stop at the joint limits and a joint that
+  // should stand still does. Rates equal to the held ones never are: that would change
+  // nothing but restart the integrator (a rate clamped to a limit can overshoot it by a
+  // rounding error: q + ((lower - q) / h) * h < lower).
   bool same = true;
   for (size_t j = 0; j < rates.size() && same; ++j) {
-    const double q = joints_[j].mobod.getAngle(robot_), held = prescribed_[j];
+    const double q = joints_[j].mobod.getAngle(robot_), held = joints_[j].mobod.getRate(robot_);
     same = rates[j] == held ||
            (std::abs(rates[j] - held) < kRateTolerance && (rates[j] == 0) == (held == 0) &&
             q + held * h <= joints_[j].upper && q + held * h >= joints_[j].lower);
   }
   if (same) return;
   for (size_t j = 0; j < joints_.size(); ++j) joints_[j].mobod.setRate(robot_, rates[j]);
-  prescribed_ = rates;
   robot_changed(SimTK::Stage::Velocity);
 }
 
@@ -744,7 +742,6 @@ void IcubWorld::set_joint_angles(const std::vector<double>& angles) {
     joints_[j].mobod.setRate(robot_, 0);
   }
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
-  prescribed_.assign(joints_.size(), 0.0);
   robot_system_.realize(robot_, SimTK::Stage::Position);
   robot_changed(SimTK::Stage::Position);
 }

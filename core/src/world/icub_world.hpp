@@ -133,7 +133,6 @@ class IcubWorld : public SimWorld {
   std::vector<SimTK::MobilizedBodyIndex> joint_body_;  // per joint
   std::vector<int> hand_chain_;                        // joints moving the palm, base first
   std::map<SimTK::MobilizedBodyIndex, std::vector<int>> body_chain_;  // joints moving a body
-  std::vector<double> prescribed_;  // the rates the joints hold now (the robot's u)
   std::string health_;
   SimTK::MobilizedBodyIndex hand_body_;
   std::vector<PartOnBody> parts_;
