@@ -25,6 +25,7 @@ physics:
     transition_velocity: 0.03  # m/s, below it friction is viscous (no stick-slip)
   arm_force_limit: 8       # N: a link pressing harder stops moving further into it
   max_speed: 5             # m/s, any body faster than this is a blow-up
+  sleep: true              # free objects at rest, out of the arm's reach, are held (docs/world.md)
 
 colors:
   icub_white: [0.92, 0.92, 0.90, 1]

@@ -45,8 +45,9 @@ std::vector<Row> read_csv(const std::string& name) {
   return rows;
 }
 
-std::unique_ptr<IcubWorld> make(const std::function<void(IcubWorld&)>& add = {}) {
-  std::unique_ptr<hebbsim::SimWorld> w = hebbsim::make_world(kScene);
+std::unique_ptr<IcubWorld> make(const std::function<void(IcubWorld&)>& add = {},
+                                const std::string& scene = kScene) {
+  std::unique_ptr<hebbsim::SimWorld> w = hebbsim::make_world(scene);
   auto* icub = dynamic_cast<IcubWorld*>(w.get());
   if (!icub) throw std::runtime_error("make_world did not make an IcubWorld");
   w.release();
@@ -378,6 +379,66 @@ TEST(WorldContact, HandPushesTheCubeWhereItMovesOverTable) {
           << "dir " << dir.transpose();
     }
   }
+}
+
+// physics.sleep: a cube at rest out of reach is held exactly (not integrated), wakes when
+// the hand comes, and is pushed as it would be awake; with sleep off nothing sleeps.
+TEST(WorldSleep, ACubeAtRestSleepsAndWakesForTheHand) {
+  const std::string awake_scene = HEBBSIM_SOURCE_DIR "/scenes/icub_table_awake.yaml";
+  const Eigen::Vector3d ahead(-1, 0, 0);  // away from the body
+  struct Run {
+    bool slept = false, held = false, woke = false;
+    Eigen::Vector3d start, end;
+  };
+  auto push = [&](const std::string& scene) {
+    Run run;
+    auto w = make([](IcubWorld& world) { world.add_object(cube_at({-0.45, 0.2, -0.03})); }, scene);
+    // The palm down to cube height, then the cube 3 cm ahead of its leading sphere.
+    const double cube_z = w->table_top() + 0.02;
+    move_hand(*w, Eigen::Vector3d(0, 0, (cube_z - w->hand_pose().translation().z()) / 2.0), 2.0);
+    double lead = -1e9;
+    Eigen::Vector3d at;
+    for (const IcubWorld::SphereNow& s : w->robot_spheres())
+      if (s.name != "forearm" && s.center.dot(ahead) + s.radius > lead) {
+        lead = s.center.dot(ahead) + s.radius;
+        at = s.center;
+      }
+    run.start = at + (lead - at.dot(ahead) + 0.03 + 0.02) * ahead;
+    run.start.z() = cube_z;
+    w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(run.start)));
+    w->step(0.5);
+    run.slept = w->objects_asleep();
+    const Eigen::Isometry3d resting = w->object_pose(0);
+    w->step(0.5);
+    run.held = w->objects_asleep() && w->object_pose(0).isApprox(resting, 0);
+    move_hand(*w, 0.04 * ahead, 3.0, [&] { run.woke = run.woke || !w->objects_asleep(); });
+    w->step(1.0);  // settles, and may sleep again
+    run.end = w->object_pose(0).translation();
+    return run;
+  };
+  const Run awake = push(awake_scene);
+  EXPECT_FALSE(awake.slept) << "sleep: false";
+  EXPECT_GT((awake.end - awake.start).dot(ahead), 0.02);
+  const Run run = push(kScene);
+  EXPECT_TRUE(run.slept);
+  EXPECT_TRUE(run.held) << "a sleeping cube is held to the bit";
+  EXPECT_TRUE(run.woke);
+  EXPECT_GT((run.end - run.start).dot(ahead), 0.02) << "the hand pushed a sleeping cube";
+  EXPECT_LT((run.end - awake.end).norm(), 1e-3)
+      << run.end.transpose() << " against " << awake.end.transpose();
+}
+
+TEST(WorldSleep, MovingAnObjectWakesIt) {
+  auto w = make([](IcubWorld& world) { world.add_object(cube_at({-0.33, -0.12, -0.03})); });
+  w->step(0.5);
+  ASSERT_TRUE(w->objects_asleep());
+  // Lifted 5 cm: awake, it falls back onto the table.
+  w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(-0.33, -0.12, 0.02)));
+  EXPECT_FALSE(w->objects_asleep());
+  w->step(0.5);
+  EXPECT_NEAR(w->object_pose(0).translation().z(), -0.03, 1e-3);
+  w->reset();
+  EXPECT_FALSE(w->objects_asleep());
 }
 
 TEST(WorldContact, HandCannotPassThroughTheTable) {

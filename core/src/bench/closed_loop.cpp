@@ -14,8 +14,8 @@ namespace hebbsim {
 // both networks), shortened to 6 training and 4 test attempts: simulated seconds per CPU
 // second of this thread, and per wall-clock second; then, from a second run, where that CPU
 // time went in ms per simulated second (closed_loop_ms_per_sim_s_PART: the scheduler's
-// parts, the world's queries and renders, each plugin instance's own computation), and the
-// process's peak RSS.
+// parts, the world's queries and renders, each plugin instance's own computation), the
+// same with no object sleeping (closed_loop_rtf_awake), and the process's peak RSS.
 Figures bench_closed_loop() {
   const std::string out =
       (std::filesystem::temp_directory_path() / "hebbsim_bench_closed_loop").string();
@@ -53,6 +53,18 @@ Figures bench_closed_loop() {
   // Outside the parts: setting up (loading plugins, building the world) and the summaries.
   f["closed_loop_ms_per_sim_s_setup"] = 1e3 * (profiled - parts) / r.simulated_s;
   f["closed_loop_profile_overhead"] = profiled / cpu - 1;
+  // And once more with every object integrated at every step (physics.sleep off, the
+  // physics of before), in the same process: what sleeping objects save.
+  LoadOptions awake = load;
+  awake.overrides.push_back("scene=" + data_file("scenes/icub_table_awake.yaml"));
+  options.profile = nullptr;
+  const ExperimentSpec awake_spec =
+      load_experiment_spec(data_file("configs/condition1.yaml"), awake);
+  const double awake0 = thread_cpu_seconds();
+  const RunResult ra = run_experiment(awake_spec, options);
+  f["closed_loop_rtf_awake"] = ra.simulated_s / (thread_cpu_seconds() - awake0);
+  f["closed_loop_sleep_speedup"] = f["closed_loop_rtf"] / f["closed_loop_rtf_awake"];
+
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   f["closed_loop_peak_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;

@@ -99,6 +99,9 @@ class ContactModel {
   // Robot spheres over the table top closer to it than `margin` (or in it).
   void robot_on_table(const SimTK::State& robot, double margin,
                       std::vector<RobotTableContact>& out) const;
+  // Whether a robot sphere is within `margin` of a dynamic body.
+  bool robot_near_dynamic(const SimTK::State& robot, const SimTK::State& objects,
+                          double margin) const;
   double stiffness() const { return params_.stiffness; }
   // Add the contact forces to the dynamic bodies (the objects system's body forces).
   void apply(const SimTK::State& robot, const SimTK::State& objects,
@@ -119,8 +122,10 @@ class ContactModel {
     SimTK::Vec3 center;  // body frame
     double radius = 0;
   };
-  // Whether a link's spheres (group g, its link at X) can reach body `index`: bounding spheres.
-  bool may_touch(const Group& g, const SimTK::Transform& X, int index, const Kin& kin) const;
+  // Whether a link's spheres (group g, its link at X) can reach body `index`, or come within
+  // `margin` of it: bounding spheres.
+  bool may_touch(const Group& g, const SimTK::Transform& X, int index, const Kin& kin,
+                 double margin = 0) const;
   // Realizes the robot to Velocity first if it is not yet.
   SimTK::SpatialVec link_velocity(const SimTK::State& robot, SimTK::MobilizedBodyIndex body) const;
   static SimTK::Vec3 velocity_at(const Kin& k, const SimTK::Vec3& p);

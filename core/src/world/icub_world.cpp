@@ -266,6 +266,17 @@ void IcubWorld::build() {
       spheres.push_back(
           {p.body, to_simtk(Eigen::Vector3d(p.in_body * center)), radius, part.contact});
   }
+  // Every point of a sphere is within robot_extent_ of the base origin (each DH link moves
+  // its frame's origin by sqrt(a^2 + d^2)), so within 2 * robot_extent_ of any joint axis.
+  double chain_length = 0, sphere_reach = 0;
+  for (const scene::Chain& c : scene_.chains) {
+    double length = 0;
+    for (const scene::DhLink& l : c.links) length += std::hypot(l.a, l.d);
+    chain_length = std::max(chain_length, length);
+  }
+  for (const RobotSphere& s : spheres)
+    sphere_reach = std::max(sphere_reach, s.center.norm() + s.radius);
+  robot_extent_ = chain_length + sphere_reach;
   contact_->set_robot(std::move(spheres));
 
   for (Object& o : objects_) {
@@ -321,6 +332,8 @@ void IcubWorld::reset() {
   s.setTime(0);
   object_system_.realize(s, SimTK::Stage::Velocity);
   integrator_->initialize(s);
+  asleep_ = false;
+  at_rest_s_ = 0;
   time_ = 0;
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
   health_.clear();
@@ -354,6 +367,7 @@ void IcubWorld::prescribe(const std::vector<double>& rates, double h) {
 }
 
 void IcubWorld::robot_changed(SimTK::Stage stage) {
+  if (asleep_) return;  // waking restarts the integrator anyway
   const SimTK::State& s = integrator_->getAdvancedState();
   s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the contact forces
   integrator_->reinitialize(stage, false);
@@ -425,9 +439,11 @@ void IcubWorld::step(double dt) {
     while (time_ < end - 1e-9) {
       const double h = std::min(guard, end - time_);
       prescribe(guarded_rates(h), h);
+      if (asleep_ && robot_may_reach(h)) wake_objects();
       advance(time_ + h);
       health_ = check_health();
       if (!health_.empty()) return;
+      if (scene_.physics.sleep.enabled && !asleep_) settle(h);
     }
   } catch (const std::exception& e) {
     health_ = std::string("the physics failed: ") + e.what();
@@ -438,7 +454,7 @@ void IcubWorld::advance(double t) {
   const double step = scene_.physics.step;
   while (time_ < t) {
     const double t0 = time_;
-    if (free_objects_) {
+    if (free_objects_ && !asleep_) {
       integrator_->stepTo(t);  // one step (a restarted integrator returns once at t0)
       time_ = integrator_->getTime();
     } else {  // nothing to integrate: time moves as the fixed-step integrator would move it
@@ -458,7 +474,46 @@ void IcubWorld::advance_robot(double h) {
   }
   robot_system_.realize(robot_, SimTK::Stage::Position);
   // Forces computed during the step saw the robot where it was.
-  integrator_->getAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+  if (!asleep_) integrator_->getAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+}
+
+bool IcubWorld::robot_may_reach(double h) const {
+  // No robot point moves faster than the sum of the joint rates times its distance from the
+  // farthest joint axis (at most 2 * robot_extent_).
+  double rates = 0;
+  for (const Joint& j : joints_) rates += std::abs(j.mobod.getRate(robot_));
+  const double travel = rates * 2 * robot_extent_ * h;
+  return contact_->robot_near_dynamic(robot_, object_state(), scene_.physics.sleep.margin + travel);
+}
+
+void IcubWorld::settle(double h) {
+  if (!free_objects_) return;
+  const scene::Physics::Sleep& rule = scene_.physics.sleep;
+  const SimTK::State& s = object_state();
+  bool slow = true;
+  for (const Object& o : objects_)
+    if (!o.mobod.isEmptyHandle())
+      slow = slow && o.mobod.getBodyOriginVelocity(s).norm() < rule.speed &&
+             o.mobod.getBodyAngularVelocity(s).norm() < rule.spin;
+  at_rest_s_ = slow ? at_rest_s_ + h : 0;
+  if (at_rest_s_ >= rule.after - 1e-9 && !robot_may_reach(scene_.physics.guard_period))
+    sleep_objects();
+}
+
+void IcubWorld::sleep_objects() {
+  SimTK::State s = object_state();
+  for (const Object& o : objects_)  // held still, as they are (their residual creep stops)
+    if (!o.mobod.isEmptyHandle()) o.mobod.setUToFitVelocity(s, SimTK::SpatialVec(Vec3(0), Vec3(0)));
+  integrator_->initialize(s);
+  asleep_ = true;
+}
+
+void IcubWorld::wake_objects() {
+  SimTK::State s = object_state();
+  s.setTime(time_);
+  integrator_->initialize(s);
+  asleep_ = false;
+  at_rest_s_ = 0;
 }
 
 std::string IcubWorld::check_health() const {
@@ -618,6 +673,7 @@ void IcubWorld::set_object_pose(int object, const Eigen::Isometry3d& pose) {
   require_built("set_object_pose");
   Object& o = objects_[object];
   o.static_pose = pose;
+  if (asleep_ && o.contact_index >= 0) wake_objects();  // it may touch them now
   if (o.mobod.isEmptyHandle()) {
     if (o.contact_index >= 0) contact_->bodies()[o.contact_index].pose = to_simtk(pose);
     return;

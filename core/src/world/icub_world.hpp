@@ -75,6 +75,8 @@ class IcubWorld : public SimWorld {
   double table_top() const { return scene_.table.top; }
   // Set joint angles directly (rad, clamped to the limits), at rest; for tests.
   void set_joint_angles(const std::vector<double>& angles);
+  // Whether the free objects sleep now (physics.sleep: held, not integrated).
+  bool objects_asleep() const { return asleep_; }
 
  private:
   struct Joint {
@@ -113,6 +115,13 @@ class IcubWorld : public SimWorld {
   void advance(double t);
   void advance_robot(double h);
   void place_object(SimTK::State& state, int object, const Eigen::Isometry3d& pose);
+  // physics.sleep: whether a robot link may come near a free object within the next h; after
+  // a guard period, counting how long the free objects have been at rest and putting them to
+  // sleep; waking them, from where they lie, at rest.
+  bool robot_may_reach(double h) const;
+  void settle(double h);
+  void sleep_objects();
+  void wake_objects();
   std::string check_health() const;
 
   scene::Scene scene_;
@@ -140,6 +149,9 @@ class IcubWorld : public SimWorld {
   std::unique_ptr<SimTK::SemiExplicitEulerIntegrator> integrator_;  // the objects'
   bool free_objects_ = false;  // if not, nothing is integrated (the integrator is not stepped)
   double time_ = 0;
+  bool asleep_ = false;      // the free objects are held, not integrated (physics.sleep)
+  double at_rest_s_ = 0;     // how long they have all been slower than physics.sleep's limits
+  double robot_extent_ = 0;  // m: every robot sphere lies this close to the base origin
   SimTK::State default_robot_, default_objects_;
   mutable SimTK::State scratch_;  // hand_at's: a copy of the robot with other joint angles
 };

@@ -83,9 +83,26 @@ class ColorTable {
   std::map<std::string, Rgba> named_;
 };
 
+// `sleep: true` (the defaults), `sleep: false`, or a map of what differs from the defaults.
+Physics::Sleep parse_sleep(const Node& n) {
+  Physics::Sleep s;
+  if (!n.is_map()) {
+    s.enabled = n.as_bool();
+    return s;
+  }
+  check_keys(n, "physics.sleep", {"after", "speed", "spin", "margin"});
+  s.enabled = true;
+  if (const Node* v = n.find("after")) s.after = positive(*v, "physics.sleep.after", true);
+  if (const Node* v = n.find("speed")) s.speed = positive(*v, "physics.sleep.speed");
+  if (const Node* v = n.find("spin")) s.spin = positive(*v, "physics.sleep.spin");
+  if (const Node* v = n.find("margin")) s.margin = positive(*v, "physics.sleep.margin", true);
+  return s;
+}
+
 Physics parse_physics(const Node& n) {
-  check_keys(n, "physics",
-             {"step", "guard_period", "gravity", "contact", "arm_force_limit", "max_speed"});
+  check_keys(
+      n, "physics",
+      {"step", "guard_period", "gravity", "contact", "arm_force_limit", "max_speed", "sleep"});
   Physics p;
   if (const Node* v = n.find("step")) p.step = positive(*v, "physics.step");
   if (const Node* v = n.find("guard_period")) p.guard_period = positive(*v, "physics.guard_period");
@@ -105,6 +122,7 @@ Physics parse_physics(const Node& n) {
   if (const Node* v = n.find("arm_force_limit"))
     p.arm_force_limit = positive(*v, "arm_force_limit");
   if (const Node* v = n.find("max_speed")) p.max_speed = positive(*v, "max_speed");
+  if (const Node* v = n.find("sleep")) p.sleep = parse_sleep(*v);
   return p;
 }
 

@@ -55,6 +55,16 @@ struct Physics {
   double stiffness = 5000, damping = 10, reference_mass = 0.1, transition_velocity = 0.01;
   double arm_force_limit = 8;
   double max_speed = 5;
+  // Objects at rest and out of the robot's reach stop being integrated until something may
+  // touch them (docs/world.md). A sleeping object keeps its pose exactly, where an
+  // integrated one creeps by micrometres: `sleep: false` gives the results of before.
+  struct Sleep {
+    bool enabled = true;
+    double after = 0.05;    // s that every free object must stay slower than below
+    double speed = 1e-3;    // m/s, of each free object's origin
+    double spin = 1e-2;     // rad/s
+    double margin = 0.002;  // m: a robot sphere this close to a free object wakes the objects
+  } sleep;
 };
 
 struct Table {
