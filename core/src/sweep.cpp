@@ -21,6 +21,12 @@ namespace hebbsim {
 
 namespace {
 
+std::string hash_text(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
+
 void check_keys(const Node& map, const std::vector<std::string>& allowed, const std::string& what) {
   if (!map.is_map()) throw ConfigError(map.where(), what + " must be a map");
   for (const auto& [key, v] : map.entries()) {
@@ -130,6 +136,7 @@ void check_studies(SweepSpec& spec, const std::vector<std::vector<SetOrigin>>& c
         Node config = e.config;
         config.erase("seed");  // every run sets its own
         st.configs.push_back(config.to_yaml());
+        st.scenes.push_back(e.scene.empty() ? "" : hash_text(load_experiment(e.scene).to_yaml()));
       } catch (const ConfigError& e) {
         for (const SetOrigin& o : origins)
           if (e.where().file == "<command line: --set " + o.assignment + ">")
@@ -205,6 +212,10 @@ std::string unusable(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
           first_difference(parse_yaml_string(was.value("config", ""), "sweep_run.json"),
                            parse_yaml_string(r.study->configs[r.cell], "the sweep file"), "");
       if (!diff.empty()) return "its study changed since it ran (" + diff + ")";
+      const std::string scene = r.study->scenes[r.cell];
+      if (was.value("scene", "") != scene)
+        return was.contains("scene") ? "its scene file changed since it ran"
+                                     : "it ran before sweeps recorded its scene file's contents";
       if (r.needs >= 0)
         return "the run it starts from (" + plan[static_cast<size_t>(r.needs)].name(spec) +
                ") changed since";
@@ -218,11 +229,11 @@ std::string unusable(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
   return "";
 }
 
-std::string fingerprint_of(const std::string& config, std::uint64_t seed, const std::string& from) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : config + "\nseed " + std::to_string(seed) + "\nfrom " + from)
-    h = (h ^ c) * 1099511628211ull;
-  return fmt::format("{:016x}", h);
+std::string fingerprint_of(const std::string& config, const std::string& scene, std::uint64_t seed,
+                           const std::string& from) {
+  // Without a scene, the text hashed before scenes were: such runs still count.
+  return hash_text(config + (scene.empty() ? "" : "\nscene " + scene) + "\nseed " +
+                   std::to_string(seed) + "\nfrom " + from);
 }
 
 }  // namespace
@@ -248,6 +259,7 @@ std::string sweep_run_json(const PlannedRun& run) {
                            {"seed", run.seed},
                            {"fingerprint", run.fingerprint},
                            {"config", run.study->configs[run.cell]}};
+  if (!run.study->scenes[run.cell].empty()) j["scene"] = run.study->scenes[run.cell];
   return j.dump(2) + "\n";
 }
 
@@ -407,7 +419,7 @@ std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out
           r.level = runs[static_cast<size_t>(r.needs)].level + 1;
         }
         r.fingerprint =
-            fingerprint_of(st.configs.at(c), r.seed,
+            fingerprint_of(st.configs.at(c), st.scenes.at(c), r.seed,
                            r.needs < 0 ? "" : runs[static_cast<size_t>(r.needs)].fingerprint);
         index[key(st.name, c, r.seed)] = runs.size();
         runs.push_back(r);

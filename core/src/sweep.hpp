@@ -36,6 +36,9 @@ struct StudySpec {
   // Per grid cell: the experiment as every run of it resolves it (extends:, --set, absolute
   // paths; its seed: aside), YAML. What a finished run is compared against.
   std::vector<std::string> configs;
+  // Per grid cell: a hash of its scene file as it resolves (extends: followed), "" without
+  // a scene. The config names the scene by path only; its contents matter as much.
+  std::vector<std::string> scenes;
 };
 
 // One axis of a parameter grid: a --set path and the values it takes.
