@@ -8,9 +8,6 @@
 
 namespace hebbsim {
 
-namespace {
-
-// Reject keys outside `allowed`, with a suggestion.
 void check_keys(const Node& map, const std::vector<std::string>& allowed,
                 const std::string& where_in) {
   if (!map.is_map()) throw ConfigError(map.where(), where_in + " must be a map");
@@ -28,6 +25,8 @@ void check_keys(const Node& map, const std::vector<std::string>& allowed,
     throw ConfigError(map.key_where(key), msg);
   }
 }
+
+namespace {
 
 // The largest rate and duration: ticks (rate x duration) stay far inside 64 bits.
 constexpr double kMaxHz = 1e6, kMaxSeconds = 1e6;

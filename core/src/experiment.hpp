@@ -67,4 +67,9 @@ ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& 
 // command adapted (`hebbsim teach` puts a person in the teacher's place).
 ExperimentSpec experiment_spec(Node config, const LoadOptions& options);
 
+// Refuse a key of `map` outside `allowed` (ConfigError at the key: a suggestion, or the
+// allowed keys); `where_in` names the map ("the experiment", "a study", ...).
+void check_keys(const Node& map, const std::vector<std::string>& allowed,
+                const std::string& where_in);
+
 }  // namespace hebbsim

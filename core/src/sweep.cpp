@@ -27,17 +27,6 @@ std::string hash_text(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
-void check_keys(const Node& map, const std::vector<std::string>& allowed, const std::string& what) {
-  if (!map.is_map()) throw ConfigError(map.where(), what + " must be a map");
-  for (const auto& [key, v] : map.entries()) {
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string msg = "unknown key '" + key + "' in " + what;
-    std::string near = closest_match(key, allowed);
-    if (!near.empty()) msg += "; did you mean '" + near + "'?";
-    throw ConfigError(map.key_where(key), msg);
-  }
-}
-
 // A grid value as --set takes it and the tables show it: one line of YAML.
 std::string one_line_yaml(const Node& value) {
   std::string yaml = value.to_yaml();
