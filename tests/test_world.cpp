@@ -115,6 +115,18 @@ void move_hand(IcubWorld& w, const Eigen::Vector3d& velocity, double seconds,
   for (int j : arm) w.command_velocity(j, 0);
 }
 
+// The robot sphere (not the forearm's) that reaches farthest along `dir`.
+IcubWorld::SphereNow leading_sphere(const IcubWorld& w, const Eigen::Vector3d& dir) {
+  const std::vector<IcubWorld::SphereNow> spheres = w.robot_spheres();
+  const IcubWorld::SphereNow* lead = nullptr;
+  for (const auto& s : spheres)
+    if (s.name != "forearm" &&
+        (!lead || s.center.dot(dir) + s.radius > lead->center.dot(dir) + lead->radius))
+      lead = &s;
+  if (!lead) throw std::runtime_error("no robot sphere but the forearm's");
+  return *lead;
+}
+
 double lowest_robot_point(const IcubWorld& w) {
   double lowest = 1e9;
   for (const auto& s : w.robot_spheres()) lowest = std::min(lowest, s.center.z() - s.radius);
@@ -351,15 +363,9 @@ TEST(WorldContact, HandPushesTheCubeWhereItMovesOverTable) {
     const double cube_z = w->table_top() + 0.02;
     move_hand(*w, Eigen::Vector3d(0, 0, (cube_z - w->hand_pose().translation().z()) / 2.0), 2.0);
     // The cube goes `gap` beyond the hand's leading sphere, in line with it.
-    const std::vector<IcubWorld::SphereNow> spheres = w->robot_spheres();
-    const IcubWorld::SphereNow* lead = nullptr;
-    for (const auto& s : spheres)
-      if (s.name != "forearm" &&
-          (!lead || s.center.dot(dir) + s.radius > lead->center.dot(dir) + lead->radius))
-        lead = &s;
-    ASSERT_NE(lead, nullptr);
+    const IcubWorld::SphereNow lead = leading_sphere(*w, dir);
     Eigen::Vector3d start =
-        lead->center + (lead->radius + std::stod(row.at("gap")) + half_width) * dir;
+        lead.center + (lead.radius + std::stod(row.at("gap")) + half_width) * dir;
     start.z() = w->table_top() + centre_z;
     w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(start)));
     bool touched = false;
@@ -396,14 +402,8 @@ TEST(WorldSleep, ACubeAtRestSleepsAndWakesForTheHand) {
     // The palm down to cube height, then the cube 3 cm ahead of its leading sphere.
     const double cube_z = w->table_top() + 0.02;
     move_hand(*w, Eigen::Vector3d(0, 0, (cube_z - w->hand_pose().translation().z()) / 2.0), 2.0);
-    double lead = -1e9;
-    Eigen::Vector3d at;
-    for (const IcubWorld::SphereNow& s : w->robot_spheres())
-      if (s.name != "forearm" && s.center.dot(ahead) + s.radius > lead) {
-        lead = s.center.dot(ahead) + s.radius;
-        at = s.center;
-      }
-    run.start = at + (lead - at.dot(ahead) + 0.03 + 0.02) * ahead;
+    const IcubWorld::SphereNow lead = leading_sphere(*w, ahead);
+    run.start = lead.center + (lead.radius + 0.03 + 0.02) * ahead;
     run.start.z() = cube_z;
     w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(run.start)));
     w->step(0.5);

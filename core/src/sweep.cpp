@@ -201,7 +201,7 @@ std::string unusable(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
           first_difference(parse_yaml_string(was.value("config", ""), "sweep_run.json"),
                            parse_yaml_string(r.study->configs[r.cell], "the sweep file"), "");
       if (!diff.empty()) return "its study changed since it ran (" + diff + ")";
-      const std::string scene = r.study->scenes[r.cell];
+      const std::string& scene = r.study->scenes[r.cell];
       if (was.value("scene", "") != scene)
         return was.contains("scene") ? "its scene file changed since it ran"
                                      : "it ran before sweeps recorded its scene file's contents";

@@ -111,11 +111,14 @@ void ContactModel::set_robot(std::vector<RobotSphere> spheres) {
   }
 }
 
+double ContactModel::reach(int index) const {
+  const Body& b = bodies_[index];
+  return b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
+}
+
 bool ContactModel::may_touch(const Group& g, const Transform& X, int index, const Kin& kin,
                              double margin) const {
-  const Body& b = bodies_[index];
-  const double reach = b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
-  return !((X * g.center - kin.X.p()).norm() > g.radius + reach + margin);  // NaN: test them
+  return !((X * g.center - kin.X.p()).norm() > g.radius + reach(index) + margin);  // NaN: test them
 }
 
 bool ContactModel::robot_near_dynamic(const SimTK::State& robot, const SimTK::State& objects,
@@ -123,16 +126,14 @@ bool ContactModel::robot_near_dynamic(const SimTK::State& robot, const SimTK::St
   for (int i = 0; i < static_cast<int>(bodies_.size()); ++i) {
     if (!bodies_[i].dynamic) continue;
     const Kin kin = kinematics_of_body(objects, i);
-    const Body& b = bodies_[i];
-    const double reach = b.shape == Shape::Sphere ? b.half[0] : b.half.norm();
     for (const Group& g : groups_) {
       const Transform& X = robot_matter_.getMobilizedBody(g.body).getBodyTransform(robot);
       if (!may_touch(g, X, i, kin, margin)) continue;
       for (int s = g.first; s < g.first + g.count; ++s) {
         const Vec3 center = X * robot_[s].center;
-        if ((center - kin.X.p()).norm() > robot_[s].radius + reach + margin) continue;
+        if ((center - kin.X.p()).norm() > robot_[s].radius + reach(i) + margin) continue;
         ContactPoint c;  // within the bounds: near if the sphere grown by margin touches
-        if (b.shape == Shape::Sphere ||
+        if (bodies_[i].shape == Shape::Sphere ||
             sphere_touches(center, robot_[s].radius + margin, i, kin, c))
           return true;
       }

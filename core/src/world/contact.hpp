@@ -122,6 +122,8 @@ class ContactModel {
     SimTK::Vec3 center;  // body frame
     double radius = 0;
   };
+  // The radius of body `index`'s bounding sphere.
+  double reach(int index) const;
   // Whether a link's spheres (group g, its link at X) can reach body `index`, or come within
   // `margin` of it: bounding spheres.
   bool may_touch(const Group& g, const SimTK::Transform& X, int index, const Kin& kin,
