@@ -16,6 +16,7 @@ studies:
                    paper_note: "24/40; the paper: a sharp drop"}
   d40_hyp:
     experiment: pairs/d40_hyp.yaml
+    demos_from: d40_nohyp            # the same demonstrations: only the network's label differs
     conditions:
       condition3: {phase: test, label: "d=40 mm, hypothesis, 4 s"}
       condition4: {phase: test_2s, label: "d=40 mm, hypothesis, 2 s", paper: 0.775, paper_inferred: true,
@@ -27,6 +28,7 @@ studies:
       condition6: {phase: test_2s, label: "d=20 mm, no hypothesis, 2 s"}
   d20_hyp:
     experiment: pairs/d20_hyp.yaml
+    demos_from: d20_nohyp
     conditions:
       condition7: {phase: test, label: "d=20 mm, hypothesis, 4 s"}
       condition8: {phase: test_2s, label: "d=20 mm, hypothesis, 2 s"}
@@ -45,10 +47,12 @@ studies:
       random_sphere: {phase: test, label: "condition 1 with a random red sphere", paper: 0.925}
   vision_only:
     experiment: vision_only.yaml
+    demos_from: d40_nohyp
     conditions:
       vision_only: {phase: test, label: "condition 1, vision input only", paper: 0.90}
   hebbian:                           # training only: the weight-growth figure of the report
     experiment: hebbian.yaml
+    demos_from: d40_nohyp
     set: ["phases.test.attempts=0"]
     conditions: {}
 # The differences the paper states, each with its interval (and a paired test where both

@@ -104,58 +104,6 @@ void load_grid(const Node& grid, SweepSpec& spec, std::vector<std::vector<SetOri
       throw ConfigError(grid.where(), "two grid points share the directory name '" + c.dir + "'");
 }
 
-// Loads every study with every grid cell as `hebbsim run` will: a bad path or value is an
-// error in the sweep file; the phases give each run's expected cost.
-void check_studies(SweepSpec& spec, const std::vector<std::vector<SetOrigin>>& cell_origins,
-                   const std::vector<std::vector<SetOrigin>>& study_origins,
-                   const std::vector<std::string>& plugin_paths) {
-  for (size_t s = 0; s < spec.studies.size(); ++s) {
-    StudySpec& st = spec.studies[s];
-    for (size_t c = 0; c < spec.cells.size(); ++c) {
-      LoadOptions load;
-      load.plugin_paths = plugin_paths;
-      std::vector<SetOrigin> origins = study_origins[s];
-      origins.insert(origins.end(), cell_origins[c].begin(), cell_origins[c].end());
-      for (const SetOrigin& o : origins) load.overrides.push_back(o.assignment);
-      try {
-        const ExperimentSpec e = load_experiment_spec(st.experiment, load);
-        double cost = 0;
-        for (const PhaseSpec& p : e.phases) cost += p.attempts * p.time_limit_s;
-        st.cost.push_back(cost);
-        Node config = e.config;
-        config.erase("seed");  // every run sets its own
-        st.configs.push_back(config.to_yaml());
-        st.scenes.push_back(e.scene.empty() ? "" : hash_text(load_experiment(e.scene).to_yaml()));
-      } catch (const ConfigError& e) {
-        for (const SetOrigin& o : origins)
-          if (e.where().file == "<command line: --set " + o.assignment + ">")
-            throw ConfigError(o.where,
-                              e.message() + " (study '" + st.name + "', " + o.assignment + ")");
-        throw;
-      }
-    }
-  }
-}
-
-}  // namespace
-
-bool run_done(const std::string& dir) {
-  try {
-    const nlohmann::json status = read_json_file(dir + "/status.json");
-    return status.is_object() && status.value("status", "") == "complete";
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-std::pair<int, int> phase_counts(const std::string& dir, const std::string& phase) {
-  for (const auto& [name, counts] : checked_phase_counts(dir))
-    if (name == phase) return counts;
-  throw std::runtime_error(dir + "/summary.json has no phase '" + phase + "'");
-}
-
-namespace {
-
 // The first place where two configurations differ ("plugins.task.params.p_success: 0.5 ->
 // 0.7"), or "".
 std::string first_difference(const Node& was, const Node& now, const std::string& path) {
@@ -187,6 +135,100 @@ std::string first_difference(const Node& was, const Node& now, const std::string
   return "";
 }
 
+// What decides an experiment's demonstrations: all but its networks, the phases that do not
+// learn (a replay runs them live) and the learning phases' hypothesis flags (in a replay only
+// the networks read them), and its name.
+Node demonstration_config(const ExperimentSpec& e) {
+  Node config = e.config;
+  config.erase("seed");
+  config.erase("experiment");
+  for (const PluginInstance& p : e.plugins)
+    if (p.type.kind == Kind::Network) config["plugins"].erase(p.name);
+  for (const PhaseSpec& p : e.phases) {
+    if (!p.learn)
+      config["phases"].erase(p.name);
+    else
+      config["phases"][p.name].erase("hypothesis");
+  }
+  return config;
+}
+
+// Loads every study with every grid cell as `hebbsim run` will: a bad path or value is an
+// error in the sweep file; the phases give each run's expected cost. A study with demos_from
+// must decide its demonstrations as its source does, in every cell.
+void check_studies(SweepSpec& spec, const std::vector<std::vector<SetOrigin>>& cell_origins,
+                   const std::vector<std::vector<SetOrigin>>& study_origins,
+                   const std::vector<Location>& demos_from_at,
+                   const std::vector<std::string>& plugin_paths) {
+  std::map<std::string, std::vector<Node>> demonstrations;  // study -> per cell
+  for (size_t s = 0; s < spec.studies.size(); ++s) {
+    StudySpec& st = spec.studies[s];
+    for (size_t c = 0; c < spec.cells.size(); ++c) {
+      LoadOptions load;
+      load.plugin_paths = plugin_paths;
+      std::vector<SetOrigin> origins = study_origins[s];
+      origins.insert(origins.end(), cell_origins[c].begin(), cell_origins[c].end());
+      for (const SetOrigin& o : origins) load.overrides.push_back(o.assignment);
+      try {
+        const ExperimentSpec e = load_experiment_spec(st.experiment, load);
+        double cost = 0;
+        for (const PhaseSpec& p : e.phases) cost += p.attempts * p.time_limit_s;
+        st.cost.push_back(cost);
+        Node config = e.config;
+        config.erase("seed");  // every run sets its own
+        st.configs.push_back(config.to_yaml());
+        st.scenes.push_back(e.scene.empty() ? "" : hash_text(load_experiment(e.scene).to_yaml()));
+        demonstrations[st.name].push_back(demonstration_config(e));
+        if (!st.demos_from.empty()) {
+          if (std::none_of(e.phases.begin(), e.phases.end(),
+                           [](const PhaseSpec& p) { return p.learn; }))
+            throw ConfigError(
+                demos_from_at[s],
+                "study '" + st.name +
+                    "' learns in no phase: it has no use for the demonstrations of '" +
+                    st.demos_from + "'");
+          const std::string diff = first_difference(demonstrations.at(st.demos_from).at(c),
+                                                    demonstrations[st.name].back(), "");
+          if (!diff.empty())
+            throw ConfigError(
+                demos_from_at[s],
+                fmt::format(
+                    "study '{}' cannot learn from the demonstrations of '{}'{}: they differ in "
+                    "more than their networks ({}); only network plugins, phases that do "
+                    "not learn and hypothesis flags may differ",
+                    st.name, st.demos_from,
+                    spec.cells[c].dir.empty() ? "" : " in grid cell " + spec.cells[c].dir, diff));
+        }
+      } catch (const ConfigError& e) {
+        for (const SetOrigin& o : origins)
+          if (e.where().file == "<command line: --set " + o.assignment + ">")
+            throw ConfigError(o.where,
+                              e.message() + " (study '" + st.name + "', " + o.assignment + ")");
+        throw;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+bool run_done(const std::string& dir) {
+  try {
+    const nlohmann::json status = read_json_file(dir + "/status.json");
+    return status.is_object() && status.value("status", "") == "complete";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::pair<int, int> phase_counts(const std::string& dir, const std::string& phase) {
+  for (const auto& [name, counts] : checked_phase_counts(dir))
+    if (name == phase) return counts;
+  throw std::runtime_error(dir + "/summary.json has no phase '" + phase + "'");
+}
+
+namespace {
+
 // Why the finished run `r` may not be counted, or "".
 std::string unusable(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
                      const PlannedRun& r) {
@@ -205,13 +247,18 @@ std::string unusable(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
       if (was.value("scene", "") != scene)
         return was.contains("scene") ? "its scene file changed since it ran"
                                      : "it ran before sweeps recorded its scene file's contents";
-      if (r.needs >= 0)
-        return "the run it starts from (" + plan[static_cast<size_t>(r.needs)].name(spec) +
-               ") changed since";
+      if (!r.needs().empty()) {
+        std::string names;
+        for (int n : r.needs())
+          names += (names.empty() ? "" : ", ") + plan[static_cast<size_t>(n)].name(spec);
+        return "what it starts from changed since it ran (it needs " + names + ")";
+      }
       return "it ran with other settings (fingerprint " + was.value("fingerprint", "?") + ", now " +
              r.fingerprint + ")";
     }
     for (const ConditionSpec& c : r.study->conditions) phase_counts(r.dir, c.phase);
+    if (r.records_demos && !fs::exists(r.dir + "/demos.h5"))
+      return "it has no demos.h5: it ran before another study learned from its demonstrations";
   } catch (const std::exception& e) {
     return std::string("it is not a whole run: ") + e.what();
   }
@@ -274,8 +321,9 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
   if (!studies.is_map())
     throw ConfigError(studies.where(), "studies must be a map of study name to {experiment: ...}");
   std::vector<std::vector<SetOrigin>> study_origins;
+  std::vector<Location> demos_from_at;
   for (const auto& [name, s] : studies.entries()) {
-    check_keys(s, {"experiment", "set", "weights_from", "weights_file", "conditions"},
+    check_keys(s, {"experiment", "set", "weights_from", "weights_file", "demos_from", "conditions"},
                "study '" + name + "'");
     StudySpec st;
     st.name = name;
@@ -299,6 +347,15 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
         throw ConfigError(w->where(), "weights_from '" + st.weights_from +
                                           "' must name a study listed before it");
       st.weights_file = s.at("weights_file").text();
+    }
+    demos_from_at.emplace_back();
+    if (const Node* d = s.find("demos_from")) {
+      st.demos_from = d->text();
+      demos_from_at.back() = d->where();
+      if (std::none_of(spec.studies.begin(), spec.studies.end(),
+                       [&](const StudySpec& o) { return o.name == st.demos_from; }))
+        throw ConfigError(d->where(),
+                          "demos_from '" + st.demos_from + "' must name a study listed before it");
     }
     const Node& conditions = s.at("conditions");
     if (!conditions.is_map())
@@ -371,7 +428,7 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
     if (const Node* p = r->find("pixel_weights")) spec.pixel_weight_study = study(*p);
     if (const Node* b = r->find("baseline")) spec.baseline_study = study(*b);
   }
-  check_studies(spec, cell_origins, study_origins, plugin_paths);
+  check_studies(spec, cell_origins, study_origins, demos_from_at, plugin_paths);
   return spec;
 }
 
@@ -403,13 +460,20 @@ std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out
         r.sets = st.sets;
         r.sets.insert(r.sets.end(), spec.cells[c].sets.begin(), spec.cells[c].sets.end());
         r.cost = st.cost.at(c);
-        if (!st.weights_from.empty()) {
-          r.needs = static_cast<int>(index.at(key(st.weights_from, c, r.seed)));
-          r.level = runs[static_cast<size_t>(r.needs)].level + 1;
+        auto source = [&](const std::string& study) {
+          return static_cast<int>(index.at(key(study, c, r.seed)));
+        };
+        if (!st.weights_from.empty()) r.weights_run = source(st.weights_from);
+        if (!st.demos_from.empty()) {
+          r.demos_run = source(st.demos_from);
+          runs[static_cast<size_t>(r.demos_run)].records_demos = true;
         }
-        r.fingerprint =
-            fingerprint_of(st.configs.at(c), st.scenes.at(c), r.seed,
-                           r.needs < 0 ? "" : runs[static_cast<size_t>(r.needs)].fingerprint);
+        std::string from =
+            r.weights_run < 0 ? "" : runs[static_cast<size_t>(r.weights_run)].fingerprint;
+        if (r.demos_run >= 0)
+          from += "\ndemos " + runs[static_cast<size_t>(r.demos_run)].fingerprint;
+        for (int n : r.needs()) r.level = std::max(r.level, runs[static_cast<size_t>(n)].level + 1);
+        r.fingerprint = fingerprint_of(st.configs.at(c), st.scenes.at(c), r.seed, from);
         index[key(st.name, c, r.seed)] = runs.size();
         runs.push_back(r);
       }
@@ -418,8 +482,8 @@ std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out
   std::vector<double> longest_after(runs.size(), 0);
   for (size_t i = runs.size(); i-- > 0;) {
     runs[i].cost += longest_after[i];
-    if (runs[i].needs >= 0) {
-      double& l = longest_after[static_cast<size_t>(runs[i].needs)];
+    for (int n : runs[i].needs()) {
+      double& l = longest_after[static_cast<size_t>(n)];
       l = std::max(l, runs[i].cost);
     }
   }
@@ -432,8 +496,16 @@ std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out
   std::vector<PlannedRun> sorted;
   for (size_t i : order) position[i] = static_cast<int>(sorted.size()), sorted.push_back(runs[i]);
   for (PlannedRun& r : sorted)
-    if (r.needs >= 0) r.needs = position[static_cast<size_t>(r.needs)];
+    for (int* n : {&r.weights_run, &r.demos_run})
+      if (*n >= 0) *n = position[static_cast<size_t>(*n)];
   return sorted;
+}
+
+std::vector<int> PlannedRun::needs() const {
+  std::vector<int> runs;
+  for (int n : {weights_run, demos_run})
+    if (n >= 0 && std::find(runs.begin(), runs.end(), n) == runs.end()) runs.push_back(n);
+  return runs;
 }
 
 }  // namespace hebbsim

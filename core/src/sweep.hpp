@@ -31,6 +31,9 @@ struct StudySpec {
   std::vector<std::string> sets;  // extra --set overrides
   std::string weights_from;       // study whose final weights (same seed) this one starts from
   std::string weights_file;       // file name inside that study's run directory
+  // Study whose demonstrations (same cell, same seed) this one's learning phases replay
+  // instead of simulating them again: the two differ only in their networks.
+  std::string demos_from;
   std::vector<ConditionSpec> conditions;
   std::vector<double> cost;  // per grid cell: attempts x time limit (s), for longest-first
   // Per grid cell: the experiment as every run of it resolves it (extends:, --set, absolute
@@ -62,7 +65,7 @@ struct SweepSpec {
   std::string baseline_study;                      // report: plain Hebbian, beside the first study
   int seeds = 5;
   std::uint64_t first_seed = 1000;  // seeds are first_seed, first_seed + 1, ...
-  std::vector<StudySpec> studies;   // in an order where weights_from comes first
+  std::vector<StudySpec> studies;   // in an order where weights_from and demos_from come first
   std::vector<GridAxis> grid;       // empty: no grid
   std::vector<GridCell> cells;      // the grid's points, first axis slowest; one empty cell
   std::vector<Comparison> comparisons;
@@ -78,12 +81,15 @@ struct PlannedRun {
   const StudySpec* study = nullptr;
   size_t cell = 0;
   std::uint64_t seed = 0;
-  std::string dir;                // OUT/runs/STUDY[/CELL]/seedN
-  std::vector<std::string> sets;  // the study's and the grid cell's --set overrides
-  int needs = -1;                 // the run whose weights this one starts from, or -1
-  int level = 0;                  // 0 without `needs`, else 1 + its level
+  std::string dir;                 // OUT/runs/STUDY[/CELL]/seedN
+  std::vector<std::string> sets;   // the study's and the grid cell's --set overrides
+  int weights_run = -1;            // the run whose weights this one starts from, or -1
+  int demos_run = -1;              // the run whose demonstrations this one learns from, or -1
+  bool records_demos = false;      // another run learns from its demonstrations
+  int level = 0;                   // 0 without runs it needs, else 1 + their highest level
+  std::vector<int> needs() const;  // the runs that must finish first
   double cost = 0;  // expected: the study's cost plus the longest chain of runs waiting on it
-  // Of the resolved configuration, the seed and the fingerprint of the run it starts from:
+  // Of the resolved configuration, the seed and the fingerprints of the runs it needs:
   // a finished run with another one was run with other settings.
   std::string fingerprint;
   std::string name(const SweepSpec& spec) const;  // "two_button eta=0.01 seed 1000"

@@ -86,19 +86,21 @@ void LocalRunner::start(size_t run) {
   const std::string staging = staging_dir(r, tag_);
   fs::remove_all(staging);
   fs::create_directories(staging);
-  std::vector<std::string> args = {options_.hebbsim_exe,
-                                   "run",
-                                   r.study->experiment,
-                                   "--quiet",
-                                   "--seed",
-                                   std::to_string(r.seed),
-                                   "--out",
-                                   staging};
+  // A run that learns from another's demonstrations replays them (hebbsim replay).
+  std::vector<std::string> args = {options_.hebbsim_exe};
+  if (r.demos_run >= 0)
+    args.insert(args.end(), {"replay", plan_[static_cast<size_t>(r.demos_run)].dir + "/demos.h5"});
+  else
+    args.push_back("run");
+  args.insert(args.end(),
+              {r.study->experiment, "--quiet", "--seed", std::to_string(r.seed), "--out", staging});
   for (const auto& s : r.sets) args.insert(args.end(), {"--set", s});
   for (const auto& p : options_.plugin_paths) args.insert(args.end(), {"--plugin-path", p});
-  if (r.needs >= 0)
-    args.insert(args.end(), {"--load-weights", plan_[static_cast<size_t>(r.needs)].dir + "/" +
+  if (r.weights_run >= 0)
+    args.insert(args.end(), {"--load-weights", plan_[static_cast<size_t>(r.weights_run)].dir + "/" +
                                                    r.study->weights_file});
+  if (r.records_demos)
+    args.insert(args.end(), {"--record", staging + "/demos.h5", "--record-learning"});
   children_[spawn(args, staging + ".log")] = {run, seconds_now()};
 }
 
@@ -238,14 +240,18 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
       }
       for (size_t i : order) {
         if (state[i] != Pending || (avoid[i] == slot && pool.slots() > 1)) continue;
-        const int need = plan[i].needs;
-        if (need >= 0 && state[static_cast<size_t>(need)] == Failed) {
+        const std::vector<int> needs = plan[i].needs();
+        auto failed = std::find_if(needs.begin(), needs.end(),
+                                   [&](int n) { return state[static_cast<size_t>(n)] == Failed; });
+        if (failed != needs.end()) {
           state[i] = Failed, ++finished;
           std::cerr << fmt::format("{}: skipped, {} did not finish\n", plan[i].name(spec),
-                                   plan[static_cast<size_t>(need)].name(spec));
+                                   plan[static_cast<size_t>(*failed)].name(spec));
           continue;
         }
-        if (need >= 0 && state[static_cast<size_t>(need)] != Done) continue;
+        if (std::any_of(needs.begin(), needs.end(),
+                        [&](int n) { return state[static_cast<size_t>(n)] != Done; }))
+          continue;
         pool.start(slot, i);
         state[i] = Running, ++running, ++started, ++tries[i];
         free_slots.erase(free_slots.begin() + static_cast<long>(f));

@@ -14,7 +14,7 @@ Action add_run(CLI::App& app) {
       "run", "run an experiment: attempts.csv, trajectories.csv, summary.json, ...");
   struct Args : ExperimentArgs {
     std::string out;
-    bool quiet = false;
+    bool quiet = false, record_learning = false;
     std::string video, video_attempts = "all", record;
   };
   auto args = std::make_shared<Args>();
@@ -26,9 +26,13 @@ Action add_run(CLI::App& app) {
   cmd->add_option("--video-attempts", args->video_attempts,
                   "which attempts the video shows: 'all' (default) or numbers and ranges over the "
                   "run, e.g. 40-43");
-  cmd->add_option("--record", args->record,
-                  "record every attempt as a demonstration dataset (HDF5, robomimic layout): what "
-                  "`hebbsim replay` trains from");
+  auto* record = cmd->add_option(
+      "--record", args->record,
+      "record every attempt as a demonstration dataset (HDF5, robomimic layout): what "
+      "`hebbsim replay` trains from");
+  cmd->add_flag("--record-learning", args->record_learning,
+                "with --record: only the attempts of phases that learn (all that replay reads)")
+      ->needs(record);
   return [args]() {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
@@ -54,7 +58,7 @@ Action add_run(CLI::App& app) {
     }
     std::unique_ptr<DemoRecorder> demos;
     if (!args->record.empty()) {
-      demos = record_demos(args->record, *spec);
+      demos = record_demos(args->record, *spec, args->record_learning);
       options.observers.push_back(demos.get());
     }
     run_and_print(*spec, options);

@@ -66,11 +66,12 @@ int run_only(const SweepSpec& spec, const std::vector<PlannedRun>& plan, long in
     std::cerr << r.name(spec) << ": already done\n";
     return 0;
   }
-  if (r.needs >= 0 && !run_done(plan[static_cast<size_t>(r.needs)].dir)) {
-    std::cerr << fmt::format("{} needs {} (run {}) finished first\n", r.name(spec),
-                             plan[static_cast<size_t>(r.needs)].name(spec), r.needs);
-    return kExitFailure;
-  }
+  for (int n : r.needs())
+    if (!run_done(plan[static_cast<size_t>(n)].dir)) {
+      std::cerr << fmt::format("{} needs {} (run {}) finished first\n", r.name(spec),
+                               plan[static_cast<size_t>(n)].name(spec), n);
+      return kExitFailure;
+    }
   // Job array tasks share the sweep (a shared lock) but not a run (its own).
   FileLock sweep(options.out_dir + "/sweep.lock", false, "sweep directory " + options.out_dir);
   fs::create_directories(fs::path(r.dir).parent_path());

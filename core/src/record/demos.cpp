@@ -113,7 +113,7 @@ std::vector<double> read_doubles(hid_t group, const std::string& name, hsize_t& 
 
 class Hdf5Recorder : public DemoRecorder {
  public:
-  Hdf5Recorder(const std::string& path, const ExperimentSpec& spec);
+  Hdf5Recorder(const std::string& path, const ExperimentSpec& spec, bool learning_only);
   ~Hdf5Recorder() override;
   void on_network_inputs(const TickView& view) override;
   void on_attempt_end(const AttemptResult& result, SimWorld* world) override;
@@ -123,6 +123,7 @@ class Hdf5Recorder : public DemoRecorder {
   struct File;
   std::unique_ptr<File> file_;
   std::string teacher_signal_;
+  bool learning_only_;
   std::vector<double> times_;
   std::vector<std::string> names_;  // the signals, fixed at the first sample
   std::map<std::string, std::vector<Channel>> channels_;
@@ -157,8 +158,10 @@ struct Hdf5Recorder::File {
   }
 };
 
-Hdf5Recorder::Hdf5Recorder(const std::string& path, const ExperimentSpec& spec)
-    : file_(std::make_unique<File>()), teacher_signal_(signals::kTeacherCommand) {
+Hdf5Recorder::Hdf5Recorder(const std::string& path, const ExperimentSpec& spec, bool learning_only)
+    : file_(std::make_unique<File>()),
+      teacher_signal_(signals::kTeacherCommand),
+      learning_only_(learning_only) {
   file_->path = path;
   file_->env_args =
       nlohmann::ordered_json{
@@ -172,6 +175,7 @@ Hdf5Recorder::~Hdf5Recorder() {
 }
 
 void Hdf5Recorder::on_network_inputs(const TickView& view) {
+  if (learning_only_ && !view.attempt.learn) return;
   if (times_.empty()) {  // the attempt's first sample fixes the signals and their layouts
     names_ = view.bus.names();
     channels_.clear();
@@ -190,6 +194,7 @@ void Hdf5Recorder::on_network_inputs(const TickView& view) {
 }
 
 void Hdf5Recorder::on_attempt_end(const AttemptResult& result, SimWorld*) {
+  if (learning_only_ && !result.attempt.learn) return;
   file_->open();
   const AttemptInfo& a = result.attempt;
   const std::string name = "demo_" + std::to_string(demos_);
@@ -298,8 +303,8 @@ const std::vector<ReplayDemo>* Hdf5DemoFile::demos(const std::string& phase) con
 }  // namespace hebbsim
 
 extern "C" __attribute__((visibility("default"))) hebbsim::DemoRecorder* hebbsim_record_demos(
-    const std::string& path, const hebbsim::ExperimentSpec& spec) {
-  return new hebbsim::Hdf5Recorder(path, spec);
+    const std::string& path, const hebbsim::ExperimentSpec& spec, bool learning_only) {
+  return new hebbsim::Hdf5Recorder(path, spec, learning_only);
 }
 
 extern "C" __attribute__((visibility("default"))) hebbsim::DemoFile* hebbsim_open_demos(

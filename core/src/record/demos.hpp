@@ -40,8 +40,10 @@ class DemoFile : public ReplaySource {
 };
 
 // Creates `path` (replacing it) at the first demonstration; `spec` is the resolved
-// experiment, kept in env_args.
-std::unique_ptr<DemoRecorder> record_demos(const std::string& path, const ExperimentSpec& spec);
+// experiment, kept in env_args. `learning_only`: only the attempts of phases that learn,
+// all that a replay reads.
+std::unique_ptr<DemoRecorder> record_demos(const std::string& path, const ExperimentSpec& spec,
+                                           bool learning_only = false);
 // Throws std::runtime_error naming the file when it is not a hebbsim.demos/1 dataset.
 std::unique_ptr<DemoFile> open_demos(const std::string& path);
 

@@ -4,11 +4,12 @@
 
 namespace hebbsim {
 
-std::unique_ptr<DemoRecorder> record_demos(const std::string& path, const ExperimentSpec& spec) {
-  using Make = DemoRecorder* (*)(const std::string&, const ExperimentSpec&);
+std::unique_ptr<DemoRecorder> record_demos(const std::string& path, const ExperimentSpec& spec,
+                                           bool learning_only) {
+  using Make = DemoRecorder* (*)(const std::string&, const ExperimentSpec&, bool);
   static const auto make =
       reinterpret_cast<Make>(module_symbol("libhebbsim_demos.so", "hebbsim_record_demos"));
-  return std::unique_ptr<DemoRecorder>(make(path, spec));
+  return std::unique_ptr<DemoRecorder>(make(path, spec, learning_only));
 }
 
 std::unique_ptr<DemoFile> open_demos(const std::string& path) {
