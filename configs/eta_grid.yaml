@@ -6,6 +6,7 @@ first_seed: 1000
 studies:
   condition1:
     experiment: condition1.yaml
+    demos_from: condition1   # every learning rate learns from the first one's demonstrations
     conditions:
       condition1: {phase: test, label: "d=40 mm, no hypothesis, 4 s", paper: 0.925}
 grid:

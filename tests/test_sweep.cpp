@@ -220,9 +220,10 @@ INSTANTIATE_TEST_SUITE_P(Table, BadSweep,
                          ::testing::Range<size_t>(0,
                                                   read_table(kTables + "/bad_sweeps.csv").size()));
 
-// demos_from: the study's learning phases replay the recorded demonstrations of another
-// study (same seed) and its tests run live, which gives what its own run gives; a finished
-// source without the recording is not counted.
+// demos_from: a study's learning phases replay the recorded demonstrations of another study,
+// or of its own first grid cell (same seed), and its tests run live, which gives what its own
+// run gives; only the run that simulated them records; a source without its recording is
+// not counted.
 TEST(Sweep, AStudyLearnsFromAnothersDemonstrationsAsItsOwnRunWould) {
   const std::string out = ::testing::TempDir() + "/demos", live = out + "_live";
   fs::remove_all(out);
@@ -232,12 +233,20 @@ TEST(Sweep, AStudyLearnsFromAnothersDemonstrationsAsItsOwnRunWould) {
   Result own = run_hebbsim("run " + std::string(HEBBSIM_SOURCE_DIR) +
                            "/configs/vision_only.yaml --seed 1 --quiet --set "
                            "phases.train.attempts=3 --set phases.train.time_limit_s=6 --set "
-                           "phases.test.attempts=2 --out " +
+                           "phases.test.attempts=2 --set plugins.network.params.eta=0.004 --out " +
                            live);
   ASSERT_EQ(own.exit_code, 0) << own.output;
-  const std::string replayed = out + "/runs/vision/seed1";
-  EXPECT_TRUE(fs::exists(out + "/runs/pushing/seed1/demos.h5"));
-  EXPECT_FALSE(fs::exists(replayed + "/demos.h5"));  // nothing learns from it
+  const std::string source = out + "/runs/pushing/eta=0.002/seed1";
+  const std::string replayed = out + "/runs/vision/eta=0.004/seed1";
+  EXPECT_TRUE(fs::exists(source + "/demos.h5"));
+  for (const char* run : {"pushing/eta=0.004", "vision/eta=0.002", "vision/eta=0.004"}) {
+    EXPECT_FALSE(fs::exists(out + "/runs/" + run + "/seed1/demos.h5")) << run;
+    const hebbsim::CsvTable t =
+        hebbsim::CsvTable::read(out + "/runs/" + run + "/seed1/attempts.csv");
+    EXPECT_EQ(t.at(0, "reason").rfind("replayed: ", 0), 0u) << run;  // learned, not simulated
+  }
+  EXPECT_EQ(hebbsim::CsvTable::read(source + "/attempts.csv").at(0, "reason").rfind("replayed", 0),
+            std::string::npos);
   for (const char* weights : {"weights_train.npy", "weights_test.npy"})
     EXPECT_EQ(read_file(replayed + "/" + weights), read_file(live + "/" + weights)) << weights;
   const hebbsim::CsvTable a = hebbsim::CsvTable::read(replayed + "/attempts.csv");
@@ -247,18 +256,16 @@ TEST(Sweep, AStudyLearnsFromAnothersDemonstrationsAsItsOwnRunWould) {
     EXPECT_EQ(a.at(i, "success"), b.at(i, "success")) << "row " << i;
     if (a.at(i, "phase") == "test") {
       EXPECT_EQ(a.at(i, "reason"), b.at(i, "reason")) << "row " << i;
-    } else {  // learned from the recording, not simulated
-      EXPECT_EQ(a.at(i, "reason").rfind("replayed: ", 0), 0u) << "row " << i;
     }
   }
   // The recording holds the 3 learning attempts only, not the tests.
   if (std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") == 0) {
     const std::string read = "/usr/bin/python3 " + std::string(HEBBSIM_SOURCE_DIR) +
-                             "/tests/read_demos.py " + out + "/runs/pushing/seed1/demos.h5 3";
+                             "/tests/read_demos.py " + source + "/demos.h5 3";
     EXPECT_EQ(std::system(read.c_str()), 0) << read;
   }
 
-  fs::remove(out + "/runs/pushing/seed1/demos.h5");
+  fs::remove(source + "/demos.h5");
   Result again = run_hebbsim(sweep_cmd("demos.yaml", out));
   EXPECT_EQ(again.exit_code, 2) << again.output;
   EXPECT_NE(again.output.find("it has no demos.h5"), std::string::npos) << again.output;

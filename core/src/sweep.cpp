@@ -179,25 +179,27 @@ void check_studies(SweepSpec& spec, const std::vector<std::vector<SetOrigin>>& c
         st.configs.push_back(config.to_yaml());
         st.scenes.push_back(e.scene.empty() ? "" : hash_text(load_experiment(e.scene).to_yaml()));
         demonstrations[st.name].push_back(demonstration_config(e));
-        if (!st.demos_from.empty()) {
+        if (const int from = st.demos_cell(c); from >= 0) {
           if (std::none_of(e.phases.begin(), e.phases.end(),
                            [](const PhaseSpec& p) { return p.learn; }))
             throw ConfigError(
                 demos_from_at[s],
-                "study '" + st.name +
-                    "' learns in no phase: it has no use for the demonstrations of '" +
-                    st.demos_from + "'");
-          const std::string diff = first_difference(demonstrations.at(st.demos_from).at(c),
-                                                    demonstrations[st.name].back(), "");
+                "study '" + st.name + "' learns in no phase: it has no use for demonstrations");
+          const std::string diff =
+              first_difference(demonstrations.at(st.demos_from).at(static_cast<size_t>(from)),
+                               demonstrations[st.name].back(), "");
+          const std::string source = st.demos_from == st.name
+                                         ? "its first grid cell (" + spec.cells[0].dir + ")"
+                                         : "'" + st.demos_from + "'";
           if (!diff.empty())
             throw ConfigError(
                 demos_from_at[s],
                 fmt::format(
-                    "study '{}' cannot learn from the demonstrations of '{}'{}: they differ in "
+                    "study '{}'{} cannot learn from the demonstrations of {}: they differ in "
                     "more than their networks ({}); only network plugins, phases that do "
                     "not learn and hypothesis flags may differ",
-                    st.name, st.demos_from,
-                    spec.cells[c].dir.empty() ? "" : " in grid cell " + spec.cells[c].dir, diff));
+                    st.name, spec.cells[c].dir.empty() ? "" : " in grid cell " + spec.cells[c].dir,
+                    source, diff));
         }
       } catch (const ConfigError& e) {
         for (const SetOrigin& o : origins)
@@ -352,10 +354,11 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
     if (const Node* d = s.find("demos_from")) {
       st.demos_from = d->text();
       demos_from_at.back() = d->where();
-      if (std::none_of(spec.studies.begin(), spec.studies.end(),
+      if (st.demos_from != name &&
+          std::none_of(spec.studies.begin(), spec.studies.end(),
                        [&](const StudySpec& o) { return o.name == st.demos_from; }))
-        throw ConfigError(d->where(),
-                          "demos_from '" + st.demos_from + "' must name a study listed before it");
+        throw ConfigError(d->where(), "demos_from '" + st.demos_from +
+                                          "' must name a study listed before it, or this one");
     }
     const Node& conditions = s.at("conditions");
     if (!conditions.is_map())
@@ -460,12 +463,15 @@ std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out
         r.sets = st.sets;
         r.sets.insert(r.sets.end(), spec.cells[c].sets.begin(), spec.cells[c].sets.end());
         r.cost = st.cost.at(c);
-        auto source = [&](const std::string& study) {
-          return static_cast<int>(index.at(key(study, c, r.seed)));
+        auto source = [&](const std::string& study, size_t cell) {
+          return static_cast<int>(index.at(key(study, cell, r.seed)));
         };
-        if (!st.weights_from.empty()) r.weights_run = source(st.weights_from);
-        if (!st.demos_from.empty()) {
-          r.demos_run = source(st.demos_from);
+        if (!st.weights_from.empty()) r.weights_run = source(st.weights_from, c);
+        if (const int from = st.demos_cell(c); from >= 0) {
+          r.demos_run = source(st.demos_from, static_cast<size_t>(from));
+          // A source that replays in turn learned from the run that simulated them.
+          if (runs[static_cast<size_t>(r.demos_run)].demos_run >= 0)
+            r.demos_run = runs[static_cast<size_t>(r.demos_run)].demos_run;
           runs[static_cast<size_t>(r.demos_run)].records_demos = true;
         }
         std::string from =
@@ -499,6 +505,11 @@ std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out
     for (int* n : {&r.weights_run, &r.demos_run})
       if (*n >= 0) *n = position[static_cast<size_t>(*n)];
   return sorted;
+}
+
+int StudySpec::demos_cell(size_t cell) const {
+  if (demos_from.empty() || (demos_from == name && cell == 0)) return -1;
+  return demos_from == name ? 0 : static_cast<int>(cell);
 }
 
 std::vector<int> PlannedRun::needs() const {

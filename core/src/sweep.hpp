@@ -31,9 +31,11 @@ struct StudySpec {
   std::vector<std::string> sets;  // extra --set overrides
   std::string weights_from;       // study whose final weights (same seed) this one starts from
   std::string weights_file;       // file name inside that study's run directory
-  // Study whose demonstrations (same cell, same seed) this one's learning phases replay
-  // instead of simulating them again: the two differ only in their networks.
+  // Study whose demonstrations (same seed) this one's learning phases replay instead of
+  // simulating them again: the two differ only in their networks. Another study: its same
+  // grid cell; this study itself: its first grid cell (which simulates its own).
   std::string demos_from;
+  int demos_cell(size_t cell) const;  // the cell of demos_from cell `cell` learns from, or -1
   std::vector<ConditionSpec> conditions;
   std::vector<double> cost;  // per grid cell: attempts x time limit (s), for longest-first
   // Per grid cell: the experiment as every run of it resolves it (extends:, --set, absolute
