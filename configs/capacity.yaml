@@ -18,6 +18,7 @@ studies:
       pred_4: {phase: test_4, label: "predictive, 4 tasks learned", by: target}
   hebbian:
     experiment: capacity/sequential.yaml
+    demos_from: predictive             # the same demonstrations; only the network differs
     set: ["plugins.network.plugin=hebbian"]
     conditions:
       hebb_1: {phase: test_1, label: "plain Hebbian, 1 task learned", by: target}
@@ -53,6 +54,7 @@ studies:
       pred_all_4: {phase: test, label: "predictive, 4 tasks learned together"}
   hebbian_together_2:
     experiment: capacity/interleaved.yaml
+    demos_from: predictive_together_2
     set:
       - "plugins.network.plugin=hebbian"
       - "phases.train.attempts=40"
@@ -63,6 +65,7 @@ studies:
       hebb_all_2: {phase: test, label: "plain Hebbian, 2 tasks learned together"}
   hebbian_together_3:
     experiment: capacity/interleaved.yaml
+    demos_from: predictive_together_3
     set:
       - "plugins.network.plugin=hebbian"
       - "phases.train.attempts=60"
@@ -73,6 +76,7 @@ studies:
       hebb_all_3: {phase: test, label: "plain Hebbian, 3 tasks learned together"}
   hebbian_together_4:
     experiment: capacity/interleaved.yaml
+    demos_from: predictive_together_4
     set:
       - "plugins.network.plugin=hebbian"
       - "phases.train.attempts=80"
