@@ -1,6 +1,8 @@
 # The paper's results table: `hebbsim sweep configs/paper.yaml --seeds 5 --jobs 2 --out out/paper`.
 # Seeds are replicates (teacher variability, cube positions, target order). The reported seeds
-# start at 1000; parameters were chosen on seeds below 100 (docs/parameters.md).
+# start at 1000; parameters were chosen on seeds below 100 (docs/parameters.md). A study with
+# demos_from learns from that study's recorded demonstrations (same seed) instead of
+# simulating the same ones again; results are those of its own run (docs/architecture.md).
 sweep: paper
 seeds: 5
 first_seed: 1000
