@@ -324,6 +324,10 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
     throw ConfigError(studies.where(), "studies must be a map of study name to {experiment: ...}");
   std::vector<std::vector<SetOrigin>> study_origins;
   std::vector<Location> demos_from_at;
+  auto listed = [&](const std::string& study) {  // among the studies read so far
+    return std::any_of(spec.studies.begin(), spec.studies.end(),
+                       [&](const StudySpec& o) { return o.name == study; });
+  };
   for (const auto& [name, s] : studies.entries()) {
     check_keys(s, {"experiment", "set", "weights_from", "weights_file", "demos_from", "conditions"},
                "study '" + name + "'");
@@ -343,9 +347,7 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
       }
     if (const Node* w = s.find("weights_from")) {
       st.weights_from = w->text();
-      bool earlier = std::any_of(spec.studies.begin(), spec.studies.end(),
-                                 [&](const StudySpec& o) { return o.name == st.weights_from; });
-      if (!earlier)
+      if (!listed(st.weights_from))
         throw ConfigError(w->where(), "weights_from '" + st.weights_from +
                                           "' must name a study listed before it");
       st.weights_file = s.at("weights_file").text();
@@ -354,9 +356,7 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
     if (const Node* d = s.find("demos_from")) {
       st.demos_from = d->text();
       demos_from_at.back() = d->where();
-      if (st.demos_from != name &&
-          std::none_of(spec.studies.begin(), spec.studies.end(),
-                       [&](const StudySpec& o) { return o.name == st.demos_from; }))
+      if (st.demos_from != name && !listed(st.demos_from))
         throw ConfigError(d->where(), "demos_from '" + st.demos_from +
                                           "' must name a study listed before it, or this one");
     }
