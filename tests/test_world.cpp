@@ -64,6 +64,27 @@ ObjectSpec cube_at(const Eigen::Vector3d& p) {
   return cube;
 }
 
+// An object of a table row's shape (box, sphere, cylinder), size (box edge, sphere or
+// cylinder radius, m), height (cylinder, m) and mass (kg), standing on the table over (x, y).
+struct TableObject {
+  ObjectSpec spec;
+  double half_width, half_height;
+};
+TableObject table_object(const Row& row, double x, double y) {
+  constexpr double kTop = -0.05;
+  const double size = std::stod(row.at("size")), height = std::stod(row.at("height"));
+  const bool sphere = row.at("shape") == "sphere", cylinder = row.at("shape") == "cylinder";
+  const double half_width = sphere || cylinder ? size : 0.5 * size;
+  const double half_height = sphere ? size : cylinder ? 0.5 * height : 0.5 * size;
+  ObjectSpec spec = cube_at({x, y, kTop + half_height});
+  spec.shape = sphere     ? hebbsim::Shape::Sphere
+               : cylinder ? hebbsim::Shape::Cylinder
+                          : hebbsim::Shape::Box;
+  spec.size = cylinder ? Eigen::Vector3d(size, size, height) : Eigen::Vector3d::Constant(size);
+  spec.mass = std::stod(row.at("mass"));
+  return {spec, half_width, half_height};
+}
+
 // ---- The iKin reference: a direct product of DH matrices (DESIGN part B) ----
 Eigen::Matrix4d dh(double a, double d, double alpha_deg, double theta_rad) {
   const double ct = std::cos(theta_rad), st = std::sin(theta_rad);
@@ -315,17 +336,10 @@ TEST(WorldJoints, CommandedVelocityIsTrackedOverTable) {
 
 TEST(WorldContact, ObjectsRestWithoutDriftingOrSinkingOverTable) {
   for (const Row& row : read_csv("world_rest.csv")) {
-    const double top = -0.05, size = std::stod(row.at("size")),
-                 height = std::stod(row.at("height"));
-    const bool sphere = row.at("shape") == "sphere", cylinder = row.at("shape") == "cylinder";
-    const double half = sphere ? size : cylinder ? 0.5 * height : 0.5 * size;
-    const Eigen::Vector3d start(std::stod(row.at("x")), std::stod(row.at("y")), top + half);
-    ObjectSpec spec = cube_at(start);
-    spec.shape = sphere     ? hebbsim::Shape::Sphere
-                 : cylinder ? hebbsim::Shape::Cylinder
-                            : hebbsim::Shape::Box;
-    spec.size = cylinder ? Eigen::Vector3d(size, size, height) : Eigen::Vector3d::Constant(size);
-    spec.mass = std::stod(row.at("mass"));
+    const double top = -0.05;
+    const TableObject object = table_object(row, std::stod(row.at("x")), std::stod(row.at("y")));
+    const ObjectSpec& spec = object.spec;
+    const Eigen::Vector3d start = spec.pose.translation();
     auto w = make([&](IcubWorld& world) { world.add_object(spec); });
     ASSERT_DOUBLE_EQ(w->table_top(), top);
     const std::string what = row.at("shape") + " " + row.at("mass") + " kg";
@@ -387,45 +401,50 @@ TEST(WorldContact, HandPushesTheCubeWhereItMovesOverTable) {
   }
 }
 
-// physics.sleep: a cube at rest out of reach is held exactly (not integrated), wakes when
-// the hand comes, and is pushed as it would be awake; with sleep off nothing sleeps.
-TEST(WorldSleep, ACubeAtRestSleepsAndWakesForTheHand) {
+// physics.sleep: an object at rest out of reach is held exactly (not integrated), wakes
+// when the hand comes, and is pushed as it would be awake; with sleep off nothing sleeps.
+TEST(WorldSleep, AnObjectAtRestSleepsAndWakesForTheHand) {
   const std::string awake_scene = HEBBSIM_SOURCE_DIR "/scenes/icub_table_awake.yaml";
   const Eigen::Vector3d ahead(-1, 0, 0);  // away from the body
   struct Run {
     bool slept = false, held = false, woke = false;
     Eigen::Vector3d start, end;
   };
-  auto push = [&](const std::string& scene) {
-    Run run;
-    auto w = make([](IcubWorld& world) { world.add_object(cube_at({-0.45, 0.2, -0.03})); }, scene);
-    // The palm down to cube height, then the cube 3 cm ahead of its leading sphere.
-    const double cube_z = w->table_top() + 0.02;
-    move_hand(*w, Eigen::Vector3d(0, 0, (cube_z - w->hand_pose().translation().z()) / 2.0), 2.0);
-    const IcubWorld::SphereNow lead = leading_sphere(*w, ahead);
-    run.start = lead.center + (lead.radius + 0.03 + 0.02) * ahead;
-    run.start.z() = cube_z;
-    w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(run.start)));
-    w->step(0.5);
-    run.slept = w->objects_asleep();
-    const Eigen::Isometry3d resting = w->object_pose(0);
-    w->step(0.5);
-    run.held = w->objects_asleep() && w->object_pose(0).isApprox(resting, 0);
-    move_hand(*w, 0.04 * ahead, 3.0, [&] { run.woke = run.woke || !w->objects_asleep(); });
-    w->step(1.0);  // settles, and may sleep again
-    run.end = w->object_pose(0).translation();
-    return run;
-  };
-  const Run awake = push(awake_scene);
-  EXPECT_FALSE(awake.slept) << "sleep: false";
-  EXPECT_GT((awake.end - awake.start).dot(ahead), 0.02);
-  const Run run = push(kScene);
-  EXPECT_TRUE(run.slept);
-  EXPECT_TRUE(run.held) << "a sleeping cube is held to the bit";
-  EXPECT_TRUE(run.woke);
-  EXPECT_GT((run.end - run.start).dot(ahead), 0.02) << "the hand pushed a sleeping cube";
-  EXPECT_LT((run.end - awake.end).norm(), 1e-3)
-      << run.end.transpose() << " against " << awake.end.transpose();
+  for (const Row& row : read_csv("world_sleep.csv")) {
+    const std::string what =
+        row.at("shape") + " " + row.at("size") + " m, " + row.at("mass") + " kg";
+    auto push = [&](const std::string& scene) {
+      Run run;
+      const TableObject object = table_object(row, -0.45, 0.2);
+      auto w = make([&](IcubWorld& world) { world.add_object(object.spec); }, scene);
+      // The palm down to 2 cm above the table, then the object 3 cm ahead of its leading sphere.
+      const double palm_z = w->table_top() + 0.02;
+      move_hand(*w, Eigen::Vector3d(0, 0, (palm_z - w->hand_pose().translation().z()) / 2.0), 2.0);
+      const IcubWorld::SphereNow lead = leading_sphere(*w, ahead);
+      run.start = lead.center + (lead.radius + 0.03 + object.half_width) * ahead;
+      run.start.z() = w->table_top() + object.half_height;
+      w->set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(run.start)));
+      w->step(0.5);
+      run.slept = w->objects_asleep();
+      const Eigen::Isometry3d resting = w->object_pose(0);
+      w->step(0.5);
+      run.held = w->objects_asleep() && w->object_pose(0).isApprox(resting, 0);
+      move_hand(*w, 0.04 * ahead, 3.0, [&] { run.woke = run.woke || !w->objects_asleep(); });
+      w->step(1.0);  // settles, and may sleep again
+      run.end = w->object_pose(0).translation();
+      return run;
+    };
+    const Run awake = push(awake_scene);
+    EXPECT_FALSE(awake.slept) << what << ": sleep: false";
+    EXPECT_GT((awake.end - awake.start).dot(ahead), 0.02) << what;
+    const Run run = push(kScene);
+    EXPECT_TRUE(run.slept) << what;
+    EXPECT_TRUE(run.held) << what << ": a sleeping object is held to the bit";
+    EXPECT_TRUE(run.woke) << what;
+    EXPECT_GT((run.end - run.start).dot(ahead), 0.02) << what << ": the hand pushed it";
+    EXPECT_LT((run.end - awake.end).norm(), 1e-3)
+        << what << ": " << run.end.transpose() << " against " << awake.end.transpose();
+  }
 }
 
 TEST(WorldSleep, MovingAnObjectWakesIt) {
