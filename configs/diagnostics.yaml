@@ -3,6 +3,8 @@
 # reported ones (1000 and up). Conditions 1 and 2 (d = 40 mm) and 5 and 6 (d = 20 mm) each;
 # the random sphere where the change bears on vision. docs/reproduction.md reads its table:
 #   hebbsim sweep configs/diagnostics.yaml --jobs 2 --out out/diagnostics
+# A study whose change is the network's alone learns from its baseline's recorded
+# demonstrations (demos_from: the same seed, the same demonstrations; docs/architecture.md).
 sweep: diagnostics
 seeds: 3
 first_seed: 1
@@ -65,24 +67,28 @@ studies:
       neck65_c6: {phase: test_2s, label: "neck pitch down to -65 deg (Table I); condition 6"}
   sync_d40:
     experiment: pairs/d40_nohyp.yaml
+    demos_from: baseline_d40
     set: ["plugins.network.params.sync_period=1"]
     conditions:
       sync_c1: {phase: test, label: "weights copied to prediction every 1 s; condition 1"}
       sync_c2: {phase: test_2s, label: "weights copied to prediction every 1 s; condition 2"}
   sync_d20:
     experiment: pairs/d20_nohyp.yaml
+    demos_from: baseline_d20
     set: ["plugins.network.params.sync_period=1"]
     conditions:
       sync_c5: {phase: test, label: "weights copied to prediction every 1 s; condition 5"}
       sync_c6: {phase: test_2s, label: "weights copied to prediction every 1 s; condition 6"}
   clamp_d40:
     experiment: pairs/d40_nohyp.yaml
+    demos_from: baseline_d40
     set: ["plugins.network.params.clamp_codes=true"]
     conditions:
       clamp_c1: {phase: test, label: "codes clamped into their range; condition 1"}
       clamp_c2: {phase: test_2s, label: "codes clamped into their range; condition 2"}
   clamp_d20:
     experiment: pairs/d20_nohyp.yaml
+    demos_from: baseline_d20
     set: ["plugins.network.params.clamp_codes=true"]
     conditions:
       clamp_c5: {phase: test, label: "codes clamped into their range; condition 5"}
@@ -125,11 +131,13 @@ studies:
       rates_c6: {phase: test_2s, label: "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz; condition 6"}
   baseline_hyp:
     experiment: pairs/d40_hyp.yaml
+    demos_from: baseline_d40
     conditions:
       baseline_c3: {phase: test, label: "as configs/paper.yaml; condition 3"}
       baseline_c4: {phase: test_2s, label: "as configs/paper.yaml; condition 4"}
   train80_hyp:
     experiment: pairs/d40_hyp.yaml
+    demos_from: train80_d40
     set: ["phases.train.attempts=80"]
     conditions:
       train80_c3: {phase: test, label: "80 demonstrations (Fig. 11b's 40 more); condition 3"}
@@ -158,6 +166,7 @@ studies:
       neck65_sphere: {phase: test, label: "neck pitch down to -65 deg (Table I); random sphere"}
   clamp_sphere:
     experiment: random_sphere.yaml
+    demos_from: baseline_sphere
     set: ["plugins.network.params.clamp_codes=true"]
     conditions:
       clamp_sphere: {phase: test, label: "codes clamped into their range; random sphere"}
@@ -166,12 +175,14 @@ studies:
   # attempts pair with it). Do condition 1's failures stop just short, below 0.1?
   stop05_d40:
     experiment: pairs/d40_nohyp.yaml
+    demos_from: baseline_d40
     set: ["plugins.network.params.stop_threshold=0.05"]
     conditions:
       stop05_c1: {phase: test, label: "probe: stop threshold 0.05 at test (the paper: 0.1); condition 1"}
       stop05_c2: {phase: test_2s, label: "probe: stop threshold 0.05 at test (the paper: 0.1); condition 2"}
   stop05_d20:
     experiment: pairs/d20_nohyp.yaml
+    demos_from: baseline_d20
     set: ["plugins.network.params.stop_threshold=0.05"]
     conditions:
       stop05_c5: {phase: test, label: "probe: stop threshold 0.05 at test (the paper: 0.1); condition 5"}
