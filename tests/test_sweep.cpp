@@ -265,6 +265,16 @@ TEST(Sweep, AStudyLearnsFromAnothersDemonstrationsAsItsOwnRunWould) {
     EXPECT_EQ(std::system(read.c_str()), 0) << read;
   }
 
+  // sweep.json names each seed's run; the report maps where the pushing task's test attempts
+  // started and how they ended, from those runs (this is the tests' one sweep of real pushing).
+  EXPECT_NE(read_file(out + "/sweep.json").find("\"run\": \"runs/vision/eta=0.004/seed1\""),
+            std::string::npos);
+  Result report = run_hebbsim("report " + out);
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  EXPECT_TRUE(fs::exists(out + "/report/starts.png"));
+  EXPECT_EQ(read_file(out + "/report/index.html").find("start positions: not drawn"),
+            std::string::npos);
+
   fs::remove(source + "/demos.h5");
   Result again = run_hebbsim(sweep_cmd("demos.yaml", out));
   EXPECT_EQ(again.exit_code, 2) << again.output;

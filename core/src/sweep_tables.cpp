@@ -28,6 +28,7 @@ std::string csv_field(const std::string& s) {
 // One condition at one grid cell: its outcome per seed, attempt by attempt.
 struct SeedOutcome {
   std::uint64_t seed = 0;
+  std::string run;  // its directory, relative to the sweep's
   int k = 0, n = 0;
   std::vector<std::string> starts;  // per attempt: the cube's start and the target
   std::vector<bool> success;
@@ -294,6 +295,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
           if (csv_of == attempts.end())
             csv_of = attempts.emplace(r.dir, CsvTable::read(r.dir + "/attempts.csv")).first;
           SeedOutcome o = read_outcome(r, c, csv_of->second);
+          o.run = r.dir.substr(out.size() + 1);  // plan_sweep: OUT/runs/STUDY[/CELL]/seedN
           csv << st.name << "," << c.name << "," << values_csv << c.phase << "," << r.seed << ","
               << o.n << "," << o.k << "," << fmt::format("{:.4f}", o.rate()) << "\n";
           res.k += o.k;
@@ -314,7 +316,8 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
         nlohmann::ordered_json per_seed_json = nlohmann::ordered_json::array();
         for (const SeedOutcome& o : res.seeds) {
           per_seed += (per_seed.empty() ? "" : " ") + std::to_string(o.k);
-          per_seed_json.push_back({{"seed", o.seed}, {"successes", o.k}, {"attempts", o.n}});
+          per_seed_json.push_back(
+              {{"seed", o.seed}, {"run", o.run}, {"successes", o.k}, {"attempts", o.n}});
         }
         if (!res.seeds.empty()) per_seed += " of " + std::to_string(res.seeds.front().n);
         nlohmann::ordered_json row{{"study", st.name}, {"condition", c.name}};

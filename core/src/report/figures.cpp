@@ -277,6 +277,112 @@ std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const 
                           "intervals over seeds for a study of one condition"};
 }
 
+namespace {
+
+// The ends the start map tells apart, by a word of the attempt's reason.
+struct Outcome {
+  const char* name;
+  int colour;
+  const char* colour_name;
+  const char* in_reason;
+};
+constexpr Outcome kOutcomes[] = {{"success", plot::Green, "green", ""},
+                                 {"robot stopped", plot::Orange, "orange", "stopped"},
+                                 {"time limit", plot::Purple, "purple", "time limit"},
+                                 {"off the table", plot::Red, "red", "off the table"},
+                                 {"wrong target", plot::Blue, "blue", "wrong target"},
+                                 {"other", plot::Grey, "grey", ""}};
+
+const Outcome& outcome_of(bool success, const std::string& reason) {
+  if (success) return kOutcomes[0];
+  const auto last = std::end(kOutcomes) - 1;
+  const auto o = std::find_if(std::begin(kOutcomes) + 1, last, [&](const Outcome& o) {
+    return reason.find(o.in_reason) != std::string::npos;
+  });
+  return *o;  // `last` (other) when no word matched
+}
+
+}  // namespace
+
+std::optional<ReportFigure> figure_starts(const nlohmann::json& sweep, const std::string& dir,
+                                          const std::string& out) {
+  const char* symbols[] = {"●", "▲", "■", "◆"};  // per target, in the order first seen
+  std::vector<std::string> targets;              // over all panels: one symbol each everywhere
+  std::set<const Outcome*> seen;
+  plot::Figure f;
+  for (const auto& c : sweep["conditions"]) {
+    const std::string phase = c["phase"].get<std::string>();
+    plot::Panel p;
+    for (const auto& s : c["per_seed"]) {
+      if (!s.contains("run")) continue;  // a sweep written before runs were named
+      const CsvTable t = CsvTable::read(dir + "/" + s["run"].get<std::string>() + "/attempts.csv");
+      if (!t.has("start_x") || !t.has("start_y")) break;
+      for (size_t r = 0; r < t.rows(); ++r) {
+        if (t.at(r, "phase") != phase) continue;
+        const double x = t.number(r, "start_x"), y = t.number(r, "start_y");
+        if (std::isnan(x) || std::isnan(y)) continue;
+        const std::string target = t.has("target") ? t.at(r, "target") : "";
+        auto it = std::find(targets.begin(), targets.end(), target);
+        if (it == targets.end()) it = targets.insert(targets.end(), target);
+        const size_t symbol = std::min<size_t>(it - targets.begin(), std::size(symbols) - 1);
+        const Outcome& o = outcome_of(t.at(r, "success") == "1", t.at(r, "reason"));
+        seen.insert(&o);
+        // A top view with the robot below: its right (+y) to the right, ahead (-x) up.
+        p.markers.push_back({1000 * y, -1000 * x, o.colour, "", symbols[symbol], 0.7});
+      }
+    }
+    if (p.markers.empty()) continue;
+    std::string name = c["condition"].get<std::string>();
+    if (c.contains("cell"))
+      for (const auto& v : c["cell"]) name += " " + v.get<std::string>();
+    p.title = fmt::format("{}: {}/{}", name, c["successes"].get<int>(), c["attempts"].get<int>());
+    p.xlabel = "y (mm), to the robot's right";
+    p.xtick = 20;
+    p.ylabel = "-x (mm), ahead";
+    f.panels.push_back(std::move(p));
+  }
+  if (f.panels.empty()) return std::nullopt;
+  // One scale for every panel, each centred on its own starts: a wider square looks wider.
+  struct Box {
+    double x0, x1, y0, y1;
+  };
+  auto box = [](const plot::Panel& p) {
+    Box b{p.markers[0].x, p.markers[0].x, p.markers[0].y, p.markers[0].y};
+    for (const plot::Marker& m : p.markers) {
+      b.x0 = std::min(b.x0, m.x), b.x1 = std::max(b.x1, m.x);
+      b.y0 = std::min(b.y0, m.y), b.y1 = std::max(b.y1, m.y);
+    }
+    return b;
+  };
+  double side = 10;  // mm, at least
+  for (const plot::Panel& p : f.panels) {
+    const Box b = box(p);
+    side = std::max({side, b.x1 - b.x0, b.y1 - b.y0});
+  }
+  for (plot::Panel& p : f.panels) {
+    const Box b = box(p);
+    const double cx = (b.x0 + b.x1) / 2, cy = (b.y0 + b.y1) / 2, half = 0.6 * side;
+    p.xmin = cx - half, p.xmax = cx + half, p.ymin = cy - half, p.ymax = cy + half;
+  }
+  f.columns = static_cast<int>(std::min<size_t>(4, f.panels.size()));
+  f.rows = static_cast<int>((f.panels.size() + f.columns - 1) / f.columns);
+  f.width = 480 * f.columns, f.height = 470 * f.rows;
+  plot::save_figure(f, out + "/starts");
+  std::string colours, marks;
+  for (const Outcome& o : kOutcomes)
+    if (seen.count(&o))
+      colours += std::string(colours.empty() ? "" : ", ") + o.colour_name + " " + o.name;
+  for (size_t i = 0; i < targets.size() && i < std::size(symbols); ++i)
+    marks += std::string(marks.empty() ? "" : ", ") + symbols[i] + " " +
+             (targets[i].empty() ? "no target" : "target " + targets[i]);
+  return ReportFigure{"starts",
+                      "Where each test attempt started and how it ended, every seed pooled: a top "
+                      "view of the start square per condition, the robot below, one scale for "
+                      "all. " +
+                          colours + "; " + marks +
+                          ". Failures that gather in part of the square would show here"};
+}
+
 std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,
                                                const std::string& out) {
   require(run + "/trajectories.csv");

@@ -17,6 +17,12 @@ ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out)
 // over the study's conditions in order (e.g. forgetting curves), or bars for a study of one
 // condition. Null when no condition has a breakdown.
 std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const std::string& out);
+// Where each test attempt started and how it ended (success, stopped, time limit, off the
+// table, wrong target), one top view per condition whose attempts have start_x and start_y,
+// every seed pooled: does failure cluster in part of the start square? Null when none has.
+// `dir`: the sweep's directory (sweep.json names each seed's run relative to it).
+std::optional<ReportFigure> figure_starts(const nlohmann::json& sweep, const std::string& dir,
+                                          const std::string& out);
 // Fig. 6-8: arm and neck joints of the successful attempts of `phase`, by target, with the
 // takeover marked; the hand's x-y paths, teacher (training) against robot (phase).
 std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,

@@ -178,7 +178,7 @@ void draw_panel(plstream& pls, const Panel& p) {
     }
     pls.schr(0, 1.0);
   } else if (p.yticks.empty()) {
-    pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
+    pls.box("bcnst", p.xtick, 0, "bcnstv", 0, 0);
   }
   pls.lab(p.xlabel.c_str(), p.ylabel.c_str(), "");
   pls.mtex("t", 3.4, 0.5, 0.5, p.title.c_str());  // above the axis' exponent label

@@ -55,6 +55,7 @@ struct Panel {
   std::vector<Line> lines;
   std::vector<Bar> bars;
   double bar_width = 0.6;
+  double xtick = 0;                 // spacing of the numbered x ticks; 0: PLplot's choice
   std::vector<std::string> xticks;  // labels at x = 1, 2, ... (bar charts, categories)
   std::vector<std::string> yticks;  // labels at y = 1, 2, ... (heat maps of categories)
   std::vector<Marker> markers;

@@ -111,6 +111,11 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
       if (auto f = figure_breakdown(sweep, out)) figs.push_back(*f);
       return figs;
     });
+    attempt("start positions", [&] {
+      std::vector<ReportFigure> figs;
+      if (auto f = figure_starts(sweep, dir, out)) figs.push_back(*f);
+      return figs;
+    });
     if (sweep.contains("grid"))
       attempt("grid", [&] { return std::vector<ReportFigure>{figure_grid(sweep, out)}; });
     const std::string first_seed = "seed" + std::to_string(sweep["first_seed"].get<long long>());

@@ -10,7 +10,7 @@ namespace hebbsim {
 struct ReportFigure {
   std::string file;  // path relative to the report directory, without extension
   std::string caption;
-  bool has_svg = true;  // false for copied raster images (eye-view visualisations)
+  bool has_svg = true;   // false for copied raster images (eye-view visualisations)
   std::string beside{};  // HTML shown beside the figure (e.g. its numbers as a table)
 };
 
