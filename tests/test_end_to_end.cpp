@@ -67,4 +67,5 @@ TEST(EndToEnd, ShortConditionOneRunsParsesAndRepeats) {
   EXPECT_TRUE(fs::exists(a + "/report/index.html"));
   EXPECT_TRUE(fs::exists(a + "/report/fig09_weights_delay_first.png"));
   EXPECT_TRUE(fs::exists(a + "/report/fig11_mean_weights.svg"));
+  EXPECT_TRUE(fs::exists(a + "/report/starts.png"));  // where each phase's attempts started
 }

@@ -304,21 +304,36 @@ const Outcome& outcome_of(bool success, const std::string& reason) {
 
 }  // namespace
 
-std::optional<ReportFigure> figure_starts(const nlohmann::json& sweep, const std::string& dir,
+std::vector<StartsPanel> starts_of_sweep(const nlohmann::json& sweep, const std::string& dir) {
+  std::vector<StartsPanel> panels;
+  for (const auto& c : sweep["conditions"]) {
+    StartsPanel p;
+    p.title = c["condition"].get<std::string>();
+    if (c.contains("cell"))
+      for (const auto& v : c["cell"]) p.title += " " + v.get<std::string>();
+    p.title += fmt::format(": {}/{}", c["successes"].get<int>(), c["attempts"].get<int>());
+    p.phase = c["phase"].get<std::string>();
+    for (const auto& s : c["per_seed"])
+      if (s.contains("run"))  // not in a sweep.json written before runs were named
+        p.runs.push_back(dir + "/" + s["run"].get<std::string>());
+    panels.push_back(std::move(p));
+  }
+  return panels;
+}
+
+std::optional<ReportFigure> figure_starts(const std::vector<StartsPanel>& panels,
                                           const std::string& out) {
   const char* symbols[] = {"●", "▲", "■", "◆"};  // per target, in the order first seen
   std::vector<std::string> targets;              // over all panels: one symbol each everywhere
   std::set<const Outcome*> seen;
   plot::Figure f;
-  for (const auto& c : sweep["conditions"]) {
-    const std::string phase = c["phase"].get<std::string>();
+  for (const StartsPanel& panel : panels) {
     plot::Panel p;
-    for (const auto& s : c["per_seed"]) {
-      if (!s.contains("run")) continue;  // a sweep written before runs were named
-      const CsvTable t = CsvTable::read(dir + "/" + s["run"].get<std::string>() + "/attempts.csv");
+    for (const std::string& run : panel.runs) {
+      const CsvTable t = CsvTable::read(run + "/attempts.csv");
       if (!t.has("start_x") || !t.has("start_y")) break;
       for (size_t r = 0; r < t.rows(); ++r) {
-        if (t.at(r, "phase") != phase) continue;
+        if (t.at(r, "phase") != panel.phase) continue;
         const double x = t.number(r, "start_x"), y = t.number(r, "start_y");
         if (std::isnan(x) || std::isnan(y)) continue;
         const std::string target = t.has("target") ? t.at(r, "target") : "";
@@ -332,10 +347,7 @@ std::optional<ReportFigure> figure_starts(const nlohmann::json& sweep, const std
       }
     }
     if (p.markers.empty()) continue;
-    std::string name = c["condition"].get<std::string>();
-    if (c.contains("cell"))
-      for (const auto& v : c["cell"]) name += " " + v.get<std::string>();
-    p.title = fmt::format("{}: {}/{}", name, c["successes"].get<int>(), c["attempts"].get<int>());
+    p.title = panel.title;
     p.xlabel = "y (mm), to the robot's right";
     p.xtick = 20;
     p.ylabel = "-x (mm), ahead";
@@ -376,9 +388,9 @@ std::optional<ReportFigure> figure_starts(const nlohmann::json& sweep, const std
     marks += std::string(marks.empty() ? "" : ", ") + symbols[i] + " " +
              (targets[i].empty() ? "no target" : "target " + targets[i]);
   return ReportFigure{"starts",
-                      "Where each test attempt started and how it ended, every seed pooled: a top "
-                      "view of the start square per condition, the robot below, one scale for "
-                      "all. " +
+                      "Where each attempt started and how it ended: a top view of the start "
+                      "square per condition of a sweep (its seeds pooled) or phase of a run, the "
+                      "robot below, one scale for all. " +
                           colours + "; " + marks +
                           ". Failures that gather in part of the square would show here"};
 }

@@ -17,12 +17,19 @@ ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out)
 // over the study's conditions in order (e.g. forgetting curves), or bars for a study of one
 // condition. Null when no condition has a breakdown.
 std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const std::string& out);
-// Where each test attempt started and how it ended (success, stopped, time limit, off the
-// table, wrong target), one top view per condition whose attempts have start_x and start_y,
-// every seed pooled: does failure cluster in part of the start square? Null when none has.
-// `dir`: the sweep's directory (sweep.json names each seed's run relative to it).
-std::optional<ReportFigure> figure_starts(const nlohmann::json& sweep, const std::string& dir,
+// Where each attempt started and how it ended (success, stopped, time limit, off the
+// table, wrong target): one top view per panel, of the `phase` attempts of its runs pooled,
+// for the runs whose attempts have start_x and start_y. Does failure gather in part of the
+// start square? Null when no panel has a start.
+struct StartsPanel {
+  std::string title;
+  std::vector<std::string> runs;  // run directories
+  std::string phase;
+};
+std::optional<ReportFigure> figure_starts(const std::vector<StartsPanel>& panels,
                                           const std::string& out);
+// The panels of a sweep (`dir`, its sweep.json read): one per condition, every seed pooled.
+std::vector<StartsPanel> starts_of_sweep(const nlohmann::json& sweep, const std::string& dir);
 // Fig. 6-8: arm and neck joints of the successful attempts of `phase`, by target, with the
 // takeover marked; the hand's x-y paths, teacher (training) against robot (phase).
 std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,

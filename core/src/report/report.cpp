@@ -113,7 +113,7 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     });
     attempt("start positions", [&] {
       std::vector<ReportFigure> figs;
-      if (auto f = figure_starts(sweep, dir, out)) figs.push_back(*f);
+      if (auto f = figure_starts(starts_of_sweep(sweep, dir), out)) figs.push_back(*f);
       return figs;
     });
     if (sweep.contains("grid"))
@@ -158,6 +158,19 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     attempt("trajectories", [&] { return figures_trajectories(dir, test_phase, out); });
     attempt("weights", [&] { return figures_weights(dir, out); });
     attempt("counters", [&] { return figures_counters(dir, out); });
+    attempt("start positions", [&] {
+      std::vector<StartsPanel> panels;
+      for (const auto& p : summary["phases"]) {  // training too: where the teacher failed
+        const std::string name = p["name"].get<std::string>();
+        panels.push_back(
+            {fmt::format("{}: {}/{}", name, p["successes"].get<int>(), p["attempts"].get<int>()),
+             {dir},
+             name});
+      }
+      std::vector<ReportFigure> figs;
+      if (auto f = figure_starts(panels, out)) figs.push_back(*f);
+      return figs;
+    });
   } else {
     throw std::runtime_error(dir + " holds neither a sweep (sweep.json) nor a run (summary.json)");
   }
