@@ -38,11 +38,13 @@ const char* kArm[] = {"shoulder_pitch", "shoulder_roll", "elbow",
                       "wrist_prosup",   "wrist_pitch",   "wrist_yaw"};
 const char* kNeck[] = {"neck_pitch", "neck_yaw"};
 
-// Per attempt of a run: phase, success, target, takeover.
+// Per attempt of a run: phase, success and why, target, takeover, the cube's start (NaN
+// when the task has none).
 struct AttemptRow {
-  std::string phase, target;
+  std::string phase, target, reason;
   bool success = false;
   double takeover = -1;
+  double start_x = NAN, start_y = NAN;
 };
 
 std::map<int, AttemptRow> read_attempts(const std::string& run) {
@@ -52,7 +54,10 @@ std::map<int, AttemptRow> read_attempts(const std::string& run) {
     AttemptRow a;
     a.phase = t.at(r, "phase");
     a.success = t.at(r, "success") == "1";
+    a.reason = t.at(r, "reason");
     a.target = t.has("target") ? t.at(r, "target") : "";
+    if (t.has("start_x") && t.has("start_y"))
+      a.start_x = t.number(r, "start_x"), a.start_y = t.number(r, "start_y");
     double tk = t.number(r, "takeover_s");
     a.takeover = std::isnan(tk) ? -1 : tk;
     out[std::stoi(t.at(r, "attempt"))] = a;
@@ -326,24 +331,24 @@ std::optional<ReportFigure> figure_starts(const std::vector<StartsPanel>& panels
   const char* symbols[] = {"●", "▲", "■", "◆"};  // per target, in the order first seen
   std::vector<std::string> targets;              // over all panels: one symbol each everywhere
   std::set<const Outcome*> seen;
+  // Each run read once for all its conditions (conditions 1 and 2 share one).
+  std::map<std::string, std::map<int, AttemptRow>> attempts_of;
   plot::Figure f;
   for (const StartsPanel& panel : panels) {
     plot::Panel p;
     for (const std::string& run : panel.runs) {
-      const CsvTable t = CsvTable::read(run + "/attempts.csv");
-      if (!t.has("start_x") || !t.has("start_y")) break;
-      for (size_t r = 0; r < t.rows(); ++r) {
-        if (t.at(r, "phase") != panel.phase) continue;
-        const double x = t.number(r, "start_x"), y = t.number(r, "start_y");
-        if (std::isnan(x) || std::isnan(y)) continue;
-        const std::string target = t.has("target") ? t.at(r, "target") : "";
-        auto it = std::find(targets.begin(), targets.end(), target);
-        if (it == targets.end()) it = targets.insert(targets.end(), target);
+      auto read = attempts_of.find(run);
+      if (read == attempts_of.end()) read = attempts_of.emplace(run, read_attempts(run)).first;
+      for (const auto& [index, a] : read->second) {
+        if (a.phase != panel.phase || std::isnan(a.start_x) || std::isnan(a.start_y)) continue;
+        auto it = std::find(targets.begin(), targets.end(), a.target);
+        if (it == targets.end()) it = targets.insert(targets.end(), a.target);
         const size_t symbol = std::min<size_t>(it - targets.begin(), std::size(symbols) - 1);
-        const Outcome& o = outcome_of(t.at(r, "success") == "1", t.at(r, "reason"));
+        const Outcome& o = outcome_of(a.success, a.reason);
         seen.insert(&o);
         // A top view with the robot below: its right (+y) to the right, ahead (-x) up.
-        p.markers.push_back({1000 * y, -1000 * x, o.colour, "", symbols[symbol], 0.7});
+        p.markers.push_back(
+            {1000 * a.start_y, -1000 * a.start_x, o.colour, "", symbols[symbol], 0.7});
       }
     }
     if (p.markers.empty()) continue;
@@ -366,13 +371,15 @@ std::optional<ReportFigure> figure_starts(const std::vector<StartsPanel>& panels
     }
     return b;
   };
+  std::vector<Box> boxes;
   double side = 10;  // mm, at least
   for (const plot::Panel& p : f.panels) {
-    const Box b = box(p);
+    const Box& b = boxes.emplace_back(box(p));
     side = std::max({side, b.x1 - b.x0, b.y1 - b.y0});
   }
-  for (plot::Panel& p : f.panels) {
-    const Box b = box(p);
+  for (size_t i = 0; i < f.panels.size(); ++i) {
+    plot::Panel& p = f.panels[i];
+    const Box& b = boxes[i];
     const double cx = (b.x0 + b.x1) / 2, cy = (b.y0 + b.y1) / 2, half = 0.6 * side;
     p.xmin = cx - half, p.xmax = cx + half, p.ymin = cy - half, p.ymax = cy + half;
   }
