@@ -1,11 +1,13 @@
 // The renderer and the pixel counters on the real scene (scenes/icub_table.yaml): the robot,
 // the table and the floor are never counted as red, green or blue; a cube in view is; and
-// the eye camera follows the gaze.
+// the eye camera follows the gaze; the counters' view keeps every coloured pixel.
 #include <gtest/gtest.h>
 
 #include <hebbsim/pixel_counter.hpp>
 #include <numeric>
+#include <sstream>
 
+#include "csv_table.hpp"
 #include "sim_world.hpp"
 
 namespace hebbsim {
@@ -82,6 +84,77 @@ TEST(RenderScene, ACubeInFrontOfTheHandIsRedInTheEyeAndTheEyeFollowsTheGaze) {
   ASSERT_GE(after.x(), 0) << "the cube left the view";
   EXPECT_GT(std::abs(after.x() - before.x()), 10)
       << before.transpose() << " -> " << after.transpose();
+}
+
+// The extra object of a render_coloured.csv row, and where it goes once the world is reset.
+ObjectSpec extra_object(const testing::CsvRow& row) {
+  ObjectSpec spec;
+  spec.name = "extra";
+  spec.shape = row.str("shape") == "sphere" ? Shape::Sphere : Shape::Box;
+  spec.size = Eigen::Vector3d::Constant(row.num("size"));
+  std::istringstream colour(row.str("colour"));
+  colour >> spec.rgba[0] >> spec.rgba[1] >> spec.rgba[2];
+  return spec;
+}
+
+Eigen::Vector3d extra_position(const testing::CsvRow& row, const SimWorld& world,
+                               const std::string& camera) {
+  std::istringstream place(row.str("place"));
+  std::string where;
+  double a = 0, b = 0;
+  place >> where >> a >> b;
+  const Eigen::Isometry3d eye = world.camera_pose(camera);
+  if (where == "table") {
+    const double half = row.str("shape") == "sphere" ? row.num("size") : 0.5 * row.num("size");
+    return {a, b, -0.05 + half};
+  }
+  if (where == "behind_hand")
+    return eye.translation() + a * (world.hand_pose().translation() - eye.translation());
+  if (where == "before_eye")
+    return eye.translation() + a * eye.linear().col(2) + b * eye.linear().col(0);
+  throw std::invalid_argument("render_coloured.csv: unknown place " + where);
+}
+
+TEST(RenderScene, TheCountersViewKeepsEveryColouredPixel) {
+  for (const auto& row : testing::read_table(HEBBSIM_TEST_TABLES "/render_coloured.csv")) {
+    SCOPED_TRACE("render_coloured.csv line " + std::to_string(row.line()) + ": " + row.str("why"));
+    const std::string camera = row.str("camera");
+    const bool extra = row.str("place") != "none";
+    std::unique_ptr<SimWorld> world = make_world(kScene);
+    ObjectSpec cube;
+    cube.name = "cube";
+    cube.pose.translation() = Eigen::Vector3d(-0.30, -0.10, -0.03);
+    world->add_object(cube);
+    if (extra) world->add_object(extra_object(row));
+    world->build();
+    world->reset();
+    if (extra) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translation() = extra_position(row, *world, camera);
+      world->set_object_pose(1, pose);
+    }
+    ColourRule rule;
+    rule.min_value = row.integer("min_value");
+    rule.dominance = row.num("dominance");
+    const Image whole = world->render(camera);
+    const Image& coloured = world->render_coloured(camera, rule);
+    ASSERT_EQ(coloured.rgb.size(), whole.rgb.size());
+    int coloured_pixels = 0, mismatches = 0, left_out = 0;
+    for (size_t i = 0; i < whole.rgb.size(); i += 3) {
+      const std::uint8_t *p = &whole.rgb[i], *q = &coloured.rgb[i];
+      const bool in_whole = rule.coloured(p[0], p[1], p[2]);
+      coloured_pixels += in_whole;
+      mismatches +=
+          in_whole != rule.coloured(q[0], q[1], q[2]) || (in_whole && !std::equal(p, p + 3, q));
+      left_out += !std::equal(p, p + 3, q);
+    }
+    EXPECT_EQ(mismatches, 0) << "of " << coloured_pixels << " coloured pixels";
+    if (row.str("focuses") == "yes") {
+      EXPECT_GT(left_out, 0);
+    } else if (row.str("focuses") == "no") {
+      EXPECT_EQ(left_out, 0);
+    }
+  }
 }
 
 }  // namespace

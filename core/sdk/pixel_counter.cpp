@@ -87,7 +87,6 @@ PixelCounter::PixelCounter(std::vector<Region> regions, int width, int height, C
     throw std::invalid_argument("colour min_value must be in [1, 255]");
   if (!(rule_.dominance >= 1.0)) throw std::invalid_argument("colour dominance must be at least 1");
   if (rule_.dominance > 255) throw std::invalid_argument("colour dominance must be at most 255");
-  dominance_64_ = static_cast<int>(std::lround(64 * rule_.dominance));
 
   std::vector<int> xs{0, width_}, ys{0, height_};
   for (const Region& r : regions_) {
@@ -132,7 +131,8 @@ std::vector<std::string> PixelCounter::names() const {
 }
 
 int PixelCounter::classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
-  auto beats = [this](int c, int other) { return 64 * c > dominance_64_ * other; };
+  const int dominance_64 = rule_.dominance_64();
+  auto beats = [dominance_64](int c, int other) { return 64 * c > dominance_64 * other; };
   if (r >= rule_.min_value && beats(r, g) && beats(r, b)) return 0;
   if (g >= rule_.min_value && beats(g, r) && beats(g, b)) return 1;
   if (b >= rule_.min_value && beats(b, r) && beats(b, g)) return 2;
@@ -145,7 +145,7 @@ void PixelCounter::count(const Image& image, std::vector<double>& counts) const 
                                 std::to_string(height_) + ", image is " +
                                 std::to_string(image.width) + "x" + std::to_string(image.height));
   std::fill(cell_counts_.begin(), cell_counts_.end(), std::array<int, kColours>{0, 0, 0});
-  const int min_value = rule_.min_value, dominance_64 = dominance_64_;
+  const int min_value = rule_.min_value, dominance_64 = rule_.dominance_64();
   for (int y = 0; y < height_; ++y) {
     const std::uint8_t* row = image.rgb.data() + 3 * static_cast<size_t>(y) * width_;
     std::array<int, kColours>* row_cells = &cell_counts_[cell_of_row_[y] * cell_cols_];

@@ -9,7 +9,13 @@ namespace hebbsim {
 SimWorld::SimWorld() = default;
 SimWorld::~SimWorld() = default;
 
-const Image& SimWorld::render(const std::string& camera) const {
+const Image& SimWorld::render(const std::string& camera) const { return draw(camera, nullptr); }
+
+const Image& SimWorld::render_coloured(const std::string& camera, const ColourRule& rule) const {
+  return draw(camera, &rule);
+}
+
+const Image& SimWorld::draw(const std::string& camera, const ColourRule* only_coloured) const {
   for (const CameraSpec& spec : cameras()) {
     if (spec.name != camera) continue;
     if (blank_) {
@@ -18,7 +24,7 @@ const Image& SimWorld::render(const std::string& camera) const {
       return blank_image_;
     }
     if (!renderer_) renderer_ = std::make_unique<Renderer>();  // the GL context only when asked
-    return renderer_->render(visuals(), spec, camera_pose(camera));
+    return renderer_->render(visuals(), spec, camera_pose(camera), only_coloured);
   }
   std::string there;
   for (const CameraSpec& spec : cameras()) there += " " + spec.name;

@@ -27,10 +27,13 @@ class SimWorld : public World {
 
   // Drawn by the off-screen renderer from visuals(), camera_pose() and cameras().
   const Image& render(const std::string& camera) const override;
+  const Image& render_coloured(const std::string& camera, const ColourRule& rule) const override;
   // From now on every camera sees black (what a check without a run needs: no GL).
   void blank_images() { blank_ = true; }
 
  private:
+  const Image& draw(const std::string& camera, const ColourRule* only_coloured) const;
+
   mutable std::unique_ptr<Renderer> renderer_;  // the GL context, made when first asked
   bool blank_ = false;
   mutable Image blank_image_;

@@ -20,7 +20,7 @@
 
 namespace hebbsim {
 
-inline constexpr int kApiVersion = 5;
+inline constexpr int kApiVersion = 6;
 
 // Every virtual function of the interfaces, in declaration (= vtable) order, destructors
 // aside. An interface may not overload a virtual function.
@@ -69,6 +69,7 @@ inline constexpr int kApiVersion = 5;
   X(World, contacts, std::vector<Contact>() const)                                              \
   X(World, visuals, std::vector<Visual>() const)                                                \
   X(World, render, const Image&(const std::string&) const)                                      \
+  X(World, render_coloured, const Image&(const std::string&, const ColourRule&) const)          \
   X(World, time, double() const)
 
 // SDK classes a plugin may derive from (checked where they are declared).
@@ -133,6 +134,8 @@ inline constexpr int kApiVersion = 5;
   X(Image, width, int)                                                      \
   X(Image, height, int)                                                     \
   X(Image, rgb, std::vector<std::uint8_t>)                                  \
+  X(ColourRule, min_value, int)                                             \
+  X(ColourRule, dominance, double)                                          \
   X(Contact, object, int)                                                   \
   X(Contact, link, std::string)                                             \
   X(Contact, force, double)                                                 \

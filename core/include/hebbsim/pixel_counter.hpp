@@ -43,18 +43,11 @@ HEBBSIM_API RegionGrid default_large_grid();
 HEBBSIM_API std::vector<Region> grid_regions(const RegionGrid& small, const RegionGrid& large,
                                              int width, int height);
 
-// A pixel is of colour c when its channel c is at least min_value and exceeds each other
-// channel more than `dominance` times (dominance is applied in steps of 1/64, so that the
-// test is integer arithmetic). Shading scales all channels alike, so the ratio test holds on
-// dark and bright faces; greys, white, black and skin tones fail it.
-struct ColourRule {
-  int min_value = 50;
-  double dominance = 2.0;
-};
-
 class HEBBSIM_API PixelCounter {
  public:
   PixelCounter(std::vector<Region> regions, int width, int height, ColourRule rule = {});
+
+  const ColourRule& rule() const { return rule_; }
 
   const std::vector<Region>& regions() const { return regions_; }
   int width() const { return width_; }
@@ -77,7 +70,6 @@ class HEBBSIM_API PixelCounter {
   std::vector<Region> regions_;
   int width_, height_;
   ColourRule rule_;
-  int dominance_64_;  // round(64 dominance): c beats o when 64 c > dominance_64_ o
   // The image is cut along every region edge into cells; a pixel adds to its cell, and a
   // region sums the cells it covers (so overlapping regions cost one pass).
   std::vector<int> cell_of_column_, cell_of_row_, column_edges_;

@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <hebbsim/export.hpp>
 #include <stdexcept>
@@ -55,6 +57,24 @@ struct Image {
   int height = 0;
   std::vector<std::uint8_t> rgb;
   const std::uint8_t* pixel(int x, int y) const { return &rgb[3 * (y * width + x)]; }
+};
+
+// What the pixel counters call a coloured pixel (pixel_counter.hpp, docs/vision.md). A pixel
+// is of colour c when its channel c is at least min_value and exceeds each other channel more
+// than `dominance` times (in steps of 1/64, so that the test is integer arithmetic). Shading
+// scales all channels alike, so the ratio test holds on dark and bright faces; greys, white,
+// black and skin tones fail it.
+struct ColourRule {
+  int min_value = 50;
+  double dominance = 2.0;
+
+  // c beats o when 64 c > dominance_64() o.
+  int dominance_64() const { return static_cast<int>(std::lround(64 * dominance)); }
+  bool coloured(int r, int g, int b) const {
+    const int m = std::max(r, std::max(g, b));
+    const int mid = std::max(std::min(r, g), std::min(std::max(r, g), b));
+    return m >= min_value && 64 * m > dominance_64() * mid;
+  }
 };
 
 struct Contact {
@@ -115,6 +135,14 @@ class HEBBSIM_API World {
   virtual std::vector<Visual> visuals() const = 0;  // everything, in world coordinates
   // The camera's view now; valid until the next render() of this world.
   virtual const Image& render(const std::string& camera) const = 0;
+  // The same view for a reader of coloured pixels only (the pixel counters): each pixel that
+  // `rule` calls coloured in render(camera) is the same here, and every other pixel is one it
+  // calls uncoloured. A world may leave out what can show no coloured pixel (the renderer
+  // draws only around what can), which is faster; by default it renders everything.
+  virtual const Image& render_coloured(const std::string& camera, const ColourRule& rule) const {
+    (void)rule;
+    return render(camera);
+  }
 
   // ---- Time ----
   virtual double time() const = 0;  // seconds since the attempt's reset

@@ -1,5 +1,7 @@
 // `hebbsim bench render`: rendering the left eye (320 x 240) and counting its pixels, in
-// frames per second on one core (llvmpipe in the calling thread). The scene is the real
+// frames per second on one core (llvmpipe in the calling thread), as the pixel counters do
+// (render_coloured: only around what can show a coloured pixel) and for the whole image
+// (`render_whole_image_fps`, what a video frame costs). The scene is the real
 // one (scenes/icub_table.yaml from the working directory, with the task's red cube) when it
 // loads, else a stand-in of about the same size; the figure `real_scene` says which.
 #include <cmath>
@@ -9,6 +11,7 @@
 #include <functional>
 #include <hebbsim/pixel_counter.hpp>
 #include <memory>
+#include <string>
 
 #include "bench/bench.hpp"
 #include "bench/render_scene.hpp"
@@ -82,13 +85,13 @@ double thread_cpu_seconds() {
 // Frames per wall-clock second of `frame` over about two seconds, after a warm-up; and per
 // second of this thread's CPU time (all the work runs in it), which other processes on a
 // shared machine disturb less.
-Figures frames_per_second(const std::function<void(int)>& frame) {
+Figures frames_per_second(const std::function<void(int)>& frame, const std::string& name) {
   for (int i = 0; i < 50; ++i) frame(i);  // shader compilation, buffers
   const double start = seconds_now(), start_cpu = thread_cpu_seconds();
   int frames = 0;
   while (seconds_now() - start < 2.0 || frames < 200) frame(frames++);
-  return {{"render_fps", frames / (seconds_now() - start)},
-          {"render_fps_cpu", frames / (thread_cpu_seconds() - start_cpu)}};
+  return {{name, frames / (seconds_now() - start)},
+          {name + "_cpu", frames / (thread_cpu_seconds() - start_cpu)}};
 }
 
 std::unique_ptr<SimWorld> real_world() {
@@ -114,18 +117,30 @@ Figures bench_render() {
       grid_regions(default_small_grid(), default_large_grid(), eye.width, eye.height), eye.width,
       eye.height);
   std::vector<double> counts;
+  Figures figures;
   if (std::unique_ptr<SimWorld> world = real_world()) {
     // World::render: the visuals' poses from the multibody state, drawing, read-back.
-    Figures figures =
-        frames_per_second([&](int) { counter.count(world->render(eye.name), counts); });
+    for (const bool whole : {false, true})
+      figures.merge(frames_per_second(
+          [&](int) {
+            counter.count(
+                whole ? world->render(eye.name) : world->render_coloured(eye.name, counter.rule()),
+                counts);
+          },
+          whole ? "render_whole_image_fps" : "render_fps"));
     figures["real_scene"] = 1;
     return figures;
   }
   Renderer renderer;
   const std::vector<Visual> scene = bench_render_scene();
-  Figures figures = frames_per_second([&](int i) {
-    counter.count(renderer.render(scene, eye, bench_eye_pose(0.002 * (i % 50))), counts);
-  });
+  for (const bool whole : {false, true})
+    figures.merge(frames_per_second(
+        [&](int i) {
+          counter.count(renderer.render(scene, eye, bench_eye_pose(0.002 * (i % 50)),
+                                        whole ? nullptr : &counter.rule()),
+                        counts);
+        },
+        whole ? "render_whole_image_fps" : "render_fps"));
   figures["real_scene"] = 0;
   return figures;
 }

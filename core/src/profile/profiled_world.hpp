@@ -53,6 +53,10 @@ class ProfiledWorld : public World {
     ProfileScope scope(p_, render_);
     return w_.render(camera);
   }
+  const Image& render_coloured(const std::string& camera, const ColourRule& rule) const override {
+    ProfileScope scope(p_, render_);
+    return w_.render_coloured(camera, rule);
+  }
   double time() const override { return q(), w_.time(); }
 
  private:

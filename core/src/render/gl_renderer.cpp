@@ -11,7 +11,8 @@
 // whole scene is one draw, visuals outside the view or hidden under a box's top (the table's)
 // are skipped, and round shapes get only the slices their image size needs. Unit meshes are
 // transformed into world coordinates on the CPU, into buffers reused from frame to frame; GL lights
-// them with the view as its modelview.
+// them with the view as its modelview. For a reader of coloured pixels only (the pixel
+// counters), only the image box of what can show such a pixel is drawn (scissored).
 #include "render/renderer.hpp"
 
 #define GL_GLEXT_PROTOTYPES
@@ -21,6 +22,7 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -325,6 +327,99 @@ bool outside_view(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Ca
   return std::find(std::begin(outside), std::end(outside), 8) != std::end(outside);
 }
 
+// A colour as GL gets it: one byte per channel.
+std::array<GLubyte, 4> to_bytes(const Rgba& rgba) {
+  std::array<GLubyte, 4> bytes;
+  for (int i = 0; i < 4; ++i)
+    bytes[i] = static_cast<GLubyte>(std::lround(std::clamp(rgba[i], 0.0f, 1.0f) * 255));
+  return bytes;
+}
+
+// The cleared colour, as the image gets it.
+Eigen::Vector3d background_bytes() {
+  const std::array<GLubyte, 4> b = to_bytes({kBackground[0], kBackground[1], kBackground[2], 1});
+  return {double(b[0]), double(b[1]), double(b[2])};
+}
+
+// Whether a pixel of the convex hull of corners[0, n) (channels 0-255, before rounding) can
+// be one `rule` calls coloured. For each colour the rule is three linear tests on the pixel
+// (bright enough, beating each other channel); a pixel passing all three needs each to pass
+// at some corner, with a unit of slack for the rounding to bytes.
+bool hull_may_be_coloured(const Eigen::Vector3d* corners, int n, const ColourRule& rule) {
+  const int dominance_64 = rule.dominance_64();
+  for (int c = 0; c < 3; ++c) {
+    bool bright = false, beats[3] = {false, false, false};
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector3d& p = corners[k];
+      bright |= p[c] + 1 >= rule.min_value;
+      for (int o = 0; o < 3; ++o) beats[o] |= 64 * (p[c] + 1) > dominance_64 * (p[o] - 1);
+    }
+    if (bright && beats[(c + 1) % 3] && beats[(c + 2) % 3]) return true;
+  }
+  return false;
+}
+
+// Whether a visual of colour `bytes` can show a pixel `rule` calls coloured. Lit by the
+// ambient and the two diffuse lights (all grey), a vertex gets min(255, m s) per channel for a
+// light factor s between the ambient's and the sum of all three; a triangle interpolates its
+// vertices. So every pixel lies in the convex hull of the curve s -> min(255, m s), whose
+// corners are its two ends and the factors at which a channel saturates.
+bool may_show_coloured(const std::array<GLubyte, 4>& bytes, const ColourRule& rule) {
+  const double least = kAmbient[0], most = kAmbient[0] + kSunDiffuse[0] + kHeadDiffuse[0];
+  double factors[5] = {least, most};
+  int n = 2;
+  for (int k = 0; k < 3; ++k)
+    if (bytes[k] > 0 && 255.0 / bytes[k] > least && 255.0 / bytes[k] < most)
+      factors[n++] = 255.0 / bytes[k];
+  Eigen::Vector3d corners[5];
+  for (int k = 0; k < n; ++k)
+    corners[k] = (factors[k] * Eigen::Vector3d(bytes[0], bytes[1], bytes[2]))
+                     .cwiseMin(Eigen::Vector3d::Constant(255));
+  return hull_may_be_coloured(corners, n, rule);
+}
+
+// Pixels [x0, x1) x [y0, y1) (GL's window rows are the image's rows, top first).
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return !(x0 < x1 && y0 < y1); }
+  bool meets(const PixelBox& o) const {
+    return !empty() && !o.empty() && x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+  void add(const PixelBox& o) {
+    if (o.empty()) return;
+    if (empty()) {
+      *this = o;
+      return;
+    }
+    x0 = std::min(x0, o.x0), y0 = std::min(y0, o.y0), x1 = std::max(x1, o.x1),
+    y1 = std::max(y1, o.y1);
+  }
+};
+
+// The pixels that anything inside the world box [lo, hi] can cover: the image box of its
+// corners' projections with a pixel to spare on each side, or the whole image when a
+// corner lies before the near plane.
+PixelBox image_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const CameraSpec& camera,
+                   const Eigen::Isometry3d& view) {
+  const PixelBox whole{0, 0, camera.width, camera.height};
+  double u0 = HUGE_VAL, u1 = -HUGE_VAL, v0 = HUGE_VAL, v1 = -HUGE_VAL;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d c =
+        view *
+        Eigen::Vector3d(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+    if (c.z() < kNear) return whole;
+    const double u = camera.fx * c.x() / c.z() + camera.cx,
+                 v = camera.fy * c.y() / c.z() + camera.cy;
+    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+  }
+  // A pixel's centre is at integer coordinates: pixels ceil(u0) to floor(u1) can be covered.
+  const auto clamp = [](double x, int n) {
+    return static_cast<int>(std::clamp(x, 0.0, double(n)));
+  };
+  return {clamp(std::floor(u0) - 1, camera.width), clamp(std::floor(v0) - 1, camera.height),
+          clamp(std::ceil(u1) + 2, camera.width), clamp(std::ceil(v1) + 2, camera.height)};
+}
+
 // Drops the alpha bytes. SSSE3 shuffles four pixels at a time where the CPU has it (chosen at
 // run time, so one binary runs on any x86-64); else four-byte copies that overlap.
 #if defined(__GNUC__) && defined(__x86_64__)
@@ -488,7 +583,7 @@ class GlRenderer : public RendererBackend {
   // ones, whose side float rounding decides, for GL), so the pixels are the same and GL
   // shades fewer vertices.
   void append(const Mesh& mesh, const Eigen::Isometry3d& pose, const Eigen::Vector3d& scale,
-              const Eigen::Vector3d& offset, const GLubyte (&rgba)[4]) {
+              const Eigen::Vector3d& offset, const std::array<GLubyte, 4>& rgba) {
     const Eigen::Matrix3d linear = pose.linear() * scale.asDiagonal();
     const Eigen::Vector3d translation = pose * offset;
     // (A zero extent, a flat box, keeps finite normals.)
@@ -506,7 +601,7 @@ class GlRenderer : public RendererBackend {
         positions[3 * (base + i) + k] = static_cast<GLfloat>(world[i][k]);
         normals[3 * (base + i) + k] = static_cast<GLfloat>(normal[k]);
       }
-      std::copy(rgba, rgba + 4, &colours[4 * (base + i)]);
+      std::copy(rgba.begin(), rgba.end(), &colours[4 * (base + i)]);
     }
     for (size_t t = 0; t < mesh.triangles.size(); t += 3) {
       const Eigen::Vector3d& a = world[mesh.triangles[t]];
@@ -547,9 +642,7 @@ class GlRenderer : public RendererBackend {
     while (level < kLevels - 1 && image_radius > kMaxRadiusOfLevel[level]) ++level;
     const RoundMeshes& round = levels[level];
 
-    GLubyte rgba[4];
-    for (int i = 0; i < 4; ++i)
-      rgba[i] = static_cast<GLubyte>(std::lround(std::clamp(visual.rgba[i], 0.0f, 1.0f) * 255));
+    const std::array<GLubyte, 4> rgba = to_bytes(visual.rgba);
     const Eigen::Vector3d& s = visual.size;
     const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
     switch (visual.shape) {
@@ -580,7 +673,7 @@ class GlRenderer : public RendererBackend {
   // every other visual touching the top is hidden whole: the divided top's depths may differ
   // from the undivided one's in the last bit, which would decide where something meets it.
   void append_upright_box(const std::vector<Visual>& scene, size_t index, const CameraSpec& camera,
-                          const Eigen::Isometry3d& view, const GLubyte (&rgba)[4]) {
+                          const Eigen::Isometry3d& view, const std::array<GLubyte, 4>& rgba) {
     const Visual& box = scene[index];
     const Rect face = top_face(box);
     Rect hole;
@@ -620,14 +713,16 @@ class GlRenderer : public RendererBackend {
     append(unit_top_with_hole(x0, x1, y0, y1), box.pose, box.size, zero, rgba);
   }
   const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
-                      const Eigen::Isometry3d& camera_pose) override;
+                      const Eigen::Isometry3d& camera_pose,
+                      const ColourRule* only_coloured) override;
   void skip_hidden(bool on) override { skipping_hidden = on; }
   std::size_t triangles_drawn() const override { return triangles.size() / 3; }
   bool skipping_hidden = true;
 };
 
 const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSpec& camera,
-                                const Eigen::Isometry3d& camera_pose) {
+                                const Eigen::Isometry3d& camera_pose,
+                                const ColourRule* only_coloured) {
   if (camera.width <= 0 || camera.height <= 0 || camera.fx <= 0 || camera.fy <= 0)
     throw std::invalid_argument("camera '" + camera.name + "': bad size or focal length");
   GlRenderer& r = *this;
@@ -662,8 +757,29 @@ const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSp
     for (const Rect& shade : r.occluders)
       if (in_shadow(r.bounds_of[i].first, r.bounds_of[i].second, shade, r.eye)) r.hidden[i] = 1;
   }
-  for (size_t i = 0; i < scene.size(); ++i)
+  // For a reader of coloured pixels, only the part of the image where a visual that can show
+  // one lies is drawn (scissored; what lies wholly outside it is left out), the rest stays
+  // background, which must be uncoloured for it.
+  const Eigen::Vector3d background = background_bytes();
+  const bool focused = only_coloured && !hull_may_be_coloured(&background, 1, *only_coloured);
+  PixelBox focus;
+  if (focused)
+    for (size_t i = 0; i < scene.size(); ++i) {
+      const auto& [lo, hi] = r.bounds_of[i];
+      if (!r.hidden[i] && may_show_coloured(to_bytes(scene[i].rgba), *only_coloured) &&
+          !outside_view(lo, hi, camera, view))
+        focus.add(image_box(lo, hi, camera, view));
+    }
+  for (size_t i = 0; i < scene.size(); ++i) {
+    if (focused &&
+        !image_box(r.bounds_of[i].first, r.bounds_of[i].second, camera, view).meets(focus))
+      continue;
     r.add(scene, i, camera, view, camera_pose.translation());
+  }
+  if (focused) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(focus.x0, focus.y0, focus.x1 - focus.x0, focus.y1 - focus.y0);
+  }
   if (!r.triangles.empty()) {
     glVertexPointer(3, GL_FLOAT, 0, r.positions.data());
     glNormalPointer(GL_FLOAT, 0, r.normals.data());
@@ -671,6 +787,8 @@ const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSp
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.triangles.size()), GL_UNSIGNED_INT,
                    r.triangles.data());
   }
+
+  if (focused) glDisable(GL_SCISSOR_TEST);
 
   Image& image = r.images[camera.name];
   image.width = camera.width;

@@ -13,7 +13,8 @@ class RendererBackend {
  public:
   virtual ~RendererBackend() = default;
   virtual const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
-                              const Eigen::Isometry3d& camera_pose) = 0;
+                              const Eigen::Isometry3d& camera_pose,
+                              const ColourRule* only_coloured) = 0;
   virtual void skip_hidden(bool on) = 0;
   virtual std::size_t triangles_drawn() const = 0;
 };
@@ -28,9 +29,14 @@ class Renderer {
   // Deterministic: the same inputs give the same pixels. The image stays valid until the
   // next render of a camera of the same name (so an eye and an overview image can be held
   // at the same time).
+  //
+  // With `only_coloured`, only the pixels the rule calls coloured are guaranteed (as
+  // World::render_coloured): the renderer draws only the part of the image where a visual
+  // that can show such a pixel lies, and leaves the rest background.
   const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
-                      const Eigen::Isometry3d& camera_pose) {
-    return backend_->render(scene, camera, camera_pose);
+                      const Eigen::Isometry3d& camera_pose,
+                      const ColourRule* only_coloured = nullptr) {
+    return backend_->render(scene, camera, camera_pose, only_coloured);
   }
   // Whether to leave out what a box's top surely hides from the camera (on by default; the
   // pixels are the same either way, which a test checks by turning it off).

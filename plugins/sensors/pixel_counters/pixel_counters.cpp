@@ -86,26 +86,28 @@ class PixelCounters : public hebbsim::Plugin {
   }
 
   void start(hebbsim::Context& ctx) override {
-    counter_->count(ctx.world().render(camera_), counts_);
+    counter_->count(ctx.world().render_coloured(camera_, counter_->rule()), counts_);
     ctx.bus().publish(signal_, {channels_, counts_});
   }
 
   void begin_attempt(hebbsim::Context&) override { next_snapshot_ = 0; }
 
   void step(hebbsim::Context& ctx) override {
-    const hebbsim::Image& image = ctx.world().render(camera_);
+    // One snapshot per listed time, at the first step at or after it: the whole image then;
+    // otherwise the counters need only its coloured pixels.
+    const hebbsim::AttemptInfo& attempt = ctx.attempt();
+    bool due = false;
+    if (snapshot_attempts_.count(attempt.number)) {
+      while (next_snapshot_ < snapshot_times_.size() &&
+             snapshot_times_[next_snapshot_] <= attempt.time_s + 1e-9) {
+        ++next_snapshot_;
+        due = true;
+      }
+    }
+    const hebbsim::Image& image =
+        due ? ctx.world().render(camera_) : ctx.world().render_coloured(camera_, counter_->rule());
     counter_->count(image, counts_);
     ctx.bus().set(signal_, counts_);
-
-    const hebbsim::AttemptInfo& attempt = ctx.attempt();
-    if (!snapshot_attempts_.count(attempt.number)) return;
-    // One view per listed time, at the first step at or after it.
-    bool due = false;
-    while (next_snapshot_ < snapshot_times_.size() &&
-           snapshot_times_[next_snapshot_] <= attempt.time_s + 1e-9) {
-      ++next_snapshot_;
-      due = true;
-    }
     if (!due) return;
     char name[96];
     std::snprintf(name, sizeof name, "%s_attempt%03d_t%05.2fs.png", ctx.instance().c_str(),
