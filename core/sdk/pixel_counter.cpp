@@ -131,12 +131,8 @@ std::vector<std::string> PixelCounter::names() const {
 }
 
 int PixelCounter::classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
-  const int dominance_64 = rule_.dominance_64();
-  auto beats = [dominance_64](int c, int other) { return 64 * c > dominance_64 * other; };
-  if (r >= rule_.min_value && beats(r, g) && beats(r, b)) return 0;
-  if (g >= rule_.min_value && beats(g, r) && beats(g, b)) return 1;
-  if (b >= rule_.min_value && beats(b, r) && beats(b, g)) return 2;
-  return -1;
+  if (!rule_.coloured(r, g, b)) return -1;
+  return r > g && r > b ? 0 : g > b ? 1 : 2;  // the only maximum
 }
 
 void PixelCounter::count(const Image& image, std::vector<double>& counts) const {
