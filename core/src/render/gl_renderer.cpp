@@ -308,6 +308,11 @@ Mesh unit_top_with_hole(double x0, double x1, double y0, double y1) {
   return mesh;
 }
 
+// Corner k of the box [lo, hi]: bits 0, 1, 2 of k pick the high side in x, y, z.
+Eigen::Vector3d corner(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int k) {
+  return {k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z()};
+}
+
 // Whether the box [lo, hi] (world) lies wholly outside the camera's view: all its corners
 // behind the near plane or beyond one side plane through the outer pixel edges.
 bool outside_view(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const CameraSpec& camera,
@@ -315,9 +320,7 @@ bool outside_view(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Ca
   const auto [left, right, top, bottom] = side_planes(camera);
   int outside[5] = {};  // corners beyond: near, left, right, top, bottom
   for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d c =
-        view *
-        Eigen::Vector3d(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+    const Eigen::Vector3d c = view * corner(lo, hi, k);
     outside[0] += c.z() < kNear;
     outside[1] += c.x() < left * c.z();
     outside[2] += c.x() > right * c.z();
@@ -404,9 +407,7 @@ PixelBox image_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const C
   const PixelBox whole{0, 0, camera.width, camera.height};
   double u0 = HUGE_VAL, u1 = -HUGE_VAL, v0 = HUGE_VAL, v1 = -HUGE_VAL;
   for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d c =
-        view *
-        Eigen::Vector3d(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+    const Eigen::Vector3d c = view * corner(lo, hi, k);
     if (c.z() < kNear) return whole;
     const double u = camera.fx * c.x() / c.z() + camera.cx,
                  v = camera.fy * c.y() / c.z() + camera.cy;
@@ -469,6 +470,7 @@ class GlRenderer : public RendererBackend {
   // Per visual of the frame's scene: its bounds and whether an occluder hides it whole.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> bounds_of;
   std::vector<char> hidden;
+  std::vector<PixelBox> boxes;  // their image boxes, when only coloured pixels are asked for
   const Mesh cube_sides = [] {  // the unit cube without its +z face (face 4)
     Mesh m = unit_cube();
     m.triangles.erase(m.triangles.begin() + 4 * 6, m.triangles.begin() + 5 * 6);
@@ -763,19 +765,18 @@ const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSp
   const Eigen::Vector3d background = background_bytes();
   const bool focused = only_coloured && !hull_may_be_coloured(&background, 1, *only_coloured);
   PixelBox focus;
+  r.boxes.clear();
   if (focused)
     for (size_t i = 0; i < scene.size(); ++i) {
       const auto& [lo, hi] = r.bounds_of[i];
+      r.boxes.push_back(image_box(lo, hi, camera, view));
       if (!r.hidden[i] && may_show_coloured(to_bytes(scene[i].rgba), *only_coloured) &&
           !outside_view(lo, hi, camera, view))
-        focus.add(image_box(lo, hi, camera, view));
+        focus.add(r.boxes[i]);
     }
-  for (size_t i = 0; i < scene.size(); ++i) {
-    if (focused &&
-        !image_box(r.bounds_of[i].first, r.bounds_of[i].second, camera, view).meets(focus))
-      continue;
-    r.add(scene, i, camera, view, camera_pose.translation());
-  }
+  for (size_t i = 0; i < scene.size(); ++i)
+    if (!focused || r.boxes[i].meets(focus))
+      r.add(scene, i, camera, view, camera_pose.translation());
   if (focused) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(focus.x0, focus.y0, focus.x1 - focus.x0, focus.y1 - focus.y0);
