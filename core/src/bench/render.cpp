@@ -117,31 +117,22 @@ Figures bench_render() {
       grid_regions(default_small_grid(), default_large_grid(), eye.width, eye.height), eye.width,
       eye.height);
   std::vector<double> counts;
+  // The real scene through World (the visuals' poses from the multibody state, drawing,
+  // read-back), else the stand-in through a Renderer.
+  const std::unique_ptr<SimWorld> world = real_world();
+  const std::vector<Visual> scene = world ? std::vector<Visual>{} : bench_render_scene();
+  const std::unique_ptr<Renderer> renderer = world ? nullptr : std::make_unique<Renderer>();
+  const auto image = [&](bool whole, int i) -> const Image& {
+    if (world)
+      return whole ? world->render(eye.name) : world->render_coloured(eye.name, counter.rule());
+    return renderer->render(scene, eye, bench_eye_pose(0.002 * (i % 50)),
+                            whole ? nullptr : &counter.rule());
+  };
   Figures figures;
-  if (std::unique_ptr<SimWorld> world = real_world()) {
-    // World::render: the visuals' poses from the multibody state, drawing, read-back.
-    for (const bool whole : {false, true})
-      figures.merge(frames_per_second(
-          [&](int) {
-            counter.count(
-                whole ? world->render(eye.name) : world->render_coloured(eye.name, counter.rule()),
-                counts);
-          },
-          whole ? "render_whole_image_fps" : "render_fps"));
-    figures["real_scene"] = 1;
-    return figures;
-  }
-  Renderer renderer;
-  const std::vector<Visual> scene = bench_render_scene();
   for (const bool whole : {false, true})
-    figures.merge(frames_per_second(
-        [&](int i) {
-          counter.count(renderer.render(scene, eye, bench_eye_pose(0.002 * (i % 50)),
-                                        whole ? nullptr : &counter.rule()),
-                        counts);
-        },
-        whole ? "render_whole_image_fps" : "render_fps"));
-  figures["real_scene"] = 0;
+    figures.merge(frames_per_second([&](int i) { counter.count(image(whole, i), counts); },
+                                    whole ? "render_whole_image_fps" : "render_fps"));
+  figures["real_scene"] = world ? 1 : 0;
   return figures;
 }
 
