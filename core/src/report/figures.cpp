@@ -307,21 +307,35 @@ const Outcome& outcome_of(bool success, const std::string& reason) {
   return *o;  // `last` (other) when no word matched
 }
 
+// "NAME: successes/attempts", from a sweep condition's or a run phase's JSON entry.
+std::string starts_title(const std::string& name, const nlohmann::json& rate) {
+  return fmt::format("{}: {}/{}", name, rate["successes"].get<int>(), rate["attempts"].get<int>());
+}
+
 }  // namespace
 
 std::vector<StartsPanel> starts_of_sweep(const nlohmann::json& sweep, const std::string& dir) {
   std::vector<StartsPanel> panels;
   for (const auto& c : sweep["conditions"]) {
     StartsPanel p;
-    p.title = c["condition"].get<std::string>();
+    std::string name = c["condition"].get<std::string>();
     if (c.contains("cell"))
-      for (const auto& v : c["cell"]) p.title += " " + v.get<std::string>();
-    p.title += fmt::format(": {}/{}", c["successes"].get<int>(), c["attempts"].get<int>());
+      for (const auto& v : c["cell"]) name += " " + v.get<std::string>();
+    p.title = starts_title(name, c);
     p.phase = c["phase"].get<std::string>();
     for (const auto& s : c["per_seed"])
       if (s.contains("run"))  // not in a sweep.json written before runs were named
         p.runs.push_back(dir + "/" + s["run"].get<std::string>());
     panels.push_back(std::move(p));
+  }
+  return panels;
+}
+
+std::vector<StartsPanel> starts_of_run(const nlohmann::json& summary, const std::string& dir) {
+  std::vector<StartsPanel> panels;
+  for (const auto& p : summary["phases"]) {  // training too: where the teacher failed
+    const std::string name = p["name"].get<std::string>();
+    panels.push_back({starts_title(name, p), {dir}, name});
   }
   return panels;
 }

@@ -30,6 +30,8 @@ std::optional<ReportFigure> figure_starts(const std::vector<StartsPanel>& panels
                                           const std::string& out);
 // The panels of a sweep (`dir`, its sweep.json read): one per condition, every seed pooled.
 std::vector<StartsPanel> starts_of_sweep(const nlohmann::json& sweep, const std::string& dir);
+// The panels of a run (`dir`, its summary.json read): one per phase, training included.
+std::vector<StartsPanel> starts_of_run(const nlohmann::json& summary, const std::string& dir);
 // Fig. 6-8: arm and neck joints of the successful attempts of `phase`, by target, with the
 // takeover marked; the hand's x-y paths, teacher (training) against robot (phase).
 std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,

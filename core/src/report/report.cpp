@@ -159,16 +159,8 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     attempt("weights", [&] { return figures_weights(dir, out); });
     attempt("counters", [&] { return figures_counters(dir, out); });
     attempt("start positions", [&] {
-      std::vector<StartsPanel> panels;
-      for (const auto& p : summary["phases"]) {  // training too: where the teacher failed
-        const std::string name = p["name"].get<std::string>();
-        panels.push_back(
-            {fmt::format("{}: {}/{}", name, p["successes"].get<int>(), p["attempts"].get<int>()),
-             {dir},
-             name});
-      }
       std::vector<ReportFigure> figs;
-      if (auto f = figure_starts(panels, out)) figs.push_back(*f);
+      if (auto f = figure_starts(starts_of_run(summary, dir), out)) figs.push_back(*f);
       return figs;
     });
   } else {
