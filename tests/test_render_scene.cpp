@@ -115,6 +115,27 @@ Eigen::Vector3d extra_position(const testing::CsvRow& row, const SimWorld& world
   throw std::invalid_argument("render_coloured.csv: unknown place " + where);
 }
 
+// Pixels that `rule` calls coloured in one image but not the other, or coloured in both
+// with other bytes, and pixels outside the view's coloured_within box coloured in the whole
+// image (a reader looks only inside it); `coloured` counts the whole image's coloured ones.
+int coloured_mismatches(const Image& whole, const Image& view, const ColourRule& rule,
+                        int& coloured) {
+  EXPECT_EQ(view.rgb.size(), whole.rgb.size());
+  const Image::Box& box = view.coloured_within;
+  int mismatches = 0;
+  coloured = 0;
+  for (int y = 0; y < whole.height; ++y)
+    for (int x = 0; x < whole.width; ++x) {
+      const std::uint8_t *p = whole.pixel(x, y), *q = view.pixel(x, y);
+      const bool in_whole = rule.coloured(p[0], p[1], p[2]);
+      const bool inside = box.x0 <= x && x < box.x1 && box.y0 <= y && y < box.y1;
+      coloured += in_whole;
+      mismatches += in_whole != rule.coloured(q[0], q[1], q[2]) ||
+                    (in_whole && !std::equal(p, p + 3, q)) || (in_whole && !inside);
+    }
+  return mismatches;
+}
+
 TEST(RenderScene, TheCountersViewKeepsEveryColouredPixel) {
   for (const auto& row : testing::read_table(HEBBSIM_TEST_TABLES "/render_coloured.csv")) {
     SCOPED_TRACE("render_coloured.csv line " + std::to_string(row.line()) + ": " + row.str("why"));
@@ -138,22 +159,56 @@ TEST(RenderScene, TheCountersViewKeepsEveryColouredPixel) {
     rule.dominance = row.num("dominance");
     const Image whole = world->render(camera);
     const Image& coloured = world->render_coloured(camera, rule);
-    ASSERT_EQ(coloured.rgb.size(), whole.rgb.size());
-    int coloured_pixels = 0, mismatches = 0, left_out = 0;
-    for (size_t i = 0; i < whole.rgb.size(); i += 3) {
-      const std::uint8_t *p = &whole.rgb[i], *q = &coloured.rgb[i];
-      const bool in_whole = rule.coloured(p[0], p[1], p[2]);
-      coloured_pixels += in_whole;
-      mismatches +=
-          in_whole != rule.coloured(q[0], q[1], q[2]) || (in_whole && !std::equal(p, p + 3, q));
-      left_out += !std::equal(p, p + 3, q);
-    }
-    EXPECT_EQ(mismatches, 0) << "of " << coloured_pixels << " coloured pixels";
+    int coloured_pixels = 0, left_out = 0;
+    EXPECT_EQ(coloured_mismatches(whole, coloured, rule, coloured_pixels), 0)
+        << "of " << coloured_pixels << " coloured pixels";
+    for (size_t i = 0; i < whole.rgb.size(); i += 3)
+      left_out += !std::equal(&whole.rgb[i], &whole.rgb[i] + 3, &coloured.rgb[i]);
     if (row.str("focuses") == "yes") {
       EXPECT_GT(left_out, 0);
     } else if (row.str("focuses") == "no") {
       EXPECT_EQ(left_out, 0);
     }
+  }
+}
+
+// The counters' view is read back only where something was drawn, now or in an earlier
+// frame: a view after another, with the object moved across the image or out of it, must
+// still be the whole image's coloured pixels and counts.
+TEST(RenderScene, EachCountersViewForgetsThePreviousOne) {
+  const std::vector<Eigen::Vector2d> cube_at = {{-0.30, -0.10}, {-0.24, 0.06},  {-0.30, -0.33},
+                                                {0.40, 0.0},    {-0.30, -0.10}, {-0.22, -0.17}};
+  auto make = [&] {
+    std::unique_ptr<SimWorld> world = make_world(kScene);
+    ObjectSpec cube;
+    cube.name = "cube";
+    world->add_object(cube);
+    world->build();
+    world->reset();
+    return world;
+  };
+  // `seen` renders only counters' views, except once in the middle; `truth` whole images.
+  std::unique_ptr<SimWorld> seen = make(), truth = make();
+  const ColourRule rule;
+  for (size_t k = 0; k < 2 * cube_at.size(); ++k) {
+    const Eigen::Vector2d& xy = cube_at[k % cube_at.size()];
+    SCOPED_TRACE("view " + std::to_string(k) + ", cube at " + std::to_string(xy.x()) + " " +
+                 std::to_string(xy.y()));
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), -0.03);
+    for (SimWorld* w : {seen.get(), truth.get()}) w->set_object_pose(0, pose);
+    if (k == cube_at.size()) seen->render("left_eye");  // a whole image in between
+    const Image& coloured = seen->render_coloured("left_eye", rule);
+    const Image& whole = truth->render("left_eye");
+    int coloured_pixels = 0;
+    EXPECT_EQ(coloured_mismatches(whole, coloured, rule, coloured_pixels), 0)
+        << "of " << coloured_pixels << " coloured pixels";
+    const PixelCounter counter = counter_for(whole);
+    std::vector<double> from_view, from_whole;
+    counter.count(coloured, from_view);
+    counter.count(whole, from_whole);
+    EXPECT_EQ(from_view, from_whole);
+    EXPECT_EQ(coloured_pixels > 0, xy.x() < 0) << "the cube is in view unless behind the robot";
   }
 }
 

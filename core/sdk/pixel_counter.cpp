@@ -142,12 +142,16 @@ void PixelCounter::count(const Image& image, std::vector<double>& counts) const 
                                 std::to_string(image.width) + "x" + std::to_string(image.height));
   std::fill(cell_counts_.begin(), cell_counts_.end(), std::array<int, kColours>{0, 0, 0});
   const int min_value = rule_.min_value, dominance_64 = rule_.dominance_64();
-  for (int y = 0; y < height_; ++y) {
+  // Outside the box no pixel is coloured (Image::coloured_within): count only inside.
+  const Image::Box& box = image.coloured_within;
+  const int x0 = std::max(box.x0, 0), x1 = std::min(box.x1, width_);
+  const int y0 = std::max(box.y0, 0), y1 = std::min(box.y1, height_);
+  for (int y = y0; y < y1 && x0 < x1; ++y) {
     const std::uint8_t* row = image.rgb.data() + 3 * static_cast<size_t>(y) * width_;
     std::array<int, kColours>* row_cells = &cell_counts_[cell_of_row_[y] * cell_cols_];
-    for (int cell = 0; cell < cell_cols_; ++cell) {
-      count_span(row, column_edges_[cell], column_edges_[cell + 1], min_value, dominance_64,
-                 row_cells[cell]);
+    for (int cell = cell_of_column_[x0]; cell <= cell_of_column_[x1 - 1]; ++cell) {
+      count_span(row, std::max(column_edges_[cell], x0), std::min(column_edges_[cell + 1], x1),
+                 min_value, dominance_64, row_cells[cell]);
     }
   }
   counts.assign(size(), 0.0);

@@ -19,7 +19,9 @@ const Image& SimWorld::draw(const std::string& camera, const ColourRule* only_co
   for (const CameraSpec& spec : cameras()) {
     if (spec.name != camera) continue;
     if (blank_) {
-      blank_image_ = Image{spec.width, spec.height, {}};
+      blank_image_ = Image{};
+      blank_image_.width = spec.width;
+      blank_image_.height = spec.height;
       blank_image_.rgb.assign(3 * static_cast<size_t>(spec.width) * spec.height, 0);
       return blank_image_;
     }

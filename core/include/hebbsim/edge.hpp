@@ -20,7 +20,7 @@
 
 namespace hebbsim {
 
-inline constexpr int kApiVersion = 6;
+inline constexpr int kApiVersion = 7;
 
 // Every virtual function of the interfaces, in declaration (= vtable) order, destructors
 // aside. An interface may not overload a virtual function.
@@ -134,6 +134,11 @@ inline constexpr int kApiVersion = 6;
   X(Image, width, int)                                                      \
   X(Image, height, int)                                                     \
   X(Image, rgb, std::vector<std::uint8_t>)                                  \
+  X(Image, coloured_within, Image::Box)                                     \
+  X(Image::Box, x0, int)                                                    \
+  X(Image::Box, y0, int)                                                    \
+  X(Image::Box, x1, int)                                                    \
+  X(Image::Box, y1, int)                                                    \
   X(ColourRule, min_value, int)                                             \
   X(ColourRule, dominance, double)                                          \
   X(Contact, object, int)                                                   \

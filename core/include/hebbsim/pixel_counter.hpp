@@ -63,7 +63,8 @@ class HEBBSIM_API PixelCounter {
   // -1 for no colour, else the Colour's value.
   int classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const;
 
-  // Counts per counter (size() values). The image must be width() x height().
+  // Counts per counter (size() values). The image must be width() x height(); only its
+  // coloured_within box is looked at.
   void count(const Image& image, std::vector<double>& counts) const;
 
  private:

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <hebbsim/export.hpp>
@@ -53,9 +54,17 @@ struct CameraSpec {
 
 // 8-bit RGB, rows top to bottom.
 struct Image {
+  // Columns [x0, x1) and rows [y0, y1), clipped to the image.
+  struct Box {
+    int x0 = 0, y0 = 0, x1 = INT_MAX, y1 = INT_MAX;
+  };
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> rgb;
+  // From World::render_coloured: every pixel outside this box is one its rule calls
+  // uncoloured, so a reader of coloured pixels need look only inside. The whole image unless
+  // the renderer knows better.
+  Box coloured_within;
   const std::uint8_t* pixel(int x, int y) const { return &rgb[3 * (y * width + x)]; }
 };
 
@@ -138,7 +147,8 @@ class HEBBSIM_API World {
   // The same view for a reader of coloured pixels only (the pixel counters): each pixel that
   // `rule` calls coloured in render(camera) is the same here, and every other pixel is one it
   // calls uncoloured. A world may leave out what can show no coloured pixel (the renderer
-  // draws only around what can), which is faster; by default it renders everything.
+  // draws only around what can, and says where in Image::coloured_within), which is faster;
+  // by default it renders everything.
   virtual const Image& render_coloured(const std::string& camera, const ColourRule& rule) const {
     (void)rule;
     return render(camera);

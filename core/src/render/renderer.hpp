@@ -32,7 +32,8 @@ class Renderer {
   //
   // With `only_coloured`, only the pixels the rule calls coloured are guaranteed (as
   // World::render_coloured): the renderer draws only the part of the image where a visual
-  // that can show such a pixel lies, and leaves the rest background.
+  // that can show such a pixel lies, leaves the rest background and says where in
+  // Image::coloured_within (only the rows drawn into, now or before, are read back).
   const Image& render(const std::vector<Visual>& scene, const CameraSpec& camera,
                       const Eigen::Isometry3d& camera_pose,
                       const ColourRule* only_coloured = nullptr) {

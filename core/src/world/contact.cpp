@@ -266,7 +266,8 @@ bool ContactModel::sphere_touches(const Vec3& center, double radius, int index, 
   return true;
 }
 
-void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& sphere_kin,
+template <class SphereKin>
+void ContactModel::sphere_against(const Vec3& center, double radius, SphereKin&& sphere_kin,
                                   int index, const Kin& kin, ContactPoint::Other kind, int other,
                                   double mu, std::vector<ContactPoint>& out) const {
   ContactPoint c;
@@ -274,7 +275,7 @@ void ContactModel::sphere_against(const Vec3& center, double radius, const Kin& 
   c.other_kind = kind;
   c.other = other;
   if (!sphere_touches(center, radius, index, kin, c)) return;
-  finish(c, velocity_at(kin, c.point) - velocity_at(sphere_kin, c.point), mu);
+  finish(c, velocity_at(kin, c.point) - velocity_at(sphere_kin(), c.point), mu);
   out.push_back(c);
 }
 
@@ -306,7 +307,7 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
   std::vector<Kin> kin;
   kin.reserve(bodies_.size());
   for (int i = 0; i < n; ++i) kin.push_back(kinematics_of_body(objects, i));
-  // A link's pose always, its velocity only once one of its spheres may touch an object.
+  // A link's pose always, its velocity only once one of its spheres touches an object.
   std::vector<Kin> robot_kin;
   std::vector<bool> moving_known(groups_.size(), false);
   if (n > 0)
@@ -319,12 +320,13 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
     for (size_t g = 0; g < groups_.size(); ++g) {
       Kin& kg = robot_kin[g];
       if (!may_touch(groups_[g], kg.X, i, kin[i])) continue;
-      if (!moving_known[g]) {
-        kg.V = link_velocity(robot, groups_[g].body);
+      auto link_kin = [&]() -> const Kin& {
+        if (!moving_known[g]) kg.V = link_velocity(robot, groups_[g].body);
         moving_known[g] = true;
-      }
+        return kg;
+      };
       for (int s = groups_[g].first; s < groups_[g].first + groups_[g].count; ++s)
-        sphere_against(kg.X * robot_[s].center, robot_[s].radius, kg, i, kin[i],
+        sphere_against(kg.X * robot_[s].center, robot_[s].radius, link_kin, i, kin[i],
                        ContactPoint::Other::Robot, s, b.friction, out);
     }
     for (int j = i + 1; j < n; ++j) {
@@ -333,11 +335,13 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
       const double mu = std::sqrt(bodies_[i].friction * bodies_[j].friction);
       if (si) {
         // j pushed by sphere i along +normal.
-        sphere_against(kin[i].X.p(), bodies_[i].half[0], kin[i], j, kin[j],
-                       ContactPoint::Other::Object, i, mu, out);
+        sphere_against(
+            kin[i].X.p(), bodies_[i].half[0], [&]() -> const Kin& { return kin[i]; }, j, kin[j],
+            ContactPoint::Other::Object, i, mu, out);
       } else if (sj) {
-        sphere_against(kin[j].X.p(), bodies_[j].half[0], kin[j], i, kin[i],
-                       ContactPoint::Other::Object, j, mu, out);
+        sphere_against(
+            kin[j].X.p(), bodies_[j].half[0], [&]() -> const Kin& { return kin[j]; }, i, kin[i],
+            ContactPoint::Other::Object, j, mu, out);
       } else {
         hull_against_hull(i, kin[i], j, kin[j], out);
         hull_against_hull(j, kin[j], i, kin[i], out);

@@ -140,7 +140,11 @@ class ContactModel {
   // point.
   bool sphere_touches(const SimTK::Vec3& center, double radius, int index, const Kin& kin,
                       ContactPoint& c) const;
-  void sphere_against(const SimTK::Vec3& center, double radius, const Kin& sphere_kin, int index,
+  // The contact of a sphere with body `index`, if they touch; sphere_kin() gives the
+  // kinematics of the sphere's body, asked for only then (a robot link's velocity costs a
+  // realization of the robot).
+  template <class SphereKin>
+  void sphere_against(const SimTK::Vec3& center, double radius, SphereKin&& sphere_kin, int index,
                       const Kin& kin, ContactPoint::Other kind, int other, double mu,
                       std::vector<ContactPoint>& out) const;
   // Corners (rim points) of box (cylinder) a inside box or cylinder b.
