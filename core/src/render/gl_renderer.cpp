@@ -477,11 +477,11 @@ class GlRenderer : public RendererBackend {
     return m;
   }();
   std::map<std::pair<int, int>, Target> targets;
-  // Per camera name: its last image, and the rows of it that may hold more than background
-  // (the rest need not be read back again while nothing is drawn there).
+  // Per camera name: its last image, and where it may hold more than background (the rest
+  // need not be read back again while nothing is drawn there).
   struct Frame {
     Image image;
-    int drawn_from = 0, drawn_to = 0;
+    PixelBox drawn;
   };
   std::map<std::string, Frame> frames;
   std::vector<std::uint8_t> rgba;  // read back as RGBA: Mesa's RGB path is far slower
@@ -799,32 +799,27 @@ const Image& GlRenderer::render(const std::vector<Visual>& scene, const CameraSp
 
   Frame& frame = r.frames[camera.name];
   Image& image = frame.image;
+  const PixelBox whole{0, 0, camera.width, camera.height};
   if (image.width != camera.width || image.height != camera.height) {
     image.width = camera.width;
     image.height = camera.height;
     image.rgb.assign(3 * static_cast<size_t>(camera.width) * camera.height, 0);
-    frame.drawn_from = 0, frame.drawn_to = camera.height;
+    frame.drawn = whole;
   }
-  // Read back the rows drawn into now, and those still holding an earlier frame's drawing;
+  // Read back the rows drawn into now and those still holding an earlier frame's drawing;
   // every other row is background in the image as on the screen.
-  int drawn_from = 0, drawn_to = camera.height;
-  if (focused) {
-    drawn_from = focus.empty() ? 0 : focus.y0;
-    drawn_to = focus.empty() ? 0 : focus.y1;
-  }
-  int from = drawn_from, to = drawn_to;
-  if (frame.drawn_from < frame.drawn_to) {
-    from = from < to ? std::min(from, frame.drawn_from) : frame.drawn_from;
-    to = std::max(to, frame.drawn_to);
-  }
-  if (from < to) {
-    const size_t pixels = static_cast<size_t>(camera.width) * (to - from);
+  const PixelBox drawn = focused ? focus : whole;
+  PixelBox read = drawn;
+  read.add(frame.drawn);
+  if (!read.empty()) {
+    const size_t pixels = static_cast<size_t>(camera.width) * (read.y1 - read.y0);
     r.rgba.resize(4 * pixels);
-    glReadPixels(0, from, camera.width, to - from, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba.data());
-    rgba_to_rgb(r.rgba.data(), image.rgb.data() + 3 * static_cast<size_t>(camera.width) * from,
+    glReadPixels(0, read.y0, camera.width, read.y1 - read.y0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 r.rgba.data());
+    rgba_to_rgb(r.rgba.data(), image.rgb.data() + 3 * static_cast<size_t>(camera.width) * read.y0,
                 pixels);
   }
-  frame.drawn_from = drawn_from, frame.drawn_to = drawn_to;
+  frame.drawn = drawn;
   image.coloured_within =
       focused ? Image::Box{focus.x0, focus.y0, focus.x1, focus.y1} : Image::Box{};
   const GLenum error = glGetError();
