@@ -72,9 +72,11 @@ bool inside(const Body& b, const Vec3& l, double& depth, Vec3& outward) {
 }  // namespace
 
 ContactModel::ContactModel(const SimTK::SimbodyMatterSubsystem& robot,
+                           const std::vector<SimTK::Transform>& robot_poses,
                            const SimTK::SimbodyMatterSubsystem& objects, ContactParams params,
                            TablePlane table, double floor_z, double floor_friction)
     : robot_matter_(robot),
+      robot_poses_(robot_poses),
       object_matter_(objects),
       params_(params),
       table_(table),
@@ -121,13 +123,12 @@ bool ContactModel::may_touch(const Group& g, const Transform& X, int index, cons
   return !((X * g.center - kin.X.p()).norm() > g.radius + reach(index) + margin);  // NaN: test them
 }
 
-bool ContactModel::robot_near_dynamic(const SimTK::State& robot, const SimTK::State& objects,
-                                      double margin) const {
+bool ContactModel::robot_near_dynamic(const SimTK::State& objects, double margin) const {
   for (int i = 0; i < static_cast<int>(bodies_.size()); ++i) {
     if (!bodies_[i].dynamic) continue;
     const Kin kin = kinematics_of_body(objects, i);
     for (const Group& g : groups_) {
-      const Transform& X = robot_matter_.getMobilizedBody(g.body).getBodyTransform(robot);
+      const Transform& X = robot_poses_[g.body];
       if (!may_touch(g, X, i, kin, margin)) continue;
       for (int s = g.first; s < g.first + g.count; ++s) {
         const Vec3 center = X * robot_[s].center;
@@ -146,9 +147,8 @@ Vec3 ContactModel::velocity_at(const Kin& k, const Vec3& p) {
   return k.V[1] + k.V[0] % (p - k.X.p());
 }
 
-Vec3 ContactModel::sphere_center(const SimTK::State& robot, int sphere) const {
-  return robot_matter_.getMobilizedBody(robot_[sphere].body).getBodyTransform(robot) *
-         robot_[sphere].center;
+Vec3 ContactModel::sphere_center(int sphere) const {
+  return robot_poses_[robot_[sphere].body] * robot_[sphere].center;
 }
 
 double ContactModel::scale(int a, int b) const {
@@ -312,8 +312,7 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
   std::vector<bool> moving_known(groups_.size(), false);
   if (n > 0)
     for (const Group& g : groups_)
-      robot_kin.push_back({robot_matter_.getMobilizedBody(g.body).getBodyTransform(robot),
-                           SimTK::SpatialVec(Vec3(0), Vec3(0))});
+      robot_kin.push_back({robot_poses_[g.body], SimTK::SpatialVec(Vec3(0), Vec3(0))});
   for (int i = 0; i < n; ++i) {
     if (bodies_[i].dynamic) planes(objects, i, out);
     const Body& b = bodies_[i];
@@ -350,13 +349,13 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
   }
 }
 
-void ContactModel::robot_touches(const SimTK::State& robot, const SimTK::State& objects,
+void ContactModel::robot_touches(const SimTK::State& objects,
                                  std::vector<ContactPoint>& out) const {
   out.clear();
   for (int i = 0; i < static_cast<int>(bodies_.size()); ++i) {
     const Kin kin = kinematics_of_body(objects, i);
     for (const Group& g : groups_) {
-      const Transform& X = robot_matter_.getMobilizedBody(g.body).getBodyTransform(robot);
+      const Transform& X = robot_poses_[g.body];
       if (!may_touch(g, X, i, kin)) continue;
       for (int s = g.first; s < g.first + g.count; ++s) {
         ContactPoint c;
@@ -371,11 +370,10 @@ void ContactModel::robot_touches(const SimTK::State& robot, const SimTK::State& 
   }
 }
 
-void ContactModel::robot_on_table(const SimTK::State& robot, double margin,
-                                  std::vector<RobotTableContact>& out) const {
+void ContactModel::robot_on_table(double margin, std::vector<RobotTableContact>& out) const {
   out.clear();
   for (const Group& g : groups_) {
-    const Transform& X = robot_matter_.getMobilizedBody(g.body).getBodyTransform(robot);
+    const Transform& X = robot_poses_[g.body];
     if ((X * g.center)[2] - g.radius > table_.top + margin) continue;
     for (int s = g.first; s < g.first + g.count; ++s) {
       const Vec3 c = X * robot_[s].center;

@@ -79,7 +79,10 @@ struct RobotTableContact {
 
 class ContactModel {
  public:
+  // `robot_poses`: the robot's link poses in ground, per body, kept current by the world (the
+  // robot's state is realized to Velocity only where a link's velocity is needed).
   ContactModel(const SimTK::SimbodyMatterSubsystem& robot,
+               const std::vector<SimTK::Transform>& robot_poses,
                const SimTK::SimbodyMatterSubsystem& objects, ContactParams params, TablePlane table,
                double floor_z, double floor_friction);
 
@@ -89,25 +92,22 @@ class ContactModel {
   const std::vector<Body>& bodies() const { return bodies_; }
   const std::vector<RobotSphere>& robot() const { return robot_; }
 
-  // Every touching pair (the objects realized to Velocity, the robot at least to Position).
+  // Every touching pair (the objects realized to Velocity).
   void evaluate(const SimTK::State& robot, const SimTK::State& objects,
                 std::vector<ContactPoint>& out) const;
   // The robot's spheres in objects, as evaluate() finds them, but geometry only: depth,
-  // point, normal and stiffness, no forces (the robot need not be realized to Velocity).
-  void robot_touches(const SimTK::State& robot, const SimTK::State& objects,
-                     std::vector<ContactPoint>& out) const;
+  // point, normal and stiffness, no forces.
+  void robot_touches(const SimTK::State& objects, std::vector<ContactPoint>& out) const;
   // Robot spheres over the table top closer to it than `margin` (or in it).
-  void robot_on_table(const SimTK::State& robot, double margin,
-                      std::vector<RobotTableContact>& out) const;
+  void robot_on_table(double margin, std::vector<RobotTableContact>& out) const;
   // Whether a robot sphere is within `margin` of a dynamic body.
-  bool robot_near_dynamic(const SimTK::State& robot, const SimTK::State& objects,
-                          double margin) const;
+  bool robot_near_dynamic(const SimTK::State& objects, double margin) const;
   double stiffness() const { return params_.stiffness; }
   // Add the contact forces to the dynamic bodies (the objects system's body forces).
   void apply(const SimTK::State& robot, const SimTK::State& objects,
              SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
 
-  SimTK::Vec3 sphere_center(const SimTK::State& robot, int sphere) const;
+  SimTK::Vec3 sphere_center(int sphere) const;
 
  private:
   struct Kin {
@@ -152,6 +152,7 @@ class ContactModel {
                          std::vector<ContactPoint>& out) const;
 
   const SimTK::SimbodyMatterSubsystem& robot_matter_;
+  const std::vector<SimTK::Transform>& robot_poses_;
   const SimTK::SimbodyMatterSubsystem& object_matter_;
   ContactParams params_;
   TablePlane table_;

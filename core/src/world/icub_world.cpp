@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -159,6 +160,7 @@ void IcubWorld::check_object(int object) const {
 
 const SimTK::State& IcubWorld::robot_state() const {
   require_built("state");
+  robot_system_.realize(robot_, SimTK::Stage::Position);
   return robot_;
 }
 
@@ -226,6 +228,9 @@ void IcubWorld::build() {
       joint.mobod =
           SimTK::MobilizedBody::Pin(*parent, to_simtk(X_PF), body, to_simtk(link.inverse()));
       joint_body_[j] = joint.mobod.getMobilizedBodyIndex();
+      link_frames_.resize(joint_body_[j] + 1);
+      link_frames_[joint_body_[j]] = {parent->getMobilizedBodyIndex(), j, to_simtk(X_PF),
+                                      ~to_simtk(link.inverse())};
       upstream.push_back(j);
       joints_moving[joint_body_[j]] = upstream;
       reference[l.joint] = ref;
@@ -235,6 +240,7 @@ void IcubWorld::build() {
       prefix = Eigen::Isometry3d::Identity();
     }
   }
+  link_poses_.assign(link_frames_.size(), Transform());
   hand_body_ = body_of.at(scene_.hand_link);
   hand_chain_ = joints_moving.at(hand_body_);
   body_chain_ = joints_moving;
@@ -249,7 +255,7 @@ void IcubWorld::build() {
   table.y_max = scene_.table.center.y() + 0.5 * scene_.table.size.y();
   table.friction = scene_.table.friction;
   contact_ = std::make_unique<ContactModel>(
-      robot_matter_, object_matter_,
+      robot_matter_, link_poses_, object_matter_,
       ContactParams{ph.stiffness, ph.damping, ph.reference_mass, ph.transition_velocity}, table,
       scene_.floor.z, scene_.table.friction);
 
@@ -321,7 +327,7 @@ void IcubWorld::reset() {
   require_built("reset");
   robot_ = default_robot_;  // nothing of the previous attempt survives
   for (Joint& j : joints_) j.mobod.setAngle(robot_, scene_.posture.at(j.name));
-  robot_system_.realize(robot_, SimTK::Stage::Position);
+  update_link_poses();
   SimTK::State s = default_objects_;
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
     objects_[i].static_pose = objects_[i].spec.pose;
@@ -405,11 +411,11 @@ std::vector<double> IcubWorld::guarded_rates(double h) const {
     if (g.squaredNorm() > 1e-12) limits.push_back({g, (max_depth - depth) / h});
   };
   std::vector<ContactPoint> points;
-  contact_->robot_touches(robot_, object_state(), points);
+  contact_->robot_touches(object_state(), points);
   for (const ContactPoint& c : points)
     add(c.other, c.point, c.normal, c.depth, limit / c.stiffness);
   std::vector<RobotTableContact> table;
-  contact_->robot_on_table(s, kGuardMargin, table);
+  contact_->robot_on_table(kGuardMargin, table);
   for (const RobotTableContact& c : table)
     add(c.sphere, c.point, Vec3(0, 0, -1), c.depth, limit / contact_->stiffness());
   if (limits.empty()) return rates;
@@ -472,9 +478,38 @@ void IcubWorld::advance_robot(double h) {
     SimTK::MobilizedBody::Pin& m = joints_[j].mobod;
     m.setAngle(robot_, m.getAngle(robot_) + h * m.getRate(robot_));
   }
-  robot_system_.realize(robot_, SimTK::Stage::Position);
+  update_link_poses();
   // Forces computed during the step saw the robot where it was.
   if (!asleep_) integrator_->getAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+}
+
+// Simbody's realization of a Pin's body pose, operation for operation (its sine and cosine
+// of q, X_FM about z, X_PB = X_PF X_FM X_MB, X_GB = X_GP X_PB), without the rest of the
+// realization (velocity Jacobians, cache bookkeeping): WorldKinematics.LinkPosesAreSimbodys
+// checks every bit.
+void IcubWorld::update_link_poses() {
+  for (size_t b = 1; b < link_frames_.size(); ++b) {
+    const LinkFrames& f = link_frames_[b];
+    const double q = joints_[f.joint].mobod.getAngle(robot_);
+    Transform X_FM;
+    X_FM.updR().setRotationFromAngleAboutZ(std::cos(q), std::sin(q));
+    X_FM.updP() = 0;
+    const Transform X_FB = X_FM * f.X_MB;
+    const Transform X_PB = f.X_PF * X_FB;
+    link_poses_[b] = link_poses_[f.parent] * X_PB;
+  }
+}
+
+bool IcubWorld::link_poses_are_simbodys() const {
+  const SimTK::State& s = robot_state();
+  for (size_t b = 1; b < link_poses_.size(); ++b) {
+    const SimTK::MobilizedBody& m = robot_matter_.getMobilizedBody(MobilizedBodyIndex(b));
+    const Transform &X = m.getBodyTransform(s), &X_PF = m.getDefaultInboardFrame();
+    if (std::memcmp(&X, &link_poses_[b], sizeof X) != 0 ||
+        std::memcmp(&X_PF, &link_frames_[b].X_PF, sizeof X_PF) != 0)
+      return false;
+  }
+  return true;
 }
 
 bool IcubWorld::robot_may_reach(double h) const {
@@ -483,7 +518,7 @@ bool IcubWorld::robot_may_reach(double h) const {
   double rates = 0;
   for (const Joint& j : joints_) rates += std::abs(j.mobod.getRate(robot_));
   const double travel = rates * 2 * robot_extent_ * h;
-  return contact_->robot_near_dynamic(robot_, object_state(), scene_.physics.sleep.margin + travel);
+  return contact_->robot_near_dynamic(object_state(), scene_.physics.sleep.margin + travel);
 }
 
 void IcubWorld::settle(double h) {
@@ -583,7 +618,11 @@ void IcubWorld::command_velocity(int joint, double rad_per_s) {
 }
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint) const {
-  return joint_axis(joint, robot_state());
+  check_joint(joint);
+  require_built("joint_axis");
+  const LinkFrames& f = link_frames_[joint_body_[joint]];
+  const Transform X_GF = link_poses_[f.parent] * f.X_PF;  // as joint_axis(joint, robot_state())
+  return {from_simtk(X_GF.p()), from_simtk(Vec3(X_GF.z()))};
 }
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint,
@@ -596,7 +635,8 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint,
 }
 
 Eigen::Isometry3d IcubWorld::body_pose(MobilizedBodyIndex body) const {
-  return from_simtk(robot_matter_.getMobilizedBody(body).getBodyTransform(robot_state()));
+  require_built("body_pose");
+  return from_simtk(link_poses_[body]);
 }
 
 Eigen::Isometry3d IcubWorld::hand_pose() const { return body_pose(hand_body_); }
@@ -686,7 +726,7 @@ void IcubWorld::set_object_pose(int object, const Eigen::Isometry3d& pose) {
 
 std::vector<Contact> IcubWorld::contacts() const {
   std::vector<ContactPoint> points;
-  contact_->evaluate(robot_state(), object_state(), points);
+  contact_->evaluate(robot_, object_state(), points);
   std::vector<int> object_of(contact_->bodies().size(), -1);
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i)
     if (objects_[i].contact_index >= 0) object_of[objects_[i].contact_index] = i;
@@ -784,8 +824,8 @@ std::vector<Visual> IcubWorld::visuals() const {
 std::vector<IcubWorld::SphereNow> IcubWorld::robot_spheres() const {
   std::vector<SphereNow> out;
   for (int s = 0; s < static_cast<int>(contact_->robot().size()); ++s)
-    out.push_back({from_simtk(contact_->sphere_center(robot_state(), s)),
-                   contact_->robot()[s].radius, contact_->robot()[s].name});
+    out.push_back({from_simtk(contact_->sphere_center(s)), contact_->robot()[s].radius,
+                   contact_->robot()[s].name});
   return out;
 }
 
@@ -798,7 +838,7 @@ void IcubWorld::set_joint_angles(const std::vector<double>& angles) {
     joints_[j].mobod.setRate(robot_, 0);
   }
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
-  robot_system_.realize(robot_, SimTK::Stage::Position);
+  update_link_poses();
   robot_changed(SimTK::Stage::Position);
 }
 

@@ -77,6 +77,9 @@ class IcubWorld : public SimWorld {
   void set_joint_angles(const std::vector<double>& angles);
   // Whether the free objects sleep now (physics.sleep: held, not integrated).
   bool objects_asleep() const { return asleep_; }
+  // Whether the link poses the guards, contact and pose queries read are, to the bit, the
+  // ones Simbody realizes from the same angles (and the joints' fixed frames its own).
+  bool link_poses_are_simbodys() const;
 
  private:
   struct Joint {
@@ -114,6 +117,7 @@ class IcubWorld : public SimWorld {
   // of the objects starts from contact with the robot where it is then.
   void advance(double t);
   void advance_robot(double h);
+  void update_link_poses();  // link_poses_ from the angles
   void place_object(SimTK::State& state, int object, const Eigen::Isometry3d& pose);
   // physics.sleep: whether a robot link may come near a free object within the next h; after
   // a guard period, counting how long the free objects have been at rest and putting them to
@@ -133,7 +137,17 @@ class IcubWorld : public SimWorld {
 
   SimTK::MultibodySystem robot_system_;
   SimTK::SimbodyMatterSubsystem robot_matter_;
-  SimTK::State robot_;  // realized to Position; to Velocity when contact needs it
+  SimTK::State robot_;  // realized when read (robot_state()), or by contact for velocities
+  // Per robot body: its parent, its joint and its fixed frames (Ground's unused), and its
+  // pose now. Realizing the robot was a fifth of a step; the guards and contact need only
+  // these poses, so they are kept from the angles and the rest is realized when asked for.
+  struct LinkFrames {
+    SimTK::MobilizedBodyIndex parent;
+    int joint = -1;
+    SimTK::Transform X_PF, X_MB;
+  };
+  std::vector<LinkFrames> link_frames_;
+  std::vector<SimTK::Transform> link_poses_;
   SimTK::MultibodySystem object_system_;
   SimTK::SimbodyMatterSubsystem object_matter_;
   SimTK::GeneralForceSubsystem forces_;
