@@ -620,17 +620,12 @@ void IcubWorld::command_velocity(int joint, double rad_per_s) {
 std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint) const {
   check_joint(joint);
   require_built("joint_axis");
-  const LinkFrames& f = link_frames_[joint_body_[joint]];
-  const Transform X_GF = link_poses_[f.parent] * f.X_PF;  // as joint_axis(joint, robot_state())
-  return {from_simtk(X_GF.p()), from_simtk(Vec3(X_GF.z()))};
+  return joint_axis_under(joint, link_poses_[link_frames_[joint_body_[joint]].parent]);
 }
 
-std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint,
-                                                                  const SimTK::State& s) const {
-  check_joint(joint);
-  const SimTK::MobilizedBody::Pin& m = joints_[joint].mobod;
-  const Transform X_GF =
-      m.getParentMobilizedBody().getBodyTransform(s) * m.getDefaultInboardFrame();
+std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis_under(
+    int joint, const Transform& X_GP) const {
+  const Transform X_GF = X_GP * link_frames_[joint_body_[joint]].X_PF;
   return {from_simtk(X_GF.p()), from_simtk(Vec3(X_GF.z()))};
 }
 
@@ -653,7 +648,9 @@ Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints,
   for (size_t k = 0; k < joints.size(); ++k) {
     check_joint(joints[k]);
     if (std::find(hand_chain_.begin(), hand_chain_.end(), joints[k]) == hand_chain_.end()) continue;
-    const auto [origin, axis] = joint_axis(joints[k], s);
+    const MobilizedBodyIndex parent = link_frames_[joint_body_[joints[k]]].parent;
+    const auto [origin, axis] =
+        joint_axis_under(joints[k], robot_matter_.getMobilizedBody(parent).getBodyTransform(s));
     J.block<3, 1>(0, static_cast<long>(k)) = axis.cross(p - origin);
     J.block<3, 1>(3, static_cast<long>(k)) = axis;
   }

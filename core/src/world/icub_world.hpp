@@ -105,7 +105,9 @@ class IcubWorld : public SimWorld {
   const SimTK::State& robot_state() const;
   const SimTK::State& object_state() const;
   Eigen::Isometry3d body_pose(SimTK::MobilizedBodyIndex body) const;
-  std::pair<Eigen::Vector3d, Eigen::Vector3d> joint_axis(int joint, const SimTK::State& s) const;
+  // A joint's origin and axis in ground, its parent body being at X_GP.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> joint_axis_under(int joint,
+                                                               const SimTK::Transform& X_GP) const;
   Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints, const SimTK::State& s) const;
   // The velocities to prescribe over the next `h` seconds: commands, stopped at the joint
   // limits and by the arm's force limit.
