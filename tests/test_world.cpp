@@ -194,24 +194,25 @@ TEST(WorldKinematics, MatchesIkinDhProductOverTable) {
   }
 }
 
-// The guards and contact read link poses the world keeps from the joint angles instead of
-// realizing the robot every step: they must be Simbody's own, to the bit, or every result
-// would change. At the rows of world_fk.csv, and along a second of motion of every joint.
-TEST(WorldKinematics, LinkPosesAreSimbodysToTheBit) {
+// The guards and contact read link poses and velocities the world keeps from the joint
+// angles and rates instead of realizing the robot: they must be Simbody's own, to the bit,
+// or every result would change. At the rows of world_fk.csv, and along a second of motion
+// of every joint.
+TEST(WorldKinematics, LinkKinematicsIsSimbodysToTheBit) {
   auto w = make();
-  EXPECT_TRUE(w->link_poses_are_simbodys()) << "after reset";
+  EXPECT_TRUE(w->link_kinematics_is_simbodys()) << "after reset";
   for (const Row& row : read_csv("world_fk.csv")) {
     std::vector<double> q;
     for (const std::string& name : w->joint_names()) q.push_back(std::stod(row.at(name)) * kDeg);
     w->set_joint_angles(q);
-    EXPECT_TRUE(w->link_poses_are_simbodys()) << "row " << row.at("elbow");
+    EXPECT_TRUE(w->link_kinematics_is_simbodys()) << "row " << row.at("elbow");
   }
   w->reset();
   const int joints = static_cast<int>(w->joint_names().size());
   for (int j = 0; j < joints; ++j) w->command_velocity(j, 0.3 * std::sin(1.0 + 2.3 * j));
   for (int tick = 0; tick < 50; ++tick) {
     w->step(0.02);
-    ASSERT_TRUE(w->link_poses_are_simbodys()) << "at t = " << w->time();
+    ASSERT_TRUE(w->link_kinematics_is_simbodys()) << "at t = " << w->time();
   }
 }
 

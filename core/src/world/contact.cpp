@@ -71,12 +71,10 @@ bool inside(const Body& b, const Vec3& l, double& depth, Vec3& outward) {
 
 }  // namespace
 
-ContactModel::ContactModel(const SimTK::SimbodyMatterSubsystem& robot,
-                           const std::vector<SimTK::Transform>& robot_poses,
+ContactModel::ContactModel(const LinkKinematics& robot,
                            const SimTK::SimbodyMatterSubsystem& objects, ContactParams params,
                            TablePlane table, double floor_z, double floor_friction)
-    : robot_matter_(robot),
-      robot_poses_(robot_poses),
+    : robot_links_(robot),
       object_matter_(objects),
       params_(params),
       table_(table),
@@ -88,12 +86,6 @@ ContactModel::Kin ContactModel::kinematics_of_body(const SimTK::State& objects, 
   if (!b.dynamic) return {b.pose, SimTK::SpatialVec(Vec3(0), Vec3(0))};
   const SimTK::MobilizedBody& m = object_matter_.getMobilizedBody(b.body);
   return {m.getBodyTransform(objects), m.getBodyVelocity(objects)};
-}
-
-SimTK::SpatialVec ContactModel::link_velocity(const SimTK::State& robot,
-                                              SimTK::MobilizedBodyIndex body) const {
-  robot_matter_.getSystem().realize(robot, SimTK::Stage::Velocity);  // once per state
-  return robot_matter_.getMobilizedBody(body).getBodyVelocity(robot);
 }
 
 void ContactModel::set_robot(std::vector<RobotSphere> spheres) {
@@ -128,7 +120,7 @@ bool ContactModel::robot_near_dynamic(const SimTK::State& objects, double margin
     if (!bodies_[i].dynamic) continue;
     const Kin kin = kinematics_of_body(objects, i);
     for (const Group& g : groups_) {
-      const Transform& X = robot_poses_[g.body];
+      const Transform& X = robot_links_.pose(g.body);
       if (!may_touch(g, X, i, kin, margin)) continue;
       for (int s = g.first; s < g.first + g.count; ++s) {
         const Vec3 center = X * robot_[s].center;
@@ -148,7 +140,7 @@ Vec3 ContactModel::velocity_at(const Kin& k, const Vec3& p) {
 }
 
 Vec3 ContactModel::sphere_center(int sphere) const {
-  return robot_poses_[robot_[sphere].body] * robot_[sphere].center;
+  return robot_links_.pose(robot_[sphere].body) * robot_[sphere].center;
 }
 
 double ContactModel::scale(int a, int b) const {
@@ -300,8 +292,7 @@ void ContactModel::hull_against_hull(int a, const Kin& ka, int b, const Kin& kb,
   }
 }
 
-void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objects,
-                            std::vector<ContactPoint>& out) const {
+void ContactModel::evaluate(const SimTK::State& objects, std::vector<ContactPoint>& out) const {
   out.clear();
   const int n = static_cast<int>(bodies_.size());
   std::vector<Kin> kin;
@@ -312,7 +303,7 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
   std::vector<bool> moving_known(groups_.size(), false);
   if (n > 0)
     for (const Group& g : groups_)
-      robot_kin.push_back({robot_poses_[g.body], SimTK::SpatialVec(Vec3(0), Vec3(0))});
+      robot_kin.push_back({robot_links_.pose(g.body), SimTK::SpatialVec(Vec3(0), Vec3(0))});
   for (int i = 0; i < n; ++i) {
     if (bodies_[i].dynamic) planes(objects, i, out);
     const Body& b = bodies_[i];
@@ -320,7 +311,7 @@ void ContactModel::evaluate(const SimTK::State& robot, const SimTK::State& objec
       Kin& kg = robot_kin[g];
       if (!may_touch(groups_[g], kg.X, i, kin[i])) continue;
       auto link_kin = [&]() -> const Kin& {
-        if (!moving_known[g]) kg.V = link_velocity(robot, groups_[g].body);
+        if (!moving_known[g]) kg.V = robot_links_.velocity(groups_[g].body);
         moving_known[g] = true;
         return kg;
       };
@@ -355,7 +346,7 @@ void ContactModel::robot_touches(const SimTK::State& objects,
   for (int i = 0; i < static_cast<int>(bodies_.size()); ++i) {
     const Kin kin = kinematics_of_body(objects, i);
     for (const Group& g : groups_) {
-      const Transform& X = robot_poses_[g.body];
+      const Transform& X = robot_links_.pose(g.body);
       if (!may_touch(g, X, i, kin)) continue;
       for (int s = g.first; s < g.first + g.count; ++s) {
         ContactPoint c;
@@ -373,7 +364,7 @@ void ContactModel::robot_touches(const SimTK::State& objects,
 void ContactModel::robot_on_table(double margin, std::vector<RobotTableContact>& out) const {
   out.clear();
   for (const Group& g : groups_) {
-    const Transform& X = robot_poses_[g.body];
+    const Transform& X = robot_links_.pose(g.body);
     if ((X * g.center)[2] - g.radius > table_.top + margin) continue;
     for (int s = g.first; s < g.first + g.count; ++s) {
       const Vec3 c = X * robot_[s].center;
@@ -386,10 +377,10 @@ void ContactModel::robot_on_table(double margin, std::vector<RobotTableContact>&
   }
 }
 
-void ContactModel::apply(const SimTK::State& robot, const SimTK::State& objects,
+void ContactModel::apply(const SimTK::State& objects,
                          SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
   std::vector<ContactPoint> contacts;
-  evaluate(robot, objects, contacts);
+  evaluate(objects, contacts);
   auto push = [&](int index, const Vec3& point, const Vec3& force) {
     const Body& b = bodies_[index];
     if (!b.dynamic) return;

@@ -1,6 +1,7 @@
 // Penalty contact between the robot's collision spheres, the objects, the table top and
 // the floor, as one Simbody custom force on the objects. The robot and the objects live in
-// two Simbody systems (world/icub_world.hpp): every query takes both states.
+// two Simbody systems (world/icub_world.hpp): a query takes the objects' state and reads the
+// robot's links from the kinematics the world keeps (world/link_kinematics.hpp).
 //
 // Why not Simbody's CompliantContactSubsystem: it has no sphere-box tracker, and a cube as
 // a triangle mesh goes through the elastic-foundation model, whose stiffness depends on the
@@ -18,6 +19,8 @@
 #include <hebbsim/world.hpp>
 #include <string>
 #include <vector>
+
+#include "world/link_kinematics.hpp"
 
 namespace hebbsim::world {
 
@@ -79,12 +82,9 @@ struct RobotTableContact {
 
 class ContactModel {
  public:
-  // `robot_poses`: the robot's link poses in ground, per body, kept current by the world (the
-  // robot's state is realized to Velocity only where a link's velocity is needed).
-  ContactModel(const SimTK::SimbodyMatterSubsystem& robot,
-               const std::vector<SimTK::Transform>& robot_poses,
-               const SimTK::SimbodyMatterSubsystem& objects, ContactParams params, TablePlane table,
-               double floor_z, double floor_friction);
+  // `robot`: the robot's link poses and velocities, kept current by the world.
+  ContactModel(const LinkKinematics& robot, const SimTK::SimbodyMatterSubsystem& objects,
+               ContactParams params, TablePlane table, double floor_z, double floor_friction);
 
   // Spheres of one body must be consecutive.
   void set_robot(std::vector<RobotSphere> spheres);
@@ -93,8 +93,7 @@ class ContactModel {
   const std::vector<RobotSphere>& robot() const { return robot_; }
 
   // Every touching pair (the objects realized to Velocity).
-  void evaluate(const SimTK::State& robot, const SimTK::State& objects,
-                std::vector<ContactPoint>& out) const;
+  void evaluate(const SimTK::State& objects, std::vector<ContactPoint>& out) const;
   // The robot's spheres in objects, as evaluate() finds them, but geometry only: depth,
   // point, normal and stiffness, no forces.
   void robot_touches(const SimTK::State& objects, std::vector<ContactPoint>& out) const;
@@ -104,8 +103,7 @@ class ContactModel {
   bool robot_near_dynamic(const SimTK::State& objects, double margin) const;
   double stiffness() const { return params_.stiffness; }
   // Add the contact forces to the dynamic bodies (the objects system's body forces).
-  void apply(const SimTK::State& robot, const SimTK::State& objects,
-             SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
+  void apply(const SimTK::State& objects, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
 
   SimTK::Vec3 sphere_center(int sphere) const;
 
@@ -128,8 +126,6 @@ class ContactModel {
   // `margin` of it: bounding spheres.
   bool may_touch(const Group& g, const SimTK::Transform& X, int index, const Kin& kin,
                  double margin = 0) const;
-  // Realizes the robot to Velocity first if it is not yet.
-  SimTK::SpatialVec link_velocity(const SimTK::State& robot, SimTK::MobilizedBodyIndex body) const;
   static SimTK::Vec3 velocity_at(const Kin& k, const SimTK::Vec3& p);
   // Fill depth_rate-dependent force fields of `c` from the relative velocity.
   void finish(ContactPoint& c, const SimTK::Vec3& v_rel, double mu) const;
@@ -141,8 +137,7 @@ class ContactModel {
   bool sphere_touches(const SimTK::Vec3& center, double radius, int index, const Kin& kin,
                       ContactPoint& c) const;
   // The contact of a sphere with body `index`, if they touch; sphere_kin() gives the
-  // kinematics of the sphere's body, asked for only then (a robot link's velocity costs a
-  // realization of the robot).
+  // kinematics of the sphere's body, asked for only then.
   template <class SphereKin>
   void sphere_against(const SimTK::Vec3& center, double radius, SphereKin&& sphere_kin, int index,
                       const Kin& kin, ContactPoint::Other kind, int other, double mu,
@@ -151,8 +146,7 @@ class ContactModel {
   void hull_against_hull(int a, const Kin& ka, int b, const Kin& kb,
                          std::vector<ContactPoint>& out) const;
 
-  const SimTK::SimbodyMatterSubsystem& robot_matter_;
-  const std::vector<SimTK::Transform>& robot_poses_;
+  const LinkKinematics& robot_links_;
   const SimTK::SimbodyMatterSubsystem& object_matter_;
   ContactParams params_;
   TablePlane table_;
@@ -167,17 +161,15 @@ class ContactModel {
 // where it is when the objects' forces are computed (the world keeps the two in step).
 class ContactForce : public SimTK::Force::Custom::Implementation {
  public:
-  ContactForce(const ContactModel& model, const SimTK::State& robot)
-      : model_(model), robot_(robot) {}
+  explicit ContactForce(const ContactModel& model) : model_(model) {}
   void calcForce(const SimTK::State& objects, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    model_.apply(robot_, objects, body_forces);
+    model_.apply(objects, body_forces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
   const ContactModel& model_;
-  const SimTK::State& robot_;
 };
 
 }  // namespace hebbsim::world

@@ -160,6 +160,13 @@ void IcubWorld::check_object(int object) const {
 
 const SimTK::State& IcubWorld::robot_state() const {
   require_built("state");
+  if (!robot_current_) {
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      joints_[j].mobod.setOneQ(robot_, 0, angles_[j]);
+      joints_[j].mobod.setOneU(robot_, 0, rates_[j]);
+    }
+    robot_current_ = true;
+  }
   robot_system_.realize(robot_, SimTK::Stage::Position);
   return robot_;
 }
@@ -201,6 +208,9 @@ void IcubWorld::build() {
   const int n_joints = static_cast<int>(joint_names_.size());
   joints_.resize(n_joints);
   joint_body_.resize(n_joints);
+  angles_.assign(n_joints, 0.0);
+  rates_.assign(n_joints, 0.0);
+  std::vector<LinkKinematics::Link> links(1);          // Ground's first
   std::map<std::string, Eigen::Isometry3d> reference;  // link -> body pose at all joints 0
   reference["ground"] = Eigen::Isometry3d::Identity();
   std::map<std::string, MobilizedBodyIndex> body_of;
@@ -228,9 +238,9 @@ void IcubWorld::build() {
       joint.mobod =
           SimTK::MobilizedBody::Pin(*parent, to_simtk(X_PF), body, to_simtk(link.inverse()));
       joint_body_[j] = joint.mobod.getMobilizedBodyIndex();
-      link_frames_.resize(joint_body_[j] + 1);
-      link_frames_[joint_body_[j]] = {parent->getMobilizedBodyIndex(), j, to_simtk(X_PF),
-                                      ~to_simtk(link.inverse())};
+      links.resize(joint_body_[j] + 1);
+      links[joint_body_[j]] = {parent->getMobilizedBodyIndex(), j, to_simtk(X_PF),
+                               ~to_simtk(link.inverse())};
       upstream.push_back(j);
       joints_moving[joint_body_[j]] = upstream;
       reference[l.joint] = ref;
@@ -240,7 +250,7 @@ void IcubWorld::build() {
       prefix = Eigen::Isometry3d::Identity();
     }
   }
-  link_poses_.assign(link_frames_.size(), Transform());
+  links_ = LinkKinematics(std::move(links));
   hand_body_ = body_of.at(scene_.hand_link);
   hand_chain_ = joints_moving.at(hand_body_);
   body_chain_ = joints_moving;
@@ -255,7 +265,7 @@ void IcubWorld::build() {
   table.y_max = scene_.table.center.y() + 0.5 * scene_.table.size.y();
   table.friction = scene_.table.friction;
   contact_ = std::make_unique<ContactModel>(
-      robot_matter_, link_poses_, object_matter_,
+      links_, object_matter_,
       ContactParams{ph.stiffness, ph.damping, ph.reference_mass, ph.transition_velocity}, table,
       scene_.floor.z, scene_.table.friction);
 
@@ -306,7 +316,7 @@ void IcubWorld::build() {
     o.contact_index = static_cast<int>(contact_->bodies().size());
     contact_->bodies().push_back(b);
   }
-  SimTK::Force::Custom(forces_, new ContactForce(*contact_, robot_));
+  SimTK::Force::Custom(forces_, new ContactForce(*contact_));
 
   for (const scene::Camera& c : scene_.cameras)
     camera_body_.push_back(c.link.empty() ? MobilizedBodyIndex() : body_of.at(c.link));
@@ -326,8 +336,10 @@ void IcubWorld::build() {
 void IcubWorld::reset() {
   require_built("reset");
   robot_ = default_robot_;  // nothing of the previous attempt survives
-  for (Joint& j : joints_) j.mobod.setAngle(robot_, scene_.posture.at(j.name));
-  update_link_poses();
+  for (size_t j = 0; j < joints_.size(); ++j) angles_[j] = scene_.posture.at(joints_[j].name);
+  std::fill(rates_.begin(), rates_.end(), 0.0);
+  angles_changed();
+  rates_changed();
   SimTK::State s = default_objects_;
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
     objects_[i].static_pose = objects_[i].spec.pose;
@@ -362,13 +374,14 @@ void IcubWorld::prescribe(const std::vector<double>& rates, double h) {
   // rounding error: q + ((lower - q) / h) * h < lower).
   bool same = true;
   for (size_t j = 0; j < rates.size() && same; ++j) {
-    const double q = joints_[j].mobod.getAngle(robot_), held = joints_[j].mobod.getRate(robot_);
+    const double q = angles_[j], held = rates_[j];
     same = rates[j] == held ||
            (std::abs(rates[j] - held) < kRateTolerance && (rates[j] == 0) == (held == 0) &&
             q + held * h <= joints_[j].upper && q + held * h >= joints_[j].lower);
   }
   if (same) return;
-  for (size_t j = 0; j < joints_.size(); ++j) joints_[j].mobod.setRate(robot_, rates[j]);
+  rates_ = rates;
+  rates_changed();
   robot_changed(SimTK::Stage::Velocity);
 }
 
@@ -380,11 +393,10 @@ void IcubWorld::robot_changed(SimTK::Stage stage) {
 }
 
 std::vector<double> IcubWorld::guarded_rates(double h) const {
-  const SimTK::State& s = robot_;
   std::vector<double> rates = commanded_;
   auto clamp_to_limits = [&] {
     for (size_t j = 0; j < joints_.size(); ++j) {
-      const double q = joints_[j].mobod.getAngle(s);
+      const double q = angles_[j];
       rates[j] = std::clamp(rates[j], (joints_[j].lower - q) / h, (joints_[j].upper - q) / h);
     }
   };
@@ -474,39 +486,32 @@ void IcubWorld::advance(double t) {
 // as the semi-explicit Euler step of a Pin with prescribed u computes it.
 void IcubWorld::advance_robot(double h) {
   if (h == 0) return;
-  for (size_t j = 0; j < joints_.size(); ++j) {
-    SimTK::MobilizedBody::Pin& m = joints_[j].mobod;
-    m.setAngle(robot_, m.getAngle(robot_) + h * m.getRate(robot_));
-  }
-  update_link_poses();
+  for (size_t j = 0; j < joints_.size(); ++j) angles_[j] = angles_[j] + h * rates_[j];
+  angles_changed();
   // Forces computed during the step saw the robot where it was.
   if (!asleep_) integrator_->getAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
 }
 
-// Simbody's realization of a Pin's body pose, operation for operation (its sine and cosine
-// of q, X_FM about z, X_PB = X_PF X_FM X_MB, X_GB = X_GP X_PB), without the rest of the
-// realization (velocity Jacobians, cache bookkeeping): WorldKinematics.LinkPosesAreSimbodys
-// checks every bit.
-void IcubWorld::update_link_poses() {
-  for (size_t b = 1; b < link_frames_.size(); ++b) {
-    const LinkFrames& f = link_frames_[b];
-    const double q = joints_[f.joint].mobod.getAngle(robot_);
-    Transform X_FM;
-    X_FM.updR().setRotationFromAngleAboutZ(std::cos(q), std::sin(q));
-    X_FM.updP() = 0;
-    const Transform X_FB = X_FM * f.X_MB;
-    const Transform X_PB = f.X_PF * X_FB;
-    link_poses_[b] = link_poses_[f.parent] * X_PB;
-  }
+void IcubWorld::angles_changed() {
+  links_.set_angles(angles_);
+  robot_current_ = false;
 }
 
-bool IcubWorld::link_poses_are_simbodys() const {
+void IcubWorld::rates_changed() {
+  links_.set_rates(rates_);
+  robot_current_ = false;
+}
+
+bool IcubWorld::link_kinematics_is_simbodys() const {
   const SimTK::State& s = robot_state();
-  for (size_t b = 1; b < link_poses_.size(); ++b) {
-    const SimTK::MobilizedBody& m = robot_matter_.getMobilizedBody(MobilizedBodyIndex(b));
+  robot_system_.realize(s, SimTK::Stage::Velocity);
+  for (MobilizedBodyIndex b(1); b < links_.size(); ++b) {
+    const SimTK::MobilizedBody& m = robot_matter_.getMobilizedBody(b);
     const Transform &X = m.getBodyTransform(s), &X_PF = m.getDefaultInboardFrame();
-    if (std::memcmp(&X, &link_poses_[b], sizeof X) != 0 ||
-        std::memcmp(&X_PF, &link_frames_[b].X_PF, sizeof X_PF) != 0)
+    const SimTK::SpatialVec& V = m.getBodyVelocity(s);
+    if (std::memcmp(&X, &links_.pose(b), sizeof X) != 0 ||
+        std::memcmp(&V, &links_.velocity(b), sizeof V) != 0 ||
+        std::memcmp(&X_PF, &links_.link(b).X_PF, sizeof X_PF) != 0)
       return false;
   }
   return true;
@@ -516,7 +521,7 @@ bool IcubWorld::robot_may_reach(double h) const {
   // No robot point moves faster than the sum of the joint rates times its distance from the
   // farthest joint axis (at most 2 * robot_extent_).
   double rates = 0;
-  for (const Joint& j : joints_) rates += std::abs(j.mobod.getRate(robot_));
+  for (const double rate : rates_) rates += std::abs(rate);
   const double travel = rates * 2 * robot_extent_ * h;
   return contact_->robot_near_dynamic(object_state(), scene_.physics.sleep.margin + travel);
 }
@@ -553,14 +558,16 @@ void IcubWorld::wake_objects() {
 
 std::string IcubWorld::check_health() const {
   const SimTK::State& s = object_state();
-  for (const SimTK::State* state : {&robot_, &s}) {
-    for (int i = 0; i < state->getNQ(); ++i)
-      if (!std::isfinite(state->getQ()[i]))
-        return "NaN in the joint/object positions at t=" + std::to_string(time_);
-    for (int i = 0; i < state->getNU(); ++i)
-      if (!std::isfinite(state->getU()[i]))
-        return "NaN in the velocities at t=" + std::to_string(time_);
-  }
+  auto finite = [](const auto& values, int n) {
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(values[i])) return false;
+    return true;
+  };
+  const int joints = static_cast<int>(joints_.size());
+  if (!finite(angles_, joints) || !finite(s.getQ(), s.getNQ()))
+    return "NaN in the joint/object positions at t=" + std::to_string(time_);
+  if (!finite(rates_, joints) || !finite(s.getU(), s.getNU()))
+    return "NaN in the velocities at t=" + std::to_string(time_);
   for (const Object& o : objects_) {
     if (o.mobod.isEmptyHandle()) continue;
     const double speed = o.mobod.getBodyOriginVelocity(s).norm();
@@ -591,12 +598,14 @@ int IcubWorld::joint_index(const std::string& name) const {
 
 double IcubWorld::joint_angle(int joint) const {
   check_joint(joint);
-  return joints_[joint].mobod.getAngle(robot_state());
+  require_built("joint_angle");
+  return angles_[joint];
 }
 
 double IcubWorld::joint_velocity(int joint) const {
   check_joint(joint);
-  return joints_[joint].mobod.getRate(robot_state());
+  require_built("joint_velocity");
+  return rates_[joint];
 }
 
 std::pair<double, double> IcubWorld::joint_limits(int joint) const {
@@ -620,18 +629,18 @@ void IcubWorld::command_velocity(int joint, double rad_per_s) {
 std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis(int joint) const {
   check_joint(joint);
   require_built("joint_axis");
-  return joint_axis_under(joint, link_poses_[link_frames_[joint_body_[joint]].parent]);
+  return joint_axis_under(joint, links_.pose(links_.link(joint_body_[joint]).parent));
 }
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> IcubWorld::joint_axis_under(
     int joint, const Transform& X_GP) const {
-  const Transform X_GF = X_GP * link_frames_[joint_body_[joint]].X_PF;
+  const Transform X_GF = X_GP * links_.link(joint_body_[joint]).X_PF;
   return {from_simtk(X_GF.p()), from_simtk(Vec3(X_GF.z()))};
 }
 
 Eigen::Isometry3d IcubWorld::body_pose(MobilizedBodyIndex body) const {
   require_built("body_pose");
-  return from_simtk(link_poses_[body]);
+  return from_simtk(links_.pose(body));
 }
 
 Eigen::Isometry3d IcubWorld::hand_pose() const { return body_pose(hand_body_); }
@@ -648,7 +657,7 @@ Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints,
   for (size_t k = 0; k < joints.size(); ++k) {
     check_joint(joints[k]);
     if (std::find(hand_chain_.begin(), hand_chain_.end(), joints[k]) == hand_chain_.end()) continue;
-    const MobilizedBodyIndex parent = link_frames_[joint_body_[joints[k]]].parent;
+    const MobilizedBodyIndex parent = links_.link(joint_body_[joints[k]]).parent;
     const auto [origin, axis] =
         joint_axis_under(joints[k], robot_matter_.getMobilizedBody(parent).getBodyTransform(s));
     J.block<3, 1>(0, static_cast<long>(k)) = axis.cross(p - origin);
@@ -723,7 +732,7 @@ void IcubWorld::set_object_pose(int object, const Eigen::Isometry3d& pose) {
 
 std::vector<Contact> IcubWorld::contacts() const {
   std::vector<ContactPoint> points;
-  contact_->evaluate(robot_, object_state(), points);
+  contact_->evaluate(object_state(), points);
   std::vector<int> object_of(contact_->bodies().size(), -1);
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i)
     if (objects_[i].contact_index >= 0) object_of[objects_[i].contact_index] = i;
@@ -830,12 +839,12 @@ void IcubWorld::set_joint_angles(const std::vector<double>& angles) {
   require_built("set_joint_angles");
   if (angles.size() != joints_.size())
     throw std::invalid_argument("set_joint_angles: one angle per joint");
-  for (size_t j = 0; j < joints_.size(); ++j) {
-    joints_[j].mobod.setAngle(robot_, std::clamp(angles[j], joints_[j].lower, joints_[j].upper));
-    joints_[j].mobod.setRate(robot_, 0);
-  }
+  for (size_t j = 0; j < joints_.size(); ++j)
+    angles_[j] = std::clamp(angles[j], joints_[j].lower, joints_[j].upper);
+  std::fill(rates_.begin(), rates_.end(), 0.0);
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
-  update_link_poses();
+  angles_changed();
+  rates_changed();
   robot_changed(SimTK::Stage::Position);
 }
 

@@ -25,6 +25,7 @@
 
 #include "sim_world.hpp"
 #include "world/contact.hpp"
+#include "world/link_kinematics.hpp"
 #include "world/scene.hpp"
 
 namespace hebbsim::world {
@@ -77,9 +78,10 @@ class IcubWorld : public SimWorld {
   void set_joint_angles(const std::vector<double>& angles);
   // Whether the free objects sleep now (physics.sleep: held, not integrated).
   bool objects_asleep() const { return asleep_; }
-  // Whether the link poses the guards, contact and pose queries read are, to the bit, the
-  // ones Simbody realizes from the same angles (and the joints' fixed frames its own).
-  bool link_poses_are_simbodys() const;
+  // Whether the link poses and velocities the guards, contact and pose queries read are, to
+  // the bit, the ones Simbody realizes from the same angles and rates (and the joints' fixed
+  // frames its own).
+  bool link_kinematics_is_simbodys() const;
 
  private:
   struct Joint {
@@ -119,7 +121,10 @@ class IcubWorld : public SimWorld {
   // of the objects starts from contact with the robot where it is then.
   void advance(double t);
   void advance_robot(double h);
-  void update_link_poses();  // link_poses_ from the angles
+  // After angles_ or rates_ changed: the link kinematics follow at once, Simbody's robot
+  // state when next read (robot_state()).
+  void angles_changed();
+  void rates_changed();
   void place_object(SimTK::State& state, int object, const Eigen::Isometry3d& pose);
   // physics.sleep: whether a robot link may come near a free object within the next h; after
   // a guard period, counting how long the free objects have been at rest and putting them to
@@ -139,17 +144,13 @@ class IcubWorld : public SimWorld {
 
   SimTK::MultibodySystem robot_system_;
   SimTK::SimbodyMatterSubsystem robot_matter_;
-  SimTK::State robot_;  // realized when read (robot_state()), or by contact for velocities
-  // Per robot body: its parent, its joint and its fixed frames (Ground's unused), and its
-  // pose now. Realizing the robot was a fifth of a step; the guards and contact need only
-  // these poses, so they are kept from the angles and the rest is realized when asked for.
-  struct LinkFrames {
-    SimTK::MobilizedBodyIndex parent;
-    int joint = -1;
-    SimTK::Transform X_PF, X_MB;
-  };
-  std::vector<LinkFrames> link_frames_;
-  std::vector<SimTK::Transform> link_poses_;
+  // The robot's motion: joint angles (rad) and prescribed rates (rad/s), per joint. The
+  // guards and contact read the link kinematics kept from them; Simbody's robot state gets
+  // them only when read (for Jacobians and hand_at), and is realized then.
+  std::vector<double> angles_, rates_;
+  LinkKinematics links_;
+  mutable SimTK::State robot_;
+  mutable bool robot_current_ = false;  // robot_ holds angles_ and rates_
   SimTK::MultibodySystem object_system_;
   SimTK::SimbodyMatterSubsystem object_matter_;
   SimTK::GeneralForceSubsystem forces_;
