@@ -158,19 +158,6 @@ void IcubWorld::check_object(int object) const {
                             std::to_string(objects_.size()) + ")");
 }
 
-const SimTK::State& IcubWorld::robot_state() const {
-  require_built("state");
-  if (!robot_current_) {
-    for (size_t j = 0; j < joints_.size(); ++j) {
-      joints_[j].mobod.setOneQ(robot_, 0, angles_[j]);
-      joints_[j].mobod.setOneU(robot_, 0, rates_[j]);
-    }
-    robot_current_ = true;
-  }
-  robot_system_.realize(robot_, SimTK::Stage::Position);
-  return robot_;
-}
-
 const SimTK::State& IcubWorld::object_state() const {
   require_built("state");
   return integrator_->getState();
@@ -251,6 +238,7 @@ void IcubWorld::build() {
     }
   }
   links_ = LinkKinematics(std::move(links));
+  scratch_links_ = links_;
   hand_body_ = body_of.at(scene_.hand_link);
   hand_chain_ = joints_moving.at(hand_body_);
   body_chain_ = joints_moving;
@@ -335,11 +323,10 @@ void IcubWorld::build() {
 
 void IcubWorld::reset() {
   require_built("reset");
-  robot_ = default_robot_;  // nothing of the previous attempt survives
   for (size_t j = 0; j < joints_.size(); ++j) angles_[j] = scene_.posture.at(joints_[j].name);
   std::fill(rates_.begin(), rates_.end(), 0.0);
-  angles_changed();
-  rates_changed();
+  links_.set_angles(angles_);
+  links_.set_rates(rates_);
   SimTK::State s = default_objects_;
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
     objects_[i].static_pose = objects_[i].spec.pose;
@@ -381,7 +368,7 @@ void IcubWorld::prescribe(const std::vector<double>& rates, double h) {
   }
   if (same) return;
   rates_ = rates;
-  rates_changed();
+  links_.set_rates(rates_);
   robot_changed(SimTK::Stage::Velocity);
 }
 
@@ -486,24 +473,18 @@ void IcubWorld::advance(double t) {
 // as the semi-explicit Euler step of a Pin with prescribed u computes it.
 void IcubWorld::advance_robot(double h) {
   if (h == 0) return;
-  for (size_t j = 0; j < joints_.size(); ++j) angles_[j] = angles_[j] + h * rates_[j];
-  angles_changed();
+  for (size_t j = 0; j < joints_.size(); ++j) angles_[j] += h * rates_[j];
+  links_.set_angles(angles_);
   // Forces computed during the step saw the robot where it was.
   if (!asleep_) integrator_->getAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
 }
 
-void IcubWorld::angles_changed() {
-  links_.set_angles(angles_);
-  robot_current_ = false;
-}
-
-void IcubWorld::rates_changed() {
-  links_.set_rates(rates_);
-  robot_current_ = false;
-}
-
 bool IcubWorld::link_kinematics_is_simbodys() const {
-  const SimTK::State& s = robot_state();
+  SimTK::State s = default_robot_;
+  for (size_t j = 0; j < joints_.size(); ++j) {
+    joints_[j].mobod.setOneQ(s, 0, angles_[j]);
+    joints_[j].mobod.setOneU(s, 0, rates_[j]);
+  }
   robot_system_.realize(s, SimTK::Stage::Velocity);
   for (MobilizedBodyIndex b(1); b < links_.size(); ++b) {
     const SimTK::MobilizedBody& m = robot_matter_.getMobilizedBody(b);
@@ -646,20 +627,19 @@ Eigen::Isometry3d IcubWorld::body_pose(MobilizedBodyIndex body) const {
 Eigen::Isometry3d IcubWorld::hand_pose() const { return body_pose(hand_body_); }
 
 Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints) const {
-  return hand_jacobian(joints, robot_state());
+  require_built("hand_jacobian");
+  return hand_jacobian(joints, links_);
 }
 
 Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints,
-                                         const SimTK::State& s) const {
-  const Eigen::Vector3d p =
-      from_simtk(robot_matter_.getMobilizedBody(hand_body_).getBodyTransform(s)).translation();
+                                         const LinkKinematics& links) const {
+  const Eigen::Vector3d p = from_simtk(links.pose(hand_body_).p());
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, static_cast<long>(joints.size()));
   for (size_t k = 0; k < joints.size(); ++k) {
     check_joint(joints[k]);
     if (std::find(hand_chain_.begin(), hand_chain_.end(), joints[k]) == hand_chain_.end()) continue;
     const MobilizedBodyIndex parent = links_.link(joint_body_[joints[k]]).parent;
-    const auto [origin, axis] =
-        joint_axis_under(joints[k], robot_matter_.getMobilizedBody(parent).getBodyTransform(s));
+    const auto [origin, axis] = joint_axis_under(joints[k], links.pose(parent));
     J.block<3, 1>(0, static_cast<long>(k)) = axis.cross(p - origin);
     J.block<3, 1>(3, static_cast<long>(k)) = axis;
   }
@@ -669,16 +649,16 @@ Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints,
 World::HandAt IcubWorld::hand_at(const std::vector<int>& joints,
                                  const std::vector<double>& angles) const {
   if (joints.size() != angles.size()) throw std::invalid_argument("hand_at: one angle per joint");
-  scratch_ = robot_state();
+  require_built("hand_at");
+  std::vector<double> q = angles_;
   for (size_t k = 0; k < joints.size(); ++k) {
     check_joint(joints[k]);
     if (!std::isfinite(angles[k]))
       throw std::invalid_argument("hand_at(" + joint_names_[joints[k]] + "): not a finite angle");
-    joints_[joints[k]].mobod.setOneQ(scratch_, 0, angles[k]);
+    q[joints[k]] = angles[k];
   }
-  robot_system_.realize(scratch_, SimTK::Stage::Position);
-  return {from_simtk(robot_matter_.getMobilizedBody(hand_body_).getBodyTransform(scratch_)),
-          hand_jacobian(joints, scratch_)};
+  scratch_links_.set_angles(q);
+  return {from_simtk(scratch_links_.pose(hand_body_)), hand_jacobian(joints, scratch_links_)};
 }
 
 Eigen::Isometry3d IcubWorld::camera_pose(const std::string& camera) const {
@@ -843,8 +823,8 @@ void IcubWorld::set_joint_angles(const std::vector<double>& angles) {
     angles_[j] = std::clamp(angles[j], joints_[j].lower, joints_[j].upper);
   std::fill(rates_.begin(), rates_.end(), 0.0);
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
-  angles_changed();
-  rates_changed();
+  links_.set_angles(angles_);
+  links_.set_rates(rates_);
   robot_changed(SimTK::Stage::Position);
 }
 

@@ -10,8 +10,9 @@
 // it). Joint limits stop a joint exactly at the limit. Objects are free bodies integrated
 // with fixed-step semi-explicit Euler under gravity and penalty contact (world/contact.hpp).
 //
-// Two Simbody systems: the robot (kinematics only: nothing in it is integrated, since its
-// motion is prescribed) and the free objects (integrated). The objects feel the robot only
+// Two Simbody systems: the robot (its model only: its motion is prescribed, so nothing in it
+// is integrated, and LinkKinematics computes its link poses and velocities from the angles
+// and rates as Simbody's realization would) and the free objects (integrated). The objects feel the robot only
 // through contact, so they move exactly as in one system holding both, and each step is
 // spared the robot's dynamics (articulated-body inertias and accelerations of every link).
 #pragma once
@@ -104,13 +105,12 @@ class IcubWorld : public SimWorld {
   void require_built(const char* what) const;
   void check_joint(int joint) const;
   void check_object(int object) const;
-  const SimTK::State& robot_state() const;
   const SimTK::State& object_state() const;
   Eigen::Isometry3d body_pose(SimTK::MobilizedBodyIndex body) const;
   // A joint's origin and axis in ground, its parent body being at X_GP.
   std::pair<Eigen::Vector3d, Eigen::Vector3d> joint_axis_under(int joint,
                                                                const SimTK::Transform& X_GP) const;
-  Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints, const SimTK::State& s) const;
+  Eigen::MatrixXd hand_jacobian(const std::vector<int>& joints, const LinkKinematics& links) const;
   // The velocities to prescribe over the next `h` seconds: commands, stopped at the joint
   // limits and by the arm's force limit.
   std::vector<double> guarded_rates(double h) const;
@@ -121,10 +121,6 @@ class IcubWorld : public SimWorld {
   // of the objects starts from contact with the robot where it is then.
   void advance(double t);
   void advance_robot(double h);
-  // After angles_ or rates_ changed: the link kinematics follow at once, Simbody's robot
-  // state when next read (robot_state()).
-  void angles_changed();
-  void rates_changed();
   void place_object(SimTK::State& state, int object, const Eigen::Isometry3d& pose);
   // physics.sleep: whether a robot link may come near a free object within the next h; after
   // a guard period, counting how long the free objects have been at rest and putting them to
@@ -142,15 +138,14 @@ class IcubWorld : public SimWorld {
   std::vector<double> commanded_;
   bool built_ = false;
 
+  // The robot's Simbody model: its Pins (joints_) and the fixed frames LinkKinematics copies;
+  // never realized in a run, only to check LinkKinematics against it.
   SimTK::MultibodySystem robot_system_;
   SimTK::SimbodyMatterSubsystem robot_matter_;
-  // The robot's motion: joint angles (rad) and prescribed rates (rad/s), per joint. The
-  // guards and contact read the link kinematics kept from them; Simbody's robot state gets
-  // them only when read (for Jacobians and hand_at), and is realized then.
+  // The robot's motion: joint angles (rad) and prescribed rates (rad/s), per joint, and the
+  // link poses and velocities every query and contact reads, kept from them.
   std::vector<double> angles_, rates_;
   LinkKinematics links_;
-  mutable SimTK::State robot_;
-  mutable bool robot_current_ = false;  // robot_ holds angles_ and rates_
   SimTK::MultibodySystem object_system_;
   SimTK::SimbodyMatterSubsystem object_matter_;
   SimTK::GeneralForceSubsystem forces_;
@@ -170,7 +165,7 @@ class IcubWorld : public SimWorld {
   double at_rest_s_ = 0;     // how long they have all been slower than physics.sleep's limits
   double robot_extent_ = 0;  // m: every robot sphere lies this close to the base origin
   SimTK::State default_robot_, default_objects_;
-  mutable SimTK::State scratch_;  // hand_at's: a copy of the robot with other joint angles
+  mutable LinkKinematics scratch_links_;  // hand_at's: the robot at other joint angles
 };
 
 }  // namespace hebbsim::world
