@@ -12,9 +12,10 @@
 //
 // Two Simbody systems: the robot (its model only: its motion is prescribed, so nothing in it
 // is integrated, and LinkKinematics computes its link poses and velocities from the angles
-// and rates as Simbody's realization would) and the free objects (integrated). The objects feel the robot only
-// through contact, so they move exactly as in one system holding both, and each step is
-// spared the robot's dynamics (articulated-body inertias and accelerations of every link).
+// and rates as Simbody's realization would) and the free objects (integrated). The objects
+// feel the robot only through contact, so they move exactly as in one system holding both,
+// and each step is spared the robot's dynamics (articulated-body inertias and accelerations
+// of every link).
 #pragma once
 
 #include <simbody/Simbody.h>
