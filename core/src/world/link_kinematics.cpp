@@ -54,9 +54,11 @@ void LinkKinematics::compute_velocities() const {
     const Link& l = links_[b];
     const Rotation& R_GP = poses_[l.parent].R();
     const Vec3 r_MB_F = X_FM_[b].R() * l.X_MB.p();
+    // Simbody writes H_MB's rows (H_MB[1] = ...); element access does the same arithmetic
+    // without binding a two-element row reference to the last element (UBSan).
     HType H_MB;
-    H_MB[0] = Vec3(0);
-    H_MB[1] = ~SimTK::crossMat(r_MB_F) * H_FM[0];
+    H_MB(0, 0) = Vec3(0);
+    H_MB(1, 0) = ~SimTK::crossMat(r_MB_F) * H_FM(0, 0);
     const Rotation R_GF = R_GP * l.X_PF.R();
     const HType H_PB_G = R_GF * (H_FM + H_MB);
     const SpatialVec V_PB_G = H_PB_G * SimTK::Vec1(rates_[l.joint]);
