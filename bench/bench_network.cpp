@@ -30,12 +30,11 @@ void BM_PredictSparse(benchmark::State& s) { run(s, "sparse", false); }
 void BM_LearnDense(benchmark::State& s) { run(s, "dense", true); }
 void BM_PredictDense(benchmark::State& s) { run(s, "dense", false); }
 
-constexpr int kStride = 240;  // floats per weight row: 234 efferent neurons, padded
-
 // Four rows per pass keep y in registers, as the network's kernels do.
 inline void add_rows4(float* __restrict y, const float* __restrict r0, const float* __restrict r1,
                       const float* __restrict r2, const float* __restrict r3) {
-  for (int i = 0; i < kStride; ++i) {
+  constexpr int n = 240;
+  for (int i = 0; i < n; ++i) {
     float t = y[i];
     t += r0[i];
     t += r1[i];
@@ -49,13 +48,13 @@ inline void add_rows4(float* __restrict y, const float* __restrict r0, const flo
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 void add_rows(float* y, const float* w, const std::int32_t* rows, std::size_t count) {
-  const auto row = [&](std::size_t a) { return w + static_cast<std::size_t>(rows[a]) * kStride; };
+  const auto row = [&](std::size_t a) { return w + static_cast<std::size_t>(rows[a]) * 240; };
   for (std::size_t a = 0; a + 4 <= count; a += 4)
     add_rows4(y, row(a), row(a + 1), row(a + 2), row(a + 3));
 }
 
 void BM_ReadRowsBound(benchmark::State& state) {
-  constexpr int kRows = (8 * 35 + 54 * 20) * 3 + 2 * 35, kRuns = 180;
+  constexpr int kRows = (8 * 35 + 54 * 20) * 3 + 2 * 35, kStride = 240, kRuns = 180;
   std::vector<float> w(static_cast<std::size_t>(kRows) * kStride, 1e-6f), y(kStride);
   std::mt19937 rng(1);
   std::vector<std::int32_t> rows;

@@ -195,6 +195,8 @@ void IcubWorld::build() {
   const int n_joints = static_cast<int>(joint_names_.size());
   joints_.resize(n_joints);
   joint_body_.resize(n_joints);
+  angles_.assign(n_joints, 0.0);
+  rates_.assign(n_joints, 0.0);
   std::vector<LinkKinematics::Link> links(1);          // Ground's first
   std::map<std::string, Eigen::Isometry3d> reference;  // link -> body pose at all joints 0
   reference["ground"] = Eigen::Isometry3d::Identity();
@@ -235,7 +237,7 @@ void IcubWorld::build() {
       prefix = Eigen::Isometry3d::Identity();
     }
   }
-  links_ = LinkKinematics(std::move(links), n_joints);
+  links_ = LinkKinematics(std::move(links));
   scratch_links_ = links_;
   hand_body_ = body_of.at(scene_.hand_link);
   hand_chain_ = joints_moving.at(hand_body_);
@@ -321,10 +323,10 @@ void IcubWorld::build() {
 
 void IcubWorld::reset() {
   require_built("reset");
-  std::vector<double> posture;
-  for (const Joint& j : joints_) posture.push_back(scene_.posture.at(j.name));
-  links_.set_angles(posture);
-  links_.set_rates(std::vector<double>(joints_.size(), 0.0));
+  for (size_t j = 0; j < joints_.size(); ++j) angles_[j] = scene_.posture.at(joints_[j].name);
+  std::fill(rates_.begin(), rates_.end(), 0.0);
+  links_.set_angles(angles_);
+  links_.set_rates(rates_);
   SimTK::State s = default_objects_;
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
     objects_[i].static_pose = objects_[i].spec.pose;
@@ -359,13 +361,14 @@ void IcubWorld::prescribe(const std::vector<double>& rates, double h) {
   // rounding error: q + ((lower - q) / h) * h < lower).
   bool same = true;
   for (size_t j = 0; j < rates.size() && same; ++j) {
-    const double q = links_.angles()[j], held = links_.rates()[j];
+    const double q = angles_[j], held = rates_[j];
     same = rates[j] == held ||
            (std::abs(rates[j] - held) < kRateTolerance && (rates[j] == 0) == (held == 0) &&
             q + held * h <= joints_[j].upper && q + held * h >= joints_[j].lower);
   }
   if (same) return;
-  links_.set_rates(rates);
+  rates_ = rates;
+  links_.set_rates(rates_);
   robot_changed(SimTK::Stage::Velocity);
 }
 
@@ -380,7 +383,7 @@ std::vector<double> IcubWorld::guarded_rates(double h) const {
   std::vector<double> rates = commanded_;
   auto clamp_to_limits = [&] {
     for (size_t j = 0; j < joints_.size(); ++j) {
-      const double q = links_.angles()[j];
+      const double q = angles_[j];
       rates[j] = std::clamp(rates[j], (joints_[j].lower - q) / h, (joints_[j].upper - q) / h);
     }
   };
@@ -470,7 +473,8 @@ void IcubWorld::advance(double t) {
 // as the semi-explicit Euler step of a Pin with prescribed u computes it.
 void IcubWorld::advance_robot(double h) {
   if (h == 0) return;
-  links_.advance(h);
+  for (size_t j = 0; j < joints_.size(); ++j) angles_[j] += h * rates_[j];
+  links_.set_angles(angles_);
   // Forces computed during the step saw the robot where it was.
   if (!asleep_) integrator_->getAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
 }
@@ -478,8 +482,8 @@ void IcubWorld::advance_robot(double h) {
 bool IcubWorld::link_kinematics_is_simbodys() const {
   SimTK::State s = default_robot_;
   for (size_t j = 0; j < joints_.size(); ++j) {
-    joints_[j].mobod.setOneQ(s, 0, links_.angles()[j]);
-    joints_[j].mobod.setOneU(s, 0, links_.rates()[j]);
+    joints_[j].mobod.setOneQ(s, 0, angles_[j]);
+    joints_[j].mobod.setOneU(s, 0, rates_[j]);
   }
   robot_system_.realize(s, SimTK::Stage::Velocity);
   for (MobilizedBodyIndex b(1); b < links_.size(); ++b) {
@@ -498,7 +502,7 @@ bool IcubWorld::robot_may_reach(double h) const {
   // No robot point moves faster than the sum of the joint rates times its distance from the
   // farthest joint axis (at most 2 * robot_extent_).
   double rates = 0;
-  for (const double rate : links_.rates()) rates += std::abs(rate);
+  for (const double rate : rates_) rates += std::abs(rate);
   const double travel = rates * 2 * robot_extent_ * h;
   return contact_->robot_near_dynamic(object_state(), scene_.physics.sleep.margin + travel);
 }
@@ -541,9 +545,9 @@ std::string IcubWorld::check_health() const {
     return true;
   };
   const int joints = static_cast<int>(joints_.size());
-  if (!finite(links_.angles(), joints) || !finite(s.getQ(), s.getNQ()))
+  if (!finite(angles_, joints) || !finite(s.getQ(), s.getNQ()))
     return "NaN in the joint/object positions at t=" + std::to_string(time_);
-  if (!finite(links_.rates(), joints) || !finite(s.getU(), s.getNU()))
+  if (!finite(rates_, joints) || !finite(s.getU(), s.getNU()))
     return "NaN in the velocities at t=" + std::to_string(time_);
   for (const Object& o : objects_) {
     if (o.mobod.isEmptyHandle()) continue;
@@ -576,13 +580,13 @@ int IcubWorld::joint_index(const std::string& name) const {
 double IcubWorld::joint_angle(int joint) const {
   check_joint(joint);
   require_built("joint_angle");
-  return links_.angles()[joint];
+  return angles_[joint];
 }
 
 double IcubWorld::joint_velocity(int joint) const {
   check_joint(joint);
   require_built("joint_velocity");
-  return links_.rates()[joint];
+  return rates_[joint];
 }
 
 std::pair<double, double> IcubWorld::joint_limits(int joint) const {
@@ -634,7 +638,7 @@ Eigen::MatrixXd IcubWorld::hand_jacobian(const std::vector<int>& joints,
   for (size_t k = 0; k < joints.size(); ++k) {
     check_joint(joints[k]);
     if (std::find(hand_chain_.begin(), hand_chain_.end(), joints[k]) == hand_chain_.end()) continue;
-    const MobilizedBodyIndex parent = links.link(joint_body_[joints[k]]).parent;
+    const MobilizedBodyIndex parent = links_.link(joint_body_[joints[k]]).parent;
     const auto [origin, axis] = joint_axis_under(joints[k], links.pose(parent));
     J.block<3, 1>(0, static_cast<long>(k)) = axis.cross(p - origin);
     J.block<3, 1>(3, static_cast<long>(k)) = axis;
@@ -646,7 +650,7 @@ World::HandAt IcubWorld::hand_at(const std::vector<int>& joints,
                                  const std::vector<double>& angles) const {
   if (joints.size() != angles.size()) throw std::invalid_argument("hand_at: one angle per joint");
   require_built("hand_at");
-  std::vector<double> q = links_.angles();
+  std::vector<double> q = angles_;
   for (size_t k = 0; k < joints.size(); ++k) {
     check_joint(joints[k]);
     if (!std::isfinite(angles[k]))
@@ -815,12 +819,12 @@ void IcubWorld::set_joint_angles(const std::vector<double>& angles) {
   require_built("set_joint_angles");
   if (angles.size() != joints_.size())
     throw std::invalid_argument("set_joint_angles: one angle per joint");
-  std::vector<double> clamped(joints_.size());
   for (size_t j = 0; j < joints_.size(); ++j)
-    clamped[j] = std::clamp(angles[j], joints_[j].lower, joints_[j].upper);
+    angles_[j] = std::clamp(angles[j], joints_[j].lower, joints_[j].upper);
+  std::fill(rates_.begin(), rates_.end(), 0.0);
   std::fill(commanded_.begin(), commanded_.end(), 0.0);
-  links_.set_angles(clamped);
-  links_.set_rates(std::vector<double>(joints_.size(), 0.0));
+  links_.set_angles(angles_);
+  links_.set_rates(rates_);
   robot_changed(SimTK::Stage::Position);
 }
 

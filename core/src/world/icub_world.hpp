@@ -143,8 +143,9 @@ class IcubWorld : public SimWorld {
   // never realized in a run, only to check LinkKinematics against it.
   SimTK::MultibodySystem robot_system_;
   SimTK::SimbodyMatterSubsystem robot_matter_;
-  // The robot's motion (joint angles and prescribed rates) and the link poses and velocities
-  // every query and contact reads, kept from them.
+  // The robot's motion: joint angles (rad) and prescribed rates (rad/s), per joint, and the
+  // link poses and velocities every query and contact reads, kept from them.
+  std::vector<double> angles_, rates_;
   LinkKinematics links_;
   SimTK::MultibodySystem object_system_;
   SimTK::SimbodyMatterSubsystem object_matter_;

@@ -10,31 +10,19 @@ using SimTK::SpatialVec;
 using SimTK::Transform;
 using SimTK::Vec3;
 
-LinkKinematics::LinkKinematics(std::vector<Link> links, int joints)
+LinkKinematics::LinkKinematics(std::vector<Link> links)
     : links_(std::move(links)),
-      angles_(joints, 0.0),
-      rates_(joints, 0.0),
       X_FM_(links_.size()),
       X_PB_(links_.size()),
       poses_(links_.size()),
       velocities_(links_.size(), SpatialVec(Vec3(0), Vec3(0))) {}
 
-void LinkKinematics::set_angles(const std::vector<double>& angles) {
-  angles_ = angles;
-  compute_poses();
-}
-
-void LinkKinematics::advance(double h) {
-  for (std::size_t j = 0; j < angles_.size(); ++j) angles_[j] += h * rates_[j];
-  compute_poses();
-}
-
 // As Simbody realizes Position for a Pin: its cosine and sine of q, X_FM about z,
 // X_FB = X_FM X_MB, X_PB = X_PF X_FB, X_GB = X_GP X_PB.
-void LinkKinematics::compute_poses() {
+void LinkKinematics::set_angles(const std::vector<double>& angles) {
   for (std::size_t b = 1; b < links_.size(); ++b) {
     const Link& l = links_[b];
-    const double q = angles_[l.joint];
+    const double q = angles[l.joint];
     Transform& X_FM = X_FM_[b];
     X_FM.updR().setRotationFromAngleAboutZ(std::cos(q), std::sin(q));
     X_FM.updP() = 0;

@@ -27,17 +27,11 @@ class LinkKinematics {
   };
 
   LinkKinematics() = default;
-  // All `joints` angles and rates 0.
-  LinkKinematics(std::vector<Link> links, int joints);
+  explicit LinkKinematics(std::vector<Link> links);
 
-  // The joint angles (rad) and rates (rad/s), per joint: the robot's motion. The poses follow
-  // at once, the velocities when next asked for.
+  // The poses at these angles (per joint); the velocities follow when next asked for.
   void set_angles(const std::vector<double>& angles);
   void set_rates(const std::vector<double>& rates);
-  // angle += h * rate, as the semi-explicit Euler step of a Pin with a prescribed rate.
-  void advance(double h);
-  const std::vector<double>& angles() const { return angles_; }
-  const std::vector<double>& rates() const { return rates_; }
 
   int size() const { return static_cast<int>(links_.size()); }
   const Link& link(SimTK::MobilizedBodyIndex body) const { return links_[body]; }
@@ -45,11 +39,10 @@ class LinkKinematics {
   const SimTK::SpatialVec& velocity(SimTK::MobilizedBodyIndex body) const;
 
  private:
-  void compute_poses();
   void compute_velocities() const;
 
   std::vector<Link> links_;
-  std::vector<double> angles_, rates_;
+  std::vector<double> rates_;
   std::vector<SimTK::Transform> X_FM_, X_PB_, poses_;  // per body, from the angles
   mutable std::vector<SimTK::SpatialVec> velocities_;
   mutable bool velocities_current_ = false;
