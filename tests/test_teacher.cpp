@@ -1,10 +1,13 @@
 // The scripted teacher on its own: what it publishes (Table II layout), that it stays
 // within the limits, that its seed decides everything, that it keeps commanding while the
-// robot acts (the network's RMSE is computed against it), and its parameter checks.
+// robot acts (the network's RMSE is computed against it), that its neutral approach hides
+// the target until it lines up, and its parameter checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <hebbsim/device.hpp>
+#include <string>
 #include <vector>
 
 #include "closed_loop.hpp"
@@ -32,6 +35,54 @@ Commands demonstrate(std::uint64_t seed, bool apply, int attempts = 1) {
                  },
                  apply ? 30.0 : 6.0);
   return commands;
+}
+
+// One attempt towards the first target listed (choice: cycle), the cube where the seed puts
+// it: the teacher's command and phase at every tick.
+struct Demonstration {
+  Commands commands;
+  std::vector<int> phases;
+};
+
+Demonstration towards_first(const std::string& targets, const std::string& approach) {
+  KinematicWorld world;
+  Loop loop(world, 21);
+  loop.add("object_pushing", "task", "{choice: cycle, targets: " + targets + "}");
+  loop.add("scripted", "teacher", "{approach: " + approach + "}");
+  loop.start();
+  Demonstration d;
+  loop.on_tick = [&] {
+    d.commands.push_back(loop.bus().get(signals::kTeacherCommand).values);
+    d.phases.push_back(static_cast<int>(loop.bus().get("teacher.phase").values[0]));
+  };
+  loop.attempt([&] { world.reset(); }, [&](double dt) { world.step(dt); },
+               [&] { apply_arm_command(world, loop.bus()); }, 30.0);
+  return d;
+}
+
+// approach: neutral heads behind the cube towards the middle of the two targets: until it
+// lines up (phase 2), its commands are the same whichever target the attempt has. The
+// corner approach heads for its own target's side from the first movement.
+TEST(Scripted, TheNeutralApproachSaysNothingOfTheTarget) {
+  const std::string left_first = "{left: [-0.38, -0.28], right: [-0.40, -0.195]}";
+  const std::string right_first = "{right: [-0.40, -0.195], left: [-0.38, -0.28]}";
+  for (const std::string approach : {"neutral", "corner"}) {
+    SCOPED_TRACE(approach);
+    const Demonstration left = towards_first(left_first, approach);
+    const Demonstration right = towards_first(right_first, approach);
+    std::size_t approach_ticks = 0;
+    while (approach_ticks < std::min(left.phases.size(), right.phases.size()) &&
+           left.phases[approach_ticks] < 2 && right.phases[approach_ticks] < 2)
+      ++approach_ticks;
+    const bool same = std::equal(left.commands.begin(), left.commands.begin() + approach_ticks,
+                                 right.commands.begin());
+    EXPECT_GT(approach_ticks, 20u) << "the approach lasts more than a second";
+    EXPECT_NE(left.commands, right.commands) << "each pushes towards its own target";
+    if (approach == "neutral")
+      EXPECT_TRUE(same) << "the approach differs by target";
+    else
+      EXPECT_FALSE(same) << "the control: the corner approach shows the target";
+  }
 }
 
 TEST(Scripted, PublishesTableTwoLayout) {

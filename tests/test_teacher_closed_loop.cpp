@@ -36,7 +36,7 @@ Figures run_row(const CsvRow& row, int attempts) {
   Loop loop(*world, static_cast<std::uint64_t>(row.integer("seed")));
   loop.add(row.str("task"), "task", row.text("params"));
   if (row.integer("sphere")) loop.add("random_sphere", "sphere", "{}");
-  loop.add(row.str("teacher"), "teacher", "{}");
+  loop.add(row.str("teacher"), "teacher", row.text("teacher_params"));
   if (simbody) simbody->build();
   loop.start();
   // The cube or the cup is object 0.

@@ -74,7 +74,8 @@ class Scripted : public Plugin {
         {"approach", ParamType::String, "corner",
          "how the hand gets behind the cube: corner = across at its height, then down, then a "
          "pause (pause_s) lining up; direct = one descending path to the push start, no "
-         "pause"},
+         "pause; neutral = as corner, but the first time to the point behind the cube on the "
+         "bisector of the pushes to both targets, lining up for its own target only there"},
     });
   }
 
@@ -97,9 +98,10 @@ class Scripted : public Plugin {
     smoothing_ = params.get_double("smoothing_s");
     position_gain_ = params.get_double("position_gain");
     const std::string approach = params.get_string("approach");
-    if (approach != "corner" && approach != "direct")
-      params.fail("approach", "must be corner or direct, not '" + approach + "'");
+    if (approach != "corner" && approach != "direct" && approach != "neutral")
+      params.fail("approach", "must be corner, direct or neutral, not '" + approach + "'");
     direct_ = approach == "direct";
+    neutral_ = approach == "neutral";
     auto point = [&](const char* name) {
       std::vector<double> v = params.get_doubles(name);
       if (v.size() != 3) params.fail(name, "must be [x, y, z] in the palm frame (m)");
@@ -124,6 +126,7 @@ class Scripted : public Plugin {
     height_offset_ = uniform(rng, -0.3, 0.3) * path_spread_;
     phase_ = Phase::Wait;
     phase_since_ = 0;
+    pushed_ = false;
     velocity_.setZero();
     noise_state_.setZero();
     orientation_ = ctx.world().hand_pose().linear();
@@ -177,6 +180,25 @@ class Scripted : public Plugin {
 
   Eigen::Vector3d tool_position(const World& world) const { return world.hand_pose() * tool_; }
 
+  // The direction of a push by `d` (away from the robot if there is no way left).
+  static Eigen::Vector2d unit(const Eigen::Vector2d& d) {
+    const double n = d.norm();
+    return n > 1e-6 ? Eigen::Vector2d(d / n) : Eigen::Vector2d(-1, 0);
+  }
+
+  // Where to push the cube to reach `target`: the nearest point well inside its area, as a
+  // person would (the shortest push), on the side away from `avoid` (NaN: no other target).
+  static Eigen::Vector2d aim_point(const Eigen::Vector2d& cube, const Eigen::Vector2d& target,
+                                   const Eigen::Vector2d& avoid, const Eigen::Vector2d& area) {
+    Eigen::Vector2d aim = cube.cwiseMax(target - 0.5 * area).cwiseMin(target + 0.5 * area);
+    if (avoid.allFinite()) {
+      const Eigen::Vector2d away = (target - avoid).cwiseQuotient(area);
+      const int axis = std::abs(away.x()) > std::abs(away.y()) ? 0 : 1;
+      aim[axis] = target[axis] + (away[axis] > 0 ? 0.4 : -0.4) * area[axis];
+    }
+    return aim;
+  }
+
   Eigen::Vector3d push(Context& ctx, const std::vector<double>& g, double t) {
     const World& world = ctx.world();
     const Eigen::Vector3d hand = tool_position(world);
@@ -190,21 +212,16 @@ class Scripted : public Plugin {
       enter(Phase::Done, t);
       return Eigen::Vector3d::Zero();
     }
-    // Aim for the nearest point well inside the area, as a person would: the shortest push.
-    Eigen::Vector2d aim =
-        cube.head<2>().cwiseMax(target - 0.5 * area).cwiseMin(target + 0.5 * area);
-    // ... on the side away from another target the cube must not end up in.
+    // The reaction tick still runs in Wait and falls through to the push below: corner and
+    // direct keep that one tick's nudge along the push (every reported result has it); the
+    // neutral approach must not show the target with it.
+    if (neutral_ && phase_ == Phase::Wait) enter(Phase::Approach, t);
     const Eigen::Vector2d avoid(g[Goal::kAvoidX], g[Goal::kAvoidY]);
-    if (avoid.allFinite()) {
-      const Eigen::Vector2d away = (target - avoid).cwiseQuotient(area);
-      const int axis = std::abs(away.x()) > std::abs(away.y()) ? 0 : 1;
-      aim[axis] = target[axis] + (away[axis] > 0 ? 0.4 : -0.4) * area[axis];
-    }
-    const Eigen::Vector2d to_target = aim - cube.head<2>();
+    const Eigen::Vector2d to_target =
+        aim_point(cube.head<2>(), target, avoid, area) - cube.head<2>();
     const double remaining = to_target.norm();
     if (phase_ == Phase::Done) enter(Phase::Approach, t);  // it slid out again
-    const Eigen::Vector2d u =
-        remaining > 1e-6 ? Eigen::Vector2d(to_target / remaining) : Eigen::Vector2d(-1, 0);
+    const Eigen::Vector2d u = unit(to_target);
     const Eigen::Vector2d side(-u.y(), u.x());
     const double z_push = cube.z() + push_height_ + height_offset_;
     const double contact = half + contact_offset_;  // push point to cube centre, touching
@@ -216,26 +233,49 @@ class Scripted : public Plugin {
       enter(Phase::Approach, t);
     const Eigen::Vector2d pre = cube.head<2>() - u * (contact + clearance_) + side * side_offset_;
     if (phase_ == Phase::Approach) {
-      const bool behind = along < -(contact - 0.003) && std::abs(across) < half + 0.02;
+      // Neutral, until the first push: behind the cube on the bisector of the pushes to
+      // either target (the same whichever it is), so that nothing in the arm's motion tells
+      // the target until the line-up.
+      const bool neutral = neutral_ && !pushed_ && avoid.allFinite();
+      Eigen::Vector2d u_in = u;
+      if (neutral) {
+        const Eigen::Vector2d to_other =
+            aim_point(cube.head<2>(), avoid, target, area) - cube.head<2>();
+        const Eigen::Vector2d bisector = u + unit(to_other);  // the same sum either way
+        if (bisector.norm() > 1e-6) u_in = unit(bisector);
+      }
+      const Eigen::Vector2d side_in(-u_in.y(), u_in.x());
+      const Eigen::Vector2d pre_in =
+          cube.head<2>() - u_in * (contact + clearance_) + side_in * side_offset_;
+      const double along_in = rel.dot(u_in), across_in = rel.dot(side_in);
+      const bool behind = along_in < -(contact - 0.003) && std::abs(across_in) < half + 0.02;
       const double over = cube.z() + half + lift_;
-      if ((hand.head<2>() - pre).norm() > 0.012) {
+      if ((hand.head<2>() - pre_in).norm() > 0.012) {
         // Not behind the cube and low: up first, so as not to knock it on the way.
         if (!behind && hand.z() < over - 0.4 * lift_)
           return towards(hand, {hand.x(), hand.y(), over}, speed_now_);
         // Direct: once on the pushing side of the cube, descend while travelling.
-        if (direct_ && along < -(contact - 0.003))
-          return towards(hand, {pre.x(), pre.y(), z_push}, speed_now_);
-        return towards(hand, {pre.x(), pre.y(), std::max(z_push, hand.z())}, speed_now_);
+        if (direct_ && along_in < -(contact - 0.003))
+          return towards(hand, {pre_in.x(), pre_in.y(), z_push}, speed_now_);
+        return towards(hand, {pre_in.x(), pre_in.y(), std::max(z_push, hand.z())}, speed_now_);
       }
-      const Eigen::Vector3d down(pre.x(), pre.y(), z_push);
-      if ((hand - down).norm() > 0.01) return towards(hand, down, speed_now_);
+      const Eigen::Vector3d down(pre_in.x(), pre_in.y(), z_push);
+      // The neutral point is only a waypoint, at times at the edge of the arm's reach:
+      // near it is enough.
+      if ((hand - down).norm() > (neutral ? 0.02 : 0.01)) return towards(hand, down, speed_now_);
       enter(Phase::Align, t);
     }
     if (phase_ == Phase::Align) {
-      // A moment behind the cube, lining up, as a person settles before pushing.
-      if (t - phase_since_ < pause_now_)
-        return towards(hand, {pre.x(), pre.y(), z_push}, speed_now_);
+      // A moment behind the cube, lining up, as a person settles before pushing (neutral:
+      const Eigen::Vector3d start(pre.x(), pre.y(), z_push);
+      // moving round to this target's side first, for at most a second: the arm cannot
+      // always get all the way there low down).
+      const double lining_up = t - phase_since_;
+      if (lining_up < pause_now_ ||
+          (neutral_ && (hand - start).norm() > 0.006 && lining_up < pause_now_ + 1.0))
+        return towards(hand, start, speed_now_);
       enter(Phase::Push, t);
+      pushed_ = true;
     }
     // Push: along the line to the target, steering the hand back onto the line through the
     // cube's centre, slowing as the cube nears the target.
@@ -271,7 +311,7 @@ class Scripted : public Plugin {
   double noise_ = 0, noise_tau_ = 1, path_spread_ = 0, push_height_ = 0, clearance_ = 0;
   double contact_offset_ = 0, lift_ = 0, press_depth_ = 0, smoothing_ = 0;
   double position_gain_ = 1;
-  bool direct_ = false;
+  bool direct_ = false, neutral_ = false;
   Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero(), press_point_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tool_ = Eigen::Vector3d::Zero();  // the point steered this tick (palm frame)
 
@@ -281,6 +321,7 @@ class Scripted : public Plugin {
   double reaction_now_ = 0, pause_now_ = 0, side_offset_ = 0, height_offset_ = 0;
   Phase phase_ = Phase::Wait;
   double phase_since_ = 0;
+  bool pushed_ = false;  // this attempt has begun a push (the neutral approach is over)
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d noise_state_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d orientation_ = Eigen::Matrix3d::Identity();
