@@ -142,6 +142,41 @@ studies:
     conditions:
       train80_c3: {phase: test, label: "80 demonstrations (Fig. 11b's 40 more); condition 3"}
       train80_c4: {phase: test_2s, label: "80 demonstrations (Fig. 11b's 40 more); condition 4"}
+  baseline_hyp20:
+    experiment: pairs/d20_hyp.yaml
+    demos_from: baseline_d20
+    conditions:
+      baseline_c7: {phase: test, label: "as configs/paper.yaml; condition 7"}
+      baseline_c8: {phase: test_2s, label: "as configs/paper.yaml; condition 8"}
+  # The teacher's first approach says nothing of the target (it heads behind the cube on
+  # the bisector of both pushes and lines up only there): is a hypothesis label of use once
+  # the arm's first seconds no longer tell the target? (docs/reproduction.md)
+  neutral_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.teacher.params.approach=neutral"]
+    conditions:
+      neutral_c1: {phase: test, label: "teacher: target-neutral approach; condition 1"}
+      neutral_c2: {phase: test_2s, label: "teacher: target-neutral approach; condition 2"}
+  neutral_hyp:
+    experiment: pairs/d40_hyp.yaml
+    demos_from: neutral_d40
+    set: ["plugins.teacher.params.approach=neutral"]
+    conditions:
+      neutral_c3: {phase: test, label: "teacher: target-neutral approach; condition 3"}
+      neutral_c4: {phase: test_2s, label: "teacher: target-neutral approach; condition 4"}
+  neutral_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.teacher.params.approach=neutral"]
+    conditions:
+      neutral_c5: {phase: test, label: "teacher: target-neutral approach; condition 5"}
+      neutral_c6: {phase: test_2s, label: "teacher: target-neutral approach; condition 6"}
+  neutral_hyp20:
+    experiment: pairs/d20_hyp.yaml
+    demos_from: neutral_d20
+    set: ["plugins.teacher.params.approach=neutral"]
+    conditions:
+      neutral_c7: {phase: test, label: "teacher: target-neutral approach; condition 7"}
+      neutral_c8: {phase: test_2s, label: "teacher: target-neutral approach; condition 8"}
   after_buttons_d40:
     experiment: two_button.yaml
     weights_from: baseline_d40       # condition 1's trained weights, same seed
@@ -232,6 +267,15 @@ comparisons:
   - [train80_c2, train80_c4]
   - [baseline_sphere, clamp_sphere]
   - [baseline_sphere, neck65_sphere]
+  - [baseline_c6, baseline_c8]
+  - [baseline_c1, neutral_c1]
+  - [baseline_c2, neutral_c2]
+  - [baseline_c5, neutral_c5]
+  - [baseline_c6, neutral_c6]
+  - [neutral_c1, neutral_c3]
+  - [neutral_c2, neutral_c4]
+  - [neutral_c5, neutral_c7]
+  - [neutral_c6, neutral_c8]
   - [baseline_c1, stop05_c1]
   - [baseline_c2, stop05_c2]
   - [baseline_c5, stop05_c5]

@@ -4,6 +4,7 @@
     scripts/diagnostics_table.py out/diagnostics d40    # conditions 1 and 2 (+ random sphere)
     scripts/diagnostics_table.py out/diagnostics d20    # conditions 5 and 6
     scripts/diagnostics_table.py out/diagnostics hyp    # conditions 3 and 4 (those run)
+    scripts/diagnostics_table.py out/diagnostics hyp20  # conditions 7 and 8 (those run)
     scripts/diagnostics_table.py out/diagnostics after  # condition 1 after two-button
 
 Beyond the sweep's own table.md: the per-seed counts side by side, the mean duration of a
@@ -26,6 +27,7 @@ ROWS = [
     ("slow", "slower demonstrations (speeds × 0.75)"),
     ("train80", "80 demonstrations (Fig. 11b's 40 more)"),
     ("rates", "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz"),
+    ("neutral", "teacher: target-neutral approach (lines up for its target behind the cube)"),
     ("stop05", "probe (not the paper's): stop threshold 0.05 at test"),
 ]
 SPHERE = ("baseline", "clamp", "neck65")  # the experiments run with the random sphere too
@@ -70,7 +72,7 @@ def rate_cell(k, n):
 
 
 def main(root, half):
-    conds = {"d40": ("1", "2"), "d20": ("5", "6"), "hyp": ("3", "4")}[half]
+    conds = {"d40": ("1", "2"), "d20": ("5", "6"), "hyp": ("3", "4"), "hyp20": ("7", "8")}[half]
     head = f"| experiment | condition {conds[0]} (4 s) | condition {conds[1]} (2 s) |"
     head += " random sphere |" if half == "d40" else ""
     head += (f" per seed (c{conds[0]}; c{conds[1]}) | train s/attempt |"
@@ -79,7 +81,7 @@ def main(root, half):
     print("|---" * (head.count("|") - 1) + "|")
     for name, label in ROWS:
         runs = list(attempts(f"{root}/runs/{name}_{half}"))
-        if half == "hyp" and not runs:
+        if half.startswith("hyp") and not runs:
             continue
         cells, per, fails = [], [], collections.Counter()
         train = [float(a["duration_s"]) for rows in runs for a in rows if a["phase"] == "train"]
@@ -121,6 +123,6 @@ def after(root):
 if __name__ == "__main__":
     if len(sys.argv) == 3 and sys.argv[2] == "after":
         sys.exit(after(sys.argv[1]))
-    if len(sys.argv) != 3 or sys.argv[2] not in ("d40", "d20", "hyp"):
+    if len(sys.argv) != 3 or sys.argv[2] not in ("d40", "d20", "hyp", "hyp20"):
         sys.exit(__doc__)
     main(sys.argv[1], sys.argv[2])
