@@ -177,6 +177,23 @@ studies:
     conditions:
       neutral_c7: {phase: test, label: "teacher: target-neutral approach; condition 7"}
       neutral_c8: {phase: test_2s, label: "teacher: target-neutral approach; condition 8"}
+  # A teacher who watches the prediction's RMSE (Fig. 4) can keep to movements the robot
+  # predicts well: half the scripted teacher's variability (speeds, path, tremor). Do the
+  # demonstrations' differences limit condition 1?
+  steady_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.teacher.params.variation=0.1", "plugins.teacher.params.path_spread=0.005",
+          "plugins.teacher.params.noise=0.002"]
+    conditions:
+      steady_c1: {phase: test, label: "teacher: half the variability; condition 1"}
+      steady_c2: {phase: test_2s, label: "teacher: half the variability; condition 2"}
+  steady_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.teacher.params.variation=0.1", "plugins.teacher.params.path_spread=0.005",
+          "plugins.teacher.params.noise=0.002"]
+    conditions:
+      steady_c5: {phase: test, label: "teacher: half the variability; condition 5"}
+      steady_c6: {phase: test_2s, label: "teacher: half the variability; condition 6"}
   after_buttons_d40:
     experiment: two_button.yaml
     weights_from: baseline_d40       # condition 1's trained weights, same seed
@@ -276,6 +293,10 @@ comparisons:
   - [neutral_c2, neutral_c4]
   - [neutral_c5, neutral_c7]
   - [neutral_c6, neutral_c8]
+  - [baseline_c1, steady_c1]
+  - [baseline_c2, steady_c2]
+  - [baseline_c5, steady_c5]
+  - [baseline_c6, steady_c6]
   - [baseline_c1, stop05_c1]
   - [baseline_c2, stop05_c2]
   - [baseline_c5, stop05_c5]

@@ -28,6 +28,7 @@ ROWS = [
     ("train80", "80 demonstrations (Fig. 11b's 40 more)"),
     ("rates", "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz"),
     ("neutral", "teacher: target-neutral approach (lines up for its target behind the cube)"),
+    ("steady", "teacher: half the variability (speeds, path, tremor)"),
     ("stop05", "probe (not the paper's): stop threshold 0.05 at test"),
 ]
 SPHERE = ("baseline", "clamp", "neck65")  # the experiments run with the random sphere too

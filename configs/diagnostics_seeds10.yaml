@@ -1,0 +1,37 @@
+# The steadier teacher of configs/diagnostics.yaml on ten tuning seeds (1 to 10), with its
+# baseline: on seeds 1-3 it raised condition 1 to 90 % and cost at d = 20 mm, on seeds 4-10
+# the reverse (docs/reproduction.md). Three seeds resolve no difference below ~15 points.
+#   hebbsim sweep configs/diagnostics_seeds10.yaml --jobs 2 --out out/diagnostics10
+sweep: diagnostics_seeds10
+seeds: 10
+first_seed: 1
+studies:
+  baseline_d40:
+    experiment: pairs/d40_nohyp.yaml
+    conditions:
+      baseline_c1: {phase: test, label: "as configs/paper.yaml; condition 1"}
+      baseline_c2: {phase: test_2s, label: "as configs/paper.yaml; condition 2"}
+  baseline_d20:
+    experiment: pairs/d20_nohyp.yaml
+    conditions:
+      baseline_c5: {phase: test, label: "as configs/paper.yaml; condition 5"}
+      baseline_c6: {phase: test_2s, label: "as configs/paper.yaml; condition 6"}
+  steady_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.teacher.params.variation=0.1", "plugins.teacher.params.path_spread=0.005",
+          "plugins.teacher.params.noise=0.002"]
+    conditions:
+      steady_c1: {phase: test, label: "teacher: half the variability; condition 1"}
+      steady_c2: {phase: test_2s, label: "teacher: half the variability; condition 2"}
+  steady_d20:
+    experiment: pairs/d20_nohyp.yaml
+    set: ["plugins.teacher.params.variation=0.1", "plugins.teacher.params.path_spread=0.005",
+          "plugins.teacher.params.noise=0.002"]
+    conditions:
+      steady_c5: {phase: test, label: "teacher: half the variability; condition 5"}
+      steady_c6: {phase: test_2s, label: "teacher: half the variability; condition 6"}
+comparisons:
+  - [baseline_c1, steady_c1]
+  - [baseline_c2, steady_c2]
+  - [baseline_c5, steady_c5]
+  - [baseline_c6, steady_c6]
