@@ -1,6 +1,7 @@
-# The steadier teacher of configs/diagnostics.yaml on ten tuning seeds (1 to 10), with its
-# baseline: on seeds 1-3 it raised condition 1 to 90 % and cost at d = 20 mm, on seeds 4-10
-# the reverse (docs/reproduction.md). Three seeds resolve no difference below ~15 points.
+# Diagnostics on ten tuning seeds (1 to 10), with their baseline (docs/reproduction.md): the
+# steadier teacher of configs/diagnostics.yaml (on seeds 1-3 it raised condition 1 to 90 %
+# and cost at d = 20 mm, on seeds 4-10 the reverse: three seeds resolve no difference below
+# ~15 points), and a probe of condition 1's stops: a cube that slips less on the hand.
 #   hebbsim sweep configs/diagnostics_seeds10.yaml --jobs 2 --out out/diagnostics10
 sweep: diagnostics_seeds10
 seeds: 10
@@ -30,8 +31,22 @@ studies:
     conditions:
       steady_c5: {phase: test, label: "teacher: half the variability; condition 5"}
       steady_c6: {phase: test_2s, label: "teacher: half the variability; condition 6"}
+  grip_d40:
+    experiment: diagnostics/grip_d40.yaml
+    conditions:
+      grip_c1: {phase: test, label: "probe: robot-cube friction 1.0 (0.5); condition 1"}
+      grip_c2: {phase: test_2s, label: "probe: robot-cube friction 1.0 (0.5); condition 2"}
+  grip_d20:
+    experiment: diagnostics/grip_d20.yaml
+    conditions:
+      grip_c5: {phase: test, label: "probe: robot-cube friction 1.0 (0.5); condition 5"}
+      grip_c6: {phase: test_2s, label: "probe: robot-cube friction 1.0 (0.5); condition 6"}
 comparisons:
   - [baseline_c1, steady_c1]
   - [baseline_c2, steady_c2]
   - [baseline_c5, steady_c5]
   - [baseline_c6, steady_c6]
+  - [baseline_c1, grip_c1]
+  - [baseline_c2, grip_c2]
+  - [baseline_c5, grip_c5]
+  - [baseline_c6, grip_c6]

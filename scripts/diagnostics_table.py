@@ -6,6 +6,7 @@
     scripts/diagnostics_table.py out/diagnostics hyp    # conditions 3 and 4 (those run)
     scripts/diagnostics_table.py out/diagnostics hyp20  # conditions 7 and 8 (those run)
     scripts/diagnostics_table.py out/diagnostics after  # condition 1 after two-button
+    scripts/diagnostics_table.py out/diagnostics10 d40  # configs/diagnostics_seeds10.yaml
 
 Beyond the sweep's own table.md: the per-seed counts side by side, the mean duration of a
 training attempt (the demonstrations' time scale) and the test failures by reason.
@@ -14,6 +15,7 @@ import collections
 import csv
 import glob
 import math
+import re
 import sys
 
 ROWS = [
@@ -29,6 +31,7 @@ ROWS = [
     ("rates", "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz"),
     ("neutral", "teacher: target-neutral approach (lines up for its target behind the cube)"),
     ("steady", "teacher: half the variability (speeds, path, tremor)"),
+    ("grip", "probe (not the paper's): robot-cube friction 1.0, the table's as before"),
     ("stop05", "probe (not the paper's): stop threshold 0.05 at test"),
 ]
 SPHERE = ("baseline", "clamp", "neck65")  # the experiments run with the random sphere too
@@ -43,7 +46,8 @@ def wilson(k, n, z=1.959963984540054):
 
 def attempts(study_dir):
     """Each complete run's attempts.csv rows, seed by seed."""
-    for run in sorted(glob.glob(study_dir + "/seed*")):
+    runs = glob.glob(study_dir + "/seed*")
+    for run in sorted(runs, key=lambda r: int(re.sub(r"\D", "", r.rsplit("seed", 1)[1]) or 0)):
         if glob.glob(run + "/summary.json"):
             with open(run + "/attempts.csv") as f:
                 yield list(csv.DictReader(f))

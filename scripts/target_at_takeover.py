@@ -17,6 +17,7 @@ target. Then success among the attempts guessed right and wrong.
 import csv
 import glob
 import os
+import re
 import statistics
 import sys
 
@@ -28,7 +29,8 @@ DELAYS = [0.0, 1.5, 3.0]
 def runs_of(root, study):
     if os.path.exists(os.path.join(root, "attempts.csv")):
         return [root]
-    return sorted(glob.glob(os.path.join(root, "runs", study, "seed*")))
+    runs = glob.glob(os.path.join(root, "runs", study, "seed*"))
+    return sorted(runs, key=lambda r: int(re.sub(r"\D", "", r.rsplit("seed", 1)[1]) or 0))
 
 
 def features(run, phases):
