@@ -266,10 +266,10 @@ class Scripted : public Plugin {
       enter(Phase::Align, t);
     }
     if (phase_ == Phase::Align) {
-      // A moment behind the cube, lining up, as a person settles before pushing (neutral:
+      // A moment behind the cube, lining up, as a person settles before pushing. Neutral
+      // also moves onto this target's line (round from the bisector the first time), for at
+      // most a second past the pause: the arm cannot always get all the way there low down.
       const Eigen::Vector3d start(pre.x(), pre.y(), z_push);
-      // moving round to this target's side first, for at most a second: the arm cannot
-      // always get all the way there low down).
       const double lining_up = t - phase_since_;
       if (lining_up < pause_now_ ||
           (neutral_ && (hand - start).norm() > 0.006 && lining_up < pause_now_ + 1.0))
