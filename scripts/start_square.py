@@ -13,17 +13,11 @@ stopping, how far the failed attempts moved the cube and how many never touched 
 cube's start to its target's centre (read from trajectories.csv).
 """
 import csv
-import glob
 import math
 import os
 import statistics
-import sys
 
-
-def runs_of(root, study):
-    if os.path.exists(os.path.join(root, "attempts.csv")):
-        return [root]
-    return sorted(glob.glob(os.path.join(root, "runs", study, "seed*")))
+from sweep_runs import from_argv
 
 
 def target_centres(run):
@@ -38,12 +32,7 @@ def target_centres(run):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    root, study = sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else "d40_nohyp"
-    runs = runs_of(root, study)
-    if not runs:
-        sys.exit(f"no runs of {study} under {root}")
+    study, runs = from_argv(__doc__)
     phases = {}
     for run in runs:
         centres = target_centres(run)

@@ -13,21 +13,13 @@ distance from its target then (all medians and quartiles, mm; trajectories.csv).
 level with the cube and off to its side is a push that lost the cube.
 """
 import csv
-import glob
 import math
 import os
-import re
 import statistics
-import sys
+
+from sweep_runs import from_argv
 
 BEFORE = 1.0
-
-
-def runs_of(root, study):
-    if os.path.exists(os.path.join(root, "attempts.csv")):
-        return [root]
-    runs = glob.glob(os.path.join(root, "runs", study, "seed*"))
-    return sorted(runs, key=lambda r: int(re.sub(r"\D", "", r.rsplit("seed", 1)[1]) or 0))
 
 
 def geometry(rows, target, t):
@@ -47,12 +39,7 @@ def summary(values):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    root, study = sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else "d40_nohyp"
-    runs = runs_of(root, study)
-    if not runs:
-        sys.exit(f"no runs of {study} under {root}")
+    study, runs = from_argv(__doc__)
     found = {}  # (phase, kind) -> [(along, across, way)]
     for run in runs:
         ends = {}

@@ -15,22 +15,14 @@ already say: where nearly every guess is right, the teacher's first seconds told
 target. Then success among the attempts guessed right and wrong.
 """
 import csv
-import glob
 import os
-import re
 import statistics
-import sys
+
+from sweep_runs import from_argv
 
 JOINTS = ["shoulder_pitch", "shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch",
           "wrist_yaw", "neck_pitch", "neck_yaw"]
 DELAYS = [0.0, 1.5, 3.0]
-
-
-def runs_of(root, study):
-    if os.path.exists(os.path.join(root, "attempts.csv")):
-        return [root]
-    runs = glob.glob(os.path.join(root, "runs", study, "seed*"))
-    return sorted(runs, key=lambda r: int(re.sub(r"\D", "", r.rsplit("seed", 1)[1]) or 0))
 
 
 def features(run, phases):
@@ -71,12 +63,7 @@ def loo_nearest_centroid(x, y):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    root, study = sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else "d40_nohyp"
-    runs = runs_of(root, study)
-    if not runs:
-        sys.exit(f"no runs of {study} under {root}")
+    study, runs = from_argv(__doc__)
     totals = {}
     for run in runs:
         by_phase = {}
