@@ -1,7 +1,8 @@
 # Diagnostics on ten tuning seeds (1 to 10), with their baseline (docs/reproduction.md): the
 # steadier teacher of configs/diagnostics.yaml (on seeds 1-3 it raised condition 1 to 90 %
 # and cost at d = 20 mm, on seeds 4-10 the reverse: three seeds resolve no difference below
-# ~15 points), and a probe of condition 1's stops: a cube that slips less on the hand.
+# ~15 points), a probe of condition 1's stops (a cube that slips less on the hand) and the
+# learning rate.
 #   hebbsim sweep configs/diagnostics_seeds10.yaml --jobs 2 --out out/diagnostics10
 sweep: diagnostics_seeds10
 seeds: 10
@@ -41,6 +42,22 @@ studies:
     conditions:
       grip_c5: {phase: test, label: "probe: robot-cube friction 1.0 (0.5); condition 5"}
       grip_c6: {phase: test_2s, label: "probe: robot-cube friction 1.0 (0.5); condition 6"}
+  # The learning rate, which the paper does not give, re-checked with today's model: chosen
+  # at 0.002 on seeds 1-3 with older code ("larger rates did no better", docs/parameters.md).
+  eta4_d40:
+    experiment: pairs/d40_nohyp.yaml
+    demos_from: baseline_d40
+    set: ["plugins.network.params.eta=0.004"]
+    conditions:
+      eta4_c1: {phase: test, label: "learning rate 0.004 (0.002); condition 1"}
+      eta4_c2: {phase: test_2s, label: "learning rate 0.004 (0.002); condition 2"}
+  eta8_d40:
+    experiment: pairs/d40_nohyp.yaml
+    demos_from: baseline_d40
+    set: ["plugins.network.params.eta=0.008"]
+    conditions:
+      eta8_c1: {phase: test, label: "learning rate 0.008 (0.002); condition 1"}
+      eta8_c2: {phase: test_2s, label: "learning rate 0.008 (0.002); condition 2"}
 comparisons:
   - [baseline_c1, steady_c1]
   - [baseline_c2, steady_c2]
@@ -50,3 +67,7 @@ comparisons:
   - [baseline_c2, grip_c2]
   - [baseline_c5, grip_c5]
   - [baseline_c6, grip_c6]
+  - [baseline_c1, eta4_c1]
+  - [baseline_c2, eta4_c2]
+  - [baseline_c1, eta8_c1]
+  - [baseline_c2, eta8_c2]
