@@ -15,8 +15,9 @@ import collections
 import csv
 import glob
 import math
-import re
 import sys
+
+from sweep_runs import by_seed
 
 ROWS = [
     ("baseline", "as configs/paper.yaml"),
@@ -46,8 +47,7 @@ def wilson(k, n, z=1.959963984540054):
 
 def attempts(study_dir):
     """Each complete run's attempts.csv rows, seed by seed."""
-    runs = glob.glob(study_dir + "/seed*")
-    for run in sorted(runs, key=lambda r: int(re.sub(r"\D", "", r.rsplit("seed", 1)[1]) or 0)):
+    for run in by_seed(glob.glob(study_dir + "/seed*")):
         if glob.glob(run + "/summary.json"):
             with open(run + "/attempts.csv") as f:
                 yield list(csv.DictReader(f))

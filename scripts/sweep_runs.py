@@ -6,11 +6,15 @@ import re
 import sys
 
 
+def by_seed(runs):
+    """Run directories (…/seedN) in seed order: seed10 after seed9, not after seed1."""
+    return sorted(runs, key=lambda r: int(re.sub(r"\D", "", r.rsplit("seed", 1)[1]) or 0))
+
+
 def runs_of(root, study):
     if os.path.exists(os.path.join(root, "attempts.csv")):
         return [root]
-    runs = glob.glob(os.path.join(root, "runs", study, "seed*"))
-    return sorted(runs, key=lambda r: int(re.sub(r"\D", "", r.rsplit("seed", 1)[1]) or 0))
+    return by_seed(glob.glob(os.path.join(root, "runs", study, "seed*")))
 
 
 def from_argv(usage, default_study="d40_nohyp"):

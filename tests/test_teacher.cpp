@@ -60,8 +60,8 @@ Demonstration towards_first(const std::string& targets, const std::string& appro
   return d;
 }
 
-// approach: neutral heads behind the cube towards the middle of the two targets: until it
-// lines up (phase 2), its commands are the same whichever target the attempt has. The
+// approach: neutral heads behind the cube on the bisector of the pushes to both targets:
+// until it lines up (phase 2), its commands are the same whichever target the attempt has. The
 // corner approach heads for its own target's side from the first movement.
 TEST(Scripted, TheNeutralApproachSaysNothingOfTheTarget) {
   const std::string left_first = "{left: [-0.38, -0.28], right: [-0.40, -0.195]}";
