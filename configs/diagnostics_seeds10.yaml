@@ -1,8 +1,8 @@
 # Diagnostics on ten tuning seeds (1 to 10), with their baseline (docs/reproduction.md): the
 # steadier teacher of configs/diagnostics.yaml (on seeds 1-3 it raised condition 1 to 90 %
 # and cost at d = 20 mm, on seeds 4-10 the reverse: three seeds resolve no difference below
-# ~15 points), a probe of condition 1's stops (a cube that slips less on the hand) and the
-# learning rate.
+# ~15 points), each of the teacher's variations switched off alone, a probe of condition 1's
+# stops (a cube that slips less on the hand) and the learning rate.
 #   hebbsim sweep configs/diagnostics_seeds10.yaml --jobs 2 --out out/diagnostics10
 sweep: diagnostics_seeds10
 seeds: 10
@@ -32,6 +32,32 @@ studies:
     conditions:
       steady_c5: {phase: test, label: "teacher: half the variability; condition 5"}
       steady_c6: {phase: test_2s, label: "teacher: half the variability; condition 6"}
+  # Which of the teacher's per-attempt variations costs condition 1 (all of them off together:
+  # configs/diagnostics_repeatable.yaml): one at a time.
+  fixed_speeds_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.teacher.params.variation=0"]
+    conditions:
+      fixed_speeds_c1: {phase: test, label: "teacher: the same speeds every attempt; condition 1"}
+      fixed_speeds_c2: {phase: test_2s, label: "teacher: the same speeds every attempt; condition 2"}
+  fixed_path_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.teacher.params.path_spread=0"]
+    conditions:
+      fixed_path_c1: {phase: test, label: "teacher: no path spread; condition 1"}
+      fixed_path_c2: {phase: test_2s, label: "teacher: no path spread; condition 2"}
+  no_tremor_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.teacher.params.noise=0"]
+    conditions:
+      no_tremor_c1: {phase: test, label: "teacher: no tremor; condition 1"}
+      no_tremor_c2: {phase: test_2s, label: "teacher: no tremor; condition 2"}
+  fixed_timing_d40:
+    experiment: pairs/d40_nohyp.yaml
+    set: ["plugins.teacher.params.reaction_s=[0.4, 0.4]", "plugins.teacher.params.pause_s=[0.2, 0.2]"]
+    conditions:
+      fixed_timing_c1: {phase: test, label: "teacher: the same reaction and pause; condition 1"}
+      fixed_timing_c2: {phase: test_2s, label: "teacher: the same reaction and pause; condition 2"}
   grip_d40:
     experiment: diagnostics/grip_d40.yaml
     conditions:
@@ -63,6 +89,10 @@ comparisons:
   - [baseline_c2, steady_c2]
   - [baseline_c5, steady_c5]
   - [baseline_c6, steady_c6]
+  - [baseline_c1, fixed_speeds_c1]
+  - [baseline_c1, fixed_path_c1]
+  - [baseline_c1, no_tremor_c1]
+  - [baseline_c1, fixed_timing_c1]
   - [baseline_c1, grip_c1]
   - [baseline_c2, grip_c2]
   - [baseline_c5, grip_c5]

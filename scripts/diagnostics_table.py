@@ -32,6 +32,10 @@ ROWS = [
     ("rates", "the paper's rates: predicting at 40 Hz, learning at 13.3 Hz"),
     ("neutral", "teacher: target-neutral approach (lines up for its target behind the cube)"),
     ("steady", "teacher: half the variability (speeds, path, tremor)"),
+    ("fixed_speeds", "teacher: the same speeds every attempt"),
+    ("fixed_path", "teacher: no path spread"),
+    ("no_tremor", "teacher: no tremor"),
+    ("fixed_timing", "teacher: the same reaction and pause every attempt"),
     ("grip", "probe (not the paper's): robot-cube friction 1.0, the table's as before"),
     ("stop05", "probe (not the paper's): stop threshold 0.05 at test"),
 ]
@@ -54,10 +58,10 @@ def attempts(study_dir):
 
 
 def reason(text):
-    for key, label in (("stopped", "stop"), ("time", "time"), ("off", "off")):
+    for key, label in (("stopped", "stop"), ("time", "time"), ("off", "off"), ("wrong", "wrong")):
         if key in text:
             return label
-    return "wrong"
+    return "other"  # e.g. a physics blow-up: not one of the task's own failures
 
 
 def phase_counts(runs, phase):
@@ -67,6 +71,11 @@ def phase_counts(runs, phase):
     fails = collections.Counter(reason(a["reason"]) for rows in runs for a in rows
                                 if a["phase"] == phase and a["success"] == "0")
     return ks, n, fails
+
+
+def failure_cell(fails):
+    other = f" (+ {fails['other']} other)" if fails["other"] else ""
+    return f"{fails['stop']} / {fails['time']} / {fails['off']} / {fails['wrong']}{other}"
 
 
 def rate_cell(k, n):
@@ -103,8 +112,7 @@ def main(root, half):
             row += (f" {k}/{len(sphere)} = {100 * k / len(sphere):.1f} % |" if sphere
                     else (" not run |" if name in SPHERE else " — |"))
         mean_train = f"{sum(train) / len(train):.1f}" if train else "—"
-        row += (f" {per[0]}; {per[1]} | {mean_train} |"
-                f" {fails['stop']} / {fails['time']} / {fails['off']} / {fails['wrong']} |")
+        row += f" {per[0]}; {per[1]} | {mean_train} | {failure_cell(fails)} |"
         print(row)
 
 
@@ -122,7 +130,7 @@ def after(root):
     for study, phase, label in AFTER:
         ks, n, fails = phase_counts(list(attempts(f"{root}/runs/{study}")), phase)
         print(f"| {label} | {rate_cell(sum(ks), n)} | {' '.join(map(str, ks))} |"
-              f" {fails['stop']} / {fails['time']} / {fails['off']} / {fails['wrong']} |")
+              f" {failure_cell(fails)} |")
 
 
 if __name__ == "__main__":

@@ -31,6 +31,10 @@ set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 900)
 add_test(NAME shipped_configs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shipped_configs.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 
+# scripts/compare_sweeps.py on two hand-made sweeps (counts, paired test, refusals).
+add_test(NAME compare_sweeps
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_sweeps_test.py ${PROJECT_SOURCE_DIR})
+
 # A person at the keyboard of `hebbsim teach`, under Xvfb with xdotool (skipped without them).
 add_test(NAME teach_keyboard
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/teach_keyboard.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
