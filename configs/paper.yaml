@@ -1,10 +1,13 @@
-# The paper's results table: `hebbsim sweep configs/paper.yaml --seeds 5 --jobs 2 --out out/paper`.
+# The paper's results table: `hebbsim sweep configs/paper.yaml --jobs 2 --out out/paper` (20 seeds,
+# about 9 min on 2 cores); `--seeds 5` gives the 1000-1004 table of docs/paper_table.md.
 # Seeds are replicates (teacher variability, cube positions, target order). The reported seeds
 # start at 1000; parameters were chosen on seeds below 100 (docs/parameters.md). A study with
 # demos_from learns from that study's recorded demonstrations (same seed) instead of
 # simulating the same ones again; results are those of its own run (docs/architecture.md).
 sweep: paper
-seeds: 5
+# 20 seeds: a 10-point difference needs 4 to 22 of them for five of the six comparisons
+# below (docs/reproduction.md); with 5 seeds, the intervals over seeds are up to 70 points wide.
+seeds: 20
 first_seed: 1000
 studies:
   d40_nohyp:

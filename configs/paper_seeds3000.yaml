@@ -4,3 +4,4 @@
 extends: paper.yaml
 sweep: paper_seeds3000
 first_seed: 3000
+seeds: 5
