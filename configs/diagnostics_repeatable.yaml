@@ -6,18 +6,13 @@
 extends: paper_seeds1.yaml
 sweep: diagnostics_repeatable
 studies:
-  d40_nohyp: {set: &repeatable [
-    "plugins.teacher.params.variation=0", "plugins.teacher.params.path_spread=0",
-    "plugins.teacher.params.noise=0", "plugins.teacher.params.reaction_s=[0.4, 0.4]",
-    "plugins.teacher.params.pause_s=[0.2, 0.2]"]}
-  d40_hyp: {set: *repeatable}
-  d20_nohyp: {set: *repeatable}
-  d20_hyp: {set: *repeatable}
-  random_sphere: {set: *repeatable}
-  vision_only: {set: *repeatable}
-  hebbian: {set: ["phases.test.attempts=0", "plugins.teacher.params.variation=0",
-    "plugins.teacher.params.path_spread=0", "plugins.teacher.params.noise=0",
-    "plugins.teacher.params.reaction_s=[0.4, 0.4]", "plugins.teacher.params.pause_s=[0.2, 0.2]"]}
-  two_button: {set: ["phases.train.attempts=0", "plugins.teacher.params.variation=0",
-    "plugins.teacher.params.path_spread=0", "plugins.teacher.params.noise=0",
-    "plugins.teacher.params.reaction_s=[0.4, 0.4]", "plugins.teacher.params.pause_s=[0.2, 0.2]"]}
+  d40_nohyp:
+    set: [&repeatable "plugins.teacher.params={variation: 0, path_spread: 0, noise: 0,
+          reaction_s: [0.4, 0.4], pause_s: [0.2, 0.2]}"]
+  d40_hyp: {set: [*repeatable]}
+  d20_nohyp: {set: [*repeatable]}
+  d20_hyp: {set: [*repeatable]}
+  random_sphere: {set: [*repeatable]}
+  vision_only: {set: [*repeatable]}
+  hebbian: {set: ["phases.test.attempts=0", *repeatable]}
+  two_button: {set: ["phases.train.attempts=0", *repeatable]}
