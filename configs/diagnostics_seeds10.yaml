@@ -84,6 +84,22 @@ studies:
     conditions:
       eta8_c1: {phase: test, label: "learning rate 0.008 (0.002); condition 1"}
       eta8_c2: {phase: test_2s, label: "learning rate 0.008 (0.002); condition 2"}
+  # Probes (not the paper's, which takes the most active neuron's value): does the winner-
+  # take-all read-out's resolution (0.7-1.3 deg/s per neuron, Table II) cost condition 1?
+  centroid_d40:
+    experiment: pairs/d40_nohyp.yaml
+    demos_from: baseline_d40
+    set: ["plugins.network.params.decoder=centroid"]
+    conditions:
+      centroid_c1: {phase: test, label: "probe: centroid decoder (wta); condition 1"}
+      centroid_c2: {phase: test_2s, label: "probe: centroid decoder (wta); condition 2"}
+  gaussian_d40:
+    experiment: pairs/d40_nohyp.yaml
+    demos_from: baseline_d40
+    set: ["plugins.network.params.decoder=gaussian"]
+    conditions:
+      gaussian_c1: {phase: test, label: "probe: gaussian decoder (wta); condition 1"}
+      gaussian_c2: {phase: test_2s, label: "probe: gaussian decoder (wta); condition 2"}
 comparisons:
   - [baseline_c1, steady_c1]
   - [baseline_c2, steady_c2]
@@ -93,6 +109,8 @@ comparisons:
   - [baseline_c1, fixed_path_c1]
   - [baseline_c1, no_tremor_c1]
   - [baseline_c1, fixed_timing_c1]
+  - [baseline_c1, centroid_c1]
+  - [baseline_c1, gaussian_c1]
   - [baseline_c1, grip_c1]
   - [baseline_c2, grip_c2]
   - [baseline_c5, grip_c5]

@@ -38,6 +38,8 @@ ROWS = [
     ("fixed_timing", "teacher: the same reaction and pause every attempt"),
     ("grip", "probe (not the paper's): robot-cube friction 1.0, the table's as before"),
     ("stop05", "probe (not the paper's): stop threshold 0.05 at test"),
+    ("centroid", "probe (not the paper's): centroid decoder"),
+    ("gaussian", "probe (not the paper's): gaussian decoder"),
 ]
 SPHERE = ("baseline", "clamp", "neck65")  # the experiments run with the random sphere too
 
