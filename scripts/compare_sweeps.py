@@ -15,7 +15,7 @@ import math
 import os
 import sys
 
-from sweep_runs import by_seed
+from sweep_runs import seed_of, study_runs
 
 
 def load(out):
@@ -26,15 +26,11 @@ def load(out):
 
 def outcomes(out, cond):
     """{seed: [success of each attempt of the condition's phase, in order]}."""
-    root = os.path.join(out, "runs", cond["study"])
-    runs = by_seed(os.path.join(root, d) for d in os.listdir(root) if d.startswith("seed"))
     result = {}
-    for run in runs:
-        if not os.path.isdir(run) or run.endswith("partial"):
-            continue
+    for run in study_runs(os.path.join(out, "runs", cond["study"])):
         with open(os.path.join(run, "attempts.csv")) as f:
             rows = [r for r in csv.DictReader(f) if r["phase"] == cond["phase"]]
-        result[int(run.rsplit("seed", 1)[1])] = [r["success"] == "1" for r in rows]
+        result[seed_of(run)] = [r["success"] == "1" for r in rows]
     return result
 
 

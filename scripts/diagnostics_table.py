@@ -13,11 +13,10 @@ training attempt (the demonstrations' time scale) and the test failures by reaso
 """
 import collections
 import csv
-import glob
 import math
 import sys
 
-from sweep_runs import by_seed
+from sweep_runs import study_runs
 
 ROWS = [
     ("baseline", "as configs/paper.yaml"),
@@ -53,10 +52,9 @@ def wilson(k, n, z=1.959963984540054):
 
 def attempts(study_dir):
     """Each complete run's attempts.csv rows, seed by seed."""
-    for run in by_seed(glob.glob(study_dir + "/seed*")):
-        if glob.glob(run + "/summary.json"):
-            with open(run + "/attempts.csv") as f:
-                yield list(csv.DictReader(f))
+    for run in study_runs(study_dir):
+        with open(run + "/attempts.csv") as f:
+            yield list(csv.DictReader(f))
 
 
 def reason(text):

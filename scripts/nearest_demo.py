@@ -25,7 +25,7 @@ def main():
             rows = list(csv.DictReader(f))
         demos = [r for r in rows if r["phase"] == "train" and r["success"] == "1"]
         for r in rows:
-            if r["phase"].startswith("train") or r["phase"] == "":
+            if r["phase"].startswith("train"):
                 continue
             same = [d for d in demos if d["target"] == r["target"]]
             if not same:

@@ -6,15 +6,26 @@ import re
 import sys
 
 
+def seed_of(run):
+    """The seed of a run directory (…/seedN)."""
+    return int(re.sub(r"\D", "", run.rsplit("seed", 1)[1]) or 0)
+
+
 def by_seed(runs):
-    """Run directories (…/seedN) in seed order: seed10 after seed9, not after seed1."""
-    return sorted(runs, key=lambda r: int(re.sub(r"\D", "", r.rsplit("seed", 1)[1]) or 0))
+    """Run directories in seed order: seed10 after seed9, not after seed1."""
+    return sorted(runs, key=seed_of)
+
+
+def study_runs(study_dir):
+    """A study's finished runs (summary.json written; not seedN.partial nor its log), in seed order."""
+    runs = glob.glob(os.path.join(study_dir, "seed*"))
+    return by_seed(r for r in runs if os.path.exists(os.path.join(r, "summary.json")))
 
 
 def runs_of(root, study):
     if os.path.exists(os.path.join(root, "attempts.csv")):
         return [root]
-    return by_seed(glob.glob(os.path.join(root, "runs", study, "seed*")))
+    return study_runs(os.path.join(root, "runs", study))
 
 
 def from_argv(usage, default_study="d40_nohyp"):

@@ -10,7 +10,8 @@ script = os.path.join(sys.argv[1], "scripts", "compare_sweeps.py")
 
 
 def sweep(root, outcomes):
-    """outcomes: {seed: [0/1 per test attempt]}; a train row and a .partial run beside them."""
+    """outcomes: {seed: [0/1 per test attempt]}; a train row, and an unfinished .partial run
+    (no summary.json) beside them."""
     conditions = [{"condition": "condition1", "study": "d40", "phase": "test", "attempts": 1}]
     os.makedirs(root)
     with open(os.path.join(root, "sweep.json"), "w") as f:
@@ -21,6 +22,8 @@ def sweep(root, outcomes):
         with open(os.path.join(run, "attempts.csv"), "w") as f:
             f.write("attempt,phase,success\n0,train,0\n")
             f.writelines(f"{i + 1},test,{s}\n" for i, s in enumerate(results))
+        if "partial" not in str(seed):
+            open(os.path.join(run, "summary.json"), "w").close()
 
 
 def compare(a, b):
