@@ -8,15 +8,16 @@ import json
 import pathlib
 import sys
 
+from sweep_runs import study_runs
+
 out = pathlib.Path(sys.argv[1])
 print("| study | test success | training attempts | teacher took back | (stopped / drifted) | learning time |")
 print("|---|---|---|---|---|---|")
 for study in sorted((out / "runs").iterdir()):
     k = n = train = took = stopped = drifted = 0
     learn = 0.0
-    for run in sorted(study.glob("seed*")):
-        if not (run / "summary.json").exists():
-            continue
+    runs = [pathlib.Path(r) for r in study_runs(str(study))]
+    for run in runs:
         for row in csv.DictReader(open(run / "attempts.csv")):
             if row["phase"] == "test":
                 n += 1
@@ -28,7 +29,6 @@ for study in sorted((out / "runs").iterdir()):
                     stopped += row.get("took_back_why") == "stopped"
                     drifted += row.get("took_back_why") == "drifted"
         learn += json.load(open(run / "weights_train.json"))["learn_time_s"]
-    seeds = len(list(study.glob("seed*")))
     print(f"| {study.name} | {k}/{n} = {100 * k / max(n, 1):.1f} % | {train} | {took} "
           f"({100 * took / max(train, 1):.0f} %) | {stopped} / {drifted} | "
-          f"{learn / max(seeds, 1):.0f} s per run |")
+          f"{learn / max(len(runs), 1):.0f} s per run |")
