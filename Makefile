@@ -37,8 +37,9 @@ test-sanitize: setup
 		-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG"
 	@cmake --build $(BUILD)-asan -j $(JOBS)
 	@cd $(BUILD)-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) \
-		-E '^(sdk_out_of_tree|MpiSweep\.(WithRecovery|AKilledRank).*)$$'
-# Left to test-release, to keep CI under 30 minutes: sdk_out_of_tree builds its own,
+		-E '^(sdk_out_of_tree|teacher_profile|MpiSweep\.(WithRecovery|AKilledRank).*)$$'
+# Left to test-release, to keep CI under 30 minutes: teacher_profile checks behaviour (two
+# short runs and a script), not memory; sdk_out_of_tree builds its own,
 # uninstrumented plugins against an install (it tests the SDK's packaging); the two MPI
 # recovery tests kill and replace mpirun ranks, where leak checking is off anyway
 # (docs/reliability.md), and take 2.5 min each under ASan.

@@ -35,6 +35,13 @@ add_test(NAME shipped_configs
 add_test(NAME compare_sweeps
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_sweeps_test.py ${PROJECT_SOURCE_DIR})
 
+# scripts/teacher_profile.py on a hand-made run whose figures are known, and the paper's
+# description of its demonstrations (thresholds) on a short run of each teacher.
+add_test(NAME teacher_profile_figures
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/teacher_profile_test.py ${PROJECT_SOURCE_DIR})
+add_test(NAME teacher_profile
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/teacher_profile.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
 # A person at the keyboard of `hebbsim teach`, under Xvfb with xdotool (skipped without them).
 add_test(NAME teach_keyboard
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/teach_keyboard.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
