@@ -60,6 +60,24 @@ if(HEBBSIM_SANITIZE)
 endif()
 add_subdirectory(plugins)
 
+# The Python module (python/, `import hebbsim`): on when python3 and pybind11 are found; not
+# in a sanitized tree (an instrumented library cannot be loaded into python3). Debian's
+# python3 first, whose numpy, h5py and torch scripts/setup.sh installs (a python3 of pyenv's
+# earlier on PATH has none of them).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+set(python_default OFF)
+if(pybind11_FOUND AND NOT HEBBSIM_SANITIZE)
+  set(python_default ON)
+endif()
+option(HEBBSIM_PYTHON "build the Python module (pybind11)" ${python_default})
+if(HEBBSIM_PYTHON)
+  add_subdirectory(python)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

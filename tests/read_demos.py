@@ -8,10 +8,12 @@ import h5py
 path, expected = sys.argv[1], int(sys.argv[2])
 with h5py.File(path, "r") as f:
     data = f["data"]
-    assert data.attrs["format"] == "hebbsim.demos/1", data.attrs["format"]
-    assert data.attrs["total"] == expected, (data.attrs["total"], expected)
+    assert data.attrs["format"] == "hebbsim.demos/2", data.attrs["format"]
+    assert data.attrs["num_demos"] == expected, (data.attrs["num_demos"], expected)
+    samples = sum(data[f"demo_{k}"].attrs["num_samples"] for k in range(expected))
+    assert data.attrs["total"] == samples, (data.attrs["total"], samples)
     env = json.loads(data.attrs["env_args"])
-    assert env["env_name"] and "config" in env
+    assert env["env_name"] and env["type"] == 2 and "config" in env["env_kwargs"]
     for k in range(expected):
         demo = data[f"demo_{k}"]
         t = demo.attrs["num_samples"]

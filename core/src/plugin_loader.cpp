@@ -56,6 +56,7 @@ std::string own_plugin_dir() {
 }  // namespace
 
 std::shared_ptr<Plugin> PluginType::create() const {
+  if (made_by_host) return made_by_host();
   Plugin* raw = nullptr;
   try {
     raw = info->create();

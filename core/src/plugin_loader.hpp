@@ -2,6 +2,7 @@
 // objects that keep their library loaded for as long as they live.
 #pragma once
 
+#include <functional>
 #include <hebbsim/plugin.hpp>
 #include <memory>
 #include <stdexcept>
@@ -34,6 +35,8 @@ struct PluginType {
 
   std::shared_ptr<boost::dll::shared_library> library;
   const PluginInfo* info = nullptr;
+  // A plugin the host makes itself instead of a library's (external_policy.hpp).
+  std::function<std::shared_ptr<Plugin>()> made_by_host;
 };
 
 class PluginLoader {

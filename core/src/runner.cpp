@@ -68,8 +68,30 @@ struct Session::Impl {
   void check_variants() const;
   void check_published() const;
   void publish_shared(bool declare);
-  void begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number);
-  struct Outcome;
+  void begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number,
+                     std::optional<double> takeover_s = std::nullopt);
+  void end_attempt();
+  // How an attempt went, beyond its verdict (in RunState).
+  struct Outcome {
+    double duration_s = 0, robot_from_s = -1, stopped_at_s = -1;
+  };
+  // The attempt under way, tick by tick: simulate() runs it whole; Session::advance() pauses
+  // it where the networks of a control tick are due (hebbsim.Env), between the two halves.
+  struct Clock {
+    const PhaseSpec* phase = nullptr;  // null: no attempt under way
+    TrajectoryLog* trajectories = nullptr;
+    long long tick = 0, world_tick = 0;
+    Outcome out{};
+    bool at_networks = false;  // paused before the networks of a control tick
+  };
+  Clock clock{};
+  const long long control_period = std::llround(spec.physics_hz / spec.control_hz);
+  const long long record_period = std::llround(spec.physics_hz / spec.record_hz);
+  int attempts_begun = 0;  // over the run, by begin_attempt
+  void flush();
+  bool run_kind(Kind kind, long long at);
+  bool tick_to_networks();
+  void tick_from_networks();
   Outcome simulate(const PhaseSpec& phase, TrajectoryLog* trajectories);
   Outcome replay(const ReplayDemo& demo);
   bool stop_requested() const { return options.stop && options.stop->load(); }
@@ -293,94 +315,102 @@ SimWorld* Session::world() { return impl_->world.get(); }
 const Bus& Session::bus() const { return impl_->st.bus; }
 const std::vector<PluginWiring>& Session::wiring() const { return impl_->wiring; }
 
-// How an attempt went, beyond its verdict (in RunState).
-struct Session::Impl::Outcome {
-  double duration_s = 0, robot_from_s = -1, stopped_at_s = -1;
-};
+// The world advanced over the ticks that passed since it was last stepped.
+void Session::Impl::flush() {
+  if (!world || clock.world_tick == clock.tick) return;
+  ProfileScope scope(profile, physics_part);
+  world->step(static_cast<double>(clock.tick - clock.world_tick) * (1.0 / spec.physics_hz));
+  clock.world_tick = clock.tick;
+  std::string bad = world->health();
+  if (!bad.empty() && !st.ended) {
+    st.ended = true;
+    st.success = false;
+    st.reason = "physics: " + bad;
+  }
+}
+
+// Steps every plugin of `kind` due at `at`; true when one ran.
+bool Session::Impl::run_kind(Kind kind, long long at) {
+  bool any = false;
+  for (Live& l : live) {
+    if (l.kind() != kind || at % l.spec->period_ticks != 0) continue;
+    if (kind == Kind::Task && !st.attempt.task_active(l.spec->name)) continue;
+    if (!any) flush();
+    any = true;
+    const bool learning = profile && st.attempt.learn && !control(signals::kActor);
+    ProfileScope scope(profile, learning ? l.learn_part : l.part);
+    l.call(Stage::Step, [&] { l.plugin->step(*l.ctx); });
+  }
+  if (any) commit_kind(static_cast<int>(kind));
+  return any;
+}
+
+// The first half of a tick: actuate, physics (lazily), sense, task, teach, and at a control
+// tick the observers' view of what the networks will read. True at a control tick.
+bool Session::Impl::tick_to_networks() {
+  const double dt = 1.0 / spec.physics_hz;
+  st.tick = clock.tick;
+  st.attempt.time_s = static_cast<double>(clock.tick) * dt;
+  run_kind(Kind::Actuator, clock.tick);
+  st.tick = ++clock.tick;  // physics: advanced lazily by flush()
+  st.attempt.time_s = static_cast<double>(clock.tick) * dt;
+  run_kind(Kind::Sensor, clock.tick);
+  run_kind(Kind::Task, clock.tick);
+  run_kind(Kind::Teacher, clock.tick);
+  const bool control_tick = clock.tick % control_period == 0;
+  if (!options.observers.empty() && control_tick) {
+    const Overlay none;
+    TickView view{st.attempt, st.bus, world.get(), none};
+    for (RunObserver* o : options.observers) o->on_network_inputs(view);
+  }
+  return control_tick;
+}
+
+// The second half: networks, arbiters, the observers, trajectories, the time limit.
+void Session::Impl::tick_from_networks() {
+  const long long tick = clock.tick;
+  Outcome& out = clock.out;
+  run_kind(Kind::Network, tick);
+  if (run_kind(Kind::Arbiter, tick)) {
+    // The control state as the arbiter left it, for attempts.csv.
+    if (out.robot_from_s < 0 && control(signals::kActor)) out.robot_from_s = st.attempt.time_s;
+    if (out.stopped_at_s < 0 && control(signals::kStopped)) out.stopped_at_s = st.attempt.time_s;
+  }
+  if (!options.observers.empty() && tick % control_period == 0) {
+    flush();
+    ProfileScope scope(profile, video_part);
+    const Overlay now = overlay();
+    TickView view{st.attempt, st.bus, world.get(), now};
+    for (RunObserver* o : options.observers) o->on_control_tick(view);
+  }
+  if (clock.trajectories && tick % record_period == 0) {
+    flush();
+    ProfileScope scope(profile, logging_part);
+    clock.trajectories->write(st.attempt, control(signals::kActor), *world);
+  }
+  if (!st.ended && tick >= std::llround(clock.phase->time_limit_s * spec.physics_hz)) {
+    st.ended = true;
+    st.reason = "time limit";
+  }
+  if (!st.ended && stop_requested()) {
+    st.ended = true;
+    st.reason = kEndedByUser;
+  }
+}
 
 // One attempt tick by tick (the attempt has begun): until a verdict, the time limit, a
 // physics failure or the user's stop.
 Session::Impl::Outcome Session::Impl::simulate(const PhaseSpec& phase,
                                                TrajectoryLog* trajectories) {
-  const double dt = 1.0 / spec.physics_hz;
-  const long long control_period = std::llround(spec.physics_hz / spec.control_hz);
-  const long long record_period = std::llround(spec.physics_hz / spec.record_hz);
-  const auto& observers = options.observers;
-  long long tick = 0, world_tick = 0;
-  Outcome out;
-  auto flush = [&] {
-    if (!world || world_tick == tick) return;
-    ProfileScope scope(profile, physics_part);
-    world->step(static_cast<double>(tick - world_tick) * dt);
-    world_tick = tick;
-    std::string bad = world->health();
-    if (!bad.empty() && !st.ended) {
-      st.ended = true;
-      st.success = false;
-      st.reason = "physics: " + bad;
-    }
-  };
-  // Step every plugin of `kind` due at `at`; true when one ran.
-  auto run_kind = [&](Kind kind, long long at) {
-    bool any = false;
-    for (Live& l : live) {
-      if (l.kind() != kind || at % l.spec->period_ticks != 0) continue;
-      if (kind == Kind::Task && !st.attempt.task_active(l.spec->name)) continue;
-      if (!any) flush();
-      any = true;
-      const bool learning = profile && st.attempt.learn && !control(signals::kActor);
-      ProfileScope scope(profile, learning ? l.learn_part : l.part);
-      l.call(Stage::Step, [&] { l.plugin->step(*l.ctx); });
-    }
-    if (any) commit_kind(static_cast<int>(kind));
-    return any;
-  };
-  const long long limit_ticks = std::llround(phase.time_limit_s * spec.physics_hz);
+  clock = Clock{&phase, trajectories};
   while (!st.ended) {
-    st.tick = tick;
-    st.attempt.time_s = static_cast<double>(tick) * dt;
-    run_kind(Kind::Actuator, tick);
-    st.tick = ++tick;  // physics: advanced lazily by flush()
-    st.attempt.time_s = static_cast<double>(tick) * dt;
-    run_kind(Kind::Sensor, tick);
-    run_kind(Kind::Task, tick);
-    run_kind(Kind::Teacher, tick);
-    const bool control_tick = tick % control_period == 0;
-    if (!observers.empty() && control_tick) {
-      const Overlay none;
-      TickView view{st.attempt, st.bus, world.get(), none};
-      for (RunObserver* o : observers) o->on_network_inputs(view);
-    }
-    run_kind(Kind::Network, tick);
-    if (run_kind(Kind::Arbiter, tick)) {
-      // The control state as the arbiter left it, for attempts.csv.
-      if (out.robot_from_s < 0 && control(signals::kActor)) out.robot_from_s = st.attempt.time_s;
-      if (out.stopped_at_s < 0 && control(signals::kStopped)) out.stopped_at_s = st.attempt.time_s;
-    }
-    if (!observers.empty() && control_tick) {
-      flush();
-      ProfileScope scope(profile, video_part);
-      const Overlay now = overlay();
-      TickView view{st.attempt, st.bus, world.get(), now};
-      for (RunObserver* o : observers) o->on_control_tick(view);
-    }
-    if (trajectories && tick % record_period == 0) {
-      flush();
-      ProfileScope scope(profile, logging_part);
-      trajectories->write(st.attempt, control(signals::kActor), *world);
-    }
-    if (!st.ended && tick >= limit_ticks) {
-      st.ended = true;
-      st.reason = "time limit";
-    }
-    if (!st.ended && stop_requested()) {
-      st.ended = true;
-      st.reason = kEndedByUser;
-    }
+    tick_to_networks();
+    tick_from_networks();
   }
   flush();
-  out.duration_s = st.attempt.time_s;
-  return out;
+  clock.out.duration_s = st.attempt.time_s;
+  clock.phase = nullptr;
+  return clock.out;
 }
 
 // One attempt from a recorded demonstration (the attempt has begun: every plugin's
@@ -441,12 +471,7 @@ RunResult Session::run() {
       const Impl::Outcome out =
           demos ? im.replay((*demos)[i]) : im.simulate(phase, trajectories.get());
       const bool cut_short = st.reason == Impl::kEndedByUser;
-      for (Live& l : live)
-        if (l.kind() != Kind::Task || st.attempt.task_active(l.spec->name)) {
-          ProfileScope scope(im.profile, l.part);
-          l.call(Stage::EndAttempt, [&] { l.plugin->end_attempt(st.success, *l.ctx); });
-        }
-      st.bus.commit();
+      im.end_attempt();
       if (cut_short) {  // not an outcome: neither counted nor logged (a network dropped it)
         result.stopped_early = fmt::format("ended by the user in attempt {}", st.attempt.number);
         break;
@@ -505,14 +530,15 @@ RunResult Session::run() {
 }
 
 // A fresh attempt: its description, the world's reset, every plugin's begin_attempt.
-void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number) {
+void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number,
+                                  std::optional<double> takeover_s) {
   st.attempt = AttemptInfo{};
   st.attempt.phase = phase.name;
   st.attempt.phase_index = phase_index;
   st.attempt.index = index;
   st.attempt.number = number;
   st.attempt.learn = phase.learn;
-  st.attempt.takeover_s = phase.takeover_s;
+  st.attempt.takeover_s = takeover_s ? *takeover_s : phase.takeover_s;
   st.attempt.hypothesis = phase.hypothesis;
   st.attempt.time_limit_s = phase.time_limit_s;
   st.attempt.tasks = phase.tasks;
@@ -537,6 +563,74 @@ void Session::Impl::begin_attempt(const PhaseSpec& phase, int phase_index, int i
     commit_kind(k);
   }
 }
+
+// Every plugin's end_attempt, with the verdict in RunState (an inactive task's is skipped).
+void Session::Impl::end_attempt() {
+  for (Live& l : live)
+    if (l.kind() != Kind::Task || st.attempt.task_active(l.spec->name)) {
+      ProfileScope scope(profile, l.part);
+      l.call(Stage::EndAttempt, [&] { l.plugin->end_attempt(st.success, *l.ctx); });
+    }
+  st.bus.commit();
+}
+
+void Session::begin_attempt(int phase, int index, std::optional<double> takeover_s) {
+  Impl& im = *impl_;
+  const auto& phases = im.spec.phases;
+  if (phase < 0 || phase >= static_cast<int>(phases.size()) || index < 0 ||
+      index >= phases[phase].attempts)
+    throw std::out_of_range(fmt::format("no attempt {} of phase {}", index, phase));
+  int number = index;
+  for (int p = 0; p < phase; ++p) number += phases[p].attempts;
+  if (number < im.attempts_begun)
+    throw std::logic_error(fmt::format("attempt {} of the run has begun already", number));
+  if (im.clock.phase) {  // one under way: given up, a failure no one counts
+    im.st.success = false;
+    im.end_attempt();
+    im.clock.phase = nullptr;
+  }
+  // The attempts before it begin, nothing stepped, as in preview(): a plugin's choices that
+  // carry over (a balanced order of targets) are those of a run.
+  for (int p = 0, n = 0; n < number; ++p)
+    for (int i = 0; i < phases[p].attempts && n < number; ++i, ++n)
+      if (n >= im.attempts_begun) im.begin_attempt(phases[p], p, i, n);
+  im.begin_attempt(phases[phase], phase, index, number, takeover_s);
+  im.attempts_begun = number + 1;
+  im.clock = Impl::Clock{&phases[phase], nullptr};
+}
+
+bool Session::advance() {
+  Impl& im = *impl_;
+  if (!im.clock.phase) throw std::logic_error("no attempt under way (begin_attempt)");
+  if (im.clock.at_networks) {
+    im.clock.at_networks = false;
+    im.tick_from_networks();
+  }
+  while (!im.st.ended) {
+    if (im.tick_to_networks() && !im.st.ended) {
+      im.clock.at_networks = true;
+      return true;
+    }
+    im.tick_from_networks();
+  }
+  im.flush();
+  im.clock.out.duration_s = im.st.attempt.time_s;
+  im.end_attempt();
+  im.clock.phase = nullptr;
+  return false;
+}
+
+AttemptEnd Session::attempt_end() const {
+  const Impl& im = *impl_;
+  return {im.st.success,
+          im.st.reason,
+          im.clock.out.duration_s,
+          im.clock.out.robot_from_s,
+          im.clock.out.stopped_at_s,
+          im.st.annotations};
+}
+
+const AttemptInfo& Session::attempt() const { return impl_->st.attempt; }
 
 void Session::preview(int number) {
   if (impl_->spec.phases.empty()) return;

@@ -12,6 +12,7 @@
 #include <functional>
 #include <hebbsim/files.hpp>
 #include <hebbsim/overlay.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,14 @@ struct AttemptResult {
   double duration_s;
   double robot_from_s, stopped_at_s;  // < 0: never
   const Overlay& overlay;
+};
+
+// How an attempt ended (Session::advance).
+struct AttemptEnd {
+  bool success = false;
+  std::string reason;
+  double duration_s = 0, robot_from_s = -1, stopped_at_s = -1;   // < 0: never
+  std::vector<std::pair<std::string, std::string>> annotations;  // the task's columns
 };
 
 class RunObserver {
@@ -124,6 +133,19 @@ class Session {
   SimWorld* world();
   const Bus& bus() const;  // after start: every signal with its channels
   const std::vector<PluginWiring>& wiring() const;
+  // Step by step, the way hebbsim.Env drives a run (run() steps its attempts the same way):
+  // begin attempt `index` of phase `phase` (by position in the experiment). The run's
+  // attempts before it begin first, nothing stepped, so that choices that carry over from
+  // attempt to attempt (a balanced order of targets) are those of a run; one under way is
+  // given up (a failure). `takeover_s`: the robot may act from then on, instead of from the
+  // phase's takeover_s. Throws std::logic_error for an attempt this session has passed.
+  void begin_attempt(int phase, int index, std::optional<double> takeover_s = std::nullopt);
+  // Runs ticks until the networks of the next control tick are due (true: the bus is as
+  // they read it, and a network's command set now is the one the arbiter sees) or the
+  // attempt has ended (false: every plugin's end_attempt has run, attempt_end() says how).
+  bool advance();
+  const AttemptInfo& attempt() const;
+  AttemptEnd attempt_end() const;
   // Set the world up as attempt `number` of the first phase begins (every plugin's
   // begin_attempt for attempts 0..number, nothing stepped): what `hebbsim render` draws.
   void preview(int number);

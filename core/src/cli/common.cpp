@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "inspect/graph.hpp"
 #include "run_dir.hpp"
 
 namespace hebbsim::cli {
@@ -61,21 +60,7 @@ std::string output_dir(const std::string& out, const ExperimentSpec& spec) {
 
 RunResult run_and_print(const ExperimentSpec& spec, RunOptions options) {
   const std::string out = options.out_dir;
-  // The output directory is taken once every check passed: a bad experiment leaves an
-  // earlier run's outputs as they were.
-  std::unique_ptr<RunDir> dir;
-  options.prepare_output = [&] { dir = std::make_unique<RunDir>(out); };
-  RunResult result;
-  try {
-    Session session(spec, options);
-    write_file_atomically(out + "/config.resolved.yaml", spec.config.to_yaml());
-    write_file_atomically(out + "/graph.dot", wiring_dot(spec, session));
-    result = session.run();
-    dir->complete();
-  } catch (const std::exception& e) {
-    if (dir) dir->fail(e.what());
-    throw;
-  }
+  const RunResult result = run_in_directory(spec, std::move(options));
   for (const auto& p : result.phases)
     std::cout << fmt::format("{:<20} {:>3}/{:<3} {:6.1f} %\n", p.name, p.successes, p.attempts,
                              p.attempts ? 100.0 * p.successes / p.attempts : 0.0);
