@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "external_policy.hpp"
+#include "record/demos.hpp"
 #include "record/world_state.hpp"
 #include "run_dir.hpp"
 #include "runner.hpp"
@@ -57,11 +58,17 @@ class Simulation {
   Simulation(const std::string& experiment, std::optional<std::uint64_t> seed,
              const std::vector<std::string>& sets, const std::vector<std::string>& plugin_paths,
              const std::string& out_dir)
-      : command_(std::make_shared<ExternalCommand>()),
-        spec_(with_external_policy(load(experiment, seed, sets, plugin_paths), command_)) {
+      : command_(std::make_shared<ExternalCommand>()) {
+    const ExperimentSpec whole = load(experiment, seed, sets, plugin_paths);
     RunOptions options;
     options.out_dir = out_dir;
     options.progress = false;
+    {  // checked whole first, as `hebbsim validate` does: the networks' wiring too
+      RunOptions check = options;
+      check.blank_images = true;
+      Session(whole, check);
+    }
+    spec_ = with_external_policy(whole, command_);
     session_ = std::make_unique<Session>(spec_, options);
   }
 
@@ -73,6 +80,7 @@ class Simulation {
     return session_->advance();
   }
 
+  bool ending() const { return session_->attempt_ending(); }
   py::dict signals() const {
     py::dict d;
     const Bus& bus = session_->bus();
@@ -145,18 +153,23 @@ class Simulation {
     return *session_->world();
   }
   std::shared_ptr<ExternalCommand> command_;
-  const ExperimentSpec spec_;  // the session refers to it
+  ExperimentSpec spec_;  // the session refers to it
   std::unique_ptr<Session> session_;
 };
 
-// `hebbsim run`: the summary as JSON text (the Python side reads summary.json's twin).
+// `hebbsim run [--record FILE [--record-learning]]`.
 void run(const std::string& experiment, std::optional<std::uint64_t> seed,
          const std::vector<std::string>& sets, const std::vector<std::string>& plugin_paths,
-         const std::string& out, bool progress) {
+         const std::string& out, bool progress, const std::string& record, bool record_learning) {
   const ExperimentSpec spec = load(experiment, seed, sets, plugin_paths);
   RunOptions options;
-  options.out_dir = out.empty() ? "out/" + spec.name : out;
+  options.out_dir = out;
   options.progress = progress;
+  std::unique_ptr<DemoRecorder> demos;
+  if (!record.empty()) {
+    demos = record_demos(record, spec, record_learning);
+    options.observers.push_back(demos.get());
+  }
   py::gil_scoped_release release;
   run_in_directory(spec, options);
 }
@@ -170,7 +183,7 @@ PYBIND11_MODULE(_hebbsim, m) {
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
   py::register_exception<PluginError>(m, "PluginError", PyExc_ValueError);
   m.def("run", &run, py::arg("experiment"), py::arg("seed"), py::arg("set"), py::arg("plugin_path"),
-        py::arg("out"), py::arg("progress"));
+        py::arg("out"), py::arg("progress"), py::arg("record"), py::arg("record_learning"));
   m.def("experiment_name", [](const std::string& experiment, const std::vector<std::string>& sets) {
     return load(experiment, std::nullopt, sets, {}).name;
   });
@@ -184,6 +197,7 @@ PYBIND11_MODULE(_hebbsim, m) {
            py::arg("takeover_s") = py::none())
       .def("advance", &Simulation::advance, py::arg("command"),
            py::call_guard<py::gil_scoped_release>())
+      .def("ending", &Simulation::ending)
       .def("signals", &Simulation::signals)
       .def("channels", &Simulation::channels)
       .def("attempt", &Simulation::attempt)

@@ -106,6 +106,43 @@ TEST(MpiSweep, ThreeRanksWriteTheBytesOfOneJob) {
     EXPECT_EQ(read_file(three + f), read_file(one + f)) << f;
 }
 
+// Every file of a sweep that records demonstrations (demos_from: demos.h5 in the source
+// runs) is the same over two ranks as with one job, but the wall-clock figures: timing.json,
+// sweep_timing.json and the line of each run's log that says how fast it ran.
+TEST(MpiSweep, TwoRanksRecordingDemonstrationsWriteTheBytesOfOneJob) {
+  const std::string one = ::testing::TempDir() + "/mpi_demos_one",
+                    two = ::testing::TempDir() + "/mpi_demos_two";
+  fs::remove_all(one), fs::remove_all(two);
+  if (!have_mpi()) GTEST_SKIP() << "no MPI";
+  Result mpi = run_mpi(2, sweep_args("demos.yaml", two));
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  Result local = run_hebbsim(sweep_args("demos.yaml", one) + " --jobs 1");
+  ASSERT_EQ(local.exit_code, 0) << local.output;
+  auto without_timing = [](const std::string& text) {
+    std::istringstream in(text);
+    std::string out, line;
+    while (std::getline(in, line))
+      if (line.rfind("simulated ", 0) != 0) out += line + "\n";
+    return out;
+  };
+  int files = 0, recordings = 0;
+  for (const auto& e : fs::recursive_directory_iterator(one)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), one).string(), name = e.path().filename();
+    if (name == "timing.json" || name == "sweep_timing.json") continue;
+    ASSERT_TRUE(fs::exists(two + "/" + rel)) << rel;
+    const std::string a = read_file(e.path().string()), b = read_file(two + "/" + rel);
+    if (name == "log.txt")
+      EXPECT_EQ(without_timing(a), without_timing(b)) << rel;
+    else
+      EXPECT_TRUE(a == b) << rel << " differs";
+    ++files;
+    recordings += name == "demos.h5";
+  }
+  EXPECT_EQ(recordings, 1);  // the source study's first grid cell, which the others learn from
+  EXPECT_GT(files, 40);
+}
+
 TEST(MpiSweep, AKilledRankLosesOnlyItsRunsAndARerunFinishes) {
   if (!have_mpi()) GTEST_SKIP() << "no MPI";
   const std::string out = ::testing::TempDir() + "/mpi_kill", ref = slow_reference(out);

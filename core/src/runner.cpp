@@ -607,7 +607,7 @@ bool Session::advance() {
     im.tick_from_networks();
   }
   while (!im.st.ended) {
-    if (im.tick_to_networks() && !im.st.ended) {
+    if (im.tick_to_networks()) {  // also when the attempt has just ended: its last inputs
       im.clock.at_networks = true;
       return true;
     }
@@ -631,6 +631,7 @@ AttemptEnd Session::attempt_end() const {
 }
 
 const AttemptInfo& Session::attempt() const { return impl_->st.attempt; }
+bool Session::attempt_ending() const { return impl_->st.ended; }
 
 void Session::preview(int number) {
   if (impl_->spec.phases.empty()) return;

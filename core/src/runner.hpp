@@ -143,7 +143,10 @@ class Session {
   // Runs ticks until the networks of the next control tick are due (true: the bus is as
   // they read it, and a network's command set now is the one the arbiter sees) or the
   // attempt has ended (false: every plugin's end_attempt has run, attempt_end() says how).
+  // A control tick in which the attempt ends pauses too (attempt_ending(): these are its
+  // last inputs, and the next advance() ends it).
   bool advance();
+  bool attempt_ending() const;
   const AttemptInfo& attempt() const;
   AttemptEnd attempt_end() const;
   // Set the world up as attempt `number` of the first phase begins (every plugin's

@@ -11,6 +11,7 @@ experiment's networks give way to the policy that calls step(). Bad input raises
 ConfigError (a ValueError) with the CLI's message, FILE:LINE:COL: error: ...
 """
 
+import csv
 import json
 import os
 import tempfile
@@ -35,9 +36,17 @@ def _sets(set):
     return list(set)
 
 
+def _column(values):
+    """A CSV column as a NumPy array: numbers where every value is one (empty: NaN)."""
+    try:
+        return np.array([float(v) if v != "" else np.nan for v in values])
+    except ValueError:
+        return np.array(values)
+
+
 class Result:
     """A finished run: its directory, summary.json and attempts.csv (a pandas DataFrame
-    where pandas is installed, else a NumPy structured array)."""
+    where pandas is installed, else a dict of NumPy arrays, one per column)."""
 
     def __init__(self, out):
         self.out = out
@@ -49,8 +58,9 @@ class Result:
 
             self.attempts = pandas.read_csv(path)
         except ImportError:
-            self.attempts = np.genfromtxt(path, delimiter=",", names=True, dtype=None,
-                                          encoding="utf-8")
+            with open(path, newline="") as f:
+                rows = list(csv.DictReader(f))
+            self.attempts = {k: _column([r[k] for r in rows]) for k in (rows[0] if rows else {})}
 
     def success_rate(self, phase):
         return next(p["success_rate"] for p in self.summary["phases"] if p["name"] == phase)
@@ -61,12 +71,15 @@ class Result:
         return f"Result({self.out!r}: {phases})"
 
 
-def run(experiment, seed=None, set=None, out=None, plugin_path=(), progress=False):
-    """`hebbsim run EXPERIMENT --seed SEED --set ... --out OUT`: a Result."""
+def run(experiment, seed=None, set=None, out=None, record=None, record_learning=False,
+        plugin_path=(), progress=False):
+    """`hebbsim run EXPERIMENT --seed SEED --set ... --out OUT [--record FILE.h5]`: a Result.
+    `set`: {"plugins.network.params.eta": 0.004} or ["path=value", ...]."""
     sets = _sets(set)
     if out is None:
         out = os.path.join("out", _hebbsim.experiment_name(os.fspath(experiment), sets))
-    _hebbsim.run(os.fspath(experiment), seed, sets, list(plugin_path), os.fspath(out), progress)
+    _hebbsim.run(os.fspath(experiment), seed, sets, list(plugin_path), os.fspath(out), progress,
+                 os.fspath(record) if record else "", record_learning)
     return Result(os.fspath(out))
 
 
@@ -220,7 +233,9 @@ class Env:
         alive = self._sim.advance([] if action is None else [float(a) for a in action])
         if alive:
             self._history.append(self._sim.signals())
-        else:
+            if self._sim.ending():  # the attempt's last inputs: end it
+                alive = self._sim.advance([])
+        if not alive:
             self._ended = True
             self._end = self._sim.attempt_end()
         return alive
@@ -255,8 +270,9 @@ class Env:
         if action.shape != self.action_space.shape:
             raise ValueError(f"an action has {self.action_space.shape[0]} joint velocities "
                              f"(deg/s), not {action.shape[0]}")
+        before = len(self._history)
         alive = self._advance(action)
-        obs = self._obs() if alive else self._last
+        obs = self._obs() if len(self._history) > before else self._last
         info = self._info()
         if alive:
             return obs, 0.0, False, False, info

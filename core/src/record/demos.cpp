@@ -191,8 +191,8 @@ struct Hdf5Recorder::File {
   void open() {
     if (file >= 0) return;
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are ours to report
-    Handle plist(untimed(H5P_GROUP_CREATE), H5Pclose, "make group properties");
-    file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, plist, H5P_DEFAULT);  // the root group's
+    Handle plist(untimed(H5P_FILE_CREATE), H5Pclose, "make file properties");  // the root's
+    file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, plist, H5P_DEFAULT);
     if (file < 0) throw std::runtime_error("cannot create the dataset " + path);
     data = create_group(file, "data");
     mask = create_group(file, "mask");
