@@ -51,3 +51,19 @@ set_tests_properties(teach_keyboard PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 add_test(NAME slurm_scripts
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(slurm_scripts PROPERTIES TIMEOUT 120)
+
+# The Python module (HEBBSIM_PYTHON), with the python3 it was built for and the build tree's
+# package: tests/python/test_hebbsim.py (datasets as robomimic reads them, recordings,
+# rollouts, the Env, errors) and the behaviour-cloning example (skipped without PyTorch).
+if(HEBBSIM_PYTHON)
+  set(python_env PYTHONPATH=${PROJECT_BINARY_DIR}/python HEBBSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 HEBBSIM_BINARY_DIR=${PROJECT_BINARY_DIR})
+  add_test(NAME python_module
+           COMMAND ${CMAKE_COMMAND} -E env ${python_env}
+                   ${Python_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_bc_example
+           COMMAND ${CMAKE_COMMAND} -E env ${python_env}
+                   ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/bc_example.py)
+  set_tests_properties(python_module python_bc_example PROPERTIES TIMEOUT 300)
+  set_tests_properties(python_bc_example PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -15,6 +15,7 @@ Figures bench_network();
 Figures bench_render();
 Figures bench_closed_loop();
 Figures bench_teach();
+Figures bench_python();
 
 std::vector<Benchmark> builtin_benchmarks() {
   return {
@@ -29,6 +30,9 @@ std::vector<Benchmark> builtin_benchmarks() {
        bench_closed_loop},
       {"teach", "hebbsim teach's live loop (window, both networks learning): control-tick ms",
        bench_teach},
+      {"python", "hebbsim.Env.step at 20 Hz (condition 1's test, teacher's command back): "
+                 "steps/s, and the binding's overhead over the same loop in C++",
+       bench_python},
   };
 }
 
