@@ -137,8 +137,8 @@ def figures(out, rows, seeds):
     ax.set_xticks(range(len(rows)))
     ax.set_xticklabels([r[0].replace(" (", "\n(") for r in rows], fontsize=8)
     ax.set_ylabel("test success (%): bars pooled, dots per seed")
-    ax.set_ylim(0, 105)
-    ax.legend(loc="lower left", fontsize=8)
+    ax.set_ylim(0, 118)
+    ax.legend(loc="upper center", ncol=3, fontsize=8)
     ax.set_title(f"The same demonstrations, three learners ({len(seeds)} seeds, "
                  f"{seeds[0]}-{seeds[-1]})")
     fig.tight_layout()
@@ -200,9 +200,12 @@ def main():
         for label, net, heb, bcs in rows:
             f.write(f"| {label} | {rate(net)} | {rate(heb)} | {rate(bcs)} | {over_seeds(net, bcs)} "
                     f"| {paired(net, bcs)} | {over_seeds(net, heb)} | {paired(net, heb)} |\n")
-        # What each learner used.
+        # What each learner used: the same samples (checked), once online or many times offline.
         steps = [learning_steps(os.path.join(out, "runs", "d40_nohyp", f"seed{s}")) for s in seeds]
         train = [bc_results["d40_nohyp", s]["training"] for s in seeds]
+        for s, n, t in zip(seeds, steps, train):
+            if n != t["samples"]:
+                sys.exit(f"seed {s}: the network learned from {n} samples, BC from {t['samples']}")
         f.write("\nTraining on condition 1's demonstrations (mean over seeds):\n\n"
                 "| learner | samples learned from | how | passes over them | CPU time |\n"
                 "|---|---|---|---|---|\n")

@@ -1,5 +1,5 @@
 """`hebbsim bench python`'s Python side: EXPERIMENT ATTEMPTS [--set K=V ...] -> JSON
-{steps, cpu_s}: hebbsim.Env over the first ATTEMPTS attempts of the first test phase, the
+{steps, cpu_s}: hebbsim.Env over attempts 1 to ATTEMPTS - 1 of the first test phase, the
 teacher's command given back as the action (the C++ side runs the same loop)."""
 import argparse
 import json
@@ -13,8 +13,10 @@ parser.add_argument("attempts", type=int)
 parser.add_argument("--set", action="append", default=[])
 args = parser.parse_args()
 env = hebbsim.Env(args.experiment, set=args.set)
-steps, cpu0 = 0, time.thread_time()
-for i in range(args.attempts):
+steps, cpu0 = 0, 0.0
+for i in range(args.attempts):  # attempt 0 warms up, untimed (as on the C++ side)
+    if i == 1:
+        steps, cpu0 = 0, time.thread_time()
     obs, info = env.reset(options={"attempt": i})
     steps += len(env._history)
     done = False

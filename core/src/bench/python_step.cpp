@@ -15,8 +15,10 @@ namespace {
 
 // Condition 1's test phase, the teacher's command given back as the robot's at every control
 // tick from the takeover (4 s) on: what hebbsim.Env does, without the networks.
-const std::vector<std::string> kSets = {"phases.train.attempts=0", "phases.test.attempts=4"};
-constexpr int kAttempts = 4;
+// Attempt 0 warms up (the renderer's module and context, first frames), untimed, on both
+// sides; attempts 1 to kAttempts are timed.
+const std::vector<std::string> kSets = {"phases.train.attempts=0", "phases.test.attempts=9"};
+constexpr int kAttempts = 9;
 
 // Control steps and thread CPU seconds of the C++ loop over the attempts.
 std::pair<long, double> cpp_loop(const std::string& experiment) {
@@ -32,8 +34,9 @@ std::pair<long, double> cpp_loop(const std::string& experiment) {
   options.progress = false;
   Session session(spec, options);
   long steps = 0;
-  const double cpu0 = thread_cpu_seconds();
+  double cpu0 = 0;
   for (int i = 0; i < kAttempts; ++i) {
+    if (i == 1) steps = 0, cpu0 = thread_cpu_seconds();
     session.begin_attempt(1, i);
     command->command.clear();
     while (session.advance()) {
