@@ -6,6 +6,7 @@ import json
 import os
 import subprocess
 import tempfile
+import time
 import unittest
 
 import h5py
@@ -119,6 +120,7 @@ class RobomimicConventions(unittest.TestCase):
 class ByteIdentical(unittest.TestCase):
     def test_the_same_run_records_the_same_bytes(self):
         again = record("again")
+        time.sleep(1.1)  # HDF5 would stamp objects to the second: these recordings differ in it
         first = record("first")
         with open(first, "rb") as a, open(again, "rb") as b:
             self.assertTrue(a.read() == b.read(), "two recordings of one run differ")
