@@ -30,8 +30,9 @@ std::vector<Benchmark> builtin_benchmarks() {
        bench_closed_loop},
       {"teach", "hebbsim teach's live loop (window, both networks learning): control-tick ms",
        bench_teach},
-      {"python", "hebbsim.Env.step at 20 Hz (condition 1's test, teacher's command back): "
-                 "steps/s, and the binding's overhead over the same loop in C++",
+      {"python",
+       "hebbsim.Env.step at 20 Hz (condition 1's test, teacher's command back): "
+       "steps/s, and the binding's overhead over the same loop in C++",
        bench_python},
   };
 }
