@@ -13,7 +13,6 @@
 #include "external_policy.hpp"
 #include "record/demos.hpp"
 #include "record/world_state.hpp"
-#include "run_dir.hpp"
 #include "runner.hpp"
 
 namespace py = pybind11;

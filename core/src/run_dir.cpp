@@ -11,7 +11,6 @@
 #include <hebbsim/files.hpp>
 #include <map>
 
-#include "inspect/graph.hpp"
 #include "report/csv.hpp"
 
 namespace fs = std::filesystem;
@@ -161,25 +160,6 @@ std::vector<std::pair<std::string, std::pair<int, int>>> checked_phase_counts(
     fail(std::string("summary.json is not a hebbsim summary: ") + e.what());
   }
   return out;
-}
-
-RunResult run_in_directory(const ExperimentSpec& spec, RunOptions options) {
-  const std::string out = options.out_dir;
-  // The output directory is taken once every check passed: a bad experiment leaves an
-  // earlier run's outputs as they were.
-  std::unique_ptr<RunDir> dir;
-  options.prepare_output = [&] { dir = std::make_unique<RunDir>(out); };
-  try {
-    Session session(spec, options);
-    write_file_atomically(out + "/config.resolved.yaml", spec.config.to_yaml());
-    write_file_atomically(out + "/graph.dot", wiring_dot(spec, session));
-    const RunResult result = session.run();
-    dir->complete();
-    return result;
-  } catch (const std::exception& e) {
-    if (dir) dir->fail(e.what());
-    throw;
-  }
 }
 
 }  // namespace hebbsim

@@ -10,8 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include "runner.hpp"
-
 namespace hebbsim {
 
 // An flock(2) on `path` (created when missing), held while this lives. Throws ConfigError
@@ -49,11 +47,5 @@ nlohmann::json read_json_file(const std::string& path, std::size_t max_bytes = 1
 // (not complete, k > n, disagreeing files).
 std::vector<std::pair<std::string, std::pair<int, int>>> checked_phase_counts(
     const std::string& dir);
-
-// A whole run into options.out_dir, taken as a RunDir once the experiment set up (a bad
-// one leaves an earlier run's outputs as they were): config.resolved.yaml, graph.dot, the
-// run's outputs, status.json complete (or failed, and the error rethrown). What `hebbsim
-// run` and hebbsim.run() do.
-RunResult run_in_directory(const ExperimentSpec& spec, RunOptions options);
 
 }  // namespace hebbsim

@@ -162,6 +162,12 @@ inline RunResult run_experiment(const ExperimentSpec& spec, const RunOptions& op
   return Session(spec, options).run();
 }
 
+// A whole run into options.out_dir, taken as a RunDir (run_dir.hpp) once the experiment is
+// set up (a bad one leaves an earlier run's outputs as they were): config.resolved.yaml,
+// graph.dot, the run's outputs, status.json complete (or failed, and the error rethrown).
+// What `hebbsim run` and hebbsim.run() do.
+RunResult run_in_directory(const ExperimentSpec& spec, RunOptions options);
+
 // The seed of one plugin's stream: the master seed mixed with the instance name and the
 // attempt number over the run (-1: before the first attempt, configure and start). Every
 // attempt restarts each plugin's stream, so what an attempt draws does not depend on how much

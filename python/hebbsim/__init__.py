@@ -167,6 +167,7 @@ class Env:
             spaces[camera] = Box(low=0, high=255, shape=shape, dtype=np.uint8)
         self.observation_space = Dict(spaces)
         self._next = 0  # the next attempt of the phase reset() begins
+        self._number = -1  # the run's attempt under way (or last)
         self._history = []
         self._ended = True
 
@@ -207,7 +208,7 @@ class Env:
         if takeover is None:
             takeover = spec["takeover_s"] if spec["takeover_s"] is not None else 0.0
         number = sum(p["attempts"] for p in self.phases[:phase]) + index
-        if (seed is not None and seed != self._sim.seed) or number < self._begun():
+        if (seed is not None and seed != self._sim.seed) or number <= self._number:
             # A new seed, or an attempt this simulation has passed: start it again.
             self._sim = self._simulation(self._seed if seed is None else seed)
             self._seed = self._sim.seed
@@ -225,9 +226,6 @@ class Env:
             if self._sim.attempt()["time_s"] + 1e-9 >= takeover:
                 break
         return self._obs(), self._info()
-
-    def _begun(self):
-        return getattr(self, "_number", -1) + 1
 
     def _advance(self, action):
         alive = self._sim.advance([] if action is None else [float(a) for a in action])

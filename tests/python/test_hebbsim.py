@@ -184,8 +184,9 @@ class EnvApi(unittest.TestCase):
         obs, info = env.reset(options={"attempt": 1})
         self.assertEqual((info["phase"], info["attempt"], info["number"]), ("test", 1, 4))
         self.assertEqual(info["time_s"], 4.0)
-        self.assertTrue(env.observation_space.contains(
-            {k: v for k, v in obs.items()}) or set(obs) == set(env.observation_space.keys()))
+        self.assertEqual(set(obs), set(env.observation_space.keys()))
+        for k, v in obs.items():
+            self.assertEqual(v.shape, env.observation_space[k].shape, k)
         self.assertEqual(env.action_space.shape, (6,))
         np.testing.assert_array_equal(env.action_space.high[:3], [15, 15, 15])
         # The same seed and attempt: the same start, whatever ran before.

@@ -5,8 +5,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "run_dir.hpp"
-
 namespace hebbsim::cli {
 
 void ExperimentArgs::add_to(CLI::App& cmd, bool with_seed) {
