@@ -20,7 +20,7 @@ namespace hebbsim {
 class HEBBSIM_API ArmSolver {
  public:
   // joints, max_speed, neurons (paper Table II by default), orientation_gain,
-  // orientation_weight, damping.
+  // orientation_weight, damping, effort.
   static std::vector<ParamSpec> parameters();
   // Reads those parameters (errors at the offending one) and the joints' limits.
   void configure(const Params& params, const World& world);
@@ -41,8 +41,17 @@ class HEBBSIM_API ArmSolver {
   // frame) while turning the palm towards the orientation `hold` (world frame).
   std::vector<double> solve(const World& world, const Eigen::Vector3d& v,
                             const Eigen::Vector3d& tool, const Eigen::Matrix3d& hold) const;
+  // As solve(), but holding only the heading of one axis of the palm: `axis` (palm frame)
+  // turned about the vertical towards `heading` (world, horizontal); its tilt is free, so
+  // the wrist is not driven into its limits to keep the whole orientation.
+  std::vector<double> solve_heading(const World& world, const Eigen::Vector3d& v,
+                                    const Eigen::Vector3d& tool, const Eigen::Vector3d& axis,
+                                    const Eigen::Vector2d& heading) const;
 
  private:
+  std::vector<double> solve_rows(const World& world, const Eigen::Vector3d& v,
+                                 const Eigen::MatrixXd& position, const Eigen::MatrixXd& rotation,
+                                 const Eigen::VectorXd& omega) const;
   Eigen::MatrixXd damped_pinv(const Eigen::MatrixXd& j) const;
 
   std::vector<int> joints_;
@@ -50,6 +59,7 @@ class HEBBSIM_API ArmSolver {
   std::vector<double> max_deg_s_;
   std::vector<Channel> channels_;
   double orientation_gain_ = 1, orientation_weight_ = 1, damping_ = 0.01;
+  std::vector<double> effort_;  // per joint; empty: all 1
 };
 
 }  // namespace hebbsim

@@ -11,13 +11,17 @@ constexpr double kAtLimit = 1e-6;  // rad
 
 Eigen::VectorXd head_rates(const World& world, const std::vector<int>& joints,
                            const Eigen::Vector3d& axis, const Eigen::Vector3d& direction,
-                           double gain, double dead_zone, double max_speed) {
+                           double gain, double dead_zone, double max_speed,
+                           const Eigen::VectorXd& rest_pull) {
   const long n = static_cast<long>(joints.size());
   Eigen::VectorXd rates = Eigen::VectorXd::Zero(n);
   const Eigen::Vector3d turn = axis.cross(direction);
   const double error = std::atan2(turn.norm(), axis.dot(direction));
-  if (error <= dead_zone) return rates;
-  const Eigen::Vector3d omega = gain * error * turn.normalized();
+  const bool pulled = rest_pull.size() == n && !rest_pull.isZero();
+  if (error <= dead_zone && !pulled) return rates;
+  const Eigen::Vector3d omega = error > dead_zone
+                                    ? Eigen::Vector3d(gain * error * turn.normalized())
+                                    : Eigen::Vector3d::Zero();
   // Only rotations that move the optical axis matter: project out the roll about it.
   const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - axis * axis.transpose();
   // A joint at a limit and asked to go further is left out, and the others take over
@@ -27,7 +31,16 @@ Eigen::VectorXd head_rates(const World& world, const std::vector<int>& joints,
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3, n);
     for (long j = 0; j < n; ++j)
       if (free[j]) A.col(j) = across * world.joint_axis(joints[j]).second;
-    rates = A.completeOrthogonalDecomposition().solve(across * omega);
+    const auto solver = A.completeOrthogonalDecomposition();
+    rates = solver.solve(across * omega);
+    // The rest pull only where it leaves the optical axis where it is (the null space of
+    // A): the neck takes over the turn from the eyes, as iCub's gaze controller does.
+    if (pulled) {
+      Eigen::VectorXd pull = rest_pull;
+      for (long j = 0; j < n; ++j)
+        if (!free[j]) pull[j] = 0;
+      rates += pull - solver.pseudoInverse() * (A * pull);
+    }
     bool blocked = false;
     for (long j = 0; j < n; ++j) {
       const auto [lower, upper] = world.joint_limits(joints[j]);

@@ -14,10 +14,13 @@ namespace hebbsim::gaze {
 // towards `direction` (unit, world frame) at `gain` rad/s per radian of error; all zero
 // when the error is at most `dead_zone` (rad). The roll about the axis is ignored; a joint
 // at a limit and asked to go further is left out and the others take over; the rates are
-// scaled uniformly so that none exceeds `max_speed` (the direction is kept).
+// scaled uniformly so that none exceeds `max_speed` (the direction is kept). `rest_pull`
+// (rad/s per joint, or empty) is added where it does not move the optical axis: the eyes
+// drawn back to their rest while the neck turns for them.
 Eigen::VectorXd head_rates(const World& world, const std::vector<int>& joints,
                            const Eigen::Vector3d& axis, const Eigen::Vector3d& direction,
-                           double gain, double dead_zone, double max_speed);
+                           double gain, double dead_zone, double max_speed,
+                           const Eigen::VectorXd& rest_pull = {});
 
 // The joints named by parameter `param` (a ConfigError there for an unknown one or none).
 std::vector<int> head_joints(const World& world, const Params& params, const std::string& param);

@@ -3,6 +3,7 @@
 // as iCub's gaze controller does for a fixation point. Each tick: the rotation that would bring the
 // optical axis onto the palm, scaled by a gain, is mapped to joint rates through the
 // joints' axes (least squares, ignoring the roll about the optical axis).
+#include <algorithm>
 #include <cmath>
 #include <hebbsim/plugin.hpp>
 
@@ -31,6 +32,12 @@ class Gaze : public hebbsim::Plugin {
             .at_least(0),
         {"offset", ParamType::Doubles, "[0, 0, 0]",
          "m, fixation point relative to the palm, palm frame"},
+        {"centre", ParamType::Strings, "[]",
+         "joints drawn back to 0 deg while the others keep the gaze (the eyes, as iCub's "
+         "gaze controller centres them and lets the neck carry the turn); none by default"},
+        hebbsim::ParamSpec{"centre_gain", ParamType::Double, "1",
+                           "1/s: how fast the centred joints return to 0 deg"}
+            .above(0),
     };
   }
 
@@ -44,15 +51,28 @@ class Gaze : public hebbsim::Plugin {
     offset_ = Eigen::Vector3d(offset[0], offset[1], offset[2]);
     hebbsim::gaze::find_camera(ctx.world(), params, "camera");
     joints_ = hebbsim::gaze::head_joints(ctx.world(), params, "joints");
+    centre_gain_ = params.get_double("centre_gain");
+    for (const int c : params.get_strings("centre").empty()
+                           ? std::vector<int>{}
+                           : hebbsim::gaze::head_joints(ctx.world(), params, "centre")) {
+      const auto it = std::find(joints_.begin(), joints_.end(), c);
+      if (it == joints_.end()) params.fail("centre", "names a joint that is not in joints");
+      centred_.push_back(static_cast<int>(it - joints_.begin()));
+    }
   }
 
   void step(hebbsim::Context& ctx) override {
     const hebbsim::World& world = ctx.world();
     const Eigen::Isometry3d eye = world.camera_pose(camera_);
     const Eigen::Vector3d target = world.hand_pose() * offset_;
+    Eigen::VectorXd pull;
+    if (!centred_.empty()) {
+      pull = Eigen::VectorXd::Zero(static_cast<long>(joints_.size()));
+      for (const int k : centred_) pull[k] = -centre_gain_ * world.joint_angle(joints_[k]);
+    }
     const Eigen::VectorXd rates = hebbsim::gaze::head_rates(
         world, joints_, eye.linear().col(2), (target - eye.translation()).normalized(), gain_,
-        dead_zone_, max_speed_);
+        dead_zone_, max_speed_, pull);
     hebbsim::World& joints = ctx.edit_world();
     for (size_t j = 0; j < joints_.size(); ++j)
       joints.command_velocity(joints_[j], rates[static_cast<long>(j)]);
@@ -60,7 +80,8 @@ class Gaze : public hebbsim::Plugin {
 
  private:
   std::string camera_;
-  double gain_ = 0, max_speed_ = 0, dead_zone_ = 0;
+  double gain_ = 0, max_speed_ = 0, dead_zone_ = 0, centre_gain_ = 1;
+  std::vector<int> centred_;  // indices into joints_
   Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();
   std::vector<int> joints_;
 };

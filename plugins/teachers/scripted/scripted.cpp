@@ -51,6 +51,30 @@ class Scripted : public Plugin {
             .at_least(0),
         {"push_point", ParamType::Doubles, "[0.07, 0, 0.010]",
          "the point of the hand (palm frame, m) steered while pushing: the fingertips"},
+        {"push_point_spread", ParamType::Doubles, "[0, 0, 0]",
+         "per attempt, the point pushed with moves by up to this much from push_point (palm "
+         "frame, m, each axis): a person meets the cube with whatever part of the hand comes"},
+        {"contact", ParamType::String, "point",
+         "what pushes: point = push_point, the hand held as it starts; back = the back of "
+         "the hand (the palm frame's z = 0 face), turned about the vertical to face the push "
+         "(at most max_turn), at a part along it drawn per attempt (back_along); either = "
+         "the back where the push is within max_turn of where it faces at the start, else "
+         "push_point: a person uses any part of the hand, fingers or wrist"},
+        {"back_along", ParamType::Doubles, "[0.03, 0.07]",
+         "with contact: back, [min, max] of the part of the back that pushes (palm frame x, "
+         "m: 0.07 the fingertips, 0 the palm's centre), drawn per attempt"},
+        {"route", ParamType::String, "side",
+         "where the cube is pushed: side = the nearest point well inside the target area on "
+         "the side away from the other target; around = the nearest point well inside it, by "
+         "way of the other target's corner when the straight push would cross it"},
+        ParamSpec{"turn_with_push", ParamType::Double, "0",
+                  "once behind the cube, the palm's orientation held turns about the vertical "
+                  "by this fraction of the push's angle from straight ahead (away from the "
+                  "body): a person turns the hand towards where it pushes"}
+            .in(0, 1),
+        ParamSpec{"max_turn", ParamType::Double, "60",
+                  "with contact: back, the most the hand turns about the vertical (deg)"}
+            .in(0, 180),
         {"press_point", ParamType::Doubles, "[-0.021, 0.028, 0.014]",
          "the point of the hand (palm frame, m) brought onto a sphere: the palm's lower edge"},
         {"push_height", ParamType::Double, "0.015",
@@ -102,12 +126,26 @@ class Scripted : public Plugin {
       params.fail("approach", "must be corner, direct or neutral, not '" + approach + "'");
     direct_ = approach == "direct";
     neutral_ = approach == "neutral";
+    const std::string contact = params.get_string("contact");
+    if (contact != "point" && contact != "back" && contact != "either")
+      params.fail("contact", "must be point, back or either, not '" + contact + "'");
+    back_ = contact == "back";
+    either_ = contact == "either";
+    back_along_ = read_range(params, "back_along");
+    turn_with_push_ = params.get_double("turn_with_push");
+    const std::string route = params.get_string("route");
+    if (route != "side" && route != "around")
+      params.fail("route", "must be side or around, not '" + route + "'");
+    around_ = route == "around";
+    max_turn_ = params.get_double("max_turn") * M_PI / 180;
     auto point = [&](const char* name) {
       std::vector<double> v = params.get_doubles(name);
       if (v.size() != 3) params.fail(name, "must be [x, y, z] in the palm frame (m)");
       return Eigen::Vector3d(v[0], v[1], v[2]);
     };
     push_point_ = point("push_point");
+    push_spread_ = point("push_point_spread");
+    if (push_spread_.minCoeff() < 0) params.fail("push_point_spread", "must not be negative");
     press_point_ = point("press_point");
   }
 
@@ -124,12 +162,19 @@ class Scripted : public Plugin {
     if (direct_) pause_now_ = 0;  // drawn all the same: the other draws stay as they were
     side_offset_ = uniform(rng, -path_spread_, path_spread_);
     height_offset_ = uniform(rng, -0.3, 0.3) * path_spread_;
+    // Drawn only where used, so that contact: point keeps every other draw as it was.
+    along_now_ = back_ || either_ ? uniform(rng, back_along_[0], back_along_[1]) : 0.0;
+    push_now_ = push_point_;
+    if (!push_spread_.isZero())  // drawn only when spread, so that other draws stay as they were
+      for (int k = 0; k < 3; ++k) push_now_[k] += uniform(rng, -push_spread_[k], push_spread_[k]);
+    use_back_ = back_;
     phase_ = Phase::Wait;
     phase_since_ = 0;
     pushed_ = false;
     velocity_.setZero();
     noise_state_.setZero();
-    orientation_ = ctx.world().hand_pose().linear();
+    orientation_ = rest_orientation_ = ctx.world().hand_pose().linear();
+    heading_ = rest_heading();
   }
 
   void step(Context& ctx) override {
@@ -138,7 +183,7 @@ class Scripted : public Plugin {
     const Signal* g = io_.goal(ctx);
     Eigen::Vector3d wanted = Eigen::Vector3d::Zero();
     const bool pushing = g && g->values[Goal::kAction] == Goal::kPush;
-    tool_ = pushing ? push_point_ : press_point_;
+    tool_ = pushing ? push_now_ : press_point_;
     if (g && std::isfinite(g->values[Goal::kAction]) && t >= reaction_now_)
       wanted = pushing ? push(ctx, g->values, t) : press(ctx, g->values, t);
     if (phase_ == Phase::Wait && t >= reaction_now_) enter(Phase::Approach, t);
@@ -155,14 +200,17 @@ class Scripted : public Plugin {
     // Holding still is exactly still (no orientation hold creeping into the command).
     const bool still = wanted.isZero() && v.norm() < 1e-4;
     const ArmSolver& solver = io_.solver();
-    io_.set(ctx,
-            still ? std::vector<double>(solver.joints(), 0.0)
-                  : solver.solve(ctx.world(), v, tool_, orientation_),
-            static_cast<int>(phase_));
+    std::vector<double> command(solver.joints(), 0.0);
+    if (!still)
+      command = use_back_ && pushing ? solver.solve_heading(ctx.world(), v, tool_, kBack, heading_)
+                                     : solver.solve(ctx.world(), v, tool_, orientation_);
+    io_.set(ctx, command, static_cast<int>(phase_));
   }
 
  private:
   enum class Phase { Wait = 0, Approach = 1, Align = 2, Push = 3, Done = 4 };
+  inline static const Eigen::Vector3d kBack{0, 0, -1};  // palm frame: the back's normal
+  static constexpr double kTurned = 5 * M_PI / 180;     // facing the push, near enough
 
   void enter(Phase p, double t) {
     phase_ = p;
@@ -199,15 +247,99 @@ class Scripted : public Plugin {
     return aim;
   }
 
+  // route: around. The nearest point well inside the target's area; when the straight push
+  // there would take the cube over the other target's area (with a margin for the cube),
+  // first the corner of that area on the shorter way round.
+  static Eigen::Vector2d route_point(const Eigen::Vector2d& cube, const Eigen::Vector2d& target,
+                                     const Eigen::Vector2d& avoid, const Eigen::Vector2d& half,
+                                     double margin) {
+    const Eigen::Vector2d aim = cube.cwiseMax(target - 0.6 * half).cwiseMin(target + 0.6 * half);
+    if (!avoid.allFinite()) return aim;
+    const Eigen::Vector2d box = half + Eigen::Vector2d::Constant(margin);
+    auto crosses = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      // Does the segment a-b meet the box around `avoid` (slab test)?
+      double lo = 0, hi = 1;
+      for (int k = 0; k < 2; ++k) {
+        const double d = b[k] - a[k], o0 = avoid[k] - box[k] - a[k], o1 = avoid[k] + box[k] - a[k];
+        if (std::abs(d) < 1e-12) {
+          if (o0 > 0 || o1 < 0) return false;
+          continue;
+        }
+        const double t0 = std::min(o0 / d, o1 / d), t1 = std::max(o0 / d, o1 / d);
+        lo = std::max(lo, t0), hi = std::min(hi, t1);
+      }
+      return lo < hi;
+    };
+    if (!crosses(cube, aim)) return aim;
+    Eigen::Vector2d best = aim;
+    double shortest = 1e9;
+    for (const double sx : {-1.0, 1.0})
+      for (const double sy : {-1.0, 1.0}) {
+        const Eigen::Vector2d corner = avoid + (box * 1.02).cwiseProduct(Eigen::Vector2d(sx, sy));
+        const double length = (corner - cube).norm() + (aim - corner).norm();
+        if (length < shortest && !crosses(cube, corner)) best = corner, shortest = length;
+      }
+    // At the corner (or blocked all round): on to the target.
+    return (best - cube).norm() > 0.01 ? best : aim;
+  }
+
+  // The back's heading at the start of the attempt, and how far the back is now from the
+  // heading wanted (rad).
+  Eigen::Vector2d rest_heading() const {
+    const Eigen::Vector3d back = rest_orientation_ * kBack;
+    return Eigen::Vector2d(back.x(), back.y()).normalized();
+  }
+  double heading_error(const World& world) const {
+    const Eigen::Vector3d now = world.hand_pose().linear() * kBack;
+    return std::abs(std::atan2(now.x() * heading_.y() - now.y() * heading_.x(),
+                               now.x() * heading_.x() + now.y() * heading_.y()));
+  }
+
+  double turn_error(const World& world) const {
+    return Eigen::AngleAxisd(orientation_ * world.hand_pose().linear().transpose()).angle();
+  }
+
+  // With contact: back, the heading the back of the hand turns to: the push's, as far as
+  // max_turn from the back's heading at the start allows.
+  Eigen::Vector2d facing(const Eigen::Vector2d& u) const {
+    return Eigen::Rotation2Dd(std::clamp(turn_to(u), -max_turn_, max_turn_)) * rest_heading();
+  }
+  // The turn about the vertical from the back's heading at the start to `u` (rad).
+  double turn_to(const Eigen::Vector2d& u) const {
+    const Eigen::Vector2d back = rest_heading();
+    return std::atan2(back.x() * u.y() - back.y() * u.x(), back.dot(u));
+  }
+
   Eigen::Vector3d push(Context& ctx, const std::vector<double>& g, double t) {
     const World& world = ctx.world();
-    const Eigen::Vector3d hand = tool_position(world);
     const Eigen::Vector3d cube =
         world.object_pose(static_cast<int>(g[Goal::kObject])).translation();
     const Eigen::Vector2d target(g[Goal::kTargetX], g[Goal::kTargetY]);
     const double half = g[Goal::kObjectSize] / 2;
-    // In the target area with some margin: done, hold still (the task judges).
     const Eigen::Vector2d area(g[Goal::kTargetHalfX], g[Goal::kTargetHalfY]);
+    const Eigen::Vector2d avoid(g[Goal::kAvoidX], g[Goal::kAvoidY]);
+    const Eigen::Vector2d to_target =
+        (around_ ? route_point(cube.head<2>(), target, avoid, area, half + 0.005)
+                 : aim_point(cube.head<2>(), target, avoid, area)) -
+        cube.head<2>();
+    const Eigen::Vector2d u = unit(to_target);
+    const bool lined_up = phase_ == Phase::Align || phase_ == Phase::Push;
+    if (either_ && !lined_up) use_back_ = std::abs(turn_to(u)) <= max_turn_;
+    if (use_back_) {
+      // The hand turns to face the push once behind the cube, not on the way (where a
+      // turning hand would sweep the cube).
+      tool_ = {along_now_, 0, 0};
+      heading_ = facing(lined_up ? u : rest_heading());
+    }
+    if (turn_with_push_ > 0) {
+      const double away = std::atan2(u.y(), -u.x());  // from straight ahead, to the right
+      orientation_ = lined_up ? Eigen::Matrix3d(Eigen::AngleAxisd(-turn_with_push_ * away,
+                                                                  Eigen::Vector3d::UnitZ()) *
+                                                rest_orientation_)
+                              : rest_orientation_;
+    }
+    const Eigen::Vector3d hand = tool_position(world);
+    // In the target area with some margin: done, hold still (the task judges).
     if (((cube.head<2>() - target).cwiseAbs() - 0.6 * area).maxCoeff() <= 0) {
       enter(Phase::Done, t);
       return Eigen::Vector3d::Zero();
@@ -216,12 +348,8 @@ class Scripted : public Plugin {
     // direct keep that one tick's nudge along the push (every reported result has it); the
     // neutral approach must not show the target with it.
     if (neutral_ && phase_ == Phase::Wait) enter(Phase::Approach, t);
-    const Eigen::Vector2d avoid(g[Goal::kAvoidX], g[Goal::kAvoidY]);
-    const Eigen::Vector2d to_target =
-        aim_point(cube.head<2>(), target, avoid, area) - cube.head<2>();
     const double remaining = to_target.norm();
     if (phase_ == Phase::Done) enter(Phase::Approach, t);  // it slid out again
-    const Eigen::Vector2d u = unit(to_target);
     const Eigen::Vector2d side(-u.y(), u.x());
     const double z_push = cube.z() + push_height_ + height_offset_;
     const double contact = half + contact_offset_;  // push point to cube centre, touching
@@ -271,7 +399,10 @@ class Scripted : public Plugin {
       // most a second past the pause: the arm cannot always get all the way there low down.
       const Eigen::Vector3d start(pre.x(), pre.y(), z_push);
       const double lining_up = t - phase_since_;
-      if (lining_up < pause_now_ ||
+      const bool turning = (use_back_ && heading_error(world) > kTurned) ||
+                           (turn_with_push_ > 0 && turn_error(world) > kTurned);
+      const bool turning_now = turning && lining_up < pause_now_ + 1.5;
+      if (lining_up < pause_now_ || turning_now ||
           (neutral_ && (hand - start).norm() > 0.006 && lining_up < pause_now_ + 1.0))
         return towards(hand, start, speed_now_);
       enter(Phase::Push, t);
@@ -311,20 +442,29 @@ class Scripted : public Plugin {
   double noise_ = 0, noise_tau_ = 1, path_spread_ = 0, push_height_ = 0, clearance_ = 0;
   double contact_offset_ = 0, lift_ = 0, press_depth_ = 0, smoothing_ = 0;
   double position_gain_ = 1;
-  bool direct_ = false, neutral_ = false;
+  bool direct_ = false, neutral_ = false, back_ = false, either_ = false, around_ = false;
+  double turn_with_push_ = 0;
+  std::array<double, 2> back_along_{};
+  double max_turn_ = 0;
   Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero(), press_point_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d push_spread_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tool_ = Eigen::Vector3d::Zero();  // the point steered this tick (palm frame)
 
   ArmTeacherSignals io_;
 
   double speed_now_ = 0, push_speed_now_ = 0, press_speed_now_ = 0;
   double reaction_now_ = 0, pause_now_ = 0, side_offset_ = 0, height_offset_ = 0;
+  double along_now_ = 0;   // palm x: the part of the hand this attempt pushes with
+  bool use_back_ = false;  // this push is with the back of the hand
+  Eigen::Vector3d push_now_ = Eigen::Vector3d::Zero();  // this attempt's push point
+  Eigen::Vector2d heading_ = Eigen::Vector2d::UnitX();  // contact: back, where the back faces
   Phase phase_ = Phase::Wait;
   double phase_since_ = 0;
   bool pushed_ = false;  // this attempt has begun a push (the neutral approach is over)
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d noise_state_ = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d orientation_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d orientation_ = Eigen::Matrix3d::Identity();       // held by the solver
+  Eigen::Matrix3d rest_orientation_ = Eigen::Matrix3d::Identity();  // the palm's at the start
 };
 
 }  // namespace hebbsim::teachers
