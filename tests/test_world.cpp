@@ -656,4 +656,59 @@ TEST(WorldVisuals, DescribeRobotTableAndObjects) {
   EXPECT_TRUE(table);
 }
 
+// ---- The table's edge (rows in tests/tables/world_table_edge.csv) ----
+TEST(WorldContact, ACornerUnderTheTablesEdgeLeavesBySide) {
+  for (const Row& row : read_csv("world_table_edge.csv")) {
+    SCOPED_TRACE(row.at("name"));
+    auto w = make([&](IcubWorld& world) { world.add_object(cube_at({-0.3, 0.0, -0.03})); });
+    const auto& table = w->scene().table;
+    const double x_min = table.center.x() - table.size.x() / 2, x_max = x_min + table.size.x();
+    const double y_min = table.center.y() - table.size.y() / 2, y_max = y_min + table.size.y();
+    const std::string edge = row.at("edge");
+    const Eigen::Vector2d out = edge == "x_min"   ? Eigen::Vector2d(-1, 0)
+                                : edge == "x_max" ? Eigen::Vector2d(1, 0)
+                                : edge == "y_min" ? Eigen::Vector2d(0, -1)
+                                                  : Eigen::Vector2d(0, 1);
+    // The cube flat at `yaw`; its bottom corner a furthest out, b and c beside it.
+    const Eigen::Matrix3d flat =
+        Eigen::AngleAxisd(std::stod(row.at("yaw")) * kDeg, Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    std::vector<Eigen::Vector3d> corners;  // cube frame
+    for (int i = 0; i < 8; ++i)
+      corners.emplace_back(i & 1 ? 0.02 : -0.02, i & 2 ? 0.02 : -0.02, i & 4 ? 0.02 : -0.02);
+    Eigen::Vector3d a = corners[0];
+    for (const auto& c : corners)
+      if (c.z() < 0 && (flat * c).head<2>().dot(out) > (flat * a).head<2>().dot(out)) a = c;
+    const Eigen::Vector3d b(-a.x(), a.y(), a.z()), c(a.x(), -a.y(), a.z());
+    // Tipped about the diagonal b-c until a is below_mm under b and c.
+    const double below = std::stod(row.at("below_mm")) / 1000;
+    const double angle = std::asin(below / (0.02 * std::sqrt(2.0)));
+    const Eigen::Vector3d axis = (flat * (c - b)).normalized();
+    Eigen::Matrix3d r = Eigen::AngleAxisd(angle, axis) * flat;
+    if ((r * a).z() > (flat * a).z()) r = Eigen::AngleAxisd(-angle, axis) * flat;
+    // b and c on the top, a inset_mm inside the edge.
+    const double inset = std::stod(row.at("inset_mm")) / 1000;
+    const Eigen::Vector2d edge_point = edge == "x_min"   ? Eigen::Vector2d(x_min + inset, -0.3)
+                                       : edge == "x_max" ? Eigen::Vector2d(x_max - inset, 0.0)
+                                       : edge == "y_min" ? Eigen::Vector2d(-0.3, y_min + inset)
+                                                         : Eigen::Vector2d(-0.3, y_max - inset);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = r;
+    pose.translation() << edge_point - (r * a).head<2>(), w->table_top() - (r * b).z();
+    ASSERT_NEAR((pose * a).z(), w->table_top() - below, 1e-9);
+    w->set_object_pose(0, pose);
+    // The table's push on the cube, for the 40 ms in which it tips back or over the edge.
+    double hardest = 0;  // N
+    for (int step = 0; step <= 20; ++step) {
+      if (step > 0) w->step(0.002);
+      ASSERT_EQ(w->health(), "");
+      for (const hebbsim::Contact& k : w->contacts())
+        if (k.link == "table") hardest = std::max(hardest, k.force);
+    }
+    // At most a few times the cube's weight. Kicked up from under the top (before the table
+    // had sides) it was 15-30 N: 30-60 times its weight, and such kicks launched cubes at 5 m/s.
+    EXPECT_LT(hardest, 5 * cube_at({}).mass * 9.81);
+  }
+}
+
 }  // namespace

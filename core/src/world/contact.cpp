@@ -172,7 +172,7 @@ void ContactModel::planes(const SimTK::State& objects, int index,
     const double plane = table ? table_.top : floor_z_;
     const double depth = plane - bottom;
     if (depth <= 0) return;
-    // Only the top of the table pushes up: an object below its edge falls on.
+    // The table is a slab: a point outside it is free (an object below its edge falls on).
     if (table && (depth > table_.thickness || p[0] < table_.x_min || p[0] > table_.x_max ||
                   p[1] < table_.y_min || p[1] > table_.y_max))
       return;
@@ -182,6 +182,24 @@ void ContactModel::planes(const SimTK::State& objects, int index,
     c.point = Vec3(p[0], p[1], plane);
     c.normal = Vec3(0, 0, 1);
     c.depth = depth;
+    // A point inside the slab leaves it by the nearest face. Near a side that is the side:
+    // a corner that hung over the edge below the top and comes back meets the table's side,
+    // never the top from millimetres under it (that kick launched cubes at 5 m/s).
+    if (table) {
+      const double sides[4] = {p[0] - table_.x_min, table_.x_max - p[0], p[1] - table_.y_min,
+                               table_.y_max - p[1]};
+      const int nearest = static_cast<int>(std::min_element(sides, sides + 4) - sides);
+      if (sides[nearest] < depth) {
+        const int axis = nearest / 2;
+        const double outward = nearest % 2 == 0 ? -1.0 : 1.0;
+        c.depth = sides[nearest];
+        c.normal = Vec3(0, 0, 0);
+        c.normal[axis] = outward;
+        c.point = Vec3(p[0], p[1], bottom);
+        c.point[axis] = axis == 0 ? (outward < 0 ? table_.x_min : table_.x_max)
+                                  : (outward < 0 ? table_.y_min : table_.y_max);
+      }
+    }
     finish(c, velocity_at(k, c.point), table ? mu_table : mu_floor);
     if (b.shape == Shape::Cylinder) share(c);
     out.push_back(c);
