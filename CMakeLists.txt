@@ -47,6 +47,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PLplot REQUIRED IMPORTED_TARGET plplot-c++)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # demonstration datasets
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # the hashes in status.json
 find_package(SDL2 REQUIRED)                            # hebbsim teach: the live window
 find_package(Threads REQUIRED)
 

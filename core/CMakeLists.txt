@@ -10,7 +10,7 @@ set_target_properties(hebbsim_sdk PROPERTIES OUTPUT_NAME hebbsim EXPORT_NAME sdk
 target_include_directories(hebbsim_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(hebbsim_sdk PRIVATE -Wall -Wextra)
-target_link_libraries(hebbsim_sdk PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(hebbsim_sdk PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 
 # hebbsim::plugin: the entry point every plugin library carries (static, one copy each).
 add_library(hebbsim_plugin STATIC ${CMAKE_CURRENT_SOURCE_DIR}/sdk/plugin_entry.cpp)
@@ -24,7 +24,7 @@ target_link_libraries(hebbsim_plugin PUBLIC hebbsim_sdk)
 # plugins never do.
 file(GLOB_RECURSE runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER runtime_sources EXCLUDE REGEX
-     "/src/cli/|/src/render/(gl_renderer|codecs)\\.cpp$|/src/record/demos\\.cpp$|/src/teach/live_window\\.cpp$|/src/report/plot\\.cpp$")
+     "/src/cli/|/src/render/(gl_renderer|codecs)\\.cpp$|/src/record/(read_)?demos\\.cpp$|/src/teach/live_window\\.cpp$|/src/report/plot\\.cpp$")
 add_library(hebbsim_runtime SHARED ${runtime_sources})
 set_target_properties(hebbsim_runtime PROPERTIES CXX_VISIBILITY_PRESET default
                                                  VISIBILITY_INLINES_HIDDEN OFF)
@@ -41,7 +41,7 @@ target_compile_definitions(hebbsim_runtime PRIVATE
 target_link_libraries(hebbsim_runtime
   PUBLIC hebbsim_sdk Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
   PRIVATE yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json ${Simbody_LIBRARIES}
-          opencv_core opencv_imgproc Threads::Threads)
+          opencv_core opencv_imgproc Threads::Threads PkgConfig::XXHASH)
 
 # Loaded by the runtime when first used (src/module.hpp), so that a process pays for a heavy
 # library only when it needs it: OSMesa and LLVM to render, OpenCV's codecs to write an image
@@ -50,7 +50,8 @@ target_link_libraries(hebbsim_runtime
 add_library(hebbsim_gl MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/render/gl_renderer.cpp)
 add_library(hebbsim_codecs MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/render/codecs.cpp)
 add_library(hebbsim_plot MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/report/plot.cpp)
-add_library(hebbsim_demos MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/record/demos.cpp)
+add_library(hebbsim_demos MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/record/demos.cpp
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/src/record/read_demos.cpp)
 add_library(hebbsim_teach MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/teach/live_window.cpp)
 foreach(module hebbsim_gl hebbsim_codecs hebbsim_plot hebbsim_demos hebbsim_teach)
   target_include_directories(${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -13,6 +13,7 @@
 #include "external_policy.hpp"
 #include "record/demos.hpp"
 #include "record/world_state.hpp"
+#include "run_dir.hpp"
 #include "runner.hpp"
 
 namespace py = pybind11;
@@ -161,16 +162,19 @@ void run(const std::string& experiment, std::optional<std::uint64_t> seed,
          const std::vector<std::string>& sets, const std::vector<std::string>& plugin_paths,
          const std::string& out, bool progress, const std::string& record, bool record_learning) {
   const ExperimentSpec spec = load(experiment, seed, sets, plugin_paths);
+  RunDir dir(out);  // every path checked before anything is written
   RunOptions options;
-  options.out_dir = out;
   options.progress = progress;
   std::unique_ptr<DemoRecorder> demos;
   if (!record.empty()) {
-    demos = record_demos(record, spec, record_learning);
+    demos = record_demos(dir.place(record, "record"), spec, demonstration_fingerprint(spec),
+                         record_learning);
     options.observers.push_back(demos.get());
   }
   py::gil_scoped_release release;
-  run_in_directory(spec, options);
+  run_in_directory(spec, options, dir, {[&] {
+                     if (demos) demos->finish();
+                   }});
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ packages=(
   libboost-dev libboost-filesystem-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libplplot-dev plplot-driver-cairo
   ffmpeg graphviz libopenmpi-dev openmpi-bin
-  libsdl2-dev libspnav-dev libhdf5-dev python3-h5py xvfb xdotool
+  libsdl2-dev libspnav-dev libhdf5-dev python3-h5py xvfb xdotool libxxhash-dev
   pybind11-dev python3-dev python3-numpy  # the Python module (import hebbsim)
   python3-torch libopenblas0-serial  # behaviour cloning (hebbsim.bc); OpenBLAS: torch's BLAS is 6x faster
   clang libclang-rt-14-dev  # the fuzzing harnesses (libFuzzer)

@@ -12,6 +12,7 @@
 #include <random>
 #include <thread>
 
+#include "run_dir.hpp"
 #include "test_support.hpp"
 
 using namespace hebbsim::test;
@@ -43,8 +44,11 @@ void expect_whole_runs(const std::string& out) {
     if (dir.find(".partial") != std::string::npos) continue;  // staged: never counted
     const auto status = nlohmann::json::parse(read_file(e.path().string()));
     ASSERT_EQ(status["status"], "complete") << dir;
-    for (const auto& [file, size] : status["files"].items())
-      EXPECT_EQ(fs::file_size(dir + "/" + file), size.get<std::uintmax_t>()) << dir << "/" << file;
+    for (const auto& [file, said] : status["files"].items()) {
+      EXPECT_EQ(fs::file_size(dir + "/" + file), said["size"].get<std::uintmax_t>())
+          << dir << "/" << file;
+      EXPECT_EQ(hebbsim::file_hash(dir + "/" + file), said["hash"]) << dir << "/" << file;
+    }
   }
 }
 

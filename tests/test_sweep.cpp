@@ -278,5 +278,6 @@ TEST(Sweep, AStudyLearnsFromAnothersDemonstrationsAsItsOwnRunWould) {
   fs::remove(source + "/demos.h5");
   Result again = run_hebbsim(sweep_cmd("demos.yaml", out));
   EXPECT_EQ(again.exit_code, 2) << again.output;
-  EXPECT_NE(again.output.find("it has no demos.h5"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("demos.h5 is missing (status.json lists it"), std::string::npos)
+      << again.output;
 }

@@ -61,6 +61,15 @@ bool has_env(pid_t pid, const std::string& entry) {
   return env.find(std::string(1, '\0') + entry + std::string(1, '\0')) != std::string::npos;
 }
 
+// Whether `pid` has a `hebbsim run` child (not only the trial loads of its plugin scan).
+bool runs_a_run(pid_t pid) {
+  for (pid_t child : children_of(pid))
+    if (read_file("/proc/" + std::to_string(child) + "/cmdline").find(std::string("run") + '\0') !=
+        std::string::npos)
+      return true;
+  return false;
+}
+
 // Starts mpirun, waits until rank 1 has a run going, kills rank 1; returns mpirun's output.
 Result kill_rank_one_mid_run(const std::string& mpirun_args, const std::string& log) {
   const std::string cmd = "exec " + kMpirun + " " + mpirun_args + " > " + log + " 2>&1";
@@ -72,7 +81,7 @@ Result kill_rank_one_mid_run(const std::string& mpirun_args, const std::string& 
   for (int i = 0; i < 1000 && !killed; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
     for (pid_t rank : children_of(mpirun))
-      if (has_env(rank, "OMPI_COMM_WORLD_RANK=1") && !children_of(rank).empty()) {
+      if (has_env(rank, "OMPI_COMM_WORLD_RANK=1") && runs_a_run(rank)) {
         kill(rank, SIGKILL);
         killed = true;
       }

@@ -224,6 +224,7 @@ void emit(YAML::Emitter& out, const Node& n) {
 struct Converter {
   std::string file;
   std::size_t values = 0;
+  std::size_t scalar_bytes = 0;  // copied so far: aliases of one long scalar count each time
   Location at(const YAML::Mark& m) const { return {file, m.line + 1, m.column + 1}; }
 
   void count(const YAML::Node& y, int depth) {
@@ -234,11 +235,15 @@ struct Converter {
       throw ConfigError(at(y.Mark()),
                         "nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
   }
-  const std::string& scalar(const YAML::Node& y) const {
+  const std::string& scalar(const YAML::Node& y) {
     if (y.Scalar().size() > kMaxYamlScalar)
       throw ConfigError(at(y.Mark()), "a scalar of " + std::to_string(y.Scalar().size()) +
                                           " bytes (at most " + std::to_string(kMaxYamlScalar) +
                                           ")");
+    scalar_bytes += y.Scalar().size();
+    if (scalar_bytes > kMaxYamlScalarBytes)
+      throw ConfigError(at(y.Mark()), "more than " + std::to_string(kMaxYamlScalarBytes) +
+                                          " bytes of values (aliases expand to too much)");
     return y.Scalar();
   }
 
@@ -309,12 +314,19 @@ void apply_override(Node& root, const std::string& assignment) {
   std::stringstream ss(path);
   std::string part;
   std::vector<std::string> parts;
-  while (std::getline(ss, part, '.')) parts.push_back(part);
+  while (std::getline(ss, part, '.')) {
+    parts.push_back(part);
+    if (parts.size() > static_cast<size_t>(kMaxYamlDepth))
+      throw ConfigError(where, "the path has more than " + std::to_string(kMaxYamlDepth) +
+                                   " levels: no experiment nests that deep");
+  }
   for (size_t i = 0; i < parts.size(); ++i) {
     if (parts[i].empty()) throw ConfigError(where, "empty key in '" + path + "'");
     if (!at->is_map() && !at->is_null())
       throw ConfigError(where, "'" + parts[i - 1] + "' is not a map, cannot set '" + path + "'");
+    const bool created = !at->has(parts[i]);
     Node& next = (*at)[parts[i]];
+    if (created) next.set_where(where);  // a map the path makes: its errors are the --set's
     at->set_key_where(parts[i], where);
     if (i + 1 == parts.size()) {
       next.merge(value);
@@ -392,17 +404,7 @@ Node parse_yaml_string(const std::string& text, const std::string& name) {
 }
 
 Node parse_yaml_file(const std::string& path) {
-  std::string text;
-  try {
-    text = read_file(path, kMaxYamlBytes);
-  } catch (const FileError& e) {
-    // what() is "PATH: reason"; a path with a NUL byte cuts it short, so keep it whole then.
-    const std::string message = e.what(), prefix = path + ": ";
-    throw ConfigError({path, 0, 0}, message.compare(0, prefix.size(), prefix) == 0
-                                        ? message.substr(prefix.size())
-                                        : message);
-  }
-  return parse(text, path);
+  return parse(read_file(path, kMaxYamlBytes), path);
 }
 
 Node load_experiment(const std::string& path, const std::vector<std::string>& overrides) {

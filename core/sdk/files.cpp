@@ -4,15 +4,29 @@
 
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <hebbsim/config.hpp>
 #include <hebbsim/files.hpp>
+
+namespace fs = std::filesystem;
 
 namespace hebbsim {
 
 namespace {
 
 std::string errno_text() { return std::strerror(errno); }
+
+std::string bytes_text(std::uint64_t n) {
+  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB"};
+  double v = static_cast<double>(n);
+  int u = 0;
+  while (v >= 1024 && u < 4) v /= 1024, ++u;
+  char text[64];
+  std::snprintf(text, sizeof text, u ? "%.1f %s" : "%.0f %s", v, units[u]);
+  return text;
+}
 
 // Writes all of [data, data + n) to fd; false with errno set when the system refuses.
 bool write_all(int fd, const char* data, std::size_t n) {
@@ -29,72 +43,163 @@ bool write_all(int fd, const char* data, std::size_t n) {
   return true;
 }
 
+// The data of `path` on the disk (a directory: every file in it, then the directory).
+bool sync_path(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    for (const auto& e : fs::recursive_directory_iterator(path, ec))
+      if (e.is_regular_file(ec) && !sync_path(e.path().string())) return false;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  ::close(fd);
+  return ok;
+}
+
+void sync_parent(const std::string& path) {
+  const std::string dir = fs::path(path).parent_path().string();
+  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
 }  // namespace
 
 FileError::FileError(const std::string& path, const std::string& reason)
     : std::runtime_error(path + ": " + reason), path_(path) {}
 FileError::~FileError() = default;
 
-std::string read_file(const std::string& path, std::size_t max_bytes) {
-  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw FileError(path, "cannot open: " + errno_text());
+void ParseBudget::take(std::uint64_t bytes, const std::string& what) {
+  if (bytes > left_)
+    throw ConfigError({path_, 0, 0}, what + " would take " + bytes_text(bytes) +
+                                         ", more than the file's size can justify (" +
+                                         bytes_text(left_) + " left of its reading budget)");
+  left_ -= bytes;
+}
+
+InputFile::InputFile(const std::string& path, std::uint64_t max_bytes)
+    : path_(path), max_bytes_(max_bytes) {
+  auto refuse = [&](const std::string& why) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    throw ConfigError({path, 0, 0}, why);
+  };
+  if (path.find('\0') != std::string::npos) refuse("a file name cannot contain a NUL byte");
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it. open()
+  // follows links, so what is checked is the file itself.
+  fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd_ < 0) refuse("cannot open: " + errno_text());
   struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    throw FileError(path, S_ISDIR(st.st_mode) ? "is a directory, not a file"
-                                              : "is not a regular file (a device or a pipe?)");
-  }
-  if (static_cast<unsigned long long>(st.st_size) > max_bytes) {
-    ::close(fd);
-    throw FileError(path, "is " + std::to_string(st.st_size) + " bytes, more than the " +
-                              std::to_string(max_bytes) + " this file may have");
-  }
-  // Read up to one byte past the limit: a file that grows (or lies, as /proc does) is
-  // refused all the same.
+  if (::fstat(fd_, &st) != 0) refuse("cannot read: " + errno_text());
+  if (S_ISDIR(st.st_mode)) refuse("is a directory, not a file");
+  if (!S_ISREG(st.st_mode))
+    refuse(std::string("is not a regular file (") +
+           (S_ISFIFO(st.st_mode)   ? "a FIFO"
+            : S_ISCHR(st.st_mode)  ? "a character device"
+            : S_ISBLK(st.st_mode)  ? "a block device"
+            : S_ISSOCK(st.st_mode) ? "a socket"
+                                   : "not a file") +
+           ")");
+  size_ = static_cast<std::uint64_t>(st.st_size);
+  if (size_ > max_bytes)
+    refuse("is " + bytes_text(size_) + ", more than the " + bytes_text(max_bytes) +
+           " this file may have");
+  // Reads block again from here (a regular file never waits).
+  ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
+}
+
+InputFile::~InputFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+InputFile::InputFile(InputFile&& other) noexcept
+    : path_(std::move(other.path_)),
+      fd_(other.fd_),
+      size_(other.size_),
+      max_bytes_(other.max_bytes_) {
+  other.fd_ = -1;
+}
+
+std::string InputFile::read_all() {
+  // Up to one byte past the limit: a file that grows (or lies, as /proc does) is refused.
   std::string out;
+  out.reserve(size_);
   char buf[65536];
+  ::lseek(fd_, 0, SEEK_SET);
   while (true) {
-    const ssize_t n = ::read(fd, buf, sizeof buf);
+    const ssize_t n = ::read(fd_, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const std::string why = errno_text();
-      ::close(fd);
-      throw FileError(path, "cannot read: " + why);
-    }
+    if (n < 0) throw ConfigError({path_, 0, 0}, "cannot read: " + errno_text());
     if (n == 0) break;
     out.append(buf, static_cast<std::size_t>(n));
-    if (out.size() > max_bytes) {
-      ::close(fd);
-      throw FileError(
-          path, "is longer than the " + std::to_string(max_bytes) + " bytes this file may have");
-    }
+    if (out.size() > max_bytes_)
+      throw ConfigError({path_, 0, 0},
+                        "is longer than the " + bytes_text(max_bytes_) + " this file may have");
   }
-  ::close(fd);
   return out;
 }
 
+ParseBudget InputFile::budget(double per_byte, std::uint64_t slack) const {
+  return ParseBudget(path_,
+                     static_cast<std::uint64_t>(per_byte * static_cast<double>(size_)) + slack);
+}
+
+std::string read_file(const std::string& path, std::size_t max_bytes) {
+  return InputFile(path, max_bytes).read_all();
+}
+
+std::string staging_path(const std::string& path, bool directory) {
+  const fs::path p = fs::path(path).lexically_normal();
+  const fs::path name = p.filename().empty() ? p.parent_path().filename() : p.filename();
+  const fs::path parent = p.filename().empty() ? p.parent_path().parent_path() : p.parent_path();
+  const std::string staged = directory || name.extension().empty()
+                                 ? name.string() + ".partial"
+                                 : name.stem().string() + ".partial" + name.extension().string();
+  return (parent / staged).string();
+}
+
+StagedOutput::StagedOutput(std::string path, bool directory)
+    : path_(std::move(path)), staging_(staging_path(path_, directory)), directory_(directory) {}
+
+void StagedOutput::commit() {
+  if (!sync_path(staging_))
+    throw FileError(path_, "cannot write (" + staging_ + "): " + errno_text());
+  if (::rename(staging_.c_str(), path_.c_str()) != 0) {
+    // A directory holding an earlier one: exchanged at once, then the earlier one removed.
+    if (!directory_ || (errno != ENOTEMPTY && errno != EEXIST))
+      throw FileError(path_, "cannot write (rename from " + staging_ + "): " + errno_text());
+    const std::string replaced = staging_ + ".replaced";
+    std::error_code ec;
+    fs::remove_all(replaced, ec);
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) == 0) {
+      ::rename(staging_.c_str(), replaced.c_str());
+    } else if (::rename(path_.c_str(), replaced.c_str()) != 0 ||
+               ::rename(staging_.c_str(), path_.c_str()) != 0) {
+      // A file system without exchange, and the two renames failed.
+      throw FileError(path_, "cannot write (rename from " + staging_ + "): " + errno_text());
+    }
+    fs::remove_all(replaced, ec);
+  }
+  sync_parent(path_);
+}
+
 void write_file_atomically(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw FileError(path, "cannot write (" + tmp + "): " + errno_text());
-  const bool ok = write_all(fd, bytes.data(), bytes.size()) && ::fsync(fd) == 0;
+  StagedOutput out(path);
+  const int fd = ::open(out.staging().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw FileError(path, "cannot write (" + out.staging() + "): " + errno_text());
+  const bool ok = write_all(fd, bytes.data(), bytes.size());
   const std::string why = errno_text();
   if (::close(fd) != 0 || !ok) {
-    ::unlink(tmp.c_str());
+    ::unlink(out.staging().c_str());
     throw FileError(path, "cannot write: " + (ok ? errno_text() : why));
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string rename_why = errno_text();
-    ::unlink(tmp.c_str());
-    throw FileError(path, "cannot write (rename): " + rename_why);
-  }
-  // The rename itself reaches the disk with the directory.
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
+  try {
+    out.commit();
+  } catch (const FileError&) {
+    ::unlink(out.staging().c_str());
+    throw;
   }
 }
 

@@ -1,12 +1,11 @@
 #include "plugin_loader.hpp"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
-#include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <hebbsim/config.hpp>
+#include <hebbsim/library.hpp>
 #include <map>
 #include <sstream>
 
@@ -91,27 +90,18 @@ bool PluginLoader::is_library_file(const std::string& path) {
          f.compare(f.size() - 3, 3, kSuffix) == 0;
 }
 
-std::vector<PluginType> PluginLoader::open(const std::string& path) const {
+namespace {
+
+// The handshake with a loaded library: its plugins, checked. Throws PluginError.
+std::vector<PluginType> handshake(const Library& lib, const std::string& path) {
   const std::string who = "plugin library '" + path + "'";
-  auto lib = std::make_shared<boost::dll::shared_library>();
-  boost::dll::fs::error_code ec;
-  lib->load(path, ec, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
-  if (ec) {
-    // Boost reports only an error code; ask the dynamic loader itself for the reason.
-    std::string why = ec.message();
-    if (void* h = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL)) {
-      dlclose(h);
-    } else if (const char* e = dlerror()) {
-      why = e;
-    }
-    throw PluginError(who + " cannot be loaded: " + why +
-                      " (is it a shared library built for this machine?)");
-  }
-  if (!lib->has(kEntrySymbol))
+  using Entry = const LibraryInfo* (*)();
+  const auto entry = reinterpret_cast<Entry>(lib.symbol(kEntrySymbol));
+  if (!entry)
     throw PluginError(who + " has no entry symbol '" + kEntrySymbol +
                       "': it is not a hebbsim plugin library (register a plugin with "
                       "HEBBSIM_PLUGIN and link hebbsim::plugin)");
-  const LibraryInfo* info = lib->get<const LibraryInfo*()>(kEntrySymbol)();
+  const LibraryInfo* info = entry();
   if (!info) throw PluginError(who + ": its entry point returned nothing");
   // The API version and contract come first in every version of LibraryInfo.
   if (info->api_version != kApiVersion)
@@ -151,11 +141,25 @@ std::vector<PluginType> PluginLoader::open(const std::string& path) const {
     } catch (...) {
       throw PluginError(which + " ('" + p.name + "') failed to list its parameters");
     }
-    t.library = lib;
     t.info = &p;
     out.push_back(std::move(t));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<PluginType> PluginLoader::open(const std::string& path) const {
+  std::shared_ptr<Library> lib;
+  try {
+    // The handshake runs the library's code: tried in the child process first.
+    lib = Library::open(path, [&](const Library& trial) { handshake(trial, path); });
+  } catch (const ConfigError& e) {
+    throw PluginError("plugin library '" + path + "' " + e.message());
+  }
+  std::vector<PluginType> types = handshake(*lib, path);
+  for (PluginType& t : types) t.library = lib;
+  return types;
 }
 
 const PluginLoader::Scan& PluginLoader::scan() const {

@@ -9,11 +9,9 @@
 #include <string>
 #include <vector>
 
-namespace boost::dll {
-class shared_library;
-}
-
 namespace hebbsim {
+
+class Library;
 
 // A library or plugin that could not be used; what() names the file and why.
 class PluginError : public std::runtime_error {
@@ -33,7 +31,7 @@ struct PluginType {
 
   std::shared_ptr<Plugin> create() const;  // the object holds the library open
 
-  std::shared_ptr<boost::dll::shared_library> library;
+  std::shared_ptr<Library> library;
   const PluginInfo* info = nullptr;
   // A plugin the host makes itself instead of a library's (external_policy.hpp).
   std::function<std::shared_ptr<Plugin>()> made_by_host;

@@ -12,16 +12,10 @@
 #include <utility>
 #include <vector>
 
+#include "report/csv.hpp"
 #include "sim_world.hpp"
 
 namespace hebbsim {
-
-inline std::string csv_escape(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 inline std::string num(double v) { return fmt::format("{:.6g}", v); }
 
@@ -38,12 +32,12 @@ class AttemptLog {
     if (!header_written_) {
       for (const auto& [c, v] : annotations) columns_.push_back(c);
       out << "attempt,phase,index,success,reason,duration_s,takeover_s,robot_from_s,stopped_at_s";
-      for (const auto& c : columns_) out << "," << csv_escape(c);
+      for (const auto& c : columns_) out << "," << csv_field(c);
       out << ",extra\n";
       header_written_ = true;
     }
-    out << a.number << "," << csv_escape(a.phase) << "," << a.index << "," << (success ? 1 : 0)
-        << "," << csv_escape(reason) << "," << num(duration) << ","
+    out << a.number << "," << csv_field(a.phase) << "," << a.index << "," << (success ? 1 : 0)
+        << "," << csv_field(reason) << "," << num(duration) << ","
         << (a.takeover_s < 0 ? "" : num(a.takeover_s)) << ","
         << (robot_from < 0 ? "" : num(robot_from)) << ","
         << (stopped_at < 0 ? "" : num(stopped_at));
@@ -52,12 +46,12 @@ class AttemptLog {
       std::string v;
       for (const auto& [k, val] : annotations)
         if (k == c) v = val;
-      out << "," << csv_escape(v);
+      out << "," << csv_field(v);
     }
     for (const auto& [k, v] : annotations)
       if (std::find(columns_.begin(), columns_.end(), k) == columns_.end())
         extra += (extra.empty() ? "" : ";") + k + "=" + v;
-    out << "," << csv_escape(extra) << "\n";
+    out << "," << csv_field(extra) << "\n";
     file_.add(out.str());
     file_.flush();
   }
@@ -82,7 +76,7 @@ class TrajectoryLog {
   }
   void write(const AttemptInfo& a, bool robot, const SimWorld& world) {
     std::ostringstream out;
-    out << a.number << "," << csv_escape(a.phase) << "," << num(a.time_s) << ","
+    out << a.number << "," << csv_field(a.phase) << "," << num(a.time_s) << ","
         << (robot ? "robot" : "teacher");
     for (size_t j = 0; j < world.joint_names().size(); ++j)
       out << "," << num(world.joint_angle(static_cast<int>(j)) * 180.0 / M_PI);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "bench/bench.hpp"
+#include "interrupt.hpp"
 #include "plugin_context.hpp"
 #include "profile/profiled_world.hpp"
 #include "run_logs.hpp"
@@ -94,7 +95,9 @@ struct Session::Impl {
   void tick_from_networks();
   Outcome simulate(const PhaseSpec& phase, TrajectoryLog* trajectories);
   Outcome replay(const ReplayDemo& demo);
-  bool stop_requested() const { return options.stop && options.stop->load(); }
+  void check_replayable(const PhaseSpec& phase, const std::vector<ReplayDemo>& demos) const;
+  // The user's stop (Esc in the teach window) or a signal (interrupt.hpp).
+  bool stop_requested() const { return (options.stop && options.stop->load()) || interrupted(); }
   static constexpr const char* kEndedByUser = "ended by the user";
   void commit_kind(int kind) {
     ProfileScope scope(profile, bus_part);
@@ -413,6 +416,36 @@ Session::Impl::Outcome Session::Impl::simulate(const PhaseSpec& phase,
   return clock.out;
 }
 
+// A recorded phase replays only onto a bus it fits: every signal recorded has the channels
+// the experiment's has, and every signal a network reads was recorded.
+void Session::Impl::check_replayable(const PhaseSpec& phase,
+                                     const std::vector<ReplayDemo>& demos) const {
+  for (size_t i = 0; i < demos.size(); ++i) {
+    const ReplayDemo& d = demos[i];
+    for (const auto& [name, rows] : d.signals) {
+      const Signal* s = st.bus.find(name);
+      if (s && !rows.empty() && rows[0].size() != s->channels.size())
+        throw ConfigError(phase.where,
+                          fmt::format("demonstration {} of phase '{}' holds signal '{}' with {} "
+                                      "channels, this experiment's has {}",
+                                      i, phase.name, name, rows[0].size(), s->channels.size()));
+    }
+    for (const PluginWiring& w : wiring) {
+      if (w.instance->type.kind != Kind::Network) continue;
+      for (const PluginWiring::Port& port : w.reads) {
+        const bool recorded = std::any_of(d.signals.begin(), d.signals.end(), [&](const auto& sig) {
+          return sig.first == port.signal;
+        });
+        if (!recorded && st.bus.find(port.signal))
+          throw ConfigError(port.where,
+                            fmt::format("network '{}' reads '{}', which demonstration {} of phase "
+                                        "'{}' did not record",
+                                        w.instance->name, port.signal, i, phase.name));
+      }
+    }
+  }
+}
+
 // One attempt from a recorded demonstration (the attempt has begun: every plugin's
 // begin_attempt ran, so their streams and choices stay those of the recorded run): the
 // networks step on the inputs they read then, nothing else does.
@@ -422,8 +455,7 @@ Session::Impl::Outcome Session::Impl::replay(const ReplayDemo& demo) {
     const long long tick = std::llround(demo.times[i] * spec.physics_hz);
     st.tick = tick;
     for (const auto& [name, rows] : demo.signals)
-      if (const Signal* s = st.bus.find(name); s && s->values.size() == rows[i].size())
-        st.bus.set(name, rows[i]);
+      if (st.bus.find(name)) st.bus.set(name, rows[i]);  // layouts: check_replayable
     st.bus.commit();
     for (Live& l : live)
       if (l.kind() == Kind::Network && tick % l.spec->period_ticks == 0)
@@ -432,7 +464,7 @@ Session::Impl::Outcome Session::Impl::replay(const ReplayDemo& demo) {
   }
   st.ended = true;
   st.success = demo.success;
-  st.reason = "replayed: " + demo.reason;
+  st.reason = stop_requested() ? kEndedByUser : "replayed: " + demo.reason;
   return {demo.times.empty() ? 0.0 : demo.times.back(), demo.robot_from_s, demo.stopped_at_s};
 }
 
@@ -456,24 +488,20 @@ RunResult Session::run() {
     const PhaseSpec& phase = spec.phases[pi];
     const std::vector<ReplayDemo>* demos =
         phase.learn && options.replay ? options.replay->demos(phase.name) : nullptr;
-    if (demos && static_cast<int>(demos->size()) != phase.attempts)
-      throw ConfigError(phase.where,
-                        fmt::format("the demonstrations hold {} attempts of phase "
-                                    "'{}', the phase has {} (set phases.{}.attempts)",
-                                    demos->size(), phase.name, phase.attempts, phase.name));
+    // The dataset holds this phase whole (check_demos_for); its signals fit the bus.
+    if (demos) im.check_replayable(phase, *demos);
     PhaseResult pr{phase.name, 0, 0};
     for (int i = 0; i < phase.attempts; ++i) {
-      if (demos && (*demos)[i].number != number)
-        throw ConfigError(phase.where, fmt::format("demonstration {} of phase '{}' was attempt {} "
-                                                   "of its run, here it is attempt {}",
-                                                   i, phase.name, (*demos)[i].number, number));
       im.begin_attempt(phase, static_cast<int>(pi), i, number++);
       const Impl::Outcome out =
           demos ? im.replay((*demos)[i]) : im.simulate(phase, trajectories.get());
       const bool cut_short = st.reason == Impl::kEndedByUser;
       im.end_attempt();
       if (cut_short) {  // not an outcome: neither counted nor logged (a network dropped it)
-        result.stopped_early = fmt::format("ended by the user in attempt {}", st.attempt.number);
+        result.stopped_early =
+            interrupted() ? fmt::format("interrupted by {} in attempt {}",
+                                        signal_name(interrupt_signal()), st.attempt.number)
+                          : fmt::format("ended by the user in attempt {}", st.attempt.number);
         break;
       }
       {

@@ -162,11 +162,15 @@ inline RunResult run_experiment(const ExperimentSpec& spec, const RunOptions& op
   return Session(spec, options).run();
 }
 
-// A whole run into options.out_dir, taken as a RunDir (run_dir.hpp) once the experiment is
-// set up (a bad one leaves an earlier run's outputs as they were): config.resolved.yaml,
-// graph.dot, the run's outputs, status.json complete (or failed, and the error rethrown).
+// A whole run into `dir` (run_dir.hpp: planned before, taken once the experiment is set up,
+// so that a bad one leaves an earlier run's outputs as they were; options.out_dir becomes
+// dir.writes_into()): config.resolved.yaml, graph.dot, the run's outputs, the artefacts put in
+// place (`finish`: the dataset, the video), then status.json complete and the directory in
+// place — or failed (the error rethrown), or interrupted by a signal (Interrupted rethrown).
 // What `hebbsim run` and hebbsim.run() do.
-RunResult run_in_directory(const ExperimentSpec& spec, RunOptions options);
+class RunDir;
+RunResult run_in_directory(const ExperimentSpec& spec, RunOptions options, RunDir& dir,
+                           const std::vector<std::function<void()>>& finish = {});
 
 // The seed of one plugin's stream: the master seed mixed with the instance name and the
 // attempt number over the run (-1: before the first attempt, configure and start). Every

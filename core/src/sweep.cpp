@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "experiment.hpp"
+#include "grid.hpp"
+#include "record/fingerprint.hpp"
 #include "run_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -25,83 +27,6 @@ std::string hash_text(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   return fmt::format("{:016x}", h);
-}
-
-// A grid value as --set takes it and the tables show it: one line of YAML.
-std::string one_line_yaml(const Node& value) {
-  std::string yaml = value.to_yaml();
-  while (!yaml.empty() && yaml.back() == '\n') yaml.pop_back();
-  if (yaml.find('\n') != std::string::npos)
-    throw ConfigError(value.where(), "a grid value must be a scalar or a list of scalars");
-  return yaml;
-}
-
-// A value in a directory name: letters, digits and ._- kept, separators as '_'.
-std::string dir_part(const std::string& value) {
-  std::string out;
-  for (char c : value) {
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-')
-      out += c;
-    else if (c == ',' || c == ':')
-      out += '_';
-  }
-  return out;
-}
-
-// Where each --set of the checks came from, to report its errors in the sweep file.
-struct SetOrigin {
-  std::string assignment;
-  Location where;
-};
-
-// The grid: axes in file order, cells with the first axis slowest.
-void load_grid(const Node& grid, SweepSpec& spec, std::vector<std::vector<SetOrigin>>& origins) {
-  if (!grid.is_map() || grid.entries().empty())
-    throw ConfigError(grid.where(), "grid must be a map of --set path to a list of values");
-  std::vector<std::vector<SetOrigin>> axis_sets;
-  for (const auto& [path, values] : grid.entries()) {
-    if (!values.is_sequence() || values.items().empty())
-      throw ConfigError(values.where(), "grid '" + path + "' must be a non-empty list of values");
-    GridAxis axis;
-    axis.path = path;
-    axis.name = path.substr(path.rfind('.') + 1);
-    std::vector<SetOrigin> sets;
-    for (const Node& v : values.items()) {
-      axis.values.push_back(one_line_yaml(v));
-      // A wrong path fails on the first value already: report it at the path.
-      sets.push_back(
-          {path + "=" + axis.values.back(), sets.empty() ? grid.key_where(path) : v.where()});
-    }
-    spec.grid.push_back(axis);
-    axis_sets.push_back(sets);
-  }
-  for (GridAxis& a : spec.grid)
-    if (std::count_if(spec.grid.begin(), spec.grid.end(),
-                      [&](const GridAxis& b) { return b.name == a.name; }) > 1)
-      a.name = a.path;
-  spec.cells = {GridCell{}};
-  origins = {{}};
-  for (size_t a = 0; a < spec.grid.size(); ++a) {
-    std::vector<GridCell> cells;
-    std::vector<std::vector<SetOrigin>> cell_origins;
-    for (size_t c = 0; c < spec.cells.size(); ++c)
-      for (size_t v = 0; v < spec.grid[a].values.size(); ++v) {
-        GridCell cell = spec.cells[c];
-        const std::string& value = spec.grid[a].values[v];
-        cell.values.push_back(value);
-        cell.sets.push_back(axis_sets[a][v].assignment);
-        cell.dir += (cell.dir.empty() ? "" : "+") + spec.grid[a].name + "=" + dir_part(value);
-        cells.push_back(cell);
-        cell_origins.push_back(origins[c]);
-        cell_origins.back().push_back(axis_sets[a][v]);
-      }
-    spec.cells = cells;
-    origins = cell_origins;
-  }
-  std::set<std::string> dirs;
-  for (const GridCell& c : spec.cells)
-    if (!dirs.insert(c.dir).second)
-      throw ConfigError(grid.where(), "two grid points share the directory name '" + c.dir + "'");
 }
 
 // The first place where two configurations differ ("plugins.task.params.p_success: 0.5 ->
@@ -133,24 +58,6 @@ std::string first_difference(const Node& was, const Node& now, const std::string
       if (!now.has(k)) return prefix + k + ": removed";
   }
   return "";
-}
-
-// What decides an experiment's demonstrations: all but its networks, the phases that do not
-// learn (a replay runs them live) and the learning phases' hypothesis flags (in a replay only
-// the networks read them), and its name.
-Node demonstration_config(const ExperimentSpec& e) {
-  Node config = e.config;
-  config.erase("seed");
-  config.erase("experiment");
-  for (const PluginInstance& p : e.plugins)
-    if (p.type.kind == Kind::Network) config["plugins"].erase(p.name);
-  for (const PhaseSpec& p : e.phases) {
-    if (!p.learn)
-      config["phases"].erase(p.name);
-    else
-      config["phases"][p.name].erase("hypothesis");
-  }
-  return config;
 }
 
 // Loads every study with every grid cell as `hebbsim run` will: a bad path or value is an
@@ -258,6 +165,7 @@ std::string unusable(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
       return "it ran with other settings (fingerprint " + was.value("fingerprint", "?") + ", now " +
              r.fingerprint + ")";
     }
+    checked_phase_counts(r.dir, true);  // every file as the run wrote it, hash by hash
     for (const ConditionSpec& c : r.study->conditions) phase_counts(r.dir, c.phase);
     if (r.records_demos && !fs::exists(r.dir + "/demos.h5"))
       return "it has no demos.h5: it ran before another study learned from its demonstrations";
@@ -276,10 +184,14 @@ std::string fingerprint_of(const std::string& config, const std::string& scene, 
 
 }  // namespace
 
-void refuse_unusable_runs(const SweepSpec& spec, const std::vector<PlannedRun>& plan) {
+void refuse_unusable_runs(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
+                          const std::vector<int>& which) {
   std::string list;
   size_t count = 0;
-  for (const PlannedRun& r : plan) {
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const PlannedRun& r = plan[i];
+    if (!which.empty() && std::find(which.begin(), which.end(), static_cast<int>(i)) == which.end())
+      continue;
     const std::string why = unusable(spec, plan, r);
     if (why.empty()) continue;
     if (++count <= 10) list += "\n  " + r.dir + ": " + why;
@@ -322,6 +234,7 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
   const Node& studies = root.at("studies");
   if (!studies.is_map())
     throw ConfigError(studies.where(), "studies must be a map of study name to {experiment: ...}");
+  if (studies.entries().empty()) throw ConfigError(studies.where(), "a sweep needs a study");
   std::vector<std::vector<SetOrigin>> study_origins;
   std::vector<Location> demos_from_at;
   auto listed = [&](const std::string& study) {  // among the studies read so far
@@ -340,11 +253,18 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
     if (!fs::is_regular_file(st.experiment))
       throw ConfigError(s.at("experiment").where(), "no experiment file '" + st.experiment + "'");
     study_origins.emplace_back();
-    if (const Node* set = s.find("set"))
+    if (const Node* set = s.find("set")) {
+      if (!set->is_sequence())
+        throw ConfigError(set->where(),
+                          "set: a list of assignments ([path.to.key=value, ...]), "
+                          "as --set takes them");
       for (const Node& i : set->items()) {
+        if (i.text().find('=') == std::string::npos)
+          throw ConfigError(i.where(), "expected path.to.key=value, found '" + i.text() + "'");
         st.sets.push_back(i.text());
         study_origins.back().push_back({i.text(), i.where()});
       }
+    }
     if (const Node* w = s.find("weights_from")) {
       st.weights_from = w->text();
       if (!listed(st.weights_from))
@@ -392,7 +312,12 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
   }
   std::vector<std::vector<SetOrigin>> cell_origins = {{}};
   spec.cells = {GridCell{}};
-  if (const Node* g = root.find("grid")) load_grid(*g, spec, cell_origins);
+  if (const Node* g = root.find("grid")) {
+    Grid grid = expand_grid(*g);
+    spec.grid = std::move(grid.axes);
+    spec.cells = std::move(grid.cells);
+    cell_origins = std::move(grid.origins);
+  }
   if (const Node* list = root.find("comparisons")) {
     // [[from, to], ...]: condition names of this sweep
     if (!list->is_sequence())
@@ -445,6 +370,13 @@ std::vector<PlannedRun> plan_sweep(const SweepSpec& spec, const std::string& out
     throw ConfigError({"<command line: --seeds>", 0, 0},
                       fmt::format("{} seeds from first_seed {} go past the largest seed, 2^64 - 1",
                                   seeds, spec.first_seed));
+  const std::uint64_t total =
+      std::uint64_t(spec.studies.size()) * spec.cells.size() * static_cast<std::uint64_t>(seeds);
+  if (total > kMaxRuns)
+    throw ConfigError({"<command line: --seeds>", 0, 0},
+                      fmt::format("{} studies x {} grid cells x {} seeds are {} runs, more than "
+                                  "the {} one sweep may have",
+                                  spec.studies.size(), spec.cells.size(), seeds, total, kMaxRuns));
   std::vector<PlannedRun> runs;
   std::map<std::string, size_t> index;  // "study/cell/seed"
   auto key = [](const std::string& study, size_t cell, std::uint64_t seed) {

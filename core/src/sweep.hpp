@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "grid.hpp"
+
 namespace hebbsim {
 
 // One condition of a study: the phase of its experiment whose attempts count.
@@ -46,20 +48,6 @@ struct StudySpec {
   std::vector<std::string> scenes;
 };
 
-// One axis of a parameter grid: a --set path and the values it takes.
-struct GridAxis {
-  std::string path;                 // e.g. "plugins.net.params.eta"
-  std::string name;                 // short: the path's last part, unless two axes share it
-  std::vector<std::string> values;  // YAML, flow style: what --set gets
-};
-
-// One point of the grid: a value of every axis.
-struct GridCell {
-  std::vector<std::string> values;  // one per axis
-  std::vector<std::string> sets;    // path=value, one per axis
-  std::string dir;                  // "eta=0.01+delays_s=..."; "" without a grid
-};
-
 struct SweepSpec {
   std::string name;
   std::string trajectory_study, trajectory_phase;  // report: the run whose paths are drawn
@@ -72,6 +60,9 @@ struct SweepSpec {
   std::vector<GridCell> cells;      // the grid's points, first axis slowest; one empty cell
   std::vector<Comparison> comparisons;
 };
+
+// The most runs a sweep's plan may have: checked before it is made.
+inline constexpr std::uint64_t kMaxRuns = 1000000;
 
 // Reads and checks a sweep file: every study with every grid cell is loaded as an
 // experiment (plugins from `plugin_paths` first), so that a bad grid path or value is a
@@ -108,7 +99,9 @@ std::pair<int, int> phase_counts(const std::string& dir, const std::string& phas
 // A run directory that may not be counted: run with other settings than the sweep file's
 // now, or not what a complete run writes. Throws ConfigError naming every such run of
 // `plan` and what differs; they are neither counted nor redone silently.
-void refuse_unusable_runs(const SweepSpec& spec, const std::vector<PlannedRun>& plan);
+// `which`: only these runs of the plan (--only: the run and what it needs), else every one.
+void refuse_unusable_runs(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
+                          const std::vector<int>& which = {});
 // What a finished run of `run` stores beside its outputs (sweep_run.json).
 std::string sweep_run_json(const PlannedRun& run);
 

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.hpp"
+#include "interrupt.hpp"
 #include "run_dir.hpp"
 #include "runner.hpp"
 
@@ -26,9 +27,6 @@ namespace hebbsim {
 
 namespace {
 
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_stop_signal(int) { g_stop = true; }
 extern "C" void on_child_signal(int) {}
 
 // fork + exec rather than posix_spawn: the child must ask for PR_SET_PDEATHSIG itself.
@@ -43,8 +41,7 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
     // Only async-signal-safe calls from here on.
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);  // the parent died before prctl
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) signal(s, SIG_DFL);
     const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int in = open("/dev/null", O_RDONLY);
     if (out < 0 || in < 0) _exit(127);
@@ -65,17 +62,15 @@ double cpu_seconds_of_this_process() {
 }  // namespace
 
 void catch_stop_signals() {
+  catch_interrupts();
   struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;  // no SA_RESTART: a blocking waitpid returns EINTR and sees the flag
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
   sa.sa_handler = on_child_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a blocking waitpid returns EINTR
   sigaction(SIGCHLD, &sa, nullptr);
 }
 
-bool stop_requested() { return g_stop; }
+bool stop_requested() { return interrupted(); }
 
 std::string staging_dir(const PlannedRun& run, const std::string& tag) {
   return run.dir + ".partial" + tag;
@@ -110,7 +105,7 @@ std::optional<Ended> LocalRunner::reap(bool wait) {
     const pid_t pid = waitpid(-1, &status, wait ? 0 : WNOHANG);
     if (pid == 0) return std::nullopt;
     if (pid < 0) {
-      if (errno == EINTR && !g_stop) continue;
+      if (errno == EINTR && !interrupted()) continue;
       return std::nullopt;
     }
     auto it = children_.find(pid);
@@ -151,7 +146,8 @@ void LocalRunner::mark_failed(const PlannedRun& r, const std::string& why) const
   const std::string staging = staging_dir(r, tag_);
   try {
     const nlohmann::json status = read_json_file(staging + "/status.json");
-    if (status.value("status", "") == "failed") return;  // the run's own error says more
+    const std::string said = status.value("status", "");
+    if (said == "failed" || said == "interrupted") return;  // the run's own word says more
   } catch (const std::exception&) {
     // None, or cut: the run ended before it could say anything.
   }

@@ -101,8 +101,9 @@ void print_not_finished(const std::vector<std::string>& names);
 std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
                                     Pool& pool, const SweepOptions& options);
 
-// SIGINT and SIGTERM (what mpirun and Slurm send) stop a sweep cleanly: runs in progress
-// are ended, the tables written from what finished. SIGCHLD cuts a poll's sleep short.
+// SIGINT, SIGTERM and SIGHUP (what mpirun and Slurm send) stop a sweep cleanly (interrupt.hpp):
+// runs in progress are ended, the tables written from what finished. SIGCHLD cuts a poll's sleep
+// short.
 void catch_stop_signals();
 bool stop_requested();
 

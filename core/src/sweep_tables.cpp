@@ -12,18 +12,11 @@
 #include "runner.hpp"
 #include "stats.hpp"
 #include "sweep.hpp"
+#include "text.hpp"
 
 namespace hebbsim {
 
 namespace {
-
-// A CSV field: quoted when it holds a comma or a quote (grid values may be lists).
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 // One condition at one grid cell: its outcome per seed, attempt by attempt.
 struct SeedOutcome {
@@ -111,7 +104,7 @@ std::string paper_cell(const ConditionSpec& c) {
                         c.paper_inferred ? " (inferred)" : "");
   if (!c.paper_note.empty())
     paper = c.paper >= 0 ? paper + " (" + c.paper_note + ")" : c.paper_note;
-  return paper;
+  return markdown_cell(paper);
 }
 
 // A condition broken down by its `by` column: per value, pooled and per seed. `cells`: the
@@ -137,7 +130,7 @@ nlohmann::ordered_json breakdown(const ConditionResult& res, const std::string& 
     }
     const OverSeeds os = over_seeds(rates);
     const double lo = std::max(0.0, os.lo), hi = std::min(1.0, os.hi);
-    md << "| " << cells << value << " | " << k << "/" << n << " | "
+    md << "| " << cells << markdown_cell(value) << " | " << k << "/" << n << " | "
        << percent(n ? double(k) / n : NAN) << " % | " << range(lo, hi) << " | " << per_seed
        << " |\n";
     groups.push_back({{"value", value},
@@ -158,7 +151,7 @@ void write_comparisons(const SweepSpec& spec, const std::vector<ConditionResult>
   };
   auto cell_name = [&](size_t cell) {
     std::string s;
-    for (const std::string& v : spec.cells[cell].values) s += " " + v;
+    for (const std::string& v : spec.cells[cell].values) s += " " + markdown_cell(v);
     return s;
   };
   if (!spec.comparisons.empty()) {
@@ -200,8 +193,8 @@ void write_comparisons(const SweepSpec& spec, const std::vector<ConditionResult>
         paper_json = {{"difference", cb.paper - ca.paper}, {"relative", cb.paper / ca.paper - 1}};
       }
       const int need = seeds_to_detect(0.10, d.sd);
-      md << "| " << ca.name << " → " << cb.name << cell_name(cell) << " | " << signed_points(d.mean)
-         << " | "
+      md << "| " << markdown_cell(ca.name) << " → " << markdown_cell(cb.name) << cell_name(cell)
+         << " | " << signed_points(d.mean) << " | "
          << (std::isfinite(d.lo) ? signed_points(d.lo) + " to " + signed_points(d.hi) : "—")
          << " | " << (std::isfinite(r.mean) ? fmt::format("{:+.1f} %", 100 * (r.mean - 1)) : "—")
          << " | "
@@ -241,9 +234,10 @@ void write_comparisons(const SweepSpec& spec, const std::vector<ConditionResult>
       }
       const auto [only_a, only_b] = discordant(a, b);
       const double p = mcnemar_exact(only_a, only_b);
-      md << "| " << a.condition->name << cell_name(a.cell) << " | " << b.condition->name
-         << cell_name(b.cell) << " | " << signed_points(double(only_a - only_b) / a.n) << " | "
-         << only_a << " | " << only_b << " | " << fmt::format("{:.3g}", p) << " |\n";
+      md << "| " << markdown_cell(a.condition->name) << cell_name(a.cell) << " | "
+         << markdown_cell(b.condition->name) << cell_name(b.cell) << " | "
+         << signed_points(double(only_a - only_b) / a.n) << " | " << only_a << " | " << only_b
+         << " | " << fmt::format("{:.3g}", p) << " |\n";
       summary["paired"].push_back({{"a", a.condition->name},
                                    {"b", b.condition->name},
                                    {"only_a", only_a},
@@ -267,7 +261,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
   std::string axes_csv, axes_md_head, axes_md_rule;
   for (const GridAxis& a : spec.grid) {
     axes_csv += csv_field(a.path) + ",";
-    axes_md_head += a.name + " | ";
+    axes_md_head += markdown_cell(a.name) + " | ";
     axes_md_rule += "---|";
     summary["grid"].push_back({{"path", a.path}, {"name", a.name}, {"values", a.values}});
   }
@@ -285,7 +279,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
         const GridCell& g = spec.cells[cell];
         std::string values_csv, values_md;
         for (const std::string& v : g.values)
-          values_csv += csv_field(v) + ",", values_md += v + " | ";
+          values_csv += csv_field(v) + ",", values_md += markdown_cell(v) + " | ";
         ConditionResult res;
         res.condition = &c;
         res.cell = cell;
@@ -336,13 +330,14 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
             {"paper", c.paper >= 0 ? nlohmann::ordered_json(c.paper) : nlohmann::ordered_json()},
             {"paper_inferred", c.paper_inferred},
             {"paper_note", c.paper_note}});
-        if (!c.by.empty()) row["by"] = breakdown(res, c.name + " | " + values_md, by_md);
+        if (!c.by.empty())
+          row["by"] = breakdown(res, markdown_cell(c.name) + " | " + values_md, by_md);
         summary["conditions"].push_back(row);
         std::string kn = fmt::format("{}/{}", k, n);
         if (runs < seeds) kn += fmt::format(" ({} of {} seeds)", runs, seeds);
-        md << "| " << c.name << " | " << values_md << c.label << " | " << kn << " | "
-           << (n ? fmt::format("{:.1f} %", 100.0 * k / n) : std::string("—")) << " | "
-           << (n ? range(lo, hi) : std::string("—")) << " | " << range(slo, shi) << " | "
+        md << "| " << markdown_cell(c.name) << " | " << values_md << markdown_cell(c.label) << " | "
+           << kn << " | " << (n ? fmt::format("{:.1f} %", 100.0 * k / n) : std::string("—"))
+           << " | " << (n ? range(lo, hi) : std::string("—")) << " | " << range(slo, shi) << " | "
            << (per_seed.empty() ? "—" : per_seed) << " | " << paper_cell(c) << " |\n";
         results.push_back(std::move(res));
       }
@@ -357,7 +352,7 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
     for (const ConditionResult& r : results)
       if (!r.condition->by.empty())
         column = column.empty() || column == r.condition->by ? r.condition->by : "value";
-    md << "\n| condition | " << axes_md_head << column
+    md << "\n| condition | " << axes_md_head << markdown_cell(column)
        << " | k/n | success | 95 % over seeds | per seed |\n|---|" << axes_md_rule
        << "---|---|---|---|---|\n"
        << by_md.str();

@@ -96,7 +96,8 @@ class HEBBSIM_API Node {
 inline constexpr std::size_t kMaxYamlBytes = 4 << 20;
 inline constexpr std::size_t kMaxYamlScalar = 64 << 10;  // bytes of one scalar
 inline constexpr int kMaxYamlDepth = 64;
-inline constexpr std::size_t kMaxYamlValues = 200000;  // values after expanding aliases
+inline constexpr std::size_t kMaxYamlValues = 200000;         // values after expanding aliases
+inline constexpr std::size_t kMaxYamlScalarBytes = 16 << 20;  // all scalars, aliases expanded
 
 // Parse one YAML file (no `extends:` handling). Syntax errors become ConfigError.
 HEBBSIM_API Node parse_yaml_file(const std::string& path);

@@ -1,5 +1,5 @@
 #include <filesystem>
-#include <fstream>
+#include <hebbsim/files.hpp>
 
 #include "bench/bench.hpp"
 #include "experiment.hpp"
@@ -11,9 +11,11 @@ namespace hebbsim {
 Figures bench_config() {
   const std::string dir = std::filesystem::temp_directory_path() / "hebbsim_bench_config";
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "/base.yaml")
-      << "experiment: bench\nseed: 3\nphases: {train: {attempts: 2, learn: true}}\n";
-  std::ofstream(dir + "/child.yaml") << "extends: base.yaml\nphases: {train: {attempts: 3}}\n";
+  write_file_atomically(
+      dir + "/base.yaml",
+      "experiment: bench\nseed: 3\nphases: {train: {attempts: 2, learn: true}}\n");
+  write_file_atomically(dir + "/child.yaml",
+                        "extends: base.yaml\nphases: {train: {attempts: 3}}\n");
   const int n = 2000;
   const double t0 = seconds_now();
   for (int i = 0; i < n; ++i) load_experiment(dir + "/child.yaml", {"phases.train.learn=false"});

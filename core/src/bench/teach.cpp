@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <hebbsim/files.hpp>
 
 #include "bench/bench.hpp"
 #include "experiment.hpp"
@@ -21,17 +22,18 @@ namespace {
 // Two attempts of input: 2 s forward, 1 s to the right, the share-control button at 3.5 s
 // and at 5 s (the robot acts in between), then still.
 void write_trace(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + path);
-  std::fputs("attempt,t,vx,vy,vz,wx,wy,wz,buttons\n", f);
+  std::string trace = "attempt,t,vx,vy,vz,wx,wy,wz,buttons\n";
   for (int attempt = 0; attempt < 2; ++attempt)
     for (int k = 1; k <= 200; ++k) {
       const double t = k * 0.05;
       const double vx = t < 2 ? -0.04 : 0, vy = t >= 2 && t < 3 ? 0.04 : 0;
       const int button = (k == 70 || k == 100) ? 1 : 0;
-      std::fprintf(f, "%d,%.17g,%.17g,%.17g,0,0,0,0,%d\n", attempt, t, vx, vy, button);
+      char row[160];
+      std::snprintf(row, sizeof row, "%d,%.17g,%.17g,%.17g,0,0,0,0,%d\n", attempt, t, vx, vy,
+                    button);
+      trace += row;
     }
-  std::fclose(f);
+  write_file_atomically(path, trace);
 }
 
 double percentile(std::vector<double> v, double p) {

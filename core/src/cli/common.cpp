@@ -56,16 +56,16 @@ std::string output_dir(const std::string& out, const ExperimentSpec& spec) {
   return out.empty() ? "out/" + spec.name : out;
 }
 
-RunResult run_and_print(const ExperimentSpec& spec, RunOptions options) {
-  const std::string out = options.out_dir;
-  const RunResult result = run_in_directory(spec, std::move(options));
+RunResult run_and_print(const ExperimentSpec& spec, RunOptions options, RunDir& dir,
+                        const std::vector<std::function<void()>>& finish) {
+  const RunResult result = run_in_directory(spec, std::move(options), dir, finish);
   for (const auto& p : result.phases)
     std::cout << fmt::format("{:<20} {:>3}/{:<3} {:6.1f} %\n", p.name, p.successes, p.attempts,
                              p.attempts ? 100.0 * p.successes / p.attempts : 0.0);
   if (!result.stopped_early.empty()) std::cout << "stopped early: " << result.stopped_early << "\n";
-  std::cout << fmt::format("simulated {:.1f} s in {:.1f} s ({:.1f}x real time); outputs in {}\n",
-                           result.simulated_s, result.wall_s,
-                           result.wall_s > 0 ? result.simulated_s / result.wall_s : 0.0, out);
+  std::cout << fmt::format(
+      "simulated {:.1f} s in {:.1f} s ({:.1f}x real time); outputs in {}\n", result.simulated_s,
+      result.wall_s, result.wall_s > 0 ? result.simulated_s / result.wall_s : 0.0, dir.path());
   return result;
 }
 

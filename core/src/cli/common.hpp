@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "experiment.hpp"
+#include "run_dir.hpp"
 #include "runner.hpp"
 
 namespace hebbsim::cli {
@@ -30,9 +31,11 @@ struct ExperimentArgs {
 // The output directory: --out, or out/EXPERIMENT.
 std::string output_dir(const std::string& out, const ExperimentSpec& spec);
 
-// Sets the session up (every check runs), takes options.out_dir as a run directory
-// (run_dir.hpp: a lock, status.json), writes config.resolved.yaml and graph.dot, runs,
-// marks the directory complete (or failed), and prints each phase's successes.
-RunResult run_and_print(const ExperimentSpec& spec, RunOptions options);
+// Sets the session up (every check runs), takes `dir` (run_dir.hpp: a lock, status.json;
+// options.out_dir is dir.writes_into()), writes config.resolved.yaml and graph.dot, runs,
+// puts the artefacts in place (`finish`, e.g. the video and the dataset), then the directory
+// (or marks it failed, or interrupted by a signal), and prints each phase's successes.
+RunResult run_and_print(const ExperimentSpec& spec, RunOptions options, RunDir& dir,
+                        const std::vector<std::function<void()>>& finish = {});
 
 }  // namespace hebbsim::cli

@@ -16,6 +16,7 @@ Action add_plugins(CLI::App& app) {
   auto args = std::make_shared<Args>();
   cmd->add_option("--plugin-path", args->paths, "directory searched first, repeatable");
   cmd->add_flag("--json", args->json, "print a JSON array");
+  cmd->footer("Exit status 2 when a library on the search path was refused (listed with why).");
   return [args]() {
     PluginLoader loader(args->paths, {});
     const PluginLoader::Scan& scan = loader.scan();
@@ -53,7 +54,8 @@ Action add_plugins(CLI::App& app) {
     }
     for (const auto& r : scan.refused) std::cerr << "refused: " << r << "\n";
     for (const auto& s : scan.shadowed) std::cerr << "shadowed: " << s << "\n";
-    return 0;
+    // A library on the path that cannot be used is a fault of the installation.
+    return scan.refused.empty() ? 0 : kExitBadInput;
   };
 }
 

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "interrupt.hpp"
 
 namespace hebbsim::cli {
 
@@ -14,6 +15,7 @@ Action add_report(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   return [dir]() {
+    catch_interrupts();
     auto figures = write_report(*dir);
     std::cout << "wrote " << figures.size() << " figures and " << *dir << "/report/index.html\n";
     return 0;

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "interrupt.hpp"
 #include "record/demos.hpp"
 #include "render/video_recorder.hpp"
 #include "runner.hpp"
@@ -34,18 +35,20 @@ Action add_run(CLI::App& app) {
                 "with --record: only the attempts of phases that learn (all that replay reads)")
       ->needs(record);
   return [args]() {
+    catch_interrupts();
     auto spec = args->load();
     if (!spec) return kExitBadInput;
-    const std::string out = output_dir(args->out, *spec);
+    // Every path is checked now, before anything is written.
+    RunDir dir(output_dir(args->out, *spec));
     RunOptions options;
-    options.out_dir = out;
     options.progress = !args->quiet;
     std::unique_ptr<VideoRecorder> video;
     if (!args->video.empty()) {
       if (spec->scene.empty())
         throw ConfigError({args->file, 0, 0}, "--video needs an experiment with a scene");
       VideoOptions vo;
-      vo.path = args->video;
+      vo.path = dir.place(args->video, "--video");
+      check_video_path(vo.path);
       try {
         int attempts = 0;
         for (const PhaseSpec& p : spec->phases) attempts += p.attempts;
@@ -58,11 +61,17 @@ Action add_run(CLI::App& app) {
     }
     std::unique_ptr<DemoRecorder> demos;
     if (!args->record.empty()) {
-      demos = record_demos(args->record, *spec, args->record_learning);
+      demos = record_demos(dir.place(args->record, "--record"), *spec,
+                           demonstration_fingerprint(*spec), args->record_learning);
       options.observers.push_back(demos.get());
     }
-    run_and_print(*spec, options);
-    if (video) video->finish();
+    run_and_print(*spec, options, dir,
+                  {[&] {
+                     if (video) video->finish();
+                   },
+                   [&] {
+                     if (demos) demos->finish();
+                   }});
     return 0;
   };
 }

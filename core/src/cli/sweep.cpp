@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <hebbsim/files.hpp>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -60,7 +60,9 @@ int run_only(const SweepSpec& spec, const std::vector<PlannedRun>& plan, long in
              const SweepOptions& options) {
   if (index < 0 || static_cast<size_t>(index) >= plan.size())
     throw ConfigError({"<command line: --only>", 0, 0},
-                      fmt::format("--only {}: the sweep has runs 0 to {}", index, plan.size() - 1));
+                      plan.empty() ? fmt::format("--only {}: the sweep has no runs", index)
+                                   : fmt::format("--only {}: the sweep has runs 0 to {}", index,
+                                                 plan.size() - 1));
   const PlannedRun& r = plan[static_cast<size_t>(index)];
   if (run_done(r.dir)) {
     std::cerr << r.name(spec) << ": already done\n";
@@ -132,6 +134,7 @@ Action add_sweep(CLI::App& app) {
       ->check(CLI::PositiveNumber);
 #endif
   return [args]() {
+    catch_stop_signals();  // from the start: a signal while loading still stops it cleanly
     SweepSpec spec = load_sweep(args->file, args->plugin_paths);
     SweepOptions options;
     options.out_dir = args->out;
@@ -151,8 +154,17 @@ Action add_sweep(CLI::App& app) {
     fs::create_directories(options.out_dir + "/runs");
     // A run stored with other settings than the file's now is never counted, nor redone
     // silently: the user decides.
+    if (args->only) {
+      // A job array task checks its own run and what it needs, not every run of the sweep.
+      std::vector<int> which;
+      if (*args->only >= 0 && static_cast<size_t>(*args->only) < plan.size()) {
+        which = plan[static_cast<size_t>(*args->only)].needs();
+        which.push_back(static_cast<int>(*args->only));
+      }
+      if (!which.empty()) refuse_unusable_runs(spec, plan, which);
+      return run_only(spec, plan, *args->only, options);
+    }
     refuse_unusable_runs(spec, plan);
-    if (args->only) return run_only(spec, plan, *args->only, options);
     // One sweep at a time owns the directory (on a cluster: rank 0).
     std::unique_ptr<FileLock> lock;
     if (rank_from_environment() == 0)
@@ -160,7 +172,7 @@ Action add_sweep(CLI::App& app) {
                                         "sweep directory " + options.out_dir);
     // The table, then what to do about runs not finished (flushed: under MPI a kill may follow).
     auto report = [&](const std::vector<std::string>& missing) {
-      std::cout << std::ifstream(options.out_dir + "/table.md").rdbuf() << std::flush;
+      std::cout << read_file(options.out_dir + "/table.md", 16 << 20) << std::flush;
       return report_missing(missing, options.out_dir);
     };
     if (args->gather) {

@@ -2,9 +2,11 @@
 // replaced by the manual one reading an input device, the arbiter gains the share-control
 // button, and the run goes at real time in a window; the outputs are a run's, plus the
 // demonstrations (demos.h5) and the input trace (device_trace.csv).
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "interrupt.hpp"
 #include "record/demos.hpp"
 #include "report/report.hpp"
 #include "teach/live_window.hpp"
@@ -40,17 +42,30 @@ Action add_teach(CLI::App& app) {
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
   cmd->add_flag("!--no-report", args->report, "skip the report at the end");
   return [args]() {
+    catch_interrupts();
     if (args->device == "trace" && args->trace.empty())
       throw ConfigError({"<command line: --device>", 0, 0}, "--device trace needs --trace FILE");
+    // A window needs a display; without one, SDL would pick another video driver or fail
+    // late. SDL_VIDEODRIVER=offscreen (and a trace) runs it headless on purpose.
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") &&
+        !std::getenv("SDL_VIDEODRIVER"))
+      throw ConfigError({"<environment>", 0, 0},
+                        "hebbsim teach needs a display, and neither DISPLAY nor WAYLAND_DISPLAY "
+                        "is set (over ssh: ssh -X; headless: SDL_VIDEODRIVER=offscreen with "
+                        "--device trace --trace FILE)");
+    Fingerprint taught;  // the experiment as written: the person stands in for its teacher
     auto spec = args->load([&](Node& config, const ExperimentSpec& written) {
+      taught = demonstration_fingerprint(written);
       put_a_person_in(config, written, args->device, args->trace,
                       args->joints ? "joint_drag" : "manual");
     });
     if (!spec) return kExitBadInput;
     if (spec->scene.empty())
       throw ConfigError({args->file, 0, 0}, "hebbsim teach needs an experiment with a scene");
+    RunDir dir(output_dir(args->out, *spec));
+    const std::string record =
+        dir.place(args->record.empty() ? dir.path() + "/demos.h5" : args->record, "--record");
     RunOptions options;
-    options.out_dir = output_dir(args->out, *spec);
     options.progress = !args->quiet;
     LiveWindow::Options live;
     live.title = "hebbsim teach: " + spec->name;
@@ -59,13 +74,12 @@ Action add_teach(CLI::App& app) {
     live.screenshot = args->screenshot;
     // Before the plugins: the keyboard device reads the window's keys.
     const std::unique_ptr<LiveWindow> window = open_live_window(live);
-    const std::unique_ptr<DemoRecorder> demos =
-        record_demos(args->record.empty() ? options.out_dir + "/demos.h5" : args->record, *spec);
+    const std::unique_ptr<DemoRecorder> demos = record_demos(record, *spec, taught);
     options.observers = {window.get(), demos.get()};
     options.stop = &window->quit();
-    run_and_print(*spec, options);
+    run_and_print(*spec, options, dir, {[&] { demos->finish(); }});
     window->save_screenshot();
-    if (args->report) write_report(options.out_dir);
+    if (args->report) write_report(dir.path());
     return 0;
   };
 }

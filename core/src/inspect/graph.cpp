@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <hebbsim/files.hpp>
 #include <map>
 #include <set>
 #include <sstream>
@@ -132,16 +133,13 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
 
 void write_graph(const std::string& path, const std::string& dot) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".dot" || ext == ".gv") {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    if (!f || std::fputs(dot.c_str(), f) < 0 || std::fclose(f) != 0)
-      throw std::runtime_error("cannot write " + path);
-    return;
-  }
+  if (ext == ".dot" || ext == ".gv") return write_file_atomically(path, dot);
   if (ext != ".svg" && ext != ".png")
     throw std::runtime_error("a graph is written as .dot, .svg or .png, not '" + path + "'");
+  // Graphviz draws into the staging name; the drawing is put in place when dot succeeded.
+  StagedOutput out(path);
   std::string shell_path = "'";
-  for (char c : path) shell_path += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  for (char c : out.staging()) shell_path += c == '\'' ? std::string("'\\''") : std::string(1, c);
   const std::string command = "dot -T" + ext.substr(1) + " -o " + shell_path + "' 2>&1";
   std::FILE* pipe = popen(command.c_str(), "w");
   if (!pipe) throw std::runtime_error("cannot run Graphviz's dot");
@@ -152,6 +150,7 @@ void write_graph(const std::string& path, const std::string& dot) {
         WIFEXITED(status) && WEXITSTATUS(status) == 127
             ? "drawing " + path + " needs Graphviz's dot (apt-get install graphviz), or write .dot"
             : "Graphviz's dot failed to draw " + path);
+  out.commit();
 }
 
 }  // namespace hebbsim

@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <hebbsim/signals.hpp>
 #include <map>
+#include <filesystem>
+#include <hebbsim/files.hpp>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "record/hdf5.hpp"
 #include "record/world_state.hpp"
 
 namespace hebbsim {
@@ -17,36 +20,6 @@ namespace {
 
 constexpr const char* kDemosFormat = "hebbsim.demos/2";
 constexpr int kGymEnvType = 2;  // robomimic's EnvType.GYM_TYPE
-
-// HDF5 handles closed when they go out of scope.
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
-    if (id_ < 0) throw std::runtime_error("HDF5: cannot " + what);
-  }
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  operator hid_t() const { return id_; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
-}
-
-// Strings are variable-length UTF-8: what h5py reads as str.
-hid_t string_type() {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
-  return type;
-}
 
 void write_attr(hid_t on, const char* name, const std::string& value) {
   Handle type(string_type(), H5Tclose, "make a string type");
@@ -84,12 +57,14 @@ hid_t create_group(hid_t parent, const std::string& name) {
   return H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, plist, H5P_DEFAULT);
 }
 
-// rows x cols of `type` (a native type matching T).
+// rows x cols of `type` (a native type matching T); `rows` alone for cols 0, unless `matrix`
+// (a signal of no channels is rows x 0, for readers to tell it from one of one channel).
 template <class T>
 void write_dataset(hid_t group, const std::string& name, hid_t type, const std::vector<T>& data,
-                   hsize_t rows, hsize_t cols) {
+                   hsize_t rows, hsize_t cols, bool matrix = false) {
   const hsize_t dims[2] = {rows, cols};
-  Handle space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose, "make a data space");
+  Handle space(H5Screate_simple(matrix || cols ? 2 : 1, dims, nullptr), H5Sclose,
+               "make a data space");
   Handle plist(untimed(H5P_DATASET_CREATE), H5Pclose, "make dataset properties");
   Handle set(H5Dcreate2(group, name.c_str(), type, space, H5P_DEFAULT, plist, H5P_DEFAULT),
              H5Dclose, "create dataset " + name);
@@ -112,49 +87,19 @@ void write_filter_key(hid_t mask, const std::string& key, const std::vector<std:
   write_dataset(mask, key, type, text, demos.size(), 0);
 }
 
-std::string read_string_attr(hid_t on, const char* name) {
-  Handle attr(H5Aopen(on, name, H5P_DEFAULT), H5Aclose, std::string("read attribute ") + name);
-  Handle type(string_type(), H5Tclose, "make a string type");
-  char* text = nullptr;
-  check(H5Aread(attr, type, &text), std::string("read ") + name);
-  std::string value = text ? text : "";
-  H5free_memory(text);
-  return value;
-}
-
-double read_number_attr(hid_t on, const char* name) {
-  Handle attr(H5Aopen(on, name, H5P_DEFAULT), H5Aclose, std::string("read attribute ") + name);
-  double v = 0;
-  check(H5Aread(attr, H5T_NATIVE_DOUBLE, &v), std::string("read ") + name);
-  return v;
-}
-
-// A dataset of doubles: its values and (rows, cols), cols 0 for a 1-D one.
-std::vector<double> read_doubles(hid_t group, const std::string& name, hsize_t& rows,
-                                 hsize_t& cols) {
-  Handle set(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
-  Handle space(H5Dget_space(set), H5Sclose, "space of " + name);
-  hsize_t dims[2] = {0, 0};
-  const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
-  if (rank < 1 || rank > 2) throw std::runtime_error("HDF5: " + name + " is not 1-D or 2-D");
-  rows = dims[0];
-  cols = rank == 2 ? dims[1] : 0;
-  std::vector<double> v(rows * std::max<hsize_t>(1, cols));
-  if (!v.empty())
-    check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "read " + name);
-  return v;
-}
-
 class Hdf5Recorder : public DemoRecorder {
  public:
-  Hdf5Recorder(const std::string& path, const ExperimentSpec& spec, bool learning_only);
+  Hdf5Recorder(const std::string& path, const ExperimentSpec& spec, const Fingerprint& fingerprint,
+               bool learning_only);
   ~Hdf5Recorder() override;
   void on_network_inputs(const TickView& view) override;
   void on_control_tick(const TickView& view) override;
   void on_attempt_end(const AttemptResult& result, SimWorld* world) override;
   int demos() const override { return demos_; }
+  void finish() override;
 
  private:
+  void write_demo(const AttemptResult& result);
   void write_signals(hid_t demo, const char* group, hsize_t from);
   struct File;
   std::unique_ptr<File> file_;
@@ -172,41 +117,49 @@ class Hdf5Recorder : public DemoRecorder {
   std::vector<std::string> learning_demos_, learned_demos_;
 };
 
-class Hdf5DemoFile : public DemoFile {
- public:
-  explicit Hdf5DemoFile(const std::string& path);
-  const std::vector<ReplayDemo>* demos(const std::string& phase) const override;
-  int total() const override { return total_; }
-
- private:
-  std::map<std::string, std::vector<ReplayDemo>> by_phase_;
-  int total_ = 0;
-};
-
-// Created at the first demonstration: a run refused at setup writes nothing.
+// Created at the first demonstration (a run refused at setup writes nothing), at its staging
+// name (files.hpp), put in place by finish(): a killed or failed run leaves DEMOS.partial.h5
+// with the demonstrations it finished, and DEMOS.h5 as it was.
 struct Hdf5Recorder::File {
   hid_t file = -1, data = -1, mask = -1;
-  std::string path, env_args;
+  std::unique_ptr<StagedOutput> out;
+  std::string env_args;
+  Fingerprint fingerprint;
 
   void open() {
     if (file >= 0) return;
+    // At exit, libhdf5 would close a file a full disk left half-written, and crash doing it:
+    // a dataset that failed is left at its staging name instead.
+    H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are ours to report
+    std::filesystem::create_directories(std::filesystem::path(out->staging()).parent_path());
     Handle plist(untimed(H5P_FILE_CREATE), H5Pclose, "make file properties");  // the root's
-    file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, plist, H5P_DEFAULT);
-    if (file < 0) throw std::runtime_error("cannot create the dataset " + path);
+    file = H5Fcreate(out->staging().c_str(), H5F_ACC_TRUNC, plist, H5P_DEFAULT);
+    if (file < 0) throw FileError(out->path(), "cannot create " + out->staging());
     data = create_group(file, "data");
     mask = create_group(file, "mask");
-    if (data < 0 || mask < 0) throw std::runtime_error("cannot write the dataset " + path);
+    if (data < 0 || mask < 0) throw FileError(out->staging(), "cannot write the dataset");
     write_attr(data, "format", std::string(kDemosFormat));
     write_attr(data, "env_args", env_args);
+    write_attr(data, "hebbsim_fingerprint", fingerprint.hash);
+    write_attr(data, "hebbsim_fingerprint_parts", fingerprint.parts_json());
+  }
+  // False when the file could not be written whole (a full disk).
+  bool close() {
+    const bool ok = (mask < 0 || H5Gclose(mask) >= 0) && (data < 0 || H5Gclose(data) >= 0) &&
+                    (file < 0 || H5Fclose(file) >= 0);
+    mask = data = file = -1;
+    return ok;
   }
 };
 
 // robomimic's env_args: EnvUtils rebuilds the environment as type `type` (2: a Gym-API one)
 // from `env_kwargs`, here those of hebbsim.Env: the resolved experiment and the seed.
-Hdf5Recorder::Hdf5Recorder(const std::string& path, const ExperimentSpec& spec, bool learning_only)
+Hdf5Recorder::Hdf5Recorder(const std::string& path, const ExperimentSpec& spec,
+                           const Fingerprint& fingerprint, bool learning_only)
     : file_(std::make_unique<File>()), learning_only_(learning_only) {
-  file_->path = path;
+  file_->out = std::make_unique<StagedOutput>(path);
+  file_->fingerprint = fingerprint;
   file_->env_args =
       nlohmann::ordered_json{
           {"env_name", spec.name},
@@ -215,10 +168,12 @@ Hdf5Recorder::Hdf5Recorder(const std::string& path, const ExperimentSpec& spec, 
           .dump();
 }
 
-Hdf5Recorder::~Hdf5Recorder() {
-  if (file_->mask >= 0) H5Gclose(file_->mask);
-  if (file_->data >= 0) H5Gclose(file_->data);
-  if (file_->file >= 0) H5Fclose(file_->file);
+Hdf5Recorder::~Hdf5Recorder() { file_->close(); }
+
+void Hdf5Recorder::finish() {
+  file_->open();  // a run without demonstrations still gives a dataset, with none
+  if (!file_->close()) throw FileError(file_->out->staging(), "cannot write (closing it failed)");
+  file_->out->commit();
 }
 
 void Hdf5Recorder::on_network_inputs(const TickView& view) {
@@ -269,7 +224,7 @@ void Hdf5Recorder::write_signals(hid_t demo, const char* group, hsize_t from) {
     const hsize_t cols = channels_[n].size();
     std::vector<double> rows(rows_[n].begin() + from * cols, rows_[n].end());
     if (from && t) rows.insert(rows.end(), rows_[n].end() - cols, rows_[n].end());
-    write_dataset(obs, n, H5T_NATIVE_DOUBLE, rows, t, cols);
+    write_dataset(obs, n, H5T_NATIVE_DOUBLE, rows, t, cols, true);
     nlohmann::json channels = nlohmann::json::array();
     for (const Channel& c : channels_[n])
       channels.push_back({{"name", c.name},
@@ -284,6 +239,16 @@ void Hdf5Recorder::write_signals(hid_t demo, const char* group, hsize_t from) {
 
 void Hdf5Recorder::on_attempt_end(const AttemptResult& result, SimWorld*) {
   if (learning_only_ && !result.attempt.learn) return;
+  try {
+    write_demo(result);
+  } catch (const FileError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // libhdf5 refused (a full disk): name the file
+    throw FileError(file_->out->staging(), std::string("cannot write: ") + e.what());
+  }
+}
+
+void Hdf5Recorder::write_demo(const AttemptResult& result) {
   file_->open();
   const AttemptInfo& a = result.attempt;
   const std::string name = "demo_" + std::to_string(demos_);
@@ -353,72 +318,18 @@ void Hdf5Recorder::on_attempt_end(const AttemptResult& result, SimWorld*) {
   write_filter_key(file_->mask, "train", train);
   write_filter_key(file_->mask, "valid", valid);
   write_filter_key(file_->mask, "learned", learned_demos_);
-  H5Fflush(file_->file, H5F_SCOPE_GLOBAL);
+  check(H5Fflush(file_->file, H5F_SCOPE_GLOBAL), "flush " + file_->out->staging());
   times_.clear();
   actions_.clear();
   states_.clear();
   teacher_acts_.clear();
 }
 
-Hdf5DemoFile::Hdf5DemoFile(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  if (H5Fis_hdf5(path.c_str()) <= 0)
-    throw std::runtime_error(path + " is not an HDF5 file (a dataset of `hebbsim run --record`)");
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path);
-  try {
-    Handle data(H5Gopen2(file, "data", H5P_DEFAULT), H5Gclose, "open /data");
-    if (read_string_attr(data, "format") != kDemosFormat)
-      throw std::runtime_error(std::string("not a ") + kDemosFormat + " dataset");
-    total_ = static_cast<int>(read_number_attr(data, "num_demos"));
-    for (int k = 0; k < total_; ++k) {
-      const std::string name = "demo_" + std::to_string(k);
-      Handle demo(H5Gopen2(data, name.c_str(), H5P_DEFAULT), H5Gclose, "open " + name);
-      ReplayDemo d;
-      d.number = static_cast<int>(read_number_attr(demo, "number"));
-      d.success = read_number_attr(demo, "success") != 0;
-      d.reason = read_string_attr(demo, "reason");
-      d.robot_from_s = read_number_attr(demo, "robot_from_s");
-      d.stopped_at_s = read_number_attr(demo, "stopped_at_s");
-      hsize_t rows = 0, cols = 0;
-      d.times = read_doubles(demo, "time", rows, cols);
-      Handle obs(H5Gopen2(demo, "obs", H5P_DEFAULT), H5Gclose, "open " + name + "/obs");
-      H5G_info_t info;
-      check(H5Gget_info(obs, &info), "list " + name + "/obs");
-      for (hsize_t i = 0; i < info.nlinks; ++i) {
-        char signal[256];
-        if (H5Lget_name_by_idx(obs, ".", H5_INDEX_NAME, H5_ITER_INC, i, signal, sizeof signal,
-                               H5P_DEFAULT) < 0)
-          throw std::runtime_error("HDF5: cannot name a signal of " + name);
-        const std::vector<double> flat = read_doubles(obs, signal, rows, cols);
-        if (rows != d.times.size())
-          throw std::runtime_error(name + "/obs/" + signal + " has " + std::to_string(rows) +
-                                   " samples for " + std::to_string(d.times.size()) + " times");
-        std::vector<std::vector<double>> samples(rows);
-        for (hsize_t r = 0; r < rows; ++r)
-          samples[r].assign(flat.begin() + r * cols, flat.begin() + (r + 1) * cols);
-        d.signals.emplace_back(signal, std::move(samples));
-      }
-      by_phase_[read_string_attr(demo, "phase")].push_back(std::move(d));
-    }
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-}
-
-const std::vector<ReplayDemo>* Hdf5DemoFile::demos(const std::string& phase) const {
-  auto it = by_phase_.find(phase);
-  return it == by_phase_.end() ? nullptr : &it->second;
-}
-
 }  // namespace
 }  // namespace hebbsim
 
 extern "C" __attribute__((visibility("default"))) hebbsim::DemoRecorder* hebbsim_record_demos(
-    const std::string& path, const hebbsim::ExperimentSpec& spec, bool learning_only) {
-  return new hebbsim::Hdf5Recorder(path, spec, learning_only);
-}
-
-extern "C" __attribute__((visibility("default"))) hebbsim::DemoFile* hebbsim_open_demos(
-    const std::string& path) {
-  return new hebbsim::Hdf5DemoFile(path);
+    const std::string& path, const hebbsim::ExperimentSpec& spec,
+    const hebbsim::Fingerprint& fingerprint, bool learning_only) {
+  return new hebbsim::Hdf5Recorder(path, spec, fingerprint, learning_only);
 }

@@ -6,7 +6,8 @@
 //   /data                       attrs: format ("hebbsim.demos/2"), total (samples over all
 //                               demos), num_demos, env_args (JSON: env_name, type 2,
 //                               env_kwargs {config: the resolved experiment, seed}: what
-//                               hebbsim.Env(**env_kwargs) is built from)
+//                               hebbsim.Env(**env_kwargs) is built from),
+//                               hebbsim_fingerprint, hebbsim_fingerprint_parts (fingerprint.hpp)
 //   /data/demo_N                attrs: num_samples, number, phase, index, learn, hypothesis,
 //                               takeover_s, time_limit_s, tasks (JSON), success, reason,
 //                               robot_from_s, stopped_at_s
@@ -25,36 +26,59 @@
 //
 // No object carries a modification time: the same run writes the same bytes.
 // `hebbsim run --record FILE.h5` writes it; `hebbsim replay FILE.h5 EXPERIMENT` trains an
-// experiment's networks from it (DemoFile) and runs its test phases.
+// experiment's networks from it (DemoFile) and runs its other phases.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "record/fingerprint.hpp"
 #include "runner.hpp"
 
 namespace hebbsim {
 
-// Both are in libhebbsim_demos (HDF5 and what it pulls in), loaded on first use
-// (module.hpp): a process that records or replays nothing does not load HDF5.
+// In libhebbsim_demos (HDF5 and what it pulls in), loaded on first use (module.hpp): a
+// process that records or reads nothing does not load HDF5.
 class DemoRecorder : public RunObserver {
  public:
   virtual int demos() const = 0;  // demonstrations written so far
+  virtual void finish() = 0;      // the run completed: the dataset is put in place
 };
 
-// A dataset read back, for replay: its demonstrations by phase, in recorded order.
+// Written at path's staging name (files.hpp) from the first demonstration on, put in place by
+// finish(). `spec` is the resolved experiment, kept in env_args; `fingerprint` is what made
+// the demonstrations (for `hebbsim teach`, the experiment the person stands in for).
+// `learning_only`: only the attempts of phases that learn, all that a replay reads.
+std::unique_ptr<DemoRecorder> record_demos(const std::string& path, const ExperimentSpec& spec,
+                                           const Fingerprint& fingerprint,
+                                           bool learning_only = false);
+
+// A dataset read back and checked whole: its demonstrations by phase, in recorded order.
 class DemoFile : public ReplaySource {
  public:
-  virtual int total() const = 0;
+  const std::vector<ReplayDemo>* demos(const std::string& phase) const override;
+  std::string path;
+  int total = 0;
+  std::map<std::string, std::vector<ReplayDemo>> by_phase;
+  std::optional<Fingerprint> fingerprint;  // none: written by another tool
 };
 
-// Creates `path` (replacing it) at the first demonstration; `spec` is the resolved
-// experiment, kept in env_args. `learning_only`: only the attempts of phases that learn,
-// all that a replay reads.
-std::unique_ptr<DemoRecorder> record_demos(const std::string& path, const ExperimentSpec& spec,
-                                           bool learning_only = false);
-// Throws std::runtime_error naming the file when it is not a hebbsim.demos/2 dataset.
-std::unique_ptr<DemoFile> open_demos(const std::string& path);
+// Reads `path` through the door (files.hpp) in a child process with memory and time limits
+// (libhdf5 is not safe on crafted files: a crash or a hang there is this error, not
+// hebbsim's), and checks every value replay reads. Throws ConfigError naming the file and
+// the place (a dataset path) when it is not a dataset replay can learn from.
+DemoFile open_demos(const std::string& path);
+// What open_demos does with what its child sent back (record/demo_stream.hpp): decoded within
+// `budget` bytes of values, then checked. For the fuzzer of that side alone.
+DemoFile demos_from_stream(const std::string& path, const std::string& stream,
+                           std::uint64_t budget);
+
+// Refuses (ConfigError) a dataset `spec` cannot learn from: another experiment's (by the
+// fingerprint, naming the parts that differ) unless `any_experiment`, and one that does not
+// hold every learning phase of `spec` whole, attempt by attempt, on its control ticks.
+void check_demos_for(const DemoFile& demos, const ExperimentSpec& spec, bool any_experiment);
 
 }  // namespace hebbsim

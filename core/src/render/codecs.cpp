@@ -31,21 +31,23 @@ class CvVideo : public VideoSink {
   cv::Mat bgr_;
 };
 
-void write_image(const std::string& path, const Image& image) {
+std::string encode_image(const std::string& extension, const Image& image) {
   cv::Mat bgr;
   cv::cvtColor(as_mat(image), bgr, cv::COLOR_RGB2BGR);
-  bool written = false;
+  std::vector<unsigned char> bytes;
   try {
-    written = cv::imwrite(path, bgr);
+    if (!cv::imencode(extension, bgr, bytes))
+      throw std::runtime_error("cannot encode an image as " + extension);
   } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot write image " + path + ": " + e.what());
+    throw std::runtime_error("cannot encode an image as " + extension + ": " + e.what());
   }
-  if (!written) throw std::runtime_error("cannot write image " + path);
+  return std::string(bytes.begin(), bytes.end());
 }
 
-Image read_image(const std::string& path) {
-  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  if (bgr.empty()) throw std::runtime_error("cannot read image " + path);
+Image decode_image(const std::string& bytes) {
+  const cv::Mat data(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
+  const cv::Mat bgr = cv::imdecode(data, cv::IMREAD_COLOR);
+  if (bgr.empty()) throw std::runtime_error("not an image OpenCV can read");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   return from_mat(rgb);
@@ -55,7 +57,7 @@ VideoSink* open_video(const std::string& path, double fps, int width, int height
   return new CvVideo(path, fps, width, height);
 }
 
-const Codecs kCodecs{write_image, read_image, open_video};
+const Codecs kCodecs{encode_image, decode_image, open_video};
 
 }  // namespace
 }  // namespace hebbsim

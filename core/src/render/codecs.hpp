@@ -14,9 +14,11 @@ class VideoSink {
   virtual void write(const Image& frame) = 0;  // of the size it was opened with
 };
 
+// Images are encoded and decoded in memory: the runtime reads and writes their files
+// through its doors (hebbsim/files.hpp).
 struct Codecs {
-  void (*write_image)(const std::string& path, const Image& image);
-  Image (*read_image)(const std::string& path);
+  std::string (*encode_image)(const std::string& extension, const Image& image);  // ".png"
+  Image (*decode_image)(const std::string& bytes);
   // mp4v for .mp4/.m4v/.mov, MJPG for .avi; throws when the file cannot be opened.
   VideoSink* (*open_video)(const std::string& path, double fps, int width, int height);
 };

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <hebbsim/config.hpp>
 #include <hebbsim/files.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -201,8 +202,7 @@ struct VideoWriter::Impl {
 VideoWriter::VideoWriter(std::string path, double fps)
     : impl_(std::make_unique<Impl>()), path_(std::move(path)), fps_(fps) {
   if (!(fps > 0)) throw std::invalid_argument("video frame rate must be positive");
-  const std::filesystem::path p(path_);
-  partial_ = (p.parent_path() / (p.stem().string() + ".partial" + p.extension().string())).string();
+  partial_ = staging_path(path_);
 }
 
 VideoWriter::~VideoWriter() {
@@ -228,24 +228,29 @@ void VideoWriter::write(const Image& frame) {
 void VideoWriter::close() {
   if (!impl_ || !impl_->sink) return;
   impl_->sink.reset();  // the codec finishes the file
-  // As write_file_atomically: the data on the disk before the name, the name with the directory.
-  const int fd = ::open(partial_.c_str(), O_RDONLY | O_CLOEXEC);
-  const bool synced = fd >= 0 && ::fsync(fd) == 0;
-  const std::string why = std::strerror(errno);
-  if (fd >= 0) ::close(fd);
-  if (!synced) throw FileError(path_, "cannot write (" + partial_ + "): " + why);
-  if (::rename(partial_.c_str(), path_.c_str()) != 0)
-    throw FileError(path_, "cannot write (rename from " + partial_ + "): " + std::strerror(errno));
-  const std::string dir = std::filesystem::path(path_).parent_path().string();
-  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  StagedOutput(path_).commit();
 }
 
-void write_image(const std::string& path, const Image& image) { codecs().write_image(path, image); }
+void check_video_path(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".mp4" && ext != ".m4v" && ext != ".mov" && ext != ".avi")
+    throw ConfigError({"<command line: --video>", 0, 0},
+                      "a video is written as .mp4, .m4v, .mov or .avi, not '" + path + "'");
+}
 
-Image read_image(const std::string& path) { return codecs().read_image(path); }
+void write_image(const std::string& path, const Image& image) {
+  write_file_atomically(
+      path, codecs().encode_image(std::filesystem::path(path).extension().string(), image));
+}
+
+Image read_image(const std::string& path) {
+  try {
+    return codecs().decode_image(read_file(path, std::size_t(256) << 20));
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ConfigError({path, 0, 0}, e.what());
+  }
+}
 
 }  // namespace hebbsim

@@ -67,6 +67,9 @@ class VideoWriter {
   int frames_ = 0;
 };
 
+// A ConfigError unless `path` names a video VideoWriter can write (by its extension).
+void check_video_path(const std::string& path);
+
 // PNG (or any format OpenCV knows from the extension). Throws on failure.
 void write_image(const std::string& path, const Image& image);
 Image read_image(const std::string& path);  // throws when it cannot be read

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <hebbsim/files.hpp>
 #include <hebbsim/npy.hpp>
 #include <iterator>
 #include <map>
@@ -24,14 +24,13 @@ namespace hebbsim {
 
 namespace {
 
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("no " + path);
-  return nlohmann::json::parse(in);
-}
-
 void require(const std::string& path) {
   if (!fs::exists(path)) throw std::runtime_error("no " + path);
+}
+
+nlohmann::json read_json(const std::string& path) {
+  require(path);
+  return read_json_file(path);
 }
 
 const char* kArm[] = {"shoulder_pitch", "shoulder_roll", "elbow",
@@ -625,7 +624,8 @@ std::vector<ReportFigure> figures_counters(const std::string& dir, const std::st
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() == ".png" && name.rfind("pixels_attempt", 0) == 0 &&
-        e.path().string().find("/report/") == std::string::npos)
+        e.path().string().find("/report/") == std::string::npos &&
+        e.path().string().find("/report.partial/") == std::string::npos)
       found.push_back(e.path().string());
   }
   if (found.empty())
@@ -635,7 +635,7 @@ std::vector<ReportFigure> figures_counters(const std::string& dir, const std::st
   std::vector<ReportFigure> made;
   for (size_t i = 0; i < found.size() && i < 3; ++i) {
     const std::string name = fmt::format("fig16_counters_{}", i + 1);
-    fs::copy_file(found[i], out + "/" + name + ".png", fs::copy_options::overwrite_existing);
+    write_file_atomically(out + "/" + name + ".png", read_file(found[i], std::size_t(256) << 20));
     made.push_back(
         {name,
          "Fig. 16: the left-eye image with the pixel-counter regions and their counts (" +

@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "inspect/graph.hpp"
+#include "interrupt.hpp"
 #include "report/csv.hpp"
 #include "report/figures.hpp"
 #include "run_dir.hpp"
@@ -19,13 +19,6 @@ namespace hebbsim {
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -35,6 +28,8 @@ std::string html_escape(const std::string& s) {
       out += "&gt;";
     else if (c == '&')
       out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
     else
       out += c;
   }
@@ -56,9 +51,18 @@ std::string markdown_table_to_html(const std::string& md) {
     if (line.find("|---") == 0) continue;
     if (!in_table) html << "<table>\n", in_table = true, header = true;
     html << "<tr>";
-    std::stringstream cells(line.substr(1));
-    std::string cell;
-    while (std::getline(cells, cell, '|')) {
+    // Cells end at '|', but not at an escaped one (markdown_cell writes "\|").
+    std::vector<std::string> cells(1);
+    for (size_t i = 1; i < line.size(); ++i) {
+      if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|')
+        cells.back() += line[++i];
+      else if (line[i] == '|')
+        cells.emplace_back();
+      else
+        cells.back() += line[i];
+    }
+    cells.pop_back();  // after the last '|'
+    for (std::string cell : cells) {
       size_t a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
       cell = a == std::string::npos ? "" : cell.substr(a, b - a + 1);
       html << (header ? "<th>" : "<td>") << html_escape(cell) << (header ? "</th>" : "</td>");
@@ -73,13 +77,17 @@ std::string markdown_table_to_html(const std::string& md) {
 }  // namespace
 
 std::vector<ReportFigure> write_report(const std::string& dir) {
-  const std::string out = dir + "/report";
+  // Drawn into report.partial/, put in place as report/ when whole.
+  StagedOutput report(dir + "/report", true);
+  const std::string out = report.staging();
+  fs::remove_all(out);
   fs::create_directories(out);
   std::vector<ReportFigure> figures;
   std::vector<std::string> notes;
   std::string table_html;
 
   auto attempt = [&](const std::string& what, const auto& draw) {
+    throw_if_interrupted();
     try {
       for (ReportFigure& f : draw()) figures.push_back(f);
     } catch (const std::exception& e) {
@@ -91,7 +99,7 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
   auto graph = [&](const std::string& run) {
     attempt("data flow", [&] {
       if (!fs::exists(run + "/graph.dot")) throw std::runtime_error("no graph.dot in " + run);
-      const std::string dot = read_text(run + "/graph.dot");
+      const std::string dot = read_file(run + "/graph.dot", 16 << 20);
       write_graph(out + "/graph.svg", dot);
       write_graph(out + "/graph.png", dot);
       return std::vector<ReportFigure>{
@@ -104,7 +112,12 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
 
   if (fs::exists(dir + "/sweep.json")) {
     auto sweep = read_json_file(dir + "/sweep.json");
-    table_html = markdown_table_to_html(read_text(dir + "/table.md"));
+    // Every run the tables count is still what it was when it completed.
+    for (const auto& c : sweep.value("conditions", nlohmann::json::array()))
+      for (const auto& r : c.value("per_seed", nlohmann::json::array()))
+        if (r.contains("run") && r["run"].is_string())
+          checked_phase_counts(dir + "/" + r["run"].get<std::string>(), true);
+    table_html = markdown_table_to_html(read_file(dir + "/table.md", 16 << 20));
     attempt("Fig. 5", [&] { return std::vector<ReportFigure>{figure_success(sweep, out)}; });
     attempt("breakdown", [&] {
       std::vector<ReportFigure> figs;
@@ -140,8 +153,8 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
         return figures_pixel_weights(dir + "/runs/" + pstudy + "/" + first_seed, out);
       });
   } else if (fs::exists(dir + "/summary.json") || fs::exists(dir + "/status.json")) {
-    checked_phase_counts(
-        dir);  // a run that did not complete, or disagrees with itself, is not drawn
+    // A run that did not complete, disagrees with itself or changed since is not drawn.
+    checked_phase_counts(dir, true);
     auto summary = read_json_file(dir + "/summary.json");
     std::ostringstream md;
     md << "| phase | k/n | success | Wilson 95 % |\n|---|---|---|---|\n";
@@ -192,7 +205,9 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     html << "</ul>\n";
   }
   html << "</body></html>\n";
+  throw_if_interrupted();
   write_file_atomically(out + "/index.html", html.str());
+  report.commit();
   return figures;
 }
 

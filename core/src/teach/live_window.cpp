@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <hebbsim/config.hpp>
 #include <stdexcept>
 #include <thread>
 
@@ -51,9 +52,11 @@ SdlWindow::SdlWindow(Options options)
     : sdl_(std::make_unique<Sdl>()), options_(std::move(options)) {
   SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");  // no GL: see Sdl
   SDL_SetHint(SDL_HINT_RENDER_DRIVER, "software");
+  SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");  // a signal is hebbsim's "interrupted", not Quit
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0)
-    throw std::runtime_error(std::string("hebbsim teach needs a display (SDL: ") + SDL_GetError() +
-                             "); without one, SDL_VIDEODRIVER=offscreen runs it headless");
+    throw ConfigError({"<environment>", 0, 0},
+                      std::string("hebbsim teach needs a display (SDL: ") + SDL_GetError() +
+                          "); without one, SDL_VIDEODRIVER=offscreen runs it headless");
   sdl_->window = SDL_CreateWindow(options_.title.c_str(), SDL_WINDOWPOS_CENTERED,
                                   SDL_WINDOWPOS_CENTERED, 1280, 576, SDL_WINDOW_SHOWN);
   if (!sdl_->window) throw std::runtime_error(std::string("SDL: no window: ") + SDL_GetError());

@@ -23,5 +23,5 @@ if(DEFINED HEBBSIM_INSTALL_PLUGIN_DIR)
   install(TARGETS hebbsim_device_input LIBRARY DESTINATION ${HEBBSIM_INSTALL_PLUGIN_DIR})
 endif()
 
-hebbsim_add_plugin(device SOURCES device.cpp trace.cpp open_input.cpp LIBRARIES ${CMAKE_DL_LIBS})
+hebbsim_add_plugin(device SOURCES device.cpp trace.cpp trace_format.cpp open_input.cpp LIBRARIES ${CMAKE_DL_LIBS})
 add_dependencies(hebbsim_device hebbsim_device_input)

@@ -1,11 +1,12 @@
 // The person's input device (hebbsim/device.hpp) as a sensor: at every step it publishes
 // the velocity the person asks of the palm and the buttons held, and writes them to
 // device_trace.csv, which `device: trace` plays back exactly.
-#include <cstdio>
+#include <hebbsim/files.hpp>
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/signals.hpp>
 
 #include "backend.hpp"
+#include "trace_format.hpp"
 
 namespace hebbsim::devices {
 
@@ -49,10 +50,8 @@ class Device : public Plugin {
   void start(Context& ctx) override {
     ctx.bus().publish(signal_, {DeviceInput::channels(), DeviceInput{}.values()});
     if (record_) {
-      trace_ = std::fopen((ctx.output_dir() + "/device_trace.csv").c_str(), "w");
-      if (!trace_)
-        throw std::runtime_error("cannot write " + ctx.output_dir() + "/device_trace.csv");
-      std::fputs("attempt,t,vx,vy,vz,wx,wy,wz,buttons\n", trace_);
+      trace_ = AppendFile(ctx.output_dir() + "/device_trace.csv");
+      trace_.add(std::string(kTraceHeader) + "\n");
     }
   }
 
@@ -62,31 +61,20 @@ class Device : public Plugin {
       in.linear *= speed_;
       in.angular *= angular_speed_;
     }
-    const std::vector<double> v = in.values();
-    ctx.bus().set(signal_, v);
-    if (trace_)
-      std::fprintf(trace_, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%u\n",
-                   ctx.attempt().number, ctx.attempt().time_s, v[0], v[1], v[2], v[3], v[4], v[5],
-                   in.buttons);
+    ctx.bus().set(signal_, in.values());
+    if (record_) trace_.add(trace_row(ctx.attempt().number, ctx.attempt().time_s, in));
   }
 
-  void end_attempt(bool, Context&) override {
-    if (trace_) std::fflush(trace_);
-  }
-  void finish(Context&) override { close(); }
-  ~Device() override { close(); }
+  // Whole rows, an attempt at a time (a full disk stops the run naming the file).
+  void end_attempt(bool, Context&) override { trace_.flush(); }
+  void finish(Context&) override { trace_.flush(); }
 
  private:
-  void close() {
-    if (trace_) std::fclose(trace_);
-    trace_ = nullptr;
-  }
-
   std::unique_ptr<Backend> backend_;
   std::string signal_;
   double speed_ = 0.04, angular_speed_ = 0.5;
   bool record_ = true;
-  std::FILE* trace_ = nullptr;
+  AppendFile trace_;
 };
 
 }  // namespace hebbsim::devices

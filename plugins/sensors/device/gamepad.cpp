@@ -39,6 +39,7 @@ class Gamepad : public Backend {
 }  // namespace
 
 std::unique_ptr<Backend> make_gamepad(const Params& params) {
+  SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");  // signals are hebbsim's, not SDL's Quit
   if (SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER) != 0)
     params.fail("device", std::string("SDL cannot open game controllers: ") + SDL_GetError());
   const int wanted = static_cast<int>(params.get_int("gamepad"));

@@ -1,7 +1,9 @@
-// Opens device_input.so beside this plugin on first use (see CMakeLists.txt).
+// Opens device_input.so beside this plugin on first use (see CMakeLists.txt), through the
+// SDK's one door for libraries.
 #include <dlfcn.h>
 
 #include <filesystem>
+#include <hebbsim/library.hpp>
 
 #include "backend.hpp"
 
@@ -11,16 +13,20 @@ namespace {
 using Open = Backend* (*)(const std::string&, const Params&);
 
 Open input_library(const Params& params) {
-  static Open open = nullptr;  // the library stays loaded: its backends live in it
-  if (open) return open;
-  Dl_info self{};
-  dladdr(reinterpret_cast<void*>(&input_library), &self);
-  const std::filesystem::path path =
-      std::filesystem::path(self.dli_fname).parent_path() / "device_input.so";
-  void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!library) params.fail("device", "cannot load " + path.string() + ": " + dlerror());
-  open = reinterpret_cast<Open>(dlsym(library, "hebbsim_open_input"));
-  if (!open) params.fail("device", "no hebbsim_open_input in " + path.string());
+  static std::shared_ptr<Library> library;  // stays loaded: its backends live in it
+  if (!library) {
+    Dl_info self{};
+    dladdr(reinterpret_cast<void*>(&input_library), &self);
+    const std::string path =
+        (std::filesystem::path(self.dli_fname).parent_path() / "device_input.so").string();
+    try {
+      library = Library::open(path);
+    } catch (const ConfigError& e) {
+      params.fail("device", e.message() + " (" + path + ")");
+    }
+  }
+  const auto open = reinterpret_cast<Open>(library->symbol("hebbsim_open_input"));
+  if (!open) params.fail("device", "no hebbsim_open_input in " + library->path());
   return open;
 }
 

@@ -1,0 +1,46 @@
+// Shared libraries loaded through one door: plugin libraries, the runtime's modules and a
+// plugin's own backends. The file is opened as every input is (files.hpp: a regular file
+// after links, at most kMaxLibraryBytes), its ELF structure is checked against its size — a
+// cut or damaged library is refused with the reason, never handed to the dynamic loader,
+// which dies of SIGBUS or SIGSEGV on one — then loaded once in a child process (damage no
+// check sees, a constructor that crashes, take only the child down), and at last here with
+// RTLD_NOW: a missing symbol is an error now, not a crash at its first call.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <hebbsim/export.hpp>
+#include <memory>
+#include <string>
+
+namespace hebbsim {
+
+inline constexpr std::uint64_t kMaxLibraryBytes = std::uint64_t(1) << 30;
+
+class HEBBSIM_API Library {
+ public:
+  // Throws ConfigError naming the file and why it cannot be loaded. `trial`, when given, runs
+  // in the child process too, on the library loaded there: what a caller will run of the
+  // library's code at once (a plugin library's handshake), so that a crash there is a refusal.
+  static std::shared_ptr<Library> open(const std::string& path,
+                                       const std::function<void(const Library&)>& trial = {});
+  ~Library();  // unloads it: keep the pointer while anything made from it lives
+  Library(const Library&) = delete;
+  Library& operator=(const Library&) = delete;
+
+  void* symbol(const char* name) const;  // nullptr when it has none
+  const std::string& path() const { return path_; }
+  // The trial's view of the library in the child process (never unloaded there).
+  static Library in_child(std::string path, void* handle) {
+    return Library(std::move(path), handle, false);
+  }
+
+ private:
+  Library(std::string path, void* handle, bool owned = true)
+      : path_(std::move(path)), handle_(handle), owned_(owned) {}
+  std::string path_;
+  void* handle_;
+  bool owned_;
+};
+
+}  // namespace hebbsim
