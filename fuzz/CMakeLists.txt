@@ -35,13 +35,13 @@ foreach(h fuzz_demo_stream fuzz_demos)
   target_link_libraries(${h} PRIVATE fmt::fmt ${CMAKE_DL_LIBS})
 endforeach()
 # The module the dataset reader's child runs, beside the harness (as the runtime's modules
-# are beside it): the reading side only, with ASan as the harness.
+# are beside it): the reading side only. Not instrumented, as libhdf5 is not: the child is
+# the sandbox, and what it sends back is checked by the harness's own (instrumented) code.
 add_library(fuzz_demos_module MODULE ${core}/src/record/read_demos.cpp
                                      ${core}/src/record/demo_stream.cpp ${sdk_sources})
 set_target_properties(fuzz_demos_module PROPERTIES OUTPUT_NAME hebbsim_demos PREFIX lib
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 target_include_directories(fuzz_demos_module PRIVATE ${core}/include ${core}/src)
-target_compile_options(fuzz_demos_module PRIVATE -fsanitize=address,undefined -g -O1)
-target_link_options(fuzz_demos_module PRIVATE -fsanitize=address,undefined)
+target_compile_options(fuzz_demos_module PRIVATE -O2)
 target_link_libraries(fuzz_demos_module PRIVATE PkgConfig::HDF5 yaml-cpp)
 add_dependencies(fuzz_demos fuzz_demos_module)

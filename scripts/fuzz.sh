@@ -10,7 +10,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-smoke}
 build=${FUZZ_BUILD:-build-fuzz}
-harnesses=(${2:-fuzz_experiment fuzz_scene fuzz_weights fuzz_run_outputs})
+harnesses=(${2:-fuzz_experiment fuzz_scene fuzz_weights fuzz_run_outputs fuzz_demos fuzz_demo_stream
+  fuzz_trace fuzz_grid})
 [ -f "$build/build.ninja" ] ||
   CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEBBSIM_FUZZ=ON \
     -DBUILD_TESTING=OFF >/dev/null

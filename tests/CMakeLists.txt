@@ -27,6 +27,9 @@ add_test(NAME sdk_out_of_tree
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_out_of_tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 900)
 
+# Every reader, library and writer goes through its door (files.hpp, library.hpp).
+add_test(NAME doors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doors.sh ${PROJECT_SOURCE_DIR})
+
 # Every shipped experiment and sweep file loads.
 add_test(NAME shipped_configs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shipped_configs.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -200,3 +200,168 @@ TEST(FullDisk, FileSizeLimit) {
   fs::remove_all(out);
   expect_stopped_at_once("trap '' XFSZ; ulimit -f 64;", out, "File too large");
 }
+
+// ---- --record, replay and teach: killed (-9), interrupted (SIGTERM), out of disk.
+namespace {
+
+// A run of good.yaml slow enough to be caught in the middle (half a million ticks a second).
+std::vector<std::string> slow_run(const std::string& command, const std::string& out) {
+  return {command,
+          kTables + "/experiments/good.yaml",
+          "--quiet",
+          "--plugin-path",
+          kTestPlugins,
+          "--set",
+          "physics_hz=500000",
+          "--set",
+          "control_hz=500000",
+          "--out",
+          out};
+}
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+// Starts hebbsim, waits until `file` exists (the run is under way: start-up time varies with
+// load), then sends `signal`; its wait status.
+int signal_once_there(const std::vector<std::string>& args, const std::string& file, int signal,
+                      const std::string& log) {
+  const pid_t pid = start_hebbsim(args, log);
+  for (int i = 0; i < 1200 && !fs::exists(file); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  kill(pid, signal);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+std::string status_of(const std::string& dir) {
+  return nlohmann::json::parse(read_file(dir + "/status.json")).value("status", "?");
+}
+
+// A dataset of good.yaml's training phase, and a copy of it to compare with.
+std::string recorded_dataset(const std::string& base) {
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const Result r =
+      run_hebbsim("run " + kTables + "/experiments/good.yaml --quiet --plugin-path " +
+                  kTestPlugins + " --record " + base + "/demos.h5 --out " + base + "/recorded");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  fs::copy_file(base + "/demos.h5", base + "/demos.before");
+  return base + "/demos.h5";
+}
+
+}  // namespace
+
+// kill -9 while recording: the earlier dataset is as it was, the demonstrations so far are in
+// its staging file, the run says running. SIGTERM: the same, the run says interrupted, exit
+// 143.
+TEST(Kill, RecordKilledOrInterruptedKeepsTheEarlierDataset) {
+  const std::string base = ::testing::TempDir() + "/kill_record";
+  const std::string demos = recorded_dataset(base);
+  for (const int sig : {SIGKILL, SIGTERM}) {
+    const std::string out = base + "/out" + std::to_string(sig);
+    fs::remove(base + "/demos.partial.h5");  // what the run before left: not this one's
+    const int status = signal_once_there(with(slow_run("run", out), {"--record", demos}),
+                                         base + "/demos.partial.h5", sig, out + ".log");
+    if (sig == SIGKILL) {
+      EXPECT_TRUE(WIFSIGNALED(status)) << read_file(out + ".log");
+      EXPECT_EQ(status_of(out), "running");
+    } else {
+      EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << read_file(out + ".log");
+      EXPECT_EQ(status_of(out), "interrupted");
+      EXPECT_NE(read_file(out + ".log").find("interrupted by SIGTERM"), std::string::npos);
+    }
+    EXPECT_EQ(read_file(demos), read_file(base + "/demos.before"));
+    EXPECT_TRUE(fs::exists(base + "/demos.partial.h5"));
+  }
+}
+
+// Replay into a directory holding a complete run: killed or interrupted, that run is as it
+// was (the replay is staged in OUT.partial, which says how it ended).
+TEST(Kill, ReplayKilledOrInterruptedKeepsTheEarlierRun) {
+  const std::string base = ::testing::TempDir() + "/kill_replay";
+  const std::string demos = recorded_dataset(base);
+  const std::string out = base + "/out";
+  const Result first =
+      run_hebbsim("replay " + demos + " " + kTables +
+                  "/experiments/good.yaml --quiet --plugin-path " + kTestPlugins + " --out " + out);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string summary = read_file(out + "/summary.json");
+  // Only the test phase runs live: made slow (the dataset's rates are other ones, so it is
+  // accepted as another experiment's), and long enough to be caught.
+  std::vector<std::string> replay =
+      with(slow_run("replay", out), {"--any-experiment", "--set", "phases.test.attempts=40"});
+  replay.insert(replay.begin() + 1, demos);  // replay DEMOS EXPERIMENT ...
+  for (const int sig : {SIGKILL, SIGTERM}) {
+    fs::remove_all(out + ".partial");  // what the replay before left: not this one's
+    const int status =
+        signal_once_there(replay, out + ".partial/attempts.csv", sig, base + "/replay.log");
+    EXPECT_EQ(WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status) - 128, sig)
+        << read_file(base + "/replay.log");
+    EXPECT_EQ(status_of(out + ".partial"), sig == SIGKILL ? "running" : "interrupted");
+    EXPECT_EQ(status_of(out), "complete");
+    EXPECT_EQ(read_file(out + "/summary.json"), summary);
+  }
+}
+
+// teach (headless, a recorded trace at real time): SIGTERM ends it interrupted, exit 143,
+// never "complete", and its dataset stays at its staging name; kill -9 leaves "running".
+TEST(Kill, TeachKilledOrInterruptedIsNeverComplete) {
+  setenv("SDL_VIDEODRIVER", "offscreen", 1);
+  const std::string base = ::testing::TempDir() + "/kill_teach";
+  fs::remove_all(base);
+  for (const int sig : {SIGTERM, SIGKILL}) {
+    const std::string out = base + "/out" + std::to_string(sig);
+    const std::vector<std::string> teach = {
+        "teach",       std::string(HEBBSIM_SOURCE_DIR) + "/configs/condition1.yaml",
+        "--device",    "trace",
+        "--trace",     kTables + "/teach/reach.csv",
+        "--speed",     "1",
+        "--no-report", "--quiet",
+        "--out",       out};
+    // status.json appears once the session is set up; the first attempt then takes seconds.
+    const int status = signal_once_there(teach, out + "/status.json", sig, out + ".log");
+    EXPECT_EQ(WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status) - 128, sig)
+        << read_file(out + ".log");
+    EXPECT_EQ(status_of(out), sig == SIGKILL ? "running" : "interrupted");
+    EXPECT_FALSE(fs::exists(out + "/demos.h5"));
+  }
+}
+
+// Out of disk (a file size limit: every CI machine has one) while recording, replaying or
+// teaching: exit 1 naming the file, nothing marked complete, the earlier dataset untouched.
+TEST(FullDisk, RecordReplayAndTeachStopNamingTheFile) {
+  const std::string base = ::testing::TempDir() + "/full_record";
+  const std::string demos = recorded_dataset(base);
+  const std::string limit = "trap '' XFSZ; ulimit -f 64;";
+  const Result record = run_hebbsim_with(
+      limit, "run " + kTables + "/experiments/good.yaml --quiet --plugin-path " + kTestPlugins +
+                 " --set phases.train.attempts=400 --record " + demos + " --out " + base + "/r");
+  EXPECT_EQ(record.exit_code, 1) << record.output;
+  EXPECT_NE(record.output.find("demos.partial.h5: cannot write"), std::string::npos)
+      << record.output;
+  EXPECT_EQ(status_of(base + "/r"), "failed");
+  EXPECT_EQ(read_file(demos), read_file(base + "/demos.before"));
+
+  const Result replay = run_hebbsim_with(
+      limit, "replay " + demos + " " + kTables + "/experiments/good.yaml --quiet --plugin-path " +
+                 kTestPlugins + " --set phases.test.attempts=100000 --out " + base + "/p");
+  EXPECT_EQ(replay.exit_code, 1) << replay.output;
+  EXPECT_NE(replay.output.find("attempts.csv: cannot write: File too large"), std::string::npos)
+      << replay.output;
+  EXPECT_EQ(status_of(base + "/p"), "failed");
+
+  const Result teach = run_hebbsim_with(
+      limit + " SDL_VIDEODRIVER=offscreen",
+      "teach " + std::string(HEBBSIM_SOURCE_DIR) +
+          "/configs/condition1.yaml --device trace "
+          "--trace " +
+          kTables + "/teach/reach.csv --speed 0 --no-report --quiet --out " + base + "/t");
+  EXPECT_EQ(teach.exit_code, 1) << teach.output;
+  EXPECT_NE(teach.output.find("cannot write"), std::string::npos) << teach.output;
+  EXPECT_EQ(status_of(base + "/t"), "failed");
+  EXPECT_FALSE(fs::exists(base + "/t/demos.h5"));
+}

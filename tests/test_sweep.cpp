@@ -134,13 +134,14 @@ TEST(Sweep, ListGivesEachIndexItsRunLevelByLevel) {
   std::istringstream lines(r.output);
   std::string line;
   std::getline(lines, line);
-  EXPECT_EQ(line, "index\tlevel\tstudy\tcell\tseed\tdir");
+  EXPECT_EQ(line, "index\tlevel\tstudy\tcell\tseed\tdir\tneeds\tdone");
   for (const CsvRow& row : read_table(kTables + "/sweep_plan.csv")) {
     ASSERT_TRUE(std::getline(lines, line)) << "table line " << row.line();
     const std::string dir =
         out + "/runs/" + row.str("study") + "/" + row.str("cell") + "/seed" + row.str("seed");
     EXPECT_EQ(line, row.str("index") + "\t" + row.str("level") + "\t" + row.str("study") + "\t" +
-                        row.str("cell") + "\t" + row.str("seed") + "\t" + dir)
+                        row.str("cell") + "\t" + row.str("seed") + "\t" + dir + "\t" +
+                        row.str("needs") + "\tno")
         << "table line " << row.line();
   }
   EXPECT_FALSE(std::getline(lines, line)) << line;

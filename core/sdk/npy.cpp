@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <hebbsim/config.hpp>
 #include <hebbsim/files.hpp>
 #include <hebbsim/npy.hpp>
 #include <regex>
@@ -36,7 +37,8 @@ void write_npy(const std::string& path, std::size_t rows, std::size_t cols, cons
 }
 
 NpyMatrix parse_npy(const std::string& bytes, const std::string& name) {
-  auto fail = [&](const std::string& why) { throw std::runtime_error(name + ": " + why); };
+  // A file that is not hebbsim's weights is bad input (exit 2), located at the file.
+  auto fail = [&](const std::string& why) { throw ConfigError({name, 0, 0}, why); };
   if (bytes.size() < kPreamble || std::memcmp(bytes.data(), kMagic, 6) != 0)
     fail("is not a .npy file");
   if (bytes[6] != 1) fail("only .npy format 1.0 is read");

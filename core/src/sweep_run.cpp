@@ -138,8 +138,9 @@ void LocalRunner::publish(const PlannedRun& r) {
   }
   write_file_atomically(staging + "/sweep_run.json", sweep_run_json(r));
   fs::rename(staging + ".log", staging + "/log.txt");
-  fs::remove_all(r.dir);       // not a complete run (refuse_unusable_runs let it through)
-  fs::rename(staging, r.dir);  // atomic: the run directory appears whole
+  // The run directory appears whole (what was there is not a complete run: refuse_unusable_runs
+  // let it through).
+  StagedOutput(r.dir, staging, true).commit();
 }
 
 void LocalRunner::mark_failed(const PlannedRun& r, const std::string& why) const {

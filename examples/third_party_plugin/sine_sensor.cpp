@@ -1,9 +1,11 @@
 // An example sensor from outside the hebbsim tree: a sine wave of configurable frequency
 // on the bus, with the metadata a network needs to encode it. It writes what it sensed
-// to sine_sensor.csv, so you can see it ran.
+// to sine_sensor.csv, so you can see it ran: through the SDK's AppendFile, which grows by
+// whole rows and names the file when the disk is full (hebbsim/files.hpp).
 #include <cmath>
-#include <fstream>
+#include <hebbsim/files.hpp>
 #include <hebbsim/plugin.hpp>
+#include <sstream>
 
 namespace {
 
@@ -24,21 +26,25 @@ class SineSensor : public hebbsim::Plugin {
   }
   void start(hebbsim::Context& ctx) override {
     ctx.bus().publish(signal_, {{channel_}, {0.0}});
-    log_.open(ctx.output_dir() + "/sine_sensor.csv");
-    log_ << "attempt,t,value\n";
+    log_ = hebbsim::AppendFile(ctx.output_dir() + "/sine_sensor.csv");
+    log_.add("attempt,t,value\n");
   }
   void step(hebbsim::Context& ctx) override {
     const double t = ctx.attempt().time_s;
     const double v = std::sin(2 * M_PI * frequency_ * t);
     ctx.bus().set(signal_, {v});
-    log_ << ctx.attempt().number << "," << t << "," << v << "\n";
+    std::ostringstream row;
+    row << ctx.attempt().number << "," << t << "," << v << "\n";
+    log_.add(row.str());
   }
+  void end_attempt(bool, hebbsim::Context&) override { log_.flush(); }
+  void finish(hebbsim::Context&) override { log_.flush(); }
 
  private:
   double frequency_ = 0.5;
   hebbsim::Channel channel_;
   std::string signal_;
-  std::ofstream log_;
+  hebbsim::AppendFile log_;
 };
 
 }  // namespace

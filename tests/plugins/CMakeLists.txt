@@ -16,3 +16,8 @@ set_target_properties(hebbsim_no_symbol PROPERTIES PREFIX "lib"
                       LIBRARY_OUTPUT_DIRECTORY ${HEBBSIM_PLUGIN_OUTPUT_DIR})
 # A file with the right name that is not a shared library at all.
 file(WRITE ${PROJECT_BINARY_DIR}/test_plugins/libhebbsim_not_a_library.so "this is text, not an ELF file\n")
+# A library that crashes as it is loaded, in a directory of its own: every scan of
+# test_plugins would list it as refused.
+add_library(hebbsim_crash_on_load MODULE crash_on_load/crash_on_load.cpp)
+set_target_properties(hebbsim_crash_on_load PROPERTIES PREFIX "lib"
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test_plugins_crash)

@@ -83,6 +83,9 @@ HEBBSIM_API std::string staging_path(const std::string& path, bool directory = f
 class HEBBSIM_API StagedOutput {
  public:
   explicit StagedOutput(std::string path, bool directory = false);
+  // Staged under another name than staging_path's (a sweep's run, staged per rank).
+  StagedOutput(std::string path, std::string staging, bool directory)
+      : path_(std::move(path)), staging_(std::move(staging)), directory_(directory) {}
   const std::string& path() const { return path_; }
   const std::string& staging() const { return staging_; }
   void commit();  // throws FileError

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -50,6 +51,17 @@ std::optional<ExperimentSpec> ExperimentArgs::load(
     std::cerr << "error: " << e.what() << "\n";
   }
   return std::nullopt;
+}
+
+ScratchDir::ScratchDir() {
+  std::string pattern = (std::filesystem::temp_directory_path() / "hebbsim.XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) throw FileError(pattern, "cannot make a scratch directory");
+  path_ = pattern;
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
 }
 
 std::string output_dir(const std::string& out, const ExperimentSpec& spec) {

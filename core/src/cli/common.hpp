@@ -28,6 +28,20 @@ struct ExperimentArgs {
       const std::function<void(Node& config, const ExperimentSpec& as_written)>& adapt = {}) const;
 };
 
+// A private directory for a command that keeps no outputs (validate, describe, render): what
+// plugins open in start() goes there, not into a shared /tmp, and it is removed afterwards.
+class ScratchDir {
+ public:
+  ScratchDir();
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 // The output directory: --out, or out/EXPERIMENT.
 std::string output_dir(const std::string& out, const ExperimentSpec& spec);
 

@@ -23,7 +23,8 @@ Action add_describe(CLI::App& app) {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
     RunOptions options;
-    options.out_dir = std::filesystem::temp_directory_path().string();
+    const ScratchDir scratch;
+    options.out_dir = scratch.path();
     options.progress = false;
     options.blank_images = true;  // what it lists needs no picture
     Session session(*spec, options);

@@ -33,7 +33,8 @@ Action add_render(CLI::App& app) {
                             std::to_string(spec->phases.empty() ? 0 : spec->phases[0].attempts) +
                             " attempts");
     RunOptions options;
-    options.out_dir = std::filesystem::temp_directory_path().string();
+    const ScratchDir scratch;
+    options.out_dir = scratch.path();
     options.progress = false;
     Session session(*spec, options);
     session.preview(args->attempt);

@@ -145,10 +145,17 @@ Action add_sweep(CLI::App& app) {
     options.hebbsim_exe = fs::read_symlink("/proc/self/exe").string();
     const std::vector<PlannedRun> plan = plan_sweep(spec, options.out_dir, options.seeds);
     if (args->list) {
-      std::cout << "index\tlevel\tstudy\tcell\tseed\tdir\n";
-      for (size_t i = 0; i < plan.size(); ++i)
-        std::cout << fmt::format("{}\t{}\t{}\t{}\t{}\t{}\n", i, plan[i].level, plan[i].study->name,
-                                 spec.cells[plan[i].cell].dir, plan[i].seed, plan[i].dir);
+      // needs: the runs that must finish first ("-": none); done: finished already (a job
+      // array resubmits only what is not).
+      std::cout << "index\tlevel\tstudy\tcell\tseed\tdir\tneeds\tdone\n";
+      for (size_t i = 0; i < plan.size(); ++i) {
+        std::string needs;
+        for (int n : plan[i].needs()) needs += (needs.empty() ? "" : ",") + std::to_string(n);
+        std::cout << fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n", i, plan[i].level,
+                                 plan[i].study->name, spec.cells[plan[i].cell].dir, plan[i].seed,
+                                 plan[i].dir, needs.empty() ? "-" : needs,
+                                 run_done(plan[i].dir) ? "yes" : "no");
+      }
       return 0;
     }
     fs::create_directories(options.out_dir + "/runs");

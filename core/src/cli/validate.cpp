@@ -24,7 +24,8 @@ Action add_validate(CLI::App& app) {
     // Setting up runs the scene's and every plugin's own checks; nothing is written.
     try {
       RunOptions options;
-      options.out_dir = std::filesystem::temp_directory_path().string();
+      const ScratchDir scratch;
+      options.out_dir = scratch.path();
       options.progress = false;
       options.blank_images = true;
       Session session(*spec, options);

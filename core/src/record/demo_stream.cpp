@@ -44,7 +44,7 @@ class Reader {
   void doubles(std::vector<double>& out, std::uint64_t n) {
     if (n > static_cast<std::uint64_t>(end_ - at_) / sizeof(double)) need(SIZE_MAX);
     out.resize(n);
-    std::memcpy(out.data(), at_, n * sizeof(double));
+    if (n > 0) std::memcpy(out.data(), at_, n * sizeof(double));
     at_ += n * sizeof(double);
   }
 
@@ -75,8 +75,9 @@ void put(std::string& out, const std::string& name, const Value& value) {
     case Value::Array:
       put_raw(out, static_cast<std::uint32_t>(value.dims.size()));
       for (std::uint64_t d : value.dims) put_raw(out, d);
-      out.append(reinterpret_cast<const char*>(value.data.data()),
-                 value.data.size() * sizeof(double));
+      if (!value.data.empty())
+        out.append(reinterpret_cast<const char*>(value.data.data()),
+                   value.data.size() * sizeof(double));
       break;
   }
 }

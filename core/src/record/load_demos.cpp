@@ -53,7 +53,10 @@ std::string in_limited_child(const std::function<int(std::string&)>& read, std::
   if (pid < 0) throw std::runtime_error(std::string("cannot fork: ") + std::strerror(errno));
   if (pid == 0) {
     ::close(pipe_fds[0]);
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, SIG_DFL);
+    // Its death is the answer: no handler of the parent's (a sanitizer's, a fuzzer's) in it.
+    for (int s :
+         {SIGINT, SIGTERM, SIGHUP, SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGXCPU, SIGXFSZ})
+      std::signal(s, SIG_DFL);
     const rlimit none{0, 0}, cpu{rlim_t(seconds), rlim_t(seconds) + 1};
     const rlim_t as = mapped_bytes() + memory;
     const rlimit space{as, as};

@@ -213,9 +213,10 @@ class Extractor {
         throw Refuse{path, "declares too many values"};
       n *= dims[k];
     }
-    // Unfiltered data must be in the file: a dataset may not declare more than it stores.
+    // Unfiltered data is in the file whole, or not at all (never written: fill values, within
+    // the budget below); a dataset that stores part of what it declares is cut.
     const std::uint64_t stored = H5Dget_storage_size(set);
-    if (filters == 0 && n > 0 && stored < n * H5Tget_size(type))
+    if (filters == 0 && stored > 0 && stored < n * H5Tget_size(type))
       throw Refuse{path, "declares " + std::to_string(n) + " values (" +
                              std::to_string(n * H5Tget_size(type)) + " bytes) but stores " +
                              std::to_string(stored) + " bytes"};
@@ -235,6 +236,7 @@ class Extractor {
 // The whole dataset in `image`, read into `out` (0), or as far as it could be, ending in an
 // error record that says where and why (2).
 int extract(const std::string& image, std::uint64_t budget, std::string& out) {
+  H5dont_atexit();  // the child ends with _exit: nothing to tidy
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   try {
     // In memory (the core driver): libhdf5 opens no file at all.

@@ -20,6 +20,9 @@ constexpr const char* kDiverged =
 
 void AssociativeNetwork::configure(const Params& params, Context& ctx) {
   params_ = read_network_params(params, ctx);
+  // Read now: a file that is not weights is refused before any output is touched (its
+  // layout is checked in start, once every sensor's channels are known).
+  if (!params_.load_path.empty()) loaded_ = read_npy(params_.load_path);
 }
 
 void AssociativeNetwork::start(Context& ctx) {
@@ -34,7 +37,8 @@ void AssociativeNetwork::start(Context& ctx) {
     }
   }
   files_ = WeightFiles(params_, layout_, rule_->name());
-  if (!params_.load_path.empty()) files_.load(params_.load_path, weights_);
+  if (!params_.load_path.empty()) files_.load(loaded_, params_.load_path, weights_);
+  loaded_ = {};
   weights_.start();
   input_ = AfferentInput(params_, layout_);
   decoder_ = Decoder(params_, layout_);

@@ -64,6 +64,7 @@ class AssociativeNetwork : public Plugin {
   WeightStore weights_;
   Decoder decoder_;
   WeightFiles files_;
+  NpyMatrix loaded_;  // load_weights, read in configure
   NetworkLog log_;
 
   // Per-step state.

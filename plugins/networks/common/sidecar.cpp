@@ -18,14 +18,13 @@ void check_sidecar(const std::string& path, const std::string& text, const std::
     // A number too large for a double ("1e999") is out_of_range, and carries no offset.
     throw ConfigError({path, 0, 0}, std::string("load_weights: not valid JSON: ") + e.what());
   }
-  if (!theirs.is_object())
-    throw std::runtime_error("load_weights: " + path + " is not a weights sidecar");
+  if (!theirs.is_object()) throw ConfigError({path, 0, 0}, "load_weights: not a weights sidecar");
   const nlohmann::json ours = nlohmann::json::parse(ours_text);
   for (const char* key :
        {"format", "dtype", "shape", "layout", "delays_s", "rate_hz", "codes", "rows", "columns"}) {
     const auto it = theirs.find(key);
     if (it == theirs.end())
-      throw std::runtime_error("load_weights: " + path + " has no '" + key + "'");
+      throw ConfigError({path, 0, 0}, std::string("load_weights: has no '") + key + "'");
     const nlohmann::json& a = *it;
     const nlohmann::json& b = ours.at(key);
     if (a == b) continue;
@@ -39,7 +38,7 @@ void check_sidecar(const std::string& path, const std::string& text, const std::
                  : std::string(key) + " has " + std::to_string(a.size()) +
                        " entries, this network " + std::to_string(b.size());
     }
-    throw std::runtime_error("load_weights: " + path + ": " + what);
+    throw ConfigError({path, 0, 0}, "load_weights: " + what);
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <hebbsim/config.hpp>
 #include <hebbsim/files.hpp>
 #include <hebbsim/npy.hpp>
 #include <nlohmann/json.hpp>
@@ -72,13 +73,13 @@ void WeightFiles::save(const std::string& path, const WeightStore& store, const 
   write_file_atomically(sidecar, sidecar_json(phase, attempts_committed, learn_time_s) + "\n");
 }
 
-void WeightFiles::load(const std::string& path, WeightStore& store) const {
+void WeightFiles::load(const NpyMatrix& m, const std::string& path, WeightStore& store) const {
   const int n_aff = layout_->n_aff, n_eff = layout_->n_eff;
-  NpyMatrix m = read_npy(path);
   if (m.rows != static_cast<std::size_t>(n_aff) || m.cols != static_cast<std::size_t>(n_eff))
-    throw std::runtime_error("load_weights: " + path + " is " + std::to_string(m.rows) + " x " +
-                             std::to_string(m.cols) + ", the network is " + std::to_string(n_aff) +
-                             " x " + std::to_string(n_eff) + " (afferent x efferent)");
+    throw ConfigError({path, 0, 0}, "load_weights: the weights are " + std::to_string(m.rows) +
+                                        " x " + std::to_string(m.cols) + ", the network is " +
+                                        std::to_string(n_aff) + " x " + std::to_string(n_eff) +
+                                        " (afferent x efferent)");
   const std::string sidecar = std::filesystem::path(path).replace_extension(".json").string();
   if (std::filesystem::exists(sidecar))
     check_sidecar(sidecar, read_file(sidecar, std::size_t(256) << 20), sidecar_json("", 0, 0));

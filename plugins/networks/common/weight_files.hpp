@@ -3,6 +3,7 @@
 // shape and, when the sidecar is there, that it describes this network's layout.
 #pragma once
 
+#include <hebbsim/npy.hpp>
 #include <string>
 #include <utility>
 
@@ -25,8 +26,9 @@ class WeightFiles {
   // The committed weights to `path` (.npy) and the sidecar beside it (.json).
   void save(const std::string& path, const WeightStore& store, const std::string& phase,
             long attempts_committed, double learn_time_s) const;
-  // `path` into the learning weights; throws std::runtime_error on a layout mismatch.
-  void load(const std::string& path, WeightStore& store) const;
+  // `weights`, read from `path`, into the learning weights; throws ConfigError (at the file)
+  // on a layout mismatch.
+  void load(const NpyMatrix& weights, const std::string& path, WeightStore& store) const;
 
  private:
   const NetworkParams* params_ = nullptr;

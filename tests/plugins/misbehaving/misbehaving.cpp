@@ -11,7 +11,8 @@ class Misbehaving : public hebbsim::Plugin {
  public:
   static std::vector<hebbsim::ParamSpec> parameters() {
     return {{"fault", hebbsim::ParamType::String, "none",
-             "none, throw_int (in step), throw_std (in step), undeclared_publish, "
+             "none, throw_int (in step), throw_std (in step), throw_later (in step of the "
+             "second attempt), undeclared_publish, "
              "undeclared_read, declare_late (in start), end_attempt_late, inf_signal (in "
              "step), segfault (in step: a crash)"},
             {"signal", hebbsim::ParamType::String, "misbehaving.out", "what it publishes"}};
@@ -27,7 +28,8 @@ class Misbehaving : public hebbsim::Plugin {
   }
   void step(hebbsim::Context& ctx) override {
     if (fault_ == "throw_int") throw 42;
-    if (fault_ == "throw_std") throw std::runtime_error("misbehaving on purpose");
+    if (fault_ == "throw_std" || (fault_ == "throw_later" && ctx.attempt().number > 0))
+      throw std::runtime_error("misbehaving on purpose");
     if (fault_ == "undeclared_publish")
       ctx.bus().publish("elsewhere", {{{"x", 0, 1, 0, ""}}, {1.0}});
     if (fault_ == "undeclared_read") ctx.bus().find("encoders");
