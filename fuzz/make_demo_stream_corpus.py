@@ -2,6 +2,7 @@
 # Seeds for fuzz_demo_stream: what the reading child (core/src/record/read_demos.cpp) sends
 # back for a dataset (record/demo_stream.hpp), written from the dataset with h5py.
 #   fuzz/make_demo_stream_corpus.py SOURCE.h5 fuzz/corpus/demo_stream
+# SOURCE: the dataset fuzz/make_demos_corpus.py starts from
 import os
 import struct
 import sys

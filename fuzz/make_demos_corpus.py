@@ -2,6 +2,8 @@
 # Seeds for fuzz_demos: a small dataset hebbsim recorded (SOURCE) and variants of it, each
 # one of the hostile classes the reader refuses or must survive (h5py, python3-h5py).
 #   fuzz/make_demos_corpus.py SOURCE.h5 fuzz/corpus/demos
+# SOURCE: hebbsim run tests/tables/experiments/good.yaml --set phases.train.attempts=2
+#   --record-learning --record SOURCE.h5 --out DIR (with --plugin-path BUILD/test_plugins)
 import os
 import shutil
 import sys
@@ -105,8 +107,9 @@ variant("obs_short", wrong_shape)
 # Written by another tool from scratch: robomimic's keys, no hebbsim fingerprint.
 with h5py.File(os.path.join(out, "h5py_written"), "w") as f:
     d = f.create_group("data")
-    d.attrs["format"] = "hebbsim.demos/1"
-    d.attrs["total"] = 1
+    d.attrs["format"] = "hebbsim.demos/2"
+    d.attrs["total"] = 3  # samples
+    d.attrs["num_demos"] = 1
     g = d.create_group("demo_0")
     for k, v in {"number": 0, "phase": "train", "success": True, "reason": "made by hand",
                  "robot_from_s": -1.0, "stopped_at_s": -1.0, "num_samples": 3}.items():

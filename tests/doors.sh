@@ -19,6 +19,7 @@ allowed=(
   "core/src/record/demos.cpp:H5Fcreate"                  # the dataset, at its staging name
   "core/src/record/read_demos.cpp:H5Fopen"               # an image in memory, in the sandboxed child
   "core/src/render/codecs.cpp:writer_\.open"             # a video, at its staging name
+  "core/src/bench/python_step.cpp:popen\("               # a benchmark's python3 child, its stdout
   "core/src/inspect/graph.cpp:popen\("                   # Graphviz, drawing to a staging name
 )
 status=0

@@ -4,10 +4,10 @@
 #include <hdf5.h>
 
 #include <algorithm>
-#include <hebbsim/signals.hpp>
-#include <map>
 #include <filesystem>
 #include <hebbsim/files.hpp>
+#include <hebbsim/signals.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -132,7 +132,8 @@ struct Hdf5Recorder::File {
     // a dataset that failed is left at its staging name instead.
     H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are ours to report
-    std::filesystem::create_directories(std::filesystem::path(out->staging()).parent_path());
+    const std::filesystem::path dir = std::filesystem::path(out->staging()).parent_path();
+    if (!dir.empty()) std::filesystem::create_directories(dir);  // "d.h5": the current one
     Handle plist(untimed(H5P_FILE_CREATE), H5Pclose, "make file properties");  // the root's
     file = H5Fcreate(out->staging().c_str(), H5F_ACC_TRUNC, plist, H5P_DEFAULT);
     if (file < 0) throw FileError(out->path(), "cannot create " + out->staging());

@@ -201,7 +201,7 @@ DemoFile checked_dataset(const std::string& path, const Checked& c, ParseBudget 
   f.path = path;
   if (c.text("data@format") != kFormat)
     c.fail("data@format", "is '" + c.text("data@format") + "', not " + kFormat);
-  f.num_demos = static_cast<int>(c.whole("data@num_demos", 0, kMaxAttempts));
+  const long long num_demos = c.whole("data@num_demos", 0, kMaxAttempts);
   const long long total = c.whole("data@total", 0, kMaxAttempts * kMaxSamples);
   std::vector<long long> numbers;
   for (const std::string& m : c.members("data/"))
@@ -213,9 +213,9 @@ DemoFile checked_dataset(const std::string& path, const Checked& c, ParseBudget 
   for (size_t k = 0; k < numbers.size(); ++k)
     if (numbers[k] != static_cast<long long>(k))
       c.fail(fmt::format("data/demo_{}", k), "is missing (the demonstrations are numbered from 0)");
-  if (static_cast<long long>(numbers.size()) != f.num_demos)
+  if (static_cast<long long>(numbers.size()) != num_demos)
     c.fail("data@num_demos",
-           fmt::format("says {} demonstrations, the file holds {}", f.num_demos, numbers.size()));
+           fmt::format("says {} demonstrations, the file holds {}", num_demos, numbers.size()));
   long long samples = 0;
   for (size_t k = 0; k < numbers.size(); ++k) {
     const std::string at = fmt::format("data/demo_{}", k);
@@ -264,7 +264,8 @@ DemoFile checked_dataset(const std::string& path, const Checked& c, ParseBudget 
     f.by_phase[phase].push_back(std::move(d));
   }
   if (samples != total)
-    c.fail("data@total", fmt::format("says {} samples, the demonstrations hold {}", total, samples));
+    c.fail("data@total",
+           fmt::format("says {} samples, the demonstrations hold {}", total, samples));
   if (const Value* hash = c.find("data@hebbsim_fingerprint"); hash && hash->kind == Value::Text) {
     Fingerprint fp;
     fp.hash = hash->text;
