@@ -176,11 +176,16 @@ TEST(MpiSweep, WithRecoveryTheLostRunIsQueuedAgainOnAnotherRank) {
   if (!have_mpi()) GTEST_SKIP() << "no MPI";
   const std::string out = ::testing::TempDir() + "/mpi_recover", ref = slow_reference(out);
   fs::remove_all(out);
+  // With progress lines: the rerun's line names the rank its first try was lost with.
+  std::string args = sweep_args("slow.yaml", out);
+  args.erase(args.find(" --quiet"), 8);
   Result r = kill_rank_one_mid_run("--mca orte_enable_recovery 1 -n 3 " + std::string(HEBBSIM_EXE) +
-                                       " " + sweep_args("slow.yaml", out) +
-                                       " --heartbeat 0.2 --rank-timeout 1.5",
+                                       " " + args + " --heartbeat 0.2 --rank-timeout 1.5",
                                    out + ".log");
   EXPECT_NE(r.output.find("rank 1 has not answered"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("done (again: its first try on rank 1 was lost with its rank)"),
+            std::string::npos)
+      << r.output;
   EXPECT_EQ(r.output.find("not finished"), std::string::npos) << r.output;
   EXPECT_EQ(read_file(out + "/table.md"), read_file(ref + "/table.md")) << r.output;
   EXPECT_EQ(read_file(out + "/results.csv"), read_file(ref + "/results.csv"));

@@ -193,6 +193,7 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
   const size_t total = plan.size();
   std::vector<State> state(total, Pending);
   std::vector<int> tries(total, 0), avoid(total, -1);  // avoid: the slot a run was killed on
+  std::vector<bool> lost(total, false);                // ... with its rank (MPI)
   size_t finished = 0;
   for (size_t i = 0; i < total; ++i)
     if (run_done(plan[i].dir)) state[i] = Done, ++finished;
@@ -270,10 +271,14 @@ std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<Pla
     if (e.outcome == Outcome::Done) {
       state[e.run] = Done, ++finished;
       done_cost += r.cost;
-      what = "done";
+      // A run tried again says where its first try ended, beside where this one ran.
+      what = avoid[e.run] >= 0 && tries[e.run] > 1
+                 ? fmt::format("done (again: its first try{} was {})", pool.where(avoid[e.run]),
+                               lost[e.run] ? "lost with its rank" : "killed")
+                 : "done";
       if (seconds_now() - tables_at > 10 * tables_took) write_tables();
     } else if (e.outcome != Outcome::Failed && tries[e.run] < 2) {
-      state[e.run] = Pending, avoid[e.run] = slot;
+      state[e.run] = Pending, avoid[e.run] = slot, lost[e.run] = e.outcome == Outcome::Lost;
       what = e.outcome == Outcome::Lost
                  ? "lost with its rank, queued again"
                  : (e.why.empty() ? "killed by a signal" : e.why) + ", queued again";

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <hebbsim/files.hpp>
@@ -40,12 +41,51 @@ int rank_from_environment() {
   return 0;
 }
 
-// Says what to do about the runs not finished (named already); 1 when there are some.
-int report_missing(const std::vector<std::string>& missing, const std::string& out) {
+// Says what to do about the runs not finished (named already): `finish`, the command that
+// runs them; 1 when there are some.
+int report_missing(const std::vector<std::string>& missing, const std::string& out,
+                   const std::string& finish) {
   if (missing.empty()) return 0;
   std::cerr << missing.size() << " runs not finished (logs under " << out
-            << "/runs); run the same command again to finish them\n";
+            << "/runs); to finish them: " << finish << "\n";
   return kExitFailure;
+}
+
+// `s` as one word of a POSIX shell command line.
+std::string shell_word(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-+=./:,@") == std::string::npos)
+    return s;
+  std::string quoted = "'";
+  for (char c : s) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// Staging directories (seedN.partial, seedN.partial-rR) and their logs that earlier tries of
+// `run` left: under the sweep's exclusive lock, no live process writes them.
+std::vector<fs::path> staging_left(const PlannedRun& run) {
+  const fs::path dir(run.dir);
+  const std::string prefix = dir.filename().string() + ".partial";
+  std::vector<fs::path> left;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir.parent_path(), ec))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) left.push_back(e.path());
+  std::sort(left.begin(), left.end());
+  return left;
+}
+
+// After a sweep and in --gather: a finished run's leftover staging is removed; an unfinished
+// run's is named (its log says what happened).
+void tidy_staging(const std::vector<PlannedRun>& plan, bool tell) {
+  for (const PlannedRun& r : plan)
+    for (const fs::path& p : staging_left(r)) {
+      const bool done = run_done(r.dir);
+      if (done) fs::remove_all(p);
+      if (tell)
+        std::cerr << (done ? "removed " + p.string() + " (left by an earlier try; the run is done)"
+                           : "left by an unfinished try: " + p.string())
+                  << "\n";
+    }
 }
 
 std::vector<std::string> not_done(const SweepSpec& spec, const std::vector<PlannedRun>& plan) {
@@ -177,12 +217,19 @@ Action add_sweep(CLI::App& app) {
     if (rank_from_environment() == 0)
       lock = std::make_unique<FileLock>(options.out_dir + "/sweep.lock", true,
                                         "sweep directory " + options.out_dir);
+    // The command that finishes the sweep: this one, without --gather.
+    std::string finish =
+        "hebbsim sweep " + shell_word(args->file) + " --out " + shell_word(args->out);
+    if (args->seeds > 0) finish += " --seeds " + std::to_string(args->seeds);
+    if (args->jobs > 1) finish += " --jobs " + std::to_string(args->jobs);
+    for (const std::string& p : args->plugin_paths) finish += " --plugin-path " + shell_word(p);
     // The table, then what to do about runs not finished (flushed: under MPI a kill may follow).
     auto report = [&](const std::vector<std::string>& missing) {
       std::cout << read_file(options.out_dir + "/table.md", 16 << 20) << std::flush;
-      return report_missing(missing, options.out_dir);
+      return report_missing(missing, options.out_dir, finish);
     };
     if (args->gather) {
+      if (lock) tidy_staging(plan, true);
       write_sweep_tables(spec, options.out_dir, options.seeds);
       const std::vector<std::string> missing = not_done(spec, plan);
       print_not_finished(missing);
@@ -205,7 +252,9 @@ Action add_sweep(CLI::App& app) {
                                     srun_tasks()));
     catch_stop_signals();
     LocalPool pool(plan, options);
-    return report(coordinate(spec, plan, pool, options));
+    const std::vector<std::string> missing = coordinate(spec, plan, pool, options);
+    tidy_staging(plan, options.progress);  // what earlier tries of the runs now done left
+    return report(missing);
   };
 }
 
