@@ -207,9 +207,7 @@ std::shared_ptr<Library> Library::open(const std::string& path,
   return std::shared_ptr<Library>(new Library(path, handle));
 }
 
-Library::~Library() {
-  if (owned_) dlclose(handle_);
-}
+Library::~Library() = default;  // loaded for the life of the process (library.hpp)
 
 void* Library::symbol(const char* name) const { return dlsym(handle_, name); }
 

@@ -24,7 +24,10 @@ class HEBBSIM_API Library {
   // library's code at once (a plugin library's handshake), so that a crash there is a refusal.
   static std::shared_ptr<Library> open(const std::string& path,
                                        const std::function<void(const Library&)>& trial = {});
-  ~Library();  // unloads it: keep the pointer while anything made from it lives
+  // Never unloads it (dlclose): what a library made may outlive the handle (a plugin's
+  // objects, what its dependencies keep for the process: Mesa, SDL2, libhdf5), and a leak
+  // checker at exit names in its reports only libraries still loaded (scripts/lsan.supp).
+  ~Library();
   Library(const Library&) = delete;
   Library& operator=(const Library&) = delete;
 
@@ -32,15 +35,13 @@ class HEBBSIM_API Library {
   const std::string& path() const { return path_; }
   // The trial's view of the library in the child process (never unloaded there).
   static Library in_child(std::string path, void* handle) {
-    return Library(std::move(path), handle, false);
+    return Library(std::move(path), handle);
   }
 
  private:
-  Library(std::string path, void* handle, bool owned = true)
-      : path_(std::move(path)), handle_(handle), owned_(owned) {}
+  Library(std::string path, void* handle) : path_(std::move(path)), handle_(handle) {}
   std::string path_;
   void* handle_;
-  bool owned_;
 };
 
 }  // namespace hebbsim
