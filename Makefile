@@ -37,9 +37,11 @@ test-sanitize: setup
 		-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG"
 	@cmake --build $(BUILD)-asan -j $(JOBS)
 	@cd $(BUILD)-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) \
-		-E '^(sdk_out_of_tree|teacher_profile|MpiSweep\.(WithRecovery|AKilledRank).*)$$'
+		-E '^(sdk_out_of_tree|teacher_profile|slurm_scripts|MpiSweep\.(WithRecovery|AKilledRank).*)$$'
 # Left to test-release, to keep CI under 30 minutes: teacher_profile checks behaviour (two
-# short runs and a script), not memory; sdk_out_of_tree builds its own,
+# short runs and a script), not memory; slurm_scripts checks the Slurm scripts against a
+# stand-in sbatch (over 120 s under ASan, 32 s in Release: each hebbsim start trial-loads
+# every plugin library in a child); sdk_out_of_tree builds its own,
 # uninstrumented plugins against an install (it tests the SDK's packaging); the two MPI
 # recovery tests kill and replace mpirun ranks, where leak checking is off anyway
 # (docs/reliability.md), and take 2.5 min each under ASan.
