@@ -10,14 +10,14 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <hebbsim/world.hpp>
+#include <hebbsim/scheduler.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace hebbsim::testing {
 
-class KinematicWorld : public World {
+class KinematicWorld : public SchedulerWorld {
  public:
   struct Object {
     ObjectSpec spec;
@@ -48,7 +48,7 @@ class KinematicWorld : public World {
   std::vector<Contact> extra_contacts;  // reported by contacts() besides the computed ones
   std::vector<Object> objects;
 
-  void reset() {
+  void reset() override {
     angles_ = initial_;
     std::fill(velocities_.begin(), velocities_.end(), 0.0);
     for (Object& o : objects) o.pose = o.spec.pose;
@@ -57,7 +57,7 @@ class KinematicWorld : public World {
   }
   void set_joint_angle(const std::string& joint, double rad) { angles_[joint_index(joint)] = rad; }
   // Integrate the commanded velocities for dt, then let the hand shove the cubes.
-  void step(double dt) {
+  void step(double dt) override {
     const int substeps = std::max(1, static_cast<int>(std::ceil(dt / 0.005)));
     for (int s = 0; s < substeps; ++s) {
       for (size_t j = 0; j < angles_.size(); ++j)

@@ -4,7 +4,7 @@
 // throw. hebbsim/testing.hpp's FakeWorld is the installed one, without a renderer.
 #pragma once
 
-#include <hebbsim/world.hpp>
+#include <hebbsim/scheduler.hpp>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -22,7 +22,7 @@ inline CameraSpec left_eye_spec() {
   return eye;
 }
 
-class RenderedWorld : public World {
+class RenderedWorld : public SchedulerWorld {
  public:
   RenderedWorld() {
     joint_names_ = {"shoulder_pitch", "shoulder_roll", "shoulder_yaw", "elbow",
@@ -88,6 +88,8 @@ class RenderedWorld : public World {
     throw std::out_of_range("no camera " + camera);
   }
   double time() const override { return 0.0; }
+  void reset() override {}  // nothing moves by itself here
+  void step(double) override {}
 
  private:
   [[noreturn]] static void unsupported(const char* what) {

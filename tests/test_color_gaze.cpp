@@ -12,21 +12,13 @@
 #include <sstream>
 
 #include "csv_table.hpp"
-#include "plugin_loader.hpp"
+#include "kit.hpp"
 #include "world/icub_world.hpp"
 
 namespace hebbsim::testing {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-// Libraries stay loaded for the whole program: a ConfigError thrown in a plugin may run
-// code of that library after the plugin is gone.
-const PluginType& color_gaze() {
-  static const PluginType type =
-      PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("color_gaze");
-  return type;
-}
 
 // FakeWorld's camera sits at the origin looking along +z (x right, y down); its head joints
 // turn about the camera's x (pitch, tilt) and y (yaw, pan) axes.
@@ -39,19 +31,17 @@ class HeadWorld : public FakeWorld {
   }
 };
 
+// The gaze as a run has it (20 Hz), an attempt begun.
 struct GazeUnderTest {
   HeadWorld world;
-  TestContext ctx{&world, "gaze"};
-  std::shared_ptr<Plugin> plugin = color_gaze().create();
+  TestRun run{&world, {1, 20, 20}};
 
   explicit GazeUnderTest(const std::string& yaml) {
-    plugin->configure(
-        Params(color_gaze().parameters, parse_yaml_string(yaml, "color_gaze.yaml"), "color_gaze"),
-        ctx);
-    plugin->start(ctx);
-    ctx.commit();
+    add_plugin(run, "color_gaze", "gaze", yaml);
+    run.start();
+    run.begin();
   }
-  const Signal& blob() { return ctx.signals().get("gaze.blob"); }
+  const Signal& blob() { return run.bus().get("gaze.blob"); }
 };
 
 TEST(ColorGaze, RefusesBadParametersAtTheKey) {
@@ -62,7 +52,7 @@ TEST(ColorGaze, RefusesBadParametersAtTheKey) {
       ADD_FAILURE() << "line " << row.line() << ": no error";
     } catch (const ConfigError& e) {
       const std::string what = e.what();
-      EXPECT_NE(what.find("color_gaze.yaml:" + row.str("where") + ": error: "), std::string::npos)
+      EXPECT_NE(what.find("gaze.yaml:" + row.str("where") + ": error: "), std::string::npos)
           << what;
       EXPECT_NE(what.find(row.text("message")), std::string::npos) << what;
     }
@@ -109,9 +99,7 @@ TEST(ColorGaze, FindsTheLargestBlobOfTheColourAndTurnsTowardsIt) {
     SCOPED_TRACE(row.str("name"));
     GazeUnderTest g(row.text("params"));
     g.world.set_image("left_eye", image_of(row.str("rects")));
-    g.plugin->begin_attempt(g.ctx);
-    g.plugin->step(g.ctx);
-    g.ctx.commit();
+    g.run.tick();
     const std::vector<double>& blob = g.blob().values;
     EXPECT_EQ(blob[3], row.num("seen"));
     EXPECT_DOUBLE_EQ(blob[0], row.num("x"));
@@ -130,11 +118,10 @@ TEST(ColorGaze, FindsTheLargestBlobOfTheColourAndTurnsTowardsIt) {
 TEST(ColorGaze, HoldsStillWhenTheBlobIsLost) {
   GazeUnderTest g("{}");
   g.world.set_image("left_eye", image_of("250 100 270 140 220 20 20"));
-  g.plugin->step(g.ctx);
+  g.run.tick();
   EXPECT_NE(g.world.commanded_velocity(g.world.joint_index("neck_yaw")), 0.0);
   g.world.set_image("left_eye", image_of(""));
-  g.plugin->step(g.ctx);
-  g.ctx.commit();
+  g.run.tick();
   EXPECT_EQ(g.blob().values[3], 0.0);
   for (const char* joint : {"neck_pitch", "neck_yaw", "eyes_tilt", "eyes_pan"})
     EXPECT_EQ(g.world.commanded_velocity(g.world.joint_index(joint)), 0.0) << joint;
@@ -169,8 +156,7 @@ TEST(ColorGaze, KeepsACupMovedAcrossTheTableNearTheImageCentre) {
   for (const CsvRow& row : read_table(HEBBSIM_TEST_TABLES "/color_gaze_tracking.csv")) {
     SCOPED_TRACE(row.str("name"));
     std::unique_ptr<SimWorld> world = make_world(HEBBSIM_SOURCE_DIR "/scenes/icub_table.yaml");
-    TestContext ctx{world.get(), "gaze", 1, 20.0};
-    std::shared_ptr<Plugin> plugin = color_gaze().create();
+    TestRun run(world.get(), {1, 20, 20});
     const double top = -0.05, height = 0.08;
     const std::vector<Eigen::Vector2d> path = path_of(row.str("path"));
     ObjectSpec cup;  // cup_moving's cup
@@ -181,10 +167,9 @@ TEST(ColorGaze, KeepsACupMovedAcrossTheTableNearTheImageCentre) {
     cup.mass = 0.15;
     cup.pose.translation() = Eigen::Vector3d(path[0].x(), path[0].y(), top + height / 2);
     const int id = world->add_object(cup);
-    plugin->configure(Params(color_gaze().parameters, Node(), "color_gaze"), ctx);
-    world->build();
-    plugin->start(ctx);
-    plugin->begin_attempt(ctx);
+    add_plugin(run, "color_gaze", "gaze");
+    run.start();
+    run.begin();
 
     const CameraSpec& eye = world->cameras().at(0);
     const double speed = row.num("speed"), settle_s = row.num("settle_s"), dt = 0.05;
@@ -198,16 +183,15 @@ TEST(ColorGaze, KeepsACupMovedAcrossTheTableNearTheImageCentre) {
       const Eigen::Vector2d xy = along(path, std::max(0.0, t - 1) * speed);
       world->set_object_pose(
           id, Eigen::Isometry3d(Eigen::Translation3d(xy.x(), xy.y(), top + height / 2)));
-      plugin->step(ctx);
-      ctx.commit();
-      world->step(dt);
+      run.tick();  // the gaze looks and turns, then the physics steps dt
+      run.scheduler().sync_world();
       for (int j = 0; j < 12; ++j) {
         const auto [lower, upper] = world->joint_limits(j);
         ASSERT_GE(world->joint_angle(j), lower - 1e-9);
         ASSERT_LE(world->joint_angle(j), upper + 1e-9);
       }
       if (t < settle_s) continue;
-      const std::vector<double>& blob = ctx.signals().get("gaze.blob").values;
+      const std::vector<double>& blob = run.bus().get("gaze.blob").values;
       ++ticks;
       seen += blob[3] > 0.5;
       worst = std::max(worst, std::hypot(blob[0] - eye.cx, blob[1] - eye.cy));

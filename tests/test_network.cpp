@@ -1,5 +1,5 @@
-// The network plugins (predictive_hebbian, hebbian) driven alone through a
-// hebbsim::testing::TestContext: synthetic signals on the bus in, network.* signals and files out.
+// The network plugins (predictive_hebbian, hebbian) run alone by the test kit
+// (hebbsim/testing.hpp): synthetic signals on the bus in, network.* signals and files out.
 // Many tests read the afferent code through the prediction network: with weights loaded
 // as an identity matrix, network.activation is the afferent activation itself.
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "bench/network.hpp"
-#include "plugin_loader.hpp"
+#include "kit.hpp"
 
 namespace hebbsim {
 namespace {
@@ -119,62 +119,65 @@ class ScratchCleanup : public ::testing::Environment {
 const ::testing::Environment* const kScratchCleanup =
     ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
-// One network plugin in its own context: publish the input signals on bus(), then start().
+// Phases for Net: one that learns, one that does not (hypothesis labels given or not).
+PhaseSpec learning(const std::string& name = "train", bool hypothesis = false) {
+  PhaseSpec p = testing::phase(name, -1, true);
+  p.hypothesis = hypothesis;
+  return p;
+}
+PhaseSpec trying(const std::string& name = "test", bool hypothesis = false) {
+  PhaseSpec p = testing::phase(name);
+  p.hypothesis = hypothesis;
+  return p;
+}
+
+// One network plugin run as `hebbsim run` runs it (one tick per step at its rate, seed 7),
+// the test standing in for its inputs (declared with input() before start(); the arbiter's
+// control.actor is one) and for the task's verdict (end()).
 class Net {
  public:
   Net(const std::string& plugin, const std::string& params_yaml, const fs::path& dir,
-      double rate_hz = 20)
-      : ctx(nullptr, "network", 7, rate_hz, dir.string()) {
-    PluginType lib = PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(plugin);
+      double rate_hz = 20, std::vector<PhaseSpec> phases = {learning(), trying()})
+      : run_(nullptr, {7, rate_hz, rate_hz, dir.string()}) {
     Node given = parse_yaml_string(params_yaml, "test");
     if (!given.has("publish_activation")) given["publish_activation"] = Node::scalar("true");
-    params_ = Params(lib.parameters, given, plugin);
-    plugin_ = lib.create();
-    ctx.attempt_info().phase = "train";
+    const PluginType& lib = testing::library(plugin);
+    run_.add("network", lib.kind, lib.create(), Params(lib.parameters, given, plugin), 0, plugin);
+    run_.input(signals::kActor, {{{"actor", 0, 1, 0, ""}}, {signals::kTeacher}});
+    run_.set_phases(std::move(phases));
   }
-  Bus& bus() { return ctx.signals(); }
-  AttemptInfo& attempt() { return ctx.attempt_info(); }
+  void input(const std::string& signal, Signal initial) { run_.input(signal, std::move(initial)); }
+  void set(const std::string& signal, const std::vector<double>& values) {
+    run_.set(signal, values);
+  }
+  void start() { run_.start(); }
+  // An attempt of the first phase that learns (or does not), or of `phase`.
+  void begin(bool learn, bool robot = false) { begin_in(learn ? "train" : "test", robot); }
+  void begin_in(const std::string& phase, bool robot = false) {
+    set_robot(robot);
+    run_.begin(phase);
+  }
   // Who acts, as the arbiter says it (control.actor).
   void set_robot(bool robot) {
-    bus().publish(signals::kActor,
-                  {{{"actor", 0, 1, 0, ""}}, {robot ? signals::kRobot : signals::kTeacher}});
+    run_.set(signals::kActor, {robot ? signals::kRobot : signals::kTeacher});
   }
-  void start() {
-    bus().commit();
-    plugin_->configure(params_, ctx);
-    plugin_->start(ctx);
-    bus().commit();
-  }
-  void begin(bool learn, bool robot = false) {
-    attempt().learn = learn;
-    set_robot(robot);
-    attempt().time_s = 0;
-    plugin_->begin_attempt(ctx);
-  }
-  void step() {  // inputs set with bus().set(...) since the last step
-    bus().commit();
-    plugin_->step(ctx);
-    bus().commit();
-    attempt().time_s += 1 / ctx.rate_hz();
+  void step() { run_.tick(); }    // inputs set since the last step
+  void to_time(double seconds) {  // steps until the attempt is that far (at least one)
+    do run_.tick();
+    while (run_.attempt_info().time_s < seconds - 1e-9);
   }
   void end(bool success) {
-    plugin_->end_attempt(success, ctx);
-    ++attempt().index;
-    ++attempt().number;
+    run_.decide(success, success ? "the test's success" : "the test's failure");
+    run_.end();
   }
-  void end_phase(const std::string& phase) {
-    attempt().phase = phase;
-    plugin_->end_phase(ctx);
-  }
+  void end_phase() { run_.end_phase(); }  // weights_PHASE.npy of the last attempt's phase
+  const AttemptInfo& attempt() const { return run_.attempt_info(); }
   const std::vector<double>& out(const std::string& name) {
-    return bus().get("network." + name).values;
+    return run_.bus().get("network." + name).values;
   }
-
-  testing::TestContext ctx;
 
  private:
-  Params params_;
-  std::shared_ptr<Plugin> plugin_;
+  testing::TestRun run_;
 };
 
 // Identity weights (afferent j -> efferent j), written as .npy.
@@ -203,11 +206,11 @@ TEST(Network, PopulationCodeMatchesTable) {
               std::string("{inputs: [s], hypotheses: '', delays: [0], kernel: ") + kernel +
                   ", load_weights: " + identity_weights(dir, neurons) + "}",
               dir);
-      net.bus().publish("s", coded_signal("c", 1, min, max, neurons, "u"));
-      net.bus().publish("teacher.command", coded_signal("j", 1, -1, 1, neurons, "u"));
+      net.input("s", coded_signal("c", 1, min, max, neurons, "u"));
+      net.input("teacher.command", coded_signal("j", 1, -1, 1, neurons, "u"));
       net.start();
       net.begin(false, true);
-      net.bus().set("s", {value});
+      net.set("s", {value});
       net.step();
       const double got = net.out("activation").at(k);
       // The sparse kernel drops activations below its cutoff (1e-6).
@@ -226,11 +229,11 @@ TEST(Network, CodesOverrideTheChannelMetadata) {
               identity_weights(dir, 16) +
               ", codes: {s: {neurons: 5, min: -1, max: 1, c0: {neurons: 11, min: 0, max: 10}}}}",
           dir);
-  net.bus().publish("s", coded_signal("c", 2, -100, 100, 35, "deg"));
-  net.bus().publish("teacher.command", coded_signal("j", 1, -1, 1, 16, "u"));
+  net.input("s", coded_signal("c", 2, -100, 100, 35, "deg"));
+  net.input("teacher.command", coded_signal("j", 1, -1, 1, 16, "u"));
   net.start();
   net.begin(false, true);
-  net.bus().set("s", {6.3, -0.2});
+  net.set("s", {6.3, -0.2});
   net.step();
   const std::vector<double>& a = net.out("activation");
   for (int k = 0; k < 11; ++k) EXPECT_NEAR(a.at(k), gaussian(6.3, 0, 10, 11, k), 1e-6) << k;
@@ -251,19 +254,19 @@ TEST(Network, DelayQueueReadsTheSampleFromExactlyTheDelayAgo) {
     params << "{inputs: [s], hypotheses: '', decoder: gaussian, delays: [" << delay
            << "], load_weights: " << identity_weights(dir, 101) << "}";
     Net net("predictive_hebbian", params.str(), dir, rate);
-    net.bus().publish("s", coded_signal("c", 1, -100, 100, 101, "deg"));
-    net.bus().publish("teacher.command", coded_signal("j", 1, -100, 100, 101, "deg"));
+    net.input("s", coded_signal("c", 1, -100, 100, 101, "deg"));
+    net.input("teacher.command", coded_signal("j", 1, -100, 100, 101, "deg"));
     net.start();
     // A first attempt fills the queue with other values: nothing may leak into the next.
     net.begin(false, true);
     for (int k = 0; k < 80; ++k) {
-      net.bus().set("s", {50.0 - k});
+      net.set("s", {50.0 - k});
       net.step();
     }
     net.end(true);
     net.begin(false, true);
     for (int k = 0; k <= steps; ++k) {
-      net.bus().set("s", {sample(k)});
+      net.set("s", {sample(k)});
       net.step();
     }
     // The Gaussian decoder recovers the coded value from the (identity-mapped) activation.
@@ -286,8 +289,8 @@ TEST(Network, OneStepIsLmsForPredictiveAndHebbianForBaseline) {
            << ", kernel: " << t.str(r, "kernel") << ", cutoff: " << cutoff
            << ", normalized: " << t.str(r, "normalized") << "}";
     Net net(plugin, params.str(), fresh_dir("lms"));
-    net.bus().publish("s", coded_signal("c", n_channels, -100, 100, 35, "deg"));
-    net.bus().publish("teacher.command", table2_teacher());
+    net.input("s", coded_signal("c", n_channels, -100, 100, 35, "deg"));
+    net.input("teacher.command", table2_teacher());
     net.start();
     double norm2 = 0;  // |u|^2 of this input, with the plugin's cutoff
     for (int k = 0; k < 35; ++k) {
@@ -301,8 +304,8 @@ TEST(Network, OneStepIsLmsForPredictiveAndHebbianForBaseline) {
       for (int k = 0; k < c.neurons; ++k) e.push_back(gaussian(y, c.min, c.max, c.neurons, k));
 
     net.begin(true);
-    net.bus().set("s", std::vector<double>(n_channels, x));
-    net.bus().set("teacher.command", std::vector<double>(6, y));
+    net.set("s", std::vector<double>(n_channels, x));
+    net.set("teacher.command", std::vector<double>(6, y));
     std::vector<std::vector<double>> preds;
     for (int s = 0; s < 3; ++s) {
       net.step();
@@ -330,13 +333,13 @@ TEST(Network, PredictionGetsLearnedWeightsEverySyncPeriod) {
   Net net("predictive_hebbian",
           "{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, sync_period: 0.5, eta: 0.01}",
           fresh_dir("sync"));
-  net.bus().publish("s", coded_signal("c", 1, -50, 50, 35, "deg"));
-  net.bus().publish("teacher.command", table2_teacher());
+  net.input("s", coded_signal("c", 1, -50, 50, 35, "deg"));
+  net.input("teacher.command", table2_teacher());
   net.start();
   double norm2 = 0;
   for (int k = 0; k < 35; ++k) norm2 += std::pow(gaussian(x, -50, 50, 35, k), 2);
   net.begin(true);
-  net.bus().set("teacher.command", std::vector<double>(6, y));
+  net.set("teacher.command", std::vector<double>(6, y));
   const std::size_t peak = 22;  // shoulder_pitch neuron at 0 deg/s
   for (int s = 0; s < 10; ++s) {
     net.step();
@@ -351,8 +354,8 @@ TEST(Network, LearnsAMappingThatNeedsTheDelayedInput) {
   // alone (x rises and falls through the same values), but of x(t) and x(t - 1.5 s).
   const fs::path dir = fresh_dir("mapping");
   Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', delays: [0, 1.5], eta: 0.2}", dir);
-  net.bus().publish("s", coded_signal("c", 1, -50, 50, 35, "deg"));
-  net.bus().publish("teacher.command", coded_signal("j", 1, -15, 15, 45, "deg/s"));
+  net.input("s", coded_signal("c", 1, -50, 50, 35, "deg"));
+  net.input("teacher.command", coded_signal("j", 1, -15, 15, 45, "deg/s"));
   net.start();
   auto run = [&](bool learn, double shift) {
     net.begin(learn);
@@ -360,8 +363,8 @@ TEST(Network, LearnsAMappingThatNeedsTheDelayedInput) {
     int n = 0;
     for (int k = 0; k < 240; ++k) {
       const double t = k / 20.0 + shift;
-      net.bus().set("s", {40 * std::sin(2 * kPi * t / 5)});
-      net.bus().set("teacher.command", {10 * std::cos(2 * kPi * t / 5)});
+      net.set("s", {40 * std::sin(2 * kPi * t / 5)});
+      net.set("teacher.command", {10 * std::cos(2 * kPi * t / 5)});
       net.step();
       if (k >= 30) {  // once the delayed input is real
         sq += std::pow(net.out("rmse").at(0), 2);
@@ -388,28 +391,29 @@ TEST(Network, FailedAttemptLeavesTheWeightsExactlyAsBefore) {
     SCOPED_TRACE(std::string("sync_period ") + sync);
     const fs::path dir = fresh_dir(std::string("failed_") + sync);
     Net net("predictive_hebbian",
-            std::string("{inputs: [s], hypotheses: '', eta: 0.05, sync_period: ") + sync + "}",
-            dir);
-    net.bus().publish("s", coded_signal("c", 3, -50, 50, 35, "deg"));
-    net.bus().publish("teacher.command", table2_teacher());
+            std::string("{inputs: [s], hypotheses: '', eta: 0.05, sync_period: ") + sync + "}", dir,
+            20, {learning("before"), learning("after")});
+    net.input("s", coded_signal("c", 3, -50, 50, 35, "deg"));
+    net.input("teacher.command", table2_teacher());
     net.start();
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> x(-50, 50), y(-15, 15);
-    auto attempt = [&](bool success, std::vector<double>* last_activation) {
-      net.begin(true);
+    auto attempt = [&](const std::string& phase, bool success,
+                       std::vector<double>* last_activation) {
+      net.begin_in(phase);
       for (int k = 0; k < 100; ++k) {
-        net.bus().set("s", {x(rng), x(rng), x(rng)});
-        net.bus().set("teacher.command", std::vector<double>(6, y(rng)));
+        net.set("s", {x(rng), x(rng), x(rng)});
+        net.set("teacher.command", std::vector<double>(6, y(rng)));
         net.step();
       }
       if (last_activation) *last_activation = net.out("activation");
       net.end(success);
     };
-    attempt(true, nullptr);
-    net.end_phase("before");
+    attempt("before", true, nullptr);
+    net.end_phase();
     std::vector<double> during;
-    attempt(false, &during);
-    net.end_phase("after");
+    attempt("after", false, &during);
+    net.end_phase();
     const std::string before = read_bytes(dir / "weights_before.npy");
     ASSERT_GT(before.size(), 128u);
     EXPECT_EQ(before, read_bytes(dir / "weights_after.npy"));
@@ -436,14 +440,14 @@ TEST(Network, LearnsEveryLearnPeriodAndPredictsEveryStep) {
   Net net("predictive_hebbian",
           "{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, learn_period: 0.15, eta: 0.01}",
           fresh_dir("learn_period"));
-  net.bus().publish("s", coded_signal("c", 1, -50, 50, 35, "deg"));
-  net.bus().publish("teacher.command", table2_teacher());
+  net.input("s", coded_signal("c", 1, -50, 50, 35, "deg"));
+  net.input("teacher.command", table2_teacher());
   net.start();
   double norm2 = 0;
   for (int k = 0; k < 35; ++k) norm2 += std::pow(gaussian(x, -50, 50, 35, k), 2);
   const double gain = eta * norm2;  // one LMS step takes this share of the remaining error
   net.begin(true);
-  net.bus().set("teacher.command", std::vector<double>(6, 0.0));
+  net.set("teacher.command", std::vector<double>(6, 0.0));
   const std::size_t peak = 22;  // shoulder_pitch neuron at 0 deg/s (activation 1 in e)
   const int updates_seen[] = {0, 1, 1, 1, 2, 2, 2, 3};
   for (int step = 0; step < 8; ++step) {
@@ -455,49 +459,50 @@ TEST(Network, LearnsEveryLearnPeriodAndPredictsEveryStep) {
 
 TEST(Network, LearnsOnlyWhileTheTeacherActsInALearningPhase) {
   const fs::path dir = fresh_dir("when");
-  Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', eta: 0.05}", dir);
-  net.bus().publish("s", coded_signal("c", 2, -50, 50, 35, "deg"));
-  net.bus().publish("teacher.command", table2_teacher());
+  Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', eta: 0.05}", dir, 20,
+          {trying("test"), learning("robot"), learning("takeover")});
+  net.input("s", coded_signal("c", 2, -50, 50, 35, "deg"));
+  net.input("teacher.command", table2_teacher());
   net.start();
-  auto attempt = [&](bool learn, double takeover_step) {
-    net.begin(learn);
+  auto attempt = [&](const std::string& phase, double takeover_step) {
+    net.begin_in(phase);
     for (int k = 0; k < 40; ++k) {
       if (k == takeover_step) net.set_robot(true);
-      net.bus().set("s", {k - 20.0, 20.0 - k});
-      net.bus().set("teacher.command", std::vector<double>(6, 5.0));
+      net.set("s", {k - 20.0, 20.0 - k});
+      net.set("teacher.command", std::vector<double>(6, 5.0));
       net.step();
     }
     net.end(true);
   };
   auto all_zero = [&](const std::string& phase) {
-    net.end_phase(phase);
+    net.end_phase();
     for (float w : npy_data(dir / ("weights_" + phase + ".npy")))
       if (w != 0) return false;
     return true;
   };
-  attempt(false, -1);  // a test phase: the teacher acts, nothing is learned
+  attempt("test", -1);  // a test phase: the teacher acts, nothing is learned
   EXPECT_TRUE(all_zero("test"));
-  attempt(true, 0);  // a learning phase, but the robot acts from the start
+  attempt("robot", 0);  // a learning phase, but the robot acts from the start
   EXPECT_TRUE(all_zero("robot"));
-  attempt(true, 20);  // the teacher acts for 1 s: learned
+  attempt("takeover", 20);  // the teacher acts for 1 s: learned
   EXPECT_FALSE(all_zero("takeover"));
 }
 
 TEST(Network, WeightMeansPerDelayMatchTheWeightsFile) {
   const fs::path dir = fresh_dir("means");
   Net net("predictive_hebbian", "{inputs: [s], hypotheses: '', eta: 0.01, log_period: 0}", dir);
-  net.bus().publish("s", coded_signal("c", 4, -50, 50, 35, "deg"));
-  net.bus().publish("teacher.command", table2_teacher());
+  net.input("s", coded_signal("c", 4, -50, 50, 35, "deg"));
+  net.input("teacher.command", table2_teacher());
   net.start();
   net.begin(true);
   for (int k = 0; k < 100; ++k) {
     const double x = 40 * std::sin(k / 10.0);
-    net.bus().set("s", {x, -x, 0.5 * x, 10});
-    net.bus().set("teacher.command", std::vector<double>(6, 0.2 * x));
+    net.set("s", {x, -x, 0.5 * x, 10});
+    net.set("teacher.command", std::vector<double>(6, 0.2 * x));
     net.step();
   }
   net.end(true);
-  net.end_phase("train");
+  net.end_phase();
   const std::vector<float> w = npy_data(dir / "weights_train.npy");
   const std::size_t block = 4 * 35 * 234;  // one delay: 4 channels x 35 neurons x 234
   ASSERT_EQ(w.size(), 3 * block);
@@ -525,48 +530,50 @@ TEST(Network, WeightMeansPerDelayMatchTheWeightsFile) {
 
 TEST(Network, SaveThenLoadIsBitExact) {
   const fs::path dir = fresh_dir("save_load");
+  const std::vector<PhaseSpec> with_hypotheses = {learning("train", true), trying("test", true)};
   std::vector<double> probe;
   auto setup = [](Net& net) {
-    net.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
-    net.bus().publish("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
-    net.bus().publish("task.hypotheses", coded_signal("h", 2, 0, 1, 0, ""));
-    net.bus().publish("teacher.command", table2_teacher());
+    net.input("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+    net.input("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
+    net.input("task.hypotheses", coded_signal("h", 2, 0, 1, 0, ""));
+    net.input("teacher.command", table2_teacher());
     net.start();
   };
   auto probe_step = [](Net& net) {
-    net.attempt().hypothesis = true;
-    net.begin(false, true);
-    net.bus().set("encoders", std::vector<double>(8, 12.5));
-    net.bus().set("pixels", std::vector<double>(6, 700));
-    net.bus().set("task.hypotheses", {0, 1});
+    net.begin_in("test", true);
+    net.set("encoders", std::vector<double>(8, 12.5));
+    net.set("pixels", std::vector<double>(6, 700));
+    net.set("task.hypotheses", {0, 1});
     net.step();
     return net.out("activation");
   };
   {
-    Net net("predictive_hebbian", "{eta: 0.002, init_sd: 0.01}", dir);
+    Net net("predictive_hebbian", "{eta: 0.002, init_sd: 0.01}", dir, 20, with_hypotheses);
     setup(net);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> x(-100, 100), px(120, 1600), y(-15, 15);
-    net.attempt().hypothesis = true;
     net.begin(true);
     for (int k = 0; k < 100; ++k) {
       std::vector<double> e(8), p(6);
       for (double& v : e) v = x(rng);
       for (double& v : p) v = px(rng);
-      net.bus().set("encoders", e);
-      net.bus().set("pixels", p);
-      net.bus().set("task.hypotheses", {1, 0});
-      net.bus().set("teacher.command", std::vector<double>(6, y(rng)));
+      net.set("encoders", e);
+      net.set("pixels", p);
+      net.set("task.hypotheses", {1, 0});
+      net.set("teacher.command", std::vector<double>(6, y(rng)));
       net.step();
     }
     net.end(true);
-    net.end_phase("train");
+    net.end_phase();
     probe = probe_step(net);
   }
   const fs::path saved = dir / "weights_train.npy";
-  Net loaded("predictive_hebbian", "{load_weights: " + saved.string() + "}", dir);
+  Net loaded("predictive_hebbian", "{load_weights: " + saved.string() + "}", dir, 20,
+             {trying("reloaded"), trying("test", true)});
   setup(loaded);
-  loaded.end_phase("reloaded");
+  loaded.begin_in("reloaded");  // an attempt that learns nothing: the weights as loaded
+  loaded.end(true);
+  loaded.end_phase();
   EXPECT_EQ(read_bytes(saved), read_bytes(dir / "weights_reloaded.npy"));
   EXPECT_EQ(probe, probe_step(loaded));
 
@@ -577,9 +584,9 @@ TEST(Network, SaveThenLoadIsBitExact) {
   EXPECT_NE(json.str().find("\"delay_s\": 1.5"), std::string::npos);
   EXPECT_NE(json.str().find("\"joint\": \"wrist_yaw\""), std::string::npos);
   Net other("predictive_hebbian", "{delays: [0, 1.5], load_weights: " + saved.string() + "}", dir);
-  other.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
-  other.bus().publish("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
-  other.bus().publish("teacher.command", table2_teacher());
+  other.input("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+  other.input("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
+  other.input("teacher.command", table2_teacher());
   EXPECT_THROW(other.start(), std::runtime_error);
 }
 
@@ -604,11 +611,11 @@ TEST(Network, StopFiresOnListedActivationPatterns) {
            << t.num(r, "stop_threshold") << ", load_weights: " << (dir / "pattern.npy").string()
            << "}";
     Net net("predictive_hebbian", params.str(), dir);
-    net.bus().publish("bias", coded_signal("b", 1, 0, 2, 1, ""));
-    net.bus().publish("teacher.command", teacher);
+    net.input("bias", coded_signal("b", 1, 0, 2, 1, ""));
+    net.input("teacher.command", teacher);
     net.start();
     net.begin(false, true);
-    net.bus().set("bias", {1.0});
+    net.set("bias", {1.0});
     net.step();
     EXPECT_EQ(net.out("stop").at(0), t.num(r, "stop"));
     EXPECT_FLOAT_EQ(net.out("activation").at(3), w[3]);
@@ -625,27 +632,26 @@ TEST(Network, HypothesisNeuronsFollowEq4OnlyWhenGiven) {
     std::ostringstream params;
     params << "{inputs: [bias], delays: [0], cutoff: 0, hypothesis_tau: " << t.num(r, "tau")
            << ", load_weights: " << identity_weights(dir, 71) << "}";
-    Net net("predictive_hebbian", params.str(), dir);
-    net.bus().publish("bias", coded_signal("b", 1, 0, 2, 1, ""));
-    net.bus().publish("task.hypotheses", coded_signal("target_", 2, 0, 1, 0, ""));
+    const bool given = t.num(r, "hypothesis") != 0;
+    Net net("predictive_hebbian", params.str(), dir, 20, {trying("test", given)});
+    net.input("bias", coded_signal("b", 1, 0, 2, 1, ""));
+    net.input("task.hypotheses", coded_signal("target_", 2, 0, 1, 0, ""));
     Signal teacher = coded_signal("j", 1, 0, 2, 1, "deg/s");
     teacher.channels.push_back({"h0", -1, 1, 35, ""});
     teacher.channels.push_back({"h1", -1, 1, 35, ""});
     teacher.values.assign(3, 0.0);
-    net.bus().publish("teacher.command", teacher);
+    net.input("teacher.command", teacher);
     net.start();
-    net.attempt().hypothesis = t.num(r, "hypothesis") != 0;
     net.begin(false, true);
-    net.attempt().time_s = t.num(r, "time_s");
-    net.bus().set("bias", {1.0});
-    net.bus().set("task.hypotheses", {t.num(r, "lambda0"), t.num(r, "lambda1")});
-    net.step();
+    net.set("bias", {1.0});
+    net.set("task.hypotheses", {t.num(r, "lambda0"), t.num(r, "lambda1")});
+    net.to_time(t.num(r, "time_s"));  // a network first steps one tick into the attempt
     const std::vector<double>& a = net.out("activation");
     for (int h = 0; h < 2; ++h) {
       const double mu = t.num(r, "lambda" + std::to_string(h)) *
-                        std::cos(2 * kPi * t.num(r, "time_s") / t.num(r, "tau"));
+                        std::cos(2 * kPi * net.attempt().time_s / t.num(r, "tau"));
       for (int k = 0; k < 35; ++k) {
-        const double want = net.attempt().hypothesis ? gaussian(mu, -1, 1, 35, k) : 0.0;
+        const double want = given ? gaussian(mu, -1, 1, 35, k) : 0.0;
         EXPECT_NEAR(a.at(1 + h * 35 + k), want, 1e-6) << "hypothesis " << h << " neuron " << k;
       }
     }
@@ -662,11 +668,11 @@ TEST(Network, DecodersRecoverTheCodedValue) {
             std::string("{inputs: [s], hypotheses: '', delays: [0], cutoff: 0, decoder: ") +
                 decoder + ", load_weights: " + identity_weights(dir, 45) + "}",
             dir);
-    net.bus().publish("s", coded_signal("c", 1, -15, 15, 45, "deg/s"));
-    net.bus().publish("teacher.command", coded_signal("j", 1, -15, 15, 45, "deg/s"));
+    net.input("s", coded_signal("c", 1, -15, 15, 45, "deg/s"));
+    net.input("teacher.command", coded_signal("j", 1, -15, 15, 45, "deg/s"));
     net.start();
     net.begin(false, true);
-    net.bus().set("s", {value});
+    net.set("s", {value});
     net.step();
     const double got = net.out("command").at(0);
     const double nearest = -15 + std::round((value + 15) / spacing) * spacing;
@@ -688,25 +694,24 @@ TEST(Network, SparseKernelMatchesDenseReferenceAtPaperSize) {
   std::vector<std::vector<double>> activations[3], commands[3];
   for (int v = 0; v < 3; ++v) {
     Net net("predictive_hebbian", std::string(variants[v]) + ", eta: 0.002, init_sd: 0.02}",
-            fresh_dir("dense"));
-    net.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
-    net.bus().publish("pixels", coded_signal("p", 54, 120, 1600, 20, "px"));
-    net.bus().publish("task.hypotheses", coded_signal("h", 2, 0, 1, 0, ""));
-    net.bus().publish("teacher.command", table2_teacher());
+            fresh_dir("dense"), 20, {learning("train", true), trying("test", true)});
+    net.input("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+    net.input("pixels", coded_signal("p", 54, 120, 1600, 20, "px"));
+    net.input("task.hypotheses", coded_signal("h", 2, 0, 1, 0, ""));
+    net.input("teacher.command", table2_teacher());
     net.start();
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> x(-100, 100), px(120, 1600), y(-15, 15);
-    net.attempt().hypothesis = true;
     for (int a = 0; a < 2; ++a) {
       net.begin(a == 0, a != 0);
       for (int k = 0; k < 80; ++k) {
         std::vector<double> e(8), p(54);
         for (double& val : e) val = x(rng);
         for (double& val : p) val = px(rng);
-        net.bus().set("encoders", e);
-        net.bus().set("pixels", p);
-        net.bus().set("task.hypotheses", {1, 0});
-        net.bus().set("teacher.command", std::vector<double>(6, y(rng)));
+        net.set("encoders", e);
+        net.set("pixels", p);
+        net.set("task.hypotheses", {1, 0});
+        net.set("teacher.command", std::vector<double>(6, y(rng)));
         net.step();
         activations[v].push_back(net.out("activation"));
         commands[v].push_back(net.out("command"));
@@ -743,15 +748,15 @@ TEST(Network, RejectsBadParameters) {
   for (const char* params : cases) {
     SCOPED_TRACE(params);
     Net net("predictive_hebbian", params, dir);
-    net.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
-    net.bus().publish("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
-    net.bus().publish("teacher.command", table2_teacher());
+    net.input("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+    net.input("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
+    net.input("teacher.command", table2_teacher());
     EXPECT_THROW(net.start(), ConfigError);
   }
   Net net("predictive_hebbian", "{codes: {pixels: {nonexistent_channel: {neurons: 3}}}}", dir);
-  net.bus().publish("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
-  net.bus().publish("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
-  net.bus().publish("teacher.command", table2_teacher());
+  net.input("encoders", coded_signal("e", 8, -100, 100, 35, "deg"));
+  net.input("pixels", coded_signal("p", 6, 120, 1600, 20, "px"));
+  net.input("teacher.command", table2_teacher());
   EXPECT_THROW(net.start(), ConfigError);
 }
 

@@ -11,7 +11,7 @@
 #include <set>
 
 #include "csv_table.hpp"
-#include "plugin_loader.hpp"
+#include "kit.hpp"
 #include "render/video.hpp"
 #include "rendered_world.hpp"
 
@@ -220,31 +220,23 @@ TEST(PixelCounters, RegionsCanBeChosenByParameters) {
 
 // ---- The plugin ----
 
+// The plugin as a run has it: 20 Hz ticks on the rendered world.
 class PixelCountersPlugin : public ::testing::Test {
  protected:
-  void SetUp() override { ctx_ = std::make_unique<testing::TestContext>(&world_, "pixels"); }
-
-  std::shared_ptr<Plugin> configured(const std::string& yaml) {
-    const PluginType library =
-        PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("pixel_counters");
-    EXPECT_EQ(library.kind, Kind::Sensor);
-    std::shared_ptr<Plugin> plugin = library.create();
-    plugin->configure(Params(library.parameters, parse_yaml_string(yaml, "test"), "pixel_counters"),
-                      *ctx_);
-    return plugin;
+  void configured(const std::string& yaml) {
+    testing::add_plugin(run_, "pixel_counters", "pixels", yaml);
+    run_.start();
   }
 
   RenderedWorld world_;
-  std::unique_ptr<testing::TestContext> ctx_;
+  testing::TestRun run_{&world_, {1, 20, 20}};
 };
 
 TEST_F(PixelCountersPlugin, PublishesTheCountsWithTableIMetadata) {
   world_.scene = distractors();
   world_.scene.push_back(box_at({0, 0, 0.5}, {0.04, 0.04, 0.04}, {1, 0, 0, 1}));
-  std::shared_ptr<Plugin> plugin = configured("snapshot_attempts: []");
-  plugin->start(*ctx_);
-  ctx_->commit();
-  const Signal& pixels = ctx_->signals().get("pixels");
+  configured("snapshot_attempts: []");
+  const Signal& pixels = run_.bus().get("pixels");
   ASSERT_EQ(pixels.channels.size(), 54u);
   for (const Channel& c : pixels.channels) {
     const bool small = c.name.find("_small_") != std::string::npos;
@@ -259,32 +251,27 @@ TEST_F(PixelCountersPlugin, PublishesTheCountsWithTableIMetadata) {
   EXPECT_GT(pixels.values[default_counter().index(Colour::Red, 1)], 0);
 
   // step() follows the world: move the cube to the far right.
+  run_.begin();
   world_.scene.back().pose.translation() = Eigen::Vector3d(0.25, 0.1, 0.5);
-  plugin->step(*ctx_);
-  ctx_->commit();
+  run_.tick();
   default_counter().count(world_.render("left_eye"), expected);
-  EXPECT_EQ(ctx_->signals().get("pixels").values, expected);
-  EXPECT_EQ(ctx_->signals().get("pixels").values[default_counter().index(Colour::Red, 1)], 0);
-  EXPECT_GT(ctx_->signals().get("pixels").values[default_counter().index(Colour::Red, 8 + 9)], 0);
+  EXPECT_EQ(run_.bus().get("pixels").values, expected);
+  EXPECT_EQ(run_.bus().get("pixels").values[default_counter().index(Colour::Red, 1)], 0);
+  EXPECT_GT(run_.bus().get("pixels").values[default_counter().index(Colour::Red, 8 + 9)], 0);
 }
 
+// A sensor first steps one tick into the attempt: the view "at 0 s" is the one at 0.05 s.
 TEST_F(PixelCountersPlugin, WritesCounterViewsAtTheChosenAttemptsAndTimes) {
   world_.scene.push_back(sphere_at({0, 0, 0.5}, 0.03, {0, 1, 0, 1}));
-  std::shared_ptr<Plugin> plugin =
-      configured("snapshot_attempts: [1]\nsnapshot_times: [0, 2]\nsnapshot_scale: 2");
-  plugin->start(*ctx_);
-  AttemptInfo& attempt = ctx_->attempt_info();
-  for (int number : {0, 1}) {
-    attempt.number = number;
-    plugin->begin_attempt(*ctx_);
-    for (int tick = 0; tick < 60; ++tick) {  // 3 s at 20 Hz
-      attempt.time_s = tick / 20.0;
-      plugin->step(*ctx_);
-    }
+  configured("snapshot_attempts: [1]\nsnapshot_times: [0, 2]\nsnapshot_scale: 2");
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    run_.begin();
+    run_.tick(60);  // 3 s at 20 Hz
+    run_.end();
   }
-  const auto& saved = ctx_->saved_images();
+  const auto& saved = run_.saved_images();
   ASSERT_EQ(saved.size(), 2u);
-  EXPECT_EQ(saved[0].file, "pixels_attempt001_t00.00s.png");
+  EXPECT_EQ(saved[0].file, "pixels_attempt001_t00.05s.png");
   EXPECT_EQ(saved[1].file, "pixels_attempt001_t02.00s.png");
   EXPECT_EQ(saved[0].overlay.boxes.size(), 18u) << "every region";
   // What the host writes: the eye enlarged twice, the regions drawn on it.

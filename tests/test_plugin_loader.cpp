@@ -47,14 +47,13 @@ TEST(PluginLoader, ObjectKeepsItsLibraryLoaded) {
     specs = lib.parameters;
     task = lib.create();
   }  // the loader and the library handle are gone; the object must still work
-  hebbsim::testing::TestContext ctx;
+  hebbsim::testing::TestRun run;
   Node given = parse_yaml_string("{label: x, p_success: 1.0, max_s: 0.0}", "test");
-  task->configure(Params(specs, given, "test_task"), ctx);
-  task->begin_attempt(ctx);
-  ctx.attempt_info().time_s = 1.0;
-  task->step(ctx);
-  EXPECT_TRUE(ctx.ended());
-  EXPECT_TRUE(ctx.success());
+  run.add("task", Kind::Task, task, Params(specs, given, "test_task"));
+  run.start();
+  const hebbsim::testing::TestRun::Attempt a = run.attempt();
+  EXPECT_TRUE(a.success);
+  EXPECT_EQ(a.reason, "drawn success");
 }
 
 TEST(PluginLoader, SearchOrderIsFlagThenEnvironmentThenExperimentThenBuild) {

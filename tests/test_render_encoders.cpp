@@ -6,7 +6,7 @@
 #include <hebbsim/testing.hpp>
 
 #include "csv_table.hpp"
-#include "plugin_loader.hpp"
+#include "kit.hpp"
 #include "rendered_world.hpp"
 
 namespace hebbsim {
@@ -16,21 +16,23 @@ using testing::read_table;
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::shared_ptr<Plugin> make_encoders(Context& ctx) {
-  const PluginType library =
-      PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
-  EXPECT_EQ(library.kind, Kind::Sensor);
-  std::shared_ptr<Plugin> plugin = library.create();
-  plugin->configure(Params(library.parameters, Node(), "joint_encoders"), ctx);
-  return plugin;
-}
+// The encoders as a run has them (20 Hz, one tick per step), started.
+struct Encoders {
+  testing::RenderedWorld world;
+  testing::TestRun run{&world, {1, 20, 20}};
+  explicit Encoders(const std::string& yaml = "{}") {
+    testing::add_plugin(run, "joint_encoders", "encoders", yaml);
+  }
+  const Signal& start() {
+    run.start();
+    return run.bus().get(signal);
+  }
+  std::string signal = "encoders";
+};
 
 TEST(JointEncoders, ChannelsAreTableI) {
-  testing::RenderedWorld world;
-  testing::TestContext ctx(&world, "encoders");
-  make_encoders(ctx)->start(ctx);
-  ctx.commit();
-  const Signal& encoders = ctx.signals().get("encoders");
+  Encoders e;
+  const Signal& encoders = e.start();
   const auto rows = read_table(HEBBSIM_TEST_TABLES "/encoder_channels.csv");
   ASSERT_EQ(encoders.channels.size(), rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -45,9 +47,7 @@ TEST(JointEncoders, ChannelsAreTableI) {
 }
 
 TEST(JointEncoders, ValuesAreTheJointAnglesInDegrees) {
-  testing::RenderedWorld world;
-  testing::TestContext ctx(&world, "encoders");
-  std::shared_ptr<Plugin> plugin = make_encoders(ctx);
+  Encoders e;
   const auto rows = read_table(HEBBSIM_TEST_TABLES "/encoder_angles.csv");
   const std::vector<std::string> joints = {"shoulder_pitch", "shoulder_roll", "elbow",
                                            "wrist_prosup",   "wrist_pitch",   "wrist_yaw",
@@ -56,18 +56,18 @@ TEST(JointEncoders, ValuesAreTheJointAnglesInDegrees) {
   for (const auto& row : rows) {
     SCOPED_TRACE("encoder_angles.csv line " + std::to_string(row.line()));
     for (const std::string& joint : joints)
-      world.set_joint_angle(joint, row.num(joint) * kPi / 180);
+      e.world.set_joint_angle(joint, row.num(joint) * kPi / 180);
     // Joints that are not encoded must not leak in.
     for (const char* other : {"shoulder_yaw", "neck_roll", "eyes_tilt", "eyes_pan"})
-      world.set_joint_angle(other, 0.3 + row.line());
+      e.world.set_joint_angle(other, 0.3 + row.line());
     if (!started) {
-      plugin->start(ctx);  // publishes the current angles too
+      e.start();  // publishes the current angles too
+      e.run.begin();
       started = true;
     } else {
-      plugin->step(ctx);
+      e.run.tick();
     }
-    ctx.commit();
-    const std::vector<double>& values = ctx.signals().get("encoders").values;
+    const std::vector<double>& values = e.run.bus().get("encoders").values;
     ASSERT_EQ(values.size(), joints.size());
     for (size_t i = 0; i < joints.size(); ++i)
       EXPECT_NEAR(values[i], row.num(joints[i]), 1e-9) << joints[i];
@@ -75,37 +75,19 @@ TEST(JointEncoders, ValuesAreTheJointAnglesInDegrees) {
 }
 
 TEST(JointEncoders, PublishesOnTheConfiguredSignal) {
-  testing::RenderedWorld world;
-  testing::TestContext ctx(&world, "encoders");
-  const PluginType library =
-      PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
-  std::shared_ptr<Plugin> plugin = library.create();
-  plugin->configure(Params(library.parameters, parse_yaml_string("signal: arm.encoders", "test"),
-                           "joint_encoders"),
-                    ctx);
-  plugin->start(ctx);
-  ctx.commit();
-  EXPECT_TRUE(ctx.signals().has("arm.encoders"));
-  EXPECT_FALSE(ctx.signals().has("encoders"));
+  Encoders e("signal: arm.encoders");
+  e.signal = "arm.encoders";
+  e.start();
+  EXPECT_TRUE(e.run.bus().has("arm.encoders"));
+  EXPECT_FALSE(e.run.bus().has("encoders"));
 }
 
 // `joints` picks encoders, in its order; a name not in Table I, or named twice, is refused
 // at the key.
 TEST(JointEncoders, PublishesTheChosenJointsAndRefusesOthersAtTheKey) {
-  testing::RenderedWorld world;
-  const PluginType library =
-      PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find("joint_encoders");
-  auto configure = [&](testing::TestContext& ctx, const std::string& yaml) {
-    std::shared_ptr<Plugin> plugin = library.create();
-    plugin->configure(
-        Params(library.parameters, parse_yaml_string(yaml, "enc.yaml"), "joint_encoders"), ctx);
-    return plugin;
-  };
-  testing::TestContext ctx(&world, "encoders");
-  world.set_joint_angle("neck_yaw", 20 * kPi / 180);
-  configure(ctx, "joints: [neck_yaw, neck_pitch]")->start(ctx);
-  ctx.commit();
-  const Signal& encoders = ctx.signals().get("encoders");
+  Encoders e("joints: [neck_yaw, neck_pitch]");
+  e.world.set_joint_angle("neck_yaw", 20 * kPi / 180);
+  const Signal& encoders = e.start();
   ASSERT_EQ(encoders.channels.size(), 2u);
   EXPECT_EQ(encoders.channels[0].name, "neck_yaw");
   EXPECT_EQ(encoders.channels[1].name, "neck_pitch");
@@ -114,9 +96,9 @@ TEST(JointEncoders, PublishesTheChosenJointsAndRefusesOthersAtTheKey) {
            {"joints: [neck_roll]", "not one of Table I's encoders"},
            {"joints: [elbow, elbow]", "named twice"},
            {"joints: []", "at least one"}}) {
-    testing::TestContext bad(&world, "encoders");
+    Encoders bad(yaml);
     try {
-      configure(bad, yaml);
+      bad.start();
       ADD_FAILURE() << yaml << ": accepted";
     } catch (const ConfigError& e) {
       EXPECT_EQ(e.where().line, 1) << yaml;

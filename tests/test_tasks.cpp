@@ -13,56 +13,44 @@
 
 #include "csv_table.hpp"
 #include "kinematic_world.hpp"
-#include "plugin_loader.hpp"
+#include "kit.hpp"
 
 namespace hebbsim::testing {
 namespace {
 
-// Libraries stay loaded for the whole test program: an exception thrown in a plugin
-// (a ConfigError from configure) may run code of that library after the plugin is gone.
-const PluginType& library(const std::string& name) {
-  static std::map<std::string, PluginType> loaded;
-  auto it = loaded.find(name);
-  if (it == loaded.end())
-    it = loaded.emplace(name, PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(name)).first;
-  return it->second;
-}
-
-// One task plugin configured against a kinematic world, with its own context.
+// One task plugin against a kinematic world, run as `hebbsim run` runs it (20 Hz ticks,
+// seed 7) in `phases` (one test phase by default); the arbiter's control.stopped is the
+// test's input. (Not named "task": its own goal, INSTANCE.goal, would be the shared task.goal.)
 struct TaskUnderTest {
   KinematicWorld world;
-  TestContext ctx{&world, "task", 7};
-  std::shared_ptr<Plugin> plugin;
+  TestRun run{&world, {7, 20, 20}};
 
-  TaskUnderTest(const std::string& name, const std::string& yaml) {
-    const PluginType& lib = library(name);
-    plugin = lib.create();
-    ctx.attempt_info().tasks = {"task"};
-    plugin->configure(Params(lib.parameters, parse_yaml_string(yaml, name + ".yaml"), name), ctx);
-    plugin->start(ctx);
-    ctx.commit();
+  TaskUnderTest(const std::string& name, const std::string& yaml,
+                std::vector<PhaseSpec> phases = {phase("test")}) {
+    add_plugin(run, name, "under_test", yaml);
+    run.input(signals::kStopped, {{{"stopped", 0, 1, 0, ""}}, {0.0}});
+    run.set_phases(std::move(phases));
+    run.start();
   }
-  void begin() {
-    ctx.next_attempt();
+  void begin(const std::string& phase = "") {
     set_stopped(false);
-    world.reset();
-    plugin->begin_attempt(ctx);
-    ctx.commit();
+    run.begin(phase);
   }
-  void step(int ticks = 1) {
-    for (int i = 0; i < ticks && !ctx.ended(); ++i) {
-      ctx.attempt_info().time_s += 0.05;
-      plugin->step(ctx);
-      ctx.commit();
-    }
-  }
+  void step(int ticks = 1) { run.tick(ticks); }
   // The arbiter's control.stopped, as the task reads it.
-  void set_stopped(bool stopped) {
-    ctx.signals().publish(signals::kStopped, {{{"stopped", 0, 1, 0, ""}}, {stopped ? 1.0 : 0.0}});
-    ctx.commit();
-  }
-  std::string annotation(const std::string& column) const { return ctx.annotation(column); }
+  void set_stopped(bool stopped) { run.set(signals::kStopped, {stopped ? 1.0 : 0.0}); }
+  std::string annotation(const std::string& column) const { return run.annotation(column); }
+  const std::vector<std::string>& offered() const { return run.wiring("under_test").variants; }
 };
+
+// A phase in which the task chooses among `names` only.
+PhaseSpec choosing(const std::string& name, const std::vector<std::string>& names) {
+  PhaseSpec p = phase(name);
+  PhaseSpec::Variants v{"under_test", {}, {}};
+  for (const std::string& n : names) v.names.emplace_back(n, Location{});
+  if (!names.empty()) p.variants.push_back(v);
+  return p;
+}
 
 // One test over all rows (each row its own trace): one process instead of one per row.
 TEST(ObjectPushing, JudgesHandPlacedCubes) {
@@ -77,12 +65,12 @@ TEST(ObjectPushing, JudgesHandPlacedCubes) {
     t.step(10);  // 0.5 s: long enough for a stopped, resting cube to count as at rest
     const std::string outcome = row.str("outcome");
     if (outcome == "none") {
-      EXPECT_FALSE(t.ctx.ended()) << "line " << row.line() << ": ended with " << t.ctx.reason();
+      EXPECT_FALSE(t.run.ended()) << "line " << row.line() << ": ended with " << t.run.reason();
     } else {
-      EXPECT_TRUE(t.ctx.ended()) << "line " << row.line();
-      EXPECT_EQ(t.ctx.success(), outcome == "success")
-          << "line " << row.line() << ": " << t.ctx.reason();
-      EXPECT_NE(t.ctx.reason().find(row.str("reason")), std::string::npos) << t.ctx.reason();
+      EXPECT_TRUE(t.run.ended()) << "line " << row.line();
+      EXPECT_EQ(t.run.success(), outcome == "success")
+          << "line " << row.line() << ": " << t.run.reason();
+      EXPECT_NE(t.run.reason().find(row.str("reason")), std::string::npos) << t.run.reason();
       EXPECT_FALSE(t.annotation("end_x").empty());
     }
   }
@@ -94,28 +82,29 @@ TEST(ObjectPushing, JudgesHandPlacedCubes) {
 TEST(ObjectPushing, DemonstrationsGoOnToDemoDepth) {
   for (const double takeover : {-1.0, 4.0}) {
     SCOPED_TRACE(takeover);
-    TaskUnderTest t("object_pushing", "{choice: cycle, demo_depth: 0.6}");
-    t.begin();
-    t.ctx.attempt_info().takeover_s = takeover;
+    TaskUnderTest t("object_pushing", "{choice: cycle, demo_depth: 0.6}",
+                    {phase("demo"), phase("test", 4.0)});
+    t.begin(takeover >= 0 ? "test" : "demo");
     ASSERT_EQ(t.annotation("target"), "left");
     auto put = [&](double x) {
       t.world.set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(x, -0.28, -0.03)));
       t.step(2);
     };
     put(-0.38 + 0.030);  // inside, 30 mm from the centre
-    EXPECT_EQ(t.ctx.ended(), takeover >= 0) << t.ctx.reason();
+    EXPECT_EQ(t.run.ended(), takeover >= 0) << t.run.reason();
     put(-0.38 + 0.010);
-    EXPECT_TRUE(t.ctx.ended());
-    EXPECT_TRUE(t.ctx.success()) << t.ctx.reason();
+    EXPECT_TRUE(t.run.ended());
+    EXPECT_TRUE(t.run.success()) << t.run.reason();
   }
   // Entered but never as deep: the time limit ends it, a success (judged at first entry).
-  TaskUnderTest t("object_pushing", "{choice: cycle, demo_depth: 0.6, time_limit_s: 2}");
+  TaskUnderTest t("object_pushing", "{choice: cycle, demo_depth: 0.6}",
+                  {phase("demo", -1, false, 2)});
   t.begin();
   t.world.set_object_pose(0, Eigen::Isometry3d(Eigen::Translation3d(-0.35, -0.28, -0.03)));
   t.step(100);
-  EXPECT_TRUE(t.ctx.ended());
-  EXPECT_TRUE(t.ctx.success());
-  EXPECT_NE(t.ctx.reason().find("not yet as deep"), std::string::npos) << t.ctx.reason();
+  EXPECT_TRUE(t.run.ended());
+  EXPECT_TRUE(t.run.success());
+  EXPECT_NE(t.run.reason().find("not yet as deep"), std::string::npos) << t.run.reason();
 }
 
 TEST(Tasks, BadParametersFailAtTheKey) {
@@ -124,11 +113,10 @@ TEST(Tasks, BadParametersFailAtTheKey) {
     const std::string plugin = row.str("plugin");
     try {
       TaskUnderTest t(plugin, row.text("params"));
-      t.plugin->start(t.ctx);
       ADD_FAILURE() << "line " << row.line() << ": no error";
     } catch (const ConfigError& e) {
       const std::string what = e.what();
-      EXPECT_NE(what.find(plugin + ".yaml:" + row.str("where")), std::string::npos) << what;
+      EXPECT_NE(what.find("under_test.yaml:" + row.str("where")), std::string::npos) << what;
       EXPECT_NE(what.find(row.text("message")), std::string::npos) << what;
     }
   }
@@ -158,7 +146,7 @@ TEST(ObjectPushing, StartsInsideTheSquareBalancedAndDeterministic) {
       min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x());
       min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
       ++targets[a.annotation("target")];
-      const Signal& h = a.ctx.signals().get(signals::kHypotheses);
+      const Signal& h = a.run.bus().get(signals::kHypotheses);
       ASSERT_EQ(h.channels.size(), 2u);
       EXPECT_EQ(h.values[a.annotation("target") == "left" ? 0 : 1], 1.0);
       EXPECT_EQ(h.values[0] + h.values[1], 1.0);
@@ -177,11 +165,11 @@ TEST(ObjectPushing, StartsInsideTheSquareBalancedAndDeterministic) {
 TEST(Tasks, APhaseRestrictsTheChoiceToItsVariants) {
   for (const CsvRow& row : read_table(HEBBSIM_TEST_TABLES "/tasks_variants.csv")) {
     SCOPED_TRACE("tasks_variants.csv line " + std::to_string(row.line()));
-    TaskUnderTest task(row.str("plugin"), row.text("params"));
-    const std::vector<std::string>& offered = task.ctx.offered_variants();
     std::istringstream allowed(row.str("allowed"));
-    for (std::string name; allowed >> name;)
-      task.ctx.attempt_info().variants["task"].push_back(name);
+    std::vector<std::string> names;
+    for (std::string name; allowed >> name;) names.push_back(name);
+    TaskUnderTest task(row.str("plugin"), row.text("params"), {choosing("test", names)});
+    const std::vector<std::string>& offered = task.offered();
     std::map<std::string, int> counts;
     std::string first;
     for (int i = 0; i < row.integer("attempts"); ++i) {
@@ -189,7 +177,7 @@ TEST(Tasks, APhaseRestrictsTheChoiceToItsVariants) {
       const std::string chosen = task.annotation(row.str("column"));
       ++counts[chosen];
       if (i < 5) first += (first.empty() ? "" : " ") + chosen;
-      const Signal& h = task.ctx.signals().get(signals::kHypotheses);
+      const Signal& h = task.run.bus().get(signals::kHypotheses);
       ASSERT_EQ(h.channels.size(), offered.size());
       for (size_t k = 0; k < offered.size(); ++k)
         EXPECT_EQ(h.values[k], h.channels[k].name == chosen ? 1.0 : 0.0) << chosen;
@@ -217,14 +205,13 @@ TEST(Tasks, APhaseRestrictsTheChoiceToItsVariants) {
 TEST(Tasks, ANewSetOfVariantsStartsAFreshBlock) {
   TaskUnderTest task("object_pushing",
                      "{targets: {a: [-0.40, -0.10], b: [-0.40, -0.20], c: [-0.40, -0.30], "
-                     "d: [-0.25, -0.30]}}");
-  EXPECT_EQ(task.ctx.offered_variants(), (std::vector<std::string>{"a", "b", "c", "d"}));
-  task.ctx.attempt_info().variants["task"] = {"a", "b", "c"};
-  task.begin();  // one of a block of three
-  task.ctx.attempt_info().variants["task"] = {"a", "b", "c", "d"};
+                     "d: [-0.25, -0.30]}}",
+                     {choosing("three", {"a", "b", "c"}), choosing("four", {"a", "b", "c", "d"})});
+  EXPECT_EQ(task.offered(), (std::vector<std::string>{"a", "b", "c", "d"}));
+  task.begin("three");  // one of a block of three
   std::set<std::string> seen;
   for (int i = 0; i < 4; ++i) {
-    task.begin();
+    task.begin("four");
     seen.insert(task.annotation("target"));
   }
   EXPECT_EQ(seen.size(), 4u) << "each of the four once in the new phase's first block";
@@ -249,15 +236,16 @@ TEST(ObjectPushing, TargetsAreGreenFlatVisualOnlyMarkers) {
 }
 
 TEST(ObjectPushing, TimeLimitAndParkingWhenInactive) {
-  TaskUnderTest t("object_pushing", "{time_limit_s: 2}");
+  PhaseSpec elsewhere = phase("elsewhere");
+  elsewhere.tasks = {"other"};
+  TaskUnderTest t("object_pushing", "{}", {phase("test", -1, false, 2), elsewhere});
   t.begin();
   t.step(39);
-  EXPECT_FALSE(t.ctx.ended());
+  EXPECT_FALSE(t.run.ended());
   t.step(1);
-  EXPECT_TRUE(t.ctx.ended());
-  EXPECT_EQ(t.ctx.reason(), "time limit");
-  t.ctx.attempt_info().tasks = {"other"};
-  t.begin();
+  EXPECT_TRUE(t.run.ended());
+  EXPECT_EQ(t.run.reason(), "time limit");
+  t.begin("elsewhere");
   EXPECT_GT(t.world.object_pose(0).translation().x(), 0.3) << "cube behind the robot";
   EXPECT_NEAR(t.world.object_pose(0).translation().z(), -0.58, 1e-12) << "on the floor";
   EXPECT_LT(t.world.object_pose(1).translation().z(), -5.0) << "marker out of sight";
@@ -277,12 +265,12 @@ TEST(CupMoving, JudgesHandPlacedCups) {
     t.step(10);  // 0.5 s: long enough for a stopped, resting cup to count as at rest
     const std::string outcome = row.str("outcome");
     if (outcome == "none") {
-      EXPECT_FALSE(t.ctx.ended()) << "line " << row.line() << ": ended with " << t.ctx.reason();
+      EXPECT_FALSE(t.run.ended()) << "line " << row.line() << ": ended with " << t.run.reason();
     } else {
-      EXPECT_TRUE(t.ctx.ended()) << "line " << row.line();
-      EXPECT_EQ(t.ctx.success(), outcome == "success")
-          << "line " << row.line() << ": " << t.ctx.reason();
-      EXPECT_NE(t.ctx.reason().find(row.str("reason")), std::string::npos) << t.ctx.reason();
+      EXPECT_TRUE(t.run.ended()) << "line " << row.line();
+      EXPECT_EQ(t.run.success(), outcome == "success")
+          << "line " << row.line() << ": " << t.run.reason();
+      EXPECT_NE(t.run.reason().find(row.str("reason")), std::string::npos) << t.run.reason();
       EXPECT_FALSE(t.annotation("end_x").empty());
     }
   }
@@ -299,25 +287,25 @@ TEST(CupMoving, JudgesFollowingByTheGapWhileCarriedAndAtTheEnd) {
     auto xy = [](double x, double y) {
       return "[" + std::to_string(x) + ", " + std::to_string(y) + "]";
     };
-    TaskUnderTest t("cup_moving", "{judge: follow, d: 0, target_size: [0.01, 0.01], starts: {s: " +
-                                      xy(palm.x(), palm.y() - 0.05) + "}, targets: {t: " +
-                                      xy(palm.x(), palm.y() - 0.05 - path) + "}, time_limit_s: 8}");
-    t.ctx.attempt_info().takeover_s = 1;
-    t.ctx.attempt_info().learn = false;
+    TaskUnderTest t("cup_moving",
+                    "{judge: follow, d: 0, target_size: [0.01, 0.01], starts: {s: " +
+                        xy(palm.x(), palm.y() - 0.05) +
+                        "}, targets: {t: " + xy(palm.x(), palm.y() - 0.05 - path) + "}}",
+                    {phase("test", 1, false, 8)});
     t.begin();
     Eigen::Isometry3d cup = t.world.object_pose(0);
     const double z = cup.translation().z();
-    for (int tick = 0; tick < 200 && !t.ctx.ended(); ++tick) {
-      const double carried = std::clamp(0.02 * (t.ctx.attempt().time_s - 1), 0.0, path);
+    for (int tick = 0; tick < 200 && !t.run.ended(); ++tick) {
+      const double carried = std::clamp(0.02 * (t.run.attempt_info().time_s - 1), 0.0, path);
       cup.translation() = Eigen::Vector3d(palm.x(), palm.y() - 0.05 - carried, z);
       t.world.set_object_pose(0, cup);
       t.step();
-      const std::vector<double>& goal = t.ctx.signals().get(signals::kGoal).values;
+      const std::vector<double>& goal = t.run.bus().get(signals::kGoal).values;
       ASSERT_NEAR(goal[Goal::kObjectY], cup.translation().y(), 1e-12) << "the goal sees the cup";
     }
-    ASSERT_TRUE(t.ctx.ended());
-    EXPECT_NEAR(t.ctx.attempt().time_s, 8, 1e-9) << "judged at the time limit";
-    EXPECT_EQ(t.ctx.success(), path < 0.05) << t.ctx.reason();
+    ASSERT_TRUE(t.run.ended());
+    EXPECT_NEAR(t.run.attempt_info().time_s, 8, 1e-9) << "judged at the time limit";
+    EXPECT_EQ(t.run.success(), path < 0.05) << t.run.reason();
     EXPECT_NEAR(std::stod(t.annotation("follow_gap_end_m")), 0.02 + path, 1e-3);
     EXPECT_NEAR(std::stod(t.annotation("follow_cup_moved_m")), path, 1e-3);
     EXPECT_NEAR(std::stod(t.annotation("follow_palm_moved_m")), 0, 1e-9);
@@ -325,9 +313,7 @@ TEST(CupMoving, JudgesFollowingByTheGapWhileCarriedAndAtTheEnd) {
     EXPECT_GT(std::stod(t.annotation("follow_gap_carried_m")), 0.02);
   }
   // In a phase that learns, cup following is not judged: the cup tasks' judgement is.
-  TaskUnderTest t("cup_moving", "{judge: follow}");
-  t.ctx.attempt_info().takeover_s = 1;
-  t.ctx.attempt_info().learn = true;
+  TaskUnderTest t("cup_moving", "{judge: follow}", {phase("train", 1, true)});
   t.begin();
   t.step(40);
   EXPECT_EQ(t.annotation("follow_gap_end_m"), "");
@@ -345,28 +331,19 @@ TEST(Carry, MovesTheGoalsObjectToItsTargetAtItsSpeedOnlyInTests) {
     cup.size = {0.03, 0.03, 0.07};
     cup.pose = Eigen::Isometry3d(Eigen::Translation3d(-0.2, -0.24, -0.015));
     const int id = world.add_object(cup);
-    TestContext ctx(&world, "hand");
+    TestRun run(&world, {1, 20, 20});
     Signal goal = Goal::signal();
     goal.values[Goal::kObject] = id;
     goal.values[Goal::kTargetX] = -0.2;
     goal.values[Goal::kTargetY] = -0.08;
     goal.values[Goal::kTargetZ] = -0.015;
-    ctx.signals().publish(signals::kGoal, goal);
-    const PluginType& lib = library("carry");
-    std::shared_ptr<Plugin> carry = lib.create();
-    carry->configure(
-        Params(lib.parameters, parse_yaml_string("{speed: 0.02}", "carry.yaml"), "carry"), ctx);
-    carry->start(ctx);
-    ctx.commit();
-    ctx.attempt_info().takeover_s = 2;
-    ctx.attempt_info().learn = learn;
-    ctx.next_attempt();
-    carry->begin_attempt(ctx);
-    ctx.commit();
-    for (int tick = 1; tick <= 400; ++tick) {
-      ctx.attempt_info().time_s = tick * 0.05;
-      carry->step(ctx);
-      ctx.commit();
+    run.input(signals::kGoal, goal);
+    add_plugin(run, "carry", "hand", "{speed: 0.02}");
+    run.set_phases({phase(learn ? "train" : "test", 2, learn)});
+    run.start();
+    run.begin();
+    for (int tick = 0; tick <= 400; ++tick) {
+      run.tick();  // the actuator steps at the tick's start: at tick * 0.05 s
       const double y = world.object_pose(id).translation().y();
       if (tick == 80) {
         EXPECT_NEAR(y, learn ? -0.24 : -0.24 + 0.02 * 2, 1e-9) << "at 4 s";
@@ -389,7 +366,7 @@ TEST(CupMoving, FourTasksBalancedWithAHypothesisEachAndDeterministic) {
   EXPECT_EQ(cup.size, Eigen::Vector3d(0.03, 0.03, 0.07));
   EXPECT_GT(cup.rgba[0], 0.8f);
   EXPECT_EQ(a.world.objects.size(), 3u) << "the cup and two target markers";
-  const std::vector<Channel>& channels = a.ctx.signals().get(signals::kHypotheses).channels;
+  const std::vector<Channel>& channels = a.run.bus().get(signals::kHypotheses).channels;
   ASSERT_EQ(channels.size(), 4u);
   const std::vector<std::string> names = {"near_to_near", "near_to_far", "far_to_near",
                                           "far_to_far"};
@@ -410,9 +387,9 @@ TEST(CupMoving, FourTasksBalancedWithAHypothesisEachAndDeterministic) {
       const Eigen::Vector2d start = starts.at(a.annotation("start"));
       EXPECT_LE((p.head<2>() - start).cwiseAbs().maxCoeff(), 0.005 + 1e-12);
       EXPECT_EQ(task, a.annotation("start") + "_to_" + a.annotation("target"));
-      const std::vector<double>& h = a.ctx.signals().get(signals::kHypotheses).values;
+      const std::vector<double>& h = a.run.bus().get(signals::kHypotheses).values;
       for (int k = 0; k < 4; ++k) EXPECT_EQ(h[k], names[k] == task ? 1.0 : 0.0) << task;
-      const std::vector<double>& goal = a.ctx.signals().get(signals::kGoal).values;
+      const std::vector<double>& goal = a.run.bus().get(signals::kGoal).values;
       EXPECT_EQ(goal[Goal::kAction], Goal::kPush);
       EXPECT_EQ(goal[Goal::kObjectSize], 0.06);
       EXPECT_NEAR(goal[Goal::kTargetY], -0.08, 1e-12);
@@ -422,15 +399,16 @@ TEST(CupMoving, FourTasksBalancedWithAHypothesisEachAndDeterministic) {
 }
 
 TEST(CupMoving, TimeLimitAndParkingWhenInactive) {
-  TaskUnderTest t("cup_moving", "{time_limit_s: 2}");
+  PhaseSpec elsewhere = phase("elsewhere");
+  elsewhere.tasks = {"other"};
+  TaskUnderTest t("cup_moving", "{}", {phase("test", -1, false, 2), elsewhere});
   t.begin();
   t.step(39);
-  EXPECT_FALSE(t.ctx.ended());
+  EXPECT_FALSE(t.run.ended());
   t.step(1);
-  EXPECT_TRUE(t.ctx.ended());
-  EXPECT_EQ(t.ctx.reason(), "time limit");
-  t.ctx.attempt_info().tasks = {"other"};
-  t.begin();
+  EXPECT_TRUE(t.run.ended());
+  EXPECT_EQ(t.run.reason(), "time limit");
+  t.begin("elsewhere");
   EXPECT_GT(t.world.object_pose(0).translation().x(), 0.3) << "cup behind the robot";
   EXPECT_NEAR(t.world.object_pose(0).translation().z(), -0.56, 1e-12) << "on the floor";
   EXPECT_LT(t.world.object_pose(1).translation().z(), -5.0) << "marker out of sight";
@@ -444,20 +422,20 @@ TEST(TwoButton, GreenPressedByPalmSucceedsRedFails) {
   EXPECT_NEAR(t.world.object_pose(red).translation().y(), -0.09, 1e-12);
   t.world.extra_contacts = {{green, "finger", 1.0}};
   t.step();
-  EXPECT_FALSE(t.ctx.ended()) << "a finger is not a press";
+  EXPECT_FALSE(t.run.ended()) << "a finger is not a press";
   t.world.extra_contacts = {{green, "palm", 1.0}};
   t.step();
-  ASSERT_TRUE(t.ctx.ended());
-  EXPECT_TRUE(t.ctx.success());
+  ASSERT_TRUE(t.run.ended());
+  EXPECT_TRUE(t.run.success());
 
   t.begin();  // green at right
   EXPECT_NEAR(t.world.object_pose(green).translation().y(), -0.09, 1e-12);
   t.world.extra_contacts = {{red, "forearm", 1.0}};
   t.step();
-  ASSERT_TRUE(t.ctx.ended());
-  EXPECT_FALSE(t.ctx.success());
-  EXPECT_NE(t.ctx.reason().find("red"), std::string::npos);
-  EXPECT_EQ(t.ctx.signals().get(signals::kHypotheses).values, (std::vector<double>{0, 1}));
+  ASSERT_TRUE(t.run.ended());
+  EXPECT_FALSE(t.run.success());
+  EXPECT_NE(t.run.reason().find("red"), std::string::npos);
+  EXPECT_EQ(t.run.bus().get(signals::kHypotheses).values, (std::vector<double>{0, 1}));
 }
 
 TEST(RandomSphere, InTheSquareOnTheFloorVisualOnly) {
@@ -473,7 +451,7 @@ TEST(RandomSphere, InTheSquareOnTheFloorVisualOnly) {
     EXPECT_NEAR(p.z(), -0.60 + 0.06, 1e-12);
     xs.insert(p.x());
     t.step(5);
-    EXPECT_FALSE(t.ctx.ended()) << "a distractor never ends an attempt";
+    EXPECT_FALSE(t.run.ended()) << "a distractor never ends an attempt";
   }
   EXPECT_EQ(xs.size(), 50u);
 }

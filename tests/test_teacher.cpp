@@ -6,34 +6,53 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <hebbsim/device.hpp>
+#include <hebbsim/goal.hpp>
+#include <hebbsim/signals.hpp>
 #include <string>
 #include <vector>
 
-#include "closed_loop.hpp"
 #include "csv_table.hpp"
 #include "kinematic_world.hpp"
+#include "kit.hpp"
 
 namespace hebbsim::testing {
 namespace {
 
 using Commands = std::vector<std::vector<double>>;
 
+// Every tick of the attempt under way (the one it ends on included), `record` after each.
+void run_attempt(TestRun& run, const std::function<void()>& record) {
+  run.begin();
+  for (bool going = true; going;) {
+    going = run.tick();
+    record();
+  }
+  run.end();
+}
+
+// The teacher with a task on the kinematic world, as a run has them at 20 Hz: with the
+// arbiter (the teacher acts throughout) and the arm's actuator when `acting`.
+void add_teacher(TestRun& run, const std::string& task_params, const std::string& teacher_params,
+                 bool acting) {
+  add_plugin(run, "object_pushing", "pushing", task_params);
+  add_plugin(run, "scripted", "teacher", teacher_params);
+  if (!acting) return;
+  add_plugin(run, "takeover", "arbiter", "{robot: '', stop: ''}");  // no network
+  add_plugin(run, "joint_velocity", "arm");
+}
+
 // One object_pushing attempt with the teacher acting (or not: `apply` false), its commands.
 Commands demonstrate(std::uint64_t seed, bool apply, int attempts = 1) {
   KinematicWorld world;
-  Loop loop(world, seed);
-  loop.add("object_pushing", "task", "{}");
-  loop.add("scripted", "teacher", "{}");
-  loop.start();
+  TestRun run(&world, {seed, 20, 20});
+  add_teacher(run, "{}", "{}", apply);
+  run.set_phases({phase("demo", -1, false, apply ? 30 : 6)});
+  run.start();
   Commands commands;
-  loop.on_tick = [&] { commands.push_back(loop.bus().get(signals::kTeacherCommand).values); };
   for (int i = 0; i < attempts; ++i)
-    loop.attempt([&] { world.reset(); }, [&](double dt) { world.step(dt); },
-                 [&] {
-                   if (apply) apply_arm_command(world, loop.bus());
-                 },
-                 apply ? 30.0 : 6.0);
+    run_attempt(run, [&] { commands.push_back(run.bus().get(signals::kTeacherCommand).values); });
   return commands;
 }
 
@@ -46,17 +65,15 @@ struct Demonstration {
 
 Demonstration towards_first(const std::string& targets, const std::string& approach) {
   KinematicWorld world;
-  Loop loop(world, 21);
-  loop.add("object_pushing", "task", "{choice: cycle, targets: " + targets + "}");
-  loop.add("scripted", "teacher", "{approach: " + approach + "}");
-  loop.start();
+  TestRun run(&world, {21, 20, 20});
+  add_teacher(run, "{choice: cycle, targets: " + targets + "}", "{approach: " + approach + "}",
+              true);
+  run.start();
   Demonstration d;
-  loop.on_tick = [&] {
-    d.commands.push_back(loop.bus().get(signals::kTeacherCommand).values);
-    d.phases.push_back(static_cast<int>(loop.bus().get("teacher.phase").values[0]));
-  };
-  loop.attempt([&] { world.reset(); }, [&](double dt) { world.step(dt); },
-               [&] { apply_arm_command(world, loop.bus()); }, 30.0);
+  run_attempt(run, [&] {
+    d.commands.push_back(run.bus().get(signals::kTeacherCommand).values);
+    d.phases.push_back(static_cast<int>(run.bus().get("teacher.phase").values[0]));
+  });
   return d;
 }
 
@@ -87,10 +104,11 @@ TEST(Scripted, TheNeutralApproachSaysNothingOfTheTarget) {
 
 TEST(Scripted, PublishesTableTwoLayout) {
   KinematicWorld world;
-  Loop loop(world, 1);
-  loop.add("scripted", "teacher", "{}");
-  loop.start();
-  const Signal& s = loop.bus().get(signals::kTeacherCommand);
+  TestRun run(&world, {1, 20, 20});
+  add_plugin(run, "scripted", "teacher");
+  run.input(signals::kGoal, Goal::signal());  // no task: no goal
+  run.start();
+  const Signal& s = run.bus().get(signals::kTeacherCommand);
   const std::vector<std::string> names = {"shoulder_pitch", "shoulder_roll", "elbow",
                                           "wrist_prosup",   "wrist_pitch",   "wrist_yaw"};
   const std::vector<int> neurons = {45, 45, 45, 33, 33, 33};
@@ -133,16 +151,15 @@ TEST(Scripted, KeepsCommandingWhileTheRobotActs) {
 
 TEST(Scripted, IdleWithoutATask) {
   KinematicWorld world;
-  Loop loop(world, 3);
-  loop.add("scripted", "teacher", "{}");
-  loop.start();
-  int ticks = 0;
-  loop.on_tick = [&] {
-    for (double v : loop.bus().get(signals::kTeacherCommand).values) EXPECT_EQ(v, 0.0);
-    if (++ticks == 40) loop.stop();
-  };
-  loop.attempt([&] { world.reset(); }, [&](double dt) { world.step(dt); }, [] {}, 10.0);
-  EXPECT_EQ(ticks, 40);
+  TestRun run(&world, {3, 20, 20});
+  add_plugin(run, "scripted", "teacher");
+  run.input(signals::kGoal, Goal::signal());  // what the protocol publishes without a task
+  run.start();
+  run.begin();
+  for (int tick = 0; tick < 40; ++tick) {
+    ASSERT_TRUE(run.tick()) << "nothing ends an attempt without a task";
+    for (double v : run.bus().get(signals::kTeacherCommand).values) EXPECT_EQ(v, 0.0);
+  }
 }
 
 // The joint_drag teacher: one device axis per joint (tests/tables/joint_drag.csv), and the
@@ -154,21 +171,18 @@ TEST(JointDrag, TurnsOneJointPerDeviceAxis) {
   for (const CsvRow& row : read_table(HEBBSIM_TEST_TABLES "/joint_drag.csv")) {
     SCOPED_TRACE(row.str("name"));
     KinematicWorld world;
-    Loop loop(world, 1);
+    TestRun run(&world, {1, 20, 20});
     const std::string axes = row.text("axes");
-    loop.add("joint_drag", "teacher",
-             "{smoothing_s: 0" + (axes.empty() ? "" : ", axes: " + axes) + "}");
+    add_plugin(run, "joint_drag", "teacher",
+               "{smoothing_s: 0" + (axes.empty() ? "" : ", axes: " + axes) + "}");
     DeviceInput in;
     in.linear = {row.num("vx"), row.num("vy"), row.num("vz")};
     in.angular = {row.num("wx"), row.num("wy"), row.num("wz")};
-    loop.bus().publish(signals::kDevice, {DeviceInput::channels(), in.values()});
-    loop.start();
-    std::vector<double> command;
-    loop.on_tick = [&] {
-      command = loop.bus().get(signals::kTeacherCommand).values;
-      loop.stop();
-    };
-    loop.attempt([] {}, [](double) {}, [] {}, 1.0);
+    run.input(signals::kDevice, {DeviceInput::channels(), in.values()});
+    run.start();
+    run.begin();
+    run.tick();
+    const std::vector<double> command = run.bus().get(signals::kTeacherCommand).values;
     ASSERT_EQ(command.size(), joints.size());
     for (size_t j = 0; j < joints.size(); ++j)
       EXPECT_NEAR(command[j], row.num(joints[j]), 1e-9) << joints[j];
@@ -177,22 +191,19 @@ TEST(JointDrag, TurnsOneJointPerDeviceAxis) {
 
 TEST(JointDrag, SmoothsTheDeviceAndStillsWhenLetGo) {
   KinematicWorld world;
-  Loop loop(world, 1);
-  loop.add("joint_drag", "teacher", "{}");
+  TestRun run(&world, {1, 20, 20});
+  add_plugin(run, "joint_drag", "teacher");
   DeviceInput in;
   in.linear.x() = 0.04;
-  loop.bus().publish(signals::kDevice, {DeviceInput::channels(), in.values()});
-  loop.start();
+  run.input(signals::kDevice, {DeviceInput::channels(), in.values()});
+  run.start();
+  run.begin();
   std::vector<double> pitch;
-  loop.on_tick = [&] {
-    pitch.push_back(loop.bus().get(signals::kTeacherCommand).values[0]);
-    if (pitch.size() == 20) {  // 1 s held, then let go
-      loop.bus().set(signals::kDevice, DeviceInput().values());
-      loop.bus().commit();
-    }
-    if (pitch.size() == 40) loop.stop();
-  };
-  loop.attempt([] {}, [](double) {}, [] {}, 5.0);
+  while (pitch.size() < 40) {
+    run.tick();
+    pitch.push_back(run.bus().get(signals::kTeacherCommand).values[0]);
+    if (pitch.size() == 20) run.set(signals::kDevice, DeviceInput().values());  // 1 s held, let go
+  }
   ASSERT_EQ(pitch.size(), 40u);
   EXPECT_GT(pitch[0], 3) << "a first step towards the speed";
   EXPECT_LT(pitch[0], 10);

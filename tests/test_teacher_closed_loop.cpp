@@ -1,15 +1,17 @@
-// Each teacher alone succeeds at every task (tests/tables/tasks_closed_loop.csv),
-// closed loop through the kinematic world or the Simbody world (column `world`).
+// Each teacher alone succeeds at every task (tests/tables/tasks_closed_loop.csv), closed
+// loop through the kinematic world or the Simbody world (column `world`), run by the
+// scheduler of every run (the test kit) with the arbiter and the arm's actuator.
 // HEBBSIM_ATTEMPTS=200 runs the full count; HEBBSIM_TRACE=1 prints every tick.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <hebbsim/signals.hpp>
 #include <iostream>
 #include <map>
 
-#include "closed_loop.hpp"
 #include "csv_table.hpp"
 #include "kinematic_world.hpp"
+#include "kit.hpp"
 #include "sim_world.hpp"
 
 namespace hebbsim::testing {
@@ -22,53 +24,59 @@ struct Figures {
   std::map<std::string, int> reasons, targets, target_successes;
 };
 
+// The row's task and teacher as a run has them: the arbiter (the teacher acts throughout),
+// the arm's actuator, the scene's physics rate and the control rate, one attempt after the
+// other until a verdict or the time limit.
 Figures run_row(const CsvRow& row, int attempts) {
-  std::unique_ptr<KinematicWorld> kinematic;
-  std::unique_ptr<SimWorld> simbody;
-  World* world;
-  if (row.str("world") == "simbody") {
-    simbody = make_world(HEBBSIM_SOURCE_DIR "/scenes/icub_table.yaml");
-    world = simbody.get();
-  } else {
-    kinematic = std::make_unique<KinematicWorld>();
-    world = kinematic.get();
-  }
-  Loop loop(*world, static_cast<std::uint64_t>(row.integer("seed")));
-  loop.add(row.str("task"), "task", row.text("params"));
-  if (row.integer("sphere")) loop.add("random_sphere", "sphere", "{}");
-  loop.add(row.str("teacher"), "teacher", row.text("teacher_params"));
-  if (simbody) simbody->build();
-  loop.start();
+  std::unique_ptr<SchedulerWorld> world;
+  if (row.str("world") == "simbody")
+    world = make_world(HEBBSIM_SOURCE_DIR "/scenes/icub_table.yaml");
+  else
+    world = std::make_unique<KinematicWorld>();
+  TestRun run(world.get(), {static_cast<std::uint64_t>(row.integer("seed")), 1000, 20});
+  add_plugin(run, row.str("task"), row.str("task"), row.text("params"));
+  if (row.integer("sphere")) add_plugin(run, "random_sphere", "sphere");
+  add_plugin(run, row.str("teacher"), "teacher", row.text("teacher_params"));
+  add_plugin(run, "takeover", "arbiter", "{robot: '', stop: ''}");  // no network
+  add_plugin(run, "joint_velocity", "arm");
+  PhaseSpec demo = phase("demo");
+  demo.attempts = attempts;
+  run.set_phases({demo});
+  run.start();
   // The cube or the cup is object 0.
   const int watch = row.str("task") == "object_pushing" || row.str("task") == "cup_moving" ? 0 : -1;
-  if (std::getenv("HEBBSIM_TRACE")) {  // one line per tick: time, phase, palm, cube, command
-    loop.on_tick = [&] {
-      const AttemptInfo& a = loop.attempt_info();
-      const Eigen::Vector3d h = world->hand_pose().translation();
-      const Eigen::Vector3d c = world->object_pose(0).translation();
-      std::cout << a.number << " " << a.time_s << " phase "
-                << loop.bus().get("teacher.phase").values[0] << " palm " << h.transpose()
-                << " obj0 " << c.transpose() << " cmd";
-      for (double v : loop.bus().get(signals::kTeacherCommand).values) std::cout << " " << v;
-      std::cout << "\n";
-    };
-  }
-  auto reset = [&] { simbody ? simbody->reset() : kinematic->reset(); };
-  auto physics = [&](double dt) { simbody ? simbody->step(dt) : kinematic->step(dt); };
+  const bool trace = std::getenv("HEBBSIM_TRACE") != nullptr;
   Figures f;
   for (int i = 0; i < attempts; ++i) {
-    AttemptOutcome out = loop.attempt(
-        reset, physics, [&] { apply_arm_command(*world, loop.bus()); }, 30.0, watch);
+    run.begin();
+    Eigen::Vector3d start = Eigen::Vector3d::Zero();
+    if (watch >= 0) start = world->object_pose(watch).translation();
+    double first_motion = -1;
+    while (run.tick(50)) {  // control tick by control tick: the world is up to date here
+      const double t = run.attempt_info().time_s;
+      if (watch >= 0 && first_motion < 0 &&
+          (world->object_pose(watch).translation() - start).norm() > 0.005)
+        first_motion = t;
+      if (trace) {  // one line per tick: time, phase, palm, cube, command
+        std::cout << run.attempt_info().number << " " << t << " phase "
+                  << run.bus().get("teacher.phase").values[0] << " palm "
+                  << world->hand_pose().translation().transpose() << " obj0 "
+                  << world->object_pose(0).translation().transpose() << " cmd";
+        for (double v : run.bus().get(signals::kTeacherCommand).values) std::cout << " " << v;
+        std::cout << "\n";
+      }
+    }
+    const TestRun::Attempt out = run.end();
     ++f.attempts;
     f.successes += out.success;
     f.duration += out.duration_s;
-    if (out.first_motion_s >= 0) {
-      f.first_motion += out.first_motion_s;
+    if (first_motion >= 0) {
+      f.first_motion += first_motion;
       ++f.moved;
     }
     ++f.reasons[out.reason];
-    ++f.targets[out.annotations["target"]];
-    f.target_successes[out.annotations["target"]] += out.success;
+    ++f.targets[out.annotation("target")];
+    f.target_successes[out.annotation("target")] += out.success;
   }
   return f;
 }

@@ -8,7 +8,7 @@
 #include <hebbsim/testing.hpp>
 #include <memory>
 
-#include "plugin_loader.hpp"
+#include "kit.hpp"
 #include "world/icub_world.hpp"
 
 namespace {
@@ -16,47 +16,47 @@ namespace {
 using hebbsim::world::IcubWorld;
 constexpr double kDeg = M_PI / 180.0;
 
+// One actuator on the Simbody world as a run has it (20 Hz), an attempt begun; arm.command is
+// the test's (it stands in for the arbiter). step(): one tick, the physics brought up to it.
 struct Rig {
   std::unique_ptr<hebbsim::SimWorld> world =
       hebbsim::make_world(HEBBSIM_SOURCE_DIR "/scenes/icub_table.yaml");
-  hebbsim::testing::TestContext ctx{world.get(), "actuator", 1, 20.0};
-  std::shared_ptr<hebbsim::Plugin> plugin;
+  hebbsim::testing::TestRun run{world.get(), {1, 20, 20}};
 
-  explicit Rig(const std::string& name, const std::string& params_yaml = "") {
-    const hebbsim::PluginType lib =
-        hebbsim::PluginLoader({HEBBSIM_BINARY_DIR "/plugins"}, {}).find(name);
-    EXPECT_EQ(lib.kind, hebbsim::Kind::Actuator);
-    plugin = lib.create();
-    const hebbsim::Node given =
-        params_yaml.empty() ? hebbsim::Node() : hebbsim::parse_yaml_string(params_yaml, "test");
-    plugin->configure(hebbsim::Params(lib.parameters, given, name), ctx);
-    world->build();
-    plugin->start(ctx);
+  explicit Rig(const std::string& name, const std::string& params_yaml = "{}",
+               const hebbsim::Signal& command = arm_command({0, 0, 0, 0, 0, 0})) {
+    EXPECT_EQ(hebbsim::testing::library(name).kind, hebbsim::Kind::Actuator);
+    hebbsim::testing::add_plugin(run, name, "actuator", params_yaml);
+    run.input(hebbsim::signals::kArmCommand, command);  // what the arbiter publishes at start
+    run.start();
+    run.begin();
   }
   IcubWorld& icub() { return dynamic_cast<IcubWorld&>(*world); }
-  void publish_command(const std::vector<double>& deg_per_s) {
+  static hebbsim::Signal arm_command(const std::vector<double>& deg_per_s) {
     hebbsim::Signal s;
     for (const char* n :
          {"shoulder_pitch", "shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch", "wrist_yaw"})
       s.channels.push_back({n, -15, 15, 45, "deg/s"});
     s.values = deg_per_s;
-    ctx.signals().publish(hebbsim::signals::kArmCommand, s);
-    ctx.commit();
+    return s;
+  }
+  void command(const std::vector<double>& deg_per_s) {
+    run.set(hebbsim::signals::kArmCommand, deg_per_s);
+  }
+  void step() {
+    run.tick();
+    run.scheduler().sync_world();
   }
 };
 
 TEST(JointVelocityActuator, ExecutesArmCommandClampedToTableTwo) {
   Rig rig("joint_velocity");
   hebbsim::SimWorld& w = *rig.world;
-  rig.publish_command({0, 0, 0, 0, 0, 0});  // what the arbiter publishes at start
-  rig.plugin->begin_attempt(rig.ctx);
-  rig.plugin->step(rig.ctx);
-  rig.world->step(0.05);
+  rig.step();
   for (int j = 0; j < 12; ++j) EXPECT_EQ(w.joint_velocity(j), 0.0);
 
-  rig.publish_command({10, -40, 5, -3, 2, 30});
-  rig.plugin->step(rig.ctx);
-  rig.world->step(0.05);
+  rig.command({10, -40, 5, -3, 2, 30});
+  rig.step();
   const std::vector<std::pair<std::string, double>> expected = {
       {"shoulder_pitch", 10}, {"shoulder_roll", -15}, {"elbow", 5},
       {"wrist_prosup", -3},   {"wrist_pitch", 2},     {"wrist_yaw", 20}};
@@ -73,23 +73,18 @@ TEST(JointVelocityActuator, HoldsShoulderYawAtSevenDegrees) {
   const int yaw = w.joint_index("shoulder_yaw");
   q[yaw] = 10 * kDeg;
   w.set_joint_angles(q);
-  rig.publish_command({0, 0, 0, 0, 0, 0});
   for (int t = 0; t < 10; ++t) {
-    rig.plugin->step(rig.ctx);
-    w.step(0.05);
+    rig.step();
     EXPECT_LE(std::abs(w.joint_velocity(yaw)), 15 * kDeg + 1e-12);
   }
   EXPECT_NEAR(w.joint_angle(yaw), 7 * kDeg, 1e-9);
 }
 
 TEST(JointVelocityActuator, RefusesASignalOfTheWrongSize) {
-  Rig rig("joint_velocity");
   hebbsim::Signal s;
   s.channels.resize(3);
   s.values = {1, 2, 3};
-  rig.ctx.signals().publish(hebbsim::signals::kArmCommand, s);
-  rig.ctx.commit();
-  EXPECT_THROW(rig.plugin->begin_attempt(rig.ctx), hebbsim::ConfigError);
+  EXPECT_THROW(Rig("joint_velocity", "{}", s), hebbsim::ConfigError);
 }
 
 TEST(JointVelocityActuator, ChecksItsParameters) {
@@ -115,8 +110,7 @@ TEST(GazeActuator, KeepsTheMovingHandNearTheImageCentre) {
   double worst_late = 0;
   const int pitch = w.joint_index("neck_pitch"), yaw = w.joint_index("neck_yaw");
   for (int t = 0; t < 80; ++t) {  // 4 s at 20 Hz
-    gaze.plugin->step(gaze.ctx);
-    w.step(0.05);
+    gaze.step();
     EXPECT_LE(std::abs(w.joint_velocity(pitch)), 30 * kDeg + 1e-9);
     EXPECT_LE(std::abs(w.joint_velocity(yaw)), 30 * kDeg + 1e-9);
     if (t >= 20) worst_late = std::max(worst_late, (palm_in_image(w) - centre).norm());
@@ -136,8 +130,7 @@ TEST(GazeActuator, BoundedSpeedTowardsAFarTarget) {
   w.set_joint_angles(q);
   const double start = (palm_in_image(w) - Eigen::Vector2d(160, 120)).norm();
   for (int t = 0; t < 5; ++t) {
-    gaze.plugin->step(gaze.ctx);
-    w.step(0.05);
+    gaze.step();
     double fastest = 0;
     for (const char* j : {"neck_pitch", "neck_yaw", "eyes_tilt", "eyes_pan"})
       fastest = std::max(fastest, std::abs(w.joint_velocity(w.joint_index(j))));

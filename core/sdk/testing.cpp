@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <hebbsim/testing.hpp>
 #include <iostream>
 #include <stdexcept>
@@ -84,134 +86,214 @@ const Image& FakeWorld::render(const std::string& camera) const {
   return it->second;
 }
 
-// ---- TestContext ----
+void FakeWorld::reset() {
+  for (size_t i = 0; i < objects_.size(); ++i) poses_[i] = objects_[i].pose;
+  commanded_.assign(joints_.size(), 0.0);
+  time_ = 0;
+}
 
-struct TestContext::Shared {
-  World* world = nullptr;
-  std::string output_dir;
-  Bus bus;
-  AttemptInfo attempt;
-  bool ended = false, success = false;
-  std::string reason;
-  std::vector<std::pair<std::string, std::string>> annotations;
-  std::vector<TestContext*> members;  // every context on these signals, for commit()
+// ---- TestRun ----
+
+namespace {
+
+// The test's inputs, as the plugin that would publish them: declared in configure(),
+// published in start() (as an actuator: before every other kind starts).
+class Inputs : public Plugin {
+ public:
+  std::vector<std::pair<std::string, Signal>> signals;
+  void configure(const Params&, Context& ctx) override {
+    for (const auto& [name, signal] : signals) ctx.publishes(name, {}, signal.channels);
+  }
+  void start(Context& ctx) override {
+    for (const auto& [name, signal] : signals) ctx.bus().publish(name, signal);
+  }
+  void step(Context&) override {}
 };
 
-TestContext::TestContext(World* world, std::string instance, std::uint64_t seed, double rate_hz,
-                         std::string output_dir)
-    : shared_(std::make_shared<Shared>()),
-      instance_(std::move(instance)),
-      rate_hz_(rate_hz),
-      rng_(seed),
-      ports_{"plugin instance '" + instance_ + "'", {}, {}},
-      bus_(shared_->bus.client(&ports_)) {
-  shared_->world = world;
-  shared_->output_dir = std::move(output_dir);
-  shared_->members.push_back(this);
+const Location kTest{"<test>", 0, 0};
+
+}  // namespace
+
+struct TestRun::Impl : Scheduler::Host {
+  SchedulerWorld* world;
+  RunSettings settings;
+  std::vector<ScheduledPlugin> plugins;
+  std::shared_ptr<Inputs> inputs;
+  std::vector<PhaseSpec> phases{PhaseSpec{}};
+  std::unique_ptr<Scheduler> scheduler;
+  std::map<std::string, std::vector<std::string>> logs;
+  std::vector<SavedImage> saved;
+  // Where the attempts are: the phase of the last one, attempts begun per phase, in all.
+  size_t phase = 0;
+  std::vector<int> begun;
+  int number = 0;
+
+  void log(const ScheduledPlugin& plugin, const std::string& message) override {
+    logs[plugin.name].push_back(message);
+    if (settings.verbose) std::cerr << plugin.name << ": " << message << "\n";
+  }
+  void save_image(const ScheduledPlugin& plugin, const std::string& file, const Image& image,
+                  const Overlay& overlay, int scale) override {
+    saved.push_back({plugin.name, file, image, overlay, scale});
+  }
+  Scheduler& started() const {
+    if (!scheduler) throw std::logic_error("testing::TestRun: call start() first");
+    return *scheduler;
+  }
+  Attempt outcome() const {
+    const Scheduler& s = *scheduler;
+    const Scheduler::Outcome o = s.outcome();
+    return {s.success(), s.reason(), o.duration_s, o.robot_from_s, o.stopped_at_s, s.annotations()};
+  }
+};
+
+TestRun::TestRun(SchedulerWorld* world, RunSettings settings) : impl_(std::make_unique<Impl>()) {
+  impl_->world = world;
+  impl_->settings = std::move(settings);
 }
 
-TestContext::TestContext(TestContext& share_with, std::string instance, std::uint64_t seed,
-                         double rate_hz)
-    : shared_(share_with.shared_),
-      instance_(std::move(instance)),
-      rate_hz_(rate_hz),
-      rng_(seed),
-      ports_{"plugin instance '" + instance_ + "'", {}, {}},
-      bus_(shared_->bus.client(&ports_)) {
-  shared_->members.push_back(this);
+TestRun::~TestRun() = default;
+
+Plugin& TestRun::add(const std::string& instance, Kind kind, std::shared_ptr<Plugin> plugin,
+                     Params params, double rate_hz, const std::string& type) {
+  Impl& im = *impl_;
+  if (im.scheduler) throw std::logic_error("testing::TestRun: add plugins before start()");
+  const double rate = rate_hz > 0 ? rate_hz : im.settings.control_hz;
+  const double period = im.settings.physics_hz / rate;
+  if (std::abs(period - std::round(period)) > 1e-9 || period < 1)
+    throw std::invalid_argument("testing::TestRun: " + instance + "'s rate " +
+                                std::to_string(rate) + " Hz does not divide the physics rate");
+  Plugin& p = *plugin;
+  im.plugins.push_back({instance, type, kind, std::move(plugin), std::move(params), rate,
+                        std::llround(period), kTest});
+  return p;
 }
 
-TestContext::~TestContext() {
-  auto& m = shared_->members;
-  m.erase(std::remove(m.begin(), m.end(), this), m.end());
+void TestRun::input(const std::string& signal, Signal initial) {
+  Impl& im = *impl_;
+  if (!im.inputs) {
+    im.inputs = std::make_shared<Inputs>();
+    add("test inputs", Kind::Actuator, im.inputs, Params(), 0, "the test");
+  }
+  im.inputs->signals.emplace_back(signal, std::move(initial));
 }
 
-AttemptInfo& TestContext::attempt_info() { return shared_->attempt; }
-const AttemptInfo& TestContext::attempt() const { return shared_->attempt; }
-Bus& TestContext::signals() { return shared_->bus; }
-const std::string& TestContext::output_dir() const { return shared_->output_dir; }
-
-void TestContext::commit() {
-  shared_->bus.commit();
-  bool copied = false;
-  for (TestContext* member : shared_->members)
-    for (const auto& [own, shared] : member->shares_)
-      if (const Signal* s = shared_->bus.find(own)) {
-        shared_->bus.publish(shared, *s);
-        copied = true;
-      }
-  if (copied) shared_->bus.commit();
+void TestRun::set_phases(std::vector<PhaseSpec> phases) {
+  if (phases.empty()) throw std::invalid_argument("testing::TestRun: give at least one phase");
+  impl_->phases = std::move(phases);
 }
 
-void TestContext::next_attempt() {
-  Shared& s = *shared_;
-  s.ended = s.success = false;
-  s.reason.clear();
-  s.annotations.clear();
-  s.attempt.time_s = 0;
-  ++s.attempt.number;
-  ++s.attempt.index;
+void TestRun::start() {
+  Impl& im = *impl_;
+  if (im.scheduler) throw std::logic_error("testing::TestRun: start() twice");
+  // As an experiment file: plugins in phase order (stable), a phase without tasks runs all.
+  std::stable_sort(im.plugins.begin(), im.plugins.end(),
+                   [](const ScheduledPlugin& a, const ScheduledPlugin& b) {
+                     return static_cast<int>(a.kind) < static_cast<int>(b.kind);
+                   });
+  for (PhaseSpec& phase : im.phases)
+    if (phase.tasks.empty())
+      for (const ScheduledPlugin& p : im.plugins)
+        if (p.kind == Kind::Task) phase.tasks.push_back(p.name);
+  im.begun.assign(im.phases.size(), 0);
+  const RunSettings& s = im.settings;
+  im.scheduler = std::make_unique<Scheduler>(
+      Scheduler::Settings{s.seed, s.physics_hz, s.control_hz, s.output_dir}, im.world,
+      std::move(im.plugins), im.phases, im);
+  im.scheduler->configure();
+  im.scheduler->start();
 }
 
-bool TestContext::ended() const { return shared_->ended; }
-bool TestContext::success() const { return shared_->success; }
-const std::string& TestContext::reason() const { return shared_->reason; }
-const std::vector<std::pair<std::string, std::string>>& TestContext::annotations() const {
-  return shared_->annotations;
+void TestRun::begin(const std::string& phase) {
+  Impl& im = *impl_;
+  Scheduler& s = im.started();
+  if (!phase.empty()) {
+    auto it = std::find_if(im.phases.begin(), im.phases.end(),
+                           [&](const PhaseSpec& p) { return p.name == phase; });
+    if (it == im.phases.end())
+      throw std::invalid_argument("testing::TestRun: no phase '" + phase + "'");
+    im.phase = static_cast<size_t>(it - im.phases.begin());
+  }
+  s.begin_attempt(im.phases[im.phase], static_cast<int>(im.phase), im.begun[im.phase]++,
+                  im.number++);
 }
-std::string TestContext::annotation(const std::string& column) const {
-  for (const auto& [c, v] : shared_->annotations)
+
+bool TestRun::tick(int n) {
+  Scheduler& s = impl_->started();
+  for (int i = 0; i < n; ++i)
+    if (!s.tick(impl_->phases[impl_->phase])) return false;
+  return !s.ended();
+}
+
+bool TestRun::run_for(double seconds) {
+  return tick(static_cast<int>(std::llround(seconds * impl_->settings.physics_hz)));
+}
+
+void TestRun::decide(bool success, const std::string& reason) {
+  impl_->started().decide(success, reason);
+}
+
+TestRun::Attempt TestRun::end() {
+  Scheduler& s = impl_->started();
+  s.sync_world();
+  s.end_attempt();
+  return impl_->outcome();
+}
+
+TestRun::Attempt TestRun::attempt(const std::string& phase) {
+  begin(phase);
+  impl_->scheduler->simulate(impl_->phases[impl_->phase]);
+  return end();
+}
+
+void TestRun::end_phase() { impl_->started().end_phase(); }
+void TestRun::finish() { impl_->started().finish(); }
+
+std::vector<TestRun::Attempt> TestRun::run_all() {
+  Impl& im = *impl_;
+  std::vector<Attempt> out;
+  for (const PhaseSpec& phase : im.phases) {
+    for (int i = 0; i < phase.attempts; ++i) out.push_back(attempt(phase.name));
+    end_phase();
+  }
+  finish();
+  return out;
+}
+
+void TestRun::set(const std::string& input, const std::vector<double>& values) {
+  Scheduler& s = impl_->started();
+  s.bus().set(input, values);
+  s.bus().commit();
+}
+
+const Bus& TestRun::bus() const { return impl_->started().bus(); }
+const AttemptInfo& TestRun::attempt_info() const { return impl_->started().attempt(); }
+bool TestRun::ended() const { return impl_->started().ended(); }
+bool TestRun::success() const { return impl_->started().success(); }
+const std::string& TestRun::reason() const { return impl_->started().reason(); }
+
+std::string TestRun::annotation(const std::string& column) const {
+  return impl_->outcome().annotation(column);
+}
+
+std::string TestRun::Attempt::annotation(const std::string& column) const {
+  for (const auto& [c, v] : annotations)
     if (c == column) return v;
   return "";
 }
 
-void TestContext::log(const std::string& message) {
-  log_.push_back(message);
-  if (verbose) std::cerr << instance_ << ": " << message << "\n";
+const PluginWiring& TestRun::wiring(const std::string& instance) const {
+  for (const PluginWiring& w : impl_->started().wiring())
+    if (w.instance->name == instance) return w;
+  throw std::invalid_argument("testing::TestRun: no plugin instance '" + instance + "'");
 }
 
-void TestContext::publishes(const std::string& signal, const Location&,
-                            const std::vector<Channel>&) {
-  ports_.publishes.insert(signal);
-}
-void TestContext::reads(const std::string& signal, const Location&, Need) {
-  ports_.reads.insert(signal);
-}
-void TestContext::shares(const std::string& signal, const std::string& shared) {
-  if (!ports_.publishes.count(signal))
-    throw std::logic_error(ports_.client + " shares '" + signal + "', which it does not publish");
-  shares_.emplace_back(signal, shared);
+const std::vector<std::string>& TestRun::log_lines(const std::string& instance) const {
+  return impl_->logs[instance];
 }
 
-bool TestContext::has_world() const { return shared_->world != nullptr; }
-const World& TestContext::world() const {
-  if (!shared_->world) throw std::logic_error("this TestContext has no world");
-  return *shared_->world;
-}
-World& TestContext::edit_world() {
-  if (!shared_->world) throw std::logic_error("this TestContext has no world");
-  return *shared_->world;
-}
-
-void TestContext::end_attempt(bool success, const std::string& reason) {
-  if (shared_->ended) return;  // the first verdict stands
-  shared_->ended = true;
-  shared_->success = success;
-  shared_->reason = reason;
-}
-
-void TestContext::annotate(const std::string& column, const std::string& value) {
-  for (auto& [c, v] : shared_->annotations)
-    if (c == column) {
-      v = value;
-      return;
-    }
-  shared_->annotations.emplace_back(column, value);
-}
-
-void TestContext::save_image(const std::string& file, const Image& image, const Overlay& overlay,
-                             int scale) {
-  saved_.push_back({file, image, overlay, scale});
-}
+const std::vector<TestRun::SavedImage>& TestRun::saved_images() const { return impl_->saved; }
+Overlay TestRun::overlay() { return impl_->started().overlay(); }
+Scheduler& TestRun::scheduler() { return impl_->started(); }
 
 }  // namespace hebbsim::testing

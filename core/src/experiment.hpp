@@ -3,6 +3,7 @@
 #pragma once
 
 #include <hebbsim/config.hpp>
+#include <hebbsim/scheduler.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,25 +19,6 @@ struct PluginInstance {
   double rate_hz = 0;
   long long period_ticks = 1;  // physics ticks between two steps
   Location where;
-};
-
-struct PhaseSpec {
-  std::string name;
-  Location where;  // the phase's key in the file
-  int attempts = 0;
-  bool learn = false;
-  double takeover_s = -1;  // < 0: the teacher acts throughout
-  bool hypothesis = false;
-  double time_limit_s = 30;
-  std::vector<std::string> tasks;  // empty in the file: every task instance
-  // `variants: {TASK: [names]}`: the variants each named task chooses among in this phase
-  // (checked against the task's offer once plugins are configured).
-  struct Variants {
-    std::string task;
-    Location where;                                       // the task's key
-    std::vector<std::pair<std::string, Location>> names;  // each name and where it stands
-  };
-  std::vector<Variants> variants;
 };
 
 struct ExperimentSpec {

@@ -1,18 +1,13 @@
-// The scheduler: runs an experiment's phases and attempts tick by tick.
-//
-// One tick is one physics step (1 / physics_hz). Inside a tick the phases run in a fixed
-// order: actuate, physics, sense, task, teach, learn/predict, arbitrate. A plugin steps on
-// the ticks that are multiples of its period; each phase reads the bus as committed by the
-// phase before. Physics is advanced lazily (several ticks in one call) up to the moment a
-// plugin looks at the world. The scheduler knows no plugin: who acts is the arbiter's
-// (control.actor, control.stopped), what a task shares (task.*) is the active task's.
+// A run of an experiment: its phases and attempts through the scheduler
+// (hebbsim/scheduler.hpp), with what a run writes (attempts.csv, trajectories.csv,
+// summary.json) and who watches it (videos, the teaching window, datasets).
 #pragma once
 
 #include <atomic>
 #include <functional>
 #include <hebbsim/files.hpp>
 #include <hebbsim/overlay.hpp>
-#include <optional>
+#include <hebbsim/scheduler.hpp>
 #include <string>
 #include <vector>
 
@@ -42,14 +37,6 @@ struct AttemptResult {
   double duration_s;
   double robot_from_s, stopped_at_s;  // < 0: never
   const Overlay& overlay;
-};
-
-// How an attempt ended (Session::advance).
-struct AttemptEnd {
-  bool success = false;
-  std::string reason;
-  double duration_s = 0, robot_from_s = -1, stopped_at_s = -1;   // < 0: never
-  std::vector<std::pair<std::string, std::string>> annotations;  // the task's columns
 };
 
 class RunObserver {
@@ -105,21 +92,6 @@ struct RunResult {
   std::string stopped_early;  // why the run ended before its phases did, if it did
 };
 
-// How the plugins of an experiment are wired, as they declared it in configure().
-struct PluginWiring {
-  const PluginInstance* instance;
-  struct Port {
-    std::string signal;
-    Location where;
-    Need need = Need::Required;
-    std::vector<Channel> channels;  // publishes: the declared layout, if fixed
-  };
-  std::vector<Port> publishes, reads;
-  std::vector<std::pair<std::string, std::string>> shares;  // own signal -> task.* signal
-  std::vector<std::string> variants;                        // a task's, by name (offers_variants)
-  bool uses_world = false;  // looked at or changed the world while setting up
-};
-
 // One experiment, set up: the world built, every plugin created, configured (its wiring
 // checked) and started. Setting up is what `hebbsim validate` does, so plugins' own checks
 // run there too.
@@ -133,22 +105,6 @@ class Session {
   SimWorld* world();
   const Bus& bus() const;  // after start: every signal with its channels
   const std::vector<PluginWiring>& wiring() const;
-  // Step by step, the way hebbsim.Env drives a run (run() steps its attempts the same way):
-  // begin attempt `index` of phase `phase` (by position in the experiment). The run's
-  // attempts before it begin first, nothing stepped, so that choices that carry over from
-  // attempt to attempt (a balanced order of targets) are those of a run; one under way is
-  // given up (a failure). `takeover_s`: the robot may act from then on, instead of from the
-  // phase's takeover_s. Throws std::logic_error for an attempt this session has passed.
-  void begin_attempt(int phase, int index, std::optional<double> takeover_s = std::nullopt);
-  // Runs ticks until the networks of the next control tick are due (true: the bus is as
-  // they read it, and a network's command set now is the one the arbiter sees) or the
-  // attempt has ended (false: every plugin's end_attempt has run, attempt_end() says how).
-  // A control tick in which the attempt ends pauses too (attempt_ending(): these are its
-  // last inputs, and the next advance() ends it).
-  bool advance();
-  bool attempt_ending() const;
-  const AttemptInfo& attempt() const;
-  AttemptEnd attempt_end() const;
   // Set the world up as attempt `number` of the first phase begins (every plugin's
   // begin_attempt for attempts 0..number, nothing stepped): what `hebbsim render` draws.
   void preview(int number);
@@ -167,11 +123,5 @@ inline RunResult run_experiment(const ExperimentSpec& spec, const RunOptions& op
 // graph.dot, the run's outputs, status.json complete (or failed, and the error rethrown).
 // What `hebbsim run` and hebbsim.run() do.
 RunResult run_in_directory(const ExperimentSpec& spec, RunOptions options);
-
-// The seed of one plugin's stream: the master seed mixed with the instance name and the
-// attempt number over the run (-1: before the first attempt, configure and start). Every
-// attempt restarts each plugin's stream, so what an attempt draws does not depend on how much
-// earlier attempts drew (a replayed training phase leaves the test phase as it was).
-std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance, int attempt = -1);
 
 }  // namespace hebbsim

@@ -2,7 +2,7 @@
 #pragma once
 
 #include <hebbsim/config.hpp>
-#include <hebbsim/world.hpp>
+#include <hebbsim/scheduler.hpp>
 #include <memory>
 #include <string>
 
@@ -10,20 +10,12 @@ namespace hebbsim {
 
 class Renderer;
 
-class SimWorld : public World {
+// build() makes the multibody system; reset() puts the scene's initial posture, zero
+// velocities and the objects' spawn poses; step(dt) lets the world pick its internal step.
+class SimWorld : public SchedulerWorld {
  public:
   SimWorld();
   ~SimWorld() override;
-
-  // After every plugin added its objects: build the multibody system.
-  virtual void build() = 0;
-  // Start an attempt: the scene's initial posture, zero velocities, objects at their
-  // spawn poses, time 0. Nothing of the previous attempt survives.
-  virtual void reset() = 0;
-  // Advance the physics by dt seconds (the world picks its own internal step).
-  virtual void step(double dt) = 0;
-  // "" while the state is sound; otherwise what went wrong (NaN, blow-up).
-  virtual std::string health() const = 0;
 
   // Drawn by the off-screen renderer from visuals(), camera_pose() and cameras().
   const Image& render(const std::string& camera) const override;

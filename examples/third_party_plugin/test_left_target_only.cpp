@@ -1,36 +1,40 @@
 // The example task alone, without the simulator: a FakeWorld holds the cube where the test
-// puts it, a TestContext stands in for the scheduler.
+// puts it, and the test kit runs the task as `hebbsim run` would (its scheduler, ticks and
+// random streams).
 #include <gtest/gtest.h>
 
 #include <hebbsim/testing.hpp>
+#include <set>
+#include <string>
 
 #include "left_target_only.hpp"
 
 namespace {
 
+using hebbsim::Kind;
 using hebbsim::testing::FakeWorld;
-using hebbsim::testing::TestContext;
+using hebbsim::testing::TestRun;
 
-// One attempt with the cube put at (x, y) on the table; the task's verdict after one step.
+// One attempt with the cube put at (x, y) on the table; the task's verdict after one tick.
 struct Outcome {
   bool ended, success;
   std::string reason;
 };
 Outcome push_to(double x, double y, int attempt_target) {
   FakeWorld world;
-  TestContext ctx(&world, "pushing");
-  LeftTargetOnly task;
+  TestRun run(&world, {/*seed*/ 1, /*physics_hz*/ 20, /*control_hz*/ 20});
   // choice: cycle makes attempt n's target n % 2 (0 = left, 1 = right).
-  task.configure(hebbsim::testing::params_for<LeftTargetOnly>("{choice: cycle}"), ctx);
-  task.start(ctx);
-  ctx.commit();
-  ctx.attempt_info().tasks = {"pushing"};
-  for (int i = 0; i <= attempt_target; ++i) task.begin_attempt(ctx);
+  run.add<LeftTargetOnly>("pushing", Kind::Task, "{choice: cycle}");
+  run.start();
+  for (int i = 0; i < attempt_target; ++i) {
+    run.begin();
+    run.end();
+  }
+  run.begin();
   const int cube = 0;  // the first object the task added
   world.set_object_pose(cube, hebbsim::tasks::translation({x, y, -0.05 + 0.02}));
-  ctx.attempt_info().time_s = 0.05;
-  task.step(ctx);
-  return {ctx.ended(), ctx.success(), ctx.reason()};
+  run.tick();
+  return {run.ended(), run.success(), run.reason()};
 }
 
 // The default targets: left at (-0.38, -0.28), right at (-0.40, -0.195).
@@ -54,14 +58,14 @@ TEST(LeftTargetOnly, UndecidedOutsideTheTargets) {
 
 TEST(LeftTargetOnly, DeclaresWhatItPublishesAndShares) {
   FakeWorld world;
-  TestContext ctx(&world, "pushing");
-  LeftTargetOnly task;
-  task.configure(hebbsim::testing::params_for<LeftTargetOnly>("{}"), ctx);
-  EXPECT_EQ(ctx.ports().publishes.count("pushing.goal"), 1u);
-  EXPECT_EQ(ctx.ports().publishes.count("pushing.hypotheses"), 1u);
-  task.start(ctx);
-  ctx.commit();
-  EXPECT_TRUE(ctx.signals().has("task.goal")) << "shared as the active task's goal";
+  TestRun run(&world);
+  run.add<LeftTargetOnly>("pushing", Kind::Task);
+  run.start();
+  std::set<std::string> published;
+  for (const auto& port : run.wiring("pushing").publishes) published.insert(port.signal);
+  EXPECT_EQ(published.count("pushing.goal"), 1u);
+  EXPECT_EQ(published.count("pushing.hypotheses"), 1u);
+  EXPECT_TRUE(run.bus().has("task.goal")) << "shared as the active task's goal";
 }
 
 }  // namespace

@@ -1,21 +1,23 @@
-// Unit-testing a plugin without the simulator: a Context you drive by hand and a world
-// without physics whose state you set. A test configures the plugin with its declared
-// parameters, publishes its inputs, steps it, and checks what it published, annotated or
-// decided:
+// Testing a plugin without the simulator: the scheduler of every run, driven by the test,
+// and a world without physics whose state you set. A test adds the plugin with its
+// parameters, declares the inputs it stands in for, starts, and runs attempts tick by
+// tick, checking what the plugin published, annotated or decided:
 //
 //   hebbsim::testing::FakeWorld world;
-//   hebbsim::testing::TestContext ctx(&world, "task");
-//   MyTask task;
-//   task.configure(hebbsim::testing::params_for<MyTask>("{d: 0.02}"), ctx);
-//   task.start(ctx);
-//   ctx.commit();
-//   ...
+//   hebbsim::testing::TestRun run(&world, {/*seed*/ 1, /*physics_hz*/ 20, /*control_hz*/ 20});
+//   run.add<MyTask>("task", hebbsim::Kind::Task, "{d: 0.02}");
+//   run.start();
+//   run.begin();
+//   world.set_object_pose(0, ...);
+//   run.tick();
+//   EXPECT_TRUE(run.ended());
 //
-// The plugin's bus is limited to what it declared, as in a run; ctx.signals() is the
-// whole bus for the test's own inputs.
+// Ticks, random streams (per instance and attempt), the wiring checks and what a plugin may
+// do in which hook are those of `hebbsim run`: a plugin that passes here runs the same there.
 #pragma once
 
 #include <hebbsim/plugin.hpp>
+#include <hebbsim/scheduler.hpp>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,7 +29,7 @@ namespace hebbsim::testing {
 // No physics: objects stay where they are put, joints at the angles they are set to (a
 // commanded velocity is only recorded), the hand where set_hand_pose puts it, contacts
 // as set, and each camera shows the image set for it (black by default).
-class HEBBSIM_API FakeWorld : public World {
+class HEBBSIM_API FakeWorld : public SchedulerWorld {
  public:
   // The iCub joints of scenes/icub_table.yaml at 0 rad (limits +-3.2 rad) and a 320 x 240
   // camera "left_eye" at the origin looking along +z.
@@ -67,6 +69,12 @@ class HEBBSIM_API FakeWorld : public World {
   const Image& render(const std::string& camera) const override;
   double time() const override { return time_; }
 
+  // ---- As the scheduler runs it ----
+  // An attempt begins: every object where it was added, no joint commanded, time 0 (the
+  // joints stay where the test set them).
+  void reset() override;
+  void step(double dt) override { time_ += dt; }
+
  private:
   std::vector<std::string> joints_;
   std::vector<double> angles_, commanded_;
@@ -82,78 +90,97 @@ class HEBBSIM_API FakeWorld : public World {
   double time_ = 0;
 };
 
-class HEBBSIM_API TestContext : public Context {
+// What a TestRun starts from: the master seed and rates of a run, where plugins write files.
+struct RunSettings {
+  std::uint64_t seed = 1;
+  double physics_hz = 1000, control_hz = 20;
+  std::string output_dir = ".";
+  bool verbose = false;  // plugins' log lines also to stderr
+};
+
+// Plugins run as `hebbsim run` runs them: the scheduler of every run (hebbsim/scheduler.hpp)
+// with its ticks, per-attempt random streams, wiring checks and rules (what a plugin may do
+// in which hook), on a FakeWorld, a world of your own, or none.
+class HEBBSIM_API TestRun {
  public:
-  explicit TestContext(World* world = nullptr, std::string instance = "plugin",
-                       std::uint64_t seed = 1, double rate_hz = 20.0, std::string output_dir = ".");
-  // Another plugin's context on the same signals, world, attempt and verdict (several
-  // plugins in one test); its own instance name, stream, rate and declarations.
-  TestContext(TestContext& share_with, std::string instance, std::uint64_t seed = 1,
-              double rate_hz = 20.0);
-  ~TestContext() override;
-  TestContext(const TestContext&) = delete;
-  TestContext& operator=(const TestContext&) = delete;
+  explicit TestRun(SchedulerWorld* world = nullptr, RunSettings settings = RunSettings());
+  ~TestRun();
+  TestRun(const TestRun&) = delete;
+  TestRun& operator=(const TestRun&) = delete;
 
-  // ---- Driving ----
-  AttemptInfo& attempt_info();  // edit the attempt: phase, time_s, learn, tasks, ...
-  Bus& signals();               // the whole bus, unrestricted: the test's inputs
-  // End the phase: make what was published visible; a task's shared signals (task.goal,
-  // ...) are copied from its own as if it were the active task.
-  void commit();
-  // Start a fresh attempt: no verdict, no annotations, time 0, the attempt number + 1.
-  void next_attempt();
+  // ---- Setting up, before start() ----
+  // A plugin instance of `kind` with its checked parameters; rate_hz 0: the control rate.
+  // `type` names the plugin in errors (as its registered name would).
+  Plugin& add(const std::string& instance, Kind kind, std::shared_ptr<Plugin> plugin, Params params,
+              double rate_hz = 0, const std::string& type = "test plugin");
+  // The same with parameters from YAML text (a map), checked against T::parameters().
+  template <class T>
+  T& add(const std::string& instance, Kind kind, const std::string& params_yaml = "{}",
+         double rate_hz = 0) {
+    auto plugin = std::make_shared<T>();
+    add(instance, kind, plugin,
+        Params(T::parameters(), parse_yaml_string(params_yaml, instance + ".yaml"),
+               "plugin instance '" + instance + "'"),
+        rate_hz);
+    return *plugin;
+  }
+  // A signal the test publishes itself, standing in for the plugin that would: declared as
+  // that plugin would declare it, so the wiring is checked as in a run.
+  void input(const std::string& signal, Signal initial);
+  // The protocol (default: one phase "test" of one attempt, every task, 30 s). A phase
+  // without tasks runs every task, as in an experiment file.
+  void set_phases(std::vector<PhaseSpec> phases);
+  // Every plugin configured (the wiring and variants checked), the world built, every
+  // plugin started: where `hebbsim run` and `validate` refuse an experiment, this throws.
+  void start();
 
-  // ---- What the plugin did ----
+  // ---- Attempts ----
+  struct Attempt {
+    bool success = false;
+    std::string reason;
+    double duration_s = 0, robot_from_s = -1, stopped_at_s = -1;
+    std::vector<std::pair<std::string, std::string>> annotations;
+    std::string annotation(const std::string& column) const;  // "" when not annotated
+  };
+  // The next attempt begins, in phase `phase` (default: where the last one was, or the
+  // first phase); attempt numbers count on as in a run.
+  void begin(const std::string& phase = "");
+  // Physics ticks of the attempt under way; false once it has ended (a verdict, the phase's
+  // time limit, a physics failure).
+  bool tick(int n = 1);
+  bool run_for(double seconds);  // as many ticks
+  // The test stands in for a task: the attempt ends now with this verdict (unless it has one).
+  void decide(bool success, const std::string& reason);
+  Attempt end();                                   // every plugin's end_attempt(), and the outcome
+  Attempt attempt(const std::string& phase = "");  // begin, ticks until it ends, end
+  void end_phase();
+  void finish();
+  // Every phase's every attempt, then end_phase and finish, as `hebbsim run` does.
+  std::vector<Attempt> run_all();
+
+  // ---- Inputs and outputs ----
+  void set(const std::string& input, const std::vector<double>& values);  // visible at once
+  const Bus& bus() const;  // every signal as the plugins read it now
+  const AttemptInfo& attempt_info() const;
   bool ended() const;
   bool success() const;
   const std::string& reason() const;
-  std::string annotation(const std::string& column) const;  // "" when not annotated
-  const std::vector<std::pair<std::string, std::string>>& annotations() const;
-  const BusPorts& ports() const { return ports_; }  // its declared signals
-  const std::vector<std::string>& offered_variants() const { return offered_; }
-  const std::vector<std::string>& log_lines() const { return log_; }
+  std::string annotation(const std::string& column) const;        // of the attempt under way
+  const PluginWiring& wiring(const std::string& instance) const;  // what it declared
+  const std::vector<std::string>& log_lines(const std::string& instance) const;
   struct SavedImage {
-    std::string file;
+    std::string instance, file;
     Image image;
     Overlay overlay;
     int scale;
   };
-  const std::vector<SavedImage>& saved_images() const { return saved_; }  // not written
-  bool verbose = false;  // log lines also to stderr
-
-  // ---- Context ----
-  const std::string& instance() const override { return instance_; }
-  double rate_hz() const override { return rate_hz_; }
-  const AttemptInfo& attempt() const override;
-  std::mt19937_64& rng() override { return rng_; }
-  const std::string& output_dir() const override;
-  void log(const std::string& message) override;
-  void publishes(const std::string& signal, const Location& where,
-                 const std::vector<Channel>& channels) override;
-  void reads(const std::string& signal, const Location& where, Need need) override;
-  void shares(const std::string& signal, const std::string& shared) override;
-  Bus& bus() override { return bus_; }
-  bool has_world() const override;
-  const World& world() const override;
-  World& edit_world() override;
-  void end_attempt(bool success, const std::string& reason) override;
-  void annotate(const std::string& column, const std::string& value) override;
-  void save_image(const std::string& file, const Image& image, const Overlay& overlay,
-                  int scale) override;
-  void offers_variants(const std::vector<std::string>& names) override { offered_ = names; }
+  const std::vector<SavedImage>& saved_images() const;  // kept, not written
+  Overlay overlay();                                    // what every plugin draws now
+  Scheduler& scheduler();                               // after start()
 
  private:
-  struct Shared;
-  std::shared_ptr<Shared> shared_;
-  std::string instance_;
-  double rate_hz_;
-  std::mt19937_64 rng_;
-  BusPorts ports_;
-  Bus bus_;
-  std::vector<std::pair<std::string, std::string>> shares_;
-  std::vector<std::string> log_;
-  std::vector<SavedImage> saved_;
-  std::vector<std::string> offered_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // Parameters for plugin class T from YAML text (a map), checked against T::parameters().

@@ -36,32 +36,32 @@ std::string bench_dir(const NetworkBenchOptions& o) {
 }  // namespace
 
 NetworkBench::NetworkBench(const NetworkBenchOptions& o)
-    : dir_(bench_dir(o)), ctx_(nullptr, "network", 1, 20, dir_) {
+    : dir_(bench_dir(o)),
+      run_(std::make_unique<testing::TestRun>(nullptr, testing::RunSettings{1, 20, 20, dir_})) {
   PluginType lib = PluginLoader({}, {}).find(o.plugin);
-  const Params params(lib.parameters,
-                      parse_yaml_string("{kernel: " + o.kernel + ", init_sd: 0.001}", "bench"),
-                      o.plugin);
-  plugin_ = lib.create();
-  Bus& bus = ctx_.signals();
-  bus.publish("encoders", coded_signal("encoder", 8, -100, 100, 35, "deg"));
-  bus.publish("pixels", coded_signal("pixels", o.pixel_channels, 120, 1600, 20, "px"));
+  run_->add(
+      "network", lib.kind, lib.create(),
+      Params(lib.parameters,
+             parse_yaml_string("{kernel: " + o.kernel + ", init_sd: 0.001}", "bench"), o.plugin),
+      0, o.plugin);
+  run_->input("encoders", coded_signal("encoder", 8, -100, 100, 35, "deg"));
+  run_->input("pixels", coded_signal("pixels", o.pixel_channels, 120, 1600, 20, "px"));
   Signal hyp = coded_signal("target", 2, 0, 1, 0, "");
   hyp.values = {1, 0};
-  bus.publish("task.hypotheses", hyp);
+  run_->input("task.hypotheses", hyp);
   Signal teacher = coded_signal("joint", 6, -15, 15, 45, "deg/s");
   for (int j = 3; j < 6; ++j) teacher.channels[j].neurons = 33;  // Table II: 3x45 + 3x33
-  bus.publish("teacher.command", teacher);
-  bus.publish(signals::kActor,
+  run_->input("teacher.command", teacher);
+  run_->input(signals::kActor,
               {{{"actor", 0, 1, 0, ""}}, {o.learn ? signals::kTeacher : signals::kRobot}});
-  bus.commit();
-  AttemptInfo& a = ctx_.attempt_info();
-  a.phase = "bench";
-  a.learn = o.learn;
-  a.hypothesis = true;
-  plugin_->configure(params, ctx_);
-  plugin_->start(ctx_);
-  ctx_.commit();
-  plugin_->begin_attempt(ctx_);
+  PhaseSpec bench;
+  bench.name = "bench";
+  bench.learn = o.learn;
+  bench.hypothesis = true;
+  bench.time_limit_s = 1e9;  // the bench decides how long
+  run_->set_phases({bench});
+  run_->start();
+  run_->begin();
 
   // A pool of smooth random inputs (a random walk), drawn before timing.
   std::mt19937_64 rng(42);
@@ -79,20 +79,17 @@ NetworkBench::NetworkBench(const NetworkBenchOptions& o)
 }
 
 NetworkBench::~NetworkBench() {
-  plugin_.reset();
+  run_.reset();
   std::error_code ignored;
   std::filesystem::remove_all(dir_, ignored);
 }
 
 void NetworkBench::step() {
   const std::size_t f = frame_++ % encoders_.size();
-  Bus& bus = ctx_.signals();
-  bus.set("encoders", encoders_[f]);
-  bus.set("pixels", pixels_[f]);
-  bus.set("teacher.command", teacher_[f]);
-  bus.commit();
-  plugin_->step(ctx_);
-  ctx_.attempt_info().time_s += 0.05;
+  run_->set("encoders", encoders_[f]);
+  run_->set("pixels", pixels_[f]);
+  run_->set("teacher.command", teacher_[f]);
+  run_->tick();
 }
 
 NetworkRate network_steps_per_s(const NetworkBenchOptions& options, double min_seconds) {

@@ -1,7 +1,7 @@
 // The network benchmark's fixture (shared by `hebbsim bench network` and
 // bench/bench_network.cpp): a network plugin at the paper's size (8 encoders x 35,
 // N pixel counters x 20, 3 delays, 2 hypotheses x 35; 6 joints, 234 efferent neurons)
-// stepped on pre-drawn pseudo-random inputs.
+// stepped on pre-drawn pseudo-random inputs, by the test kit's scheduler (one tick a step).
 #pragma once
 
 #include <hebbsim/testing.hpp>
@@ -32,8 +32,7 @@ class NetworkBench {
 
  private:
   std::string dir_;
-  testing::TestContext ctx_;
-  std::shared_ptr<Plugin> plugin_;
+  std::unique_ptr<testing::TestRun> run_;  // the network alone, the inputs the bench's
   std::vector<std::vector<double>> encoders_, pixels_, teacher_;
   std::size_t frame_ = 0;
   int afferent_ = 0;

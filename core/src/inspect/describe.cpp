@@ -25,8 +25,9 @@ nlohmann::ordered_json describe(const ExperimentSpec& spec, Session& session) {
   json plugins = json::array();
   std::map<std::string, std::string> publisher;
   std::map<std::string, std::vector<std::string>> readers, sharers;
-  for (const PluginWiring& w : session.wiring()) {
-    const PluginInstance& p = *w.instance;
+  for (size_t i = 0; i < session.wiring().size(); ++i) {
+    const PluginWiring& w = session.wiring()[i];
+    const PluginInstance& p = spec.plugins[i];  // the wiring is in the experiment's order
     plugins.push_back({{"instance", p.name},
                        {"plugin", p.type.name},
                        {"kind", to_string(p.type.kind)},

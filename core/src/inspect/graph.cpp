@@ -48,10 +48,10 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
     std::ostringstream body;
     std::vector<std::string> nodes;
     for (const PluginWiring& w : wiring) {
-      if (static_cast<int>(w.instance->type.kind) != k) continue;
+      if (static_cast<int>(w.instance->kind) != k) continue;
       const std::string id = node_id("plugin", w.instance->name);
       body << "    " << id << " [shape=box, style=\"rounded,filled\", fillcolor=\"white\", label="
-           << quoted(fmt::format("{}\n{} · {} Hz", w.instance->name, w.instance->type.name,
+           << quoted(fmt::format("{}\n{} · {} Hz", w.instance->name, w.instance->plugin,
                                  w.instance->rate_hz))
            << "];\n";
       nodes.push_back(id);
@@ -120,7 +120,7 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
     for (const auto& [own, shared] : w.shares)
       dot << "  " << node_id("signal", own) << " -> " << node_id("signal", shared)
           << " [style=dotted, label=\"if active\"];\n";
-    if (w.instance->type.kind == Kind::Actuator)
+    if (w.instance->kind == Kind::Actuator)
       dot << "  " << me << " -> " << node_id("world", "")
           << " [color=\"#c0392b\", label=\"commands\"];\n";
     else if (w.uses_world)

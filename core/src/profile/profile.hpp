@@ -4,18 +4,19 @@
 // part only, so the parts add up to the whole.
 #pragma once
 
+#include <hebbsim/scheduler.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace hebbsim {
 
-class Profile {
+class Profile : public Scheduler::Meter {
  public:
   // The index of a part, added on first use.
   int part(const std::string& name);
-  void enter(int part);
-  void leave();
+  void enter(int part) override;
+  void leave() override;
   // Every part with its CPU seconds, in order of first use.
   std::vector<std::pair<std::string, double>> seconds() const;
 

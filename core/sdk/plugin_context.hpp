@@ -1,18 +1,16 @@
 // The Context the scheduler gives each plugin instance: its declarations (the wiring), a
 // bus handle limited to them, the world as its kind and hook may see it, the protocol's
 // attempt and verdict. And Live, one instance with its hooks called under one error rule.
+// Private to libhebbsim: the one Context of every run and of the test kit.
 #pragma once
 
-#include <filesystem>
 #include <hebbsim/plugin.hpp>
-#include <iostream>
+#include <hebbsim/scheduler.hpp>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include "render/video.hpp"
-#include "runner.hpp"
 
 namespace hebbsim {
 
@@ -52,7 +50,7 @@ inline const char* to_string(Stage s) {
 // What every plugin context of one run shares.
 struct RunState {
   Bus bus;  // unrestricted: the host's
-  SimWorld* world = nullptr;
+  SchedulerWorld* world = nullptr;
   World* view = nullptr;  // what plugins see: the world, or its profiled view
   AttemptInfo attempt;
   long long tick = 0;  // physics ticks into the attempt
@@ -61,12 +59,12 @@ struct RunState {
   std::string reason;
   std::vector<std::pair<std::string, std::string>> annotations;
   std::string out_dir;
-  bool quiet = false;
+  Scheduler::Host* host = nullptr;
 };
 
 class PluginContext : public Context {
  public:
-  PluginContext(RunState& run, const PluginInstance& instance, std::uint64_t seed,
+  PluginContext(RunState& run, const ScheduledPlugin& instance, std::uint64_t seed,
                 PluginWiring& wiring)
       : run_(run),
         instance_(instance),
@@ -76,7 +74,7 @@ class PluginContext : public Context {
         bus_(run.bus.client(&ports_)) {}
 
   std::string label() const {
-    return "plugin instance '" + instance_.name + "' (" + instance_.type.name + ")";
+    return "plugin instance '" + instance_.name + "' (" + instance_.plugin + ")";
   }
   // Where the run is, for errors: the hook, and in an attempt its phase, number and tick.
   std::string when() const {
@@ -97,9 +95,7 @@ class PluginContext : public Context {
   const AttemptInfo& attempt() const override { return run_.attempt; }
   std::mt19937_64& rng() override { return rng_; }
   const std::string& output_dir() const override { return run_.out_dir; }
-  void log(const std::string& message) override {
-    if (!run_.quiet) std::cerr << "  " << instance_.name << ": " << message << "\n";
-  }
+  void log(const std::string& message) override { run_.host->log(instance_, message); }
 
   void publishes(const std::string& signal, const Location& where,
                  const std::vector<Channel>& channels) override {
@@ -114,7 +110,7 @@ class PluginContext : public Context {
   }
   void shares(const std::string& signal, const std::string& shared) override {
     declaring("shares");
-    if (instance_.type.kind != Kind::Task)
+    if (instance_.kind != Kind::Task)
       throw std::logic_error(label() + " shares '" + signal + "': only tasks share signals");
     if (!ports_.publishes.count(signal))
       throw std::logic_error(label() + " shares '" + signal + "', which it does not publish");
@@ -130,7 +126,7 @@ class PluginContext : public Context {
     return run_.view ? *run_.view : *run_.world;
   }
   World& edit_world() override {
-    const Kind kind = instance_.type.kind;
+    const Kind kind = instance_.kind;
     const bool allowed = stage == Stage::Configure ||
                          (stage == Stage::BeginAttempt && kind == Kind::Task) ||
                          (stage == Stage::Step && kind == Kind::Actuator);
@@ -143,7 +139,7 @@ class PluginContext : public Context {
   }
 
   void end_attempt(bool success, const std::string& reason) override {
-    const Kind kind = instance_.type.kind;
+    const Kind kind = instance_.kind;
     if (kind != Kind::Task && kind != Kind::Arbiter)
       throw std::logic_error(label() + " may not end an attempt: only tasks and arbiters do");
     if (run_.ended) return;  // the first verdict stands
@@ -164,12 +160,11 @@ class PluginContext : public Context {
     if (file.empty() || file.find('/') != std::string::npos || file[0] == '.')
       throw std::invalid_argument(label() + ": save_image takes a plain file name, not '" + file +
                                   "'");
-    write_image((std::filesystem::path(run_.out_dir) / file).string(),
-                draw_overlay_boxes(image, overlay, "", scale));
+    run_.host->save_image(instance_, file, image, overlay, scale);
   }
   void offers_variants(const std::vector<std::string>& names) override {
     declaring("offers");
-    if (instance_.type.kind != Kind::Task)
+    if (instance_.kind != Kind::Task)
       throw std::logic_error(label() + " offers variants: only tasks choose among variants");
     wiring_.variants = names;
   }
@@ -185,7 +180,7 @@ class PluginContext : public Context {
   }
 
   RunState& run_;
-  const PluginInstance& instance_;
+  const ScheduledPlugin& instance_;
   std::mt19937_64 rng_;
   PluginWiring& wiring_;
   BusPorts ports_;
@@ -193,11 +188,10 @@ class PluginContext : public Context {
 };
 
 struct Live {
-  const PluginInstance* spec;
+  const ScheduledPlugin* spec;
   std::shared_ptr<Plugin> plugin;
   std::unique_ptr<PluginContext> ctx;
-  int part = -1, learn_part = -1;  // its parts in a profile: stepping; a network learning
-  Kind kind() const { return spec->type.kind; }
+  Kind kind() const { return spec->kind; }
 
   // Calls a hook: errors name the plugin, the hook and where the run is (configuration
   // errors pass as they are). Whatever a plugin throws stops the run, never the process.
