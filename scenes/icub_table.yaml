@@ -73,6 +73,17 @@ robot:
       - {joint: eyes_pan, a: 0, d: 0, alpha: 90, offset: -90, limits: [-50, 50],
          mass: 0.02, com: [-0.056, -0.034, 0.347], inertia: [2.0e-6, 2.0e-6, 2.0e-6]}
   hand: wrist_yaw          # the palm frame is this link's DH frame
+  # The arm as it is commanded (the paper's Table II), declared here once: the joints in
+  # command order, each one's speed limit (deg/s) and the neurons a network codes its
+  # velocity with. Teachers, the arbiter, the arm's actuator, networks and the report read
+  # it; every arm command's channels are these joints in this order.
+  command:
+    - {joint: shoulder_pitch, max_speed: 15, neurons: 45}
+    - {joint: shoulder_roll, max_speed: 15, neurons: 45}
+    - {joint: elbow, max_speed: 15, neurons: 45}
+    - {joint: wrist_prosup, max_speed: 15, neurons: 33}
+    - {joint: wrist_pitch, max_speed: 15, neurons: 33}
+    - {joint: wrist_yaw, max_speed: 20, neurons: 33}
   parts:
     # ---- torso, legs and the right arm: fixed (link: ground) ----
     - {link: ground, shape: box, center: [0.005, 0, 0.10], size: [0.10, 0.16, 0.17], color: icub_grey}

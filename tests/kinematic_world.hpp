@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "scene_arm.hpp"
+
 namespace hebbsim::testing {
 
 class KinematicWorld : public SchedulerWorld {
@@ -74,6 +76,7 @@ class KinematicWorld : public SchedulerWorld {
     return static_cast<int>(objects.size()) - 1;
   }
   const std::vector<std::string>& joint_names() const override { return names_; }
+  const std::vector<ArmJoint>& arm() const override { return scene_arm(); }
   int joint_index(const std::string& name) const override {
     for (size_t i = 0; i < names_.size(); ++i)
       if (names_[i] == name) return static_cast<int>(i);

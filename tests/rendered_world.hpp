@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "render/renderer.hpp"
+#include "scene_arm.hpp"
 
 namespace hebbsim::testing {
 
@@ -54,6 +55,7 @@ class RenderedWorld : public SchedulerWorld {
     return static_cast<int>(scene.size()) - 1;
   }
   const std::vector<std::string>& joint_names() const override { return joint_names_; }
+  const std::vector<ArmJoint>& arm() const override { return arm_; }
   int joint_index(const std::string& name) const override {
     for (size_t i = 0; i < joint_names_.size(); ++i)
       if (joint_names_[i] == name) return static_cast<int>(i);
@@ -96,6 +98,7 @@ class RenderedWorld : public SchedulerWorld {
     throw std::logic_error(std::string("RenderedWorld has no ") + what);
   }
   std::vector<std::string> joint_names_;
+  std::vector<ArmJoint> arm_ = scene_arm();
   std::vector<double> angles_;
   std::vector<CameraSpec> cameras_;
   std::map<std::string, Eigen::Isometry3d> poses_;

@@ -6,16 +6,10 @@ namespace hebbsim {
 
 std::vector<ParamSpec> ArmSolver::joint_parameters() {
   return {
-      {"joints", ParamType::Strings,
-       "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
-       "the arm joints moved, in channel order (paper Table II)"},
-      ParamSpec{"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
-                "deg/s per joint: the command's range; the hand slows down so that none is "
-                "exceeded"}
-          .above(0),
-      ParamSpec{"neurons", ParamType::Doubles, "[45, 45, 45, 33, 33, 33]",
-                "population size per joint, for networks that code the command (Table II)"}
-          .in(1, 10000),
+      {"joints", ParamType::Strings, "[arm]",
+       "the arm joints moved, in channel order; `arm`: the scene's command layout "
+       "(robot.command: the joints in order, their speed limits and population sizes, paper "
+       "Table II). Whoever reads the command maps it by name: another order is refused"},
   };
 }
 
@@ -52,26 +46,24 @@ void ArmSolver::configure(const Params& params, const World& world) {
 }
 
 void ArmSolver::configure_joints(const Params& params, const World& world) {
-  const std::vector<std::string> names = params.get_strings("joints");
-  if (names.empty()) params.fail("joints", "name at least one joint");
-  const std::vector<double> max_speed = params.get_doubles("max_speed");
-  const std::vector<double> neurons = params.get_doubles("neurons");
-  if (max_speed.size() != names.size()) params.fail("max_speed", "needs one value per joint");
-  if (neurons.size() != names.size()) params.fail("neurons", "needs one value per joint");
+  const std::vector<std::string> names = with_arm(params.get_strings("joints"), world);
+  if (names.empty())
+    params.fail("joints", "name at least one joint (the arm: " + arm_joint_names(world) + ")");
   joints_.clear(), limits_.clear(), max_deg_s_.clear(), channels_.clear();
-  for (size_t i = 0; i < names.size(); ++i) {
-    if (neurons[i] != std::floor(neurons[i]))
-      params.fail("neurons", "population sizes are whole numbers");
-    try {
-      joints_.push_back(world.joint_index(names[i]));
-    } catch (const std::exception& e) {
-      params.fail("joints", e.what());
-    }
-    limits_.push_back(world.joint_limits(joints_.back()));
-    max_deg_s_.push_back(max_speed[i]);
-    channels_.push_back(
-        {names[i], -max_speed[i], max_speed[i], static_cast<int>(neurons[i]), "deg/s"});
+  try {
+    channels_ = arm_channels(world, names);
+    for (const std::string& name : names) joints_.push_back(world.joint_index(name));
+  } catch (const std::exception& e) {
+    params.fail("joints", e.what());
   }
+  for (size_t i = 0; i < names.size(); ++i) {
+    limits_.push_back(world.joint_limits(joints_[i]));
+    max_deg_s_.push_back(channels_[i].max);
+  }
+}
+
+Location ArmSolver::layout_where(const Params& params, const std::string& otherwise) {
+  return params.where(params.given("joints") ? "joints" : otherwise);
 }
 
 // The arm's Jacobian for the point `tool` of the hand (palm frame): position rows for that

@@ -18,8 +18,10 @@ void ArmTeacherSignals::configure(const Params& params, Context& ctx) {
   signal_ = params.get_string("signal");
   goal_ = params.get_string("goal");
   solver_.configure(params, ctx.world());
-  ctx.publishes(signal_, params.where("signal"), solver_.channels());
-  ctx.publishes("teacher.phase");
+  // The command's layout is the joints': a reader that maps it otherwise is refused there.
+  ctx.publishes(signal_, ArmSolver::layout_where(params, "signal"), solver_.channels());
+  phase_ = ctx.instance() + ".phase";  // one per teacher: two teachers do not collide
+  ctx.publishes(phase_);
   ctx.reads(goal_, params.where("goal"));
 }
 
@@ -28,12 +30,12 @@ void ArmTeacherSignals::start(Context& ctx) const {
   Signal phase;
   phase.channels.push_back({"phase", 0, 4, 0, ""});
   phase.values = {0};
-  ctx.bus().publish("teacher.phase", phase);
+  ctx.bus().publish(phase_, phase);
 }
 
 void ArmTeacherSignals::set(Context& ctx, const std::vector<double>& command, int phase) const {
   ctx.bus().set(signal_, command);
-  ctx.bus().set("teacher.phase", {static_cast<double>(phase)});
+  ctx.bus().set(phase_, {static_cast<double>(phase)});
 }
 
 std::array<double, 2> read_range(const Params& params, const std::string& name) {

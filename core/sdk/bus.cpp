@@ -16,7 +16,12 @@ Bus::Bus() : store_(std::make_shared<Store>()) {}
 Bus::Bus(std::shared_ptr<Store> store, const BusPorts* ports)
     : store_(std::move(store)), ports_(ports) {}
 
-Bus Bus::client(const BusPorts* ports) const { return Bus(store_, ports); }
+Bus Bus::client(const BusPorts* ports) const {
+  // A plugin's handle makes no other: nothing gets round what it declared.
+  if (ports_) throw std::logic_error(ports_->client + " may not make another client of the bus");
+  if (!ports) throw std::logic_error("a bus client needs its ports (what it declared)");
+  return Bus(store_, ports);
+}
 
 void Bus::check(const std::string& name, bool write) const {
   if (!ports_) return;

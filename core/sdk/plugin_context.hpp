@@ -103,9 +103,10 @@ class PluginContext : public Context {
     wiring_.publishes.push_back({signal, located(where), Need::Required, channels});
     ports_.publishes.insert(signal);
   }
-  void reads(const std::string& signal, const Location& where, Need need) override {
+  void reads(const std::string& signal, const Location& where, Need need,
+             const std::vector<Channel>& channels) override {
     declaring("reads");
-    wiring_.reads.push_back({signal, located(where), need, {}});
+    wiring_.reads.push_back({signal, located(where), need, channels});
     ports_.reads.insert(signal);
   }
   void shares(const std::string& signal, const std::string& shared) override {

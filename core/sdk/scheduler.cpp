@@ -51,6 +51,30 @@ bool same_names(const std::vector<Channel>& a, const std::vector<Channel>& b) {
   return true;
 }
 
+std::string names(const std::vector<Channel>& channels) {
+  std::string out;
+  for (const Channel& c : channels) out += (out.empty() ? "" : ", ") + c.name;
+  return "[" + out + "]";
+}
+
+// How `got` differs from what a reader maps by name (`want`); "" when it does not.
+std::string layout_difference(const std::vector<Channel>& got, const std::vector<Channel>& want) {
+  if (same_names(got, want)) return "";
+  auto has = [](const std::vector<Channel>& in, const std::string& name) {
+    return std::any_of(in.begin(), in.end(), [&](const Channel& c) { return c.name == name; });
+  };
+  std::string missing, extra;
+  for (const Channel& c : want)
+    if (!has(got, c.name)) missing += (missing.empty() ? "" : ", ") + c.name;
+  for (const Channel& c : got)
+    if (!has(want, c.name)) extra += (extra.empty() ? "" : ", ") + c.name;
+  if (missing.empty() && extra.empty()) return "reordered";
+  std::string what;
+  if (!missing.empty()) what = "missing " + missing;
+  if (!extra.empty()) what += (what.empty() ? "" : "; ") + ("extra " + extra);
+  return what;
+}
+
 }  // namespace
 
 std::uint64_t plugin_seed(std::uint64_t master, const std::string& instance, int attempt) {
@@ -81,6 +105,10 @@ struct Scheduler::Impl {
   void check_wiring() const;
   void check_variants() const;
   void check_published() const;
+  // A read that maps channels by name against its publisher's layout (declared or, after
+  // start, published): refused at the publisher's declaration, naming the reader.
+  void check_layout(const PluginWiring& reader, const PluginWiring::Port& read,
+                    const std::vector<Channel>* published) const;
   void publish_shared(bool declare);
   void commit_kind(int kind) {
     Metered scope(meter, parts.bus);
@@ -137,6 +165,8 @@ void Scheduler::Impl::check_wiring() const {
       msg += " (published: " + (all.empty() ? std::string("none") : all) + ")";
       throw ConfigError(port.where, msg);
     }
+  for (const PluginWiring& w : wiring)
+    for (const auto& port : w.reads) check_layout(w, port, nullptr);
   for (const PhaseSpec& phase : phases)
     for (const auto& [name, tasks] : sharers) {
       if (phase.attempts == 0) continue;
@@ -148,6 +178,25 @@ void Scheduler::Impl::check_wiring() const {
         throw ConfigError(phase.where, "phase '" + phase.name + "' runs tasks '" + active[0] +
                                            "' and '" + active[1] + "', which both share '" + name +
                                            "': run them in different phases");
+    }
+}
+
+void Scheduler::Impl::check_layout(const PluginWiring& reader, const PluginWiring::Port& read,
+                                   const std::vector<Channel>* published) const {
+  if (read.channels.empty()) return;
+  for (const PluginWiring& w : wiring)
+    for (const auto& port : w.publishes) {
+      if (port.signal != read.signal) continue;
+      const std::vector<Channel>* got = published ? published : &port.channels;
+      if (!published && got->empty()) return;  // laid out in start(): checked then
+      const std::string difference = layout_difference(*got, read.channels);
+      if (difference.empty()) return;
+      throw ConfigError(port.where, "plugin instance '" + w.instance->name + "' (" +
+                                        w.instance->plugin + ") publishes '" + port.signal +
+                                        "' as " + names(*got) + ", but '" + reader.instance->name +
+                                        "' (" + reader.instance->plugin + ", " + read.where.str() +
+                                        ") maps it by name as " + names(read.channels) + ": " +
+                                        difference);
     }
 }
 
@@ -185,6 +234,9 @@ void Scheduler::Impl::check_published() const {
         throw ConfigError(port.where, "plugin instance '" + w.instance->name + "' published '" +
                                           port.signal + "' with other channels than it declared");
     }
+  for (const PluginWiring& w : wiring)
+    for (const auto& port : w.reads)
+      if (const Signal* s = st.bus.find(port.signal)) check_layout(w, port, &s->channels);
 }
 
 // The protocol's copy of the active task's shared signals. `declare`: at start, publish
@@ -302,7 +354,8 @@ void Scheduler::start() {
   im.check_published();
 }
 
-void Scheduler::begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number) {
+void Scheduler::begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number,
+                              std::optional<double> takeover_s) {
   Impl& im = *impl_;
   RunState& st = im.st;
   st.attempt = AttemptInfo{};
@@ -311,7 +364,7 @@ void Scheduler::begin_attempt(const PhaseSpec& phase, int phase_index, int index
   st.attempt.index = index;
   st.attempt.number = number;
   st.attempt.learn = phase.learn;
-  st.attempt.takeover_s = phase.takeover_s;
+  st.attempt.takeover_s = takeover_s ? *takeover_s : phase.takeover_s;
   st.attempt.hypothesis = phase.hypothesis;
   st.attempt.time_limit_s = phase.time_limit_s;
   st.attempt.tasks = phase.tasks;
@@ -341,10 +394,16 @@ void Scheduler::begin_attempt(const PhaseSpec& phase, int phase_index, int index
 }
 
 bool Scheduler::tick(const PhaseSpec& phase) {
+  if (impl_->st.ended) return false;
+  tick_to_networks();
+  tick_from_networks(phase);
+  return !impl_->st.ended;
+}
+
+bool Scheduler::tick_to_networks() {
   Impl& im = *impl_;
   RunState& st = im.st;
-  if (st.ended) return false;
-  const double physics_hz = im.settings.physics_hz, dt = 1.0 / physics_hz;
+  const double dt = 1.0 / im.settings.physics_hz;
   long long& tick = st.tick;
   st.attempt.time_s = static_cast<double>(tick) * dt;
   im.run_kind(Kind::Actuator, tick);
@@ -354,6 +413,13 @@ bool Scheduler::tick(const PhaseSpec& phase) {
   im.run_kind(Kind::Task, tick);
   im.run_kind(Kind::Teacher, tick);
   im.host.before_networks();
+  return tick % std::llround(im.settings.physics_hz / im.settings.control_hz) == 0;
+}
+
+void Scheduler::tick_from_networks(const PhaseSpec& phase) {
+  Impl& im = *impl_;
+  RunState& st = im.st;
+  const long long tick = st.tick;
   im.run_kind(Kind::Network, tick);
   if (im.run_kind(Kind::Arbiter, tick)) {
     // The control state as the arbiter left it, for attempts.csv.
@@ -362,7 +428,7 @@ bool Scheduler::tick(const PhaseSpec& phase) {
     if (out.stopped_at_s < 0 && im.control(signals::kStopped)) out.stopped_at_s = st.attempt.time_s;
   }
   im.host.after_tick();
-  if (!st.ended && tick >= std::llround(phase.time_limit_s * physics_hz)) {
+  if (!st.ended && tick >= std::llround(phase.time_limit_s * im.settings.physics_hz)) {
     st.ended = true;
     st.reason = "time limit";
   }
@@ -370,7 +436,6 @@ bool Scheduler::tick(const PhaseSpec& phase) {
     st.ended = true;
     st.reason = kEndedByUser;
   }
-  return !st.ended;
 }
 
 Scheduler::Outcome Scheduler::simulate(const PhaseSpec& phase) {

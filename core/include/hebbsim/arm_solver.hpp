@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <hebbsim/arm_layout.hpp>
 #include <hebbsim/bus.hpp>
 #include <hebbsim/export.hpp>
 #include <hebbsim/params.hpp>
@@ -19,15 +20,19 @@ namespace hebbsim {
 
 class HEBBSIM_API ArmSolver {
  public:
-  // joints, max_speed, neurons (paper Table II by default), orientation_gain,
-  // orientation_weight, damping, effort.
+  // joints (the arm's command layout by default), orientation_gain, orientation_weight,
+  // damping, effort.
   static std::vector<ParamSpec> parameters();
-  // Reads those parameters (errors at the offending one) and the joints' limits.
+  // Reads those parameters (errors at the offending one), the joints' limits and their
+  // speed limits and population sizes from the arm's layout (World::arm()).
   void configure(const Params& params, const World& world);
-  // Only the joints' part (joints, max_speed, neurons), for a teacher that commands joints
-  // without solving for the hand: then solve() is not to be called.
+  // Only the joints' part, for a teacher that commands joints without solving for the
+  // hand: then solve() is not to be called.
   static std::vector<ParamSpec> joint_parameters();
   void configure_joints(const Params& params, const World& world);
+  // Where the command's layout was written, for errors: `joints` when given, else the key
+  // `otherwise` (the signal it is published on).
+  static Location layout_where(const Params& params, const std::string& otherwise);
 
   // The command's channels: one per joint, +-max_speed deg/s, the neurons to code it.
   const std::vector<Channel>& channels() const { return channels_; }

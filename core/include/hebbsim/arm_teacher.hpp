@@ -1,7 +1,7 @@
 // What every teacher of the arm shares: it publishes joint velocities on `signal` (the
-// ArmSolver's channels: Table II's joints, ranges and neurons) and its stage on
-// teacher.phase, and reads the task's goal (hebbsim/goal.hpp). The scripted and the
-// kinesthetic teachers each hold one.
+// ArmSolver's channels: the arm's joints, ranges and neurons as the scene declares them) and
+// its stage on INSTANCE.phase, and reads the task's goal (hebbsim/goal.hpp). The scripted and
+// the kinesthetic teachers each hold one.
 #pragma once
 
 #include <array>
@@ -28,7 +28,7 @@ class HEBBSIM_API ArmTeacherSignals {
   const ArmSolver& solver() const { return solver_; }
 
  private:
-  std::string signal_, goal_;
+  std::string signal_, goal_, phase_;
   ArmSolver solver_;
 };
 

@@ -55,6 +55,7 @@ class HEBBSIM_API Bus {
   // ---- The host's side ----
   // A handle on the same signals for one client: publishing or reading a signal outside
   // `ports` throws std::logic_error naming the client. `ports` must outlive the handle.
+  // Only the host's (unrestricted) bus makes clients, and every client is restricted.
   Bus client(const BusPorts* ports) const;
   // Make everything published since the last commit visible (end of a phase). Only an
   // unrestricted bus commits: the host decides when a phase ends.

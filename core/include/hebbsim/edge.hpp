@@ -20,56 +20,57 @@
 
 namespace hebbsim {
 
-inline constexpr int kApiVersion = 7;
+inline constexpr int kApiVersion = 8;
 
 // Every virtual function of the interfaces, in declaration (= vtable) order, destructors
 // aside. An interface may not overload a virtual function.
-#define HEBBSIM_CONTRACT_VIRTUALS(X)                                                            \
-  X(Context, instance, const std::string&() const)                                              \
-  X(Context, rate_hz, double() const)                                                           \
-  X(Context, attempt, const AttemptInfo&() const)                                               \
-  X(Context, rng, std::mt19937_64&())                                                           \
-  X(Context, output_dir, const std::string&() const)                                            \
-  X(Context, log, void(const std::string&))                                                     \
-  X(Context, publishes, void(const std::string&, const Location&, const std::vector<Channel>&)) \
-  X(Context, reads, void(const std::string&, const Location&, Need))                            \
-  X(Context, shares, void(const std::string&, const std::string&))                              \
-  X(Context, bus, Bus&())                                                                       \
-  X(Context, has_world, bool() const)                                                           \
-  X(Context, world, const World&() const)                                                       \
-  X(Context, edit_world, World&())                                                              \
-  X(Context, end_attempt, void(bool, const std::string&))                                       \
-  X(Context, annotate, void(const std::string&, const std::string&))                            \
-  X(Context, save_image, void(const std::string&, const Image&, const Overlay&, int))           \
-  X(Context, offers_variants, void(const std::vector<std::string>&))                            \
-  X(Plugin, configure, void(const Params&, Context&))                                           \
-  X(Plugin, start, void(Context&))                                                              \
-  X(Plugin, begin_attempt, void(Context&))                                                      \
-  X(Plugin, step, void(Context&))                                                               \
-  X(Plugin, end_attempt, void(bool, Context&))                                                  \
-  X(Plugin, end_phase, void(Context&))                                                          \
-  X(Plugin, finish, void(Context&))                                                             \
-  X(Plugin, draw_overlay, void(Overlay&) const)                                                 \
-  X(World, add_object, int(const ObjectSpec&))                                                  \
-  X(World, joint_names, const std::vector<std::string>&() const)                                \
-  X(World, joint_index, int(const std::string&) const)                                          \
-  X(World, joint_angle, double(int) const)                                                      \
-  X(World, joint_velocity, double(int) const)                                                   \
-  X(World, joint_limits, std::pair<double, double>(int) const)                                  \
-  X(World, command_velocity, void(int, double))                                                 \
-  X(World, joint_axis, std::pair<Eigen::Vector3d, Eigen::Vector3d>(int) const)                  \
-  X(World, hand_pose, Eigen::Isometry3d() const)                                                \
-  X(World, hand_jacobian, Eigen::MatrixXd(const std::vector<int>&) const)                       \
-  X(World, hand_at, World::HandAt(const std::vector<int>&, const std::vector<double>&) const)   \
-  X(World, cameras, const std::vector<CameraSpec>&() const)                                     \
-  X(World, camera_pose, Eigen::Isometry3d(const std::string&) const)                            \
-  X(World, object_names, std::vector<std::string>() const)                                      \
-  X(World, object_pose, Eigen::Isometry3d(int) const)                                           \
-  X(World, set_object_pose, void(int, const Eigen::Isometry3d&))                                \
-  X(World, contacts, std::vector<Contact>() const)                                              \
-  X(World, visuals, std::vector<Visual>() const)                                                \
-  X(World, render, const Image&(const std::string&) const)                                      \
-  X(World, render_coloured, const Image&(const std::string&, const ColourRule&) const)          \
+#define HEBBSIM_CONTRACT_VIRTUALS(X)                                                              \
+  X(Context, instance, const std::string&() const)                                                \
+  X(Context, rate_hz, double() const)                                                             \
+  X(Context, attempt, const AttemptInfo&() const)                                                 \
+  X(Context, rng, std::mt19937_64&())                                                             \
+  X(Context, output_dir, const std::string&() const)                                              \
+  X(Context, log, void(const std::string&))                                                       \
+  X(Context, publishes, void(const std::string&, const Location&, const std::vector<Channel>&))   \
+  X(Context, reads, void(const std::string&, const Location&, Need, const std::vector<Channel>&)) \
+  X(Context, shares, void(const std::string&, const std::string&))                                \
+  X(Context, bus, Bus&())                                                                         \
+  X(Context, has_world, bool() const)                                                             \
+  X(Context, world, const World&() const)                                                         \
+  X(Context, edit_world, World&())                                                                \
+  X(Context, end_attempt, void(bool, const std::string&))                                         \
+  X(Context, annotate, void(const std::string&, const std::string&))                              \
+  X(Context, save_image, void(const std::string&, const Image&, const Overlay&, int))             \
+  X(Context, offers_variants, void(const std::vector<std::string>&))                              \
+  X(Plugin, configure, void(const Params&, Context&))                                             \
+  X(Plugin, start, void(Context&))                                                                \
+  X(Plugin, begin_attempt, void(Context&))                                                        \
+  X(Plugin, step, void(Context&))                                                                 \
+  X(Plugin, end_attempt, void(bool, Context&))                                                    \
+  X(Plugin, end_phase, void(Context&))                                                            \
+  X(Plugin, finish, void(Context&))                                                               \
+  X(Plugin, draw_overlay, void(Overlay&) const)                                                   \
+  X(World, add_object, int(const ObjectSpec&))                                                    \
+  X(World, joint_names, const std::vector<std::string>&() const)                                  \
+  X(World, arm, const std::vector<ArmJoint>&() const)                                             \
+  X(World, joint_index, int(const std::string&) const)                                            \
+  X(World, joint_angle, double(int) const)                                                        \
+  X(World, joint_velocity, double(int) const)                                                     \
+  X(World, joint_limits, std::pair<double, double>(int) const)                                    \
+  X(World, command_velocity, void(int, double))                                                   \
+  X(World, joint_axis, std::pair<Eigen::Vector3d, Eigen::Vector3d>(int) const)                    \
+  X(World, hand_pose, Eigen::Isometry3d() const)                                                  \
+  X(World, hand_jacobian, Eigen::MatrixXd(const std::vector<int>&) const)                         \
+  X(World, hand_at, World::HandAt(const std::vector<int>&, const std::vector<double>&) const)     \
+  X(World, cameras, const std::vector<CameraSpec>&() const)                                       \
+  X(World, camera_pose, Eigen::Isometry3d(const std::string&) const)                              \
+  X(World, object_names, std::vector<std::string>() const)                                        \
+  X(World, object_pose, Eigen::Isometry3d(int) const)                                             \
+  X(World, set_object_pose, void(int, const Eigen::Isometry3d&))                                  \
+  X(World, contacts, std::vector<Contact>() const)                                                \
+  X(World, visuals, std::vector<Visual>() const)                                                  \
+  X(World, render, const Image&(const std::string&) const)                                        \
+  X(World, render_coloured, const Image&(const std::string&, const ColourRule&) const)            \
   X(World, time, double() const)
 
 // SDK classes a plugin may derive from (checked where they are declared).
@@ -141,6 +142,9 @@ inline constexpr int kApiVersion = 7;
   X(Image::Box, y1, int)                                                    \
   X(ColourRule, min_value, int)                                             \
   X(ColourRule, dominance, double)                                          \
+  X(ArmJoint, joint, std::string)                                           \
+  X(ArmJoint, max_speed, double)                                            \
+  X(ArmJoint, neurons, int)                                                 \
   X(Contact, object, int)                                                   \
   X(Contact, link, std::string)                                             \
   X(Contact, force, double)                                                 \

@@ -74,9 +74,11 @@ class HEBBSIM_API Context {
   // instance's line) is what errors point at.
   virtual void publishes(const std::string& signal, const Location& where = {},
                          const std::vector<Channel>& channels = {}) = 0;
-  // A signal this plugin reads: a required one must have a publisher.
+  // A signal this plugin reads: a required one must have a publisher. With `channels`, the
+  // layout it maps by name: the publisher's channels must be these, in this order (checked
+  // at load, at the publisher's declaration: a missing, extra or reordered channel).
   virtual void reads(const std::string& signal, const Location& where = {},
-                     Need need = Need::Required) = 0;
+                     Need need = Need::Required, const std::vector<Channel>& channels = {}) = 0;
   // Tasks: while this task is active, the protocol publishes `shared` (e.g. task.goal) as
   // a copy of `signal`, one of this task's own. All tasks sharing it have its channels.
   virtual void shares(const std::string& signal, const std::string& shared) = 0;

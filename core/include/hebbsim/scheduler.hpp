@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <hebbsim/plugin.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -71,7 +72,7 @@ struct PluginWiring {
     std::string signal;
     Location where;
     Need need = Need::Required;
-    std::vector<Channel> channels;  // the declared layout, if fixed
+    std::vector<Channel> channels;  // the declared layout, if fixed (a read's: it maps by name)
   };
   std::vector<Port> publishes, reads;
   std::vector<std::pair<std::string, std::string>> shares;  // own signal -> task.* signal
@@ -138,11 +139,17 @@ class HEBBSIM_API Scheduler {
   void start();
 
   // A fresh attempt: its description, the world's reset, every plugin's stream restarted and
-  // its begin_attempt() kind by kind.
-  void begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number);
+  // its begin_attempt() kind by kind. `takeover_s`, when given, replaces the phase's.
+  void begin_attempt(const PhaseSpec& phase, int phase_index, int index, int number,
+                     std::optional<double> takeover_s = std::nullopt);
   // One tick of the attempt under way; false once it has ended (a verdict, the time limit,
   // a physics failure, the host's stop).
   bool tick(const PhaseSpec& phase);
+  // The same in two halves, for a host that acts where the networks are due (a policy of
+  // its own): actuate, physics (lazily), sense, task, teach and the host's before_networks
+  // (true at a control tick); then networks, arbiters, the host's after_tick and the limits.
+  bool tick_to_networks();
+  void tick_from_networks(const PhaseSpec& phase);
   // Ticks until the attempt ends; the world brought up to its end.
   Outcome simulate(const PhaseSpec& phase);
   // The attempt from recorded inputs: per sample, the bus set from them and the networks

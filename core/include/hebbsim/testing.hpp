@@ -38,6 +38,7 @@ class HEBBSIM_API FakeWorld : public SchedulerWorld {
   // ---- Test controls ----
   void set_joint_angle(const std::string& joint, double rad);
   void set_joint_limits(const std::string& joint, double lower, double upper);
+  void set_arm(std::vector<ArmJoint> arm) { arm_ = std::move(arm); }  // none by default
   void set_hand_pose(const Eigen::Isometry3d& pose) { hand_ = pose; }
   void set_hand_jacobian(const Eigen::MatrixXd& jacobian) { jacobian_ = jacobian; }  // 6 x joints
   void set_contacts(std::vector<Contact> contacts) { contacts_ = std::move(contacts); }
@@ -50,6 +51,7 @@ class HEBBSIM_API FakeWorld : public SchedulerWorld {
   // ---- World ----
   int add_object(const ObjectSpec& spec) override;
   const std::vector<std::string>& joint_names() const override { return joints_; }
+  const std::vector<ArmJoint>& arm() const override { return arm_; }
   int joint_index(const std::string& name) const override;
   double joint_angle(int joint) const override { return angles_.at(joint); }
   double joint_velocity(int joint) const override { return commanded_.at(joint); }
@@ -77,6 +79,7 @@ class HEBBSIM_API FakeWorld : public SchedulerWorld {
 
  private:
   std::vector<std::string> joints_;
+  std::vector<ArmJoint> arm_;
   std::vector<double> angles_, commanded_;
   std::vector<std::pair<double, double>> limits_;
   std::vector<ObjectSpec> objects_;

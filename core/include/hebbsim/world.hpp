@@ -86,6 +86,14 @@ struct ColourRule {
   }
 };
 
+// One joint of the arm as it is commanded (the scene's robot.command; paper Table II): the
+// channels of every arm command are these joints, in this order.
+struct ArmJoint {
+  std::string joint;     // the world joint
+  double max_speed = 0;  // deg/s: the command's range
+  int neurons = 0;       // the population a network codes its velocity with
+};
+
 struct Contact {
   int object = -1;     // object id
   std::string link;    // robot link touching it ("palm", "finger", "forearm", ...) or "table"
@@ -104,6 +112,8 @@ class HEBBSIM_API World {
 
   // ---- Joints: arm (7), neck (3), eyes (2); see scenes/icub_table.yaml ----
   virtual const std::vector<std::string>& joint_names() const = 0;
+  // The arm's command layout, declared once by the scene (empty: the world has none).
+  virtual const std::vector<ArmJoint>& arm() const = 0;
   virtual int joint_index(const std::string& name) const = 0;           // throws when unknown
   virtual double joint_angle(int joint) const = 0;                      // rad
   virtual double joint_velocity(int joint) const = 0;                   // rad/s

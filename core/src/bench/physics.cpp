@@ -40,10 +40,12 @@ std::unique_ptr<SimWorld> make_physics_bench_world(const std::string& scene_file
 
 PhysicsRun run_physics_scenario(SimWorld& world, double seconds, double control_hz) {
   world.reset();
-  const std::vector<int> arm = {
-      world.joint_index("shoulder_pitch"), world.joint_index("shoulder_roll"),
-      world.joint_index("elbow"),          world.joint_index("wrist_prosup"),
-      world.joint_index("wrist_pitch"),    world.joint_index("wrist_yaw")};
+  std::vector<int> arm;  // the scene's commanded joints, each within its speed limit
+  std::vector<double> max_speed;
+  for (const ArmJoint& j : world.arm()) {
+    arm.push_back(world.joint_index(j.joint));
+    max_speed.push_back(j.max_speed * kDeg);
+  }
   const Eigen::Vector3d cube_start = world.object_pose(0).translation();
   const double dt = 1.0 / control_hz;
   PhysicsRun run;
@@ -53,8 +55,10 @@ PhysicsRun run_physics_scenario(SimWorld& world, double seconds, double control_
     Eigen::VectorXd qd = J.transpose() * (J * J.transpose() + 1e-4 * Eigen::Matrix3d::Identity())
                                              .ldlt()
                                              .solve(palm_velocity(tick * dt, world));
-    const double fastest = qd.cwiseAbs().maxCoeff();
-    if (fastest > 15 * kDeg) qd *= 15 * kDeg / fastest;  // Table II
+    double over = 1;  // slowed down uniformly, as a teacher would
+    for (size_t i = 0; i < arm.size(); ++i)
+      over = std::max(over, std::abs(qd[static_cast<long>(i)]) / max_speed[i]);
+    qd /= over;
     for (size_t i = 0; i < arm.size(); ++i)
       world.command_velocity(arm[i], qd[static_cast<long>(i)]);
     const double cpu0 = thread_cpu_seconds(), wall0 = seconds_now();

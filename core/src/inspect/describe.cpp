@@ -65,7 +65,10 @@ nlohmann::ordered_json describe(const ExperimentSpec& spec, Session& session) {
                          {"fy", c.fy},
                          {"cx", c.cx},
                          {"cy", c.cy}});
-    out["world"] = {{"joints", joints}, {"objects", objects}, {"cameras", cameras}};
+    json arm = json::array();
+    for (const ArmJoint& j : world->arm())
+      arm.push_back({{"joint", j.joint}, {"max_speed_deg_s", j.max_speed}, {"neurons", j.neurons}});
+    out["world"] = {{"joints", joints}, {"arm", arm}, {"objects", objects}, {"cameras", cameras}};
   }
 
   json signals = json::array();
@@ -107,6 +110,10 @@ std::string describe_text(const nlohmann::ordered_json& d) {
       out << fmt::format("  {:>2} {:<15} [{:.1f}, {:.1f}]\n", j["index"].get<int>(),
                          j["name"].get<std::string>(), j["min_deg"].get<double>(),
                          j["max_deg"].get<double>());
+    out << "\nthe arm as commanded (the scene's robot.command), in channel order:\n";
+    for (const auto& j : w["arm"])
+      out << fmt::format("  {:<15} +-{:g} deg/s  {} neurons\n", j["joint"].get<std::string>(),
+                         j["max_speed_deg_s"].get<double>(), j["neurons"].get<int>());
     out << "\nobjects (id name, where a reset puts it, m):\n";
     for (const auto& o : w["objects"])
       out << fmt::format("  {:>2} {:<28} ({:.3f}, {:.3f}, {:.3f})\n", o["id"].get<int>(),

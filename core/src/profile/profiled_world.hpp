@@ -19,6 +19,7 @@ class ProfiledWorld : public World {
 
   int add_object(const ObjectSpec& spec) override { return q(), w_.add_object(spec); }
   const std::vector<std::string>& joint_names() const override { return q(), w_.joint_names(); }
+  const std::vector<ArmJoint>& arm() const override { return q(), w_.arm(); }
   int joint_index(const std::string& name) const override { return q(), w_.joint_index(name); }
   double joint_angle(int joint) const override { return q(), w_.joint_angle(joint); }
   double joint_velocity(int joint) const override { return q(), w_.joint_velocity(joint); }

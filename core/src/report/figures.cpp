@@ -17,6 +17,7 @@
 #include "report/csv.hpp"
 #include "report/plot.hpp"
 #include "run_dir.hpp"
+#include "world/scene.hpp"
 
 namespace fs = std::filesystem;
 
@@ -34,9 +35,19 @@ void require(const std::string& path) {
   if (!fs::exists(path)) throw std::runtime_error("no " + path);
 }
 
-const char* kArm[] = {"shoulder_pitch", "shoulder_roll", "elbow",
-                      "wrist_prosup",   "wrist_pitch",   "wrist_yaw"};
-const char* kNeck[] = {"neck_pitch", "neck_yaw"};
+const char* kNeck[] = {"neck_pitch", "neck_yaw"};  // the paper's Fig. 7
+
+// The arm's commanded joints in order, as the scene of the run's experiment declares them
+// (config.resolved.yaml names it).
+std::vector<std::string> arm_joints(const std::string& run) {
+  const Node config = parse_yaml_file(run + "/config.resolved.yaml");
+  const Node* scene = config.find("scene");
+  if (!scene || scene->is_null()) throw std::runtime_error(run + " ran without a scene");
+  std::vector<std::string> joints;
+  for (const ArmJoint& j : scene::load(scene->text()).command) joints.push_back(j.joint);
+  if (joints.empty()) throw std::runtime_error(scene->text() + " declares no robot.command");
+  return joints;
+}
 
 // Per attempt of a run: phase, success and why, target, takeover, the cube's start (NaN
 // when the task has none).
@@ -436,13 +447,13 @@ std::vector<ReportFigure> figures_trajectories(const std::string& run, const std
   std::map<int, std::vector<size_t>> rows_of;
   for (size_t r = 0; r < t.rows(); ++r) rows_of[std::stoi(t.at(r, "attempt"))].push_back(r);
 
-  auto joint_figure = [&](const std::vector<const char*>& joints, int columns, int rows,
+  auto joint_figure = [&](const std::vector<std::string>& joints, int columns, int rows,
                           const std::string& file) {
     plot::Figure f;
     f.columns = columns, f.rows = rows;
     f.width = 500 * columns, f.height = 330 * rows;
     double takeover = -1;
-    for (const char* j : joints) {
+    for (const std::string& j : joints) {
       plot::Panel p;
       p.title = j;
       p.xlabel = "time (s)";
@@ -463,7 +474,8 @@ std::vector<ReportFigure> figures_trajectories(const std::string& run, const std
       throw std::runtime_error("no successful attempt in phase '" + phase + "' of " + run);
     plot::save_figure(f, out + "/" + file);
   };
-  joint_figure({std::begin(kArm), std::end(kArm)}, 2, 3, "fig06_arm_joints");
+  const std::vector<std::string> arm = arm_joints(run);
+  joint_figure(arm, 2, static_cast<int>((arm.size() + 1) / 2), "fig06_arm_joints");
   joint_figure({std::begin(kNeck), std::end(kNeck)}, 2, 1, "fig07_neck_joints");
 
   plot::Figure f8;

@@ -40,6 +40,7 @@ class IcubWorld : public SimWorld {
   int add_object(const ObjectSpec& spec) override;
 
   const std::vector<std::string>& joint_names() const override { return joint_names_; }
+  const std::vector<ArmJoint>& arm() const override { return scene_.command; }
   int joint_index(const std::string& name) const override;
   double joint_angle(int joint) const override;
   double joint_velocity(int joint) const override;

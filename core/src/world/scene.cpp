@@ -265,6 +265,30 @@ Camera parse_camera(const Node& n, const std::set<std::string>& links) {
   return c;
 }
 
+// robot.command: the arm's joints in command order, each once, with its speed limit and
+// population size.
+std::vector<ArmJoint> parse_command(const Node& list, const std::set<std::string>& moving) {
+  if (!list.is_sequence() || list.items().empty())
+    throw ConfigError(list.where(),
+                      "command must be a list of {joint: NAME, max_speed: DEG_S, neurons: N}");
+  std::vector<ArmJoint> out;
+  for (const Node& item : list.items()) {
+    check_keys(item, "a command joint", {"joint", "max_speed", "neurons"},
+               {"joint", "max_speed", "neurons"});
+    ArmJoint j;
+    j.joint = item.at("joint").text();
+    if (!moving.count(j.joint))
+      throw ConfigError(item.at("joint").where(), "'" + j.joint + "' is no moving joint");
+    for (const ArmJoint& other : out)
+      if (other.joint == j.joint)
+        throw ConfigError(item.at("joint").where(), "'" + j.joint + "' is commanded twice");
+    j.max_speed = positive(item.at("max_speed"), "max_speed");
+    j.neurons = static_cast<int>(item.at("neurons").as_int(1, 10000));
+    out.push_back(j);
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& joint_order() {
@@ -285,7 +309,7 @@ Scene load(const std::string& path) {
   ColorTable colors(root.find("colors"));
 
   const Node& robot = root.at("robot");
-  check_keys(robot, "robot", {"base", "chains", "hand", "parts"},
+  check_keys(robot, "robot", {"base", "chains", "hand", "command", "parts"},
              {"base", "chains", "hand", "parts"});
   const Node& base = robot.at("base");
   if (!base.is_sequence() || base.items().size() != 4)
@@ -326,6 +350,7 @@ Scene load(const std::string& path) {
   s.hand_link = robot.at("hand").text();
   if (!seen.count(s.hand_link))
     throw ConfigError(robot.at("hand").where(), "unknown link '" + s.hand_link + "'");
+  if (const Node* command = robot.find("command")) s.command = parse_command(*command, seen);
   std::set<std::string> links = seen;
   links.insert("ground");
   const Node& parts = robot.at("parts");

@@ -89,6 +89,7 @@ struct Scene {
   Table table;
   Floor floor;
   std::vector<Camera> cameras;
+  std::vector<ArmJoint> command;  // robot.command: the arm as commanded (may be empty)
 };
 
 // Parse and check a scene file. Throws ConfigError located in the file.

@@ -1,9 +1,12 @@
 // Actuator: executes a bus signal of joint velocities (deg/s) on the arm. The world holds
 // each velocity until the next command and stops a joint at its limit; this plugin clamps
-// the commands to the actuator ranges (Table II) and holds the joints that are not
-// commanded (shoulder yaw) at a fixed angle.
+// the commands to each joint's speed limit (the scene's arm layout, paper Table II) and
+// holds the joints that are not commanded (shoulder yaw) at a fixed angle. The command is
+// mapped by channel name: a signal whose channels are not its joints, in order, is refused
+// at load.
 #include <algorithm>
 #include <cmath>
+#include <hebbsim/arm_layout.hpp>
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/signals.hpp>
 #include <stdexcept>
@@ -18,13 +21,10 @@ class JointVelocity : public hebbsim::Plugin {
     using hebbsim::ParamType;
     return {
         {"signal", ParamType::String, hebbsim::signals::kArmCommand,
-         "bus signal to execute, one channel per joint, deg/s"},
-        {"joints", ParamType::Strings,
-         "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw]",
-         "the world joints the channels drive, in channel order"},
-        hebbsim::ParamSpec{"max_speed", ParamType::Doubles, "[15, 15, 15, 15, 15, 20]",
-                           "deg/s per joint: commands are clamped to +-max_speed (paper Table II)"}
-            .above(0),
+         "bus signal to execute, one channel per joint (named after it), deg/s"},
+        {"joints", ParamType::Strings, "[arm]",
+         "the joints the channels drive, in channel order; `arm`: the scene's command layout "
+         "(robot.command), whose speed limits clamp the commands"},
         {"hold", ParamType::Strings, "[shoulder_yaw]", "joints held at hold_angles"},
         {"hold_angles", ParamType::Doubles, "[7]", "deg, one per held joint"},
         hebbsim::ParamSpec{"hold_speed", ParamType::Double, "15",
@@ -35,18 +35,21 @@ class JointVelocity : public hebbsim::Plugin {
 
   void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
     signal_ = params.get_string("signal");
-    signal_where_ = params.where("signal");
-    ctx.reads(signal_, signal_where_);
-    names_ = params.get_strings("joints");
-    max_speed_ = params.get_doubles("max_speed");
-    if (max_speed_.size() != names_.size())
-      params.fail("max_speed", "needs one value per joint (" + std::to_string(names_.size()) + ")");
-    hold_names_ = params.get_strings("hold");
+    const hebbsim::World& world = ctx.world();
+    std::vector<hebbsim::Channel> channels;
+    try {
+      channels =
+          hebbsim::arm_channels(world, hebbsim::with_arm(params.get_strings("joints"), world));
+    } catch (const std::exception& e) {
+      params.fail("joints", e.what());
+    }
+    if (channels.empty()) params.fail("joints", "name at least one joint");
+    ctx.reads(signal_, params.where("signal"), hebbsim::Need::Required, channels);
     hold_angles_ = params.get_doubles("hold_angles");
-    if (hold_angles_.size() != hold_names_.size())
+    const std::vector<std::string> hold = params.get_strings("hold");
+    if (hold_angles_.size() != hold.size())
       params.fail("hold_angles", "needs one angle per held joint");
     hold_speed_ = params.get_double("hold_speed") * kDeg;
-    const hebbsim::World& world = ctx.world();
     auto lookup = [&](const std::string& key, const std::string& name) {
       try {
         return world.joint_index(name);
@@ -54,20 +57,11 @@ class JointVelocity : public hebbsim::Plugin {
         params.fail(key, e.what());
       }
     };
-    for (const std::string& n : names_) joints_.push_back(lookup("joints", n));
-    for (const std::string& n : hold_names_) held_.push_back(lookup("hold", n));
-  }
-
-  // The command is published by a later phase (the arbiter): checked once every plugin started.
-  void begin_attempt(hebbsim::Context& ctx) override {
-    if (checked_) return;
-    checked_ = true;
-    const hebbsim::Signal& command = ctx.bus().get(signal_);
-    if (command.channels.size() != joints_.size())
-      throw hebbsim::ConfigError(
-          signal_where_, "signal '" + signal_ + "' has " + std::to_string(command.channels.size()) +
-                             " channels, but " + std::to_string(joints_.size()) +
-                             " joints are to be driven");
+    for (const hebbsim::Channel& c : channels) {
+      joints_.push_back(lookup("joints", c.name));
+      max_speed_.push_back(c.max);
+    }
+    for (const std::string& n : hold) held_.push_back(lookup("hold", n));
   }
 
   void step(hebbsim::Context& ctx) override {
@@ -89,16 +83,13 @@ class JointVelocity : public hebbsim::Plugin {
 
  private:
   std::string signal_;
-  hebbsim::Location signal_where_;
-  std::vector<std::string> names_, hold_names_;
-  std::vector<double> max_speed_, hold_angles_;
+  std::vector<double> max_speed_, hold_angles_;  // deg/s per channel; deg per held joint
   double hold_speed_ = 0;
-  std::vector<int> joints_, held_;
-  bool checked_ = false;
+  std::vector<int> joints_, held_;  // the world's joints: per channel, held
 };
 
 }  // namespace
 
-HEBBSIM_PLUGIN(
-    JointVelocity, Actuator, "joint_velocity",
-    "drives the arm joints at the velocities of a bus signal (deg/s), clamped to Table II");
+HEBBSIM_PLUGIN(JointVelocity, Actuator, "joint_velocity",
+               "drives the arm joints at the velocities of a bus signal (deg/s), mapped by "
+               "channel name, clamped to the scene's speed limits");

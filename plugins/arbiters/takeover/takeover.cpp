@@ -4,6 +4,7 @@
 // The default list is the paper's protocol: the teacher acts until the phase's takeover
 // time, then the robot until it signals stop; a robot stopped for stop_grace_s without the
 // task deciding ends the attempt as a failure.
+#include <hebbsim/arm_layout.hpp>
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/signals.hpp>
 #include <memory>
@@ -44,19 +45,25 @@ class Takeover : public Plugin {
     signals_.stop = params.get_string("stop");
     output_ = params.get_string("output");
     grace_s_ = params.get_double("stop_grace_s");
-    for (const char* key : {"teacher", "robot", "stop"})
-      if (!params.get_string(key).empty()) ctx.reads(params.get_string(key), params.where(key));
-    ctx.publishes(output_, params.where("output"));
+    // In a world with an arm, every command it passes is the arm's: its channels are the
+    // arm's joints in their order (a teacher or network of another layout is refused).
+    if (ctx.has_world()) layout_ = arm_channels(ctx.world());
+    for (const char* key : {"teacher", "robot"})
+      if (!params.get_string(key).empty())
+        ctx.reads(params.get_string(key), params.where(key), Need::Required, layout_);
+    if (!signals_.stop.empty()) ctx.reads(signals_.stop, params.where("stop"));
+    ctx.publishes(output_, params.where("output"), layout_);
     ctx.publishes(signals::kActor, {}, {kActorChannel});
     ctx.publishes(signals::kStopped, {}, {kStoppedChannel});
     rules_ = make_rules(params.node("rules"), signals_, ctx);
   }
 
   void start(Context& ctx) override {
-    // The command's layout is the teacher's (or the robot's, which has the same).
+    // The command's layout is the arm's, or else the teacher's (or the robot's).
     const std::string& source = !signals_.teacher.empty() ? signals_.teacher : signals_.robot;
     Signal command;
-    if (!source.empty()) command.channels = ctx.bus().get(source).channels;
+    command.channels = layout_;
+    if (layout_.empty() && !source.empty()) command.channels = ctx.bus().get(source).channels;
     if (!signals_.teacher.empty() && !signals_.robot.empty() &&
         ctx.bus().get(signals_.robot).channels.size() != command.channels.size())
       throw std::runtime_error("arbiter: '" + signals_.robot + "' and '" + signals_.teacher +
@@ -111,6 +118,7 @@ class Takeover : public Plugin {
   inline static const Channel kStoppedChannel{"stopped", 0, 1, 0, ""};  // 1 once stopped
 
   Sources signals_;
+  std::vector<Channel> layout_;  // the arm's command channels; empty without an arm
   std::string output_;
   double grace_s_ = 5;
   std::vector<std::unique_ptr<Rule>> rules_;

@@ -2,6 +2,7 @@
 // degrees, with the table's ranges and population sizes as channel metadata; `joints`
 // publishes only some of them (e.g. the neck alone: what the head's tracking tells).
 #include <cmath>
+#include <hebbsim/arm_layout.hpp>
 #include <hebbsim/plugin.hpp>
 #include <string>
 #include <vector>
@@ -26,15 +27,15 @@ class JointEncoders : public hebbsim::Plugin {
  public:
   static std::vector<hebbsim::ParamSpec> parameters() {
     return {{"signal", hebbsim::ParamType::String, "encoders", "bus signal to publish on"},
-            {"joints", hebbsim::ParamType::Strings,
-             "[shoulder_pitch, shoulder_roll, elbow, wrist_prosup, wrist_pitch, wrist_yaw, "
-             "neck_pitch, neck_yaw]",
-             "which of Table I's encoders to publish, in this order"}};
+            {"joints", hebbsim::ParamType::Strings, "[arm, neck_pitch, neck_yaw]",
+             "which of Table I's encoders to publish, in this order; `arm`: the arm's "
+             "commanded joints in their order (the scene's robot.command)"}};
   }
 
   void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
     signal_ = params.get_string("signal");
-    const std::vector<std::string> names = params.get_strings("joints");
+    const std::vector<std::string> names =
+        hebbsim::with_arm(params.get_strings("joints"), ctx.world());
     if (names.empty()) params.fail("joints", "joints must name at least one encoder");
     for (const std::string& name : names) {
       const Encoder* e = nullptr;

@@ -52,7 +52,7 @@ class JointDrag : public Plugin {
       full_.push_back(full[k]);
     }
     ctx.reads(device_, params.where("device"));
-    ctx.publishes(signal_, params.where("signal"), solver_.channels());
+    ctx.publishes(signal_, ArmSolver::layout_where(params, "signal"), solver_.channels());
   }
 
   void start(Context& ctx) override {

@@ -37,7 +37,7 @@ class Manual : public Plugin {
     smoothing_s_ = params.get_double("smoothing_s");
     solver_.configure(params, ctx.world());
     ctx.reads(device_, params.where("device"));
-    ctx.publishes(signal_, params.where("signal"), solver_.channels());
+    ctx.publishes(signal_, ArmSolver::layout_where(params, "signal"), solver_.channels());
   }
 
   void start(Context& ctx) override {

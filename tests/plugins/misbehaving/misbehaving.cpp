@@ -12,8 +12,8 @@ class Misbehaving : public hebbsim::Plugin {
   static std::vector<hebbsim::ParamSpec> parameters() {
     return {{"fault", hebbsim::ParamType::String, "none",
              "none, throw_int (in step), throw_std (in step), undeclared_publish, "
-             "undeclared_read, declare_late (in start), end_attempt_late, inf_signal (in "
-             "step), segfault (in step: a crash)"},
+             "undeclared_read, unrestricted_bus, commit, declare_late (in start), "
+             "end_attempt_late, inf_signal (in step), segfault (in step: a crash)"},
             {"signal", hebbsim::ParamType::String, "misbehaving.out", "what it publishes"}};
   }
   void configure(const hebbsim::Params& params, hebbsim::Context& ctx) override {
@@ -31,6 +31,8 @@ class Misbehaving : public hebbsim::Plugin {
     if (fault_ == "undeclared_publish")
       ctx.bus().publish("elsewhere", {{{"x", 0, 1, 0, ""}}, {1.0}});
     if (fault_ == "undeclared_read") ctx.bus().find("encoders");
+    if (fault_ == "unrestricted_bus") ctx.bus().client(nullptr).publish("elsewhere", {});
+    if (fault_ == "commit") ctx.bus().commit();
     if (fault_ == "inf_signal") ctx.bus().set(signal_, {HUGE_VAL});
     if (fault_ == "segfault") {
       // The default action, as a crash without handlers has: under ASan (which handles
