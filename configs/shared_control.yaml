@@ -9,4 +9,4 @@ experiment: shared_control
 plugins:
   arbiter:
     params:
-      rules: [takeover, {rule: take_back, takeover_s: 4, drift_deg_s: 5, drift_s: 0.5}, stop]
+      rules: [takeover, {rule: take_back, takeover_s: 4, drift_deg_s: 5, drift_s: 0.5}, share_control, stop]

@@ -6,6 +6,8 @@ set -uo pipefail
 src=$1 hebbsim=$2/bin/hebbsim
 fail=0
 for f in "$src"/configs/*.yaml "$src"/configs/*/*.yaml; do
+  # configs/teach.yaml is what `hebbsim teach` puts in an experiment (tests/teach_keyboard.sh).
+  if grep -q '^person:' "$f"; then continue; fi
   if grep -q '^sweep:' "$f"; then
     "$hebbsim" sweep "$f" --list --out "$(mktemp -d)" > /dev/null 2> /tmp/shipped_configs.err
   else

@@ -158,10 +158,16 @@ class PluginContext : public Context {
   }
   void save_image(const std::string& file, const Image& image, const Overlay& overlay,
                   int scale) override {
-    if (file.empty() || file.find('/') != std::string::npos || file[0] == '.')
-      throw std::invalid_argument(label() + ": save_image takes a plain file name, not '" + file +
-                                  "'");
+    plain_name(file, "save_image");
     run_.host->save_image(instance_, file, image, overlay, scale);
+  }
+  void add_figure(const Figure& figure) override {
+    plain_name(figure.name, "add_figure");
+    run_.host->add_figure(instance_, figure);
+  }
+  void add_table(const ReportTable& table) override {
+    plain_name(table.name, "add_table");
+    run_.host->add_table(instance_, table);
   }
   void offers_variants(const std::vector<std::string>& names) override {
     declaring("offers");
@@ -171,6 +177,11 @@ class PluginContext : public Context {
   }
 
  private:
+  void plain_name(const std::string& name, const char* what) const {
+    if (name.empty() || name.find('/') != std::string::npos || name[0] == '.')
+      throw std::invalid_argument(label() + ": " + what + " takes a plain file name, not '" + name +
+                                  "'");
+  }
   void declaring(const char* what) const {
     if (stage != Stage::Configure)
       throw std::logic_error(label() + " " + what + " a signal in " + to_string(stage) +

@@ -123,6 +123,8 @@ struct TestRun::Impl : Scheduler::Host {
   std::unique_ptr<Scheduler> scheduler;
   std::map<std::string, std::vector<std::string>> logs;
   std::vector<SavedImage> saved;
+  std::vector<Figure> figures;
+  std::vector<ReportTable> tables;
   // Where the attempts are: the phase of the last one, attempts begun per phase, in all.
   size_t phase = 0;
   std::vector<int> begun;
@@ -135,6 +137,12 @@ struct TestRun::Impl : Scheduler::Host {
   void save_image(const ScheduledPlugin& plugin, const std::string& file, const Image& image,
                   const Overlay& overlay, int scale) override {
     saved.push_back({plugin.name, file, image, overlay, scale});
+  }
+  void add_figure(const ScheduledPlugin&, const Figure& figure) override {
+    figures.push_back(figure);
+  }
+  void add_table(const ScheduledPlugin&, const ReportTable& table) override {
+    tables.push_back(table);
   }
   Scheduler& started() const {
     if (!scheduler) throw std::logic_error("testing::TestRun: call start() first");
@@ -293,6 +301,8 @@ const std::vector<std::string>& TestRun::log_lines(const std::string& instance) 
 }
 
 const std::vector<TestRun::SavedImage>& TestRun::saved_images() const { return impl_->saved; }
+const std::vector<Figure>& TestRun::figures() const { return impl_->figures; }
+const std::vector<ReportTable>& TestRun::tables() const { return impl_->tables; }
 Overlay TestRun::overlay() { return impl_->started().overlay(); }
 Scheduler& TestRun::scheduler() { return impl_->started(); }
 

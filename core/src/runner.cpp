@@ -15,6 +15,7 @@
 #include "bench/bench.hpp"
 #include "profile/profiled_world.hpp"
 #include "render/video.hpp"
+#include "report/contribution.hpp"
 #include "run_logs.hpp"
 #include "stats.hpp"
 
@@ -34,6 +35,21 @@ struct Session::Impl : Scheduler::Host {
   Impl(const ExperimentSpec& s, RunOptions o)
       : spec(s), options(std::move(o)), profile(options.profile) {}
   void set_up_profile();
+  // Every control a person sends (RunOptions::controls) is read by some plugin.
+  void check_controls() const {
+    for (const std::string& c : options.controls) {
+      bool read = false;
+      for (const PluginWiring& w : scheduler->wiring())
+        for (const auto& port : w.reads) read = read || port.signal == c;
+      if (read) continue;
+      Location where = spec.config.where();
+      for (const PluginInstance& p : spec.plugins)
+        if (p.type.kind == Kind::Arbiter) where = p.where;
+      throw ConfigError(where, "the person's '" + c +
+                                   "' (hand over, take back) reaches no plugin: the arbiter must "
+                                   "read it (a rule such as share_control)");
+    }
+  }
   bool control(const char* signal) const {
     const Signal* s = scheduler->bus().find(signal);
     return s && !s->values.empty() && s->values[0] > 0.5;
@@ -48,6 +64,12 @@ struct Session::Impl : Scheduler::Host {
                   const Overlay& overlay, int scale) override {
     write_image((std::filesystem::path(options.out_dir) / file).string(),
                 draw_overlay_boxes(image, overlay, "", scale));
+  }
+  void add_figure(const ScheduledPlugin&, const Figure& figure) override {
+    save_contribution(options.out_dir, figure);
+  }
+  void add_table(const ScheduledPlugin&, const ReportTable& table) override {
+    save_contribution(options.out_dir, table);
   }
   void before_networks() override {
     if (options.observers.empty() || scheduler->ticks() % period(spec.control_hz) != 0) return;
@@ -115,6 +137,7 @@ Session::Session(const ExperimentSpec& spec, RunOptions options)
       im.world.get(), std::move(plugins), spec.phases, im);
   im.set_up_profile();
   im.scheduler->configure();
+  im.check_controls();
   if (im.options.prepare_output) im.options.prepare_output();
   im.scheduler->start();
 }

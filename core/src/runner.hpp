@@ -81,6 +81,9 @@ struct RunOptions {
   // Called once every plugin is configured and the wiring checked, before anything may be
   // written (plugins open their files in start()): where the output directory is taken.
   std::function<void()> prepare_output;
+  // Signals a person sends that the experiment must honour (hebbsim teach: control.request,
+  // the hand-over button): some plugin must read each, or the run is refused at load.
+  std::vector<std::string> controls;
   Profile* profile = nullptr;  // when set: the run's CPU time per part (profile/profile.hpp)
   bool blank_images = false;   // cameras see black: checking an experiment needs no GL
 };

@@ -6,7 +6,7 @@ hebbsim_add_plugin(networks SOURCES
   common/associative_network.cpp common/network_params.cpp common/network_layout.cpp
   common/population_code.cpp common/afferent_input.cpp common/kernels.cpp
   common/weight_store.cpp common/decoder.cpp common/weight_files.cpp common/sidecar.cpp
-  common/network_log.cpp
+  common/network_log.cpp common/weight_figures.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 target_include_directories(hebbsim_networks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 # No contraction into fused multiply-add, in the whole library: every kernel variant rounds

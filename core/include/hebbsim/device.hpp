@@ -1,8 +1,8 @@
 // A person's input device as plugins see it: the bus signal `device` (signals::kDevice) that
 // the device plugin publishes at every step — the velocity the person asks of the palm
 // (root frame: x backward, y to the robot's right, z up; m/s and rad/s) and the buttons
-// held. A teacher reads it (plugins/teachers/manual), an arbiter rule reads its buttons
-// (shared control), and a trace of it replays a person's teaching run exactly.
+// held. A teacher reads it (plugins/teachers/manual), its share-control button is the
+// person's control.request to the arbiter, and a trace of it replays a teaching run exactly.
 #pragma once
 
 #include <Eigen/Core>

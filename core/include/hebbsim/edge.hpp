@@ -42,6 +42,8 @@ inline constexpr int kApiVersion = 8;
   X(Context, annotate, void(const std::string&, const std::string&))                              \
   X(Context, save_image, void(const std::string&, const Image&, const Overlay&, int))             \
   X(Context, offers_variants, void(const std::vector<std::string>&))                              \
+  X(Context, add_figure, void(const Figure&))                                                     \
+  X(Context, add_table, void(const ReportTable&))                                                 \
   X(Plugin, configure, void(const Params&, Context&))                                             \
   X(Plugin, start, void(Context&))                                                                \
   X(Plugin, begin_attempt, void(Context&))                                                        \
@@ -167,7 +169,38 @@ inline constexpr int kApiVersion = 8;
   X(Overlay::Gauge, colour, Rgba)                                           \
   X(Overlay, boxes, std::vector<Overlay::Box>)                              \
   X(Overlay, badges, std::vector<Overlay::Badge>)                           \
-  X(Overlay, gauges, std::vector<Overlay::Gauge>)
+  X(Overlay, gauges, std::vector<Overlay::Gauge>)                           \
+  X(FigureLine, x, std::vector<double>)                                     \
+  X(FigureLine, y, std::vector<double>)                                     \
+  X(FigureLine, label, std::string)                                         \
+  X(FigureLine, colour, int)                                                \
+  X(FigureLine, style, int)                                                 \
+  X(FigureLine, width, double)                                              \
+  X(FigureHeat, z, std::vector<std::vector<double>>)                        \
+  X(FigureHeat, xmin, double)                                               \
+  X(FigureHeat, xmax, double)                                               \
+  X(FigureHeat, ymin, double)                                               \
+  X(FigureHeat, ymax, double)                                               \
+  X(FigureHeat, zmin, double)                                               \
+  X(FigureHeat, zmax, double)                                               \
+  X(FigurePanel, title, std::string)                                        \
+  X(FigurePanel, xlabel, std::string)                                       \
+  X(FigurePanel, ylabel, std::string)                                       \
+  X(FigurePanel, lines, std::vector<FigureLine>)                            \
+  X(FigurePanel, heat, FigureHeat)                                          \
+  X(FigurePanel, legend, bool)                                              \
+  X(Figure, name, std::string)                                              \
+  X(Figure, caption, std::string)                                           \
+  X(Figure, width, int)                                                     \
+  X(Figure, height, int)                                                    \
+  X(Figure, columns, int)                                                   \
+  X(Figure, rows, int)                                                      \
+  X(Figure, panels, std::vector<FigurePanel>)                               \
+  X(Figure, images, std::vector<std::string>)                               \
+  X(ReportTable, name, std::string)                                         \
+  X(ReportTable, caption, std::string)                                      \
+  X(ReportTable, header, std::vector<std::string>)                          \
+  X(ReportTable, rows, std::vector<std::vector<std::string>>)
 
 // Classes a plugin holds or copies whose members are private: their size must not change.
 #define HEBBSIM_CONTRACT_OPAQUE(X) X(Node) X(Params) X(Bus) X(AppendFile)

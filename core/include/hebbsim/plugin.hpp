@@ -6,6 +6,7 @@
 #include <hebbsim/bus.hpp>
 #include <hebbsim/config.hpp>
 #include <hebbsim/export.hpp>
+#include <hebbsim/figure.hpp>
 #include <hebbsim/overlay.hpp>
 #include <hebbsim/params.hpp>
 #include <hebbsim/world.hpp>
@@ -103,6 +104,10 @@ class HEBBSIM_API Context {
   // tasks). A phase may then restrict the choice to some of them (`variants: {INSTANCE:
   // [names]}`, checked against these at load; hebbsim/task.hpp's allowed_variants()).
   virtual void offers_variants(const std::vector<std::string>& names) = 0;
+  // A figure or table for the report (hebbsim/figure.hpp), kept with the run; a later one
+  // of the same name replaces it.
+  virtual void add_figure(const Figure& figure) = 0;
+  virtual void add_table(const ReportTable& table) = 0;
 };
 
 class HEBBSIM_API Plugin {

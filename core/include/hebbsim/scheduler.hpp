@@ -98,6 +98,9 @@ class HEBBSIM_API Scheduler {
     // `file` is a plain name (checked) in the output directory.
     virtual void save_image(const ScheduledPlugin& plugin, const std::string& file,
                             const Image& image, const Overlay& overlay, int scale) = 0;
+    // A plugin's contribution to the report (hebbsim/figure.hpp); its name is checked.
+    virtual void add_figure(const ScheduledPlugin& plugin, const Figure& figure) = 0;
+    virtual void add_table(const ScheduledPlugin& plugin, const ReportTable& table) = 0;
     virtual void before_networks() {}                // every tick: the bus as the networks read it
     virtual void after_tick() {}                     // every tick, after arbitration
     virtual bool stop_requested() { return false; }  // ends the attempt (kEndedByUser)

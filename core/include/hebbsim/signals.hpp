@@ -16,6 +16,10 @@ inline constexpr const char* kArmCommand = "arm.command";          // what the a
 inline constexpr const char* kActor = "control.actor";      // 0 the teacher acts, 1 the robot
 inline constexpr const char* kStopped = "control.stopped";  // 1 once the robot was told to stop
 inline constexpr double kTeacher = 0, kRobot = 1;
+// A person's request to the arbiter (hebbsim teach): 1 while the hand-over button is held;
+// each press hands control to the robot, the next takes it back. Published by the device
+// plugin; an arbiter that honours it reads it (takeover's share_control rule, by default).
+inline constexpr const char* kRequest = "control.request";
 
 // A person's input device (hebbsim/device.hpp), published by the device plugin.
 inline constexpr const char* kDevice = "device";

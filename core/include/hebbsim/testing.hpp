@@ -178,8 +178,10 @@ class HEBBSIM_API TestRun {
     int scale;
   };
   const std::vector<SavedImage>& saved_images() const;  // kept, not written
-  Overlay overlay();                                    // what every plugin draws now
-  Scheduler& scheduler();                               // after start()
+  const std::vector<Figure>& figures() const;           // contributed to the report
+  const std::vector<ReportTable>& tables() const;
+  Overlay overlay();       // what every plugin draws now
+  Scheduler& scheduler();  // after start()
 
  private:
   struct Impl;

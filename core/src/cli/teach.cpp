@@ -1,7 +1,9 @@
 // `hebbsim teach EXPERIMENT`: a person teaches the robot live. The experiment's teacher is
-// replaced by the manual one reading an input device, the arbiter gains the share-control
-// button, and the run goes at real time in a window; the outputs are a run's, plus the
-// demonstrations (demos.h5) and the input trace (device_trace.csv).
+// replaced by one a person drives at an input device (configs/teach.yaml), the person's
+// hand-over button reaches the arbiter as control.request, and the run goes at real time in
+// a window; the outputs are a run's, plus the demonstrations (demos.h5) and the input trace
+// (device_trace.csv).
+#include <hebbsim/signals.hpp>
 #include <iostream>
 
 #include "cli/common.hpp"
@@ -43,8 +45,7 @@ Action add_teach(CLI::App& app) {
     if (args->device == "trace" && args->trace.empty())
       throw ConfigError({"<command line: --device>", 0, 0}, "--device trace needs --trace FILE");
     auto spec = args->load([&](Node& config, const ExperimentSpec& written) {
-      put_a_person_in(config, written, args->device, args->trace,
-                      args->joints ? "joint_drag" : "manual");
+      put_a_person_in(config, written, args->device, args->trace, args->joints);
     });
     if (!spec) return kExitBadInput;
     if (spec->scene.empty())
@@ -52,6 +53,7 @@ Action add_teach(CLI::App& app) {
     RunOptions options;
     options.out_dir = output_dir(args->out, *spec);
     options.progress = !args->quiet;
+    options.controls = {signals::kRequest};  // the space bar: hand over, take back
     LiveWindow::Options live;
     live.title = "hebbsim teach: " + spec->name;
     live.speed = args->speed;

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <hebbsim/npy.hpp>
 #include <iterator>
 #include <map>
 #include <optional>
@@ -24,12 +23,6 @@ namespace fs = std::filesystem;
 namespace hebbsim {
 
 namespace {
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("no " + path);
-  return nlohmann::json::parse(in);
-}
 
 void require(const std::string& path) {
   if (!fs::exists(path)) throw std::runtime_error("no " + path);
@@ -74,71 +67,6 @@ std::map<int, AttemptRow> read_attempts(const std::string& run) {
     out[std::stoi(t.at(r, "attempt"))] = a;
   }
   return out;
-}
-
-// The weights a run ended training with: weights_<first learning phase>.npy, or the first found.
-std::string weights_file(const std::string& run) {
-  if (fs::exists(run + "/weights_train.npy")) return run + "/weights_train.npy";
-  std::vector<std::string> found;
-  for (const auto& e : fs::directory_iterator(run)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind("weights_", 0) == 0 && e.path().extension() == ".npy")
-      found.push_back(e.path().string());
-  }
-  if (found.empty()) throw std::runtime_error("no weights_*.npy in " + run);
-  std::sort(found.begin(), found.end());
-  return found.front();
-}
-
-// One heat map: weights from the neurons of (signal, channel) at `delay` to `joint`'s neurons.
-plot::Panel weight_panel(const NpyMatrix& w, const nlohmann::json& side, const std::string& signal,
-                         const std::string& channel, double delay, const std::string& joint,
-                         const std::string& unit) {
-  std::vector<size_t> rows, cols;
-  std::vector<double> row_centres, col_centres;
-  const auto& r = side["rows"];
-  for (size_t i = 0; i < r.size(); ++i)
-    if (r[i]["signal"] == signal && r[i]["channel"] == channel &&
-        std::abs(r[i]["delay_s"].get<double>() - delay) < 1e-9)
-      rows.push_back(i), row_centres.push_back(r[i]["centre"].get<double>());
-  const auto& c = side["columns"];
-  for (size_t i = 0; i < c.size(); ++i)
-    if (c[i]["joint"] == joint)
-      cols.push_back(i), col_centres.push_back(c[i]["centre"].get<double>());
-  if (rows.empty() || cols.empty())
-    throw std::runtime_error("the weights have no " + signal + "." + channel + " -> " + joint);
-  plot::Panel p;
-  p.title = channel;
-  p.xlabel = channel + " (" + unit + ")";
-  p.ylabel = joint + " velocity (deg/s)";
-  p.heat.z.assign(cols.size(), std::vector<double>(rows.size()));
-  for (size_t y = 0; y < cols.size(); ++y)
-    for (size_t x = 0; x < rows.size(); ++x) p.heat.z[y][x] = w.at(rows[x], cols[y]);
-  const double dx =
-      (row_centres.back() - row_centres.front()) / std::max<size_t>(1, rows.size() - 1);
-  const double dy =
-      (col_centres.back() - col_centres.front()) / std::max<size_t>(1, cols.size() - 1);
-  p.heat.xmin = row_centres.front() - dx / 2, p.heat.xmax = row_centres.back() + dx / 2;
-  p.heat.ymin = col_centres.front() - dy / 2, p.heat.ymax = col_centres.back() + dy / 2;
-  return p;
-}
-
-// A common colour scale for a figure's heat maps, symmetric around zero, saturating at the
-// 99th percentile of the non-zero magnitudes: a few large weights would wash out the rest.
-void share_scale(std::vector<plot::Panel>& panels) {
-  std::vector<double> magnitudes;
-  for (const auto& p : panels)
-    for (const auto& row : p.heat.z)
-      for (double v : row)
-        if (v != 0) magnitudes.push_back(std::abs(v));
-  double m = 1e-12;
-  if (!magnitudes.empty()) {
-    auto at =
-        magnitudes.begin() + static_cast<long>(0.99 * static_cast<double>(magnitudes.size() - 1));
-    std::nth_element(magnitudes.begin(), at, magnitudes.end());
-    m = std::max(m, *at);
-  }
-  for (auto& p : panels) p.heat.zmin = -m, p.heat.zmax = m;
 }
 
 }  // namespace
@@ -507,154 +435,6 @@ std::vector<ReportFigure> figures_trajectories(const std::string& run, const std
           {"fig08_hand_paths",
            "Fig. 8: hand paths in the horizontal plane, teacher (training) and robot (after "
            "takeover)"}};
-}
-
-std::vector<ReportFigure> figures_weights(const std::string& run, const std::string& out) {
-  const std::string npy = weights_file(run);
-  const NpyMatrix w = read_npy(npy);
-  const nlohmann::json side = read_json(fs::path(npy).replace_extension(".json").string());
-  const std::vector<double> delays = side["delays_s"].get<std::vector<double>>();
-  std::vector<ReportFigure> made;
-  std::vector<std::string> encoders;
-  for (const auto& r : side["rows"])
-    if (r["signal"] == "encoders" &&
-        std::find(encoders.begin(), encoders.end(), r["channel"]) == encoders.end())
-      encoders.push_back(r["channel"]);
-  if (!encoders.empty()) {
-    for (double delay : {delays.front(), delays.back()}) {
-      plot::Figure f;
-      f.columns = 4, f.rows = 2;
-      f.width = 1600, f.height = 750;
-      for (const auto& e : encoders)
-        f.panels.push_back(weight_panel(w, side, "encoders", e, delay, "elbow", "deg"));
-      share_scale(f.panels);
-      const std::string file =
-          delay == delays.front() ? "fig09_weights_delay_first" : "fig10_weights_delay_last";
-      plot::save_figure(f, out + "/" + file);
-      made.push_back(
-          {file, fmt::format("Fig. {}: learned weights from the arm and neck encoders to the elbow "
-                             "velocity at delay {} s (red positive, blue negative; one scale, "
-                             "saturated at the 99th percentile)",
-                             delay == delays.front() ? 9 : 10, delay)});
-    }
-  }
-  const std::string means = run + "/weight_means.csv";
-  if (fs::exists(means)) {
-    const CsvTable t = CsvTable::read(means);
-    plot::Figure f;
-    plot::Panel p;
-    p.title = "Mean weight per delay over the time the network learned";
-    p.xlabel = "learning time (s)";
-    p.ylabel = "mean weight";
-    p.legend = true;
-    const int colours[] = {plot::Red, plot::Green, plot::Blue, plot::Orange, plot::Purple};
-    int i = 0;
-    for (const auto& col : t.header()) {
-      if (col.rfind("delay_", 0) != 0) continue;
-      plot::Line l;
-      for (size_t r = 0; r < t.rows(); ++r)
-        l.x.push_back(t.number(r, "learn_time_s")), l.y.push_back(t.number(r, col));
-      l.colour = colours[i++ % 5];
-      l.label = col.substr(6) + " s";
-      p.lines.push_back(l);
-    }
-    f.panels.push_back(p);
-    plot::save_figure(f, out + "/fig11_mean_weights");
-    made.push_back(
-        {"fig11_mean_weights", "Fig. 11-12: development of the mean weight, one line per delay"});
-  }
-  return made;
-}
-
-ReportFigure figure_weight_growth(const std::string& predictive_run, const std::string& hebbian_run,
-                                  const std::string& out) {
-  plot::Figure f;
-  f.columns = 2, f.width = 1400, f.height = 550;
-  for (const auto& [run, name] :
-       {std::pair{predictive_run, "predictive Hebbian"}, {hebbian_run, "plain Hebbian"}}) {
-    const CsvTable t = CsvTable::read(run + "/weight_means.csv");
-    plot::Panel p;
-    p.title = std::string(name) + ": mean weight (over all delays)";
-    p.xlabel = "learning time (s)";
-    p.ylabel = "mean weight";
-    plot::Line l;
-    for (size_t r = 0; r < t.rows(); ++r) {
-      double sum = 0;
-      int n = 0;
-      for (const auto& col : t.header())
-        if (col.rfind("delay_", 0) == 0) sum += t.number(r, col), ++n;
-      l.x.push_back(t.number(r, "learn_time_s")), l.y.push_back(n ? sum / n : 0);
-    }
-    l.colour = plot::Blue, l.width = 2;
-    p.lines.push_back(l);
-    f.panels.push_back(p);
-  }
-  plot::save_figure(f, out + "/fig_weight_growth");
-  return {"fig_weight_growth",
-          "Predictive against plain Hebbian learning on the same demonstrations: the prediction "
-          "term bounds the "
-          "growth of the weights (note the scales)"};
-}
-
-std::vector<ReportFigure> figures_pixel_weights(const std::string& run, const std::string& out) {
-  const std::string npy = weights_file(run);
-  const NpyMatrix w = read_npy(npy);
-  const nlohmann::json side = read_json(fs::path(npy).replace_extension(".json").string());
-  const double delay = side["delays_s"][0].get<double>();
-  // The red counters with the largest weights to the shoulder-roll velocity.
-  std::map<std::string, double> strength;
-  std::set<size_t> roll;
-  for (size_t i = 0; i < side["columns"].size(); ++i)
-    if (side["columns"][i]["joint"] == "shoulder_roll") roll.insert(i);
-  for (size_t j = 0; j < side["rows"].size(); ++j) {
-    const auto& r = side["rows"][j];
-    const std::string ch = r["channel"];
-    if (r["signal"] != "pixels" || ch.rfind("red", 0) != 0 ||
-        std::abs(r["delay_s"].get<double>() - delay) > 1e-9)
-      continue;
-    for (size_t i : roll) strength[ch] += std::abs(w.at(j, i));
-  }
-  if (strength.size() < 2)
-    throw std::runtime_error("the weights of " + run + " have no red pixel counters");
-  std::vector<std::pair<double, std::string>> ranked;
-  for (const auto& [ch, s] : strength) ranked.push_back({-s, ch});
-  std::sort(ranked.begin(), ranked.end());
-  plot::Figure f;
-  f.columns = 2, f.width = 1200, f.height = 500;
-  for (int i = 0; i < 2; ++i)
-    f.panels.push_back(
-        weight_panel(w, side, "pixels", ranked[i].second, delay, "shoulder_roll", "px"));
-  share_scale(f.panels);
-  plot::save_figure(f, out + "/fig15_pixel_weights");
-  return {{"fig15_pixel_weights",
-           "Fig. 15: weights from the two red pixel counters with the strongest weights to "
-           "the shoulder-roll velocity (random-sphere study, delay " +
-               fmt::format("{}", delay) + " s)"}};
-}
-
-std::vector<ReportFigure> figures_counters(const std::string& dir, const std::string& out) {
-  std::vector<std::string> found;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (e.path().extension() == ".png" && name.rfind("pixels_attempt", 0) == 0 &&
-        e.path().string().find("/report/") == std::string::npos)
-      found.push_back(e.path().string());
-  }
-  if (found.empty())
-    throw std::runtime_error(
-        "no pixel-counter view (pixels_attempt*.png, written by pixel_counters) under " + dir);
-  std::sort(found.begin(), found.end());
-  std::vector<ReportFigure> made;
-  for (size_t i = 0; i < found.size() && i < 3; ++i) {
-    const std::string name = fmt::format("fig16_counters_{}", i + 1);
-    fs::copy_file(found[i], out + "/" + name + ".png", fs::copy_options::overwrite_existing);
-    made.push_back(
-        {name,
-         "Fig. 16: the left-eye image with the pixel-counter regions and their counts (" +
-             fs::path(found[i]).filename().string() + ")",
-         false});
-  }
-  return made;
 }
 
 std::vector<std::pair<std::string, std::vector<std::string>>> following_runs(

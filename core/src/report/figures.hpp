@@ -36,14 +36,6 @@ std::vector<StartsPanel> starts_of_run(const nlohmann::json& summary, const std:
 // takeover marked; the hand's x-y paths, teacher (training) against robot (phase).
 std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,
                                                const std::string& out);
-// Fig. 9-12: weights from the encoders to the elbow velocity at the shortest and longest
-// delay; the mean weight per delay over the training time.
-std::vector<ReportFigure> figures_weights(const std::string& run, const std::string& out);
-// Predictive against plain Hebbian: mean weight over the training time.
-ReportFigure figure_weight_growth(const std::string& predictive_run, const std::string& hebbian_run,
-                                  const std::string& out);
-// Fig. 15: weights from the two strongest red pixel counters to the shoulder-roll velocity.
-std::vector<ReportFigure> figures_pixel_weights(const std::string& run, const std::string& out);
 // A parameter grid: success per cell over the first two axes (pooled over seeds and any
 // further axes), one panel per condition; with one axis, conditions along y. The Wilson
 // interval of every cell is in a table beside it.
@@ -57,7 +49,17 @@ ReportFigure figure_following(
 // The runs under `dir` (a run, or a sweep's runs/STUDY/seedN) that measured cup following.
 std::vector<std::pair<std::string, std::vector<std::string>>> following_runs(
     const std::string& dir);
-// Fig. 16: the counters' views a run wrote (pixels_attempt*.png: eye image, regions, counts).
-std::vector<ReportFigure> figures_counters(const std::string& dir, const std::string& out);
+// The figures and tables a run's plugins contributed (report/contribution.hpp), drawn into
+// `out`; the tables' HTML is appended to `tables`. Those named in `except` are left out.
+std::vector<ReportFigure> figures_contributed(const std::string& run, const std::string& out,
+                                              std::vector<std::string>& tables,
+                                              const std::vector<std::string>& except = {});
+// One contributed figure of a run (by name) drawn into `out`; none when the run has none.
+std::optional<ReportFigure> figure_contributed(const std::string& run, const std::string& name,
+                                               const std::string& out);
+// Two runs' contributed mean-weight figures (kFigureMeanWeights) side by side: the predictive
+// network against its baseline on the same demonstrations.
+ReportFigure figure_weight_growth(const std::string& predictive_run,
+                                  const std::string& baseline_run, const std::string& out);
 
 }  // namespace hebbsim

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "inspect/graph.hpp"
+#include "report/contribution.hpp"
 #include "report/csv.hpp"
 #include "report/figures.hpp"
 #include "run_dir.hpp"
@@ -76,7 +77,7 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
   const std::string out = dir + "/report";
   fs::create_directories(out);
   std::vector<ReportFigure> figures;
-  std::vector<std::string> notes;
+  std::vector<std::string> notes, tables;  // tables: what plugins contributed, as HTML
   std::string table_html;
 
   auto attempt = [&](const std::string& what, const auto& draw) {
@@ -125,8 +126,10 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
       const std::string phase = sweep["trajectories"]["phase"].get<std::string>();
       graph(run);
       attempt("trajectories", [&] { return figures_trajectories(run, phase, out); });
-      attempt("counters", [&] { return figures_counters(run, out); });
-      attempt("weights", [&] { return figures_weights(run, out); });
+      // The plugins' own figures; the pixel weights those of the study the sweep names.
+      std::vector<std::string> except;
+      if (!sweep["pixel_weights"].get<std::string>().empty()) except = {kFigurePixelWeights};
+      attempt("contributed", [&] { return figures_contributed(run, out, tables, except); });
       const std::string base = sweep["baseline"].get<std::string>();
       if (!base.empty())
         attempt("weight growth", [&] {
@@ -137,7 +140,10 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     const std::string pstudy = sweep["pixel_weights"].get<std::string>();
     if (!pstudy.empty())
       attempt("Fig. 15", [&] {
-        return figures_pixel_weights(dir + "/runs/" + pstudy + "/" + first_seed, out);
+        const std::string run = dir + "/runs/" + pstudy + "/" + first_seed;
+        const auto f = figure_contributed(run, kFigurePixelWeights, out);
+        if (!f) throw std::runtime_error("no " + std::string(kFigurePixelWeights) + " in " + run);
+        return std::vector<ReportFigure>{*f};
       });
   } else if (fs::exists(dir + "/summary.json") || fs::exists(dir + "/status.json")) {
     checked_phase_counts(
@@ -156,8 +162,7 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
     table_html = markdown_table_to_html(md.str());
     graph(dir);
     attempt("trajectories", [&] { return figures_trajectories(dir, test_phase, out); });
-    attempt("weights", [&] { return figures_weights(dir, out); });
-    attempt("counters", [&] { return figures_counters(dir, out); });
+    attempt("contributed", [&] { return figures_contributed(dir, out, tables); });
     attempt("start positions", [&] {
       std::vector<ReportFigure> figs;
       if (auto f = figure_starts(starts_of_run(summary, dir), out)) figs.push_back(*f);
@@ -186,6 +191,10 @@ std::vector<ReportFigure> write_report(const std::string& dir) {
          << html_escape(f.caption)
          << (f.has_svg ? " (<a href=\"" + f.file + ".svg\">SVG</a>)" : std::string())
          << "</figcaption></figure>\n";
+  if (!tables.empty()) {
+    html << "<h2>The plugins' tables</h2>\n";
+    for (const std::string& t : tables) html << t << "\n";
+  }
   if (!notes.empty()) {
     html << "<h2>Not drawn</h2><ul>";
     for (const auto& n : notes) html << "<li>" << html_escape(n) << "</li>";

@@ -1,55 +1,31 @@
 #include "teach/person.hpp"
 
-#include <algorithm>
+#include "bench/bench.hpp"
 
 namespace hebbsim {
 
-namespace {
-
-const Location kHere{"<hebbsim teach>", 0, 0};
-
-Node text(const std::string& s) { return Node::scalar(s, kHere); }
-
-bool names_rule(const Node& entry, const std::string& rule) {
-  const Node& name = entry.is_map() ? entry.at("rule") : entry;
-  return name.is_scalar() && name.text() == rule;
-}
-
-}  // namespace
-
 void put_a_person_in(Node& config, const ExperimentSpec& written, const std::string& device,
-                     const std::string& trace, const std::string& teacher) {
+                     const std::string& trace, bool joints) {
+  const Node file = parse_yaml_file(data_file("configs/teach.yaml"));
+  const Node& person = file.at("person");
+  const Node& teacher = person.at(joints ? "joints_teacher" : "teacher");
+  const Node& device_instance = person.at("device");
+  const std::string device_plugin = device_instance.at("plugin").text();
   Node& plugins = config["plugins"];
-  std::string device_instance;
+  std::string device_name;
   for (const PluginInstance& p : written.plugins) {
-    if (p.type.kind == Kind::Teacher && p.type.name != teacher) {
+    if (p.type.kind == Kind::Teacher && p.type.name != teacher.at("plugin").text()) {
       plugins.erase(p.name);
-      plugins[p.name]["plugin"] = text(teacher);
+      plugins[p.name] = teacher;
     }
-    if (p.type.name == "device") device_instance = p.name;
-    if (p.type.name == "takeover") {
-      Node& params = plugins[p.name]["params"];
-      Node rules = params.has("rules") ? params.at("rules")
-                                       : parse_yaml_string("[takeover, stop]", "<default rules>");
-      if (std::none_of(rules.items().begin(), rules.items().end(),
-                       [](const Node& r) { return names_rule(r, "share_control"); })) {
-        Node with = Node::of_type(Node::Type::Sequence, rules.where());
-        bool added = false;
-        for (const Node& r : rules.items()) {
-          if (!added && names_rule(r, "stop")) with.push_back(text("share_control")), added = true;
-          with.push_back(r);
-        }
-        if (!added) with.push_back(text("share_control"));
-        params["rules"] = with;
-      }
-    }
+    if (p.type.name == device_plugin) device_name = p.name;
   }
-  if (device_instance.empty()) {
-    device_instance = "device";
-    plugins[device_instance]["plugin"] = text("device");
+  if (device_name.empty()) {
+    device_name = device_plugin;
+    plugins[device_name] = device_instance;
   }
-  Node& params = plugins[device_instance]["params"];
-  params["device"] = text(device);
+  Node& params = plugins[device_name]["params"];
+  params["device"] = Node::scalar(device, {"<command line: --device>", 0, 0});
   if (!trace.empty()) params["trace"] = Node::scalar(trace, {"<command line: --trace>", 0, 0});
 }
 

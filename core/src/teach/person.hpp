@@ -1,7 +1,8 @@
-// What `hebbsim teach` changes in an experiment to put a person in the loop: the teacher
-// becomes the manual one (plugins/teachers/manual: the person steers the palm) or, with
-// `teacher` joint_drag, the person turns the joints; it reads the device plugin; the arbiter
-// gains the share-control button (before `stop`, so that a stopped robot can be taken back).
+// What `hebbsim teach` changes in an experiment to put a person in the loop, as
+// configs/teach.yaml says: the teacher becomes the one a person drives (steering the palm,
+// or with --joints turning the joints) and an input device is added unless there is one.
+// The arbiter is not changed: the person's hand-over button reaches it as control.request
+// (RunOptions::controls refuses an experiment in which nothing reads it).
 #pragma once
 
 #include <string>
@@ -11,8 +12,8 @@
 namespace hebbsim {
 
 // `written` is `config` as loaded (its plugins' kinds); `device` keyboard, gamepad,
-// spacenav or trace (then `trace` is the file); `teacher` manual or joint_drag.
+// spacenav or trace (then `trace` is the file); `joints`: the joints teacher.
 void put_a_person_in(Node& config, const ExperimentSpec& written, const std::string& device,
-                     const std::string& trace, const std::string& teacher = "manual");
+                     const std::string& trace, bool joints = false);
 
 }  // namespace hebbsim

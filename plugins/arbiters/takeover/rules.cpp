@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <hebbsim/device.hpp>
 #include <hebbsim/signals.hpp>
 
 namespace hebbsim::arbiters {
@@ -52,14 +51,18 @@ class StopRule : public Rule {
   Sources s_;
 };
 
-// A person's button (the device's share-control button) hands control to the robot, and a
-// second press back to the teacher (a stopped robot included), in any phase.
+// A person's request (control.request: the device's share-control button) hands control
+// to the robot, and a second press back to the teacher (a stopped robot included), in any
+// phase. Without a request signal on the bus it does nothing (and annotates nothing).
 class ShareControlRule : public Rule {
  public:
-  explicit ShareControlRule(std::string device) : device_(std::move(device)) {}
+  explicit ShareControlRule(std::string request) : request_(std::move(request)) {}
   void begin(Context&) override { handovers_ = 0, was_held_ = false; }
   void apply(Context& ctx, Control& control) override {
-    const bool held = DeviceInput::from(ctx.bus().get(device_)).held(DeviceInput::kShareControl);
+    const Signal* request = ctx.bus().find(request_);
+    if (!request) return;
+    asked_ = true;
+    const bool held = !request->values.empty() && request->values[0] > 0.5;
     const bool pressed = held && !was_held_;
     was_held_ = held;
     if (!pressed) return;
@@ -68,13 +71,13 @@ class ShareControlRule : public Rule {
     control.stopped = false;
   }
   void end(Context& ctx, const Control&) override {
-    ctx.annotate("handovers", std::to_string(handovers_));
+    if (asked_) ctx.annotate("handovers", std::to_string(handovers_));
   }
 
  private:
-  std::string device_;
+  std::string request_;
   int handovers_ = 0;
-  bool was_held_ = false;
+  bool was_held_ = false, asked_ = false;
 };
 
 // Shared control for the scripted teacher: in learning phases the robot acts from
@@ -189,9 +192,9 @@ std::vector<std::unique_ptr<Rule>> make_rules(const Node& list, const Sources& s
       rules.push_back(std::make_unique<StopRule>(sources));
     } else if (name == "share_control") {
       const RuleSpec spec(entry, {"signal"});
-      const std::string device = spec.text("signal", signals::kDevice);
-      ctx.reads(device, spec.where("signal"));
-      rules.push_back(std::make_unique<ShareControlRule>(device));
+      const std::string request = spec.text("signal", signals::kRequest);
+      ctx.reads(request, spec.where("signal"), Need::Optional);
+      rules.push_back(std::make_unique<ShareControlRule>(request));
     } else if (name == "take_back") {
       const RuleSpec spec(entry, {"takeover_s", "drift_deg_s", "drift_s"});
       if (sources.robot.empty() || sources.teacher.empty())

@@ -29,13 +29,14 @@ class Takeover : public Plugin {
         ParamSpec{"stop_grace_s", ParamType::Double, "5",
                   "a robot stopped this long without the task deciding fails the attempt (s)"}
             .at_least(0),
-        {"rules", ParamType::Any, "[takeover, stop]",
+        {"rules", ParamType::Any, "[takeover, share_control, stop]",
          "who acts when, applied in this order every control tick: takeover (the robot from "
-         "the phase's takeover_s), stop (an acting robot stops on its stop signal), "
-         "share_control (a device button hands control to the robot and back: "
-         "{rule: share_control, signal: device}), take_back (in learning phases the robot acts "
-         "from takeover_s and the teacher takes control back when it stops or drifts: "
-         "{rule: take_back, takeover_s: 4, drift_deg_s: 5, drift_s: 0.5})"},
+         "the phase's takeover_s), share_control (a person's request, control.request, hands "
+         "control to the robot and back; nothing without one: {rule: share_control, signal: "
+         "control.request}), stop (an acting robot stops on its stop signal), take_back (in "
+         "learning phases the robot acts from takeover_s and the teacher takes control back "
+         "when it stops or drifts: {rule: take_back, takeover_s: 4, drift_deg_s: 5, drift_s: "
+         "0.5})"},
     };
   }
 

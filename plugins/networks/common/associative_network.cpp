@@ -185,6 +185,13 @@ void AssociativeNetwork::log_means(Context& ctx, bool force) {
 
 void AssociativeNetwork::end_phase(Context& ctx) {
   weights_.flush();
+  // The report's weight figures: the weights as the first phase that learned left them.
+  if (learn_steps_total_ > 0 && !drawn_weights_) {
+    drawn_weights_ = true;
+    for (const Figure& f :
+         weight_figures(layout_, params_, weights_.committed(), weights_.stride()))
+      ctx.add_figure(f);
+  }
   if (!params_.save) return;
   const std::string phase = ctx.attempt().phase;
   const std::filesystem::path path =
@@ -208,6 +215,24 @@ void AssociativeNetwork::draw_overlay(Overlay& overlay) const {
   overlay.gauges.push_back({text, fraction, colour});
 }
 
-void AssociativeNetwork::finish(Context&) { log_.close(); }
+void AssociativeNetwork::finish(Context& ctx) {
+  log_.close();
+  ctx.add_figure(mean_weight_figure(params_, log_.means()));
+  ReportTable t;
+  t.name = params_.file_prefix() + "network_rmse";
+  t.caption =
+      "The network's prediction per phase: attempts, attempts whose learning was "
+      "kept, and the RMSE of its command against the teacher's while the teacher acted";
+  t.header = {"phase", "attempts", "learning kept", "mean RMSE (deg/s)"};
+  for (const NetworkLog::PhaseRows& p : log_.phases()) {
+    double sum = 0;
+    for (double r : p.rmse) sum += r;
+    char mean[32];
+    std::snprintf(mean, sizeof mean, "%.2f", p.rmse.empty() ? NAN : sum / p.rmse.size());
+    t.rows.push_back({p.phase, std::to_string(p.attempts), std::to_string(p.committed),
+                      p.rmse.empty() ? "-" : mean});
+  }
+  ctx.add_table(t);
+}
 
 }  // namespace hebbsim::networks

@@ -23,6 +23,7 @@
 #include "network_layout.hpp"
 #include "network_log.hpp"
 #include "network_params.hpp"
+#include "weight_figures.hpp"
 #include "weight_files.hpp"
 #include "weight_store.hpp"
 
@@ -70,7 +71,7 @@ class AssociativeNetwork : public Plugin {
   WeightBuffer e_, pred_, err_;  // target code, prediction, error term: stride long (padding 0)
   std::vector<double> command_, teacher_values_;
   double stop_ = 0, rmse_ = std::nan("");
-  bool warned_unstable_ = false;
+  bool warned_unstable_ = false, drawn_weights_ = false;
 
   // Statistics.
   double sq_error_sum_ = 0;

@@ -1,6 +1,7 @@
 // Writes the network's CSV logs: see network_log.hpp.
 #include "network_log.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -42,6 +43,11 @@ void NetworkLog::attempt_row(const AttemptInfo& attempt, bool success, long teac
       << "\n";
   rmse_csv_.add(row.str());
   rmse_csv_.flush();
+  if (phases_.empty() || phases_.back().phase != attempt.phase) phases_.push_back({attempt.phase, 0, 0, {}});
+  PhaseRows& p = phases_.back();
+  ++p.attempts;
+  p.committed += std::string(learning) == "committed";
+  if (std::isfinite(rmse)) p.rmse.push_back(rmse);
 }
 
 void NetworkLog::means_row(double time_s, double learn_time_s, const AttemptInfo& attempt,
@@ -51,7 +57,12 @@ void NetworkLog::means_row(double time_s, double learn_time_s, const AttemptInfo
   row << number(time_s) << "," << number(learn_time_s) << "," << attempt.phase << ","
       << attempt.index;
   const double per_delay = static_cast<double>(l.block) * l.n_eff;
-  for (std::size_t k = 0; k < delays_; ++k) row << "," << number(block_sums[k] / per_delay);
+  std::vector<double> means;
+  for (std::size_t k = 0; k < delays_; ++k) {
+    means.push_back(block_sums[k] / per_delay);
+    row << "," << number(means.back());
+  }
+  means_.emplace_back(learn_time_s, std::move(means));
   if (!l.hypotheses.empty())
     row << ","
         << number(block_sums.back() / (static_cast<double>(l.n_aff - l.hyp_offset) * l.n_eff));

@@ -7,6 +7,7 @@
 #include <hebbsim/files.hpp>
 #include <hebbsim/plugin.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "network_layout.hpp"
@@ -27,7 +28,19 @@ class NetworkLog {
   void means_row(double time_s, double learn_time_s, const AttemptInfo& attempt,
                  const std::vector<double>& block_sums, bool flush);
 
+  // What was logged, for the report: (learning time, mean per delay) rows, and per phase in
+  // order its attempts, those committed and the RMSE of each.
+  const std::vector<std::pair<double, std::vector<double>>>& means() const { return means_; }
+  struct PhaseRows {
+    std::string phase;
+    int attempts = 0, committed = 0;
+    std::vector<double> rmse;  // finite ones
+  };
+  const std::vector<PhaseRows>& phases() const { return phases_; }
+
  private:
+  std::vector<std::pair<double, std::vector<double>>> means_;
+  std::vector<PhaseRows> phases_;
   const NetworkLayout* layout_ = nullptr;
   std::size_t delays_ = 0;
   AppendFile rmse_csv_, means_csv_;

@@ -108,6 +108,12 @@ std::vector<ParamSpec> network_parameters(const LearningRule& rule) {
           "seconds between rows of weight_means.csv (a multiple of the step period; 0 = every "
           "step); a row is also written at the end of every attempt"}
           .in(0, 1e5),
+      {"figure_joint", ParamType::String, "elbow",
+       "the report's weight figures (Fig. 9-10): from each channel of the first input to this "
+       "joint's velocity, at the shortest and the longest delay"},
+      {"pixel_figure_joint", ParamType::String, "shoulder_roll",
+       "Fig. 15 of the report: from the two red pixel counters (an input's channels named red*) "
+       "with the strongest weights to this joint's velocity"},
       {"publish_activation", ParamType::Bool, "false",
        "also publish <signals>.activation: the prediction network's activation of every "
        "efferent neuron (Eq. 2), channels jJnK = joint J, neuron K (off by default: it costs "
@@ -164,6 +170,8 @@ NetworkParams read_network_params(const Params& params, Context& ctx) {
   p.init_sd = params.get_double("init_sd");
   p.save = params.get_bool("save_weights");
   p.publish_activation = params.get_bool("publish_activation");
+  p.figure_joint = params.get_string("figure_joint");
+  p.pixel_figure_joint = params.get_string("pixel_figure_joint");
   p.log_steps =
       std::max(1, whole_steps(params, "log_period", params.get_double("log_period"), p.dt));
   p.actor_signal = params.get_string("actor");

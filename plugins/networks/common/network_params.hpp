@@ -16,6 +16,7 @@ enum class DecoderKind { WinnerTakeAll, Centroid, Gaussian };
 struct NetworkParams {
   std::vector<std::string> inputs;
   std::string teacher_signal, hypotheses_signal, actor_signal, prefix, load_path;
+  std::string figure_joint, pixel_figure_joint;  // the joints the report's weight figures show
   Node codes;
   std::vector<double> delays_s;
   std::vector<int> delay_steps;  // delays_s in steps of dt

@@ -1,6 +1,7 @@
 // The person's input device (hebbsim/device.hpp) as a sensor: at every step it publishes
-// the velocity the person asks of the palm and the buttons held, and writes them to
-// device_trace.csv, which `device: trace` plays back exactly.
+// the velocity the person asks of the palm and the buttons held, the share-control button
+// as the person's control.request to the arbiter, and writes them to device_trace.csv,
+// which `device: trace` plays back exactly.
 #include <cstdio>
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/signals.hpp>
@@ -44,10 +45,12 @@ class Device : public Plugin {
       params.fail("device", "'" + kind + "' is not one of keyboard, gamepad, spacenav, trace");
     record_ = params.get_bool("record");
     ctx.publishes(signal_, params.where("signal"), DeviceInput::channels());
+    ctx.publishes(signals::kRequest, {}, {kRequestChannel});
   }
 
   void start(Context& ctx) override {
     ctx.bus().publish(signal_, {DeviceInput::channels(), DeviceInput{}.values()});
+    ctx.bus().publish(signals::kRequest, {{kRequestChannel}, {0.0}});
     if (record_) {
       trace_ = std::fopen((ctx.output_dir() + "/device_trace.csv").c_str(), "w");
       if (!trace_)
@@ -64,6 +67,7 @@ class Device : public Plugin {
     }
     const std::vector<double> v = in.values();
     ctx.bus().set(signal_, v);
+    ctx.bus().set(signals::kRequest, {in.held(DeviceInput::kShareControl) ? 1.0 : 0.0});
     if (trace_)
       std::fprintf(trace_, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%u\n",
                    ctx.attempt().number, ctx.attempt().time_s, v[0], v[1], v[2], v[3], v[4], v[5],
@@ -81,6 +85,8 @@ class Device : public Plugin {
     if (trace_) std::fclose(trace_);
     trace_ = nullptr;
   }
+
+  inline static const Channel kRequestChannel{"handover", 0, 1, 0, ""};  // 1 while held
 
   std::unique_ptr<Backend> backend_;
   std::string signal_;

@@ -3,6 +3,7 @@
 // drawn on the eye in videos; and, at chosen attempts and times, a PNG of the eye image
 // with the regions and their counts (Fig. 16). Region layout and colour rule:
 // hebbsim/pixel_counter.hpp, docs/vision.md.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <hebbsim/pixel_counter.hpp>
@@ -115,6 +116,21 @@ class PixelCounters : public hebbsim::Plugin {
     hebbsim::Overlay view;
     hebbsim::add_counter_boxes(view, camera_, *counter_, counts_);
     ctx.save_image(name, image, view, snapshot_scale_);
+    snapshots_.push_back(name);
+  }
+
+  // The report's Fig. 16: the first views it wrote.
+  void finish(hebbsim::Context& ctx) override {
+    if (snapshots_.empty()) return;
+    hebbsim::Figure f;
+    f.name = "fig16_counters";
+    f.caption = "Fig. 16: the " + camera_ +
+                " image with the pixel-counter regions and their counts (" +
+                std::to_string(std::min<size_t>(3, snapshots_.size())) + " of the views " +
+                ctx.instance() + " wrote)";
+    f.images.assign(snapshots_.begin(),
+                    snapshots_.begin() + std::min<size_t>(3, snapshots_.size()));
+    ctx.add_figure(f);
   }
 
   // The regions and their latest counts on the camera's image.
@@ -125,6 +141,7 @@ class PixelCounters : public hebbsim::Plugin {
  private:
   std::string camera_, signal_;
   std::set<int> snapshot_attempts_;
+  std::vector<std::string> snapshots_;  // the views written, in order
   std::vector<double> snapshot_times_;
   size_t next_snapshot_ = 0;
   int snapshot_scale_ = 2;
