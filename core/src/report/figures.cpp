@@ -73,12 +73,13 @@ std::map<int, AttemptRow> read_attempts(const std::string& run) {
 
 ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out) {
   plot::Figure f;
-  f.width = 1500, f.height = 620;
+  f.width = 1600, f.height = 620;
   plot::Panel p;
   p.title = "Success per condition, with Wilson (black) and over-seed (grey) 95 % intervals";
   p.ylabel = "success (%)";
-  p.ymin = 0, p.ymax = 150;  // room above 100 % for the legend
+  p.ymin = 0, p.ymax = 104;  // a bar at 100 % still shows its top
   p.legend = true;
+  p.legend_outside = true;
   int x = 1;
   auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : -1.0; };
   for (const auto& c : sweep["conditions"]) {
@@ -407,13 +408,13 @@ std::vector<ReportFigure> figures_trajectories(const std::string& run, const std
   joint_figure({std::begin(kNeck), std::end(kNeck)}, 2, 1, "fig07_neck_joints");
 
   plot::Figure f8;
-  f8.width = 800, f8.height = 700;
+  f8.width = 1000, f8.height = 700;
   plot::Panel p;
-  p.title = "Hand paths, top view: teacher in training (solid green), robot in " + phase +
-            " (dashed blue)";
+  p.title = "Hand paths, top view";
   p.xlabel = "y (m, robot's right)";
   p.ylabel = "x (m, backward)";
   p.legend = true;
+  p.legend_outside = true;
   for (const auto& [n, a] : attempts) {
     const bool training = a.takeover < 0, tested = a.phase == phase;
     if (!training && !tested) continue;

@@ -50,15 +50,13 @@ struct Range {
   }
 };
 
-void draw_panel(plstream& pls, const Panel& p) {
-  pls.adv(0);
-  const bool blank = p.title.empty() && p.lines.empty() && p.bars.empty() && p.markers.empty() &&
-                     p.heat.z.empty() && p.texts.empty();
-  if (blank) return;  // a cell left empty in a grid of panels
-  if (p.yticks.empty())
-    pls.vsta();
-  else
-    pls.vpor(0.2, 0.95, 0.18, 0.85);  // room for category names on the left
+bool blank(const Panel& p) {
+  return p.title.empty() && p.lines.empty() && p.bars.empty() && p.markers.empty() &&
+         p.intervals.empty() && p.heat.z.empty() && p.texts.empty();
+}
+
+// The data's extent, or the panel's given limits.
+std::pair<Range, Range> extent(const Panel& p) {
   Range x, y;
   for (const Line& l : p.lines) {
     for (double v : l.x) x.add(v);
@@ -69,67 +67,105 @@ void draw_panel(plstream& pls, const Panel& p) {
     y.add(0), y.add(b.height), y.add(b.hi);
   }
   for (const Marker& m : p.markers) x.add(m.x), y.add(m.y);
+  for (const Interval& i : p.intervals) x.add(i.x), y.add(i.lo), y.add(i.hi);
   if (!p.heat.z.empty())
     x.add(p.heat.xmin), x.add(p.heat.xmax), y.add(p.heat.ymin), y.add(p.heat.ymax);
   for (double v : p.vlines) x.add(v);
   const double pad = p.heat.z.empty() ? 0.04 : 0.0;
   x.finish(p.xmin, p.xmax, p.bars.empty() ? pad : 0.0);
   y.finish(p.ymin, p.ymax, pad);
-  pls.wind(x.lo, x.hi, y.lo, y.hi);
+  return {x, y};
+}
 
-  if (!p.heat.z.empty()) {
-    const size_t rows = p.heat.z.size(), cols = p.heat.z[0].size();
-    std::vector<std::vector<PLFLT>> data(cols, std::vector<PLFLT>(rows));  // PLplot wants [x][y]
-    double zmin = p.heat.zmin, zmax = p.heat.zmax;
-    if (zmin == zmax) {
-      double m = 0;
-      for (const auto& row : p.heat.z)
-        for (double v : row) m = std::max(m, std::abs(v));
-      zmin = -std::max(m, 1e-12), zmax = std::max(m, 1e-12);  // symmetric: white is zero
-    }
-    for (size_t r = 0; r < rows; ++r)
-      for (size_t c = 0; c < cols; ++c)
-        data[c][r] = std::clamp(p.heat.z[r][c], zmin, zmax);  // saturate
-    std::vector<const PLFLT*> ptrs;
-    for (const auto& col : data) ptrs.push_back(col.data());
-    set_heat_colours(pls, p.heat.sequential);
-    if (p.heat.sequential) {  // few cells: each a filled box (imagefr samples at corners)
-      const double dx = (p.heat.xmax - p.heat.xmin) / cols, dy = (p.heat.ymax - p.heat.ymin) / rows;
-      for (size_t r = 0; r < rows; ++r)
-        for (size_t c = 0; c < cols; ++c) {
-          const double x0 = p.heat.xmin + dx * c, y0 = p.heat.ymin + dy * r;
-          PLFLT bx[] = {x0, x0, x0 + dx, x0 + dx}, by[] = {y0, y0 + dy, y0 + dy, y0};
-          pls.col1((data[c][r] - zmin) / (zmax - zmin));
-          pls.fill(4, bx, by);
-        }
-    } else {
-      // imagefr, not image: image rescales colours to each panel's own data range.
-      pls.imagefr(ptrs.data(), static_cast<PLINT>(cols), static_cast<PLINT>(rows), p.heat.xmin,
-                  p.heat.xmax, p.heat.ymin, p.heat.ymax, zmin, zmax, zmin, zmax, nullptr, nullptr);
-    }
+// The axes' box in the panel: room on the left for category names, on the right for a
+// colour bar or a legend outside.
+void viewport(plstream& pls, const Panel& p) {
+  const double right = !p.heat.colour_bar.empty() ? 0.8 : p.legend_outside ? 0.74 : 0.95;
+  if (!p.yticks.empty())
+    pls.vpor(0.2, std::min(right, 0.95), 0.18, 0.85);
+  else if (right < 0.95)
+    pls.vpor(0.1, right, 0.15, 0.88);
+  else
+    pls.vsta();
+}
+
+void draw_heat(plstream& pls, const Heatmap& h) {
+  const size_t rows = h.z.size(), cols = h.z[0].size();
+  std::vector<std::vector<PLFLT>> data(cols, std::vector<PLFLT>(rows));  // PLplot wants [x][y]
+  double zmin = h.zmin, zmax = h.zmax;
+  if (zmin == zmax) {
+    double m = 0;
+    for (const auto& row : h.z)
+      for (double v : row) m = std::max(m, std::abs(v));
+    zmin = -std::max(m, 1e-12), zmax = std::max(m, 1e-12);  // symmetric: white is zero
   }
+  for (size_t r = 0; r < rows; ++r)
+    for (size_t c = 0; c < cols; ++c) data[c][r] = std::clamp(h.z[r][c], zmin, zmax);  // saturate
+  std::vector<const PLFLT*> ptrs;
+  for (const auto& col : data) ptrs.push_back(col.data());
+  set_heat_colours(pls, h.sequential);
+  if (h.sequential) {  // few cells: each a filled box (imagefr samples at corners)
+    const double dx = (h.xmax - h.xmin) / cols, dy = (h.ymax - h.ymin) / rows;
+    for (size_t r = 0; r < rows; ++r)
+      for (size_t c = 0; c < cols; ++c) {
+        const double x0 = h.xmin + dx * c, y0 = h.ymin + dy * r;
+        PLFLT bx[] = {x0, x0, x0 + dx, x0 + dx}, by[] = {y0, y0 + dy, y0 + dy, y0};
+        pls.col1((data[c][r] - zmin) / (zmax - zmin));
+        pls.fill(4, bx, by);
+      }
+  } else {
+    // imagefr, not image: image rescales colours to each panel's own data range.
+    pls.imagefr(ptrs.data(), static_cast<PLINT>(cols), static_cast<PLINT>(rows), h.xmin, h.xmax,
+                h.ymin, h.ymax, zmin, zmax, zmin, zmax, nullptr, nullptr);
+  }
+}
+
+// The colour bar of a heat map, right of the axes: the map's colours over [zmin, zmax].
+void draw_colour_bar(plstream& pls, const Heatmap& h) {
+  PLFLT range[] = {h.colour_bar_scale * h.zmin, h.colour_bar_scale * h.zmax};
+  const PLFLT* values[] = {range};
+  PLINT n_values[] = {2};
+  const char* labels[] = {h.colour_bar.c_str()};
+  PLINT label_opts[] = {PL_COLORBAR_LABEL_RIGHT};
+  const char* axis[] = {"bcmstv"};
+  PLFLT ticks[] = {0};
+  PLINT sub_ticks[] = {0};
+  PLFLT w = 0, height = 0;
+  pls.colorbar(&w, &height, PL_COLORBAR_GRADIENT, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.04, 0,
+               0.04, 0.9, Background, Black, 1, 0, 0, 0, 0, 1, label_opts, labels, 1, axis, ticks,
+               sub_ticks, n_values, values);
+}
+
+void draw_bars(plstream& pls, const Panel& p) {
   for (const Bar& b : p.bars) {
     PLFLT bx[] = {b.x - p.bar_width / 2, b.x - p.bar_width / 2, b.x + p.bar_width / 2,
                   b.x + p.bar_width / 2};
     PLFLT by[] = {0, b.height, b.height, 0};
     pls.col0(b.colour);
     pls.fill(4, bx, by);
-    if (b.lo <= b.hi) {
-      pls.col0(Black);
-      pls.width(1.5);
-      pls.join(b.x, b.lo, b.x, b.hi);
-      pls.join(b.x - 0.1, b.lo, b.x + 0.1, b.lo);
-      pls.join(b.x - 0.1, b.hi, b.x + 0.1, b.hi);
-    }
-    if (b.lo2 <= b.hi2) {
-      const double x2 = b.x + 0.18;
-      pls.col0(Grey);
-      pls.width(2.5);
-      pls.join(x2, b.lo2, x2, b.hi2);
-      pls.join(x2 - 0.06, b.lo2, x2 + 0.06, b.lo2);
-      pls.join(x2 - 0.06, b.hi2, x2 + 0.06, b.hi2);
-    }
+    auto interval = [&](double x, double lo, double hi, double cap, int colour, double width) {
+      pls.col0(colour);
+      pls.width(width);
+      pls.join(x, lo, x, hi);
+      pls.join(x - cap, lo, x + cap, lo);
+      pls.join(x - cap, hi, x + cap, hi);
+    };
+    if (b.lo <= b.hi) interval(b.x, b.lo, b.hi, 0.1, Black, 1.5);
+    if (b.lo2 <= b.hi2) interval(b.x + 0.18, b.lo2, b.hi2, 0.06, Grey, 2.5);
   }
+  for (const Interval& i : p.intervals) {
+    pls.col0(i.colour);
+    pls.width(2.0);
+    pls.join(i.x, i.lo, i.x, i.hi);
+    pls.join(i.x - 0.06, i.lo, i.x + 0.06, i.lo);
+    pls.join(i.x - 0.06, i.hi, i.x + 0.06, i.hi);
+    PLFLT mx = i.x, my = i.y;
+    pls.string(1, &mx, &my, i.symbol);
+  }
+  pls.width(1.0);
+}
+
+void draw_lines_and_marks(plstream& pls, const Panel& p, const Range& y) {
   for (double v : p.vlines) {
     pls.col0(Grey);
     pls.width(2.0);
@@ -158,6 +194,9 @@ void draw_panel(plstream& pls, const Panel& p) {
     pls.ptex(t.x, t.y, 1, 0, 0.5, t.text.c_str());
   }
   pls.schr(0, 1.0);
+}
+
+void draw_axes(plstream& pls, const Panel& p, const Range& x, const Range& y) {
   pls.col0(Black);
   if (!p.yticks.empty()) {
     pls.box(p.xticks.empty() ? "bcnst" : "bc", 0, 0, "bc", 0, 0);
@@ -182,45 +221,63 @@ void draw_panel(plstream& pls, const Panel& p) {
   }
   pls.lab(p.xlabel.c_str(), p.ylabel.c_str(), "");
   pls.mtex("t", 3.4, 0.5, 0.5, p.title.c_str());  // above the axis' exponent label
+}
 
-  if (p.legend) {
-    std::vector<PLINT> opts, colours, styles, symbol_colours, symbol_numbers;
-    std::vector<PLFLT> widths, scales;
-    std::vector<std::string> texts;
-    std::vector<const char*> symbols;
-    for (const Line& l : p.lines) {
-      if (l.label.empty() || std::find(texts.begin(), texts.end(), l.label) != texts.end())
-        continue;
-      texts.push_back(l.label);
-      opts.push_back(PL_LEGEND_LINE);
-      colours.push_back(l.colour), styles.push_back(l.style), widths.push_back(l.width);
-      symbol_colours.push_back(0), symbol_numbers.push_back(0), scales.push_back(0),
-          symbols.push_back("");
-    }
-    for (const Marker& m : p.markers) {
-      if (m.label.empty() || std::find(texts.begin(), texts.end(), m.label) != texts.end())
-        continue;
-      texts.push_back(m.label);
-      opts.push_back(PL_LEGEND_SYMBOL);
-      colours.push_back(0), styles.push_back(1), widths.push_back(1);
-      symbol_colours.push_back(m.colour), symbol_numbers.push_back(1),
-          scales.push_back(0.75 * m.scale);
-      symbols.push_back(m.symbol);
-    }
-    if (!texts.empty()) {
-      std::vector<const char*> ctexts;
-      for (const auto& t : texts) ctexts.push_back(t.c_str());
-      std::vector<PLINT> text_colours(texts.size(), Black);
-      PLFLT w = 0, h = 0;
-      const PLINT n = static_cast<PLINT>(texts.size());
-      pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-                 PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.08,
-                 Background, Black, 1, 0, 0, n, opts.data(), 1.0, 0.8, 1.8, 0.0,
-                 text_colours.data(), ctexts.data(), nullptr, nullptr, nullptr, nullptr,
-                 colours.data(), styles.data(), widths.data(), symbol_colours.data(), scales.data(),
-                 symbol_numbers.data(), symbols.data());
-    }
+// One legend entry per label, lines first, then markers and points.
+void draw_legend(plstream& pls, const Panel& p) {
+  std::vector<PLINT> opts, colours, styles, symbol_colours, symbol_numbers;
+  std::vector<PLFLT> widths, scales;
+  std::vector<std::string> texts;
+  std::vector<const char*> symbols;
+  auto seen = [&](const std::string& label) {
+    return label.empty() || std::find(texts.begin(), texts.end(), label) != texts.end();
+  };
+  auto symbol = [&](const std::string& label, int colour, double scale, const char* sym) {
+    texts.push_back(label);
+    opts.push_back(PL_LEGEND_SYMBOL);
+    colours.push_back(0), styles.push_back(1), widths.push_back(1);
+    symbol_colours.push_back(colour), symbol_numbers.push_back(1), scales.push_back(scale);
+    symbols.push_back(sym);
+  };
+  for (const Line& l : p.lines) {
+    if (seen(l.label)) continue;
+    texts.push_back(l.label);
+    opts.push_back(PL_LEGEND_LINE);
+    colours.push_back(l.colour), styles.push_back(l.style), widths.push_back(l.width);
+    symbol_colours.push_back(0), symbol_numbers.push_back(0), scales.push_back(0),
+        symbols.push_back("");
   }
+  for (const Marker& m : p.markers)
+    if (!seen(m.label)) symbol(m.label, m.colour, 0.75 * m.scale, m.symbol);
+  for (const Interval& i : p.intervals)
+    if (!seen(i.label)) symbol(i.label, i.colour, 1.0, i.symbol);
+  if (texts.empty()) return;
+  std::vector<const char*> ctexts;
+  for (const auto& t : texts) ctexts.push_back(t.c_str());
+  std::vector<PLINT> text_colours(texts.size(), Black);
+  PLFLT w = 0, h = 0;
+  const PLINT n = static_cast<PLINT>(texts.size());
+  const PLINT where = PL_POSITION_TOP | PL_POSITION_RIGHT |
+                      (p.legend_outside ? PL_POSITION_OUTSIDE : PL_POSITION_INSIDE);
+  pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, where, 0.02, 0.02, 0.08,
+             Background, Black, 1, 0, 0, n, opts.data(), 1.0, 0.8, 1.8, 0.0, text_colours.data(),
+             ctexts.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(),
+             widths.data(), symbol_colours.data(), scales.data(), symbol_numbers.data(),
+             symbols.data());
+}
+
+void draw_panel(plstream& pls, const Panel& p) {
+  pls.adv(0);
+  if (blank(p)) return;  // a cell left empty in a grid of panels
+  viewport(pls, p);
+  const auto [x, y] = extent(p);
+  pls.wind(x.lo, x.hi, y.lo, y.hi);
+  if (!p.heat.z.empty()) draw_heat(pls, p.heat);
+  draw_bars(pls, p);
+  draw_lines_and_marks(pls, p, y);
+  draw_axes(pls, p, x, y);
+  if (!p.heat.z.empty() && !p.heat.colour_bar.empty()) draw_colour_bar(pls, p.heat);
+  if (p.legend) draw_legend(pls, p);
 }
 
 void render(const Figure& f, const std::string& device, const std::string& file) {

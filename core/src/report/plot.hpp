@@ -37,8 +37,18 @@ struct Marker {
 struct Heatmap {
   std::vector<std::vector<double>> z;  // z[row][col]: row along y, col along x
   double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
-  double zmin = 0, zmax = 0;  // equal: from the data
-  bool sequential = false;    // white (zmin) to blue (zmax), for rates; else blue-white-red
+  double zmin = 0, zmax = 0;    // equal: from the data
+  bool sequential = false;      // white (zmin) to blue (zmax), for rates; else blue-white-red
+  std::string colour_bar;       // when not empty: a colour bar right of the map, with this label
+  double colour_bar_scale = 1;  // the bar's numbers are z times this (100: a rate in %)
+};
+
+// A value with its interval: a marker and an error bar.
+struct Interval {
+  double x = 0, y = 0, lo = 0, hi = 0;
+  int colour = Black;
+  std::string label;  // legend entry (the first point with a label names them all)
+  const char* symbol = "●";
 };
 
 struct Text {
@@ -59,10 +69,12 @@ struct Panel {
   std::vector<std::string> xticks;  // labels at x = 1, 2, ... (bar charts, categories)
   std::vector<std::string> yticks;  // labels at y = 1, 2, ... (heat maps of categories)
   std::vector<Marker> markers;
+  std::vector<Interval> intervals;
   std::vector<double> vlines;  // grey vertical lines, e.g. the takeover time
   Heatmap heat;
   std::vector<Text> texts;  // drawn last, e.g. the value in each cell of a heat map
   bool legend = false;
+  bool legend_outside = false;  // right of the axes (which leave it the room), not over the data
 };
 
 struct Figure {
