@@ -15,7 +15,9 @@ foreach(src ${test_sources})
   target_link_libraries(${name} PRIVATE hebbsim_runtime GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json
                         ${Simbody_LIBRARIES} ${OpenCV_LIBS})
   add_dependencies(${name} hebbsim_cli)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)  # a hang fails
+  # Named after the table rows (the parameter's value is not part of the name).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
+                       PROPERTIES TIMEOUT 600)  # a hang fails
 endforeach()
 
 # Test-only plugins (bad ABI, missing symbol, ...) live in tests/plugins.

@@ -2,8 +2,10 @@
 // lines and lines starting with '#' are skipped. Cells are read by column name.
 #pragma once
 
+#include <cctype>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -42,6 +44,19 @@ class CsvRow {
   std::map<std::string, std::string> cells_;
   int line_;
 };
+
+// How GoogleTest shows a row (a test's parameter): where it is in its table.
+inline void PrintTo(const CsvRow& row, std::ostream* os) { *os << "line " << row.line(); }
+
+// A test's name from a row: its `column` cell (without an extension) as an identifier, and
+// its line, since one cell may stand in several rows.
+inline std::string test_name(const CsvRow& row, const std::string& column) {
+  std::string cell = row.str(column);
+  if (const size_t dot = cell.rfind('.'); dot != std::string::npos && dot > 0) cell.resize(dot);
+  std::string name;
+  for (char c : cell) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return name + "_line" + std::to_string(row.line());
+}
 
 inline std::vector<CsvRow> read_table(const std::string& path) {
   std::ifstream in(path);

@@ -34,7 +34,10 @@ TEST_P(BadExperiment, ReportsWhereAndWhat) {
 
 INSTANTIATE_TEST_SUITE_P(
     Table, BadExperiment,
-    ::testing::Range<size_t>(0, read_table(kTables + "/bad_experiments.csv").size()));
+    ::testing::Range<size_t>(0, read_table(kTables + "/bad_experiments.csv").size()),
+    [](const ::testing::TestParamInfo<size_t>& info) {
+      return test_name(read_table(kTables + "/bad_experiments.csv").at(info.param), "file");
+    });
 
 TEST(Validate, AcceptsAGoodExperiment) {
   Result r =

@@ -15,6 +15,7 @@ namespace hebbsim::test {
 
 using hebbsim::testing::CsvRow;
 using hebbsim::testing::read_table;
+using hebbsim::testing::test_name;
 
 inline std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
