@@ -31,6 +31,11 @@ struct Session::Impl : Scheduler::Host {
   Profile* profile = nullptr;  // parts: see set_up_profile()
   std::unique_ptr<ProfiledWorld> profiled_world{};
   int logging_part = -1, video_part = -1, scheduler_part = -1;
+  // Step by step (Session::advance): the attempt under way, if any, and where it paused.
+  const PhaseSpec* under_way = nullptr;
+  bool at_networks = false;  // paused before the networks of a control tick
+  int attempts_begun = 0;    // over the run, by Session::begin_attempt
+  Scheduler::Outcome ended{};
 
   Impl(const ExperimentSpec& s, RunOptions o)
       : spec(s), options(std::move(o)), profile(options.profile) {}
@@ -247,6 +252,65 @@ RunResult Session::run() {
   write_file_atomically(options.out_dir + "/summary.json", summary.dump(2) + "\n");
   return result;
 }
+
+void Session::begin_attempt(int phase, int index, std::optional<double> takeover_s) {
+  Impl& im = *impl_;
+  Scheduler& run = *im.scheduler;
+  const auto& phases = im.spec.phases;
+  if (phase < 0 || phase >= static_cast<int>(phases.size()) || index < 0 ||
+      index >= phases[phase].attempts)
+    throw std::out_of_range(fmt::format("no attempt {} of phase {}", index, phase));
+  int number = index;
+  for (int p = 0; p < phase; ++p) number += phases[p].attempts;
+  if (number < im.attempts_begun)
+    throw std::logic_error(fmt::format("attempt {} of the run has begun already", number));
+  if (im.under_way) {  // given up: a failure no one counts
+    run.decide(false, "given up");
+    run.end_attempt();
+    im.under_way = nullptr;
+  }
+  // The attempts before it begin, nothing stepped, as in preview(): a plugin's choices that
+  // carry over (a balanced order of targets) are those of a run.
+  for (int p = 0, n = 0; n < number; ++p)
+    for (int i = 0; i < phases[p].attempts && n < number; ++i, ++n)
+      if (n >= im.attempts_begun) run.begin_attempt(phases[p], p, i, n);
+  run.begin_attempt(phases[phase], phase, index, number, takeover_s);
+  im.attempts_begun = number + 1;
+  im.under_way = &phases[phase];
+  im.at_networks = false;
+}
+
+bool Session::advance() {
+  Impl& im = *impl_;
+  Scheduler& run = *im.scheduler;
+  if (!im.under_way) throw std::logic_error("no attempt under way (begin_attempt)");
+  if (im.at_networks) {
+    im.at_networks = false;
+    run.tick_from_networks(*im.under_way);
+  }
+  while (!run.ended()) {
+    if (run.tick_to_networks()) {  // also when the attempt has just ended: its last inputs
+      im.at_networks = true;
+      return true;
+    }
+    run.tick_from_networks(*im.under_way);
+  }
+  run.sync_world();
+  im.ended = run.outcome();
+  run.end_attempt();
+  im.under_way = nullptr;
+  return false;
+}
+
+AttemptEnd Session::attempt_end() const {
+  const Scheduler& run = *impl_->scheduler;
+  const Scheduler::Outcome& o = impl_->ended;
+  return {run.success(),  run.reason(),   o.duration_s,
+          o.robot_from_s, o.stopped_at_s, run.annotations()};
+}
+
+const AttemptInfo& Session::attempt() const { return impl_->scheduler->attempt(); }
+bool Session::attempt_ending() const { return impl_->scheduler->ended(); }
 
 void Session::preview(int number) {
   if (impl_->spec.phases.empty()) return;

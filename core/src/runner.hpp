@@ -8,6 +8,7 @@
 #include <hebbsim/files.hpp>
 #include <hebbsim/overlay.hpp>
 #include <hebbsim/scheduler.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,14 @@ struct RunResult {
   std::string stopped_early;  // why the run ended before its phases did, if it did
 };
 
+// How an attempt ended (Session::advance).
+struct AttemptEnd {
+  bool success = false;
+  std::string reason;
+  double duration_s = 0, robot_from_s = -1, stopped_at_s = -1;   // < 0: never
+  std::vector<std::pair<std::string, std::string>> annotations;  // the task's columns
+};
+
 // One experiment, set up: the world built, every plugin created, configured (its wiring
 // checked) and started. Setting up is what `hebbsim validate` does, so plugins' own checks
 // run there too.
@@ -105,6 +114,22 @@ class Session {
   // Runs every phase, writing attempts.csv, trajectories.csv, summary.json and the
   // plugins' own files into options.out_dir (which must exist).
   RunResult run();
+  // Step by step, the way hebbsim.Env drives a run: begin attempt `index` of phase `phase`
+  // (by position in the experiment). The run's attempts before it begin first, nothing
+  // stepped, so that choices that carry over from attempt to attempt (a balanced order of
+  // targets) are those of a run; one under way is given up (a failure). `takeover_s`: the
+  // robot may act from then on, instead of from the phase's takeover_s. Throws
+  // std::logic_error for an attempt this session has passed.
+  void begin_attempt(int phase, int index, std::optional<double> takeover_s = std::nullopt);
+  // Runs ticks until the networks of the next control tick are due (true: the bus is as
+  // they read it, and a network's command set now is the one the arbiter sees) or the
+  // attempt has ended (false: every plugin's end_attempt has run, attempt_end() says how).
+  // A control tick in which the attempt ends pauses too (attempt_ending(): these are its
+  // last inputs, and the next advance() ends it).
+  bool advance();
+  bool attempt_ending() const;
+  const AttemptInfo& attempt() const;
+  AttemptEnd attempt_end() const;
   SimWorld* world();
   const Bus& bus() const;  // after start: every signal with its channels
   const std::vector<PluginWiring>& wiring() const;
