@@ -124,7 +124,11 @@ class ByteIdentical(unittest.TestCase):
         first = record("first")
         with open(first, "rb") as a, open(again, "rb") as b:
             self.assertTrue(a.read() == b.read(), "two recordings of one run differ")
-        for name in os.listdir(first[:-3]):
+        names = []  # every file of the run, the plugins' figures/ too
+        for folder, _, files in os.walk(first[:-3]):
+            names += [os.path.relpath(os.path.join(folder, f), first[:-3]) for f in files]
+        self.assertTrue(any(n.startswith("figures" + os.sep) for n in names), names)
+        for name in names:
             if name == "timing.json":
                 continue
             with open(os.path.join(first[:-3], name), "rb") as a, \
