@@ -39,10 +39,14 @@ TEST(Graph, DrawsPhasesPluginsAndSignals) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string text = read_file(dot);
   for (const char* expected :
-       {"label=\"actuate\"", "label=\"arbitrate\"", "\"plugin:network\" -> \"signal:network.command\"",
-        "\"signal:pushing.goal\" -> \"signal:task.goal\"", "\"plugin:arm\" -> \"world:\""})
+       {"label=\"actuate\"", "label=\"arbitrate\"",
+        "\"plugin:network\" -> \"signal:network.command\"",
+        "\"signal:pushing.goal\" -> \"signal:task.goal\"", "\"plugin:arm\" -> \"world:\"",
+        // a signal beside its publisher, in its phase's column; the legend of the edges
+        "{rank=same; \"plugin:network\"; \"signal:network.command\"", "label=\"edges\""})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " in\n" << text;
-  Result bad = run_hebbsim("validate " + kCondition1 + " --graph " + ::testing::TempDir() + "/c1.txt");
+  Result bad =
+      run_hebbsim("validate " + kCondition1 + " --graph " + ::testing::TempDir() + "/c1.txt");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find(".dot, .svg or .png"), std::string::npos) << bad.output;
 }

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -27,12 +28,31 @@ std::string node_id(const std::string& kind, const std::string& name) {
 const char* kPhaseColour[kKinds] = {"#fde2c8", "#d8ecd3", "#dbe6f6",
                                     "#efdcf2", "#f6e9c4", "#e3e3e3"};
 
+// What the edges' styles mean: each a short sample edge with its meaning.
+std::string legend() {
+  const char* kinds[][2] = {{"style=solid", "read (required)"},
+                            {"style=dashed", "read if published (optional)"},
+                            {"color=\"#aaaaaa\"", "read a tick later (published after it)"},
+                            {"style=dotted", "looks at the world, or shared while active"},
+                            {"color=\"#c0392b\"", "commands the world"}};
+  std::ostringstream out;
+  out << "  subgraph cluster_legend {\n    label=\"edges\"; style=solid; color=\"#bbbbbb\";\n";
+  for (size_t i = 0; i < std::size(kinds); ++i)
+    out << fmt::format(
+        "    \"legend:{0}\" [shape=point, width=0.05];\n"
+        "    \"legend:{0}:text\" [shape=plaintext, fontsize=9, height=0.2, label=\"{1}\"];\n"
+        "    \"legend:{0}\" -> \"legend:{0}:text\" [{2}];\n",
+        i, kinds[i][1], kinds[i][0]);
+  out << "  }\n";
+  return out.str();
+}
+
 }  // namespace
 
 std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
   std::ostringstream dot;
   dot << "digraph " << quoted(spec.name) << " {\n"
-      << "  rankdir=LR; newrank=true; nodesep=0.25; ranksep=0.6;\n"
+      << "  rankdir=LR; newrank=true; nodesep=0.25; ranksep=0.5;\n"
       << "  node [fontname=\"Helvetica\", fontsize=10];\n"
       << "  edge [fontname=\"Helvetica\", fontsize=8, color=\"#555555\"];\n"
       << "  label="
@@ -40,6 +60,27 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
                             spec.control_hz))
       << "; labelloc=t; fontname=\"Helvetica\";\n";
   const auto& wiring = session.wiring();
+  // Signals: who publishes (or shares), who reads. A signal is drawn in its publisher's
+  // column, beside it: one column per phase, and the graph about a page wide.
+  std::set<std::string> signals;
+  std::map<std::string, std::string> publisher;  // signal -> plugin node
+  for (const PluginWiring& w : wiring) {
+    const std::string me = node_id("plugin", w.instance->name);
+    for (const auto& p : w.publishes) signals.insert(p.signal), publisher.emplace(p.signal, me);
+    for (const auto& p : w.reads)
+      if (session.bus().find(p.signal)) signals.insert(p.signal);
+    for (const auto& [own, shared] : w.shares)
+      signals.insert(shared), publisher.emplace(shared, me);
+  }
+  auto signal_node = [&](const std::string& s) {
+    const Signal* sig = session.bus().find(s);
+    const size_t channels = sig ? sig->channels.size() : 0;
+    const bool shared = s.rfind("task.", 0) == 0;
+    return fmt::format(
+        "{} [shape=ellipse, style=filled, fillcolor=\"{}\", label={}];\n", node_id("signal", s),
+        shared ? "#fff3b0" : "#f4f4f4",
+        quoted(fmt::format("{}\n{} channel{}", s, channels, channels == 1 ? "" : "s")));
+  };
   bool any_world = false;
   // Columns in the order the phases run in a tick; the world (physics) after the actuators.
   std::vector<std::vector<std::string>> columns;
@@ -54,6 +95,11 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
            << quoted(fmt::format("{}\n{} · {} Hz", w.instance->name, w.instance->plugin,
                                  w.instance->rate_hz))
            << "];\n";
+      std::string beside;
+      for (const auto& [signal, by] : publisher)
+        if (by == id)
+          body << "    " << signal_node(signal), beside += "; " + node_id("signal", signal);
+      if (!beside.empty()) body << "    {rank=same; " << id << beside << "}\n";
       nodes.push_back(id);
       any_world = any_world || w.uses_world || k == static_cast<int>(Kind::Actuator);
     }
@@ -82,30 +128,12 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
         << " [shape=box3d, label=" << quoted(fmt::format("world\nphysics · {} Hz", spec.physics_hz))
         << "];\n";
 
-  // Signals: who publishes (or shares), who reads.
-  std::set<std::string> signals;
-  for (const PluginWiring& w : wiring) {
-    for (const auto& p : w.publishes) signals.insert(p.signal);
-    for (const auto& p : w.reads)
-      if (session.bus().find(p.signal)) signals.insert(p.signal);
-    for (const auto& [own, shared] : w.shares) signals.insert(shared);
-  }
-  for (const std::string& s : signals) {
-    const Signal* sig = session.bus().find(s);
-    const size_t channels = sig ? sig->channels.size() : 0;
-    const bool shared = s.rfind("task.", 0) == 0;
-    dot << "  " << node_id("signal", s) << " [shape=ellipse, style=filled, fillcolor=\""
-        << (shared ? "#fff3b0" : "#f4f4f4") << "\", label="
-        << quoted(fmt::format("{}\n{} channel{}", s, channels, channels == 1 ? "" : "s")) << "];\n";
-  }
-  // A signal sits in its publisher's column; a read from the same or a later column is the
-  // value of the tick before: drawn grey, without pulling the layout backwards.
+  for (const std::string& s : signals)
+    if (!publisher.count(s)) dot << "  " << signal_node(s);  // no plugin publishes it
+  // A read from the same or a later column is the value of the tick before: drawn grey,
+  // without pulling the layout backwards.
   std::map<std::string, int> signal_column;
-  for (const PluginWiring& w : wiring) {
-    const int c = column_of[node_id("plugin", w.instance->name)];
-    for (const auto& p : w.publishes) signal_column[p.signal] = c;
-    for (const auto& [own, shared] : w.shares) signal_column[shared] = c;
-  }
+  for (const auto& [signal, by] : publisher) signal_column[signal] = column_of[by];
   for (const PluginWiring& w : wiring) {
     const std::string me = node_id("plugin", w.instance->name);
     for (const auto& p : w.publishes)
@@ -126,7 +154,7 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
     else if (w.uses_world)
       dot << "  " << node_id("world", "") << " -> " << me << " [style=dotted, arrowhead=open];\n";
   }
-  dot << "}\n";
+  dot << legend() << "}\n";
   return dot.str();
 }
 
