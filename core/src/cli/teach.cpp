@@ -59,6 +59,13 @@ Action add_teach(CLI::App& app) {
     live.speed = args->speed;
     live.control_hz = spec->control_hz;
     live.screenshot = args->screenshot;
+    // The window's own keys, and the keyboard device's (plugins/sensors/device/keyboard.cpp).
+    live.keys = "Esc: end   F12: screenshot";
+    if (args->device == "keyboard")
+      live.keys =
+          std::string(args->joints ? "arrows, PgUp/PgDn, I/K, J/L, U/O: one joint each"
+                                   : "arrows, PgUp/PgDn: move the palm   IJKL UO: turn it") +
+          "   space: hand over / take back   " + live.keys;
     // Before the plugins: the keyboard device reads the window's keys.
     const std::unique_ptr<LiveWindow> window = open_live_window(live);
     const std::unique_ptr<DemoRecorder> demos =

@@ -61,15 +61,21 @@ void draw_hud(cv::Mat& strip, const Hud& hud) {
   strip.setTo(kHudBackground);
   const int w = strip.cols;
   // Left: attempt and phase, the plugins' badges (who acts), outcome.
-  text(strip, "attempt " + std::to_string(hud.attempt), 12, 30, 0.8, kText, 2);
+  text(strip, "attempt " + std::to_string(hud.attempt + hud.numbered_from), 12, 30, 0.8, kText, 2);
   if (!hud.phase.empty())
-    text(strip, hud.phase + " #" + std::to_string(hud.phase_attempt), 12, 60, 0.6, kDim);
+    text(strip, hud.phase + " #" + std::to_string(hud.phase_attempt + hud.numbered_from), 12, 60,
+         0.6, kDim);
   int x = 220;
   for (const Overlay::Badge& b : hud.badges) x = badge(strip, b.text, x, 36, colour_of(b.colour));
   if (hud.success) {
     badge(strip, *hud.success ? "SUCCESS" : "FAILED", x, 36,
           *hud.success ? kSuccessColour : kFailureColour);
   }
+  // Below the badges: the target, and once it has ended why (the outcome stays a moment).
+  std::string second = hud.target.empty() ? "" : "target: " + hud.target;
+  if (hud.success && !hud.reason.empty()) second += (second.empty() ? "" : "   ") + hud.reason;
+  if (!second.empty()) text(strip, second, 220, 70, 0.6, kText);
+  if (!hud.keys.empty()) text(strip, hud.keys, 12, 89, 0.42, kDim);
 
   // Right: the timer on top (as in the paper's Fig. 4), the gauges below (the RMSE).
   const int right = w - 12;

@@ -24,6 +24,11 @@ struct Hud {
   std::optional<bool> success;         // unknown while the attempt runs
   std::vector<Overlay::Badge> badges;  // from the plugins (who acts, ...)
   std::vector<Overlay::Gauge> gauges;  // from the plugins (the prediction error, ...)
+  // What the teaching window adds for the person (empty or 0 in videos):
+  int numbered_from = 0;  // the first attempt's number: 1 as the console counts
+  std::string target;     // what the attempt asks for, shown below the badges
+  std::string reason;     // why it ended, beside the target
+  std::string keys;       // the key legend, along the bottom
 };
 
 // The HUD of an attempt as the scheduler describes it, with the plugins' rows.

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <hebbsim/signals.hpp>
 #include <stdexcept>
 #include <thread>
 
@@ -29,6 +30,10 @@ class SdlWindow : public LiveWindow {
   void show(const Image& frame);
   void pump_events();
   void pace();  // sleep until the simulation is due, at real time x speed
+  // The HUD of a video, with what the person needs: numbering as the console's, the
+  // target (and whether the network is told it), the keys, why the attempt ended.
+  Hud person_hud(const AttemptInfo& attempt, const Overlay& overlay,
+                 std::optional<bool> success = {}, const std::string& reason = "") const;
 
   struct Sdl;
   std::unique_ptr<Sdl> sdl_;
@@ -38,7 +43,17 @@ class SdlWindow : public LiveWindow {
   std::vector<double> tick_ms_;
   double wall_start_ = 0, simulated_ = 0, tick_start_ = 0, last_ms_ = 0;
   bool started_ = false;
+  std::string target_;  // the attempt's, as the task last published it
 };
+
+// The attempt's target: the channel of task.hypotheses that is on (0/1 per target).
+std::string target_of(const Bus& bus) {
+  const Signal* s = bus.find(signals::kHypotheses);
+  if (!s) return "";
+  for (size_t i = 0; i < s->channels.size() && i < s->values.size(); ++i)
+    if (s->values[i] > 0.5) return s->channels[i].name;
+  return "";
+}
 
 // Frames are blitted to the window's surface in software: an SDL renderer would use GL,
 // and the GL of the window and the OSMesa renderer of the eye do not share one process.
@@ -101,6 +116,16 @@ void SdlWindow::pace() {
   if (due > now) std::this_thread::sleep_for(std::chrono::duration<double>(due - now));
 }
 
+Hud SdlWindow::person_hud(const AttemptInfo& attempt, const Overlay& overlay,
+                          std::optional<bool> success, const std::string& reason) const {
+  Hud hud = make_hud(attempt, overlay, success);
+  hud.numbered_from = 1;
+  if (!target_.empty()) hud.target = target_ + (attempt.hypothesis ? " (the network is told)" : "");
+  hud.reason = reason;
+  hud.keys = options_.keys;
+  return hud;
+}
+
 // A tick's time is from the end of the last one's pacing to this one's frame on screen:
 // simulation, plugins and drawing. The HUD shows the last tick's.
 void SdlWindow::on_control_tick(const TickView& view) {
@@ -113,9 +138,10 @@ void SdlWindow::on_control_tick(const TickView& view) {
          last_ms_ <= budget_ms ? Rgba{0.5f, 0.5f, 0.55f, 1} : Rgba{0.9f, 0.25f, 0.25f, 1}});
     overlay.badges.push_back({options_.speed > 0 ? fmt::format("{:g}x", options_.speed) : "max",
                               {0.75f, 0.75f, 0.75f, 1}});
+    target_ = target_of(view.bus);
     eye_ = view.world->render(options_.eye);  // copied: the overview reuses the buffer
     compose_frame(view.world->render(options_.third_person), eye_, options_.eye, overlay,
-                  make_hud(view.attempt, overlay), frame_);
+                  person_hud(view.attempt, overlay), frame_);
     show(frame_);
   }
   last_ms_ = 1000 * (seconds_now() - tick_start_);
@@ -129,7 +155,8 @@ void SdlWindow::on_attempt_end(const AttemptResult& result, SimWorld* world) {
   if (world) {
     eye_ = world->render(options_.eye);
     compose_frame(world->render(options_.third_person), eye_, options_.eye, result.overlay,
-                  make_hud(result.attempt, result.overlay, result.success), frame_);
+                  person_hud(result.attempt, result.overlay, result.success, result.reason),
+                  frame_);
     show(frame_);
   }
   const double until = seconds_now() + (options_.speed > 0 ? options_.hold_s / options_.speed : 0);

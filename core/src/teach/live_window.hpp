@@ -20,7 +20,8 @@ class LiveWindow : public RunObserver {
     std::string title = "hebbsim teach";
     double speed = 1.0;      // x real time; 0: as fast as it goes
     double control_hz = 20;  // one frame per control tick
-    double hold_s = 1.0;     // the outcome stays this long (real time)
+    double hold_s = 2.5;     // the outcome stays this long (real time), long enough to read
+    std::string keys;        // the key legend shown along the bottom
     std::string eye = "left_eye", third_person = "overview";
     std::string screenshot;  // written when the run ends (and on F12)
   };
