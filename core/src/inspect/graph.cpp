@@ -47,6 +47,67 @@ std::string legend() {
   return out.str();
 }
 
+// Signals: who publishes (or shares) each, and which are drawn (read ones too).
+struct SignalUse {
+  std::set<std::string> signals;
+  std::map<std::string, std::string> publisher;  // signal -> plugin node
+};
+
+SignalUse signal_use(const std::vector<PluginWiring>& wiring, const Bus& bus) {
+  SignalUse use;
+  for (const PluginWiring& w : wiring) {
+    const std::string me = node_id("plugin", w.instance->name);
+    for (const auto& p : w.publishes)
+      use.signals.insert(p.signal), use.publisher.emplace(p.signal, me);
+    for (const auto& p : w.reads)
+      if (bus.find(p.signal)) use.signals.insert(p.signal);
+    for (const auto& [own, shared] : w.shares)
+      use.signals.insert(shared), use.publisher.emplace(shared, me);
+  }
+  return use;
+}
+
+std::string signal_node(const Bus& bus, const std::string& s) {
+  const Signal* sig = bus.find(s);
+  const size_t channels = sig ? sig->channels.size() : 0;
+  const bool shared = s.rfind("task.", 0) == 0;
+  return fmt::format(
+      "{} [shape=ellipse, style=filled, fillcolor=\"{}\", label={}];\n", node_id("signal", s),
+      shared ? "#fff3b0" : "#f4f4f4",
+      quoted(fmt::format("{}\n{} channel{}", s, channels, channels == 1 ? "" : "s")));
+}
+
+// Who publishes, reads, shares; the actuators' commands and the world looked at.
+std::string edges(const std::vector<PluginWiring>& wiring, const SignalUse& use,
+                  std::map<std::string, int>& column_of) {
+  std::ostringstream dot;
+  // A read from the same or a later column is the value of the tick before: drawn grey,
+  // without pulling the layout backwards.
+  std::map<std::string, int> signal_column;
+  for (const auto& [signal, by] : use.publisher) signal_column[signal] = column_of[by];
+  for (const PluginWiring& w : wiring) {
+    const std::string me = node_id("plugin", w.instance->name);
+    for (const auto& p : w.publishes)
+      dot << "  " << me << " -> " << node_id("signal", p.signal) << ";\n";
+    for (const auto& p : w.reads) {
+      if (!use.signals.count(p.signal)) continue;
+      const bool feedback = signal_column[p.signal] >= column_of[me];
+      dot << "  " << node_id("signal", p.signal) << " -> " << me << " ["
+          << (p.need == Need::Optional ? "style=dashed" : "style=solid")
+          << (feedback ? ", constraint=false, color=\"#aaaaaa\"" : "") << "];\n";
+    }
+    for (const auto& [own, shared] : w.shares)
+      dot << "  " << node_id("signal", own) << " -> " << node_id("signal", shared)
+          << " [style=dotted, label=\"if active\"];\n";
+    if (w.instance->kind == Kind::Actuator)
+      dot << "  " << me << " -> " << node_id("world", "")
+          << " [color=\"#c0392b\", label=\"commands\"];\n";
+    else if (w.uses_world)
+      dot << "  " << node_id("world", "") << " -> " << me << " [style=dotted, arrowhead=open];\n";
+  }
+  return dot.str();
+}
+
 }  // namespace
 
 std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
@@ -60,27 +121,9 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
                             spec.control_hz))
       << "; labelloc=t; fontname=\"Helvetica\";\n";
   const auto& wiring = session.wiring();
-  // Signals: who publishes (or shares), who reads. A signal is drawn in its publisher's
-  // column, beside it: one column per phase, and the graph about a page wide.
-  std::set<std::string> signals;
-  std::map<std::string, std::string> publisher;  // signal -> plugin node
-  for (const PluginWiring& w : wiring) {
-    const std::string me = node_id("plugin", w.instance->name);
-    for (const auto& p : w.publishes) signals.insert(p.signal), publisher.emplace(p.signal, me);
-    for (const auto& p : w.reads)
-      if (session.bus().find(p.signal)) signals.insert(p.signal);
-    for (const auto& [own, shared] : w.shares)
-      signals.insert(shared), publisher.emplace(shared, me);
-  }
-  auto signal_node = [&](const std::string& s) {
-    const Signal* sig = session.bus().find(s);
-    const size_t channels = sig ? sig->channels.size() : 0;
-    const bool shared = s.rfind("task.", 0) == 0;
-    return fmt::format(
-        "{} [shape=ellipse, style=filled, fillcolor=\"{}\", label={}];\n", node_id("signal", s),
-        shared ? "#fff3b0" : "#f4f4f4",
-        quoted(fmt::format("{}\n{} channel{}", s, channels, channels == 1 ? "" : "s")));
-  };
+  const Bus& bus = session.bus();
+  const SignalUse use = signal_use(wiring, bus);
+  const auto& publisher = use.publisher;
   bool any_world = false;
   // Columns in the order the phases run in a tick; the world (physics) after the actuators.
   std::vector<std::vector<std::string>> columns;
@@ -95,10 +138,10 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
            << quoted(fmt::format("{}\n{} · {} Hz", w.instance->name, w.instance->plugin,
                                  w.instance->rate_hz))
            << "];\n";
-      std::string beside;
+      std::string beside;  // its signals, in its column (one column per phase: a page wide)
       for (const auto& [signal, by] : publisher)
         if (by == id)
-          body << "    " << signal_node(signal), beside += "; " + node_id("signal", signal);
+          body << "    " << signal_node(bus, signal), beside += "; " + node_id("signal", signal);
       if (!beside.empty()) body << "    {rank=same; " << id << beside << "}\n";
       nodes.push_back(id);
       any_world = any_world || w.uses_world || k == static_cast<int>(Kind::Actuator);
@@ -119,7 +162,7 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
     for (const std::string& a : columns[c])
       for (const std::string& b : columns[c + 1])
         dot << "  " << a << " -> " << b << " [style=invis, weight=10];\n";
-  if (session.bus().names().empty() && !any_world) {
+  if (bus.names().empty() && !any_world) {
     dot << "}\n";
     return dot.str();
   }
@@ -128,33 +171,9 @@ std::string wiring_dot(const ExperimentSpec& spec, const Session& session) {
         << " [shape=box3d, label=" << quoted(fmt::format("world\nphysics · {} Hz", spec.physics_hz))
         << "];\n";
 
-  for (const std::string& s : signals)
-    if (!publisher.count(s)) dot << "  " << signal_node(s);  // no plugin publishes it
-  // A read from the same or a later column is the value of the tick before: drawn grey,
-  // without pulling the layout backwards.
-  std::map<std::string, int> signal_column;
-  for (const auto& [signal, by] : publisher) signal_column[signal] = column_of[by];
-  for (const PluginWiring& w : wiring) {
-    const std::string me = node_id("plugin", w.instance->name);
-    for (const auto& p : w.publishes)
-      dot << "  " << me << " -> " << node_id("signal", p.signal) << ";\n";
-    for (const auto& p : w.reads) {
-      if (!signals.count(p.signal)) continue;
-      const bool feedback = signal_column[p.signal] >= column_of[me];
-      dot << "  " << node_id("signal", p.signal) << " -> " << me << " ["
-          << (p.need == Need::Optional ? "style=dashed" : "style=solid")
-          << (feedback ? ", constraint=false, color=\"#aaaaaa\"" : "") << "];\n";
-    }
-    for (const auto& [own, shared] : w.shares)
-      dot << "  " << node_id("signal", own) << " -> " << node_id("signal", shared)
-          << " [style=dotted, label=\"if active\"];\n";
-    if (w.instance->kind == Kind::Actuator)
-      dot << "  " << me << " -> " << node_id("world", "")
-          << " [color=\"#c0392b\", label=\"commands\"];\n";
-    else if (w.uses_world)
-      dot << "  " << node_id("world", "") << " -> " << me << " [style=dotted, arrowhead=open];\n";
-  }
-  dot << legend() << "}\n";
+  for (const std::string& s : use.signals)
+    if (!publisher.count(s)) dot << "  " << signal_node(bus, s);  // no plugin publishes it
+  dot << edges(wiring, use, column_of) << legend() << "}\n";
   return dot.str();
 }
 
