@@ -73,7 +73,7 @@ std::map<int, AttemptRow> read_attempts(const std::string& run) {
 
 ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out) {
   plot::Figure f;
-  f.width = 1600, f.height = 620;
+  f.width = 1800, f.height = 620;
   plot::Panel p;
   p.title = "Success per condition, with Wilson (black) and over-seed (grey) 95 % intervals";
   p.ylabel = "success (%)";

@@ -82,9 +82,9 @@ std::pair<Range, Range> extent(const Panel& p) {
 void viewport(plstream& pls, const Panel& p) {
   const double right = !p.heat.colour_bar.empty() ? 0.8 : p.legend_outside ? 0.74 : 0.95;
   if (!p.yticks.empty())
-    pls.vpor(0.2, std::min(right, 0.95), 0.18, 0.85);
+    pls.vpor(0.2, std::min(right, 0.95), 0.18, 0.8);  // the title above
   else if (right < 0.95)
-    pls.vpor(0.1, right, 0.15, 0.88);
+    pls.vpor(0.08, right, 0.15, 0.82);  // the title above, at vsta()'s height
   else
     pls.vsta();
 }
@@ -120,18 +120,21 @@ void draw_heat(plstream& pls, const Heatmap& h) {
   }
 }
 
-// The colour bar of a heat map, right of the axes: the map's colours over [zmin, zmax].
+// The colour bar of a heat map, right of the axes: the map's colours over [zmin, zmax]. An
+// image of 101 steps, not PL_COLORBAR_GRADIENT: PLplot's cairo gradient leaks its pattern.
 void draw_colour_bar(plstream& pls, const Heatmap& h) {
-  PLFLT range[] = {h.colour_bar_scale * h.zmin, h.colour_bar_scale * h.zmax};
-  const PLFLT* values[] = {range};
-  PLINT n_values[] = {2};
+  std::vector<PLFLT> steps(101);
+  for (size_t i = 0; i < steps.size(); ++i)
+    steps[i] = h.colour_bar_scale * (h.zmin + (h.zmax - h.zmin) * static_cast<double>(i) / 100);
+  const PLFLT* values[] = {steps.data()};
+  PLINT n_values[] = {static_cast<PLINT>(steps.size())};
   const char* labels[] = {h.colour_bar.c_str()};
   PLINT label_opts[] = {PL_COLORBAR_LABEL_RIGHT};
   const char* axis[] = {"bcmstv"};
   PLFLT ticks[] = {0};
   PLINT sub_ticks[] = {0};
   PLFLT w = 0, height = 0;
-  pls.colorbar(&w, &height, PL_COLORBAR_GRADIENT, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.04, 0,
+  pls.colorbar(&w, &height, PL_COLORBAR_IMAGE, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.04, 0,
                0.04, 0.9, Background, Black, 1, 0, 0, 0, 0, 1, label_opts, labels, 1, axis, ticks,
                sub_ticks, n_values, values);
 }
@@ -257,8 +260,9 @@ void draw_legend(plstream& pls, const Panel& p) {
   std::vector<PLINT> text_colours(texts.size(), Black);
   PLFLT w = 0, h = 0;
   const PLINT n = static_cast<PLINT>(texts.size());
-  const PLINT where = PL_POSITION_TOP | PL_POSITION_RIGHT |
-                      (p.legend_outside ? PL_POSITION_OUTSIDE : PL_POSITION_INSIDE);
+  // Outside: right of the axes, centred (TOP | RIGHT outside is above the corner).
+  const PLINT where = p.legend_outside ? PL_POSITION_RIGHT | PL_POSITION_OUTSIDE
+                                       : PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE;
   pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, where, 0.02, 0.02, 0.08,
              Background, Black, 1, 0, 0, n, opts.data(), 1.0, 0.8, 1.8, 0.0, text_colours.data(),
              ctexts.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(),
