@@ -216,13 +216,11 @@ TEST_P(BadSweep, ReportsWhereAndWhat) {
   EXPECT_FALSE(fs::exists(out + "/runs"));  // bad input runs nothing
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, BadSweep,
-                         ::testing::Range<size_t>(0,
-                                                  read_table(kTables + "/bad_sweeps.csv").size()),
-                         [](const ::testing::TestParamInfo<size_t>& info) {
-                           return test_name(
-                               read_table(kTables + "/bad_sweeps.csv").at(info.param), "file");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadSweep, ::testing::Range<size_t>(0, read_table(kTables + "/bad_sweeps.csv").size()),
+    [](const ::testing::TestParamInfo<size_t>& info) {
+      return test_name(read_table(kTables + "/bad_sweeps.csv").at(info.param), "file");
+    });
 
 // demos_from: a study's learning phases replay the recorded demonstrations of another study,
 // or of its own first grid cell (same seed), and its tests run live, which gives what its own

@@ -43,7 +43,8 @@ void NetworkLog::attempt_row(const AttemptInfo& attempt, bool success, long teac
       << "\n";
   rmse_csv_.add(row.str());
   rmse_csv_.flush();
-  if (phases_.empty() || phases_.back().phase != attempt.phase) phases_.push_back({attempt.phase, 0, 0, {}});
+  if (phases_.empty() || phases_.back().phase != attempt.phase)
+    phases_.push_back({attempt.phase, 0, 0, {}});
   PhaseRows& p = phases_.back();
   ++p.attempts;
   p.committed += std::string(learning) == "committed";
