@@ -707,7 +707,7 @@ TEST(WorldContact, ACornerUnderTheTablesEdgeLeavesBySide) {
     }
     // At most a few times the cube's weight. Kicked up from under the top (before the table
     // had sides) it was 15-30 N: 30-60 times its weight, and such kicks launched cubes at 5 m/s.
-    EXPECT_LT(hardest, 5 * cube_at({}).mass * 9.81);
+    EXPECT_LT(hardest, 5 * ObjectSpec{}.mass * 9.81);  // cube_at keeps the default mass
   }
 }
 

@@ -291,8 +291,11 @@ class Scripted : public Plugin {
   }
   double heading_error(const World& world) const {
     const Eigen::Vector3d now = world.hand_pose().linear() * kBack;
-    return std::abs(std::atan2(now.x() * heading_.y() - now.y() * heading_.x(),
-                               now.x() * heading_.x() + now.y() * heading_.y()));
+    return std::abs(signed_turn(now.head<2>(), heading_));
+  }
+  // The turn about the vertical from heading `from` to heading `to` (rad, in -pi..pi).
+  static double signed_turn(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+    return std::atan2(from.x() * to.y() - from.y() * to.x(), from.dot(to));
   }
 
   double turn_error(const World& world) const {
@@ -305,10 +308,7 @@ class Scripted : public Plugin {
     return Eigen::Rotation2Dd(std::clamp(turn_to(u), -max_turn_, max_turn_)) * rest_heading();
   }
   // The turn about the vertical from the back's heading at the start to `u` (rad).
-  double turn_to(const Eigen::Vector2d& u) const {
-    const Eigen::Vector2d back = rest_heading();
-    return std::atan2(back.x() * u.y() - back.y() * u.x(), back.dot(u));
-  }
+  double turn_to(const Eigen::Vector2d& u) const { return signed_turn(rest_heading(), u); }
 
   Eigen::Vector3d push(Context& ctx, const std::vector<double>& g, double t) {
     const World& world = ctx.world();
