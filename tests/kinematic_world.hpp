@@ -10,14 +10,16 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <hebbsim/world.hpp>
+#include <hebbsim/scheduler.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "scene_arm.hpp"
+
 namespace hebbsim::testing {
 
-class KinematicWorld : public World {
+class KinematicWorld : public SchedulerWorld {
  public:
   struct Object {
     ObjectSpec spec;
@@ -48,7 +50,7 @@ class KinematicWorld : public World {
   std::vector<Contact> extra_contacts;  // reported by contacts() besides the computed ones
   std::vector<Object> objects;
 
-  void reset() {
+  void reset() override {
     angles_ = initial_;
     std::fill(velocities_.begin(), velocities_.end(), 0.0);
     for (Object& o : objects) o.pose = o.spec.pose;
@@ -57,7 +59,7 @@ class KinematicWorld : public World {
   }
   void set_joint_angle(const std::string& joint, double rad) { angles_[joint_index(joint)] = rad; }
   // Integrate the commanded velocities for dt, then let the hand shove the cubes.
-  void step(double dt) {
+  void step(double dt) override {
     const int substeps = std::max(1, static_cast<int>(std::ceil(dt / 0.005)));
     for (int s = 0; s < substeps; ++s) {
       for (size_t j = 0; j < angles_.size(); ++j)
@@ -74,6 +76,7 @@ class KinematicWorld : public World {
     return static_cast<int>(objects.size()) - 1;
   }
   const std::vector<std::string>& joint_names() const override { return names_; }
+  const std::vector<ArmJoint>& arm() const override { return scene_arm(); }
   int joint_index(const std::string& name) const override {
     for (size_t i = 0; i < names_.size(); ++i)
       if (names_[i] == name) return static_cast<int>(i);

@@ -4,7 +4,7 @@
 // throw. hebbsim/testing.hpp's FakeWorld is the installed one, without a renderer.
 #pragma once
 
-#include <hebbsim/world.hpp>
+#include <hebbsim/scheduler.hpp>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "render/renderer.hpp"
+#include "scene_arm.hpp"
 
 namespace hebbsim::testing {
 
@@ -22,7 +23,7 @@ inline CameraSpec left_eye_spec() {
   return eye;
 }
 
-class RenderedWorld : public World {
+class RenderedWorld : public SchedulerWorld {
  public:
   RenderedWorld() {
     joint_names_ = {"shoulder_pitch", "shoulder_roll", "shoulder_yaw", "elbow",
@@ -54,6 +55,7 @@ class RenderedWorld : public World {
     return static_cast<int>(scene.size()) - 1;
   }
   const std::vector<std::string>& joint_names() const override { return joint_names_; }
+  const std::vector<ArmJoint>& arm() const override { return arm_; }
   int joint_index(const std::string& name) const override {
     for (size_t i = 0; i < joint_names_.size(); ++i)
       if (joint_names_[i] == name) return static_cast<int>(i);
@@ -88,12 +90,15 @@ class RenderedWorld : public World {
     throw std::out_of_range("no camera " + camera);
   }
   double time() const override { return 0.0; }
+  void reset() override {}  // nothing moves by itself here
+  void step(double) override {}
 
  private:
   [[noreturn]] static void unsupported(const char* what) {
     throw std::logic_error(std::string("RenderedWorld has no ") + what);
   }
   std::vector<std::string> joint_names_;
+  std::vector<ArmJoint> arm_ = scene_arm();
   std::vector<double> angles_;
   std::vector<CameraSpec> cameras_;
   std::map<std::string, Eigen::Isometry3d> poses_;

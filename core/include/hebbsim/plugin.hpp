@@ -6,6 +6,7 @@
 #include <hebbsim/bus.hpp>
 #include <hebbsim/config.hpp>
 #include <hebbsim/export.hpp>
+#include <hebbsim/figure.hpp>
 #include <hebbsim/overlay.hpp>
 #include <hebbsim/params.hpp>
 #include <hebbsim/world.hpp>
@@ -74,9 +75,11 @@ class HEBBSIM_API Context {
   // instance's line) is what errors point at.
   virtual void publishes(const std::string& signal, const Location& where = {},
                          const std::vector<Channel>& channels = {}) = 0;
-  // A signal this plugin reads: a required one must have a publisher.
+  // A signal this plugin reads: a required one must have a publisher. With `channels`, the
+  // layout it maps by name: the publisher's channels must be these, in this order (checked
+  // at load, at the publisher's declaration: a missing, extra or reordered channel).
   virtual void reads(const std::string& signal, const Location& where = {},
-                     Need need = Need::Required) = 0;
+                     Need need = Need::Required, const std::vector<Channel>& channels = {}) = 0;
   // Tasks: while this task is active, the protocol publishes `shared` (e.g. task.goal) as
   // a copy of `signal`, one of this task's own. All tasks sharing it have its channels.
   virtual void shares(const std::string& signal, const std::string& shared) = 0;
@@ -101,6 +104,10 @@ class HEBBSIM_API Context {
   // tasks). A phase may then restrict the choice to some of them (`variants: {INSTANCE:
   // [names]}`, checked against these at load; hebbsim/task.hpp's allowed_variants()).
   virtual void offers_variants(const std::vector<std::string>& names) = 0;
+  // A figure or table for the report (hebbsim/figure.hpp), kept with the run; a later one
+  // of the same name replaces it.
+  virtual void add_figure(const Figure& figure) = 0;
+  virtual void add_table(const ReportTable& table) = 0;
 };
 
 class HEBBSIM_API Plugin {

@@ -1,8 +1,10 @@
 // `hebbsim teach EXPERIMENT`: a person teaches the robot live. The experiment's teacher is
-// replaced by the manual one reading an input device, the arbiter gains the share-control
-// button, and the run goes at real time in a window; the outputs are a run's, plus the
-// demonstrations (demos.h5) and the input trace (device_trace.csv).
+// replaced by one a person drives at an input device (configs/teach.yaml), the person's
+// hand-over button reaches the arbiter as control.request, and the run goes at real time in
+// a window; the outputs are a run's, plus the demonstrations (demos.h5) and the input trace
+// (device_trace.csv).
 #include <cstdlib>
+#include <hebbsim/signals.hpp>
 #include <iostream>
 
 #include "cli/common.hpp"
@@ -56,8 +58,7 @@ Action add_teach(CLI::App& app) {
     Fingerprint taught;  // the experiment as written: the person stands in for its teacher
     auto spec = args->load([&](Node& config, const ExperimentSpec& written) {
       taught = demonstration_fingerprint(written);
-      put_a_person_in(config, written, args->device, args->trace,
-                      args->joints ? "joint_drag" : "manual");
+      put_a_person_in(config, written, args->device, args->trace, args->joints);
     });
     if (!spec) return kExitBadInput;
     if (spec->scene.empty())
@@ -67,11 +68,19 @@ Action add_teach(CLI::App& app) {
         dir.place(args->record.empty() ? dir.path() + "/demos.h5" : args->record, "--record");
     RunOptions options;
     options.progress = !args->quiet;
+    options.controls = {signals::kRequest};  // the space bar: hand over, take back
     LiveWindow::Options live;
     live.title = "hebbsim teach: " + spec->name;
     live.speed = args->speed;
     live.control_hz = spec->control_hz;
     live.screenshot = args->screenshot;
+    // The window's own keys, and the keyboard device's (plugins/sensors/device/keyboard.cpp).
+    live.keys = "Esc: end   F12: screenshot";
+    if (args->device == "keyboard")
+      live.keys =
+          std::string(args->joints ? "arrows, PgUp/PgDn, I/K, J/L, U/O: one joint each"
+                                   : "arrows, PgUp/PgDn: move the palm   IJKL UO: turn it") +
+          "   space: hand over / take back   " + live.keys;
     // Before the plugins: the keyboard device reads the window's keys.
     const std::unique_ptr<LiveWindow> window = open_live_window(live);
     const std::unique_ptr<DemoRecorder> demos = record_demos(record, *spec, taught);

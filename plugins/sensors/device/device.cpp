@@ -1,6 +1,7 @@
 // The person's input device (hebbsim/device.hpp) as a sensor: at every step it publishes
-// the velocity the person asks of the palm and the buttons held, and writes them to
-// device_trace.csv, which `device: trace` plays back exactly.
+// the velocity the person asks of the palm and the buttons held, the share-control button
+// as the person's control.request to the arbiter, and writes them to device_trace.csv,
+// which `device: trace` plays back exactly.
 #include <hebbsim/files.hpp>
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/signals.hpp>
@@ -45,10 +46,12 @@ class Device : public Plugin {
       params.fail("device", "'" + kind + "' is not one of keyboard, gamepad, spacenav, trace");
     record_ = params.get_bool("record");
     ctx.publishes(signal_, params.where("signal"), DeviceInput::channels());
+    ctx.publishes(signals::kRequest, {}, {kRequestChannel});
   }
 
   void start(Context& ctx) override {
     ctx.bus().publish(signal_, {DeviceInput::channels(), DeviceInput{}.values()});
+    ctx.bus().publish(signals::kRequest, {{kRequestChannel}, {0.0}});
     if (record_) {
       trace_ = AppendFile(ctx.output_dir() + "/device_trace.csv");
       trace_.add(std::string(kTraceHeader) + "\n");
@@ -62,6 +65,7 @@ class Device : public Plugin {
       in.angular *= angular_speed_;
     }
     ctx.bus().set(signal_, in.values());
+    ctx.bus().set(signals::kRequest, {in.held(DeviceInput::kShareControl) ? 1.0 : 0.0});
     if (record_) trace_.add(trace_row(ctx.attempt().number, ctx.attempt().time_s, in));
   }
 
@@ -70,6 +74,8 @@ class Device : public Plugin {
   void finish(Context&) override { trace_.flush(); }
 
  private:
+  inline static const Channel kRequestChannel{"handover", 0, 1, 0, ""};  // 1 while held
+
   std::unique_ptr<Backend> backend_;
   std::string signal_;
   double speed_ = 0.04, angular_speed_ = 0.5;
