@@ -140,71 +140,113 @@ std::string elf_problem(int fd, std::uint64_t size) {
   return "";
 }
 
-// Loads the library once in a child process: one the dynamic loader crashes on (damage the
-// ELF check cannot see, a constructor that crashes or hangs) takes only the child down. Why
-// it is refused, or "". (fork resets the loader's lock in the child: safe with threads.)
-std::string probe(const std::string& path, const std::function<void(const Library&)>& trial) {
-  constexpr int kSeconds = 30;
+// Loads each library in turn in one child process, from `paths[first]` on, until one of them
+// takes the child down (damage the ELF check cannot see, a constructor that crashes or
+// hangs): that one's index and why, or {paths.size(), ""} when none did. Before each library
+// the child writes a marker (kMark, its index) to the pipe that is its stderr, so what the
+// loader said when it gave up is the text after the last marker. (fork resets the loader's
+// lock in the child: safe with threads.)
+std::pair<size_t, std::string> probe_from(const std::vector<std::string>& paths, size_t first,
+                                          const Library::Trial& trial) {
+  constexpr int kSeconds = 30;  // per library
+  constexpr char kMark = '\x01';
   int err[2];
-  if (::pipe2(err, O_CLOEXEC) != 0) return "";
+  if (::pipe2(err, O_CLOEXEC) != 0) return {paths.size(), ""};
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(err[0]), ::close(err[1]);
-    return "";  // no child to try it in: the checks above are all there is
+    return {paths.size(), ""};  // no child to try them in: the checks above are all there is
   }
   if (pid == 0) {
-    ::dup2(err[1], 2);  // what the loader says when it gives up
+    ::dup2(err[1], 2);
     const rlimit none{0, 0};
     ::setrlimit(RLIMIT_CORE, &none);
-    ::alarm(kSeconds);
-    // A clean failure (dlopen's error, an exception) is the parent's to report.
-    if (void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) try {
-        if (trial) trial(Library::in_child(path, handle));
-      } catch (...) {
-      }
+    for (size_t i = first; i < paths.size(); ++i) {
+      const std::string mark = kMark + std::to_string(i) + "\n";
+      if (::write(2, mark.data(), mark.size()) < 0) ::_exit(0);
+      ::alarm(kSeconds);
+      // A clean failure (dlopen's error, an exception) is the parent's to report.
+      if (void* handle = ::dlopen(paths[i].c_str(), RTLD_NOW | RTLD_LOCAL)) try {
+          if (trial) trial(Library::in_child(paths[i], handle));
+        } catch (...) {
+        }
+    }
     ::_exit(0);
   }
   ::close(err[1]);
-  std::string said;
+  size_t at = first;
+  std::string said;  // since the last marker
   char buf[512];
   for (ssize_t n; (n = ::read(err[0], buf, sizeof buf)) != 0;) {
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) break;
-    if (said.size() < 4096) said.append(buf, static_cast<size_t>(n));
+    said.append(buf, static_cast<size_t>(n));
+    for (size_t m;
+         (m = said.rfind(kMark)) != std::string::npos && said.find('\n', m) != std::string::npos;) {
+      at = std::stoul(said.substr(m + 1));
+      said.erase(0, said.find('\n', m) + 1);
+    }
+    if (said.size() > 4096) said.erase(0, said.size() - 4096);
   }
   ::close(err[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   while (!said.empty() && (said.back() == '\n' || said.back() == ' ')) said.pop_back();
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {paths.size(), ""};
   if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
-    return "loading it did not finish in " + std::to_string(kSeconds) +
-           " s (tried in a child process)";
+    return {at, "loading it did not finish in " + std::to_string(kSeconds) +
+                    " s (tried in a child process)"};
   if (WIFSIGNALED(status))
-    return "loading it crashed (signal " + std::to_string(WTERMSIG(status)) + ": " +
-           strsignal(WTERMSIG(status)) + "; tried first in a child process)";
-  if (WEXITSTATUS(status) != 0)
-    return "the dynamic loader gave up on it (exit " + std::to_string(WEXITSTATUS(status)) +
-           (said.empty() ? std::string() : ": " + said) + ")";
-  return "";
+    return {at, "loading it crashed (signal " + std::to_string(WTERMSIG(status)) + ": " +
+                    strsignal(WTERMSIG(status)) + "; tried first in a child process)"};
+  return {at, "the dynamic loader gave up on it (exit " + std::to_string(WEXITSTATUS(status)) +
+                  (said.empty() ? std::string() : ": " + said) + ")"};
 }
 
 }  // namespace
 
-std::shared_ptr<Library> Library::open(const std::string& path,
-                                       const std::function<void(const Library&)>& trial) {
-  const InputFile file(path, kMaxLibraryBytes);  // a FIFO or a device never reaches dlopen
-  const std::string problem = elf_problem(file.fd(), file.size());
-  if (!problem.empty())
-    throw ConfigError({path, 0, 0}, "not a shared library that can be loaded: " + problem);
-  if (const std::string crash = probe(path, trial); !crash.empty())
-    throw ConfigError({path, 0, 0}, "not a shared library that can be loaded: " + crash);
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) {
-    const char* why = dlerror();
-    throw ConfigError({path, 0, 0}, std::string("cannot be loaded: ") + (why ? why : "?"));
+std::shared_ptr<Library> Library::open(const std::string& path, const Trial& trial) {
+  Opened opened = std::move(open_all({path}, trial).front());
+  if (opened.refused) throw *opened.refused;
+  return opened.library;
+}
+
+std::vector<Library::Opened> Library::open_all(const std::vector<std::string>& paths,
+                                               const Trial& trial) {
+  const std::string cannot = "not a shared library that can be loaded: ";
+  std::vector<Opened> out(paths.size());
+  std::vector<std::string> to_try;  // those the checks pass, tried in one child
+  std::vector<size_t> index;
+  for (size_t i = 0; i < paths.size(); ++i) try {
+      const InputFile file(paths[i], kMaxLibraryBytes);  // a FIFO or a device never reaches dlopen
+      const std::string problem = elf_problem(file.fd(), file.size());
+      if (!problem.empty()) throw ConfigError({paths[i], 0, 0}, cannot + problem);
+      to_try.push_back(paths[i]), index.push_back(i);
+    } catch (const ConfigError& e) {
+      out[i].refused = e;
+    }
+  std::vector<bool> crashed(to_try.size(), false);
+  for (size_t next = 0; next < to_try.size();) {
+    const auto [at, why] = probe_from(to_try, next, trial);
+    if (at >= to_try.size()) break;
+    out[index[at]].refused = ConfigError({to_try[at], 0, 0}, cannot + why);
+    crashed[at] = true;
+    next = at + 1;
   }
-  return std::shared_ptr<Library>(new Library(path, handle));
+  for (size_t k = 0; k < to_try.size(); ++k) {
+    if (crashed[k]) continue;
+    const std::string& path = to_try[k];
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* why = dlerror();
+      out[index[k]].refused =
+          ConfigError({path, 0, 0}, std::string("cannot be loaded: ") + (why ? why : "?"));
+      continue;
+    }
+    out[index[k]].library = std::shared_ptr<Library>(new Library(path, handle));
+  }
+  return out;
 }
 
 Library::~Library() = default;  // loaded for the life of the process (library.hpp)

@@ -147,19 +147,22 @@ std::vector<PluginType> handshake(const Library& lib, const std::string& path) {
   return out;
 }
 
+// The handshake runs the library's code: tried in the child process first (library.hpp).
+void handshake_in_child(const Library& trial) { handshake(trial, trial.path()); }
+
+// A library as Library::open_all gave it: its plugins, or PluginError naming the file.
+std::vector<PluginType> plugins_of(const Library::Opened& opened, const std::string& path) {
+  if (opened.refused)
+    throw PluginError("plugin library '" + path + "' " + opened.refused->message());
+  std::vector<PluginType> types = handshake(*opened.library, path);
+  for (PluginType& t : types) t.library = opened.library;
+  return types;
+}
+
 }  // namespace
 
 std::vector<PluginType> PluginLoader::open(const std::string& path) const {
-  std::shared_ptr<Library> lib;
-  try {
-    // The handshake runs the library's code: tried in the child process first.
-    lib = Library::open(path, [&](const Library& trial) { handshake(trial, path); });
-  } catch (const ConfigError& e) {
-    throw PluginError("plugin library '" + path + "' " + e.message());
-  }
-  std::vector<PluginType> types = handshake(*lib, path);
-  for (PluginType& t : types) t.library = lib;
-  return types;
+  return plugins_of(Library::open_all({path}, handshake_in_child).front(), path);
 }
 
 const PluginLoader::Scan& PluginLoader::scan() const {
@@ -171,14 +174,15 @@ const PluginLoader::Scan& PluginLoader::scan() const {
     out.names_by_dir.emplace_back();
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
-    std::vector<fs::path> files;
+    std::vector<std::string> files;
     for (const auto& e : fs::directory_iterator(dir, ec))
-      if (is_library_file(e.path().string())) files.push_back(e.path());
+      if (is_library_file(e.path().string())) files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
+    const std::vector<Library::Opened> opened = Library::open_all(files, handshake_in_child);
+    for (size_t i = 0; i < files.size(); ++i) {
       std::vector<PluginType> types;
       try {
-        types = open(f.string());
+        types = plugins_of(opened[i], files[i]);
       } catch (const PluginError& e) {
         out.refused.push_back(e.what());
         continue;
