@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.20)
-project(hebbsim VERSION 0.1.0 LANGUAGES CXX)
+# The package's major version is the plugin API (HEBBSIM_API_VERSION, hebbsim/edge.hpp):
+# find_package(hebbsim 9) finds an SDK whose plugins load into hebbsim 9.x.
+file(STRINGS core/include/hebbsim/edge.hpp api_line REGEX "^#define HEBBSIM_API_VERSION [0-9]+$")
+string(REGEX REPLACE ".* " "" HEBBSIM_API_VERSION "${api_line}")
+project(hebbsim VERSION ${HEBBSIM_API_VERSION}.0.0 LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -108,7 +112,7 @@ configure_package_config_file(cmake/hebbsimConfig.cmake.in
   ${PROJECT_BINARY_DIR}/hebbsimConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hebbsim)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/hebbsimConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
+  COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/hebbsimConfig.cmake ${PROJECT_BINARY_DIR}/hebbsimConfigVersion.cmake
               cmake/hebbsimPlugin.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hebbsim)

@@ -49,6 +49,20 @@ done
 # config.resolved.yaml loads again from anywhere.
 (cd "$work" && "$hebbsim" validate "$work/oot/config.resolved.yaml" >/dev/null) || fail "config.resolved.yaml does not load again"
 
+# The package's version is the plugin API: a project asking for another API is refused by
+# find_package, and HEBBSIM_API_VERSION is there for #if.
+api=$(sed -n 's/^#define HEBBSIM_API_VERSION //p' "$prefix/include/hebbsim/edge.hpp")
+mkdir -p "$work/wants"
+for want in $((api - 1)) $api; do
+  printf 'cmake_minimum_required(VERSION 3.20)\nproject(wants LANGUAGES CXX)\nfind_package(hebbsim %s REQUIRED)\n' \
+    "$want" > "$work/wants/CMakeLists.txt"
+  if cmake -S "$work/wants" -B "$work/wants/b$want" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null 2>&1; then
+    [ "$want" = "$api" ] || fail "find_package(hebbsim $want) accepted the API $api SDK"
+  else
+    [ "$want" != "$api" ] || fail "find_package(hebbsim $api) refused the API $api SDK"
+  fi
+done
+
 # The example plugins: built against the install, unit-tested with hebbsim/testing.hpp, run.
 cmake -S "$src/examples/third_party_plugin" -B "$work/example" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null

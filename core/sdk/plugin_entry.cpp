@@ -1,6 +1,7 @@
 // The entry point of a plugin library (hebbsim::plugin, a static library every plugin
 // links): the list of what HEBBSIM_PLUGIN registered in this library, and the contract the
-// library was compiled against.
+// library was compiled against, and the layout of the SDK types it holds by value.
+#include <hebbsim/layouts.hpp>
 #include <hebbsim/plugin.hpp>
 #include <vector>
 
@@ -9,7 +10,7 @@ namespace {
 
 struct Registry {
   std::vector<PluginInfo> plugins;
-  LibraryInfo info{0, 0, "", 0, nullptr};
+  LibraryInfo info{0, 0, "", 0, nullptr, kSdkLayoutCount, kSdkLayouts};
 };
 
 Registry& registry() {

@@ -1,13 +1,19 @@
 #include "plugin_loader.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <hebbsim/config.hpp>
+#include <hebbsim/layouts.hpp>
 #include <hebbsim/library.hpp>
 #include <map>
 #include <sstream>
+
+#include "text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -92,6 +98,34 @@ bool PluginLoader::is_library_file(const std::string& path) {
 
 namespace {
 
+// " (holding plugins a, b)" for a refusal, or "" when the library names none readable.
+std::string held_plugins(const LibraryInfo& info) {
+  if (info.count < 1 || info.count > 1000 || !info.plugins) return "";
+  std::string names;
+  for (int i = 0; i < info.count; ++i)
+    if (const char* n = info.plugins[i].name; n && *n)
+      names += (names.empty() ? "" : ", ") + printable(std::string(n).substr(0, 80));
+  return names.empty() ? "" : " (holding plugins " + names + ")";
+}
+
+// The SDK types (hebbsim/layouts.hpp) whose size or alignment the library saw otherwise:
+// "ArmSolver 320/8 (here 312/8); ...", or "". A type the library does not know it cannot hold.
+std::string layouts_changed(const LibraryInfo& info) {
+  if (info.layout_count < 0 || info.layout_count > 10000 ||
+      (info.layout_count > 0 && !info.layouts))
+    return "its table of layouts is damaged";
+  std::string changed;
+  for (const TypeLayout& ours : kSdkLayouts)
+    for (int i = 0; i < info.layout_count; ++i) {
+      const TypeLayout& theirs = info.layouts[i];
+      if (!theirs.name || std::strcmp(theirs.name, ours.name) != 0) continue;
+      if (theirs.size != ours.size || theirs.align != ours.align)
+        changed += fmt::format("{}{} {}/{} (here {}/{})", changed.empty() ? "" : "; ", ours.name,
+                               theirs.size, theirs.align, ours.size, ours.align);
+    }
+  return changed;
+}
+
 // The handshake with a loaded library: its plugins, checked. Throws PluginError.
 std::vector<PluginType> handshake(const Library& lib, const std::string& path) {
   const std::string who = "plugin library '" + path + "'";
@@ -108,15 +142,21 @@ std::vector<PluginType> handshake(const Library& lib, const std::string& path) {
     throw PluginError(who + " was built for hebbsim plugin API " +
                       std::to_string(info->api_version) + ", but this hebbsim speaks API " +
                       std::to_string(kApiVersion) + ": rebuild the plugin");
+  // From here on the library's LibraryInfo is laid out as ours: what it holds can be named.
+  const std::string holding = held_plugins(*info);
   if (info->contract != kContract)
-    throw PluginError(who + " was built against other hebbsim headers (contract " +
+    throw PluginError(who + holding + " was built against other hebbsim headers (contract " +
                       hex(info->contract) + ", this hebbsim " + hex(kContract) +
                       "): its virtual functions or structs may differ; rebuild it");
   const std::string ours = HEBBSIM_COMPILER " / " HEBBSIM_STDLIB;
   if (!info->compiler || stdlib_of(info->compiler) != stdlib_of(ours))
-    throw PluginError(who + " was built with '" + (info->compiler ? info->compiler : "?") +
-                      "', this hebbsim with '" + ours +
+    throw PluginError(who + holding + " was built with '" +
+                      (info->compiler ? info->compiler : "?") + "', this hebbsim with '" + ours +
                       "': the C++ standard libraries are not compatible");
+  if (const std::string changed = layouts_changed(*info); !changed.empty())
+    throw PluginError(who + holding +
+                      " was built against SDK types laid out otherwise (size/alignment): " +
+                      changed + "; rebuild it");
   if (info->count < 1 || !info->plugins) throw PluginError(who + " registers no plugin");
 
   std::vector<PluginType> out;

@@ -5,7 +5,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(hebbsim_example LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(hebbsim REQUIRED)
+find_package(hebbsim 9 REQUIRED)  # the plugin API it is written for (HEBBSIM_API_VERSION)
 
 # One library, two plugins: sine_sensor and left_target_only.
 hebbsim_add_plugin(example SOURCES sine_sensor.cpp left_target_only.cpp)

@@ -5,7 +5,7 @@ unset(HEBBSIM_INSTALL_PLUGIN_DIR)
 hebbsim_add_plugin(test_task SOURCES test_task/test_task.cpp)
 hebbsim_add_plugin(misbehaving SOURCES misbehaving/misbehaving.cpp)
 # Broken on purpose (tables/bad_plugins.csv): they write their own entry point.
-foreach(broken bad_abi bad_contract no_name null_create)
+foreach(broken bad_abi bad_contract bad_layout no_name null_create)
   add_library(hebbsim_${broken} MODULE ${broken}/${broken}.cpp)
   set_target_properties(hebbsim_${broken} PROPERTIES PREFIX "lib"
                         LIBRARY_OUTPUT_DIRECTORY ${HEBBSIM_PLUGIN_OUTPUT_DIR})

@@ -7,7 +7,9 @@
 // field order) and by tests/test_contract.cpp (vtable order, against the compiler's own
 // layout); their fingerprint is compiled into every plugin, and the loader refuses a plugin
 // whose fingerprint is not its own. Changing the contract means changing these lists (and
-// kApiVersion, for the message a user reads).
+// HEBBSIM_API_VERSION, for the message a user reads and for `find_package(hebbsim N)`:
+// docs/architecture.md, "Migrating"). The types a plugin holds by value are checked by their layout
+// (hebbsim/layouts.hpp).
 #pragma once
 
 #include <cstddef>
@@ -20,7 +22,10 @@
 
 namespace hebbsim {
 
-inline constexpr int kApiVersion = 8;
+// The plugin API: `#if HEBBSIM_API_VERSION >= 9` in a plugin's source; the major version of
+// the CMake package (find_package(hebbsim 9)).
+#define HEBBSIM_API_VERSION 9
+inline constexpr int kApiVersion = HEBBSIM_API_VERSION;
 
 // Every virtual function of the interfaces, in declaration (= vtable) order, destructors
 // aside. An interface may not overload a virtual function.
@@ -202,9 +207,6 @@ inline constexpr int kApiVersion = 8;
   X(ReportTable, header, std::vector<std::string>)                          \
   X(ReportTable, rows, std::vector<std::vector<std::string>>)
 
-// Classes a plugin holds or copies whose members are private: their size must not change.
-#define HEBBSIM_CONTRACT_OPAQUE(X) X(Node) X(Params) X(Bus) X(AppendFile)
-
 namespace contract {
 
 template <class C, class F>
@@ -230,7 +232,6 @@ constexpr std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
                 "hebbsim/edge.hpp: the type of " #C "::" #name  \
                 " changed: update HEBBSIM_CONTRACT_FIELDS and bump kApiVersion");
 #define HEBBSIM_CONTRACT_LAYOUT(C, name, ...) h = mix(mix(h, sizeof(C)), offsetof(C, name));
-#define HEBBSIM_CONTRACT_SIZE(C) h = mix(mix(h, sizeof(C)), alignof(C));
 
 HEBBSIM_CONTRACT_VIRTUALS(HEBBSIM_CONTRACT_SIGNATURE)
 HEBBSIM_CONTRACT_FIELDS(HEBBSIM_CONTRACT_FIELD_TYPE)
@@ -246,7 +247,6 @@ inline constexpr const char kFields[] = HEBBSIM_CONTRACT_FIELDS(HEBBSIM_CONTRACT
 constexpr std::uint64_t fingerprint() {
   std::uint64_t h = fnv1a(kFields, fnv1a(kVirtuals));
   HEBBSIM_CONTRACT_FIELDS(HEBBSIM_CONTRACT_LAYOUT)
-  HEBBSIM_CONTRACT_OPAQUE(HEBBSIM_CONTRACT_SIZE)
   return mix(h, static_cast<std::uint64_t>(kApiVersion));
 }
 #pragma GCC diagnostic pop
@@ -266,6 +266,12 @@ struct PluginInfo {
   std::vector<ParamSpec> (*parameters)();
 };
 
+// One type of hebbsim/layouts.hpp as a library was compiled with it.
+struct TypeLayout {
+  const char* name;
+  std::size_t size, align;
+};
+
 // What a library's entry point returns. The first two fields never move: hebbsim reads
 // them before anything else.
 struct LibraryInfo {
@@ -274,6 +280,8 @@ struct LibraryInfo {
   const char* compiler;  // compiler and C++ standard library the library was built with
   int count;
   const PluginInfo* plugins;
+  int layout_count;  // hebbsim/layouts.hpp, as the library's SDK laid the types out
+  const TypeLayout* layouts;
 };
 
 inline constexpr const char* kEntrySymbol = "hebbsim_plugin_library";

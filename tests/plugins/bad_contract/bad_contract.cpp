@@ -4,7 +4,12 @@
 
 extern "C" __attribute__((visibility("default"))) const hebbsim::LibraryInfo*
 hebbsim_plugin_library() {
-  static const hebbsim::LibraryInfo info{hebbsim::kApiVersion, hebbsim::kContract ^ 1,
-                                         HEBBSIM_COMPILER " / " HEBBSIM_STDLIB, 0, nullptr};
+  static const hebbsim::LibraryInfo info{hebbsim::kApiVersion,
+                                         hebbsim::kContract ^ 1,
+                                         HEBBSIM_COMPILER " / " HEBBSIM_STDLIB,
+                                         0,
+                                         nullptr,
+                                         0,
+                                         nullptr};
   return &info;
 }

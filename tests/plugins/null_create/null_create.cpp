@@ -10,7 +10,12 @@ const hebbsim::PluginInfo kPlugins[] = {
 
 extern "C" __attribute__((visibility("default"))) const hebbsim::LibraryInfo*
 hebbsim_plugin_library() {
-  static const hebbsim::LibraryInfo info{hebbsim::kApiVersion, hebbsim::kContract,
-                                         HEBBSIM_COMPILER " / " HEBBSIM_STDLIB, 1, kPlugins};
+  static const hebbsim::LibraryInfo info{hebbsim::kApiVersion,
+                                         hebbsim::kContract,
+                                         HEBBSIM_COMPILER " / " HEBBSIM_STDLIB,
+                                         1,
+                                         kPlugins,
+                                         0,
+                                         nullptr};
   return &info;
 }
