@@ -111,6 +111,8 @@ std::string in_limited_child(const std::function<int(std::string&)>& read, std::
     ended = fmt::format("reading it took longer than {} s (stopped)", seconds);
   else if (too_much)
     ended = "reading it gave more than its size can justify (stopped)";
+  else if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
+    ended = fmt::format("reading it took more than {} s of CPU (stopped)", seconds);
   else if (WIFSIGNALED(status))
     ended = fmt::format("libhdf5 crashed reading it (signal {}: {})", WTERMSIG(status),
                         strsignal(WTERMSIG(status)));
@@ -316,7 +318,9 @@ DemoFile open_demos(const std::string& path) {
   using Extract = int (*)(const std::string&, std::uint64_t, std::string&);
   static const auto extract =
       reinterpret_cast<Extract>(module_symbol("libhebbsim_demos.so", "hebbsim_extract_demos"));
-  const int seconds = 10 + static_cast<int>(image.size() >> 23);  // 10 s and 1 s per 8 MiB
+  // A dataset of `--record` reads in well under a second per 8 MiB; a crafted one can make
+  // libhdf5 loop (fuzz_demos found one of 27 KB): 3 s and 1 s per 8 MiB, CPU and wall.
+  const int seconds = 3 + static_cast<int>(image.size() >> 23);
   std::string ended;
   const std::string stream =
       in_limited_child([&](std::string& out) { return extract(image, budget, out); },
