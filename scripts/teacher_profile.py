@@ -462,7 +462,10 @@ def draw(result, png):
         ax.set_xlabel("time in the attempt (s); grey: the 2 and 4 s takeovers; dotted: median end")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("separability of the two targets, d'")
-    axes[1].legend(fontsize=8, loc="upper left")
+    # The legend on a panel that has lines (runs without tests leave the second one empty).
+    drawn = [ax for ax in axes if ax.get_lines()]
+    if drawn:
+        drawn[-1].legend(fontsize=8, loc="upper left")
     fig.suptitle("Which joints tell the two targets apart, and when", fontsize=11)
     fig.tight_layout()
     tmp = png + ".partial.png"
