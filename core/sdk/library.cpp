@@ -143,27 +143,30 @@ std::string elf_problem(int fd, std::uint64_t size) {
 // Loads each library in turn in one child process, from `paths[first]` on, until one of them
 // takes the child down (damage the ELF check cannot see, a constructor that crashes or
 // hangs): that one's index and why, or {paths.size(), ""} when none did. Before each library
-// the child writes a marker (kMark, its index) to the pipe that is its stderr, so what the
-// loader said when it gave up is the text after the last marker. (fork resets the loader's
-// lock in the child: safe with threads.)
+// the child writes its index to a pipe of its own (not stderr, where a library's output could
+// look like one), as one 4-byte record: atomic, and 16 384 of them fit the pipe, so the child
+// never waits on it. (fork resets the loader's lock in the child: safe with threads.)
 std::pair<size_t, std::string> probe_from(const std::vector<std::string>& paths, size_t first,
                                           const Library::Trial& trial) {
   constexpr int kSeconds = 30;  // per library
-  constexpr char kMark = '\x01';
-  int err[2];
+  int err[2], marks[2];
   if (::pipe2(err, O_CLOEXEC) != 0) return {paths.size(), ""};
+  if (::pipe2(marks, O_CLOEXEC | O_NONBLOCK) != 0) {
+    ::close(err[0]), ::close(err[1]);
+    return {paths.size(), ""};
+  }
   const pid_t pid = ::fork();
   if (pid < 0) {
-    ::close(err[0]), ::close(err[1]);
+    for (int fd : {err[0], err[1], marks[0], marks[1]}) ::close(fd);
     return {paths.size(), ""};  // no child to try them in: the checks above are all there is
   }
   if (pid == 0) {
-    ::dup2(err[1], 2);
+    ::dup2(err[1], 2);  // what the loader says when it gives up
     const rlimit none{0, 0};
     ::setrlimit(RLIMIT_CORE, &none);
     for (size_t i = first; i < paths.size(); ++i) {
-      const std::string mark = kMark + std::to_string(i) + "\n";
-      if (::write(2, mark.data(), mark.size()) < 0) ::_exit(0);
+      const std::uint32_t index = static_cast<std::uint32_t>(i);
+      if (::write(marks[1], &index, sizeof index) != ssize_t(sizeof index)) ::_exit(0);
       ::alarm(kSeconds);
       // A clean failure (dlopen's error, an exception) is the parent's to report.
       if (void* handle = ::dlopen(paths[i].c_str(), RTLD_NOW | RTLD_LOCAL)) try {
@@ -173,25 +176,23 @@ std::pair<size_t, std::string> probe_from(const std::vector<std::string>& paths,
     }
     ::_exit(0);
   }
-  ::close(err[1]);
-  size_t at = first;
-  std::string said;  // since the last marker
+  ::close(err[1]), ::close(marks[1]);
+  std::string said;  // the last 4 KiB of the child's stderr
   char buf[512];
   for (ssize_t n; (n = ::read(err[0], buf, sizeof buf)) != 0;) {
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) break;
     said.append(buf, static_cast<size_t>(n));
-    for (size_t m;
-         (m = said.rfind(kMark)) != std::string::npos && said.find('\n', m) != std::string::npos;) {
-      at = std::stoul(said.substr(m + 1));
-      said.erase(0, said.find('\n', m) + 1);
-    }
     if (said.size() > 4096) said.erase(0, said.size() - 4096);
   }
   ::close(err[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  size_t at = first;  // the library the child began last
+  for (std::uint32_t index; ::read(marks[0], &index, sizeof index) == ssize_t(sizeof index);)
+    at = index;
+  ::close(marks[0]);
   while (!said.empty() && (said.back() == '\n' || said.back() == ' ')) said.pop_back();
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {paths.size(), ""};
   if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
@@ -226,16 +227,14 @@ std::vector<Library::Opened> Library::open_all(const std::vector<std::string>& p
     } catch (const ConfigError& e) {
       out[i].refused = e;
     }
-  std::vector<bool> crashed(to_try.size(), false);
   for (size_t next = 0; next < to_try.size();) {
     const auto [at, why] = probe_from(to_try, next, trial);
     if (at >= to_try.size()) break;
     out[index[at]].refused = ConfigError({to_try[at], 0, 0}, cannot + why);
-    crashed[at] = true;
     next = at + 1;
   }
   for (size_t k = 0; k < to_try.size(); ++k) {
-    if (crashed[k]) continue;
+    if (out[index[k]].refused) continue;  // it took the child down
     const std::string& path = to_try[k];
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
