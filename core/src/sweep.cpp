@@ -213,6 +213,134 @@ std::string sweep_run_json(const PlannedRun& run) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+// One condition of a study: the phase whose counts it reports, and the paper's figure.
+ConditionSpec read_condition(const std::string& name, const Node& c) {
+  check_keys(c, {"phase", "label", "paper", "paper_inferred", "paper_note", "by"},
+             "condition '" + name + "'");
+  ConditionSpec cs;
+  cs.name = name;
+  cs.phase = c.at("phase").text();
+  if (const Node* l = c.find("label")) cs.label = l->text();
+  if (const Node* p = c.find("paper")) {
+    cs.paper = p->as_double();
+    if (!(cs.paper >= 0 && cs.paper <= 1))
+      throw ConfigError(p->where(), "paper: a success rate from 0 to 1");
+  }
+  if (const Node* p = c.find("paper_inferred")) cs.paper_inferred = p->as_bool();
+  if (const Node* p = c.find("paper_note")) cs.paper_note = p->text();
+  if (const Node* p = c.find("by")) {
+    cs.by = p->text();
+    if (cs.by.empty() || cs.by == "phase" || cs.by == "success")
+      throw ConfigError(p->where(),
+                        "by: a column of attempts.csv that the task writes "
+                        "(e.g. target), not '" +
+                            cs.by + "'");
+  }
+  return cs;
+}
+
+// Study `name` (entry `s` of `studies`), which may name only the studies already in `spec`.
+// Where each of its `set:` assignments is written goes to `origins`, where its demos_from is
+// written to `demos_from_at`.
+StudySpec read_study(const Node& studies, const std::string& name, const Node& s,
+                     const SweepSpec& spec, std::vector<SetOrigin>& origins,
+                     Location& demos_from_at) {
+  auto listed = [&](const std::string& study) {  // among the studies read so far
+    return std::any_of(spec.studies.begin(), spec.studies.end(),
+                       [&](const StudySpec& o) { return o.name == study; });
+  };
+  check_keys(s, {"experiment", "set", "weights_from", "weights_file", "demos_from", "conditions"},
+             "study '" + name + "'");
+  StudySpec st;
+  st.name = name;
+  if (!is_safe_name(name))
+    throw ConfigError(studies.key_where(name), "study '" + name + "' is not a safe file name (" +
+                                                   kSafeNameRule + "): it names run directories");
+  st.experiment = resolve_path(s.at("experiment"));
+  if (!fs::is_regular_file(st.experiment))
+    throw ConfigError(s.at("experiment").where(), "no experiment file '" + st.experiment + "'");
+  if (const Node* set = s.find("set")) {
+    if (!set->is_sequence())
+      throw ConfigError(set->where(),
+                        "set: a list of assignments ([path.to.key=value, ...]), "
+                        "as --set takes them");
+    for (const Node& i : set->items()) {
+      if (i.text().find('=') == std::string::npos)
+        throw ConfigError(i.where(), "expected path.to.key=value, found '" + i.text() + "'");
+      st.sets.push_back(i.text());
+      origins.push_back({i.text(), i.where()});
+    }
+  }
+  if (const Node* w = s.find("weights_from")) {
+    st.weights_from = w->text();
+    if (!listed(st.weights_from))
+      throw ConfigError(
+          w->where(), "weights_from '" + st.weights_from + "' must name a study listed before it");
+    st.weights_file = s.at("weights_file").text();
+  }
+  if (const Node* d = s.find("demos_from")) {
+    st.demos_from = d->text();
+    demos_from_at = d->where();
+    if (st.demos_from != name && !listed(st.demos_from))
+      throw ConfigError(d->where(), "demos_from '" + st.demos_from +
+                                        "' must name a study listed before it, or this one");
+  }
+  const Node& conditions = s.at("conditions");
+  if (!conditions.is_map())
+    throw ConfigError(conditions.where(),
+                      "conditions must be a map of condition name to {phase: ...}");
+  for (const auto& [cname, c] : conditions.entries())
+    st.conditions.push_back(read_condition(cname, c));
+  return st;
+}
+
+// comparisons: [[from, to], ...], condition names of this sweep.
+std::vector<Comparison> read_comparisons(const Node& list, const SweepSpec& spec) {
+  if (!list.is_sequence())
+    throw ConfigError(list.where(), "comparisons must be a list of [from, to] conditions");
+  std::vector<Comparison> comparisons;
+  for (const Node& pair : list.items()) {
+    if (!pair.is_sequence() || pair.items().size() != 2)
+      throw ConfigError(pair.where(), "a comparison is [from, to]: two condition names");
+    Comparison cmp;
+    for (size_t i = 0; i < 2; ++i) {
+      const std::string name = pair.items()[i].text();
+      bool known = false;
+      for (const StudySpec& st : spec.studies)
+        for (const ConditionSpec& c : st.conditions) known |= c.name == name;
+      if (!known)
+        throw ConfigError(pair.items()[i].where(), "no condition '" + name + "' in this sweep");
+      (i ? cmp.to : cmp.from) = name;
+    }
+    comparisons.push_back(cmp);
+  }
+  return comparisons;
+}
+
+// report: which studies the report's trajectories, pixel weights and baseline come from.
+void read_report(const Node& r, SweepSpec& spec) {
+  check_keys(r, {"trajectories", "pixel_weights", "baseline"}, "report");
+  auto study = [&](const Node& n) {
+    const std::string name = n.text();
+    if (std::none_of(spec.studies.begin(), spec.studies.end(),
+                     [&](const StudySpec& s) { return s.name == name; }))
+      throw ConfigError(n.where(),
+                        "report names study '" + name + "', which the sweep does not have");
+    return name;
+  };
+  if (const Node* t = r.find("trajectories")) {
+    check_keys(*t, {"study", "phase"}, "report.trajectories");
+    spec.trajectory_study = study(t->at("study"));
+    spec.trajectory_phase = t->at("phase").text();
+  }
+  if (const Node* p = r.find("pixel_weights")) spec.pixel_weight_study = study(*p);
+  if (const Node* b = r.find("baseline")) spec.baseline_study = study(*b);
+}
+
+}  // namespace
+
 SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& plugin_paths) {
   Node root = load_experiment(path);
   // An experiment given where a sweep belongs: say so, not "unknown key 'experiment'".
@@ -237,78 +365,11 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
   if (studies.entries().empty()) throw ConfigError(studies.where(), "a sweep needs a study");
   std::vector<std::vector<SetOrigin>> study_origins;
   std::vector<Location> demos_from_at;
-  auto listed = [&](const std::string& study) {  // among the studies read so far
-    return std::any_of(spec.studies.begin(), spec.studies.end(),
-                       [&](const StudySpec& o) { return o.name == study; });
-  };
   for (const auto& [name, s] : studies.entries()) {
-    check_keys(s, {"experiment", "set", "weights_from", "weights_file", "demos_from", "conditions"},
-               "study '" + name + "'");
-    StudySpec st;
-    st.name = name;
-    if (!is_safe_name(name))
-      throw ConfigError(studies.key_where(name), "study '" + name + "' is not a safe file name (" +
-                                                     kSafeNameRule + "): it names run directories");
-    st.experiment = resolve_path(s.at("experiment"));
-    if (!fs::is_regular_file(st.experiment))
-      throw ConfigError(s.at("experiment").where(), "no experiment file '" + st.experiment + "'");
     study_origins.emplace_back();
-    if (const Node* set = s.find("set")) {
-      if (!set->is_sequence())
-        throw ConfigError(set->where(),
-                          "set: a list of assignments ([path.to.key=value, ...]), "
-                          "as --set takes them");
-      for (const Node& i : set->items()) {
-        if (i.text().find('=') == std::string::npos)
-          throw ConfigError(i.where(), "expected path.to.key=value, found '" + i.text() + "'");
-        st.sets.push_back(i.text());
-        study_origins.back().push_back({i.text(), i.where()});
-      }
-    }
-    if (const Node* w = s.find("weights_from")) {
-      st.weights_from = w->text();
-      if (!listed(st.weights_from))
-        throw ConfigError(w->where(), "weights_from '" + st.weights_from +
-                                          "' must name a study listed before it");
-      st.weights_file = s.at("weights_file").text();
-    }
     demos_from_at.emplace_back();
-    if (const Node* d = s.find("demos_from")) {
-      st.demos_from = d->text();
-      demos_from_at.back() = d->where();
-      if (st.demos_from != name && !listed(st.demos_from))
-        throw ConfigError(d->where(), "demos_from '" + st.demos_from +
-                                          "' must name a study listed before it, or this one");
-    }
-    const Node& conditions = s.at("conditions");
-    if (!conditions.is_map())
-      throw ConfigError(conditions.where(),
-                        "conditions must be a map of condition name to {phase: ...}");
-    for (const auto& [cname, c] : conditions.entries()) {
-      check_keys(c, {"phase", "label", "paper", "paper_inferred", "paper_note", "by"},
-                 "condition '" + cname + "'");
-      ConditionSpec cs;
-      cs.name = cname;
-      cs.phase = c.at("phase").text();
-      if (const Node* l = c.find("label")) cs.label = l->text();
-      if (const Node* p = c.find("paper")) {
-        cs.paper = p->as_double();
-        if (!(cs.paper >= 0 && cs.paper <= 1))
-          throw ConfigError(p->where(), "paper: a success rate from 0 to 1");
-      }
-      if (const Node* p = c.find("paper_inferred")) cs.paper_inferred = p->as_bool();
-      if (const Node* p = c.find("paper_note")) cs.paper_note = p->text();
-      if (const Node* p = c.find("by")) {
-        cs.by = p->text();
-        if (cs.by.empty() || cs.by == "phase" || cs.by == "success")
-          throw ConfigError(p->where(),
-                            "by: a column of attempts.csv that the task writes "
-                            "(e.g. target), not '" +
-                                cs.by + "'");
-      }
-      st.conditions.push_back(cs);
-    }
-    spec.studies.push_back(st);
+    spec.studies.push_back(
+        read_study(studies, name, s, spec, study_origins.back(), demos_from_at.back()));
   }
   std::vector<std::vector<SetOrigin>> cell_origins = {{}};
   spec.cells = {GridCell{}};
@@ -318,44 +379,8 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& pl
     spec.cells = std::move(grid.cells);
     cell_origins = std::move(grid.origins);
   }
-  if (const Node* list = root.find("comparisons")) {
-    // [[from, to], ...]: condition names of this sweep
-    if (!list->is_sequence())
-      throw ConfigError(list->where(), "comparisons must be a list of [from, to] conditions");
-    for (const Node& pair : list->items()) {
-      if (!pair.is_sequence() || pair.items().size() != 2)
-        throw ConfigError(pair.where(), "a comparison is [from, to]: two condition names");
-      Comparison cmp;
-      for (size_t i = 0; i < 2; ++i) {
-        const std::string name = pair.items()[i].text();
-        bool known = false;
-        for (const StudySpec& st : spec.studies)
-          for (const ConditionSpec& c : st.conditions) known |= c.name == name;
-        if (!known)
-          throw ConfigError(pair.items()[i].where(), "no condition '" + name + "' in this sweep");
-        (i ? cmp.to : cmp.from) = name;
-      }
-      spec.comparisons.push_back(cmp);
-    }
-  }
-  if (const Node* r = root.find("report")) {
-    check_keys(*r, {"trajectories", "pixel_weights", "baseline"}, "report");
-    auto study = [&](const Node& n) {
-      const std::string name = n.text();
-      if (std::none_of(spec.studies.begin(), spec.studies.end(),
-                       [&](const StudySpec& s) { return s.name == name; }))
-        throw ConfigError(n.where(),
-                          "report names study '" + name + "', which the sweep does not have");
-      return name;
-    };
-    if (const Node* t = r->find("trajectories")) {
-      check_keys(*t, {"study", "phase"}, "report.trajectories");
-      spec.trajectory_study = study(t->at("study"));
-      spec.trajectory_phase = t->at("phase").text();
-    }
-    if (const Node* p = r->find("pixel_weights")) spec.pixel_weight_study = study(*p);
-    if (const Node* b = r->find("baseline")) spec.baseline_study = study(*b);
-  }
+  if (const Node* list = root.find("comparisons")) spec.comparisons = read_comparisons(*list, spec);
+  if (const Node* r = root.find("report")) read_report(*r, spec);
   check_studies(spec, cell_origins, study_origins, demos_from_at, plugin_paths);
   return spec;
 }
