@@ -102,26 +102,10 @@ std::vector<PhaseSpec::Variants> phase_variants(const Node& v, const std::string
   return out;
 }
 
-}  // namespace
-
-ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& options) {
-  return experiment_spec(load_experiment(path, options.overrides), options);
-}
-
-ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
-  ExperimentSpec spec;
-  spec.config = std::move(config);
+// The top level's settings: seed, scene, rates and plugin_paths (paths made absolute in
+// spec.config, as config.resolved.yaml shows them).
+void read_settings(ExperimentSpec& spec, const LoadOptions& options) {
   const Node& c = spec.config;
-  // A sweep file given where an experiment belongs: say so, not "did you mean 'seed'?".
-  if (c.is_map() && c.find("studies") && !c.find("experiment"))
-    throw ConfigError(c.key_where("studies"),
-                      "this is a sweep file, not an experiment: run it with 'hebbsim sweep FILE "
-                      "--out DIR' (--list shows its runs)");
-  check_keys(c,
-             {"experiment", "description", "seed", "scene", "physics_hz", "control_hz", "record_hz",
-              "plugin_paths", "plugins", "phases"},
-             "the experiment");
-
   spec.name = safe_name(c.at("experiment").text(), c.at("experiment").where(), "experiment");
   if (const Node* s = c.find("seed")) spec.seed = s->as_uint64();
   if (options.seed) {
@@ -150,6 +134,114 @@ ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
     }
     spec.config["plugin_paths"] = absolute;
   }
+}
+
+// Plugin instance `name` (`entry` of `plugins`), its type found by `loader`, its rate checked
+// against the experiment's; its path parameters made absolute in spec.config.
+PluginInstance read_plugin(ExperimentSpec& spec, PluginLoader& loader, const Node& plugins,
+                           const std::string& name, const Node& entry) {
+  const std::string owner = "plugin instance '" + name + "'";
+  check_keys(entry, {"plugin", "rate_hz", "params"}, owner);
+  const Node& type = entry.at("plugin");
+  PluginInstance inst;
+  inst.name = safe_name(name, plugins.key_where(name), "plugin instance");
+  inst.where = plugins.key_where(name);
+  try {
+    inst.type = loader.find(type.text());
+  } catch (const PluginError& e) {
+    throw ConfigError(type.where(), e.what());
+  }
+  for (const std::string& s : loader.scan().shadowed)
+    if (s.rfind("plugin '" + inst.type.name + "' ", 0) == 0) spec.warnings.push_back(s);
+  const Node* params = entry.find("params");
+  inst.params =
+      Params(inst.type.parameters, params ? *params : Node::of_type(Node::Type::Map, entry.where()),
+             owner + " (" + inst.type.name + ")");
+  // Paths written relative to their file are absolute in config.resolved.yaml.
+  for (const ParamSpec& ps : inst.type.parameters)
+    if (ps.type == ParamType::Path && inst.params.given(ps.name) &&
+        !inst.params.get_path(ps.name).empty())
+      spec.config["plugins"][name]["params"][ps.name] =
+          Node::scalar(inst.params.get_path(ps.name), inst.params.where(ps.name));
+  inst.rate_hz = spec.control_hz;
+  if (const Node* r = entry.find("rate_hz")) {
+    inst.rate_hz = positive(*r, "rate_hz", kMaxHz);
+    inst.period_ticks = period_of(inst.rate_hz, spec.physics_hz, *r, "rate_hz");
+  } else {
+    inst.period_ticks = std::llround(spec.physics_hz / spec.control_hz);
+  }
+  return inst;
+}
+
+// Phase `name` (`p` of `phases`), which runs every one of `task_names` unless it lists its own.
+PhaseSpec read_phase(const ExperimentSpec& spec, const Node& phases, const std::string& name,
+                     const Node& p, const std::vector<std::string>& task_names) {
+  const std::string owner = "phase '" + name + "'";
+  check_keys(p,
+             {"attempts", "learn", "takeover_s", "hypothesis", "time_limit_s", "tasks", "variants"},
+             owner);
+  PhaseSpec ph;
+  ph.name = safe_name(name, phases.key_where(name), "phase");
+  ph.where = phases.key_where(name);
+  ph.attempts = static_cast<int>(p.at("attempts").as_int(0, kMaxAttempts));
+  if (const Node* v = p.find("learn")) ph.learn = v->as_bool();
+  if (const Node* v = p.find("hypothesis")) ph.hypothesis = v->as_bool();
+  if (const Node* v = p.find("takeover_s"); v && !v->is_null()) {
+    ph.takeover_s = v->as_double();
+    if (ph.takeover_s < 0 || ph.takeover_s > kMaxSeconds)
+      throw ConfigError(v->where(), "takeover_s must be in [0, 1e6] s (or null: teacher only)");
+    // The arbiter decides at control ticks: a time between two is a time it never sees.
+    whole_periods(*v, ph.takeover_s, spec.control_hz, "takeover_s");
+  }
+  if (const Node* v = p.find("time_limit_s")) {
+    ph.time_limit_s = positive(*v, "time_limit_s", kMaxSeconds);
+    whole_periods(*v, ph.time_limit_s, spec.physics_hz, "time_limit_s");
+  }
+  if (const Node* v = p.find("tasks")) {
+    if (!v->is_sequence())
+      throw ConfigError(v->where(), "tasks must be a list of task instance names");
+    for (const Node& t : v->items()) {
+      if (std::find(task_names.begin(), task_names.end(), t.text()) == task_names.end()) {
+        std::string msg =
+            "phase '" + name + "' names task '" + t.text() + "', which is no task instance";
+        std::string near = closest_match(t.text(), task_names);
+        if (!near.empty()) msg += "; did you mean '" + near + "'?";
+        throw ConfigError(t.where(), msg);
+      }
+      ph.tasks.push_back(t.text());
+    }
+  } else {
+    ph.tasks = task_names;
+  }
+  if (const Node* v = p.find("variants")) ph.variants = phase_variants(*v, name, ph.tasks);
+  if (ph.learn && ph.tasks.empty() && ph.attempts > 0)
+    throw ConfigError(p.find("learn")->where(),
+                      "phase '" + name +
+                          "' learns, but runs no task: nothing judges its "
+                          "attempts, so nothing learnt is ever committed (add a task instance)");
+  return ph;
+}
+
+}  // namespace
+
+ExperimentSpec load_experiment_spec(const std::string& path, const LoadOptions& options) {
+  return experiment_spec(load_experiment(path, options.overrides), options);
+}
+
+ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
+  ExperimentSpec spec;
+  spec.config = std::move(config);
+  const Node& c = spec.config;
+  // A sweep file given where an experiment belongs: say so, not "did you mean 'seed'?".
+  if (c.is_map() && c.find("studies") && !c.find("experiment"))
+    throw ConfigError(c.key_where("studies"),
+                      "this is a sweep file, not an experiment: run it with 'hebbsim sweep FILE "
+                      "--out DIR' (--list shows its runs)");
+  check_keys(c,
+             {"experiment", "description", "seed", "scene", "physics_hz", "control_hz", "record_hz",
+              "plugin_paths", "plugins", "phases"},
+             "the experiment");
+  read_settings(spec, options);
 
   PluginLoader loader(options.plugin_paths, spec.plugin_paths);
   const Node& plugins = c.at("plugins");
@@ -158,37 +250,7 @@ ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
                       "plugins must be a map of instance name to {plugin: ..., params: ...}");
   for (const auto& [name, entry] : plugins.entries()) {
     if (entry.is_null()) continue;  // `name: null` removes an instance a base file declared
-    const std::string owner = "plugin instance '" + name + "'";
-    check_keys(entry, {"plugin", "rate_hz", "params"}, owner);
-    const Node& type = entry.at("plugin");
-    PluginInstance inst;
-    inst.name = safe_name(name, plugins.key_where(name), "plugin instance");
-    inst.where = plugins.key_where(name);
-    try {
-      inst.type = loader.find(type.text());
-    } catch (const PluginError& e) {
-      throw ConfigError(type.where(), e.what());
-    }
-    for (const std::string& s : loader.scan().shadowed)
-      if (s.rfind("plugin '" + inst.type.name + "' ", 0) == 0) spec.warnings.push_back(s);
-    const Node* params = entry.find("params");
-    inst.params = Params(inst.type.parameters,
-                         params ? *params : Node::of_type(Node::Type::Map, entry.where()),
-                         owner + " (" + inst.type.name + ")");
-    // Paths written relative to their file are absolute in config.resolved.yaml.
-    for (const ParamSpec& ps : inst.type.parameters)
-      if (ps.type == ParamType::Path && inst.params.given(ps.name) &&
-          !inst.params.get_path(ps.name).empty())
-        spec.config["plugins"][name]["params"][ps.name] =
-            Node::scalar(inst.params.get_path(ps.name), inst.params.where(ps.name));
-    inst.rate_hz = spec.control_hz;
-    if (const Node* r = entry.find("rate_hz")) {
-      inst.rate_hz = positive(*r, "rate_hz", kMaxHz);
-      inst.period_ticks = period_of(inst.rate_hz, spec.physics_hz, *r, "rate_hz");
-    } else {
-      inst.period_ticks = std::llround(spec.physics_hz / spec.control_hz);
-    }
-    spec.plugins.push_back(std::move(inst));
+    spec.plugins.push_back(read_plugin(spec, loader, plugins, name, entry));
   }
   // Phase order, stable within a kind (the declared order).
   std::stable_sort(spec.plugins.begin(), spec.plugins.end(),
@@ -203,52 +265,8 @@ ExperimentSpec experiment_spec(Node config, const LoadOptions& options) {
   const Node& phases = c.at("phases");
   if (!phases.is_map() || phases.entries().empty())
     throw ConfigError(phases.where(), "phases must be a map of phase name to {attempts: N, ...}");
-  for (const auto& [name, p] : phases.entries()) {
-    const std::string owner = "phase '" + name + "'";
-    check_keys(
-        p, {"attempts", "learn", "takeover_s", "hypothesis", "time_limit_s", "tasks", "variants"},
-        owner);
-    PhaseSpec ph;
-    ph.name = safe_name(name, phases.key_where(name), "phase");
-    ph.where = phases.key_where(name);
-    ph.attempts = static_cast<int>(p.at("attempts").as_int(0, kMaxAttempts));
-    if (const Node* v = p.find("learn")) ph.learn = v->as_bool();
-    if (const Node* v = p.find("hypothesis")) ph.hypothesis = v->as_bool();
-    if (const Node* v = p.find("takeover_s"); v && !v->is_null()) {
-      ph.takeover_s = v->as_double();
-      if (ph.takeover_s < 0 || ph.takeover_s > kMaxSeconds)
-        throw ConfigError(v->where(), "takeover_s must be in [0, 1e6] s (or null: teacher only)");
-      // The arbiter decides at control ticks: a time between two is a time it never sees.
-      whole_periods(*v, ph.takeover_s, spec.control_hz, "takeover_s");
-    }
-    if (const Node* v = p.find("time_limit_s")) {
-      ph.time_limit_s = positive(*v, "time_limit_s", kMaxSeconds);
-      whole_periods(*v, ph.time_limit_s, spec.physics_hz, "time_limit_s");
-    }
-    if (const Node* v = p.find("tasks")) {
-      if (!v->is_sequence())
-        throw ConfigError(v->where(), "tasks must be a list of task instance names");
-      for (const Node& t : v->items()) {
-        if (std::find(task_names.begin(), task_names.end(), t.text()) == task_names.end()) {
-          std::string msg =
-              "phase '" + name + "' names task '" + t.text() + "', which is no task instance";
-          std::string near = closest_match(t.text(), task_names);
-          if (!near.empty()) msg += "; did you mean '" + near + "'?";
-          throw ConfigError(t.where(), msg);
-        }
-        ph.tasks.push_back(t.text());
-      }
-    } else {
-      ph.tasks = task_names;
-    }
-    if (const Node* v = p.find("variants")) ph.variants = phase_variants(*v, name, ph.tasks);
-    if (ph.learn && ph.tasks.empty() && ph.attempts > 0)
-      throw ConfigError(p.find("learn")->where(),
-                        "phase '" + name +
-                            "' learns, but runs no task: nothing judges its "
-                            "attempts, so nothing learnt is ever committed (add a task instance)");
-    spec.phases.push_back(std::move(ph));
-  }
+  for (const auto& [name, p] : phases.entries())
+    spec.phases.push_back(read_phase(spec, phases, name, p, task_names));
   return spec;
 }
 
