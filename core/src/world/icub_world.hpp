@@ -104,6 +104,18 @@ class IcubWorld : public SimWorld {
     Eigen::Isometry3d static_pose = Eigen::Isometry3d::Identity();  // for the others
   };
 
+  // Each robot link's pose at all joints 0 and its body, by link name ("ground" too).
+  struct RobotFrames {
+    std::map<std::string, Eigen::Isometry3d> reference;
+    std::map<std::string, SimTK::MobilizedBodyIndex> body_of;
+  };
+
+  // build()'s steps: the robot (one Pin per DH joint, rotating about the previous frame's z
+  // axis); the contact model (table, floor, the spheres covering the robot's parts); the
+  // objects' bodies in it.
+  RobotFrames build_robot();
+  void build_contact(const RobotFrames& robot);
+  void build_objects();
   void require_built(const char* what) const;
   void check_joint(int joint) const;
   void check_object(int object) const;
