@@ -187,138 +187,181 @@ void print_not_finished(const std::vector<std::string>& names) {
   for (const auto& n : names) std::cerr << "not finished: " << n << "\n";
 }
 
-std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
-                                    Pool& pool, const SweepOptions& options) {
+namespace {
+
+// coordinate()'s book: each run's state, tries and the slot it must avoid, the free slots,
+// and the figures of the progress lines and of sweep_timing.json.
+class Coordinator {
+ public:
+  Coordinator(const SweepSpec& spec, const std::vector<PlannedRun>& plan, Pool& pool,
+              const SweepOptions& options)
+      : spec_(spec), plan_(plan), pool_(pool), options_(options), total_(plan.size()) {
+    state_.assign(total_, Pending);
+    tries_.assign(total_, 0);
+    avoid_.assign(total_, -1);
+    lost_.assign(total_, false);
+    for (size_t i = 0; i < total_; ++i)
+      if (run_done(plan_[i].dir)) state_[i] = Done, ++finished_;
+    if (options_.progress && finished_)
+      std::cerr << fmt::format("resuming: {} of {} runs already done\n", finished_, total_);
+    write_tables();
+    // Longest expected first (the cost includes the runs waiting on it); ties in plan order.
+    order_.resize(total_);
+    for (size_t i = 0; i < total_; ++i) order_[i] = i;
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](size_t a, size_t b) { return plan_[a].cost > plan_[b].cost; });
+    for (int s = pool_.slots() - 1; s >= 0; --s) free_slots_.push_back(s);
+    t0_ = seconds_now();
+    cpu0_ = cpu_seconds_of_this_process();
+  }
+
+  // Runs every run, as slots free up; the names of those not finished.
+  std::vector<std::string> run() {
+    bool interrupted = false;
+    while (true) {
+      for (size_t f = free_slots_.size(); f-- > 0;) {
+        const int slot = free_slots_[f];
+        if (!pool_.alive(slot) || start_on(slot))
+          free_slots_.erase(free_slots_.begin() + static_cast<long>(f));
+      }
+      if (running_ == 0) break;
+      auto ended = pool_.wait();
+      if (!ended) {
+        interrupted = true;
+        break;
+      }
+      on_end(ended->first, ended->second);
+    }
+    return finish(interrupted);
+  }
+
+ private:
   enum State { Pending, Running, Done, Failed };
-  const size_t total = plan.size();
-  std::vector<State> state(total, Pending);
-  std::vector<int> tries(total, 0), avoid(total, -1);  // avoid: the slot a run was killed on
-  std::vector<bool> lost(total, false);                // ... with its rank (MPI)
-  size_t finished = 0;
-  for (size_t i = 0; i < total; ++i)
-    if (run_done(plan[i].dir)) state[i] = Done, ++finished;
-  if (options.progress && finished)
-    std::cerr << fmt::format("resuming: {} of {} runs already done\n", finished, total);
+
   // The tables always hold the runs finished so far: a launcher that kills the sweep (mpirun
   // does, tens of ms after its SIGTERM, when one rank dies) leaves them current. Rewritten
   // when a run ends, unless the last rewrite took more than a tenth of the time since.
-  double tables_at = 0, tables_took = 0;
-  auto write_tables = [&] {
-    tables_at = seconds_now();
-    write_sweep_tables(spec, options.out_dir, options.seeds);
-    tables_took = seconds_now() - tables_at;
-  };
-  write_tables();
+  void write_tables() {
+    tables_at_ = seconds_now();
+    write_sweep_tables(spec_, options_.out_dir, options_.seeds);
+    tables_took_ = seconds_now() - tables_at_;
+  }
 
-  // Longest expected first (the cost includes the runs waiting on it); ties in plan order.
-  std::vector<size_t> order(total);
-  for (size_t i = 0; i < total; ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return plan[a].cost > plan[b].cost; });
-
-  std::vector<int> free_slots;
-  for (int s = pool.slots() - 1; s >= 0; --s) free_slots.push_back(s);
-  const double t0 = seconds_now(), cpu0 = cpu_seconds_of_this_process();
-  double busy_s = 0, done_cost = 0;
-  size_t running = 0, started = 0;
-  auto left_cost = [&] {
-    double c = 0;
-    for (size_t i = 0; i < total; ++i)
-      if (state[i] == Pending || state[i] == Running) c += plan[i].cost;
-    return c;
-  };
-  bool interrupted = false;
-  while (true) {
-    // Hand every free slot the longest ready run.
-    for (size_t f = free_slots.size(); f-- > 0;) {
-      const int slot = free_slots[f];
-      if (!pool.alive(slot)) {
-        free_slots.erase(free_slots.begin() + static_cast<long>(f));
+  // Starts the longest ready run on `slot`; false when none is ready. A run whose
+  // prerequisite failed is skipped (failed) on the way.
+  bool start_on(int slot) {
+    for (size_t i : order_) {
+      if (state_[i] != Pending || (avoid_[i] == slot && pool_.slots() > 1)) continue;
+      const std::vector<int> needs = plan_[i].needs();
+      auto failed = std::find_if(needs.begin(), needs.end(),
+                                 [&](int n) { return state_[static_cast<size_t>(n)] == Failed; });
+      if (failed != needs.end()) {
+        state_[i] = Failed, ++finished_;
+        std::cerr << fmt::format("{}: skipped, {} did not finish\n", plan_[i].name(spec_),
+                                 plan_[static_cast<size_t>(*failed)].name(spec_));
         continue;
       }
-      for (size_t i : order) {
-        if (state[i] != Pending || (avoid[i] == slot && pool.slots() > 1)) continue;
-        const std::vector<int> needs = plan[i].needs();
-        auto failed = std::find_if(needs.begin(), needs.end(),
-                                   [&](int n) { return state[static_cast<size_t>(n)] == Failed; });
-        if (failed != needs.end()) {
-          state[i] = Failed, ++finished;
-          std::cerr << fmt::format("{}: skipped, {} did not finish\n", plan[i].name(spec),
-                                   plan[static_cast<size_t>(*failed)].name(spec));
-          continue;
-        }
-        if (std::any_of(needs.begin(), needs.end(),
-                        [&](int n) { return state[static_cast<size_t>(n)] != Done; }))
-          continue;
-        pool.start(slot, i);
-        state[i] = Running, ++running, ++started, ++tries[i];
-        free_slots.erase(free_slots.begin() + static_cast<long>(f));
-        break;
-      }
+      if (std::any_of(needs.begin(), needs.end(),
+                      [&](int n) { return state_[static_cast<size_t>(n)] != Done; }))
+        continue;
+      pool_.start(slot, i);
+      state_[i] = Running, ++running_, ++started_, ++tries_[i];
+      return true;
     }
-    if (running == 0) break;
-    auto ended = pool.wait();
-    if (!ended) {
-      interrupted = true;
-      break;
-    }
-    auto [slot, e] = *ended;
-    if (e.outcome != Outcome::Lost) free_slots.push_back(slot);
-    --running;
-    busy_s += e.seconds;
-    const PlannedRun& r = plan[e.run];
+    return false;
+  }
+
+  // A run ended on `slot`: done, queued again once (killed, or lost with its rank) or failed.
+  void on_end(int slot, const Ended& e) {
+    if (e.outcome != Outcome::Lost) free_slots_.push_back(slot);
+    --running_;
+    busy_s_ += e.seconds;
+    const PlannedRun& r = plan_[e.run];
     std::string what, counts;
     if (e.outcome == Outcome::Done) {
-      state[e.run] = Done, ++finished;
-      done_cost += r.cost;
+      state_[e.run] = Done, ++finished_;
+      done_cost_ += r.cost;
       // A run tried again says where its first try ended, beside where this one ran.
-      what = avoid[e.run] >= 0 && tries[e.run] > 1
-                 ? fmt::format("done (again: its first try{} was {})", pool.where(avoid[e.run]),
-                               lost[e.run] ? "lost with its rank" : "killed")
+      what = avoid_[e.run] >= 0 && tries_[e.run] > 1
+                 ? fmt::format("done (again: its first try{} was {})", pool_.where(avoid_[e.run]),
+                               lost_[e.run] ? "lost with its rank" : "killed")
                  : "done";
-      if (seconds_now() - tables_at > 10 * tables_took) write_tables();
-    } else if (e.outcome != Outcome::Failed && tries[e.run] < 2) {
-      state[e.run] = Pending, avoid[e.run] = slot, lost[e.run] = e.outcome == Outcome::Lost;
+      if (seconds_now() - tables_at_ > 10 * tables_took_) write_tables();
+    } else if (e.outcome != Outcome::Failed && tries_[e.run] < 2) {
+      state_[e.run] = Pending, avoid_[e.run] = slot, lost_[e.run] = e.outcome == Outcome::Lost;
       what = e.outcome == Outcome::Lost
                  ? "lost with its rank, queued again"
                  : (e.why.empty() ? "killed by a signal" : e.why) + ", queued again";
     } else {
-      state[e.run] = Failed, ++finished;
+      state_[e.run] = Failed, ++finished_;
       what = "FAILED" + (e.why.empty() ? std::string() : " (" + e.why + ")");
       counts = ", log: " + r.dir + ".partial*.log";
     }
-    if (!options.progress) continue;
+    if (!options_.progress) return;
     if (e.outcome == Outcome::Done)
       for (const ConditionSpec& c : r.study->conditions) {
         auto [k, n] = phase_counts(r.dir, c.phase);
         counts += fmt::format(" {} {}/{}", c.name, k, n);
       }
     // Left: the expected cost still to run, at the seconds per unit of cost seen so far.
-    const double rate = done_cost > 0 ? busy_s / done_cost : 0;
-    const double eta = rate * left_cost() / pool.slots();
+    const double rate = done_cost_ > 0 ? busy_s_ / done_cost_ : 0;
+    const double eta = rate * left_cost() / pool_.slots();
     std::cerr << fmt::format(
         "[{}/{}] {} {} in {:.0f} s{}{}  ({} running, {} left; elapsed {:.0f} s, about {:.0f} s "
         "left)\n",
-        finished, total, r.name(spec), what, e.seconds, pool.where(slot), counts, running,
-        total - finished - running, seconds_now() - t0, eta);
+        finished_, total_, r.name(spec_), what, e.seconds, pool_.where(slot), counts, running_,
+        total_ - finished_ - running_, seconds_now() - t0_, eta);
   }
-  const double wall = seconds_now() - t0, cpu = cpu_seconds_of_this_process() - cpu0;
-  // Named before anything slow: after a kill signal, the launcher's SIGKILL may be close.
-  std::vector<std::string> missing;
-  for (size_t i = 0; i < total; ++i)
-    if (!run_done(plan[i].dir))
-      missing.push_back(plan[i].name(spec) +
-                        (interrupted && state[i] == Running ? " (stopped by a signal)" : ""));
-  print_not_finished(missing);
-  write_tables();
-  nlohmann::ordered_json timing{{"slots", pool.slots()},
-                                {"runs_started", started},
-                                {"wall_s", wall},
-                                {"busy_s", busy_s},
-                                {"coordinator_cpu_s", cpu},
-                                {"coordinator_cpu_ms_per_run", started ? 1e3 * cpu / started : 0}};
-  write_file_atomically(options.out_dir + "/sweep_timing.json", timing.dump(2) + "\n");
-  return missing;
+
+  double left_cost() const {
+    double c = 0;
+    for (size_t i = 0; i < total_; ++i)
+      if (state_[i] == Pending || state_[i] == Running) c += plan_[i].cost;
+    return c;
+  }
+
+  // Names the runs not finished, writes the tables and sweep_timing.json.
+  std::vector<std::string> finish(bool interrupted) {
+    const double wall = seconds_now() - t0_, cpu = cpu_seconds_of_this_process() - cpu0_;
+    // Named before anything slow: after a kill signal, the launcher's SIGKILL may be close.
+    std::vector<std::string> missing;
+    for (size_t i = 0; i < total_; ++i)
+      if (!run_done(plan_[i].dir))
+        missing.push_back(plan_[i].name(spec_) +
+                          (interrupted && state_[i] == Running ? " (stopped by a signal)" : ""));
+    print_not_finished(missing);
+    write_tables();
+    nlohmann::ordered_json timing{
+        {"slots", pool_.slots()},
+        {"runs_started", started_},
+        {"wall_s", wall},
+        {"busy_s", busy_s_},
+        {"coordinator_cpu_s", cpu},
+        {"coordinator_cpu_ms_per_run", started_ ? 1e3 * cpu / started_ : 0}};
+    write_file_atomically(options_.out_dir + "/sweep_timing.json", timing.dump(2) + "\n");
+    return missing;
+  }
+
+  const SweepSpec& spec_;
+  const std::vector<PlannedRun>& plan_;
+  Pool& pool_;
+  const SweepOptions& options_;
+  const size_t total_;
+  std::vector<State> state_;
+  std::vector<int> tries_, avoid_;  // avoid: the slot a run was killed on
+  std::vector<bool> lost_;          // ... with its rank (MPI)
+  std::vector<size_t> order_;
+  std::vector<int> free_slots_;
+  size_t finished_ = 0, running_ = 0, started_ = 0;
+  double tables_at_ = 0, tables_took_ = 0;
+  double t0_ = 0, cpu0_ = 0, busy_s_ = 0, done_cost_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::string> coordinate(const SweepSpec& spec, const std::vector<PlannedRun>& plan,
+                                    Pool& pool, const SweepOptions& options) {
+  return Coordinator(spec, plan, pool, options).run();
 }
 
 }  // namespace hebbsim
