@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <hebbsim/files.hpp>
 #include <iostream>
 
@@ -127,6 +128,115 @@ int run_only(const SweepSpec& spec, const std::vector<PlannedRun>& plan, long in
   return ok ? 0 : kExitFailure;
 }
 
+struct SweepArgs {
+  std::string file, out;
+  int seeds = 0, jobs = 1;
+  std::vector<std::string> plugin_paths;
+  bool quiet = false, list = false, gather = false;
+  std::optional<long> only;
+  double heartbeat_s = 2, rank_timeout_s = 60;
+};
+
+// --list. needs: the runs that must finish first ("-": none); done: finished already (a job
+// array resubmits only what is not).
+int list_runs(const SweepSpec& spec, const std::vector<PlannedRun>& plan) {
+  std::cout << "index\tlevel\tstudy\tcell\tseed\tdir\tneeds\tdone\n";
+  for (size_t i = 0; i < plan.size(); ++i) {
+    std::string needs;
+    for (int n : plan[i].needs()) needs += (needs.empty() ? "" : ",") + std::to_string(n);
+    std::cout << fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n", i, plan[i].level,
+                             plan[i].study->name, spec.cells[plan[i].cell].dir, plan[i].seed,
+                             plan[i].dir, needs.empty() ? "-" : needs,
+                             run_done(plan[i].dir) ? "yes" : "no");
+  }
+  return 0;
+}
+
+// The command that finishes the sweep: this one, without --gather.
+std::string finishing_command(const SweepArgs& args) {
+  std::string finish = "hebbsim sweep " + shell_word(args.file) + " --out " + shell_word(args.out);
+  if (args.seeds > 0) finish += " --seeds " + std::to_string(args.seeds);
+  if (args.jobs > 1) finish += " --jobs " + std::to_string(args.jobs);
+  for (const std::string& p : args.plugin_paths) finish += " --plugin-path " + shell_word(p);
+  return finish;
+}
+
+// Every run not finished: over MPI ranks when an MPI launcher started us, else as processes
+// here. `report` says what is missing.
+int run_all(const SweepSpec& spec, const std::vector<PlannedRun>& plan, const SweepArgs& args,
+            const SweepOptions& options,
+            const std::function<int(const std::vector<std::string>&)>& report) {
+  if (launched_by_mpi()) {
+#ifdef HEBBSIM_WITH_MPI
+    return run_sweep_mpi(spec, plan, options, {args.heartbeat_s, args.rank_timeout_s}, report);
+#else
+    (void)args;
+    throw ConfigError({"<environment>", 0, 0},
+                      "started by an MPI launcher, but this hebbsim was built without MPI "
+                      "(install libopenmpi-dev and configure again): every rank would run "
+                      "the whole sweep");
+#endif
+  }
+  if (srun_tasks() > 1)
+    throw ConfigError({"<environment>", 0, 0},
+                      fmt::format("srun started {} tasks without MPI: use `srun --mpi=pmix` "
+                                  "(each task would run the whole sweep)",
+                                  srun_tasks()));
+  catch_stop_signals();
+  LocalPool pool(plan, options);
+  const std::vector<std::string> missing = coordinate(spec, plan, pool, options);
+  tidy_staging(plan, options.progress);  // what earlier tries of the runs now done left
+  return report(missing);
+}
+
+// `hebbsim sweep`: --list, --only, --gather or the whole sweep.
+int sweep_command(const SweepArgs& args) {
+  catch_stop_signals();  // from the start: a signal while loading still stops it cleanly
+  SweepSpec spec = load_sweep(args.file, args.plugin_paths);
+  SweepOptions options;
+  options.out_dir = args.out;
+  options.seeds = args.seeds > 0 ? args.seeds : spec.seeds;
+  options.jobs = args.jobs;
+  options.plugin_paths = args.plugin_paths;
+  options.progress = !args.quiet;
+  options.hebbsim_exe = fs::read_symlink("/proc/self/exe").string();
+  const std::vector<PlannedRun> plan = plan_sweep(spec, options.out_dir, options.seeds);
+  if (args.list) return list_runs(spec, plan);
+  fs::create_directories(options.out_dir + "/runs");
+  // A run stored with other settings than the file's now is never counted, nor redone
+  // silently: the user decides.
+  if (args.only) {
+    // A job array task checks its own run and what it needs, not every run of the sweep.
+    std::vector<int> which;
+    if (*args.only >= 0 && static_cast<size_t>(*args.only) < plan.size()) {
+      which = plan[static_cast<size_t>(*args.only)].needs();
+      which.push_back(static_cast<int>(*args.only));
+    }
+    if (!which.empty()) refuse_unusable_runs(spec, plan, which);
+    return run_only(spec, plan, *args.only, options);
+  }
+  refuse_unusable_runs(spec, plan);
+  // One sweep at a time owns the directory (on a cluster: rank 0).
+  std::unique_ptr<FileLock> lock;
+  if (rank_from_environment() == 0)
+    lock = std::make_unique<FileLock>(options.out_dir + "/sweep.lock", true,
+                                      "sweep directory " + options.out_dir);
+  const std::string finish = finishing_command(args);
+  // The table, then what to do about runs not finished (flushed: under MPI a kill may follow).
+  auto report = [&](const std::vector<std::string>& missing) {
+    std::cout << read_file(options.out_dir + "/table.md", 16 << 20) << std::flush;
+    return report_missing(missing, options.out_dir, finish);
+  };
+  if (args.gather) {
+    if (lock) tidy_staging(plan, true);
+    write_sweep_tables(spec, options.out_dir, options.seeds);
+    const std::vector<std::string> missing = not_done(spec, plan);
+    print_not_finished(missing);
+    return report(missing);
+  }
+  return run_all(spec, plan, args, options, report);
+}
+
 }  // namespace
 
 Action add_sweep(CLI::App& app) {
@@ -135,15 +245,7 @@ Action add_sweep(CLI::App& app) {
       "run every study of a sweep file (x its grid) over N seeds: as parallel processes, over "
       "MPI ranks (mpirun -n N hebbsim sweep ...) or one run at a time (--only); resumably; "
       "write results.csv and table.md");
-  struct Args {
-    std::string file, out;
-    int seeds = 0, jobs = 1;
-    std::vector<std::string> plugin_paths;
-    bool quiet = false, list = false, gather = false;
-    std::optional<long> only;
-    double heartbeat_s = 2, rank_timeout_s = 60;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<SweepArgs>();
   cmd->add_option("sweep", args->file, "sweep YAML file (e.g. configs/paper.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -173,89 +275,7 @@ Action add_sweep(CLI::App& app) {
                   "MPI: a rank silent this many seconds is given up, its runs queued again")
       ->check(CLI::PositiveNumber);
 #endif
-  return [args]() {
-    catch_stop_signals();  // from the start: a signal while loading still stops it cleanly
-    SweepSpec spec = load_sweep(args->file, args->plugin_paths);
-    SweepOptions options;
-    options.out_dir = args->out;
-    options.seeds = args->seeds > 0 ? args->seeds : spec.seeds;
-    options.jobs = args->jobs;
-    options.plugin_paths = args->plugin_paths;
-    options.progress = !args->quiet;
-    options.hebbsim_exe = fs::read_symlink("/proc/self/exe").string();
-    const std::vector<PlannedRun> plan = plan_sweep(spec, options.out_dir, options.seeds);
-    if (args->list) {
-      // needs: the runs that must finish first ("-": none); done: finished already (a job
-      // array resubmits only what is not).
-      std::cout << "index\tlevel\tstudy\tcell\tseed\tdir\tneeds\tdone\n";
-      for (size_t i = 0; i < plan.size(); ++i) {
-        std::string needs;
-        for (int n : plan[i].needs()) needs += (needs.empty() ? "" : ",") + std::to_string(n);
-        std::cout << fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n", i, plan[i].level,
-                                 plan[i].study->name, spec.cells[plan[i].cell].dir, plan[i].seed,
-                                 plan[i].dir, needs.empty() ? "-" : needs,
-                                 run_done(plan[i].dir) ? "yes" : "no");
-      }
-      return 0;
-    }
-    fs::create_directories(options.out_dir + "/runs");
-    // A run stored with other settings than the file's now is never counted, nor redone
-    // silently: the user decides.
-    if (args->only) {
-      // A job array task checks its own run and what it needs, not every run of the sweep.
-      std::vector<int> which;
-      if (*args->only >= 0 && static_cast<size_t>(*args->only) < plan.size()) {
-        which = plan[static_cast<size_t>(*args->only)].needs();
-        which.push_back(static_cast<int>(*args->only));
-      }
-      if (!which.empty()) refuse_unusable_runs(spec, plan, which);
-      return run_only(spec, plan, *args->only, options);
-    }
-    refuse_unusable_runs(spec, plan);
-    // One sweep at a time owns the directory (on a cluster: rank 0).
-    std::unique_ptr<FileLock> lock;
-    if (rank_from_environment() == 0)
-      lock = std::make_unique<FileLock>(options.out_dir + "/sweep.lock", true,
-                                        "sweep directory " + options.out_dir);
-    // The command that finishes the sweep: this one, without --gather.
-    std::string finish =
-        "hebbsim sweep " + shell_word(args->file) + " --out " + shell_word(args->out);
-    if (args->seeds > 0) finish += " --seeds " + std::to_string(args->seeds);
-    if (args->jobs > 1) finish += " --jobs " + std::to_string(args->jobs);
-    for (const std::string& p : args->plugin_paths) finish += " --plugin-path " + shell_word(p);
-    // The table, then what to do about runs not finished (flushed: under MPI a kill may follow).
-    auto report = [&](const std::vector<std::string>& missing) {
-      std::cout << read_file(options.out_dir + "/table.md", 16 << 20) << std::flush;
-      return report_missing(missing, options.out_dir, finish);
-    };
-    if (args->gather) {
-      if (lock) tidy_staging(plan, true);
-      write_sweep_tables(spec, options.out_dir, options.seeds);
-      const std::vector<std::string> missing = not_done(spec, plan);
-      print_not_finished(missing);
-      return report(missing);
-    }
-    if (launched_by_mpi()) {
-#ifdef HEBBSIM_WITH_MPI
-      return run_sweep_mpi(spec, plan, options, {args->heartbeat_s, args->rank_timeout_s}, report);
-#else
-      throw ConfigError({"<environment>", 0, 0},
-                        "started by an MPI launcher, but this hebbsim was built without MPI "
-                        "(install libopenmpi-dev and configure again): every rank would run "
-                        "the whole sweep");
-#endif
-    }
-    if (srun_tasks() > 1)
-      throw ConfigError({"<environment>", 0, 0},
-                        fmt::format("srun started {} tasks without MPI: use `srun --mpi=pmix` "
-                                    "(each task would run the whole sweep)",
-                                    srun_tasks()));
-    catch_stop_signals();
-    LocalPool pool(plan, options);
-    const std::vector<std::string> missing = coordinate(spec, plan, pool, options);
-    tidy_staging(plan, options.progress);  // what earlier tries of the runs now done left
-    return report(missing);
-  };
+  return [args]() { return sweep_command(*args); };
 }
 
 }  // namespace hebbsim::cli
