@@ -141,85 +141,70 @@ nlohmann::ordered_json breakdown(const ConditionResult& res, const std::string& 
   return {{"column", res.condition->by}, {"groups", groups}};
 }
 
-// The differences the sweep file asks for, and every paired comparison, as Markdown and JSON.
-void write_comparisons(const SweepSpec& spec, const std::vector<ConditionResult>& results,
-                       std::ostringstream& md, nlohmann::ordered_json& summary) {
-  auto find = [&](const std::string& name, size_t cell) -> const ConditionResult* {
-    for (const ConditionResult& r : results)
-      if (r.condition->name == name && r.cell == cell) return &r;
-    return nullptr;
-  };
-  auto cell_name = [&](size_t cell) {
-    std::string s;
-    for (const std::string& v : spec.cells[cell].values) s += " " + markdown_cell(v);
-    return s;
-  };
-  if (!spec.comparisons.empty()) {
-    md << "\n## Differences\n\nTo minus from, in points; intervals over seeds (t on the per-seed "
-          "differences); relative: the ratio of the rates minus 1; McNemar (exact, two-sided) "
-          "where both ran the same seeds from the same start positions. Seeds for 10 points: "
-          "to detect a 10-point difference (5 %, power 80 %) at the measured between-seed "
-          "spread of the differences.\n\n"
-       << "| from → to | difference | 95 % over seeds | relative | 95 % | McNemar | paper | "
-          "seeds for 10 points |\n|---|---|---|---|---|---|---|---|\n";
-  }
-  for (const Comparison& cmp : spec.comparisons)
-    for (size_t cell = 0; cell < spec.cells.size(); ++cell) {
-      const ConditionResult *a = find(cmp.from, cell), *b = find(cmp.to, cell);
-      if (!a || !b) continue;
-      std::vector<double> xa, xb, diff;  // the seeds both ran
-      for (const SeedOutcome& sa : a->seeds)
-        for (const SeedOutcome& sb : b->seeds)
-          if (sa.seed == sb.seed)
-            xa.push_back(sa.rate()), xb.push_back(sb.rate()), diff.push_back(sb.rate() - sa.rate());
-      if (diff.empty()) continue;
-      const OverSeeds d = over_seeds(diff);
-      const OverSeeds r = ratio_over_seeds(xa, xb);
-      std::string mcnemar = "not paired";
-      nlohmann::ordered_json pj;
-      if (paired(*a, *b)) {
-        const auto [only_a, only_b] = discordant(*a, *b);
-        const double p = mcnemar_exact(only_a, only_b);
-        mcnemar = fmt::format("p = {:.3g} ({} / {})", p, only_a, only_b);
-        pj = {{"only_from", only_a}, {"only_to", only_b}, {"p", p}};
-      }
-      const ConditionSpec &ca = *a->condition, &cb = *b->condition;
-      std::string paper = "—";
-      nlohmann::ordered_json paper_json;
-      if (ca.paper > 0 && cb.paper >= 0) {
-        paper = fmt::format("{} ({:+.1f} %){}", signed_points(cb.paper - ca.paper),
-                            100 * (cb.paper / ca.paper - 1),
-                            ca.paper_inferred || cb.paper_inferred ? ", inferred" : "");
-        paper_json = {{"difference", cb.paper - ca.paper}, {"relative", cb.paper / ca.paper - 1}};
-      }
-      const int need = seeds_to_detect(0.10, d.sd);
-      md << "| " << markdown_cell(ca.name) << " → " << markdown_cell(cb.name) << cell_name(cell)
-         << " | " << signed_points(d.mean) << " | "
-         << (std::isfinite(d.lo) ? signed_points(d.lo) + " to " + signed_points(d.hi) : "—")
-         << " | " << (std::isfinite(r.mean) ? fmt::format("{:+.1f} %", 100 * (r.mean - 1)) : "—")
-         << " | "
-         << (std::isfinite(r.lo)
-                 ? fmt::format("{:+.1f} to {:+.1f} %", 100 * (r.lo - 1), 100 * (r.hi - 1))
-                 : "—")
-         << " | " << mcnemar << " | " << paper << " | " << (need > 0 ? std::to_string(need) : "—")
-         << " |\n";
-      nlohmann::ordered_json row{{"from", ca.name}, {"to", cb.name}};
-      if (!spec.grid.empty()) row["cell"] = spec.cells[cell].values;
-      row.update(nlohmann::ordered_json{
-          {"seeds", d.seeds},
-          {"difference", d.mean},
-          {"difference95", {number_or_null(d.lo), number_or_null(d.hi)}},
-          {"difference_sd", number_or_null(d.sd)},
-          {"relative", number_or_null(r.mean - 1)},
-          {"relative95", {number_or_null(r.lo - 1), number_or_null(r.hi - 1)}},
-          {"mcnemar", pj},
-          {"paper", paper_json},
-          {"seeds_for_10_points",
-           need > 0 ? nlohmann::ordered_json(need) : nlohmann::ordered_json()}});
-      summary["comparisons"].push_back(row);
-    }
+// A grid cell's values as extra table cells (" v1 v2"), after a condition's name.
+std::string cell_name(const SweepSpec& spec, size_t cell) {
+  std::string s;
+  for (const std::string& v : spec.cells[cell].values) s += " " + markdown_cell(v);
+  return s;
+}
 
-  // Every other pair that shares seeds and start positions, tested attempt by attempt.
+// One difference the sweep file asks for, `a` to `b` at grid cell `cell`, over the seeds both
+// ran, as a row of Markdown and of JSON.
+void write_difference(const SweepSpec& spec, const ConditionResult& a, const ConditionResult& b,
+                      size_t cell, std::ostringstream& md, nlohmann::ordered_json& summary) {
+  std::vector<double> xa, xb, diff;  // the seeds both ran
+  for (const SeedOutcome& sa : a.seeds)
+    for (const SeedOutcome& sb : b.seeds)
+      if (sa.seed == sb.seed)
+        xa.push_back(sa.rate()), xb.push_back(sb.rate()), diff.push_back(sb.rate() - sa.rate());
+  if (diff.empty()) return;
+  const OverSeeds d = over_seeds(diff);
+  const OverSeeds r = ratio_over_seeds(xa, xb);
+  std::string mcnemar = "not paired";
+  nlohmann::ordered_json pj;
+  if (paired(a, b)) {
+    const auto [only_a, only_b] = discordant(a, b);
+    const double p = mcnemar_exact(only_a, only_b);
+    mcnemar = fmt::format("p = {:.3g} ({} / {})", p, only_a, only_b);
+    pj = {{"only_from", only_a}, {"only_to", only_b}, {"p", p}};
+  }
+  const ConditionSpec &ca = *a.condition, &cb = *b.condition;
+  std::string paper = "—";
+  nlohmann::ordered_json paper_json;
+  if (ca.paper > 0 && cb.paper >= 0) {
+    paper = fmt::format("{} ({:+.1f} %){}", signed_points(cb.paper - ca.paper),
+                        100 * (cb.paper / ca.paper - 1),
+                        ca.paper_inferred || cb.paper_inferred ? ", inferred" : "");
+    paper_json = {{"difference", cb.paper - ca.paper}, {"relative", cb.paper / ca.paper - 1}};
+  }
+  const int need = seeds_to_detect(0.10, d.sd);
+  md << "| " << markdown_cell(ca.name) << " → " << markdown_cell(cb.name) << cell_name(spec, cell)
+     << " | " << signed_points(d.mean) << " | "
+     << (std::isfinite(d.lo) ? signed_points(d.lo) + " to " + signed_points(d.hi) : "—") << " | "
+     << (std::isfinite(r.mean) ? fmt::format("{:+.1f} %", 100 * (r.mean - 1)) : "—") << " | "
+     << (std::isfinite(r.lo)
+             ? fmt::format("{:+.1f} to {:+.1f} %", 100 * (r.lo - 1), 100 * (r.hi - 1))
+             : "—")
+     << " | " << mcnemar << " | " << paper << " | " << (need > 0 ? std::to_string(need) : "—")
+     << " |\n";
+  nlohmann::ordered_json row{{"from", ca.name}, {"to", cb.name}};
+  if (!spec.grid.empty()) row["cell"] = spec.cells[cell].values;
+  row.update(nlohmann::ordered_json{
+      {"seeds", d.seeds},
+      {"difference", d.mean},
+      {"difference95", {number_or_null(d.lo), number_or_null(d.hi)}},
+      {"difference_sd", number_or_null(d.sd)},
+      {"relative", number_or_null(r.mean - 1)},
+      {"relative95", {number_or_null(r.lo - 1), number_or_null(r.hi - 1)}},
+      {"mcnemar", pj},
+      {"paper", paper_json},
+      {"seeds_for_10_points", need > 0 ? nlohmann::ordered_json(need) : nlohmann::ordered_json()}});
+  summary["comparisons"].push_back(row);
+}
+
+// Every pair of conditions that shares seeds and start positions, tested attempt by attempt.
+void write_paired(const SweepSpec& spec, const std::vector<ConditionResult>& results,
+                  std::ostringstream& md, nlohmann::ordered_json& summary) {
   bool header = false;
   for (size_t i = 0; i < results.size(); ++i)
     for (size_t j = i + 1; j < results.size(); ++j) {
@@ -234,8 +219,8 @@ void write_comparisons(const SweepSpec& spec, const std::vector<ConditionResult>
       }
       const auto [only_a, only_b] = discordant(a, b);
       const double p = mcnemar_exact(only_a, only_b);
-      md << "| " << markdown_cell(a.condition->name) << cell_name(a.cell) << " | "
-         << markdown_cell(b.condition->name) << cell_name(b.cell) << " | "
+      md << "| " << markdown_cell(a.condition->name) << cell_name(spec, a.cell) << " | "
+         << markdown_cell(b.condition->name) << cell_name(spec, b.cell) << " | "
          << signed_points(double(only_a - only_b) / a.n) << " | " << only_a << " | " << only_b
          << " | " << fmt::format("{:.3g}", p) << " |\n";
       summary["paired"].push_back({{"a", a.condition->name},
@@ -244,6 +229,107 @@ void write_comparisons(const SweepSpec& spec, const std::vector<ConditionResult>
                                    {"only_b", only_b},
                                    {"p", p}});
     }
+}
+
+// The differences the sweep file asks for, and every paired comparison, as Markdown and JSON.
+void write_comparisons(const SweepSpec& spec, const std::vector<ConditionResult>& results,
+                       std::ostringstream& md, nlohmann::ordered_json& summary) {
+  auto find = [&](const std::string& name, size_t cell) -> const ConditionResult* {
+    for (const ConditionResult& r : results)
+      if (r.condition->name == name && r.cell == cell) return &r;
+    return nullptr;
+  };
+  if (!spec.comparisons.empty()) {
+    md << "\n## Differences\n\nTo minus from, in points; intervals over seeds (t on the per-seed "
+          "differences); relative: the ratio of the rates minus 1; McNemar (exact, two-sided) "
+          "where both ran the same seeds from the same start positions. Seeds for 10 points: "
+          "to detect a 10-point difference (5 %, power 80 %) at the measured between-seed "
+          "spread of the differences.\n\n"
+       << "| from → to | difference | 95 % over seeds | relative | 95 % | McNemar | paper | "
+          "seeds for 10 points |\n|---|---|---|---|---|---|---|---|\n";
+  }
+  for (const Comparison& cmp : spec.comparisons)
+    for (size_t cell = 0; cell < spec.cells.size(); ++cell) {
+      const ConditionResult *a = find(cmp.from, cell), *b = find(cmp.to, cell);
+      if (a && b) write_difference(spec, *a, *b, cell, md, summary);
+    }
+  write_paired(spec, results, md, summary);
+}
+
+// Condition `c` of study `st` at grid cell `cell`: the outcomes of the runs finished, each a
+// line of results.csv (`values_csv`: the cell's values). `attempts`: the attempts.csv files
+// read so far, by run directory.
+ConditionResult read_condition(const std::vector<PlannedRun>& plan, const std::string& out,
+                               const StudySpec& st, const ConditionSpec& c, size_t cell,
+                               const std::string& values_csv,
+                               std::map<std::string, CsvTable>& attempts, std::ostringstream& csv) {
+  ConditionResult res;
+  res.condition = &c;
+  res.cell = cell;
+  for (const PlannedRun& r : plan) {
+    if (r.study != &st || r.cell != cell || !run_done(r.dir)) continue;
+    auto csv_of = attempts.find(r.dir);  // a run's file, read once for all its conditions
+    if (csv_of == attempts.end())
+      csv_of = attempts.emplace(r.dir, CsvTable::read(r.dir + "/attempts.csv")).first;
+    SeedOutcome o = read_outcome(r, c, csv_of->second);
+    o.run = r.dir.substr(out.size() + 1);  // plan_sweep: OUT/runs/STUDY[/CELL]/seedN
+    csv << st.name << "," << c.name << "," << values_csv << c.phase << "," << r.seed << "," << o.n
+        << "," << o.k << "," << fmt::format("{:.4f}", o.rate()) << "\n";
+    res.k += o.k;
+    res.n += o.n;
+    res.seeds.push_back(std::move(o));
+  }
+  return res;
+}
+
+// A condition's line of table.md (`values_md`: its grid cell's values) and its entry in
+// sweep.json, with its breakdown (into `by_md`) when it has one.
+void write_condition(const SweepSpec& spec, const StudySpec& st, const ConditionResult& res,
+                     int seeds, const std::string& values_md, std::ostringstream& md,
+                     std::ostringstream& by_md, nlohmann::ordered_json& summary) {
+  const ConditionSpec& c = *res.condition;
+  const int k = res.k, n = res.n, runs = static_cast<int>(res.seeds.size());
+  auto [lo, hi] = wilson_interval(k, n);
+  const OverSeeds os = over_seeds(res.rates());
+  const double slo = std::max(0.0, os.lo), shi = std::min(1.0, os.hi);
+  // The spread a binomial would give each seed's rate, for comparison with the measured.
+  double binomial_sd = NAN;
+  if (n > 0 && runs > 0) {
+    const double p = double(k) / n;
+    binomial_sd = std::sqrt(p * (1 - p) / (double(n) / runs));
+  }
+  std::string per_seed;
+  nlohmann::ordered_json per_seed_json = nlohmann::ordered_json::array();
+  for (const SeedOutcome& o : res.seeds) {
+    per_seed += (per_seed.empty() ? "" : " ") + std::to_string(o.k);
+    per_seed_json.push_back(
+        {{"seed", o.seed}, {"run", o.run}, {"successes", o.k}, {"attempts", o.n}});
+  }
+  if (!res.seeds.empty()) per_seed += " of " + std::to_string(res.seeds.front().n);
+  nlohmann::ordered_json row{{"study", st.name}, {"condition", c.name}};
+  if (!spec.grid.empty()) row["cell"] = spec.cells[res.cell].values;
+  row.update(nlohmann::ordered_json{
+      {"phase", c.phase},
+      {"label", c.label},
+      {"successes", k},
+      {"attempts", n},
+      {"runs", runs},
+      {"wilson95", {lo, hi}},
+      {"over_seeds95", {number_or_null(slo), number_or_null(shi)}},
+      {"seed_sd", number_or_null(os.sd)},
+      {"binomial_sd", number_or_null(binomial_sd)},
+      {"per_seed", per_seed_json},
+      {"paper", c.paper >= 0 ? nlohmann::ordered_json(c.paper) : nlohmann::ordered_json()},
+      {"paper_inferred", c.paper_inferred},
+      {"paper_note", c.paper_note}});
+  if (!c.by.empty()) row["by"] = breakdown(res, markdown_cell(c.name) + " | " + values_md, by_md);
+  summary["conditions"].push_back(row);
+  std::string kn = fmt::format("{}/{}", k, n);
+  if (runs < seeds) kn += fmt::format(" ({} of {} seeds)", runs, seeds);
+  md << "| " << markdown_cell(c.name) << " | " << values_md << markdown_cell(c.label) << " | " << kn
+     << " | " << (n ? fmt::format("{:.1f} %", 100.0 * k / n) : std::string("—")) << " | "
+     << (n ? range(lo, hi) : std::string("—")) << " | " << range(slo, shi) << " | "
+     << (per_seed.empty() ? "—" : per_seed) << " | " << paper_cell(c) << " |\n";
 }
 
 }  // namespace
@@ -273,76 +359,16 @@ void write_sweep_tables(const SweepSpec& spec, const std::string& out, int seeds
   std::vector<ConditionResult> results;
   std::ostringstream by_md;                  // the breakdowns of conditions with `by`
   std::map<std::string, CsvTable> attempts;  // run directory -> its attempts.csv
-  for (const StudySpec& st : spec.studies) {
-    for (const ConditionSpec& c : st.conditions) {
+  for (const StudySpec& st : spec.studies)
+    for (const ConditionSpec& c : st.conditions)
       for (size_t cell = 0; cell < spec.cells.size(); ++cell) {
-        const GridCell& g = spec.cells[cell];
         std::string values_csv, values_md;
-        for (const std::string& v : g.values)
+        for (const std::string& v : spec.cells[cell].values)
           values_csv += csv_field(v) + ",", values_md += markdown_cell(v) + " | ";
-        ConditionResult res;
-        res.condition = &c;
-        res.cell = cell;
-        for (const PlannedRun& r : plan) {
-          if (r.study != &st || r.cell != cell || !run_done(r.dir)) continue;
-          auto csv_of = attempts.find(r.dir);  // a run's file, read once for all its conditions
-          if (csv_of == attempts.end())
-            csv_of = attempts.emplace(r.dir, CsvTable::read(r.dir + "/attempts.csv")).first;
-          SeedOutcome o = read_outcome(r, c, csv_of->second);
-          o.run = r.dir.substr(out.size() + 1);  // plan_sweep: OUT/runs/STUDY[/CELL]/seedN
-          csv << st.name << "," << c.name << "," << values_csv << c.phase << "," << r.seed << ","
-              << o.n << "," << o.k << "," << fmt::format("{:.4f}", o.rate()) << "\n";
-          res.k += o.k;
-          res.n += o.n;
-          res.seeds.push_back(std::move(o));
-        }
-        const int k = res.k, n = res.n, runs = static_cast<int>(res.seeds.size());
-        auto [lo, hi] = wilson_interval(k, n);
-        const OverSeeds os = over_seeds(res.rates());
-        const double slo = std::max(0.0, os.lo), shi = std::min(1.0, os.hi);
-        // The spread a binomial would give each seed's rate, for comparison with the measured.
-        double binomial_sd = NAN;
-        if (n > 0 && runs > 0) {
-          const double p = double(k) / n;
-          binomial_sd = std::sqrt(p * (1 - p) / (double(n) / runs));
-        }
-        std::string per_seed;
-        nlohmann::ordered_json per_seed_json = nlohmann::ordered_json::array();
-        for (const SeedOutcome& o : res.seeds) {
-          per_seed += (per_seed.empty() ? "" : " ") + std::to_string(o.k);
-          per_seed_json.push_back(
-              {{"seed", o.seed}, {"run", o.run}, {"successes", o.k}, {"attempts", o.n}});
-        }
-        if (!res.seeds.empty()) per_seed += " of " + std::to_string(res.seeds.front().n);
-        nlohmann::ordered_json row{{"study", st.name}, {"condition", c.name}};
-        if (!spec.grid.empty()) row["cell"] = g.values;
-        row.update(nlohmann::ordered_json{
-            {"phase", c.phase},
-            {"label", c.label},
-            {"successes", k},
-            {"attempts", n},
-            {"runs", runs},
-            {"wilson95", {lo, hi}},
-            {"over_seeds95", {number_or_null(slo), number_or_null(shi)}},
-            {"seed_sd", number_or_null(os.sd)},
-            {"binomial_sd", number_or_null(binomial_sd)},
-            {"per_seed", per_seed_json},
-            {"paper", c.paper >= 0 ? nlohmann::ordered_json(c.paper) : nlohmann::ordered_json()},
-            {"paper_inferred", c.paper_inferred},
-            {"paper_note", c.paper_note}});
-        if (!c.by.empty())
-          row["by"] = breakdown(res, markdown_cell(c.name) + " | " + values_md, by_md);
-        summary["conditions"].push_back(row);
-        std::string kn = fmt::format("{}/{}", k, n);
-        if (runs < seeds) kn += fmt::format(" ({} of {} seeds)", runs, seeds);
-        md << "| " << markdown_cell(c.name) << " | " << values_md << markdown_cell(c.label) << " | "
-           << kn << " | " << (n ? fmt::format("{:.1f} %", 100.0 * k / n) : std::string("—"))
-           << " | " << (n ? range(lo, hi) : std::string("—")) << " | " << range(slo, shi) << " | "
-           << (per_seed.empty() ? "—" : per_seed) << " | " << paper_cell(c) << " |\n";
+        ConditionResult res = read_condition(plan, out, st, c, cell, values_csv, attempts, csv);
+        write_condition(spec, st, res, seeds, values_md, md, by_md, summary);
         results.push_back(std::move(res));
       }
-    }
-  }
   md << "\nPooled over " << seeds << " seeds per study (" << spec.first_seed << " to "
      << spec.first_seed + static_cast<std::uint64_t>(seeds) - 1
      << "). Wilson: the attempts taken as independent; over seeds: each seed (one trained "
