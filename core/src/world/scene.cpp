@@ -289,6 +289,95 @@ std::vector<ArmJoint> parse_command(const Node& list, const std::set<std::string
   return out;
 }
 
+// robot.base: a rigid transform, 4 rows of 4.
+Eigen::Matrix4d parse_base(const Node& base) {
+  Eigen::Matrix4d out = Eigen::Matrix4d::Identity();
+  if (!base.is_sequence() || base.items().size() != 4)
+    throw ConfigError(base.where(), "base must be 4 rows of 4");
+  for (int r = 0; r < 4; ++r) {
+    std::vector<double> row = base.items()[r].as_doubles();
+    if (row.size() != 4) throw ConfigError(base.items()[r].where(), "base must be 4 rows of 4");
+    for (int c = 0; c < 4; ++c) out(r, c) = row[c];
+  }
+  Eigen::Matrix3d R = out.topLeftCorner<3, 3>();
+  if (!(R.transpose() * R).isIdentity(1e-9) || std::abs(R.determinant() - 1) > 1e-9 ||
+      !out.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1)))
+    throw ConfigError(base.where(), "base must be a rigid transform (rotation and translation)");
+  return out;
+}
+
+// robot.chains: the arm and the head, every joint of joint_order() in one of them once, fixed
+// links before the moving ones. `moving` gets the joints' names.
+std::vector<Chain> parse_chains(const Node& chains, std::set<std::string>& moving) {
+  std::set<std::string> known(joint_order().begin(), joint_order().end());
+  check_keys(chains, "robot.chains", {"arm", "head"}, {"arm", "head"});
+  std::vector<Chain> out;
+  for (const auto& [name, list] : chains.entries()) {
+    if (!list.is_sequence()) throw ConfigError(list.where(), "a chain is a list of links");
+    Chain chain{name, {}};
+    for (const Node& item : list.items()) {
+      DhLink l = parse_link(item, known);
+      if (!l.fixed) {
+        if (!moving.insert(l.joint).second)
+          throw ConfigError(item.where(), "joint '" + l.joint + "' appears twice");
+      } else if (!chain.links.empty() && !chain.links.back().fixed) {
+        throw ConfigError(item.where(), "fixed links must come before the moving ones");
+      }
+      chain.links.push_back(l);
+    }
+    out.push_back(chain);
+  }
+  for (const std::string& j : joint_order())
+    if (!moving.count(j))
+      throw ConfigError(chains.where(), "joint '" + j + "' is missing from the chains");
+  return out;
+}
+
+// posture: every moving joint's angle (degrees), within its limits; in radians.
+std::map<std::string, double> parse_posture(const Node& posture, const std::vector<Chain>& chains) {
+  check_keys(posture, "posture", joint_order(), joint_order());
+  std::map<std::string, double> out;
+  for (const Chain& chain : chains)
+    for (const DhLink& l : chain.links) {
+      if (l.fixed) continue;
+      const Node& v = posture.at(l.joint);
+      double q = v.as_double() * kDeg;
+      if (q < l.lower - 1e-12 || q > l.upper + 1e-12)
+        throw ConfigError(v.where(), "posture of '" + l.joint + "' is outside its limits");
+      out[l.joint] = q;
+    }
+  return out;
+}
+
+Table parse_table(const Node& table, const ColorTable& colors) {
+  check_keys(table, "table",
+             {"center", "size", "top", "thickness", "leg_radius", "color", "friction"},
+             {"center", "size", "top"});
+  Table t;
+  t.center = vec2(table.at("center"));
+  t.size = vec2(table.at("size"));
+  if (t.size.minCoeff() <= 0)
+    throw ConfigError(table.at("size").where(), "table size must be positive");
+  t.top = table.at("top").as_double();
+  if (const Node* v = table.find("thickness")) t.thickness = positive(*v, "table thickness");
+  if (const Node* v = table.find("leg_radius")) t.leg_radius = positive(*v, "leg_radius");
+  if (const Node* v = table.find("color")) t.rgba = colors(*v);
+  if (const Node* v = table.find("friction")) t.friction = positive(*v, "table friction", true);
+  return t;
+}
+
+// floor: below the table.
+Floor parse_floor(const Node& floor, const Table& table, const ColorTable& colors) {
+  check_keys(floor, "floor", {"z", "size", "color"}, {"z"});
+  Floor f;
+  f.z = floor.at("z").as_double();
+  if (f.z >= table.top - table.thickness)
+    throw ConfigError(floor.at("z").where(), "the floor must be below the table");
+  if (const Node* v = floor.find("size")) f.size = positive(*v, "floor size");
+  if (const Node* v = floor.find("color")) f.rgba = colors(*v);
+  return f;
+}
+
 }  // namespace
 
 const std::vector<std::string>& joint_order() {
@@ -311,42 +400,9 @@ Scene load(const std::string& path) {
   const Node& robot = root.at("robot");
   check_keys(robot, "robot", {"base", "chains", "hand", "command", "parts"},
              {"base", "chains", "hand", "parts"});
-  const Node& base = robot.at("base");
-  if (!base.is_sequence() || base.items().size() != 4)
-    throw ConfigError(base.where(), "base must be 4 rows of 4");
-  for (int r = 0; r < 4; ++r) {
-    std::vector<double> row = base.items()[r].as_doubles();
-    if (row.size() != 4) throw ConfigError(base.items()[r].where(), "base must be 4 rows of 4");
-    for (int c = 0; c < 4; ++c) s.base(r, c) = row[c];
-  }
-  Eigen::Matrix3d R = s.base.topLeftCorner<3, 3>();
-  if (!(R.transpose() * R).isIdentity(1e-9) || std::abs(R.determinant() - 1) > 1e-9 ||
-      !s.base.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1)))
-    throw ConfigError(base.where(), "base must be a rigid transform (rotation and translation)");
-
-  std::set<std::string> known(joint_order().begin(), joint_order().end());
-  std::set<std::string> seen;
-  const Node& chains = robot.at("chains");
-  check_keys(chains, "robot.chains", {"arm", "head"}, {"arm", "head"});
-  for (const auto& [name, list] : chains.entries()) {
-    if (!list.is_sequence()) throw ConfigError(list.where(), "a chain is a list of links");
-    Chain chain{name, {}};
-    for (const Node& item : list.items()) {
-      DhLink l = parse_link(item, known);
-      if (!l.fixed) {
-        if (!seen.insert(l.joint).second)
-          throw ConfigError(item.where(), "joint '" + l.joint + "' appears twice");
-      } else if (!chain.links.empty() && !chain.links.back().fixed) {
-        throw ConfigError(item.where(), "fixed links must come before the moving ones");
-      }
-      chain.links.push_back(l);
-    }
-    s.chains.push_back(chain);
-  }
-  for (const std::string& j : joint_order())
-    if (!seen.count(j))
-      throw ConfigError(chains.where(), "joint '" + j + "' is missing from the chains");
-
+  s.base = parse_base(robot.at("base"));
+  std::set<std::string> seen;  // the moving joints
+  s.chains = parse_chains(robot.at("chains"), seen);
   s.hand_link = robot.at("hand").text();
   if (!seen.count(s.hand_link))
     throw ConfigError(robot.at("hand").where(), "unknown link '" + s.hand_link + "'");
@@ -357,41 +413,9 @@ Scene load(const std::string& path) {
   if (!parts.is_sequence()) throw ConfigError(parts.where(), "parts must be a list");
   for (const Node& item : parts.items()) s.parts.push_back(parse_part(item, colors, links));
 
-  const Node& posture = root.at("posture");
-  check_keys(posture, "posture", joint_order(), joint_order());
-  for (const Chain& chain : s.chains)
-    for (const DhLink& l : chain.links) {
-      if (l.fixed) continue;
-      const Node& v = posture.at(l.joint);
-      double q = v.as_double() * kDeg;
-      if (q < l.lower - 1e-12 || q > l.upper + 1e-12)
-        throw ConfigError(v.where(), "posture of '" + l.joint + "' is outside its limits");
-      s.posture[l.joint] = q;
-    }
-
-  const Node& table = root.at("table");
-  check_keys(table, "table",
-             {"center", "size", "top", "thickness", "leg_radius", "color", "friction"},
-             {"center", "size", "top"});
-  s.table.center = vec2(table.at("center"));
-  s.table.size = vec2(table.at("size"));
-  if (s.table.size.minCoeff() <= 0)
-    throw ConfigError(table.at("size").where(), "table size must be positive");
-  s.table.top = table.at("top").as_double();
-  if (const Node* v = table.find("thickness")) s.table.thickness = positive(*v, "table thickness");
-  if (const Node* v = table.find("leg_radius")) s.table.leg_radius = positive(*v, "leg_radius");
-  if (const Node* v = table.find("color")) s.table.rgba = colors(*v);
-  if (const Node* v = table.find("friction"))
-    s.table.friction = positive(*v, "table friction", true);
-
-  if (const Node* floor = root.find("floor")) {
-    check_keys(*floor, "floor", {"z", "size", "color"}, {"z"});
-    s.floor.z = floor->at("z").as_double();
-    if (s.floor.z >= s.table.top - s.table.thickness)
-      throw ConfigError(floor->at("z").where(), "the floor must be below the table");
-    if (const Node* v = floor->find("size")) s.floor.size = positive(*v, "floor size");
-    if (const Node* v = floor->find("color")) s.floor.rgba = colors(*v);
-  }
+  s.posture = parse_posture(root.at("posture"), s.chains);
+  s.table = parse_table(root.at("table"), colors);
+  if (const Node* floor = root.find("floor")) s.floor = parse_floor(*floor, s.table, colors);
 
   const Node& cameras = root.at("cameras");
   if (!cameras.is_sequence()) throw ConfigError(cameras.where(), "cameras must be a list");
