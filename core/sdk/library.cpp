@@ -35,13 +35,8 @@ bool inside(std::uint64_t offset, std::uint64_t n, std::uint64_t size) {
   return offset <= size && n <= size - offset;
 }
 
-// What keeps the file `fd` (`size` bytes) from being a shared library of this machine whose
-// every table lies within the file, or "". The dynamic loader maps and follows all of them
-// without checking they are there.
-std::string elf_problem(int fd, std::uint64_t size) {
-  Elf64_Ehdr eh{};
-  if (size < sizeof eh || ::pread(fd, &eh, sizeof eh, 0) != sizeof eh)
-    return "it is shorter than an ELF header (" + std::to_string(size) + " bytes)";
+// What keeps ELF header `eh` from being a shared library's of this machine, or "".
+std::string header_problem(const Elf64_Ehdr& eh) {
   if (eh.e_ident[EI_MAG0] != ELFMAG0 || eh.e_ident[EI_MAG1] != ELFMAG1 ||
       eh.e_ident[EI_MAG2] != ELFMAG2 || eh.e_ident[EI_MAG3] != ELFMAG3)
     return "it is not an ELF file (no ELF magic number)";
@@ -54,15 +49,22 @@ std::string elf_problem(int fd, std::uint64_t size) {
   if (eh.e_ehsize != sizeof(Elf64_Ehdr) || eh.e_phentsize != sizeof(Elf64_Phdr) ||
       eh.e_phnum == 0 || eh.e_phnum == PN_XNUM)
     return "its ELF header is damaged";
+  return "";
+}
+
+// Reads the program headers into `ph`: what keeps them or their segments from lying within the
+// file, or "". `dynamic` becomes the dynamic segment's.
+std::string segments_problem(int fd, const Elf64_Ehdr& eh, std::uint64_t size,
+                             std::vector<Elf64_Phdr>& ph, const Elf64_Phdr*& dynamic) {
   const std::uint64_t ph_bytes = std::uint64_t(eh.e_phnum) * sizeof(Elf64_Phdr);
   if (!inside(eh.e_phoff, ph_bytes, size))
     return "it is cut short: its program headers (" + range_text(eh.e_phoff, ph_bytes) +
            ") end past the file's " + std::to_string(size) + " bytes";
-  std::vector<Elf64_Phdr> ph(eh.e_phnum);
+  ph.resize(eh.e_phnum);
   if (::pread(fd, ph.data(), ph_bytes, static_cast<off_t>(eh.e_phoff)) !=
       static_cast<ssize_t>(ph_bytes))
     return "its program headers cannot be read";
-  const Elf64_Phdr* dynamic = nullptr;
+  dynamic = nullptr;
   bool loads = false;
   for (size_t i = 0; i < ph.size(); ++i) {
     const Elf64_Phdr& p = ph[i];
@@ -80,18 +82,23 @@ std::string elf_problem(int fd, std::uint64_t size) {
     if (p.p_type == PT_DYNAMIC) dynamic = &p;
   }
   if (!loads || !dynamic) return "it has no loadable segments or no dynamic section";
-  // Every address the dynamic section names lies in a loaded segment's file part.
+  return "";
+}
+
+// What keeps the dynamic section, and every table it names, from lying in the loaded segments'
+// file parts (`ph`), or "".
+std::string dynamic_problem(int fd, const std::vector<Elf64_Phdr>& ph, const Elf64_Phdr& dynamic) {
   auto file_backed = [&](std::uint64_t addr, std::uint64_t n) {
     for (const Elf64_Phdr& p : ph)
       if (p.p_type == PT_LOAD && addr >= p.p_vaddr && inside(addr - p.p_vaddr, n, p.p_filesz))
         return true;
     return false;
   };
-  if (!file_backed(dynamic->p_vaddr, dynamic->p_filesz))
+  if (!file_backed(dynamic.p_vaddr, dynamic.p_filesz))
     return "its dynamic section lies outside its loaded segments";
-  std::vector<Elf64_Dyn> dyn(dynamic->p_filesz / sizeof(Elf64_Dyn));
+  std::vector<Elf64_Dyn> dyn(dynamic.p_filesz / sizeof(Elf64_Dyn));
   const std::uint64_t dyn_bytes = dyn.size() * sizeof(Elf64_Dyn);
-  if (::pread(fd, dyn.data(), dyn_bytes, static_cast<off_t>(dynamic->p_offset)) !=
+  if (::pread(fd, dyn.data(), dyn_bytes, static_cast<off_t>(dynamic.p_offset)) !=
       static_cast<ssize_t>(dyn_bytes))
     return "its dynamic section cannot be read";
   std::uint64_t values[DT_NUM] = {}, strsz = 0;
@@ -121,23 +128,43 @@ std::string elf_problem(int fd, std::uint64_t size) {
   if (!seen[DT_STRTAB]) return "its dynamic section has no string table";
   for (std::uint64_t n : names)
     if (n >= strsz) return "its dynamic section names a string past its string table";
-  // Section headers: the loader does not read them, tools and debuggers do.
-  if (eh.e_shoff != 0 && eh.e_shnum != 0) {
-    const std::uint64_t sh_bytes = std::uint64_t(eh.e_shnum) * sizeof(Elf64_Shdr);
-    if (eh.e_shentsize != sizeof(Elf64_Shdr) || !inside(eh.e_shoff, sh_bytes, size))
-      return "it is cut short: its section headers (" + range_text(eh.e_shoff, sh_bytes) +
-             ") end past the file's " + std::to_string(size) + " bytes";
-    std::vector<Elf64_Shdr> sh(eh.e_shnum);
-    if (::pread(fd, sh.data(), sh_bytes, static_cast<off_t>(eh.e_shoff)) !=
-        static_cast<ssize_t>(sh_bytes))
-      return "its section headers cannot be read";
-    for (size_t i = 0; i < sh.size(); ++i)
-      if (sh[i].sh_type != SHT_NOBITS && !inside(sh[i].sh_offset, sh[i].sh_size, size))
-        return "it is cut short: section " + std::to_string(i) + " (" +
-               range_text(sh[i].sh_offset, sh[i].sh_size) + ") ends past the file's " +
-               std::to_string(size) + " bytes";
-  }
   return "";
+}
+
+// What keeps the section headers, and the sections they describe, from lying within the file,
+// or "". The loader does not read them, tools and debuggers do.
+std::string sections_problem(int fd, const Elf64_Ehdr& eh, std::uint64_t size) {
+  if (eh.e_shoff == 0 || eh.e_shnum == 0) return "";
+  const std::uint64_t sh_bytes = std::uint64_t(eh.e_shnum) * sizeof(Elf64_Shdr);
+  if (eh.e_shentsize != sizeof(Elf64_Shdr) || !inside(eh.e_shoff, sh_bytes, size))
+    return "it is cut short: its section headers (" + range_text(eh.e_shoff, sh_bytes) +
+           ") end past the file's " + std::to_string(size) + " bytes";
+  std::vector<Elf64_Shdr> sh(eh.e_shnum);
+  if (::pread(fd, sh.data(), sh_bytes, static_cast<off_t>(eh.e_shoff)) !=
+      static_cast<ssize_t>(sh_bytes))
+    return "its section headers cannot be read";
+  for (size_t i = 0; i < sh.size(); ++i)
+    if (sh[i].sh_type != SHT_NOBITS && !inside(sh[i].sh_offset, sh[i].sh_size, size))
+      return "it is cut short: section " + std::to_string(i) + " (" +
+             range_text(sh[i].sh_offset, sh[i].sh_size) + ") ends past the file's " +
+             std::to_string(size) + " bytes";
+  return "";
+}
+
+// What keeps the file `fd` (`size` bytes) from being a shared library of this machine whose
+// every table lies within the file, or "". The dynamic loader maps and follows all of them
+// without checking they are there.
+std::string elf_problem(int fd, std::uint64_t size) {
+  Elf64_Ehdr eh{};
+  if (size < sizeof eh || ::pread(fd, &eh, sizeof eh, 0) != sizeof eh)
+    return "it is shorter than an ELF header (" + std::to_string(size) + " bytes)";
+  std::vector<Elf64_Phdr> ph;
+  const Elf64_Phdr* dynamic = nullptr;
+  std::string why = header_problem(eh);
+  if (why.empty()) why = segments_problem(fd, eh, size, ph, dynamic);
+  if (why.empty()) why = dynamic_problem(fd, ph, *dynamic);
+  if (why.empty()) why = sections_problem(fd, eh, size);
+  return why;
 }
 
 // Loads each library in turn in one child process, from `paths[first]` on, until one of them
