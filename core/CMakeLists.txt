@@ -24,7 +24,7 @@ target_link_libraries(hebbsim_plugin PUBLIC hebbsim_sdk)
 # plugins never do.
 file(GLOB_RECURSE runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER runtime_sources EXCLUDE REGEX
-     "/src/cli/|/src/render/(gl_renderer|codecs)\\.cpp$|/src/record/(read_)?demos\\.cpp$|/src/teach/live_window\\.cpp$|/src/report/plot\\.cpp$")
+     "/src/cli/|/src/render/(gl_renderer|gl_geometry|codecs)\\.cpp$|/src/record/(read_)?demos\\.cpp$|/src/teach/live_window\\.cpp$|/src/report/plot\\.cpp$")
 add_library(hebbsim_runtime SHARED ${runtime_sources})
 set_target_properties(hebbsim_runtime PROPERTIES CXX_VISIBILITY_PRESET default
                                                  VISIBILITY_INLINES_HIDDEN OFF)
@@ -47,7 +47,8 @@ target_link_libraries(hebbsim_runtime
 # library only when it needs it: OSMesa and LLVM to render, OpenCV's codecs to write an image
 # or a video, PLplot to draw a figure, HDF5 to record or replay demonstrations, SDL2 for the
 # teaching window.
-add_library(hebbsim_gl MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/render/gl_renderer.cpp)
+add_library(hebbsim_gl MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/render/gl_renderer.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/src/render/gl_geometry.cpp)
 add_library(hebbsim_codecs MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/render/codecs.cpp)
 add_library(hebbsim_plot MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/report/plot.cpp)
 add_library(hebbsim_demos MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/record/demos.cpp
