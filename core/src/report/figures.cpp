@@ -1,3 +1,6 @@
+// A run's figures: where its attempts started, the trajectories (Fig. 6-8), the palm's distance
+// to a carried cup (see figures.hpp; the figures over a sweep's conditions are in
+// figures_sweep.cpp).
 #include "report/figures.hpp"
 
 #include <fmt/format.h>
@@ -70,157 +73,6 @@ std::map<int, AttemptRow> read_attempts(const std::string& run) {
 }
 
 }  // namespace
-
-ReportFigure figure_success(const nlohmann::json& sweep, const std::string& out) {
-  plot::Figure f;
-  f.width = 1800, f.height = 620;
-  plot::Panel p;
-  p.title = "Success per condition, with Wilson (black) and over-seed (grey) 95 % intervals";
-  p.ylabel = "success (%)";
-  p.ymin = 0, p.ymax = 104;  // a bar at 100 % still shows its top
-  p.legend = true;
-  p.legend_outside = true;
-  int x = 1;
-  auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : -1.0; };
-  for (const auto& c : sweep["conditions"]) {
-    const int n = c["attempts"].get<int>(), k = c["successes"].get<int>();
-    plot::Bar b;
-    b.x = x;
-    b.height = n ? 100.0 * k / n : 0;
-    b.lo = 100 * c["wilson95"][0].get<double>(), b.hi = 100 * c["wilson95"][1].get<double>();
-    if (c.contains("over_seeds95") && number(c["over_seeds95"][0]) >= 0)
-      b.lo2 = 100 * number(c["over_seeds95"][0]), b.hi2 = 100 * number(c["over_seeds95"][1]);
-    b.colour = plot::Cyan;
-    p.bars.push_back(b);
-    if (c.contains("per_seed")) {
-      const auto& seeds = c["per_seed"];
-      for (size_t i = 0; i < seeds.size(); ++i) {
-        const int sn = seeds[i]["attempts"].get<int>();
-        if (sn == 0) continue;
-        // Spread across the bar's left half, so that equal rates stay visible.
-        const double dx = seeds.size() > 1 ? 0.16 * double(i) / double(seeds.size() - 1) : 0;
-        p.markers.push_back({x - 0.24 + dx, 100.0 * seeds[i]["successes"].get<int>() / sn,
-                             plot::Black, "each seed", "●", 0.6});
-      }
-    }
-    if (!c["paper"].is_null()) {
-      const bool inferred = c.value("paper_inferred", false);
-      p.markers.push_back({double(x), 100 * c["paper"].get<double>(), plot::Red,
-                           inferred ? "paper, inferred" : "paper", inferred ? "◇" : "◆", 1.6});
-    }
-    std::string name = c["condition"].get<std::string>();
-    if (name.rfind("condition", 0) == 0) name = name.substr(9);
-    std::replace(name.begin(), name.end(), '_', ' ');
-    if (c.contains("cell"))  // a grid sweep: which point
-      for (const auto& v : c["cell"]) name += " " + v.get<std::string>();
-    p.xticks.push_back(name);
-    ++x;
-  }
-  p.xmin = 0.3, p.xmax = x - 0.3;
-  f.panels.push_back(p);
-  plot::save_figure(f, out + "/fig05_success");
-  return {"fig05_success",
-          "Fig. 5: success rate per condition, pooled over seeds; black: Wilson 95 % (attempts as "
-          "independent), grey: 95 % over seeds (each seed's trained network one replicate), dots: "
-          "each seed's rate; the paper's figures as diamonds where it gives them, open where "
-          "inferred from its text (conditions 2 and 4)"};
-}
-
-std::optional<ReportFigure> figure_breakdown(const nlohmann::json& sweep, const std::string& out) {
-  std::vector<std::string> studies;  // in the sweep's order
-  std::map<std::string, std::vector<const nlohmann::json*>> of_study;
-  std::string column;
-  for (const auto& c : sweep["conditions"]) {
-    if (!c.contains("by")) continue;
-    std::string study = c["study"].get<std::string>();  // and its grid cell: one panel each
-    if (c.contains("cell"))
-      for (const auto& v : c["cell"]) study += " " + v.get<std::string>();
-    if (!of_study.count(study)) studies.push_back(study);
-    of_study[study].push_back(&c);
-    column = c["by"]["column"].get<std::string>();
-  }
-  if (studies.empty()) return std::nullopt;
-  const int colours[] = {plot::Red,    plot::Blue, plot::Green, plot::Orange,
-                         plot::Purple, plot::Cyan, plot::Grey};
-  std::map<std::string, int> colour_of;  // the same value in the same colour on every panel
-  auto colour = [&](const std::string& v) {
-    auto it = colour_of.emplace(v, colours[colour_of.size() % std::size(colours)]).first;
-    return it->second;
-  };
-  auto rate = [](const nlohmann::json& g) {
-    const int n = g["attempts"].get<int>();
-    return n ? 100.0 * g["successes"].get<int>() / n : NAN;
-  };
-  plot::Figure f;
-  f.columns = static_cast<int>(std::min<size_t>(2, studies.size()));
-  f.rows = static_cast<int>((studies.size() + f.columns - 1) / f.columns);
-  f.width = 900 * f.columns, f.height = 620 * f.rows;
-  for (const std::string& study : studies) {
-    const auto& conds = of_study[study];
-    plot::Panel p;
-    p.title = study;
-    p.ylabel = "success (%)";
-    p.ymin = 0, p.ymax = 105;
-    p.xmin = 0.5, p.xmax = conds.size() + 2.2;  // the legend stands right of the data
-    p.legend = true;
-    if (conds.size() == 1) {  // one condition: a bar per value
-      for (const auto& g : (*conds[0])["by"]["groups"]) {
-        plot::Bar b;
-        b.x = double(p.xticks.size() + 1);
-        b.height = rate(g);
-        const auto& ci = g["over_seeds95"];
-        if (ci[0].is_number()) b.lo = 100 * ci[0].get<double>(), b.hi = 100 * ci[1].get<double>();
-        b.colour = colour(g["value"].get<std::string>());
-        p.bars.push_back(b);
-        p.xticks.push_back(g["value"].get<std::string>());
-      }
-      p.xmax = p.xticks.size() + 0.5;
-      p.xlabel = column + ", over-seed 95 % intervals";
-      f.panels.push_back(p);
-      continue;
-    }
-    // The names without what they share (predictive_1, predictive_2: 1, 2).
-    std::string prefix = (*conds[0])["condition"].get<std::string>();
-    for (const auto* c : conds) {
-      const std::string name = (*c)["condition"].get<std::string>();
-      size_t i = 0;
-      while (i < prefix.size() && i < name.size() && prefix[i] == name[i]) ++i;
-      prefix.resize(i);
-    }
-    for (const auto* c : conds)
-      p.xticks.push_back((*c)["condition"].get<std::string>().substr(prefix.size()));
-    p.xlabel = "condition " + prefix + "…";
-    std::map<std::string, plot::Line> lines;
-    std::vector<std::string> order;
-    plot::Line all;
-    all.width = 3, all.label = "all " + column + "s";
-    for (size_t i = 0; i < conds.size(); ++i) {
-      const auto& c = *conds[i];
-      all.x.push_back(double(i + 1));
-      all.y.push_back(rate(c));
-      for (const auto& g : c["by"]["groups"]) {
-        const std::string v = g["value"].get<std::string>();
-        if (!lines.count(v)) order.push_back(v);
-        plot::Line& l = lines[v];
-        l.label = v, l.colour = colour(v);
-        l.x.push_back(double(i + 1));
-        l.y.push_back(rate(g));
-        p.markers.push_back({double(i + 1), rate(g), l.colour, "", "●", 0.8});
-      }
-    }
-    for (const std::string& v : order) p.lines.push_back(lines[v]);
-    p.lines.push_back(all);
-    f.panels.push_back(p);
-  }
-  plot::save_figure(f, out + "/breakdown_" + column);
-  return ReportFigure{"breakdown_" + column,
-                      "Success per " + column +
-                          " over each study's conditions in order (pooled "
-                          "over seeds; thick: all " +
-                          column +
-                          "s together), and bars with 95 % "
-                          "intervals over seeds for a study of one condition"};
-}
 
 namespace {
 
@@ -356,57 +208,69 @@ std::optional<ReportFigure> figure_starts(const std::vector<StartsPanel>& panels
                           ". Failures that gather in part of the square would show here"};
 }
 
-std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,
-                                               const std::string& out) {
-  require(run + "/trajectories.csv");
-  const auto attempts = read_attempts(run);
-  const CsvTable t = CsvTable::read(run + "/trajectories.csv");
+namespace {
+
+// A run's trajectories.csv, its rows grouped by attempt, with the attempts and their targets
+// (sorted: the first drawn red and solid, the others cyan and dashed).
+struct Trajectories {
+  std::map<int, AttemptRow> attempts;
+  CsvTable table;
   std::vector<std::string> targets;
-  for (const auto& [n, a] : attempts)
-    if (std::find(targets.begin(), targets.end(), a.target) == targets.end())
-      targets.push_back(a.target);
-  std::sort(targets.begin(), targets.end());
-  auto style_of = [&](const std::string& target, plot::Line& l) {
+  std::map<int, std::vector<size_t>> rows_of;
+
+  explicit Trajectories(const std::string& run)
+      : attempts(read_attempts(run)), table(CsvTable::read(run + "/trajectories.csv")) {
+    for (const auto& [n, a] : attempts)
+      if (std::find(targets.begin(), targets.end(), a.target) == targets.end())
+        targets.push_back(a.target);
+    std::sort(targets.begin(), targets.end());
+    for (size_t r = 0; r < table.rows(); ++r)
+      rows_of[std::stoi(table.at(r, "attempt"))].push_back(r);
+  }
+  void style(const std::string& target, plot::Line& l) const {
     size_t i = std::find(targets.begin(), targets.end(), target) - targets.begin();
     l.colour = i == 0 ? plot::Red : plot::Cyan;
     l.style = i == 0 ? 1 : 2;
     l.label = "target " + target;
-  };
-  // Group rows by attempt.
-  std::map<int, std::vector<size_t>> rows_of;
-  for (size_t r = 0; r < t.rows(); ++r) rows_of[std::stoi(t.at(r, "attempt"))].push_back(r);
+  }
+};
 
-  auto joint_figure = [&](const std::vector<std::string>& joints, int columns, int rows,
-                          const std::string& file) {
-    plot::Figure f;
-    f.columns = columns, f.rows = rows;
-    f.width = 500 * columns, f.height = 330 * rows;
-    double takeover = -1;
-    for (const std::string& j : joints) {
-      plot::Panel p;
-      p.title = j;
-      p.xlabel = "time (s)";
-      p.ylabel = "angle (deg)";
-      p.legend = (j == joints.front());
-      for (const auto& [n, a] : attempts) {
-        if (a.phase != phase || !a.success) continue;
-        plot::Line l;
-        for (size_t r : rows_of[n]) l.x.push_back(t.number(r, "t")), l.y.push_back(t.number(r, j));
-        style_of(a.target, l);
-        p.lines.push_back(l);
-        takeover = a.takeover;
-      }
-      if (takeover >= 0) p.vlines.push_back(takeover);
-      f.panels.push_back(p);
+// One panel per joint: its angle over time in every successful attempt of `phase`.
+void joint_figure(const Trajectories& tr, const std::string& run, const std::string& phase,
+                  const std::vector<std::string>& joints, int columns, int rows,
+                  const std::string& file) {
+  plot::Figure f;
+  f.columns = columns, f.rows = rows;
+  f.width = 500 * columns, f.height = 330 * rows;
+  double takeover = -1;
+  for (const std::string& j : joints) {
+    plot::Panel p;
+    p.title = j;
+    p.xlabel = "time (s)";
+    p.ylabel = "angle (deg)";
+    p.legend = (j == joints.front());
+    for (const auto& [n, a] : tr.attempts) {
+      if (a.phase != phase || !a.success) continue;
+      plot::Line l;
+      auto rows_of = tr.rows_of.find(n);
+      if (rows_of != tr.rows_of.end())
+        for (size_t r : rows_of->second)
+          l.x.push_back(tr.table.number(r, "t")), l.y.push_back(tr.table.number(r, j));
+      tr.style(a.target, l);
+      p.lines.push_back(l);
+      takeover = a.takeover;
     }
-    if (f.panels.front().lines.empty())
-      throw std::runtime_error("no successful attempt in phase '" + phase + "' of " + run);
-    plot::save_figure(f, out + "/" + file);
-  };
-  const std::vector<std::string> arm = arm_joints(run);
-  joint_figure(arm, 2, static_cast<int>((arm.size() + 1) / 2), "fig06_arm_joints");
-  joint_figure({std::begin(kNeck), std::end(kNeck)}, 2, 1, "fig07_neck_joints");
+    if (takeover >= 0) p.vlines.push_back(takeover);
+    f.panels.push_back(p);
+  }
+  if (f.panels.front().lines.empty())
+    throw std::runtime_error("no successful attempt in phase '" + phase + "' of " + run);
+  plot::save_figure(f, file);
+}
 
+// Fig. 8: the hand's path seen from above, the teacher's in training and the robot's (after
+// it takes over) in `phase`.
+void hand_paths_figure(const Trajectories& tr, const std::string& phase, const std::string& file) {
   plot::Figure f8;
   f8.width = 1000, f8.height = 700;
   plot::Panel p;
@@ -415,21 +279,37 @@ std::vector<ReportFigure> figures_trajectories(const std::string& run, const std
   p.ylabel = "x (m, backward)";
   p.legend = true;
   p.legend_outside = true;
-  for (const auto& [n, a] : attempts) {
+  for (const auto& [n, a] : tr.attempts) {
     const bool training = a.takeover < 0, tested = a.phase == phase;
     if (!training && !tested) continue;
     plot::Line l;
-    for (size_t r : rows_of[n]) {
-      if (tested && t.at(r, "actor") != "robot") continue;
-      l.x.push_back(t.number(r, "hand_y")), l.y.push_back(t.number(r, "hand_x"));
-    }
+    auto rows_of = tr.rows_of.find(n);
+    if (rows_of != tr.rows_of.end())
+      for (size_t r : rows_of->second) {
+        if (tested && tr.table.at(r, "actor") != "robot") continue;
+        l.x.push_back(tr.table.number(r, "hand_y")), l.y.push_back(tr.table.number(r, "hand_x"));
+      }
     l.colour = training ? plot::Green : plot::Blue;
     l.style = training ? 1 : 2;
     l.label = training ? "teacher (training)" : "robot (" + phase + ")";
     p.lines.push_back(l);
   }
   f8.panels.push_back(p);
-  plot::save_figure(f8, out + "/fig08_hand_paths");
+  plot::save_figure(f8, file);
+}
+
+}  // namespace
+
+std::vector<ReportFigure> figures_trajectories(const std::string& run, const std::string& phase,
+                                               const std::string& out) {
+  require(run + "/trajectories.csv");
+  const Trajectories tr(run);
+  const std::vector<std::string> arm = arm_joints(run);
+  joint_figure(tr, run, phase, arm, 2, static_cast<int>((arm.size() + 1) / 2),
+               out + "/fig06_arm_joints");
+  joint_figure(tr, run, phase, {std::begin(kNeck), std::end(kNeck)}, 2, 1,
+               out + "/fig07_neck_joints");
+  hand_paths_figure(tr, phase, out + "/fig08_hand_paths");
   return {{"fig06_arm_joints", "Fig. 6: arm joint angles of the successful " + phase +
                                    " attempts, by target (grey line: the robot takes over)"},
           {"fig07_neck_joints", "Fig. 7: neck pitch and yaw of the same attempts"},
