@@ -35,16 +35,9 @@ std::string dir_part(const std::string& value) {
   return out;
 }
 
-}  // namespace
-
-Grid expand_grid(const Node& grid) {
-  Grid out;
-  std::vector<GridAxis>& axes = out.axes;
-  std::vector<std::vector<SetOrigin>>& origins = out.origins;
-  if (!grid.is_map() || grid.entries().empty())
-    throw ConfigError(grid.where(), "grid must be a map of --set path to a list of values");
-  // Checked whole before anything is expanded: the cell count, and paths that would label
-  // cells with values they did not run.
+// Checked whole before anything is expanded: the cell count, and paths that would label
+// cells with values they did not run.
+void check_axes(const Node& grid) {
   std::uint64_t cells = 1;
   for (const auto& [path, values] : grid.entries()) {
     const Location at = grid.key_where(path);
@@ -76,6 +69,31 @@ Grid expand_grid(const Node& grid) {
                                   "labelled with values they did not run");
     }
   }
+}
+
+// Every cell's directory name fits a file name, and no two cells share one.
+void check_cell_dirs(const Node& grid, const std::vector<GridCell>& cells) {
+  std::set<std::string> dirs;
+  for (const GridCell& c : cells) {
+    if (c.dir.size() > 255)
+      throw ConfigError(grid.where(), "a grid cell's directory name would be " +
+                                          std::to_string(c.dir.size()) +
+                                          " bytes, more than a file name may have (255): '" +
+                                          c.dir.substr(0, 60) + "...'");
+    if (!dirs.insert(c.dir).second)
+      throw ConfigError(grid.where(), "two grid points share the directory name '" + c.dir + "'");
+  }
+}
+
+}  // namespace
+
+Grid expand_grid(const Node& grid) {
+  Grid out;
+  std::vector<GridAxis>& axes = out.axes;
+  std::vector<std::vector<SetOrigin>>& origins = out.origins;
+  if (!grid.is_map() || grid.entries().empty())
+    throw ConfigError(grid.where(), "grid must be a map of --set path to a list of values");
+  check_axes(grid);
   std::vector<std::vector<SetOrigin>> axis_sets;
   for (const auto& [path, values] : grid.entries()) {
     GridAxis axis;
@@ -114,16 +132,7 @@ Grid expand_grid(const Node& grid) {
     out.cells = cells;
     origins = cell_origins;
   }
-  std::set<std::string> dirs;
-  for (const GridCell& c : out.cells) {
-    if (c.dir.size() > 255)
-      throw ConfigError(grid.where(), "a grid cell's directory name would be " +
-                                          std::to_string(c.dir.size()) +
-                                          " bytes, more than a file name may have (255): '" +
-                                          c.dir.substr(0, 60) + "...'");
-    if (!dirs.insert(c.dir).second)
-      throw ConfigError(grid.where(), "two grid points share the directory name '" + c.dir + "'");
-  }
+  check_cell_dirs(grid, out.cells);
   return out;
 }
 

@@ -198,13 +198,8 @@ long long demo_number(const std::string& name) {
   return std::stoll(digits);
 }
 
-DemoFile checked_dataset(const std::string& path, const Checked& c, ParseBudget budget) {
-  DemoFile f;
-  f.path = path;
-  if (c.text("data@format") != kFormat)
-    c.fail("data@format", "is '" + c.text("data@format") + "', not " + kFormat);
-  const long long num_demos = c.whole("data@num_demos", 0, kMaxAttempts);
-  const long long total = c.whole("data@total", 0, kMaxAttempts * kMaxSamples);
+// The demonstrations data/demo_0 ... demo_N-1, as many as data@num_demos says (`num_demos`): N.
+size_t checked_demo_count(const Checked& c, long long num_demos) {
   std::vector<long long> numbers;
   for (const std::string& m : c.members("data/"))
     if (m.rfind("demo_", 0) == 0) {
@@ -218,50 +213,72 @@ DemoFile checked_dataset(const std::string& path, const Checked& c, ParseBudget 
   if (static_cast<long long>(numbers.size()) != num_demos)
     c.fail("data@num_demos",
            fmt::format("says {} demonstrations, the file holds {}", num_demos, numbers.size()));
-  long long samples = 0;
-  for (size_t k = 0; k < numbers.size(); ++k) {
-    const std::string at = fmt::format("data/demo_{}", k);
-    ReplayDemo d;
-    d.number = static_cast<int>(c.whole(at + "@number", 0, kMaxAttempts));
-    const std::string phase = c.text(at + "@phase");
-    if (!is_safe_name(phase)) c.fail(at + "@phase", "'" + phase + "' is not a phase name");
-    d.success = c.whole(at + "@success", 0, 1) == 1;
-    d.reason = c.text(at + "@reason");
-    if (d.reason.size() > 4096) c.fail(at + "@reason", "is longer than 4096 bytes");
-    d.robot_from_s = c.real(at + "@robot_from_s", -1, 1e6);
-    d.stopped_at_s = c.real(at + "@stopped_at_s", -1, 1e6);
-    const Value& time = c.array(at + "/time");
-    if (time.dims.size() != 1) c.fail(at + "/time", "is not one-dimensional");
-    if (time.dims[0] > static_cast<std::uint64_t>(kMaxSamples))
-      c.fail(at + "/time", fmt::format("has {} samples, more than {}", time.dims[0], kMaxSamples));
-    d.times = time.data;
-    for (size_t i = 0; i < d.times.size(); ++i)
-      if (!(d.times[i] >= 0 && d.times[i] <= 1e6) || (i > 0 && !(d.times[i] > d.times[i - 1])))
-        c.fail(at + "/time", fmt::format("sample {} is {}: times are finite, from 0 to 10^6 s, "
-                                         "and increase",
-                                         i, d.times[i]));
-    if (c.find(at + "@num_samples") &&
-        c.whole(at + "@num_samples", 0, kMaxSamples) != static_cast<long long>(d.times.size()))
-      c.fail(at + "@num_samples",
-             fmt::format("says {}, the time dataset has {} samples",
-                         c.whole(at + "@num_samples", 0, kMaxSamples), d.times.size()));
-    for (const std::string& signal : c.members(at + "/obs/")) {
-      const std::string name = at + "/obs/" + signal;
-      const Value& v = c.array(name);
-      const std::uint64_t cols = v.dims.size() == 2 ? v.dims[1] : 1;
-      if (v.dims[0] != d.times.size())
-        c.fail(name, fmt::format("has {} samples for {} times", v.dims[0], d.times.size()));
-      budget.take(d.times.size() * (sizeof(std::vector<double>) + 16 + cols * sizeof(double)),
-                  name);
-      std::vector<std::vector<double>> samples(d.times.size());
-      for (size_t r = 0; r < samples.size(); ++r) {
-        samples[r].assign(v.data.begin() + static_cast<long>(r * cols),
-                          v.data.begin() + static_cast<long>((r + 1) * cols));
-        for (double x : samples[r])  // NaN is a signal's "no value", as on the bus
-          if (std::isinf(x)) c.fail(name, fmt::format("sample {} holds {}", r, x));
-      }
-      d.signals.emplace_back(signal, std::move(samples));
+  return numbers.size();
+}
+
+// The signals of demonstration `at` (its obs/ datasets), one sample per time of `d`.
+void checked_signals(const Checked& c, const std::string& at, ParseBudget& budget, ReplayDemo& d) {
+  for (const std::string& signal : c.members(at + "/obs/")) {
+    const std::string name = at + "/obs/" + signal;
+    const Value& v = c.array(name);
+    const std::uint64_t cols = v.dims.size() == 2 ? v.dims[1] : 1;
+    if (v.dims[0] != d.times.size())
+      c.fail(name, fmt::format("has {} samples for {} times", v.dims[0], d.times.size()));
+    budget.take(d.times.size() * (sizeof(std::vector<double>) + 16 + cols * sizeof(double)), name);
+    std::vector<std::vector<double>> samples(d.times.size());
+    for (size_t r = 0; r < samples.size(); ++r) {
+      samples[r].assign(v.data.begin() + static_cast<long>(r * cols),
+                        v.data.begin() + static_cast<long>((r + 1) * cols));
+      for (double x : samples[r])  // NaN is a signal's "no value", as on the bus
+        if (std::isinf(x)) c.fail(name, fmt::format("sample {} holds {}", r, x));
     }
+    d.signals.emplace_back(signal, std::move(samples));
+  }
+}
+
+// Demonstration `at` (data/demo_K): its attributes, times and signals; its phase in `phase`.
+ReplayDemo checked_demo(const Checked& c, const std::string& at, ParseBudget& budget,
+                        std::string& phase) {
+  ReplayDemo d;
+  d.number = static_cast<int>(c.whole(at + "@number", 0, kMaxAttempts));
+  phase = c.text(at + "@phase");
+  if (!is_safe_name(phase)) c.fail(at + "@phase", "'" + phase + "' is not a phase name");
+  d.success = c.whole(at + "@success", 0, 1) == 1;
+  d.reason = c.text(at + "@reason");
+  if (d.reason.size() > 4096) c.fail(at + "@reason", "is longer than 4096 bytes");
+  d.robot_from_s = c.real(at + "@robot_from_s", -1, 1e6);
+  d.stopped_at_s = c.real(at + "@stopped_at_s", -1, 1e6);
+  const Value& time = c.array(at + "/time");
+  if (time.dims.size() != 1) c.fail(at + "/time", "is not one-dimensional");
+  if (time.dims[0] > static_cast<std::uint64_t>(kMaxSamples))
+    c.fail(at + "/time", fmt::format("has {} samples, more than {}", time.dims[0], kMaxSamples));
+  d.times = time.data;
+  for (size_t i = 0; i < d.times.size(); ++i)
+    if (!(d.times[i] >= 0 && d.times[i] <= 1e6) || (i > 0 && !(d.times[i] > d.times[i - 1])))
+      c.fail(at + "/time", fmt::format("sample {} is {}: times are finite, from 0 to 10^6 s, "
+                                       "and increase",
+                                       i, d.times[i]));
+  if (c.find(at + "@num_samples") &&
+      c.whole(at + "@num_samples", 0, kMaxSamples) != static_cast<long long>(d.times.size()))
+    c.fail(at + "@num_samples",
+           fmt::format("says {}, the time dataset has {} samples",
+                       c.whole(at + "@num_samples", 0, kMaxSamples), d.times.size()));
+  checked_signals(c, at, budget, d);
+  return d;
+}
+
+DemoFile checked_dataset(const std::string& path, const Checked& c, ParseBudget budget) {
+  DemoFile f;
+  f.path = path;
+  if (c.text("data@format") != kFormat)
+    c.fail("data@format", "is '" + c.text("data@format") + "', not " + kFormat);
+  const long long num_demos = c.whole("data@num_demos", 0, kMaxAttempts);
+  const long long total = c.whole("data@total", 0, kMaxAttempts * kMaxSamples);
+  const size_t demos = checked_demo_count(c, num_demos);
+  long long samples = 0;
+  for (size_t k = 0; k < demos; ++k) {
+    std::string phase;
+    ReplayDemo d = checked_demo(c, fmt::format("data/demo_{}", k), budget, phase);
     samples += static_cast<long long>(d.times.size());
     f.by_phase[phase].push_back(std::move(d));
   }
