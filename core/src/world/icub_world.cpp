@@ -15,10 +15,6 @@
 namespace hebbsim {
 namespace world {
 
-using SimTK::MobilizedBodyIndex;
-using SimTK::Transform;
-using SimTK::Vec3;
-
 namespace {
 
 // Robot spheres closer to the table than this are watched by the force limit (covers the

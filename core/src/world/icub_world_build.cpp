@@ -12,10 +12,6 @@
 namespace hebbsim {
 namespace world {
 
-using SimTK::MobilizedBodyIndex;
-using SimTK::Transform;
-using SimTK::Vec3;
-
 namespace {
 
 Eigen::Isometry3d dh(double a, double d, double alpha, double theta) {
