@@ -27,6 +27,7 @@ int whole_steps(const Params& params, const std::string& param, double seconds, 
 
 }  // namespace
 
+// Long: one flat list of the parameters, each with its documentation (`hebbsim plugins`).
 std::vector<ParamSpec> network_parameters(const LearningRule& rule) {
   return {
       {"inputs", ParamType::Strings, "[encoders, pixels]",
