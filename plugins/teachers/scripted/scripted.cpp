@@ -72,6 +72,20 @@ class Scripted : public Plugin {
                   "by this fraction of the push's angle from straight ahead (away from the "
                   "body): a person turns the hand towards where it pushes"}
             .in(0, 1),
+        {"push_hold", ParamType::String, "orientation",
+         "what the hand holds from the line-up on: orientation = the palm's whole "
+         "orientation (the solver's orientation_weight; turned by turn_with_push); heading = "
+         "only the fingers' heading about the vertical, turned by turn_with_push, with its "
+         "own weight (push_hold_weight): a person turns the hand towards the push at the "
+         "wrist and lets its tilt be. Before the line-up the solver's orientation_weight "
+         "holds, as ever"},
+        ParamSpec{"push_hold_weight", ParamType::Double, "1",
+                  "with push_hold: heading, how much of the heading correction to apply"}
+            .in(0, 1),
+        {"push_effort", ParamType::Doubles, "[]",
+         "from the line-up, per joint, how much a person prefers not to move it (as the "
+         "solver's effort; empty: the same as before the line-up): a push steered with the "
+         "wrist and elbow while the shoulder keeps still"},
         ParamSpec{"max_turn", ParamType::Double, "60",
                   "with contact: back, the most the hand turns about the vertical (deg)"}
             .in(0, 180),
@@ -138,6 +152,20 @@ class Scripted : public Plugin {
       params.fail("route", "must be side or around, not '" + route + "'");
     around_ = route == "around";
     max_turn_ = params.get_double("max_turn") * M_PI / 180;
+    const std::string hold = params.get_string("push_hold");
+    if (hold != "orientation" && hold != "heading")
+      params.fail("push_hold", "must be orientation or heading, not '" + hold + "'");
+    hold_heading_ = hold == "heading";
+    pushing_solver_ = io_.solver();
+    try {
+      if (hold_heading_)
+        pushing_solver_ =
+            pushing_solver_.with_orientation_weight(params.get_double("push_hold_weight"));
+      if (!params.get_doubles("push_effort").empty())
+        pushing_solver_ = pushing_solver_.with_effort(params.get_doubles("push_effort"));
+    } catch (const std::invalid_argument& e) {
+      params.fail("push_effort", e.what());
+    }
     auto point = [&](const char* name) {
       std::vector<double> v = params.get_doubles(name);
       if (v.size() != 3) params.fail(name, "must be [x, y, z] in the palm frame (m)");
@@ -199,18 +227,25 @@ class Scripted : public Plugin {
 
     // Holding still is exactly still (no orientation hold creeping into the command).
     const bool still = wanted.isZero() && v.norm() < 1e-4;
-    const ArmSolver& solver = io_.solver();
+    const bool lined_up = pushing && (phase_ == Phase::Align || phase_ == Phase::Push);
+    const ArmSolver& solver = lined_up ? pushing_solver_ : io_.solver();
     std::vector<double> command(solver.joints(), 0.0);
-    if (!still)
-      command = use_back_ && pushing ? solver.solve_heading(ctx.world(), v, tool_, kBack, heading_)
-                                     : solver.solve(ctx.world(), v, tool_, orientation_);
+    if (still) {
+    } else if (use_back_ && pushing) {
+      command = solver.solve_heading(ctx.world(), v, tool_, kBack, heading_);
+    } else if (hold_heading_ && lined_up) {
+      command = solver.solve_heading(ctx.world(), v, tool_, kFingers, fingers_heading_);
+    } else {
+      command = solver.solve(ctx.world(), v, tool_, orientation_);
+    }
     io_.set(ctx, command, static_cast<int>(phase_));
   }
 
  private:
   enum class Phase { Wait = 0, Approach = 1, Align = 2, Push = 3, Done = 4 };
-  inline static const Eigen::Vector3d kBack{0, 0, -1};  // palm frame: the back's normal
-  static constexpr double kTurned = 5 * M_PI / 180;     // facing the push, near enough
+  inline static const Eigen::Vector3d kBack{0, 0, -1};    // palm frame: the back's normal
+  inline static const Eigen::Vector3d kFingers{1, 0, 0};  // palm frame: towards the fingertips
+  static constexpr double kTurned = 5 * M_PI / 180;       // facing the push, near enough
 
   void enter(Phase p, double t) {
     phase_ = p;
@@ -324,15 +359,31 @@ class Scripted : public Plugin {
         cube.head<2>();
     const Eigen::Vector2d u = unit(to_target);
     const bool lined_up = phase_ == Phase::Align || phase_ == Phase::Push;
-    if (either_ && !lined_up) use_back_ = std::abs(turn_to(u)) <= max_turn_;
+    // Neutral, until the first push: the approach lines up behind the cube on the bisector
+    // of the pushes to either target (the same whichever it is), so that nothing in the
+    // arm's motion tells the target until the line-up: nor the part of the hand it steers.
+    const bool neutral = neutral_ && !pushed_ && avoid.allFinite();
+    Eigen::Vector2d u_in = u;
+    if (neutral) {
+      const Eigen::Vector2d to_other =
+          aim_point(cube.head<2>(), avoid, target, area) - cube.head<2>();
+      const Eigen::Vector2d bisector = u + unit(to_other);  // the same sum either way
+      if (bisector.norm() > 1e-6) u_in = unit(bisector);
+    }
+    if (either_ && !lined_up) use_back_ = std::abs(turn_to(u_in)) <= max_turn_;
     if (use_back_) {
       // The hand turns to face the push once behind the cube, not on the way (where a
       // turning hand would sweep the cube).
       tool_ = {along_now_, 0, 0};
       heading_ = facing(lined_up ? u : rest_heading());
     }
+    const double away = std::atan2(u.y(), -u.x());  // from straight ahead, to the right
+    if (hold_heading_) {
+      const Eigen::Vector3d fingers = rest_orientation_ * kFingers;
+      fingers_heading_ = Eigen::Rotation2Dd(lined_up ? -turn_with_push_ * away : 0.0) *
+                         Eigen::Vector2d(fingers.x(), fingers.y()).normalized();
+    }
     if (turn_with_push_ > 0) {
-      const double away = std::atan2(u.y(), -u.x());  // from straight ahead, to the right
       orientation_ = lined_up ? Eigen::Matrix3d(Eigen::AngleAxisd(-turn_with_push_ * away,
                                                                   Eigen::Vector3d::UnitZ()) *
                                                 rest_orientation_)
@@ -361,17 +412,6 @@ class Scripted : public Plugin {
       enter(Phase::Approach, t);
     const Eigen::Vector2d pre = cube.head<2>() - u * (contact + clearance_) + side * side_offset_;
     if (phase_ == Phase::Approach) {
-      // Neutral, until the first push: behind the cube on the bisector of the pushes to
-      // either target (the same whichever it is), so that nothing in the arm's motion tells
-      // the target until the line-up.
-      const bool neutral = neutral_ && !pushed_ && avoid.allFinite();
-      Eigen::Vector2d u_in = u;
-      if (neutral) {
-        const Eigen::Vector2d to_other =
-            aim_point(cube.head<2>(), avoid, target, area) - cube.head<2>();
-        const Eigen::Vector2d bisector = u + unit(to_other);  // the same sum either way
-        if (bisector.norm() > 1e-6) u_in = unit(bisector);
-      }
       const Eigen::Vector2d side_in(-u_in.y(), u_in.x());
       const Eigen::Vector2d pre_in =
           cube.head<2>() - u_in * (contact + clearance_) + side_in * side_offset_;
@@ -392,6 +432,8 @@ class Scripted : public Plugin {
       // near it is enough.
       if ((hand - down).norm() > (neutral ? 0.02 : 0.01)) return towards(hand, down, speed_now_);
       enter(Phase::Align, t);
+      // Lined up: the hand's own part for this push, from the next tick.
+      if (either_ && neutral) use_back_ = std::abs(turn_to(u)) <= max_turn_;
     }
     if (phase_ == Phase::Align) {
       // A moment behind the cube, lining up, as a person settles before pushing. Neutral
@@ -446,6 +488,8 @@ class Scripted : public Plugin {
   double turn_with_push_ = 0;
   std::array<double, 2> back_along_{};
   double max_turn_ = 0;
+  bool hold_heading_ = false;  // push_hold: heading
+  ArmSolver pushing_solver_;   // from the line-up: push_hold_weight, push_effort
   Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero(), press_point_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d push_spread_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tool_ = Eigen::Vector3d::Zero();  // the point steered this tick (palm frame)
@@ -458,6 +502,7 @@ class Scripted : public Plugin {
   bool use_back_ = false;  // this push is with the back of the hand
   Eigen::Vector3d push_now_ = Eigen::Vector3d::Zero();  // this attempt's push point
   Eigen::Vector2d heading_ = Eigen::Vector2d::UnitX();  // contact: back, where the back faces
+  Eigen::Vector2d fingers_heading_ = Eigen::Vector2d::UnitX();  // push_hold: heading
   Phase phase_ = Phase::Wait;
   double phase_since_ = 0;
   bool pushed_ = false;  // this attempt has begun a push (the neutral approach is over)
