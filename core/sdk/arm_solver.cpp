@@ -1,8 +1,6 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <hebbsim/arm_solver.hpp>
-#include <stdexcept>
-#include <string>
 
 namespace hebbsim {
 
@@ -45,24 +43,6 @@ void ArmSolver::configure(const Params& params, const World& world) {
     params.fail("effort", "needs one value per joint, or none");
   for (const double e : effort_)
     if (!(e > 0)) params.fail("effort", "every effort must be above 0");
-}
-
-ArmSolver ArmSolver::with_orientation_weight(double weight) const {
-  if (!(weight >= 0 && weight <= 1)) throw std::invalid_argument("must be in 0..1");
-  ArmSolver copy = *this;
-  copy.orientation_weight_ = weight;
-  return copy;
-}
-
-ArmSolver ArmSolver::with_effort(std::vector<double> effort) const {
-  if (effort.size() != joints_.size())
-    throw std::invalid_argument("needs one value per joint (" + std::to_string(joints_.size()) +
-                                ")");
-  for (const double e : effort)
-    if (!(e > 0)) throw std::invalid_argument("every effort must be above 0");
-  ArmSolver copy = *this;
-  copy.effort_ = std::move(effort);
-  return copy;
 }
 
 void ArmSolver::configure_joints(const Params& params, const World& world) {

@@ -53,12 +53,6 @@ class HEBBSIM_API ArmSolver {
                                     const Eigen::Vector3d& tool, const Eigen::Vector3d& axis,
                                     const Eigen::Vector2d& heading) const;
 
-  // Copies that share the motion otherwise, for one phase of a movement (a push steered
-  // with the wrist while the shoulder keeps still): another orientation_weight (0..1), or
-  // effort (one per joint, each above 0). Both throw std::invalid_argument on others.
-  ArmSolver with_orientation_weight(double weight) const;
-  ArmSolver with_effort(std::vector<double> effort) const;
-
  private:
   std::vector<double> solve_rows(const World& world, const Eigen::Vector3d& v,
                                  const Eigen::MatrixXd& position, const Eigen::MatrixXd& rotation,

@@ -14,6 +14,7 @@
 #include <hebbsim/plugin.hpp>
 #include <hebbsim/random.hpp>
 #include <hebbsim/signals.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ namespace hebbsim::teachers {
 
 class Scripted : public Plugin {
  public:
+  // Long: a flat list of the teacher's parameters, one declaration each.
   static std::vector<ParamSpec> parameters() {
     return ArmTeacherSignals::parameters({
         ParamSpec{"speed", ParamType::Double, "0.04", "typical hand speed when moving freely (m/s)"}
@@ -72,20 +74,6 @@ class Scripted : public Plugin {
                   "by this fraction of the push's angle from straight ahead (away from the "
                   "body): a person turns the hand towards where it pushes"}
             .in(0, 1),
-        {"push_hold", ParamType::String, "orientation",
-         "what the hand holds from the line-up on: orientation = the palm's whole "
-         "orientation (the solver's orientation_weight; turned by turn_with_push); heading = "
-         "only the fingers' heading about the vertical, turned by turn_with_push, with its "
-         "own weight (push_hold_weight): a person turns the hand towards the push at the "
-         "wrist and lets its tilt be. Before the line-up the solver's orientation_weight "
-         "holds, as ever"},
-        ParamSpec{"push_hold_weight", ParamType::Double, "1",
-                  "with push_hold: heading, how much of the heading correction to apply"}
-            .in(0, 1),
-        {"push_effort", ParamType::Doubles, "[]",
-         "from the line-up, per joint, how much a person prefers not to move it (as the "
-         "solver's effort; empty: the same as before the line-up): a push steered with the "
-         "wrist and elbow while the shoulder keeps still"},
         ParamSpec{"max_turn", ParamType::Double, "60",
                   "with contact: back, the most the hand turns about the vertical (deg)"}
             .in(0, 180),
@@ -152,20 +140,6 @@ class Scripted : public Plugin {
       params.fail("route", "must be side or around, not '" + route + "'");
     around_ = route == "around";
     max_turn_ = params.get_double("max_turn") * M_PI / 180;
-    const std::string hold = params.get_string("push_hold");
-    if (hold != "orientation" && hold != "heading")
-      params.fail("push_hold", "must be orientation or heading, not '" + hold + "'");
-    hold_heading_ = hold == "heading";
-    pushing_solver_ = io_.solver();
-    try {
-      if (hold_heading_)
-        pushing_solver_ =
-            pushing_solver_.with_orientation_weight(params.get_double("push_hold_weight"));
-      if (!params.get_doubles("push_effort").empty())
-        pushing_solver_ = pushing_solver_.with_effort(params.get_doubles("push_effort"));
-    } catch (const std::invalid_argument& e) {
-      params.fail("push_effort", e.what());
-    }
     auto point = [&](const char* name) {
       std::vector<double> v = params.get_doubles(name);
       if (v.size() != 3) params.fail(name, "must be [x, y, z] in the palm frame (m)");
@@ -227,25 +201,18 @@ class Scripted : public Plugin {
 
     // Holding still is exactly still (no orientation hold creeping into the command).
     const bool still = wanted.isZero() && v.norm() < 1e-4;
-    const bool lined_up = pushing && (phase_ == Phase::Align || phase_ == Phase::Push);
-    const ArmSolver& solver = lined_up ? pushing_solver_ : io_.solver();
+    const ArmSolver& solver = io_.solver();
     std::vector<double> command(solver.joints(), 0.0);
-    if (still) {
-    } else if (use_back_ && pushing) {
-      command = solver.solve_heading(ctx.world(), v, tool_, kBack, heading_);
-    } else if (hold_heading_ && lined_up) {
-      command = solver.solve_heading(ctx.world(), v, tool_, kFingers, fingers_heading_);
-    } else {
-      command = solver.solve(ctx.world(), v, tool_, orientation_);
-    }
+    if (!still)
+      command = use_back_ && pushing ? solver.solve_heading(ctx.world(), v, tool_, kBack, heading_)
+                                     : solver.solve(ctx.world(), v, tool_, orientation_);
     io_.set(ctx, command, static_cast<int>(phase_));
   }
 
  private:
   enum class Phase { Wait = 0, Approach = 1, Align = 2, Push = 3, Done = 4 };
-  inline static const Eigen::Vector3d kBack{0, 0, -1};    // palm frame: the back's normal
-  inline static const Eigen::Vector3d kFingers{1, 0, 0};  // palm frame: towards the fingertips
-  static constexpr double kTurned = 5 * M_PI / 180;       // facing the push, near enough
+  inline static const Eigen::Vector3d kBack{0, 0, -1};  // palm frame: the back's normal
+  static constexpr double kTurned = 5 * M_PI / 180;     // facing the push, near enough
 
   void enter(Phase p, double t) {
     phase_ = p;
@@ -345,53 +312,70 @@ class Scripted : public Plugin {
   // The turn about the vertical from the back's heading at the start to `u` (rad).
   double turn_to(const Eigen::Vector2d& u) const { return signed_turn(rest_heading(), u); }
 
-  Eigen::Vector3d push(Context& ctx, const std::vector<double>& g, double t) {
-    const World& world = ctx.world();
-    const Eigen::Vector3d cube =
-        world.object_pose(static_cast<int>(g[Goal::kObject])).translation();
-    const Eigen::Vector2d target(g[Goal::kTargetX], g[Goal::kTargetY]);
-    const double half = g[Goal::kObjectSize] / 2;
-    const Eigen::Vector2d area(g[Goal::kTargetHalfX], g[Goal::kTargetHalfY]);
-    const Eigen::Vector2d avoid(g[Goal::kAvoidX], g[Goal::kAvoidY]);
-    const Eigen::Vector2d to_target =
-        (around_ ? route_point(cube.head<2>(), target, avoid, area, half + 0.005)
-                 : aim_point(cube.head<2>(), target, avoid, area)) -
-        cube.head<2>();
-    const Eigen::Vector2d u = unit(to_target);
-    const bool lined_up = phase_ == Phase::Align || phase_ == Phase::Push;
-    // Neutral, until the first push: the approach lines up behind the cube on the bisector
-    // of the pushes to either target (the same whichever it is), so that nothing in the
-    // arm's motion tells the target until the line-up: nor the part of the hand it steers.
-    const bool neutral = neutral_ && !pushed_ && avoid.allFinite();
-    Eigen::Vector2d u_in = u;
-    if (neutral) {
-      const Eigen::Vector2d to_other =
-          aim_point(cube.head<2>(), avoid, target, area) - cube.head<2>();
-      const Eigen::Vector2d bisector = u + unit(to_other);  // the same sum either way
-      if (bisector.norm() > 1e-6) u_in = unit(bisector);
-    }
-    if (either_ && !lined_up) use_back_ = std::abs(turn_to(u_in)) <= max_turn_;
+  // Where the hand is against the cube, this tick of a push.
+  struct Contact {
+    Eigen::Vector3d cube, hand;
+    Eigen::Vector2d u, u_in, side, rel, pre;  // u_in: the approach's push direction
+    double half = 0, contact = 0, z_push = 0;
+    bool neutral = false;
+  };
+
+  // Where to push the cube for `target`, by the route chosen.
+  Eigen::Vector2d aim(const Eigen::Vector2d& cube, const Eigen::Vector2d& target,
+                      const Eigen::Vector2d& avoid, const Eigen::Vector2d& area,
+                      double half) const {
+    return around_ ? route_point(cube, target, avoid, area, half + 0.005)
+                   : aim_point(cube, target, avoid, area);
+  }
+
+  // Neutral, until the first push: the approach lines up behind the cube on the bisector of
+  // the pushes to either target (the same whichever it is), so that nothing in the arm's
+  // motion tells the target until the line-up (but with contact: either the part of the hand
+  // it steers does; with route: around the bisector is of the straight pushes, not the routes).
+  static Eigen::Vector2d neutral_direction(const Eigen::Vector2d& cube, const Eigen::Vector2d& u,
+                                           const Eigen::Vector2d& target,
+                                           const Eigen::Vector2d& avoid,
+                                           const Eigen::Vector2d& area) {
+    const Eigen::Vector2d to_other = aim_point(cube, avoid, target, area) - cube;
+    const Eigen::Vector2d bisector = u + unit(to_other);  // the same sum either way
+    return bisector.norm() > 1e-6 ? unit(bisector) : u;
+  }
+
+  // The part of the hand that pushes and how it is held, for a push along `u`.
+  void hold_hand(const Eigen::Vector2d& u, bool lined_up) {
+    if (either_ && !lined_up) use_back_ = std::abs(turn_to(u)) <= max_turn_;
     if (use_back_) {
       // The hand turns to face the push once behind the cube, not on the way (where a
       // turning hand would sweep the cube).
       tool_ = {along_now_, 0, 0};
       heading_ = facing(lined_up ? u : rest_heading());
     }
-    const double away = std::atan2(u.y(), -u.x());  // from straight ahead, to the right
-    if (hold_heading_) {
-      const Eigen::Vector3d fingers = rest_orientation_ * kFingers;
-      fingers_heading_ = Eigen::Rotation2Dd(lined_up ? -turn_with_push_ * away : 0.0) *
-                         Eigen::Vector2d(fingers.x(), fingers.y()).normalized();
-    }
     if (turn_with_push_ > 0) {
+      const double away = std::atan2(u.y(), -u.x());  // from straight ahead, to the right
       orientation_ = lined_up ? Eigen::Matrix3d(Eigen::AngleAxisd(-turn_with_push_ * away,
                                                                   Eigen::Vector3d::UnitZ()) *
                                                 rest_orientation_)
                               : rest_orientation_;
     }
-    const Eigen::Vector3d hand = tool_position(world);
+  }
+
+  Eigen::Vector3d push(Context& ctx, const std::vector<double>& g, double t) {
+    const World& world = ctx.world();
+    Contact c;
+    c.cube = world.object_pose(static_cast<int>(g[Goal::kObject])).translation();
+    const Eigen::Vector2d cube = c.cube.head<2>();
+    const Eigen::Vector2d target(g[Goal::kTargetX], g[Goal::kTargetY]);
+    c.half = g[Goal::kObjectSize] / 2;
+    const Eigen::Vector2d area(g[Goal::kTargetHalfX], g[Goal::kTargetHalfY]);
+    const Eigen::Vector2d avoid(g[Goal::kAvoidX], g[Goal::kAvoidY]);
+    const Eigen::Vector2d to_target = aim(cube, target, avoid, area, c.half) - cube;
+    c.u = unit(to_target);
+    c.neutral = neutral_ && !pushed_ && avoid.allFinite();
+    c.u_in = c.neutral ? neutral_direction(cube, c.u, target, avoid, area) : c.u;
+    hold_hand(c.u, phase_ == Phase::Align || phase_ == Phase::Push);
+    c.hand = tool_position(world);
     // In the target area with some margin: done, hold still (the task judges).
-    if (((cube.head<2>() - target).cwiseAbs() - 0.6 * area).maxCoeff() <= 0) {
+    if (((cube - target).cwiseAbs() - 0.6 * area).maxCoeff() <= 0) {
       enter(Phase::Done, t);
       return Eigen::Vector3d::Zero();
     }
@@ -399,62 +383,69 @@ class Scripted : public Plugin {
     // direct keep that one tick's nudge along the push (every reported result has it); the
     // neutral approach must not show the target with it.
     if (neutral_ && phase_ == Phase::Wait) enter(Phase::Approach, t);
-    const double remaining = to_target.norm();
     if (phase_ == Phase::Done) enter(Phase::Approach, t);  // it slid out again
-    const Eigen::Vector2d side(-u.y(), u.x());
-    const double z_push = cube.z() + push_height_ + height_offset_;
-    const double contact = half + contact_offset_;  // push point to cube centre, touching
-    const Eigen::Vector2d rel = hand.head<2>() - cube.head<2>();
-    const double along = rel.dot(u), across = rel.dot(side);
-
+    c.side = {-c.u.y(), c.u.x()};
+    c.z_push = c.cube.z() + push_height_ + height_offset_;
+    c.contact = c.half + contact_offset_;  // push point to cube centre, touching
+    c.rel = c.hand.head<2>() - cube;
+    const double along = c.rel.dot(c.u), across = c.rel.dot(c.side);
     // Lost the cube (it slipped sideways or the hand got past it): start over.
-    if (phase_ == Phase::Push && (std::abs(across) > half + 0.005 || along > -0.5 * half))
+    if (phase_ == Phase::Push && (std::abs(across) > c.half + 0.005 || along > -0.5 * c.half))
       enter(Phase::Approach, t);
-    const Eigen::Vector2d pre = cube.head<2>() - u * (contact + clearance_) + side * side_offset_;
-    if (phase_ == Phase::Approach) {
-      const Eigen::Vector2d side_in(-u_in.y(), u_in.x());
-      const Eigen::Vector2d pre_in =
-          cube.head<2>() - u_in * (contact + clearance_) + side_in * side_offset_;
-      const double along_in = rel.dot(u_in), across_in = rel.dot(side_in);
-      const bool behind = along_in < -(contact - 0.003) && std::abs(across_in) < half + 0.02;
-      const double over = cube.z() + half + lift_;
-      if ((hand.head<2>() - pre_in).norm() > 0.012) {
-        // Not behind the cube and low: up first, so as not to knock it on the way.
-        if (!behind && hand.z() < over - 0.4 * lift_)
-          return towards(hand, {hand.x(), hand.y(), over}, speed_now_);
-        // Direct: once on the pushing side of the cube, descend while travelling.
-        if (direct_ && along_in < -(contact - 0.003))
-          return towards(hand, {pre_in.x(), pre_in.y(), z_push}, speed_now_);
-        return towards(hand, {pre_in.x(), pre_in.y(), std::max(z_push, hand.z())}, speed_now_);
-      }
-      const Eigen::Vector3d down(pre_in.x(), pre_in.y(), z_push);
-      // The neutral point is only a waypoint, at times at the edge of the arm's reach:
-      // near it is enough.
-      if ((hand - down).norm() > (neutral ? 0.02 : 0.01)) return towards(hand, down, speed_now_);
-      enter(Phase::Align, t);
-      // Lined up: the hand's own part for this push, from the next tick.
-      if (either_ && neutral) use_back_ = std::abs(turn_to(u)) <= max_turn_;
-    }
-    if (phase_ == Phase::Align) {
-      // A moment behind the cube, lining up, as a person settles before pushing. Neutral
-      // also moves onto this target's line (round from the bisector the first time), for at
-      // most a second past the pause: the arm cannot always get all the way there low down.
-      const Eigen::Vector3d start(pre.x(), pre.y(), z_push);
-      const double lining_up = t - phase_since_;
-      const bool turning = (use_back_ && heading_error(world) > kTurned) ||
-                           (turn_with_push_ > 0 && turn_error(world) > kTurned);
-      const bool turning_now = turning && lining_up < pause_now_ + 1.5;
-      if (lining_up < pause_now_ || turning_now ||
-          (neutral_ && (hand - start).norm() > 0.006 && lining_up < pause_now_ + 1.0))
-        return towards(hand, start, speed_now_);
-      enter(Phase::Push, t);
-      pushed_ = true;
-    }
+    c.pre = cube - c.u * (c.contact + clearance_) + c.side * side_offset_;
+    if (phase_ == Phase::Approach)
+      if (const std::optional<Eigen::Vector3d> v = approach_cube(c, t)) return *v;
+    if (phase_ == Phase::Align)
+      if (const std::optional<Eigen::Vector3d> v = line_up(c, world, t)) return *v;
     // Push: along the line to the target, steering the hand back onto the line through the
     // cube's centre, slowing as the cube nears the target.
-    const double speed = push_speed_now_ * std::clamp(remaining / 0.05, 0.5, 1.0);
-    const Eigen::Vector2d v = u * speed - side * (position_gain_ * across);
-    return {v.x(), v.y(), position_gain_ * (z_push - hand.z())};
+    const double speed = push_speed_now_ * std::clamp(to_target.norm() / 0.05, 0.5, 1.0);
+    const Eigen::Vector2d v = c.u * speed - c.side * (position_gain_ * across);
+    return {v.x(), v.y(), position_gain_ * (c.z_push - c.hand.z())};
+  }
+
+  // Behind the cube, over it first if need be; then on to the line-up (no velocity).
+  std::optional<Eigen::Vector3d> approach_cube(const Contact& c, double t) {
+    const Eigen::Vector2d side_in(-c.u_in.y(), c.u_in.x());
+    const Eigen::Vector2d pre_in =
+        c.cube.head<2>() - c.u_in * (c.contact + clearance_) + side_in * side_offset_;
+    const double along_in = c.rel.dot(c.u_in), across_in = c.rel.dot(side_in);
+    const bool behind = along_in < -(c.contact - 0.003) && std::abs(across_in) < c.half + 0.02;
+    const double over = c.cube.z() + c.half + lift_;
+    const Eigen::Vector3d& hand = c.hand;
+    if ((hand.head<2>() - pre_in).norm() > 0.012) {
+      // Not behind the cube and low: up first, so as not to knock it on the way.
+      if (!behind && hand.z() < over - 0.4 * lift_)
+        return towards(hand, {hand.x(), hand.y(), over}, speed_now_);
+      // Direct: once on the pushing side of the cube, descend while travelling.
+      if (direct_ && along_in < -(c.contact - 0.003))
+        return towards(hand, {pre_in.x(), pre_in.y(), c.z_push}, speed_now_);
+      return towards(hand, {pre_in.x(), pre_in.y(), std::max(c.z_push, hand.z())}, speed_now_);
+    }
+    const Eigen::Vector3d down(pre_in.x(), pre_in.y(), c.z_push);
+    // The neutral point is only a waypoint, at times at the edge of the arm's reach:
+    // near it is enough.
+    if ((hand - down).norm() > (c.neutral ? 0.02 : 0.01)) return towards(hand, down, speed_now_);
+    enter(Phase::Align, t);
+    return std::nullopt;
+  }
+
+  // A moment behind the cube, lining up, as a person settles before pushing. Neutral also
+  // moves onto this target's line (round from the bisector the first time), for at most a
+  // second past the pause: the arm cannot always get all the way there low down. Then the
+  // push (no velocity).
+  std::optional<Eigen::Vector3d> line_up(const Contact& c, const World& world, double t) {
+    const Eigen::Vector3d start(c.pre.x(), c.pre.y(), c.z_push);
+    const double lining_up = t - phase_since_;
+    const bool turning = (use_back_ && heading_error(world) > kTurned) ||
+                         (turn_with_push_ > 0 && turn_error(world) > kTurned);
+    const bool turning_now = turning && lining_up < pause_now_ + 1.5;
+    if (lining_up < pause_now_ || turning_now ||
+        (neutral_ && (c.hand - start).norm() > 0.006 && lining_up < pause_now_ + 1.0))
+      return towards(c.hand, start, speed_now_);
+    enter(Phase::Push, t);
+    pushed_ = true;
+    return std::nullopt;
   }
 
   Eigen::Vector3d press(Context& ctx, const std::vector<double>& g, double t) {
@@ -488,8 +479,6 @@ class Scripted : public Plugin {
   double turn_with_push_ = 0;
   std::array<double, 2> back_along_{};
   double max_turn_ = 0;
-  bool hold_heading_ = false;  // push_hold: heading
-  ArmSolver pushing_solver_;   // from the line-up: push_hold_weight, push_effort
   Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero(), press_point_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d push_spread_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tool_ = Eigen::Vector3d::Zero();  // the point steered this tick (palm frame)
@@ -502,7 +491,6 @@ class Scripted : public Plugin {
   bool use_back_ = false;  // this push is with the back of the hand
   Eigen::Vector3d push_now_ = Eigen::Vector3d::Zero();  // this attempt's push point
   Eigen::Vector2d heading_ = Eigen::Vector2d::UnitX();  // contact: back, where the back faces
-  Eigen::Vector2d fingers_heading_ = Eigen::Vector2d::UnitX();  // push_hold: heading
   Phase phase_ = Phase::Wait;
   double phase_since_ = 0;
   bool pushed_ = false;  // this attempt has begun a push (the neutral approach is over)
