@@ -186,6 +186,36 @@ SimWorld* Session::world() { return impl_->world.get(); }
 const Bus& Session::bus() const { return impl_->scheduler->bus(); }
 const std::vector<PluginWiring>& Session::wiring() const { return impl_->scheduler->wiring(); }
 
+// summary.json (each phase's count, with its Wilson interval) and timing.json; sets the wall
+// time.
+static void write_summary(const ExperimentSpec& spec, const std::string& out_dir, double start_wall,
+                          RunResult& result) {
+  nlohmann::ordered_json summary;
+  summary["experiment"] = spec.name;
+  summary["seed"] = spec.seed;
+  summary["phases"] = nlohmann::ordered_json::array();
+  for (const PhaseResult& p : result.phases) {
+    auto [lo, hi] = wilson_interval(p.successes, p.attempts);
+    summary["phases"].push_back(
+        {{"name", p.name},
+         {"attempts", p.attempts},
+         {"successes", p.successes},
+         {"success_rate", p.attempts ? double(p.successes) / p.attempts : 0.0},
+         {"wilson95", {lo, hi}}});
+  }
+  summary["simulated_s"] = result.simulated_s;
+  if (!result.stopped_early.empty()) summary["stopped_early"] = result.stopped_early;
+  result.wall_s = seconds_now() - start_wall;
+  // Wall-clock figures vary run to run: they go to timing.json, so that every other output
+  // of a run is byte-identical for the same seed.
+  nlohmann::ordered_json timing{
+      {"wall_s", result.wall_s},
+      {"simulated_s", result.simulated_s},
+      {"real_time_factor", result.wall_s > 0 ? result.simulated_s / result.wall_s : 0.0}};
+  write_file_atomically(out_dir + "/timing.json", timing.dump(2) + "\n");
+  write_file_atomically(out_dir + "/summary.json", summary.dump(2) + "\n");
+}
+
 RunResult Session::run() {
   Impl& im = *impl_;
   const ExperimentSpec& spec = im.spec;
@@ -255,30 +285,7 @@ RunResult Session::run() {
   run.finish();
   im.trajectories = nullptr;
 
-  nlohmann::ordered_json summary;
-  summary["experiment"] = spec.name;
-  summary["seed"] = spec.seed;
-  summary["phases"] = nlohmann::ordered_json::array();
-  for (const PhaseResult& p : result.phases) {
-    auto [lo, hi] = wilson_interval(p.successes, p.attempts);
-    summary["phases"].push_back(
-        {{"name", p.name},
-         {"attempts", p.attempts},
-         {"successes", p.successes},
-         {"success_rate", p.attempts ? double(p.successes) / p.attempts : 0.0},
-         {"wilson95", {lo, hi}}});
-  }
-  summary["simulated_s"] = result.simulated_s;
-  if (!result.stopped_early.empty()) summary["stopped_early"] = result.stopped_early;
-  result.wall_s = seconds_now() - im.start_wall;
-  // Wall-clock figures vary run to run: they go to timing.json, so that every other output
-  // of a run is byte-identical for the same seed.
-  nlohmann::ordered_json timing{
-      {"wall_s", result.wall_s},
-      {"simulated_s", result.simulated_s},
-      {"real_time_factor", result.wall_s > 0 ? result.simulated_s / result.wall_s : 0.0}};
-  write_file_atomically(options.out_dir + "/timing.json", timing.dump(2) + "\n");
-  write_file_atomically(options.out_dir + "/summary.json", summary.dump(2) + "\n");
+  write_summary(spec, options.out_dir, im.start_wall, result);
   return result;
 }
 
