@@ -77,16 +77,25 @@ std::pair<Range, Range> extent(const Panel& p) {
   return {x, y};
 }
 
-// The axes' box in the panel: room on the left for category names, on the right for a
-// colour bar or a legend outside.
-void viewport(plstream& pls, const Panel& p) {
+// The axes' box in the panel (normalised subpage coordinates): room on the left for category
+// names, on the right for a colour bar or a legend outside; else PLplot's standard box.
+struct Box {
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  bool standard = false;  // vsta(): from the character height
+};
+
+Box axes_box(const Panel& p) {
   const double right = !p.heat.colour_bar.empty() ? 0.8 : p.legend_outside ? 0.74 : 0.95;
-  if (!p.yticks.empty())
-    pls.vpor(0.2, std::min(right, 0.95), 0.18, 0.8);  // the title above
-  else if (right < 0.95)
-    pls.vpor(0.08, right, 0.15, 0.82);  // the title above, at vsta()'s height
-  else
+  if (!p.yticks.empty()) return {0.2, std::min(right, 0.95), 0.18, 0.8};  // the title above
+  if (right < 0.95) return {0.08, right, 0.15, 0.82};  // the title above, at vsta()'s height
+  return {0, 1, 0, 1, true};
+}
+
+void viewport(plstream& pls, const Box& b) {
+  if (b.standard)
     pls.vsta();
+  else
+    pls.vpor(b.x0, b.x1, b.y0, b.y1);
 }
 
 void draw_heat(plstream& pls, const Heatmap& h) {
@@ -120,23 +129,25 @@ void draw_heat(plstream& pls, const Heatmap& h) {
   }
 }
 
-// The colour bar of a heat map, right of the axes: the map's colours over [zmin, zmax]. An
-// image of 101 steps, not PL_COLORBAR_GRADIENT: PLplot's cairo gradient leaks its pattern.
-void draw_colour_bar(plstream& pls, const Heatmap& h) {
-  std::vector<PLFLT> steps(101);
-  for (size_t i = 0; i < steps.size(); ++i)
-    steps[i] = h.colour_bar_scale * (h.zmin + (h.zmax - h.zmin) * static_cast<double>(i) / 100);
-  const PLFLT* values[] = {steps.data()};
-  PLINT n_values[] = {static_cast<PLINT>(steps.size())};
-  const char* labels[] = {h.colour_bar.c_str()};
-  PLINT label_opts[] = {PL_COLORBAR_LABEL_RIGHT};
-  const char* axis[] = {"bcmstv"};
-  PLFLT ticks[] = {0};
-  PLINT sub_ticks[] = {0};
-  PLFLT w = 0, height = 0;
-  pls.colorbar(&w, &height, PL_COLORBAR_IMAGE, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.04, 0,
-               0.04, 0.9, Background, Black, 1, 0, 0, 0, 0, 1, label_opts, labels, 1, axis, ticks,
-               sub_ticks, n_values, values);
+// The colour bar of a heat map, right of the axes: the map's colours over [zmin, zmax] in
+// 100 steps, with its axis and label. Drawn here, not with plcolorbar, which (PLplot 5.15)
+// draws nothing outside a figure's first panel.
+void draw_colour_bar(plstream& pls, const Heatmap& h, const Box& axes) {
+  pls.vpor(axes.x1 + 0.03, axes.x1 + 0.055, axes.y0, axes.y1);
+  pls.wind(0, 1, h.colour_bar_scale * h.zmin, h.colour_bar_scale * h.zmax);
+  const int steps = 100;
+  for (int i = 0; i < steps; ++i) {
+    const double lo = h.zmin + (h.zmax - h.zmin) * i / steps;
+    const double hi = h.zmin + (h.zmax - h.zmin) * (i + 1) / steps;
+    PLFLT bx[] = {0, 0, 1, 1};
+    PLFLT by[] = {h.colour_bar_scale * lo, h.colour_bar_scale * hi, h.colour_bar_scale * hi,
+                  h.colour_bar_scale * lo};
+    pls.col1((i + 0.5) / steps);
+    pls.fill(4, bx, by);
+  }
+  pls.col0(Black);
+  pls.box("bc", 0, 0, "bcmstv", 0, 0);
+  pls.mtex("r", 3.6, 0.5, 0.5, h.colour_bar.c_str());
 }
 
 void draw_bars(plstream& pls, const Panel& p) {
@@ -273,15 +284,16 @@ void draw_legend(plstream& pls, const Panel& p) {
 void draw_panel(plstream& pls, const Panel& p) {
   pls.adv(0);
   if (blank(p)) return;  // a cell left empty in a grid of panels
-  viewport(pls, p);
+  const Box axes = axes_box(p);
+  viewport(pls, axes);
   const auto [x, y] = extent(p);
   pls.wind(x.lo, x.hi, y.lo, y.hi);
   if (!p.heat.z.empty()) draw_heat(pls, p.heat);
   draw_bars(pls, p);
   draw_lines_and_marks(pls, p, y);
   draw_axes(pls, p, x, y);
-  if (!p.heat.z.empty() && !p.heat.colour_bar.empty()) draw_colour_bar(pls, p.heat);
   if (p.legend) draw_legend(pls, p);
+  if (!p.heat.z.empty() && !p.heat.colour_bar.empty()) draw_colour_bar(pls, p.heat, axes);
 }
 
 void render(const Figure& f, const std::string& device, const std::string& file) {
