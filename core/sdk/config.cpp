@@ -301,41 +301,6 @@ int edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-// Set a.b.c = value, creating maps on the way.
-void apply_override(Node& root, const std::string& assignment) {
-  const Location where{"<command line: --set " + assignment + ">", 0, 0};
-  auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ConfigError(where, "expected --set path.to.key=value");
-  std::string path = assignment.substr(0, eq);
-  Node value = parse(assignment.substr(eq + 1), where.file);
-  value.set_where(where);
-  Node* at = &root;
-  std::stringstream ss(path);
-  std::string part;
-  std::vector<std::string> parts;
-  while (std::getline(ss, part, '.')) {
-    parts.push_back(part);
-    if (parts.size() > static_cast<size_t>(kMaxYamlDepth))
-      throw ConfigError(where, "the path has more than " + std::to_string(kMaxYamlDepth) +
-                                   " levels: no experiment nests that deep");
-  }
-  for (size_t i = 0; i < parts.size(); ++i) {
-    if (parts[i].empty()) throw ConfigError(where, "empty key in '" + path + "'");
-    if (!at->is_map() && !at->is_null())
-      throw ConfigError(where, "'" + parts[i - 1] + "' is not a map, cannot set '" + path + "'");
-    const bool created = !at->has(parts[i]);
-    Node& next = (*at)[parts[i]];
-    if (created) next.set_where(where);  // a map the path makes: its errors are the --set's
-    at->set_key_where(parts[i], where);
-    if (i + 1 == parts.size()) {
-      next.merge(value);
-      if (!value.is_map()) next = value;
-    }
-    at = &next;
-  }
-}
-
 Node load_with_extends(const std::string& path, const Location& asked_at,
                        const std::string& asked_name, std::vector<std::string>& stack) {
   std::error_code ec;
@@ -405,6 +370,40 @@ Node parse_yaml_string(const std::string& text, const std::string& name) {
 
 Node parse_yaml_file(const std::string& path) {
   return parse(read_file(path, kMaxYamlBytes), path);
+}
+
+void apply_override(Node& root, const std::string& assignment) {
+  const Location where{"<command line: --set " + assignment + ">", 0, 0};
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError(where, "expected --set path.to.key=value");
+  std::string path = assignment.substr(0, eq);
+  Node value = parse(assignment.substr(eq + 1), where.file);
+  value.set_where(where);
+  Node* at = &root;
+  std::stringstream ss(path);
+  std::string part;
+  std::vector<std::string> parts;
+  while (std::getline(ss, part, '.')) {
+    parts.push_back(part);
+    if (parts.size() > static_cast<size_t>(kMaxYamlDepth))
+      throw ConfigError(where, "the path has more than " + std::to_string(kMaxYamlDepth) +
+                                   " levels: no experiment nests that deep");
+  }
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i].empty()) throw ConfigError(where, "empty key in '" + path + "'");
+    if (!at->is_map() && !at->is_null())
+      throw ConfigError(where, "'" + parts[i - 1] + "' is not a map, cannot set '" + path + "'");
+    const bool created = !at->has(parts[i]);
+    Node& next = (*at)[parts[i]];
+    if (created) next.set_where(where);  // a map the path makes: its errors are the --set's
+    at->set_key_where(parts[i], where);
+    if (i + 1 == parts.size()) {
+      next.merge(value);
+      if (!value.is_map()) next = value;
+    }
+    at = &next;
+  }
 }
 
 Node load_experiment(const std::string& path, const std::vector<std::string>& overrides) {

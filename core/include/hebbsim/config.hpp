@@ -108,6 +108,9 @@ HEBBSIM_API Node parse_yaml_string(const std::string& text, const std::string& n
 HEBBSIM_API Node load_experiment(const std::string& path,
                                  const std::vector<std::string>& overrides = {});
 
+// One `--set a.b.c=value` (the value is YAML) applied to `root`, making maps on the way.
+HEBBSIM_API void apply_override(Node& root, const std::string& assignment);
+
 // Where byte `offset` of `text` (the contents of `file`) is: for parsers that report an
 // offset (JSON), so that their errors read FILE:LINE:COL too.
 HEBBSIM_API Location location_of(const std::string& file, const std::string& text,
