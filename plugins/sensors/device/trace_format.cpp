@@ -66,6 +66,7 @@ std::map<TraceKey, DeviceInput> parse_trace(const std::string& text, const std::
   size_t at = 0;
   int line_no = 0;
   TraceKey last{-1, -1};
+  bool header = false;
   while (at < text.size()) {
     size_t end = text.find('\n', at);
     if (end == std::string::npos) end = text.size();
@@ -73,10 +74,14 @@ std::map<TraceKey, DeviceInput> parse_trace(const std::string& text, const std::
     at = end + 1;
     ++line_no;
     const Location where{path, line_no, 1};
-    if (line_no == 1) {
+    if (!header) {
+      if (!line.empty() && line[0] == '#') continue;  // the session's header (hebbsim teach)
       if (line != kTraceHeader)
-        throw ConfigError(where, "not a device trace: its first line must be '" +
-                                     std::string(kTraceHeader) + "'");
+        throw ConfigError(where,
+                          "not a device trace: its first line after any '#' lines must "
+                          "be '" +
+                              std::string(kTraceHeader) + "'");
+      header = true;
       continue;
     }
     const std::vector<Field> f = fields_of(line);
@@ -100,7 +105,9 @@ std::map<TraceKey, DeviceInput> parse_trace(const std::string& text, const std::
     last = key;
     inputs[key] = d;
   }
-  if (line_no == 0) throw ConfigError({path, 1, 1}, "an empty file is not a device trace");
+  if (!header)
+    throw ConfigError({path, line_no + 1, 1},
+                      "a device trace needs its header line '" + std::string(kTraceHeader) + "'");
   return inputs;
 }
 
