@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "report/csv.hpp"
@@ -85,6 +86,56 @@ TEST(Teach, JointsModeTurnsTheJointOfEachDeviceAxis) {
   EXPECT_GT(last["shoulder_pitch"] - first["shoulder_pitch"], -16);
   for (const char* j : {"shoulder_roll", "elbow", "wrist_prosup", "wrist_pitch", "wrist_yaw"})
     EXPECT_NEAR(last[j], first[j], 0.5) << j;
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+// `hebbsim replay TRACE`: the session runs again from its trace alone. One test over the rows
+// of tests/tables/trace_replay.csv, so that the session they replay is taught once.
+TEST(Replay, ATraceReplaysItsSessionAlone) {
+  const std::string session = dir("session");
+  const Result taught = teach(kTables + "/teach/reach.csv", session);
+  ASSERT_EQ(taught.exit_code, 0) << taught.output;
+  const std::string recorded = read_file(session + "/device_trace.csv");
+  ASSERT_EQ(recorded.rfind("# hebbsim teach session", 0), 0u)
+      << "the session's trace has no header";
+  const char* const outputs[] = {"attempts.csv",       "trajectories.csv",  "summary.json",
+                                 "device_trace.csv",   "weights_train.npy", "weights_test.npy",
+                                 "prediction_rmse.csv"};
+  for (const CsvRow& row : read_table(kTables + "/trace_replay.csv")) {
+    SCOPED_TRACE(row.str("name") + " (trace_replay.csv line " + std::to_string(row.line()) + ")");
+    const std::string work = dir(row.str("name")), trace = work + "/in/device_trace.csv";
+    fs::create_directories(work + "/in");
+    std::string text = recorded;
+    if (row.str("edit") == "strip")
+      text = text.substr(text.find("\nattempt,") + 1);
+    else if (!row.str("edit").empty())
+      text.insert(text.find('\n') + 1, row.str("edit") + "\n");
+    std::ofstream(trace, std::ios::binary) << text;
+    const std::string args = replace_all(
+        replace_all(row.str("args"), "{configs}", kSource + "/configs"), "{short}", kShort);
+    const Result r = run_hebbsim("replay " + trace + " " + args + " --out " + work + "/out");
+    EXPECT_EQ(r.exit_code, row.integer("exit_code")) << r.output;
+    EXPECT_NE(r.output.find(row.text("expect")), std::string::npos)
+        << "expected '" << row.text("expect") << "' in:\n"
+        << r.output;
+    // `session`: the session's outputs; `itself`: a replay of this replay's trace.
+    std::string reference = session;
+    if (row.str("same_as") == "itself") {
+      reference = work + "/again";
+      const Result again =
+          run_hebbsim("replay " + work + "/out/device_trace.csv --quiet --out " + reference);
+      EXPECT_EQ(again.exit_code, 0) << again.output;
+    }
+    if (!row.str("same_as").empty()) {
+      for (const char* f : outputs)
+        EXPECT_EQ(read_file(reference + "/" + f), read_file(work + "/out/" + f)) << f;
+    }
+  }
 }
 
 TEST(Replay, TrainsFromADatasetAsTheRunThatRecordedIt) {

@@ -8,8 +8,10 @@
 
 namespace hebbsim::cli {
 
-void ExperimentArgs::add_to(CLI::App& cmd, bool with_seed) {
-  cmd.add_option("experiment", file, "experiment YAML file")->required()->check(CLI::ExistingFile);
+void ExperimentArgs::add_to(CLI::App& cmd, bool with_seed, bool required) {
+  cmd.add_option("experiment", file, "experiment YAML file")
+      ->required(required)
+      ->check(CLI::ExistingFile);
   cmd.add_option("--set", sets, "override a key: path.to.key=value (YAML value), repeatable");
   cmd.add_option("--plugin-path", plugin_paths, "directory searched first for plugins, repeatable");
   if (with_seed) cmd.add_option("--seed", seed, "master seed (overrides the experiment's seed:)");

@@ -21,7 +21,7 @@ struct ExperimentArgs {
   std::optional<std::string> seed;  // parsed as a 64-bit unsigned number, like seed:
   std::string load_weights;
 
-  void add_to(CLI::App& cmd, bool with_seed = true);
+  void add_to(CLI::App& cmd, bool with_seed = true, bool required = true);
   // Load and check; prints the error and returns nullopt on bad input. `adapt`, when given,
   // may change the merged experiment before it is checked.
   std::optional<ExperimentSpec> load(

@@ -2,7 +2,7 @@
 // replaced by one a person drives at an input device (configs/teach.yaml), the person's
 // hand-over button reaches the arbiter as control.request, and the run goes at real time in
 // a window; the outputs are a run's, plus the demonstrations (demos.h5) and the input trace
-// (device_trace.csv).
+// (device_trace.csv), with the session above its rows: `hebbsim replay TRACE` runs it again.
 #include <cstdlib>
 #include <hebbsim/signals.hpp>
 #include <iostream>
@@ -13,6 +13,7 @@
 #include "report/report.hpp"
 #include "teach/live_window.hpp"
 #include "teach/person.hpp"
+#include "teach/session_trace.hpp"
 
 namespace hebbsim::cli {
 
@@ -56,8 +57,11 @@ Action add_teach(CLI::App& app) {
                         "is set (over ssh: ssh -X; headless: SDL_VIDEODRIVER=offscreen with "
                         "--device trace --trace FILE)");
     Fingerprint taught;  // the experiment as written: the person stands in for its teacher
+    TeachSession session;
+    session.joints = args->joints;
     auto spec = args->load([&](Node& config, const ExperimentSpec& written) {
       taught = demonstration_fingerprint(written);
+      session.experiment = written.config.to_yaml();
       put_a_person_in(config, written, args->device, args->trace, args->joints);
     });
     if (!spec) return kExitBadInput;
@@ -84,9 +88,15 @@ Action add_teach(CLI::App& app) {
     // Before the plugins: the keyboard device reads the window's keys.
     const std::unique_ptr<LiveWindow> window = open_live_window(live);
     const std::unique_ptr<DemoRecorder> demos = record_demos(record, *spec, taught);
-    options.observers = {window.get(), demos.get()};
+    SessionEndWatch end(window->quit());  // after the window, which sets quit
+    options.observers = {window.get(), demos.get(), &end};
     options.stop = &window->quit();
-    run_and_print(*spec, options, dir, {[&] { demos->finish(); }});
+    run_and_print(*spec, options, dir,
+                  {[&] { demos->finish(); },
+                   [&] {
+                     session.ended = end.ended();
+                     put_session_above_trace(dir.writes_into(), session);
+                   }});
     window->save_screenshot();
     if (args->report) write_report(dir.path());
     return 0;
