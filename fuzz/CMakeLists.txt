@@ -1,6 +1,7 @@
 # libFuzzer harnesses for every reader of hostile input: the experiment loader (extends:,
 # --set), the scene loader, the .npy + sidecar reader, the run outputs that sweep and report
-# read, the dataset reader (whole, and its parent's side alone), the device trace parser,
+# read, the dataset reader (whole, and its parent's side alone), the device trace parser (and the
+# teach session above its rows),
 # the grid expander. Each is linked from the sources it exercises only. scripts/fuzz.sh
 # builds and runs them (seed corpora in fuzz/corpus/).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -23,8 +24,10 @@ hebbsim_fuzzer(fuzz_weights ${sdk_sources} ${core}/sdk/npy.cpp
 target_include_directories(fuzz_weights PRIVATE ${PROJECT_SOURCE_DIR}/plugins/networks/common)
 hebbsim_fuzzer(fuzz_run_outputs ${sdk_sources} ${core}/src/run_dir.cpp ${core}/src/report/csv.cpp)
 target_link_libraries(fuzz_run_outputs PRIVATE PkgConfig::XXHASH)
-hebbsim_fuzzer(fuzz_trace ${sdk_sources} ${PROJECT_SOURCE_DIR}/plugins/sensors/device/trace_format.cpp)
+hebbsim_fuzzer(fuzz_trace ${sdk_sources} ${PROJECT_SOURCE_DIR}/plugins/sensors/device/trace_format.cpp
+               ${core}/src/teach/session_trace.cpp)
 target_include_directories(fuzz_trace PRIVATE ${PROJECT_SOURCE_DIR}/plugins/sensors/device)
+target_link_libraries(fuzz_trace PRIVATE fmt::fmt)
 hebbsim_fuzzer(fuzz_grid ${sdk_sources} ${core}/src/grid.cpp)
 target_link_libraries(fuzz_grid PRIVATE fmt::fmt)
 set(demos_parent ${sdk_sources} ${core}/sdk/library.cpp ${core}/src/module.cpp
