@@ -16,6 +16,11 @@ namespace {
 
 // The recorded experiment with the command line's --set and --seed.
 Node with_sets(const RecordedSession& recorded, const ExperimentArgs& args) {
+  if (!args.load_weights.empty())
+    throw ConfigError({"<command line: --load-weights>", 0, 0},
+                      "a trace replays its session as it was, and the session's networks did "
+                      "not start from " +
+                          args.load_weights);
   Node config = recorded.experiment;
   for (const std::string& s : args.sets) apply_override(config, s);
   if (args.seed) config["seed"] = Node::scalar(*args.seed, {"<command line: --seed>", 0, 0});
