@@ -1,8 +1,8 @@
 // device_trace.csv, the format of a recorded input (what `device: trace` plays back), read
 // strictly: after any lines that begin with '#' (what `hebbsim teach` writes there about the
 // session, docs/teaching.md), the header `attempt,t,vx,vy,vz,wx,wy,wz,buttons`, then one row
-// per device step,
-// nine fields, no spaces, rows in order of attempt and time, each (attempt, t) once:
+// per device step, nine fields, no spaces, rows in order of attempt and time, each (attempt,
+// t) once:
 //   attempt  a whole number from 0 to 10^7 (the attempt over the run, from 0)
 //   t        seconds into the attempt, a decimal number from 0 to 10^6
 //   vx..wz   the palm's linear (m/s) and angular (rad/s) velocity, decimal numbers of at
