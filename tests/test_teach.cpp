@@ -97,7 +97,9 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 // `hebbsim replay TRACE`: the session runs again from its trace alone. One test over the rows
 // of tests/tables/trace_replay.csv, so that the session they replay is taught once.
 TEST(Replay, ATraceReplaysItsSessionAlone) {
-  const std::string session = dir("session");
+  // A short name: with longer --out paths, LeakSanitizer's exit scan of this teach child has
+  // crashed on a stale dynamic-TLS entry (its tracer, SIGSEGV; not a leak or a memory error).
+  const std::string session = dir("t");
   const Result taught = teach(kTables + "/teach/reach.csv", session);
   ASSERT_EQ(taught.exit_code, 0) << taught.output;
   const std::string recorded = read_file(session + "/device_trace.csv");
