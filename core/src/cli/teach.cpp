@@ -16,18 +16,47 @@
 #include "teach/session_trace.hpp"
 
 namespace hebbsim::cli {
+namespace {
+
+struct TeachArgs : ExperimentArgs {
+  std::string device = "keyboard", trace, out, record, screenshot;
+  double speed = 1.0;
+  bool quiet = false, report = true, joints = false;
+};
+
+// A window needs a display; without one, SDL would pick another video driver or fail late.
+// SDL_VIDEODRIVER=offscreen (and a trace) runs it headless on purpose.
+void check_display() {
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("SDL_VIDEODRIVER"))
+    throw ConfigError({"<environment>", 0, 0},
+                      "hebbsim teach needs a display, and neither DISPLAY nor WAYLAND_DISPLAY "
+                      "is set (over ssh: ssh -X; headless: SDL_VIDEODRIVER=offscreen with "
+                      "--device trace --trace FILE)");
+}
+
+LiveWindow::Options window_options(const TeachArgs& args, const ExperimentSpec& spec) {
+  LiveWindow::Options live;
+  live.title = "hebbsim teach: " + spec.name;
+  live.speed = args.speed;
+  live.control_hz = spec.control_hz;
+  live.screenshot = args.screenshot;
+  // The window's own keys, and the keyboard device's (plugins/sensors/device/keyboard.cpp).
+  live.keys = "Esc: end   F12: screenshot";
+  if (args.device == "keyboard")
+    live.keys = std::string(args.joints ? "arrows, PgUp/PgDn, I/K, J/L, U/O: one joint each"
+                                        : "arrows, PgUp/PgDn: move the palm   IJKL UO: turn it") +
+                "   space: hand over / take back   " + live.keys;
+  return live;
+}
+
+}  // namespace
 
 Action add_teach(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "teach",
       "teach the robot yourself: the experiment live in a window at real time, you steering the "
       "palm on a device (arrow keys, PgUp/PgDn; space hands control to the robot and back)");
-  struct Args : ExperimentArgs {
-    std::string device = "keyboard", trace, out, record, screenshot;
-    double speed = 1.0;
-    bool quiet = false, report = true, joints = false;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<TeachArgs>();
   args->add_to(*cmd);
   cmd->add_option("--device", args->device, "keyboard (default), gamepad, spacenav or trace")
       ->check(CLI::IsMember({"keyboard", "gamepad", "spacenav", "trace"}));
@@ -48,14 +77,7 @@ Action add_teach(CLI::App& app) {
     catch_interrupts();
     if (args->device == "trace" && args->trace.empty())
       throw ConfigError({"<command line: --device>", 0, 0}, "--device trace needs --trace FILE");
-    // A window needs a display; without one, SDL would pick another video driver or fail
-    // late. SDL_VIDEODRIVER=offscreen (and a trace) runs it headless on purpose.
-    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") &&
-        !std::getenv("SDL_VIDEODRIVER"))
-      throw ConfigError({"<environment>", 0, 0},
-                        "hebbsim teach needs a display, and neither DISPLAY nor WAYLAND_DISPLAY "
-                        "is set (over ssh: ssh -X; headless: SDL_VIDEODRIVER=offscreen with "
-                        "--device trace --trace FILE)");
+    check_display();
     Fingerprint taught;  // the experiment as written: the person stands in for its teacher
     TeachSession session;
     session.joints = args->joints;
@@ -73,20 +95,8 @@ Action add_teach(CLI::App& app) {
     RunOptions options;
     options.progress = !args->quiet;
     options.controls = {signals::kRequest};  // the space bar: hand over, take back
-    LiveWindow::Options live;
-    live.title = "hebbsim teach: " + spec->name;
-    live.speed = args->speed;
-    live.control_hz = spec->control_hz;
-    live.screenshot = args->screenshot;
-    // The window's own keys, and the keyboard device's (plugins/sensors/device/keyboard.cpp).
-    live.keys = "Esc: end   F12: screenshot";
-    if (args->device == "keyboard")
-      live.keys =
-          std::string(args->joints ? "arrows, PgUp/PgDn, I/K, J/L, U/O: one joint each"
-                                   : "arrows, PgUp/PgDn: move the palm   IJKL UO: turn it") +
-          "   space: hand over / take back   " + live.keys;
     // Before the plugins: the keyboard device reads the window's keys.
-    const std::unique_ptr<LiveWindow> window = open_live_window(live);
+    const std::unique_ptr<LiveWindow> window = open_live_window(window_options(*args, *spec));
     const std::unique_ptr<DemoRecorder> demos = record_demos(record, *spec, taught);
     SessionEndWatch end(window->quit());  // after the window, which sets quit
     options.observers = {window.get(), demos.get(), &end};
