@@ -12,30 +12,36 @@ rolled out through hebbsim.Env from the same test attempts (start, target, the t
 first seconds, the takeover). Two-button: BC learns condition 1's and the buttons'
 demonstrations together, as one data set (the network learned them one after the other).
 Each seed's result is kept in OUT/bc/STUDY/seedN.json (a rerun goes on where it stopped);
-then OUT/baselines.md (the table) and OUT/baselines.png, OUT/baselines_seeds.png.
+then OUT/baselines.md (the table) and OUT/baselines.png, OUT/baselines_seeds.png. The paired
+numbers are `hebbsim compare`'s: the network against the plain rule in the sweep itself, and
+against BC, whose test attempts are written as a sweep of their own (OUT/bc/sweep.json,
+OUT/bc/runs/STUDY/seedN/attempts.csv).
+$HEBBSIM is the executable (default: the build tree's, else `hebbsim` on PATH).
 """
 import argparse
 import csv
 import json
-import math
 import os
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from compare_sweeps import mcnemar, t_quantile  # noqa: E402
 from sweep_runs import seed_of, study_runs  # noqa: E402
 
 import hebbsim  # noqa: E402
 
-# Condition -> (network study, plain Hebbian study, phase); BC's data and environment.
+# Condition -> (network study, plain Hebbian study, phase, the network's condition in
+# configs/baselines.yaml; the plain rule's is NAME_hebbian); BC's data and environment.
 CONDITIONS = [
-    ("condition 1 (d = 40 mm, 4 s)", "d40_nohyp", "d40_hebbian", "test"),
-    ("condition 2 (d = 40 mm, 2 s)", "d40_nohyp", "d40_hebbian", "test_2s"),
-    ("condition 5 (d = 20 mm, 4 s)", "d20_nohyp", "d20_hebbian", "test"),
-    ("condition 6 (d = 20 mm, 2 s)", "d20_nohyp", "d20_hebbian", "test_2s"),
-    ("two-button, 4 s", "two_button", "two_button_hebbian", "test_buttons_4s"),
-    ("two-button, 2 s", "two_button", "two_button_hebbian", "test_buttons_2s"),
+    ("condition 1 (d = 40 mm, 4 s)", "d40_nohyp", "d40_hebbian", "test", "condition1"),
+    ("condition 2 (d = 40 mm, 2 s)", "d40_nohyp", "d40_hebbian", "test_2s", "condition2"),
+    ("condition 5 (d = 20 mm, 4 s)", "d20_nohyp", "d20_hebbian", "test", "condition5"),
+    ("condition 6 (d = 20 mm, 2 s)", "d20_nohyp", "d20_hebbian", "test_2s", "condition6"),
+    ("two-button, 4 s", "two_button", "two_button_hebbian", "test_buttons_4s", "two_button_4s"),
+    ("two-button, 2 s", "two_button", "two_button_hebbian", "test_buttons_2s", "two_button_2s"),
 ]
+BUILT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "bin", "hebbsim")
+HEBBSIM = os.environ.get("HEBBSIM") or (BUILT if os.path.exists(BUILT) else "hebbsim")
 # Where BC's demonstrations come from, per study it is rolled out in.
 DATA = {"d40_nohyp": ["d40_nohyp"], "d20_nohyp": ["d20_nohyp"],
         "two_button": ["d40_nohyp", "two_button"]}
@@ -91,21 +97,48 @@ def bc_seed(out, study, seed, epochs):
     return result
 
 
-def over_seeds(a, b):
-    """Mean per-seed difference b - a (fractions) with Student's t 95 % interval."""
-    diffs = [(sum(y) - sum(x)) / len(x) for x, y in zip(a, b)]
-    mean = sum(diffs) / len(diffs)
-    if len(diffs) < 2:
+def write_bc_sweep(out, bc_results, seeds):
+    """BC's test attempts as a sweep of their own (OUT/bc), for `hebbsim compare OUT OUT/bc`."""
+    root, conditions = os.path.join(out, "bc"), []
+    for _, study, _, phase, name in CONDITIONS:
+        per_seed = []
+        for s in seeds:
+            run = os.path.join("runs", study, f"seed{s}")
+            os.makedirs(os.path.join(root, run), exist_ok=True)
+            path = os.path.join(root, run, "attempts.csv")
+            with open(path + ".partial", "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["phase", "success", "start_x", "start_y", "target", "task"])
+                for p, attempts in sorted(bc_results[study, s]["phases"].items()):
+                    w.writerows([p, int(o["success"]), *o["start"]] for o in attempts)
+            os.replace(path + ".partial", path)
+            per_seed.append({"seed": s, "run": run})
+        n = sum(len(bc_results[study, s]["phases"][phase]) for s in seeds)
+        conditions.append({"condition": name, "study": study, "phase": phase, "attempts": n,
+                           "per_seed": per_seed})
+    with open(os.path.join(root, "sweep.json.partial"), "w") as f:
+        json.dump({"sweep": "behaviour cloning", "conditions": conditions}, f, indent=2)
+    os.replace(os.path.join(root, "sweep.json.partial"), os.path.join(root, "sweep.json"))
+
+
+def compare(base, other, conditions):
+    """{condition of base: `hebbsim compare --json`'s row} (conditions: NAME or NAME=OTHER)."""
+    done = subprocess.run([HEBBSIM, "compare", base, other, "--json", *conditions],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"hebbsim compare: {done.stderr.strip()}")
+    return {c["condition"]: c for c in json.loads(done.stdout)["conditions"]}
+
+
+def difference(mean, interval):
+    """A difference over seeds, in points, with its t 95 % interval when there is one."""
+    if interval[0] is None:
         return f"{100 * mean:+.1f}"
-    sd = math.sqrt(sum((d - mean) ** 2 for d in diffs) / (len(diffs) - 1))
-    half = t_quantile(len(diffs) - 1) * sd / math.sqrt(len(diffs))
-    return f"{100 * mean:+.1f} ({100 * (mean - half):+.1f} to {100 * (mean + half):+.1f})"
+    return f"{100 * mean:+.1f} ({100 * interval[0]:+.1f} to {100 * interval[1]:+.1f})"
 
 
-def paired(a, b):
-    only_a = sum(x and not y for s, t in zip(a, b) for x, y in zip(s, t))
-    only_b = sum(y and not x for s, t in zip(a, b) for x, y in zip(s, t))
-    return f"{only_a} / {only_b}, p = {mcnemar(only_a, only_b):.2g}"
+def paired(only_a, only_b, p):
+    return f"{only_a} / {only_b}, p = {p:.2g}"
 
 
 def rate(per_seed):
@@ -176,7 +209,7 @@ def main():
                 f"{p} {sum(o['success'] for o in r)}/{len(r)}"
                 for p, r in bc_results[study, seed]["phases"].items()), flush=True)
     rows = []
-    for label, study, hebbian, phase in CONDITIONS:
+    for label, study, hebbian, phase, _ in CONDITIONS:
         net = [outcomes(os.path.join(out, "runs", study, f"seed{s}"), phase) for s in seeds]
         heb = [outcomes(os.path.join(out, "runs", hebbian, f"seed{s}"), phase) for s in seeds]
         bcs = [[o["success"] for o in bc_results[study, s]["phases"][phase]] for s in seeds]
@@ -188,6 +221,10 @@ def main():
             if not a == b == c:
                 sys.exit(f"{label}, seed {s}: the learners' attempts did not start alike")
         rows.append((label, net, heb, bcs))
+    write_bc_sweep(out, bc_results, seeds)
+    names = [c[4] for c in CONDITIONS]
+    vs_bc = compare(out, os.path.join(out, "bc"), names)
+    vs_plain = compare(out, out, [f"{n}={n}_hebbian" for n in names])
     with open(os.path.join(out, "baselines.md"), "w") as f:
         f.write(f"Seeds {seeds[0]}-{seeds[-1]} ({len(seeds)}); each cell: successes over "
                 "every test attempt of every seed. Paired: attempt i of a seed starts from the "
@@ -197,9 +234,13 @@ def main():
         f.write("| condition | predictive Hebbian | plain Hebbian | BC | BC - predictive, per seed "
                 "| only predictive / only BC | plain - predictive, per seed "
                 "| only predictive / only plain |\n|---|---|---|---|---|---|---|---|\n")
-        for label, net, heb, bcs in rows:
-            f.write(f"| {label} | {rate(net)} | {rate(heb)} | {rate(bcs)} | {over_seeds(net, bcs)} "
-                    f"| {paired(net, bcs)} | {over_seeds(net, heb)} | {paired(net, heb)} |\n")
+        for (label, net, heb, bcs), condition in zip(rows, (c[4] for c in CONDITIONS)):
+            b, h = vs_bc[condition], vs_plain[condition]
+            f.write(f"| {label} | {rate(net)} | {rate(heb)} | {rate(bcs)} "
+                    f"| {difference(b['difference'], b['difference95'])} "
+                    f"| {paired(b['only_base'], b['only_other'], b['mcnemar_p'])} "
+                    f"| {difference(h['difference'], h['difference95'])} "
+                    f"| {paired(h['only_base'], h['only_other'], h['mcnemar_p'])} |\n")
         # What each learner used: the same samples (checked), once online or many times offline.
         steps = [learning_steps(os.path.join(out, "runs", "d40_nohyp", f"seed{s}")) for s in seeds]
         train = [bc_results["d40_nohyp", s]["training"] for s in seeds]
