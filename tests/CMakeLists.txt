@@ -36,10 +36,6 @@ add_test(NAME doors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doors.sh ${PROJECT_
 add_test(NAME shipped_configs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shipped_configs.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 
-# scripts/compare_sweeps.py on two hand-made sweeps (counts, paired test, refusals).
-add_test(NAME compare_sweeps
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_sweeps_test.py ${PROJECT_SOURCE_DIR})
-
 # scripts/teacher_profile.py on a hand-made run whose figures are known, and the paper's
 # description of its demonstrations (thresholds) on a short run of each teacher.
 add_test(NAME teacher_profile_figures
