@@ -9,11 +9,13 @@
     scripts/diagnostics_table.py out/diagnostics10 d40  # configs/diagnostics_seeds10.yaml
 
 Beyond the sweep's own table.md: the per-seed counts side by side, the mean duration of a
-training attempt (the demonstrations' time scale) and the test failures by reason.
+training attempt (the demonstrations' time scale) and the test failures by reason. The Wilson
+intervals are the sweep's (sweep.json).
 """
 import collections
 import csv
-import math
+import json
+import os
 import sys
 
 from sweep_runs import study_runs
@@ -43,11 +45,11 @@ ROWS = [
 SPHERE = ("baseline", "clamp", "neck65")  # the experiments run with the random sphere too
 
 
-def wilson(k, n, z=1.959963984540054):
-    p, z2 = k / n, z * z
-    centre = (p + z2 / (2 * n)) / (1 + z2 / n)
-    half = z * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
-    return max(0.0, centre - half), min(1.0, centre + half)
+def wilson_intervals(root):
+    """{(study, phase): (successes, attempts, Wilson 95 % interval)} from the sweep's sweep.json."""
+    with open(os.path.join(root, "sweep.json")) as f:
+        return {(c["study"], c["phase"]): (c["successes"], c["attempts"], c["wilson95"])
+                for c in json.load(f)["conditions"]}
 
 
 def attempts(study_dir):
@@ -78,10 +80,14 @@ def failure_cell(fails):
     return f"{fails['stop']} / {fails['time']} / {fails['off']} / {fails['wrong']}{other}"
 
 
-def rate_cell(k, n):
+def rate_cell(k, n, sweep, study, phase):
+    """k/n with the sweep's Wilson interval (it must count the same runs as the script)."""
     if not n:
         return "not run"
-    lo, hi = wilson(k, n)
+    if sweep.get((study, phase), (None, None))[:2] != (k, n):
+        sys.exit(f"{study}, {phase}: sweep.json does not count the {n} attempts of the runs "
+                 "(no such condition, or written before they finished: hebbsim sweep --gather)")
+    lo, hi = sweep[study, phase][2]
     return f"{k}/{n} = {100 * k / n:.1f} % ({100 * lo:.0f}–{100 * hi:.0f})"
 
 
@@ -93,6 +99,7 @@ def main(root, half):
              f" test failures (c{conds[0]} + c{conds[1]}): stopped / time / off table / wrong target |")
     print(head)
     print("|---" * (head.count("|") - 1) + "|")
+    sweep = wilson_intervals(root)
     for name, label in ROWS:
         runs = list(attempts(f"{root}/runs/{name}_{half}"))
         if half.startswith("hyp") and not runs:
@@ -102,7 +109,7 @@ def main(root, half):
         for phase in ("test", "test_2s"):
             ks, n, phase_fails = phase_counts(runs, phase)
             fails.update(phase_fails)
-            cells.append(rate_cell(sum(ks), n))
+            cells.append(rate_cell(sum(ks), n, sweep, f"{name}_{half}", phase))
             per.append(" ".join(map(str, ks)))
         row = f"| {label} | {cells[0]} | {cells[1]} |"
         if half == "d40":
@@ -127,9 +134,10 @@ AFTER = [
 def after(root):
     print("| condition 1 | success | per seed | failures: stopped / time / off table / wrong target |")
     print("|---|---|---|---|")
+    sweep = wilson_intervals(root)
     for study, phase, label in AFTER:
         ks, n, fails = phase_counts(list(attempts(f"{root}/runs/{study}")), phase)
-        print(f"| {label} | {rate_cell(sum(ks), n)} | {' '.join(map(str, ks))} |"
+        print(f"| {label} | {rate_cell(sum(ks), n, sweep, study, phase)} | {' '.join(map(str, ks))} |"
               f" {failure_cell(fails)} |")
 
 
