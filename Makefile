@@ -28,7 +28,12 @@ test-release: build
 
 # The whole ctest under ASan + UBSan, in a tree of its own (clang, no benchmarks, -O1 and
 # line tables only: about half the compile time of gcc's ASan + UBSan, docs/reliability.md).
-SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+# LP_NUM_THREADS=0: llvmpipe (OSMesa) renders on the calling thread. Its worker threads can
+# keep a stale TLS vector after the loader resizes it for the plugins, and LeakSanitizer's
+# exit scan then crashes in its tracer ("Tracer caught signal 11"), depending on the heap's
+# layout (the output path's length was enough); the pictures are the same either way.
+SANITIZE_ENV = LP_NUM_THREADS=0 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	OMPI_MCA_mca_base_component_disable_dlclose=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0
 test-sanitize: setup
