@@ -1,9 +1,12 @@
 // What hebbsim tells about an experiment without running it: `describe` (every signal with
 // its publisher, readers and channels; the world's joints, objects, cameras) and the data
-// flow of `validate --graph`.
+// flow of `validate --graph`; `reach` (where the arm can push the cube).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "test_support.hpp"
 
@@ -49,6 +52,42 @@ TEST(Graph, DrawsPhasesPluginsAndSignals) {
       run_hebbsim("validate " + kCondition1 + " --graph " + ::testing::TempDir() + "/c1.txt");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find(".dot, .svg or .png"), std::string::npos) << bad.output;
+}
+
+// reach: each row of tests/tables/reach.csv is a cube position and push direction with
+// whether the arm can make that push; every solved posture inside the joints' limits.
+TEST(Reach, MapsThePushesTheArmCanMake) {
+  const std::string out = ::testing::TempDir() + "/reach";
+  Result r = run_hebbsim("reach " + kCondition1 + " --out " + out + " --step 0.05");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream csv(read_file(out + "/reach.csv"));
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line.rfind("x,y,direction_deg,reachable,error_mm,shoulder_pitch_deg", 0), 0u) << line;
+  std::map<std::string, std::string> reachable;  // "x,y,direction" -> 0 or 1
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+    ASSERT_EQ(f.size(), 11u) << line;
+    reachable[f[0] + "," + f[1] + "," + f[2]] = f[3];
+    if (f[3] == "1") {
+      EXPECT_LT(std::stod(f[4]), 2.0) << line;
+    }
+    EXPECT_GE(std::stod(f[6]), 0.0) << "shoulder roll below its limit: " << line;
+  }
+  EXPECT_EQ(rows, 8 * 10 * 8);  // x: -0.50..-0.15, y: -0.40..0.05 by 0.05; 8 directions
+  for (const CsvRow& row : read_table(kTables + "/reach.csv")) {
+    char key[64];
+    std::snprintf(key, sizeof key, "%.4f,%.4f,%s", row.num("x"), row.num("y"),
+                  row.str("direction_deg").c_str());
+    EXPECT_EQ(reachable[key], row.str("reachable")) << key << ": " << row.str("why");
+  }
+  Result bad = run_hebbsim("reach " + kCondition1 + " --out " + out + " --x -0.2 -0.2");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--x/--y"), std::string::npos) << bad.output;
 }
 
 }  // namespace

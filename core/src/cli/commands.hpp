@@ -39,6 +39,7 @@ Action add_bench(CLI::App& app);
 Action add_sweep(CLI::App& app);
 Action add_report(CLI::App& app);
 Action add_render(CLI::App& app);
+Action add_reach(CLI::App& app);
 Action add_compare(CLI::App& app);
 Action add_describe(CLI::App& app);
 Action add_replay(CLI::App& app);

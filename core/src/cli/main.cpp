@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   add(hebbsim::cli::add_sweep);
   add(hebbsim::cli::add_report);
   add(hebbsim::cli::add_render);
+  add(hebbsim::cli::add_reach);
   add(hebbsim::cli::add_compare);
   // A command that is not one: named, with the ones there are.
   if (argc > 1 && argv[1][0] != '-') {

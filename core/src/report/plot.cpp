@@ -117,6 +117,7 @@ void draw_heat(plstream& pls, const Heatmap& h) {
     const double dx = (h.xmax - h.xmin) / cols, dy = (h.ymax - h.ymin) / rows;
     for (size_t r = 0; r < rows; ++r)
       for (size_t c = 0; c < cols; ++c) {
+        if (std::isnan(h.z[r][c])) continue;  // no value: the cell is left blank
         const double x0 = h.xmin + dx * c, y0 = h.ymin + dy * r;
         PLFLT bx[] = {x0, x0, x0 + dx, x0 + dx}, by[] = {y0, y0 + dy, y0 + dy, y0};
         pls.col1((data[c][r] - zmin) / (zmax - zmin));
