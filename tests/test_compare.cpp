@@ -65,7 +65,8 @@ class Compare : public ::testing::TestWithParam<size_t> {};
 TEST_P(Compare, PrintsTheTableOrRefuses) {
   static const std::vector<CsvRow> table = read_table(kTables + "/compare.csv");
   const CsvRow& row = table.at(GetParam());
-  const fs::path root = fs::path(::testing::TempDir()) / "compare";
+  // One directory per row: ctest runs the rows in parallel processes.
+  const fs::path root = fs::path(::testing::TempDir()) / ("compare_" + std::to_string(GetParam()));
   fs::remove_all(root);
   make_sweep(root / "base", row.str("base"));
   make_sweep(root / "other", row.str("other"));
