@@ -28,11 +28,14 @@ test-release: build
 
 # The whole ctest under ASan + UBSan, in a tree of its own (clang, no benchmarks, -O1 and
 # line tables only: about half the compile time of gcc's ASan + UBSan, docs/reliability.md).
-# LP_NUM_THREADS=0: llvmpipe (OSMesa) renders on the calling thread. Its worker threads can
-# keep a stale TLS vector after the loader resizes it for the plugins, and LeakSanitizer's
-# exit scan then crashes in its tracer ("Tracer caught signal 11"), depending on the heap's
-# layout (the output path's length was enough); the pictures are the same either way.
-SANITIZE_ENV = LP_NUM_THREADS=0 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+# intercept_tls_get_addr=0: clang 14's ASan records a bogus dynamic-TLS range for a library
+# loaded at run time (seen as "DTLS 37 at 0x43fb-0x18000054fd" with LSAN_OPTIONS=verbosity=1),
+# and LeakSanitizer's exit scan then crashes in its tracer ("Tracer caught signal 11"),
+# depending on the heap's layout (the paths' lengths were enough); static TLS is still
+# scanned. LP_NUM_THREADS=0: llvmpipe (OSMesa) renders on the calling thread (fewer threads
+# to scan; the pictures are the same).
+SANITIZE_ENV = LP_NUM_THREADS=0 \
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:intercept_tls_get_addr=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	OMPI_MCA_mca_base_component_disable_dlclose=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0
