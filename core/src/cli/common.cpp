@@ -66,6 +66,17 @@ ScratchDir::~ScratchDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
+ScratchSession::ScratchSession(const ExperimentSpec& spec, bool blank_images)
+    : session_(spec, options(scratch_, blank_images)) {}
+
+RunOptions ScratchSession::options(const ScratchDir& scratch, bool blank_images) {
+  RunOptions o;
+  o.out_dir = scratch.path();
+  o.progress = false;
+  o.blank_images = blank_images;
+  return o;
+}
+
 std::string output_dir(const std::string& out, const ExperimentSpec& spec) {
   return out.empty() ? "out/" + spec.name : out;
 }

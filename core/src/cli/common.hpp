@@ -28,8 +28,9 @@ struct ExperimentArgs {
       const std::function<void(Node& config, const ExperimentSpec& as_written)>& adapt = {}) const;
 };
 
-// A private directory for a command that keeps no outputs (validate, describe, render): what
-// plugins open in start() goes there, not into a shared /tmp, and it is removed afterwards.
+// A private directory for a command that keeps no outputs (validate, describe, render,
+// reach): what plugins open in start() goes there, not into a shared /tmp, and it is removed
+// afterwards.
 class ScratchDir {
  public:
   ScratchDir();
@@ -40,6 +41,21 @@ class ScratchDir {
 
  private:
   std::string path_;
+};
+
+// The experiment set up for such a command: every check runs, no progress lines, and the
+// plugins write into a ScratchDir, removed after the session. `blank_images`: the cameras
+// see black, for a command that needs no picture.
+class ScratchSession {
+ public:
+  ScratchSession(const ExperimentSpec& spec, bool blank_images);
+  Session& operator*() { return session_; }
+  Session* operator->() { return &session_; }
+
+ private:
+  static RunOptions options(const ScratchDir& scratch, bool blank_images);
+  ScratchDir scratch_;  // before session_: made first, removed last
+  Session session_;
 };
 
 // The output directory: --out, or out/EXPERIMENT.

@@ -22,13 +22,8 @@ Action add_describe(CLI::App& app) {
   return [args]() {
     auto spec = args->load();
     if (!spec) return kExitBadInput;
-    RunOptions options;
-    const ScratchDir scratch;
-    options.out_dir = scratch.path();
-    options.progress = false;
-    options.blank_images = true;  // what it lists needs no picture
-    Session session(*spec, options);
-    const auto d = describe(*spec, session);
+    ScratchSession session(*spec, /*blank_images=*/true);  // what it lists needs no picture
+    const auto d = describe(*spec, *session);
     std::cout << (args->json ? d.dump(2) + "\n" : describe_text(d));
     return 0;
   };

@@ -244,15 +244,10 @@ Action add_reach(CLI::App& app) {
     if (!spec) return kExitBadInput;
     if (spec->scene.empty())
       throw ConfigError({args->file, 0, 0}, "the experiment has no scene to reach in");
-    RunOptions options;
-    const ScratchDir scratch;
-    options.out_dir = scratch.path();
-    options.progress = false;
-    options.blank_images = true;
-    Session session(*spec, options);
-    session.preview(0);  // the world, the cube and the goal as attempt 0 begins
-    const World& world = *session.world();
-    const Signal* goal = session.bus().find(signals::kGoal);
+    ScratchSession session(*spec, /*blank_images=*/true);
+    session->preview(0);  // the world, the cube and the goal as attempt 0 begins
+    const World& world = *session->world();
+    const Signal* goal = session->bus().find(signals::kGoal);
     if (!goal || goal->values[Goal::kAction] != Goal::kPush)
       throw ConfigError({args->file, 0, 0},
                         "no task of the experiment publishes a cube to push (task.goal)");

@@ -32,13 +32,9 @@ Action add_render(CLI::App& app) {
                         "--attempt " + std::to_string(args->attempt) + ": the first phase has " +
                             std::to_string(spec->phases.empty() ? 0 : spec->phases[0].attempts) +
                             " attempts");
-    RunOptions options;
-    const ScratchDir scratch;
-    options.out_dir = scratch.path();
-    options.progress = false;
-    Session session(*spec, options);
-    session.preview(args->attempt);
-    write_image(args->out, session.world()->render(args->camera));
+    ScratchSession session(*spec, /*blank_images=*/false);
+    session->preview(args->attempt);
+    write_image(args->out, session->world()->render(args->camera));
     std::cout << "wrote " << args->out << "\n";
     return 0;
   };

@@ -23,13 +23,8 @@ Action add_validate(CLI::App& app) {
     if (!spec) return kExitBadInput;
     // Setting up runs the scene's and every plugin's own checks; nothing is written.
     try {
-      RunOptions options;
-      const ScratchDir scratch;
-      options.out_dir = scratch.path();
-      options.progress = false;
-      options.blank_images = true;
-      Session session(*spec, options);
-      if (!args->graph.empty()) write_graph(args->graph, wiring_dot(*spec, session));
+      ScratchSession session(*spec, /*blank_images=*/true);
+      if (!args->graph.empty()) write_graph(args->graph, wiring_dot(*spec, *session));
     } catch (const ConfigError& e) {
       std::cerr << e.what() << "\n";
       return kExitBadInput;
