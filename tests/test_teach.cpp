@@ -61,6 +61,22 @@ TEST(Teach, ARecordedTraceReproducesTheRunBitForBit) {
   EXPECT_EQ(attempts.at(0, "handovers"), "2");
 }
 
+// `teach --load-weights`: the session starts from those weights and still has its person
+// (the device and the manual teacher), as without them.
+TEST(Teach, LoadedWeightsKeepThePerson) {
+  const std::string a = dir("weights_from"), b = dir("weights_loaded");
+  ASSERT_EQ(teach(kTables + "/teach/reach.csv", a).exit_code, 0);
+  setenv("SDL_VIDEODRIVER", "offscreen", 1);
+  Result r = run_hebbsim("teach " + kSource + "/configs/condition1.yaml --device trace --trace " +
+                         kTables + "/teach/reach.csv --speed 0 --no-report" + kShort +
+                         " --load-weights " + a + "/weights_test.npy --out " + b);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string config = read_file(b + "/config.resolved.yaml");
+  EXPECT_NE(config.find("load_weights: " + a + "/weights_test.npy"), std::string::npos) << config;
+  EXPECT_NE(config.find("teach/reach.csv"), std::string::npos) << "the person's trace:\n" << config;
+  EXPECT_TRUE(fs::exists(b + "/device_trace.csv"));
+}
+
 // `teach --joints`: the device's axes turn the joints (joint_drag). A trace holding the
 // first axis (vx, at -full deflection) for 1 s turns the shoulder pitch at up to -15 deg/s
 // and nothing else.
@@ -170,6 +186,12 @@ TEST(Replay, TrainsFromADatasetAsTheRunThatRecordedIt) {
   EXPECT_NE(bad.output.find("the demonstrations hold 3 attempts of phase 'train'"),
             std::string::npos)
       << bad.output;
+  // A dataset alone: no experiment to learn it.
+  Result alone = run_hebbsim("replay " + rec + "/demos.h5 --out " + dir("alone"));
+  EXPECT_EQ(alone.exit_code, 2) << alone.output;
+  EXPECT_NE(alone.output.find("needs the EXPERIMENT whose networks learn from it"),
+            std::string::npos)
+      << alone.output;
 }
 
 TEST(Demos, PythonReadsTheDatasetWithH5py) {

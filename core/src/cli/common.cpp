@@ -27,26 +27,29 @@ std::optional<ExperimentSpec> ExperimentArgs::load(
   try {
     if (seed) options.seed = Node::scalar(*seed, {"<command line: --seed>", 0, 0}).as_uint64();
     ExperimentSpec spec = load_experiment_spec(file, options);
+    if (!load_weights.empty()) {
+      // --load-weights is a parameter of every network instance.
+      const std::string weights = std::filesystem::absolute(load_weights).string();
+      bool any = false;
+      for (const auto& p : spec.plugins) {
+        if (p.type.kind != Kind::Network) continue;
+        options.overrides.push_back("plugins." + p.name + ".params.load_weights=" + weights);
+        any = true;
+      }
+      if (!any) {
+        std::cerr << "error: --load-weights given, but the experiment has no network plugin\n";
+        return std::nullopt;
+      }
+      spec = load_experiment_spec(file, options);
+    }
+    // After the weights, so that what `adapt` adds (teach's person) is in what is returned.
     if (adapt) {
       Node config = spec.config;
       adapt(config, spec);
       spec = experiment_spec(std::move(config), options);
     }
     for (const std::string& w : spec.warnings) std::cerr << "warning: " << w << "\n";
-    if (load_weights.empty()) return spec;
-    // --load-weights is a parameter of every network instance.
-    const std::string weights = std::filesystem::absolute(load_weights).string();
-    bool any = false;
-    for (const auto& p : spec.plugins) {
-      if (p.type.kind != Kind::Network) continue;
-      options.overrides.push_back("plugins." + p.name + ".params.load_weights=" + weights);
-      any = true;
-    }
-    if (!any) {
-      std::cerr << "error: --load-weights given, but the experiment has no network plugin\n";
-      return std::nullopt;
-    }
-    return load_experiment_spec(file, options);
+    return spec;
   } catch (const ConfigError& e) {
     std::cerr << e.what() << "\n";
   } catch (const PluginError& e) {

@@ -29,8 +29,13 @@ Action add_replay(CLI::App& app) {
                 "one without a fingerprint (written by another tool)");
   return [args]() {
     catch_interrupts();
-    if (is_device_trace(args->demos))
+    if (is_device_trace(args->demos)) {
+      if (args->any_experiment)
+        throw ConfigError({"<command line: --any-experiment>", 0, 0},
+                          "--any-experiment is for a dataset (.h5): a device trace replays the "
+                          "session that recorded it");
       return replay_session(args->demos, *args, args->out, args->quiet);
+    }
     if (args->file.empty())
       throw ConfigError(
           {"<command line>", 0, 0},
