@@ -3,11 +3,12 @@
 // flow of `validate --graph`; `reach` (where the arm can push the cube).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "report/csv.hpp"
 #include "test_support.hpp"
 
 using namespace hebbsim::test;
@@ -60,25 +61,23 @@ TEST(Reach, MapsThePushesTheArmCanMake) {
   const std::string out = ::testing::TempDir() + "/reach";
   Result r = run_hebbsim("reach " + kCondition1 + " --out " + out + " --step 0.05");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::istringstream csv(read_file(out + "/reach.csv"));
-  std::string line;
-  std::getline(csv, line);
-  ASSERT_EQ(line.rfind("x,y,direction_deg,reachable,error_mm,shoulder_pitch_deg", 0), 0u) << line;
+  const hebbsim::CsvTable csv = hebbsim::CsvTable::read(out + "/reach.csv");
+  const std::vector<std::string> first{"x",         "y",        "direction_deg",
+                                       "reachable", "error_mm", "shoulder_pitch_deg"};
+  ASSERT_EQ(csv.header().size(), 11u);
+  ASSERT_TRUE(std::equal(first.begin(), first.end(), csv.header().begin()));
   std::map<std::string, std::string> reachable;  // "x,y,direction" -> 0 or 1
-  int rows = 0;
-  while (std::getline(csv, line)) {
-    ++rows;
-    std::vector<std::string> f;
-    std::istringstream fields(line);
-    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
-    ASSERT_EQ(f.size(), 11u) << line;
-    reachable[f[0] + "," + f[1] + "," + f[2]] = f[3];
-    if (f[3] == "1") {
-      EXPECT_LT(std::stod(f[4]), 2.0) << line;
+  const size_t rows = csv.rows();
+  for (size_t i = 0; i < rows; ++i) {
+    const std::string key =
+        csv.at(i, "x") + "," + csv.at(i, "y") + "," + csv.at(i, "direction_deg");
+    reachable[key] = csv.at(i, "reachable");
+    if (csv.at(i, "reachable") == "1") {
+      EXPECT_LT(csv.number(i, "error_mm"), 2.0) << key;
     }
-    EXPECT_GE(std::stod(f[6]), 0.0) << "shoulder roll below its limit: " << line;
+    EXPECT_GE(csv.number(i, "shoulder_roll_deg"), 0.0) << "shoulder roll below its limit: " << key;
   }
-  EXPECT_EQ(rows, 8 * 10 * 8);  // x: -0.50..-0.15, y: -0.40..0.05 by 0.05; 8 directions
+  EXPECT_EQ(rows, 8u * 10 * 8);  // x: -0.50..-0.15, y: -0.40..0.05 by 0.05; 8 directions
   for (const CsvRow& row : read_table(kTables + "/reach.csv")) {
     char key[64];
     std::snprintf(key, sizeof key, "%.4f,%.4f,%s", row.num("x"), row.num("y"),
