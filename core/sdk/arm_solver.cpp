@@ -66,17 +66,20 @@ Location ArmSolver::layout_where(const Params& params, const std::string& otherw
   return params.where(params.given("joints") ? "joints" : otherwise);
 }
 
-// The arm's Jacobian for the point `tool` of the hand (palm frame): position rows for that
-// point, rotation rows as the palm's.
-static Eigen::MatrixXd tool_jacobian(const World& world, const std::vector<int>& joints,
-                                     const Eigen::Vector3d& tool) {
-  Eigen::MatrixXd jacobian = world.hand_jacobian(joints);
-  // The steered point sits at offset R * tool from the palm origin: v = v_o - (R tool) x w.
-  const Eigen::Vector3d offset = world.hand_pose().linear() * tool;
+Eigen::MatrixXd ArmSolver::at_tool(Eigen::MatrixXd jacobian, const Eigen::Isometry3d& palm,
+                                   const Eigen::Vector3d& tool) {
+  // The point sits at offset R * tool from the palm origin: v = v_o - (R tool) x w.
+  const Eigen::Vector3d offset = palm.linear() * tool;
   Eigen::Matrix3d cross;
   cross << 0, -offset.z(), offset.y(), offset.z(), 0, -offset.x(), -offset.y(), offset.x(), 0;
   jacobian.topRows(3) -= cross * jacobian.bottomRows(3);
   return jacobian;
+}
+
+// The arm's Jacobian for the point `tool` of the hand now.
+static Eigen::MatrixXd tool_jacobian(const World& world, const std::vector<int>& joints,
+                                     const Eigen::Vector3d& tool) {
+  return ArmSolver::at_tool(world.hand_jacobian(joints), world.hand_pose(), tool);
 }
 
 std::vector<double> ArmSolver::solve(const World& world, const Eigen::Vector3d& v,

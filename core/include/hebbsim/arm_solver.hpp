@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <hebbsim/arm_layout.hpp>
 #include <hebbsim/bus.hpp>
 #include <hebbsim/export.hpp>
@@ -41,6 +42,11 @@ class HEBBSIM_API ArmSolver {
   const std::vector<int>& joint_ids() const { return joints_; }
   const std::vector<std::pair<double, double>>& limits() const { return limits_; }
   const std::vector<double>& max_speed() const { return max_deg_s_; }
+
+  // A palm Jacobian (6 x n: linear rows of the palm's origin, then angular) for the point
+  // `tool` of the hand (palm frame), the palm at `palm`: linear rows for that point.
+  static Eigen::MatrixXd at_tool(Eigen::MatrixXd jacobian, const Eigen::Isometry3d& palm,
+                                 const Eigen::Vector3d& tool);
 
   // Joint velocities (deg/s) that move `tool` (a point in the palm frame) at `v` (m/s, world
   // frame) while turning the palm towards the orientation `hold` (world frame).

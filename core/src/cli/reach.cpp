@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <hebbsim/arm_solver.hpp>
 #include <hebbsim/files.hpp>
 #include <hebbsim/goal.hpp>
 #include <hebbsim/signals.hpp>
@@ -53,10 +54,7 @@ double solve_arm(const World& world, const std::vector<int>& joints,
     const Eigen::Vector3d e = goal - (at.pose.translation() + r);
     error = e.norm();
     if (error < 2e-4) break;
-    // The tool point's linear Jacobian: v + w x r.
-    Eigen::Matrix3d cross;
-    cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-    const Eigen::MatrixXd full = at.jacobian.topRows(3) - cross * at.jacobian.bottomRows(3);
+    const Eigen::MatrixXd full = ArmSolver::at_tool(at.jacobian, at.pose, tool).topRows(3);
     const Eigen::Vector3d step = e.norm() > 0.01 ? Eigen::Vector3d(e * 0.01 / e.norm()) : e;
     std::vector<bool> free(n, true);
     Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
