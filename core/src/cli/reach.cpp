@@ -174,18 +174,11 @@ plot::Panel map_panel(const ReachMap& m, const ReachArgs& args, const std::vecto
   p.title = title, p.xlabel = "y (m, to the robot's right)";
   p.ylabel = "-x (m, away from the robot)";
   p.heat.z.assign(m.nx, std::vector<double>(m.ny, std::nan("")));
-  double lo = INFINITY, hi = -INFINITY;
   for (int iy = 0; iy < m.ny; ++iy)
-    for (int ix = 0; ix < m.nx; ++ix) {
-      const double v = value(m.cells[iy][ix]);
-      p.heat.z[m.nx - 1 - ix][iy] = v;
-      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-  if (!(lo < hi)) lo = std::isfinite(lo) ? lo - 1 : 0, hi = lo + 2;
-  p.heat.zmin = lo, p.heat.zmax = hi;
+    for (int ix = 0; ix < m.nx; ++ix) p.heat.z[m.nx - 1 - ix][iy] = value(m.cells[iy][ix]);
   p.heat.xmin = p.xmin = args.y[0], p.heat.xmax = p.xmax = args.y[1];
   p.heat.ymin = p.ymin = -args.x[1], p.heat.ymax = p.ymax = -args.x[0];
-  p.heat.sequential = true;  // a cell per box
+  p.heat.sequential = true;  // a cell per box; the colours over the values there
   p.heat.colour_bar = bar;
   p.markers.push_back({g[Goal::kObjectY], -g[Goal::kObjectX], plot::Red, "cube (attempt 0)"});
   p.markers.push_back({g[Goal::kTargetY], -g[Goal::kTargetX], plot::Green, "targets", "■"});

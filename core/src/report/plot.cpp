@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 namespace hebbsim::plot {
 
@@ -98,16 +99,29 @@ void viewport(plstream& pls, const Box& b) {
     pls.vpor(b.x0, b.x1, b.y0, b.y1);
 }
 
+// The colours' range: zmin..zmax, or where they are equal, from the data: a sequential map
+// its finite values' min..max (a flat one 2 wide about its value), a diverging one
+// symmetric about zero (white is zero).
+std::pair<double, double> heat_range(const Heatmap& h) {
+  if (h.zmin != h.zmax) return {h.zmin, h.zmax};
+  if (h.sequential) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& row : h.z)
+      for (double v : row)
+        if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (!(lo < hi)) lo = std::isfinite(lo) ? lo - 1 : 0, hi = lo + 2;
+    return {lo, hi};
+  }
+  double m = 0;
+  for (const auto& row : h.z)
+    for (double v : row) m = std::max(m, std::abs(v));
+  return {-std::max(m, 1e-12), std::max(m, 1e-12)};
+}
+
 void draw_heat(plstream& pls, const Heatmap& h) {
   const size_t rows = h.z.size(), cols = h.z[0].size();
   std::vector<std::vector<PLFLT>> data(cols, std::vector<PLFLT>(rows));  // PLplot wants [x][y]
-  double zmin = h.zmin, zmax = h.zmax;
-  if (zmin == zmax) {
-    double m = 0;
-    for (const auto& row : h.z)
-      for (double v : row) m = std::max(m, std::abs(v));
-    zmin = -std::max(m, 1e-12), zmax = std::max(m, 1e-12);  // symmetric: white is zero
-  }
+  const auto [zmin, zmax] = heat_range(h);
   for (size_t r = 0; r < rows; ++r)
     for (size_t c = 0; c < cols; ++c) data[c][r] = std::clamp(h.z[r][c], zmin, zmax);  // saturate
   std::vector<const PLFLT*> ptrs;
@@ -134,12 +148,13 @@ void draw_heat(plstream& pls, const Heatmap& h) {
 // 100 steps, with its axis and label. Drawn here, not with plcolorbar, which (PLplot 5.15)
 // draws nothing outside a figure's first panel.
 void draw_colour_bar(plstream& pls, const Heatmap& h, const Box& axes) {
+  const auto [zmin, zmax] = heat_range(h);
   pls.vpor(axes.x1 + 0.03, axes.x1 + 0.055, axes.y0, axes.y1);
-  pls.wind(0, 1, h.colour_bar_scale * h.zmin, h.colour_bar_scale * h.zmax);
+  pls.wind(0, 1, h.colour_bar_scale * zmin, h.colour_bar_scale * zmax);
   const int steps = 100;
   for (int i = 0; i < steps; ++i) {
-    const double lo = h.zmin + (h.zmax - h.zmin) * i / steps;
-    const double hi = h.zmin + (h.zmax - h.zmin) * (i + 1) / steps;
+    const double lo = zmin + (zmax - zmin) * i / steps;
+    const double hi = zmin + (zmax - zmin) * (i + 1) / steps;
     PLFLT bx[] = {0, 0, 1, 1};
     PLFLT by[] = {h.colour_bar_scale * lo, h.colour_bar_scale * hi, h.colour_bar_scale * hi,
                   h.colour_bar_scale * lo};

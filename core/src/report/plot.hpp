@@ -37,7 +37,7 @@ struct Marker {
 struct Heatmap {
   std::vector<std::vector<double>> z;  // z[row][col]: row along y, col along x
   double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
-  double zmin = 0, zmax = 0;    // equal: from the data
+  double zmin = 0, zmax = 0;    // equal: from the data (see heat_range in plot.cpp)
   bool sequential = false;      // white (zmin) to blue (zmax), for rates; else blue-white-red
   std::string colour_bar;       // when not empty: a colour bar right of the map, with this label
   double colour_bar_scale = 1;  // the bar's numbers are z times this (100: a rate in %)
